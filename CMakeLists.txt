@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(badatp VERSION 0.1.0 DESCRIPTION "BADA 3.7 aircraft trajectory predictor" LANGUAGES CXX)
+
+# Options that only make sense when badatp is the top-level project default on only then.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(BADATP_TOP_LEVEL ON)
+else()
+  set(BADATP_TOP_LEVEL OFF)
+endif()
+option(BADATP_BUILD_LOADER "Build the compiled BADA file loader (badatp::loader)" ON)
+option(BADATP_BUILD_TOOLS "Build the command-line tools" ${BADATP_TOP_LEVEL})
+option(BADATP_BUILD_TESTS "Build the test suite" ${BADATP_TOP_LEVEL})
+option(BADATP_INSTALL "Generate the install target" ${BADATP_TOP_LEVEL})
+set(BADATP_DEMO_DIR "" CACHE PATH "Existing copy of EUROCONTROL's BADA 3 demo dataset (else fetched from the pybada wheel at test time)")
+set(BADATP_RELEASE_DIR "" CACHE PATH "A licensed BADA 3.x release directory to run the loader tests over")
+
+if(BADATP_TOP_LEVEL)
+  if(NOT CMAKE_CXX_STANDARD)
+    set(CMAKE_CXX_STANDARD 20)
+  endif()
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  endif()
+endif()
+
+include(GNUInstallDirs)
+
+# Header-only core.
+add_library(badatp INTERFACE)
+add_library(badatp::badatp ALIAS badatp)
+target_include_directories(badatp INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(badatp INTERFACE cxx_std_17)
+
+set(BADATP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(BADATP_BUILD_LOADER)
+  find_package(fmt 9 REQUIRED)
+  add_library(badatp_loader
+    src/fields.cpp src/opf.cpp src/apf.cpp src/table_writer.cpp)
+  add_library(badatp::loader ALIAS badatp_loader)
+  set_target_properties(badatp_loader PROPERTIES EXPORT_NAME loader OUTPUT_NAME badatp_loader)
+  target_link_libraries(badatp_loader PUBLIC badatp::badatp PRIVATE fmt::fmt)
+  target_compile_features(badatp_loader PUBLIC cxx_std_17)
+  if(BADATP_TOP_LEVEL)
+    target_compile_options(badatp_loader PRIVATE ${BADATP_WARNINGS})
+  endif()
+endif()
+
+if(BADATP_BUILD_TOOLS AND BADATP_BUILD_LOADER)
+  add_subdirectory(tools)
+endif()
+
+if(BADATP_BUILD_TESTS AND BADATP_BUILD_LOADER)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(BADATP_INSTALL)
+  include(cmake/install.cmake)
+endif()

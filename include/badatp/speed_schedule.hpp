@@ -1,0 +1,150 @@
+// Airline procedure speed schedules: BADA 3.7 section 4 (4.1 climb, 4.2 cruise, 4.3 descent) with
+// the increments of 5.8. Altitude bands are half-open: a boundary altitude belongs to the upper band.
+#pragma once
+
+#include <algorithm>
+
+#include "badatp/airspeed.hpp"
+#include "badatp/envelope.hpp"
+
+namespace badatp {
+
+/// Flight phase of a speed schedule or a point calculation.
+enum class Phase { Climb, Cruise, Descent };
+
+/// Speed asked for by a schedule: a CAS, or (above the crossover altitude) a Mach number.
+struct ScheduledSpeed {
+  bool is_mach = false;
+  double vcas = 0.0;  ///< [m/s], when !is_mach
+  double mach = 0.0;  ///< [-], when is_mach
+};
+
+/// Optional overrides of the APF speeds (section 4 allows users to change V1, V2, M).
+/// A value ≤ 0 means "use the APF".
+struct SpeedOverride {
+  double v1_kt = 0, v2_kt = 0, mach = 0;
+};
+
+namespace detail {
+inline double pick(double override_value, double apf_value) noexcept {
+  return override_value > 0.0 ? override_value : apf_value;
+}
+
+/// One CAS band of a schedule: applies from `lower_ft` (inclusive) to the next band's lower bound.
+struct Band {
+  double lower_ft;
+  double vcas_kt;
+  bool agl;  ///< band bounds measured above the field (the stall-speed based bands)
+};
+
+/// CAS of the band containing h, with the top-down ceiling rule when `monotonic`: each band is
+/// capped by every band above it (notes of 4.1 and 4.3).
+template <std::size_t N>
+inline double band_speed_kt(const Band (&bands)[N], double h_m, double h_field_m, bool monotonic) noexcept {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double h = bands[i].agl ? h_m - h_field_m : h_m;
+    if (h >= units::ft_to_m(bands[i].lower_ft)) k = i;
+  }
+  double v = bands[k].vcas_kt;
+  if (monotonic)
+    for (std::size_t i = k + 1; i < N; ++i) v = std::min(v, bands[i].vcas_kt);
+  return v;
+}
+
+inline ScheduledSpeed above_crossover(double h_m, double v2_kt, double mach, const Environment& env,
+                                      double v_below_kt) noexcept {
+  const double h_trans = crossover_altitude_m(units::kt_to_mps(v2_kt), mach, env);  // eq. 3.2-18
+  if (h_m >= h_trans) return ScheduledSpeed{true, 0.0, mach};
+  return ScheduledSpeed{false, units::kt_to_mps(v_below_kt), 0.0};
+}
+}  // namespace detail
+
+/// Climb speed schedule (4.1) at altitude h [m] for mass m [kg]; the low-altitude bands are
+/// measured above the departure field h_field [m] and use the mass-corrected (V_stall)_TO (eq. 3.4-1).
+inline ScheduledSpeed climb_speed(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
+                                  const Environment& env, double h_field_m = 0.0,
+                                  const SpeedOverride& ov = {}) noexcept {
+  const auto& s = ac.apf.nominal();
+  const double v1 = detail::pick(ov.v1_kt, s.v_cl1_kt), v2 = detail::pick(ov.v2_kt, s.v_cl2_kt);
+  const double m = detail::pick(ov.mach, s.m_cl);
+  const double vs_to = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::TO, m_kg));  // eq. 3.4-1
+  const double base = gl.c_vmin * vs_to;
+  double v;
+  if (ac.opf.engine == EngineType::Jet) {
+    const detail::Band bands[] = {
+        {0, base + gl.v_dcl_kt[0], true},     {1500, base + gl.v_dcl_kt[1], true},  // eq. 4.1-1, 4.1-2
+        {3000, base + gl.v_dcl_kt[2], true},  {4000, base + gl.v_dcl_kt[3], true},  // eq. 4.1-3, 4.1-4
+        {5000, base + gl.v_dcl_kt[4], true},  {6000, std::min(v1, 250.0), false},  // eq. 4.1-5, 4.1
+        {10000, v2, false}};
+    v = detail::band_speed_kt(bands, h_m, h_field_m, true);
+  } else {
+    const detail::Band bands[] = {
+        {0, base + gl.v_dcl_kt[5], true},    {500, base + gl.v_dcl_kt[6], true},   // eq. 4.1-6, 4.1-7
+        {1000, base + gl.v_dcl_kt[7], true}, {1500, std::min(v1, 250.0), false},   // eq. 4.1-8, 4.1
+        {10000, v2, false}};
+    v = detail::band_speed_kt(bands, h_m, h_field_m, true);
+  }
+  return detail::above_crossover(h_m, v2, m, env, v);
+}
+
+/// Cruise speed schedule (4.2) at altitude h [m]. Pistons follow the turboprop schedule.
+inline ScheduledSpeed cruise_speed(const AircraftModel& ac, double h_m, const Environment& env,
+                                   const SpeedOverride& ov = {}) noexcept {
+  const auto& s = ac.apf.nominal();
+  const double v1 = detail::pick(ov.v1_kt, s.v_cr1_kt), v2 = detail::pick(ov.v2_kt, s.v_cr2_kt);
+  const double m = detail::pick(ov.mach, s.m_cr);
+  double v;
+  if (ac.opf.engine == EngineType::Jet) {
+    const detail::Band bands[] = {{0, 170.0, false}, {3000, std::min(v1, 220.0), false},
+                                  {6000, std::min(v1, 250.0), false}, {14000, v2, false}};  // 4.2
+    v = detail::band_speed_kt(bands, h_m, 0.0, false);
+  } else {
+    const detail::Band bands[] = {{0, 150.0, false}, {3000, std::min(v1, 180.0), false},
+                                  {6000, std::min(v1, 250.0), false}, {10000, v2, false}};  // 4.2
+    v = detail::band_speed_kt(bands, h_m, 0.0, false);
+  }
+  return detail::above_crossover(h_m, v2, m, env, v);
+}
+
+/// Descent speed schedule (4.3) at altitude h [m] for mass m [kg]; the low-altitude bands are
+/// measured above the destination field and use the mass-corrected (V_stall)_LD (eq. 3.4-1).
+inline ScheduledSpeed descent_speed(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
+                                    const Environment& env, double h_field_m = 0.0,
+                                    const SpeedOverride& ov = {}) noexcept {
+  const auto& s = ac.apf.nominal();
+  const double v1 = detail::pick(ov.v1_kt, s.v_des1_kt), v2 = detail::pick(ov.v2_kt, s.v_des2_kt);
+  const double m = detail::pick(ov.mach, s.m_des);
+  const double vs_ld = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::LD, m_kg));  // eq. 3.4-1
+  const double base = gl.c_vmin * vs_ld;
+  double v;
+  if (ac.opf.engine != EngineType::Piston) {
+    const detail::Band bands[] = {
+        {0, base + gl.v_ddes_kt[0], true},    {1000, base + gl.v_ddes_kt[1], true},  // eq. 4.3-1, 4.3-2
+        {1500, base + gl.v_ddes_kt[2], true}, {2000, base + gl.v_ddes_kt[3], true},  // eq. 4.3-3, 4.3-4
+        {3000, std::min(v1, 220.0), false},   {6000, std::min(v1, 250.0), false},    // 4.3
+        {10000, v2, false}};
+    v = detail::band_speed_kt(bands, h_m, h_field_m, true);
+  } else {
+    const detail::Band bands[] = {
+        {0, base + gl.v_ddes_kt[4], true},    {500, base + gl.v_ddes_kt[5], true},   // eq. 4.3-5, 4.3-6
+        {1000, base + gl.v_ddes_kt[6], true}, {1500, v1, false},                     // eq. 4.3-7, 4.3
+        {10000, v2, false}};
+    v = detail::band_speed_kt(bands, h_m, h_field_m, true);
+  }
+  return detail::above_crossover(h_m, v2, m, env, v);
+}
+
+/// The schedule of a phase (climb, cruise or descent).
+inline ScheduledSpeed scheduled_speed(const AircraftModel& ac, const Globals& gl, Phase phase, double h_m,
+                                      double m_kg, const Environment& env, double h_field_m = 0.0,
+                                      const SpeedOverride& ov = {}) noexcept {
+  switch (phase) {
+    case Phase::Climb: return climb_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
+    case Phase::Cruise: return cruise_speed(ac, h_m, env, ov);
+    case Phase::Descent: return descent_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
+  }
+  return {};
+}
+
+}  // namespace badatp

@@ -1,0 +1,26 @@
+// PTF (6.6) and PTD (6.7) text in the layout of EUROCONTROL's files (compiled: badatp::loader).
+#pragma once
+
+#include <string>
+
+#include "badatp/model.hpp"
+#include "badatp/performance_table.hpp"
+
+namespace badatp {
+
+/// Header facts of a PTF that are not in the table itself.
+struct TableHeader {
+  std::string date;  ///< creation date as "Mon DD YYYY"
+};
+
+/// Round half away from zero to `decimals` after snapping x to 12 significant digits, so a value
+/// that is an exact decimal tie in real arithmetic prints the same whichever side of .5 the binary
+/// result landed (test "ptf_rounding_of_exact_ties").
+double round_for_print(double x, int decimals);
+
+/// The PTF text (6.6) of a table.
+std::string format_ptf(const AircraftModel& ac, const PerformanceTable& t, const TableHeader& h);
+/// The PTD text (6.7) of a table, as in EUROCONTROL's demo PTD files (no header block).
+std::string format_ptd(const AircraftModel& ac, const PerformanceTable& t);
+
+}  // namespace badatp

@@ -1,0 +1,163 @@
+#include "fields.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace badatp {
+
+namespace {
+std::string format_message(const std::string& file, int line, int b, int e, const std::string& field,
+                           const std::string& expected, const std::string& found) {
+  std::string m = file + ":" + std::to_string(line) + ":" + std::to_string(b);
+  if (e != b) m += "-" + std::to_string(e);
+  m += ": field '" + field + "': expected " + expected + ", found '" + found + "'";
+  return m;
+}
+}  // namespace
+
+LoadError::LoadError(std::string file, int line, int col_begin, int col_end, std::string field, std::string expected,
+                     std::string found)
+    : std::runtime_error(format_message(file, line, col_begin, col_end, field, expected, found)),
+      file_(std::move(file)), line_(line), col_begin_(col_begin), col_end_(col_end), field_(std::move(field)),
+      expected_(std::move(expected)), found_(std::move(found)) {}
+
+LoadError::LoadError(std::string file, std::string message)
+    : std::runtime_error(file + ": " + message), file_(std::move(file)), expected_(std::move(message)) {}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw LoadError(path.string(), "is a directory, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path.string(), "cannot open file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw LoadError(path.string(), "read error");
+  return ss.str();
+}
+
+namespace detail {
+
+std::vector<Line> split_lines(std::string_view text) {
+  std::vector<Line> lines;
+  int n = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view l = text.substr(pos, end - pos);
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    lines.push_back(Line{++n, std::string(l)});
+    pos = end + 1;
+  }
+  return lines;
+}
+
+std::string_view columns(const std::string& s, int b, int e) {
+  const std::size_t begin = static_cast<std::size_t>(b - 1);
+  if (begin >= s.size()) return {};
+  const std::size_t len = std::min(static_cast<std::size_t>(e - b + 1), s.size() - begin);
+  return std::string_view(s).substr(begin, len);
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+std::string printable(std::string_view s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+bool parse_fortran_real(std::string_view s, double& out) {
+  if (s.empty() || s.size() > 64) return false;
+  std::string t;
+  // Mantissa: sign, digits, one point; then optional exponent: E/D [sign] digits, or sign digits.
+  std::size_t i = 0;
+  if (s[i] == '+' || s[i] == '-') t += s[i++];
+  bool digits = false, point = false;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (std::isdigit(static_cast<unsigned char>(c))) {
+      digits = true;
+      t += c;
+    } else if (c == '.' && !point) {
+      point = true;
+      t += c;
+    } else {
+      break;
+    }
+  }
+  if (!digits) return false;
+  if (i < s.size()) {
+    char c = s[i];
+    if (c == 'E' || c == 'e' || c == 'D' || c == 'd') {
+      ++i;
+    } else if (c != '+' && c != '-') {
+      return false;
+    }
+    t += 'E';
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) t += s[i++];
+    bool edigits = false;
+    for (; i < s.size(); ++i) {
+      if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
+      edigits = true;
+      t += s[i];
+    }
+    if (!edigits) return false;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size() || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+void FieldReader::fail(int b, int e, const std::string& field, const std::string& expected) const {
+  throw LoadError(file_, line_.number, b, e, field, expected, printable(columns(line_.text, b, e)));
+}
+
+double FieldReader::real(int b, int e, const std::string& field, const std::string& format, bool blank_ok,
+                         double blank_value) const {
+  const std::string_view raw = columns(line_.text, b, e);
+  const std::string_view s = trim(raw);
+  if (s.empty()) {
+    if (blank_ok) return blank_value;
+    fail(b, e, field, "a number in " + format + " format");
+  }
+  double v = 0;
+  if (!parse_fortran_real(s, v)) fail(b, e, field, "a number in " + format + " format");
+  return v;
+}
+
+int FieldReader::integer(int b, int e, const std::string& field, const std::string& format, bool blank_ok,
+                         int blank_value) const {
+  const std::string_view s = trim(columns(line_.text, b, e));
+  if (s.empty()) {
+    if (blank_ok) return blank_value;
+    fail(b, e, field, "an integer in " + format + " format");
+  }
+  std::size_t i = 0;
+  if (s[0] == '+' || s[0] == '-') ++i;
+  if (i == s.size() || s.size() > 9) fail(b, e, field, "an integer in " + format + " format");
+  for (std::size_t k = i; k < s.size(); ++k)
+    if (!std::isdigit(static_cast<unsigned char>(s[k]))) fail(b, e, field, "an integer in " + format + " format");
+  return std::atoi(std::string(s).c_str());
+}
+
+}  // namespace detail
+}  // namespace badatp

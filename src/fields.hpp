@@ -1,0 +1,53 @@
+// Internal: fixed-column (Fortran format) field reading shared by the BADA readers.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "badatp/loader.hpp"
+
+namespace badatp::detail {
+
+/// One line of a text file: number (1-based) and text without line terminator.
+struct Line {
+  int number;
+  std::string text;
+};
+
+/// Split text into lines, accepting LF and CRLF.
+std::vector<Line> split_lines(std::string_view text);
+
+/// Columns [b, e] (1-based, inclusive) of a line; shorter lines yield the available part.
+std::string_view columns(const std::string& s, int b, int e);
+
+/// Trim spaces and tabs.
+std::string_view trim(std::string_view s);
+
+/// Reads fields of one line, reporting errors with file, line and columns.
+class FieldReader {
+ public:
+  FieldReader(const std::string& file, const Line& line) : file_(file), line_(line) {}
+  /// A Fortran real (E10.5 etc.); accepts exponents without 'E' (".150000+00") and 'D'.
+  /// Blank is an error unless `blank_value` is given (blank_ok).
+  double real(int b, int e, const std::string& field, const std::string& format, bool blank_ok = false,
+              double blank_value = 0.0) const;
+  /// A Fortran integer (I3 etc.). Blank is an error unless blank_ok.
+  int integer(int b, int e, const std::string& field, const std::string& format, bool blank_ok = false,
+              int blank_value = 0) const;
+  /// Trimmed text of the columns.
+  std::string text(int b, int e) const { return std::string(trim(columns(line_.text, b, e))); }
+  [[noreturn]] void fail(int b, int e, const std::string& field, const std::string& expected) const;
+
+ private:
+  const std::string& file_;
+  const Line& line_;
+};
+
+/// Parse a Fortran real from a trimmed field; false if malformed or not finite.
+bool parse_fortran_real(std::string_view s, double& out);
+
+/// Printable form of a field for messages (non-printable bytes as \xNN).
+std::string printable(std::string_view s);
+
+}  // namespace badatp::detail
