@@ -1,0 +1,106 @@
+// Test support: locate EUROCONTROL's demo dataset (fetched by the fetch_demo_data fixture) and
+// compare two table texts cell by cell.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+namespace badatp::test {
+
+/// The six models of the demo dataset.
+inline const std::vector<std::string>& demo_models() {
+  static const std::vector<std::string> m{"GA____", "TP2M__", "J2H___", "J2M___", "J4H___", "BZJT__"};
+  return m;
+}
+
+/// Directory of the demo dataset (env BADATP_DEMO_DIR, set by ctest).
+inline std::filesystem::path demo_dir() {
+  const char* d = std::getenv("BADATP_DEMO_DIR");
+  REQUIRE(d != nullptr);
+  const std::filesystem::path p(d);
+  REQUIRE(std::filesystem::is_regular_file(p / "J2M___.OPF"));
+  return p;
+}
+
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+inline std::vector<std::string> tokens_of(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ' ' || c == '|' || c == '\t') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+/// One differing cell of a table.
+struct CellDiff {
+  int line;            ///< 1-based line in the reference
+  std::string fl;      ///< first token of the row (flight level)
+  int column;          ///< 1-based column (FL is column 1)
+  std::string generated, reference;
+};
+
+/// Result of comparing a generated table text with a reference text.
+struct TableComparison {
+  int cells = 0;                     ///< numeric cells compared (FL column excluded)
+  std::vector<CellDiff> cells_differing;
+  std::vector<int> other_lines_differing;  ///< header / layout lines that differ (1-based)
+  bool same_line_count = true;
+};
+
+/// Compare line by line; rows (lines whose first token is an integer FL followed by data) are
+/// compared token by token, other lines byte for byte.
+inline TableComparison compare_table_text(const std::string& generated, const std::string& reference,
+                                          bool (*is_row)(const std::string&)) {
+  TableComparison r;
+  const auto g = lines_of(generated), f = lines_of(reference);
+  r.same_line_count = g.size() == f.size();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const std::string gl = i < g.size() ? g[i] : std::string();
+    if (is_row(f[i])) {
+      const auto gt = tokens_of(gl), ft = tokens_of(f[i]);
+      for (std::size_t c = 1; c < ft.size(); ++c) {
+        ++r.cells;
+        const std::string gv = c < gt.size() ? gt[c] : "<missing>";
+        if (gv != ft[c] || (c == 1 && gt.empty()) || (!gt.empty() && gt[0] != ft[0]))
+          r.cells_differing.push_back(CellDiff{static_cast<int>(i + 1), ft[0], static_cast<int>(c + 1), gv, ft[c]});
+      }
+      if (gt.size() != ft.size() || gl != f[i]) {
+        if (gt.size() != ft.size()) r.other_lines_differing.push_back(static_cast<int>(i + 1));
+        else if (gl != f[i] && r.cells_differing.empty()) r.other_lines_differing.push_back(static_cast<int>(i + 1));
+      }
+    } else if (gl != f[i]) {
+      r.other_lines_differing.push_back(static_cast<int>(i + 1));
+    }
+  }
+  return r;
+}
+
+inline bool is_ptf_row(const std::string& l) {
+  const auto t = tokens_of(l);
+  return t.size() > 1 && l.size() > 4 && l[4] == '|' && l.find_first_not_of(" 0123456789") == 4 &&
+         t[0].find_first_not_of("0123456789") == std::string::npos;
+}
+inline bool is_ptd_row(const std::string& l) {
+  const auto t = tokens_of(l);
+  return t.size() == 16 && t[0].find_first_not_of("0123456789") == std::string::npos;
+}
+
+}  // namespace badatp::test
