@@ -11,6 +11,7 @@ option(BADATP_BUILD_LOADER "Build the compiled BADA file loader (badatp::loader)
 option(BADATP_BUILD_TOOLS "Build the command-line tools" ${BADATP_TOP_LEVEL})
 option(BADATP_BUILD_TESTS "Build the test suite" ${BADATP_TOP_LEVEL})
 option(BADATP_INSTALL "Generate the install target" ${BADATP_TOP_LEVEL})
+option(BADATP_WERROR "Treat compiler warnings as errors (badatp's own targets only)" OFF)
 set(BADATP_DEMO_DIR "" CACHE PATH "Existing copy of EUROCONTROL's BADA 3 demo dataset (else fetched from the pybada wheel at test time)")
 set(BADATP_RELEASE_DIR "" CACHE PATH "A licensed BADA 3.x release directory to run the loader tests over")
 
@@ -36,11 +37,15 @@ target_include_directories(badatp INTERFACE
 target_compile_features(badatp INTERFACE cxx_std_17)
 
 set(BADATP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(BADATP_WERROR)
+  list(APPEND BADATP_WARNINGS -Werror)
+endif()
 
 if(BADATP_BUILD_LOADER)
   find_package(fmt 9 REQUIRED)
   add_library(badatp_loader
-    src/fields.cpp src/opf.cpp src/apf.cpp src/table_writer.cpp)
+    src/fields.cpp src/opf.cpp src/apf.cpp src/table_writer.cpp
+    src/gpf.cpp src/synonym.cpp src/table_reader.cpp src/database.cpp src/writer.cpp)
   add_library(badatp::loader ALIAS badatp_loader)
   set_target_properties(badatp_loader PROPERTIES EXPORT_NAME loader OUTPUT_NAME badatp_loader)
   target_link_libraries(badatp_loader PUBLIC badatp::badatp PRIVATE fmt::fmt)

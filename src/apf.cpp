@@ -9,13 +9,7 @@ namespace {
 using detail::FieldReader;
 using detail::Line;
 
-std::string date_after(const std::string& t, const std::string& key) {
-  const auto p = t.find(key);
-  if (p == std::string::npos) return {};
-  std::string rest = t.substr(p + key.size());
-  if (auto slash = rest.find('/'); slash != std::string::npos) rest = rest.substr(0, slash);
-  return std::string(detail::trim(rest));
-}
+using detail::date_after;
 
 /// One LO/AV/HI line: 'CD', 25X, 2(I3, 1X), I2, 10X, 2(I3, 1X), I2, 2X, I2, 2(1X, I3) plus the
 /// version (7-13), engine (15-21), mass class (24-25) and model (93-98) fields of the column ruler.
@@ -45,11 +39,18 @@ ApfSpeeds read_speeds(const std::string& file, const Line& l, const char* expect
                 {s.m_des, 60, 61, "M_des"},     {s.v_des2_kt, 63, 65, "V_des,2"}, {s.v_des1_kt, 67, 69, "V_des,1"}};
   for (const auto& c : checks)
     if (!(c.v > 0)) r.fail(c.b, c.e, c.name, "a positive speed");
+  for (const auto& c : {checks[2], checks[5], checks[6]})
+    if (!(c.v < 1)) r.fail(c.b, c.e, c.name, "a Mach number x100 below 100");
   return s;
 }
 }  // namespace
 
 Apf parse_apf(const std::string& text, const std::string& file) {
+  std::vector<LoadWarning> ignored;
+  return parse_apf(text, file, ignored);
+}
+
+Apf parse_apf(const std::string& text, const std::string& file, std::vector<LoadWarning>& warnings) {
   const auto lines = detail::split_lines(text);
   if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return detail::trim(l.text).empty(); }))
     throw LoadError(file, "empty file, expected an APF (BADA 3.7 section 6.5)");
@@ -67,11 +68,15 @@ Apf parse_apf(const std::string& text, const std::string& file) {
       }
     } else if (t.compare(0, 2, "CD") == 0) {
       cd.push_back(&l);
+    } else if (t.compare(0, 2, "FI") == 0) {
+      break;  // some releases end the APF with an 'FI' line like the other files
     } else if (!detail::trim(t).empty()) {
       throw LoadError(file, l.number, 1, 2, "line type", "'CC' or 'CD'", detail::printable(detail::columns(t, 1, 2)));
     }
   }
-  if (cd.empty()) throw LoadError(file, "no data ('CD') lines: expected a company line and its LO/AV/HI lines");
+  if (cd.empty())
+    throw LoadError(file, lines.back().number, 1, 2, "company line", "a company line and its LO/AV/HI lines",
+                    "no data ('CD') line");
   static const char* const classes[] = {"LO", "AV", "HI"};
   std::size_t k = 0;
   bool first = true;
@@ -84,12 +89,24 @@ Apf parse_apf(const std::string& text, const std::string& file) {
     if (auto slash = c.name.rfind('/'); slash != std::string::npos && slash + 1 == c.name.size())
       c.name = std::string(detail::trim(c.name.substr(0, slash)));
     if (c.code3.empty()) r.fail(5, 7, "company code", "a company line 'CD', 2X, A3, 1X, A2, 4X, A15");
+    {
+      const std::string mc = r.text(24, 25);
+      if (mc == "LO" || mc == "AV" || mc == "HI")
+        r.fail(5, 7, "company code", "a company line 'CD', 2X, A3, 1X, A2, 4X, A15 (found a " + mc +
+                                          " procedure line: extra or misplaced mass-class line?)");
+    }
     ++k;
     for (int i = 0; i < 3; ++i, ++k) {
       if (k >= cd.size())
-        throw LoadError(file, "truncated file: company '" + c.name + "' lacks its " + classes[i] + " line");
+        throw LoadError(file, cd.back()->number, 24, 25, "mass class",
+                        std::string("a ") + classes[i] + " line for company '" + c.name + "'", "end of data lines");
       c.speeds[i] = read_speeds(file, *cd[k], classes[i]);
     }
+    for (int i = 1; i < 3; ++i)
+      if (c.speeds[i].model != c.speeds[0].model)
+        warnings.push_back(LoadWarning{file, cd[k - 3 + i]->number, 93, 98, "model",
+                                       "model '" + c.speeds[i].model + "' differs from the LO line's '" +
+                                           c.speeds[0].model + "'"});
     if (first) {
       a.company = c.name;
       a.speeds = c.speeds;

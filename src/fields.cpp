@@ -28,6 +28,24 @@ LoadError::LoadError(std::string file, int line, int col_begin, int col_end, std
 LoadError::LoadError(std::string file, std::string message)
     : std::runtime_error(file + ": " + message), file_(std::move(file)), expected_(std::move(message)) {}
 
+LoadError::LoadError(std::string file, std::string field, std::string message, std::vector<std::string> suggestions)
+    : std::runtime_error(file + ": field '" + field + "': " + message), file_(std::move(file)),
+      field_(std::move(field)), expected_(std::move(message)), suggestions_(std::move(suggestions)) {}
+
+std::string LoadWarning::to_string() const {
+  std::string m = file;
+  if (line > 0) {
+    m += ":" + std::to_string(line);
+    if (col_begin > 0) {
+      m += ":" + std::to_string(col_begin);
+      if (col_end != col_begin) m += "-" + std::to_string(col_end);
+    }
+  }
+  m += ": ";
+  if (!field.empty()) m += "field '" + field + "': ";
+  return m + message;
+}
+
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw LoadError(path.string(), "is a directory, expected a file");
@@ -125,6 +143,51 @@ bool parse_fortran_real(std::string_view s, double& out) {
   if (end != t.c_str() + t.size() || !std::isfinite(v)) return false;
   out = v;
   return true;
+}
+
+std::string upper(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::toupper(static_cast<unsigned char>(a[i])) != std::toupper(static_cast<unsigned char>(b[i]))) return false;
+  return true;
+}
+
+std::string block_title(const std::string& t) {
+  if (t.size() < 3 || t.compare(0, 2, "CC") != 0 || t[2] != '=') return {};
+  const std::size_t b = t.find_first_not_of('=', 2);
+  if (b == std::string::npos) return {};
+  std::size_t e = t.find('=', b);
+  if (e == std::string::npos) e = t.find('/', b);
+  std::string name(trim(std::string_view(t).substr(b, e == std::string::npos ? std::string::npos : e - b)));
+  while (!name.empty() && name.back() == '/') name.pop_back();
+  return std::string(trim(name));
+}
+
+std::string date_after(const std::string& t, const std::string& key) {
+  const auto p = t.find(key);
+  if (p == std::string::npos) return {};
+  std::string rest = t.substr(p + key.size());
+  if (auto slash = rest.find('/'); slash != std::string::npos) rest = rest.substr(0, slash);
+  return std::string(trim(rest));
+}
+
+std::vector<Token> tokens(std::string_view s, int first_col) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    if (i >= s.size()) break;
+    std::size_t j = i;
+    while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+    out.push_back(Token{std::string(s.substr(i, j - i)), first_col + static_cast<int>(i), first_col + static_cast<int>(j) - 1});
+    i = j;
+  }
+  return out;
 }
 
 void FieldReader::fail(int b, int e, const std::string& field, const std::string& expected) const {

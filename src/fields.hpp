@@ -50,4 +50,19 @@ bool parse_fortran_real(std::string_view s, double& out);
 /// Printable form of a field for messages (non-printable bytes as \xNN).
 std::string printable(std::string_view s);
 
+/// ASCII upper case.
+std::string upper(std::string s);
+/// Case-insensitive (ASCII) equality.
+bool iequals(std::string_view a, std::string_view b);
+/// Block title of a "CC====== Name ====/" line (any number of '=', trailing '/' or not), or empty.
+std::string block_title(const std::string& line);
+/// The date after "Creation_date:" etc. in a comment line ("" if absent), up to a '/'.
+std::string date_after(const std::string& line, const std::string& key);
+/// Whitespace-separated tokens with their 1-based column ranges.
+struct Token {
+  std::string text;
+  int b, e;
+};
+std::vector<Token> tokens(std::string_view s, int first_col = 1);
+
 }  // namespace badatp::detail

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "fields.hpp"
 
@@ -17,30 +18,9 @@ constexpr int col_e(int i) { return 17 + 13 * i; }
 constexpr int cfg_b(int i) { return 21 + 13 * i; }
 constexpr int cfg_e(int i) { return 30 + 13 * i; }
 
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-/// Block title of a "CC====== Name ====/" line, or empty.
-std::string block_title(const std::string& t) {
-  if (t.size() < 4 || t.compare(0, 2, "CC") != 0 || t[2] != '=') return {};
-  std::size_t b = t.find_first_not_of('=', 2);
-  if (b == std::string::npos) return {};
-  std::size_t e = t.find('=', b);
-  if (e == std::string::npos) e = t.find('/', b);
-  std::string name(detail::trim(std::string_view(t).substr(b, e == std::string::npos ? std::string::npos : e - b)));
-  if (!name.empty() && name.back() == '/') name.pop_back();
-  return std::string(detail::trim(name));
-}
-
-std::string date_after(const std::string& t, const std::string& key) {
-  const auto p = t.find(key);
-  if (p == std::string::npos) return {};
-  std::string rest = t.substr(p + key.size());
-  if (auto slash = rest.find('/'); slash != std::string::npos) rest = rest.substr(0, slash);
-  return std::string(detail::trim(rest));
-}
+using detail::block_title;
+using detail::date_after;
+using detail::upper;
 
 struct DataLine {
   const Line* line;
@@ -50,6 +30,40 @@ struct DataLine {
 }  // namespace
 
 Opf parse_opf(const std::string& text, const std::string& file) {
+  std::vector<LoadWarning> ignored;
+  return parse_opf(text, file, ignored);
+}
+
+namespace {
+constexpr const char* kPhases[] = {"CR", "IC", "TO", "AP", "LD"};
+
+void stall_order_warnings(const Opf& o, const std::string& file, const int* lines, std::vector<LoadWarning>& out) {
+  // 3.5: V_stall,CR >= V_stall,IC >= V_stall,TO >= V_stall,AP >= V_stall,LD (file order CR IC TO AP LD).
+  for (int i = 0; i + 1 < 5; ++i) {
+    const double a = o.config[i].vstall_kt, b = o.config[i + 1].vstall_kt;
+    if (a < b) {
+      LoadWarning w;
+      w.file = file;
+      w.line = lines ? lines[i + 1] : 0;
+      w.col_begin = w.line ? cfg_b(0) : 0;
+      w.col_end = w.line ? cfg_e(0) : 0;
+      w.field = std::string("Vstall,") + kPhases[i + 1];
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "stall speed %g kt exceeds Vstall,%s = %g kt", b, kPhases[i], a);
+      w.message = std::string(buf) + "; expected V_CR >= V_IC >= V_TO >= V_AP >= V_LD (3.5)";
+      out.push_back(std::move(w));
+    }
+  }
+}
+}  // namespace
+
+std::vector<LoadWarning> check_opf(const Opf& o, const std::string& file) {
+  std::vector<LoadWarning> w;
+  stall_order_warnings(o, file, nullptr, w);
+  return w;
+}
+
+Opf parse_opf(const std::string& text, const std::string& file, std::vector<LoadWarning>& warnings) {
   const auto lines = detail::split_lines(text);
   if (lines.empty() || std::all_of(lines.begin(), lines.end(), [](const Line& l) { return detail::trim(l.text).empty(); }))
     throw LoadError(file, "empty file, expected an OPF (BADA 3.7 section 6.4)");
@@ -93,24 +107,40 @@ Opf parse_opf(const std::string& text, const std::string& file) {
   };
   static constexpr Expect expect[] = {{"ACTYPE", 1}, {"MASS", 1}, {"FLIGHT ENVELOPE", 1}, {"AERODYNAMICS", 12},
                                       {"ENGINE THRUST", 3}, {"FUEL CONSUMPTION", 3}, {"GROUND", 1}};
+  const int last_line = lines.empty() ? 0 : lines.back().number;
   std::size_t k = 0;
   for (const auto& e : expect) {
     for (int i = 0; i < e.count; ++i, ++k) {
       const bool have = k < cd.size();
       const std::string want(e.block);
       if (!have || cd[k].block.rfind(want, 0) != 0) {
-        const int at = have ? cd[k].line->number : (lines.empty() ? 0 : lines.back().number);
-        std::string msg = "expected data line " + std::to_string(i + 1) + " of " + std::to_string(e.count) +
-                          " of block '" + want + "'";
-        if (!have) throw LoadError(file, fi ? "missing block or data line: " + msg : "truncated file: " + msg);
-        throw LoadError(file, at, 1, 2, "block " + want, msg, "a data line of block '" + cd[k].block + "'");
+        const std::string what = "data line " + std::to_string(i + 1) + " of " + std::to_string(e.count) +
+                                 " of block '" + want + "'";
+        if (!have) {
+          // Ran out of data lines: a truncated file (no FI) or a missing block / line.
+          throw LoadError(file, last_line, 1, 2, "block " + want, what,
+                          fi ? std::string("the end-of-file line 'FI'") : std::string("end of file (truncated file)"));
+        }
+        if (want == "AERODYNAMICS") {
+          // A missing configuration line shows as a phase out of order: report that field.
+          std::size_t first = k - static_cast<std::size_t>(i);
+          for (std::size_t c = 0; c < 5 && first + 1 + c < cd.size(); ++c) {
+            const auto& dl = cd[first + 1 + c];
+            if (dl.block.rfind(want, 0) != 0) break;
+            if (upper(FieldReader(file, *dl.line).text(6, 8)) != kPhases[c])
+              FieldReader(file, *dl.line).fail(6, 8, "configuration phase", std::string("'") + kPhases[c] + "'");
+          }
+        }
+        throw LoadError(file, cd[k].line->number, 1, 2, "block " + want, what,
+                        cd[k].block.empty() ? std::string("a data line outside any block")
+                                            : "a data line of block '" + cd[k].block + "'");
       }
     }
   }
   if (cd.size() > k)
     throw LoadError(file, cd[k].line->number, 1, 2, "data line", "no further data line before 'FI'",
                     "an extra 'CD' line in block '" + cd[k].block + "'");
-  if (!fi) throw LoadError(file, "truncated file: missing the end-of-file line 'FI'");
+  if (!fi) throw LoadError(file, last_line, 1, 2, "FI", "the end-of-file line 'FI'", "end of file (truncated file)");
 
   k = 0;
   {  // Actype: 'CD', 2X, A6, 10X, I1, 12X, A9, 17X, A1 (6.4.2)
@@ -119,6 +149,7 @@ Opf parse_opf(const std::string& text, const std::string& file) {
     o.actype = r.text(5, 11);
     if (o.actype.empty()) r.fail(5, 11, "Actype", "an aircraft code (A6)");
     o.n_engines = r.integer(21, 21, "number of engines", "I1");
+    if (o.n_engines < 1) r.fail(21, 21, "number of engines", "a number of engines from 1 to 9 (I1)");
     const std::string eng = upper(r.text(34, 42));
     if (eng == "JET") o.engine = EngineType::Jet;
     else if (eng == "TURBOPROP" || eng == "TURBO") o.engine = EngineType::Turboprop;
@@ -152,8 +183,10 @@ Opf parse_opf(const std::string& text, const std::string& file) {
     o.k_buffet = r.real(col_b(2), col_e(2), "k", "E10.5");
     o.cm16 = r.real(col_b(3), col_e(3), "CM16", "E10.5", true);
   }
-  static const char* const phases[] = {"CR", "IC", "TO", "AP", "LD"};
+  const auto& phases = kPhases;
+  int cfg_lines[5] = {0, 0, 0, 0, 0};
   for (int i = 0; i < 5; ++i) {  // configuration lines: 'CD', 15X, 3(3X, E10.5) (6.4.5)
+    cfg_lines[i] = cd[k].line->number;
     FieldReader r(file, *cd[k++].line);
     AeroConfig& c = o.config[i];
     c.phase = upper(r.text(6, 8));
@@ -161,8 +194,9 @@ Opf parse_opf(const std::string& text, const std::string& file) {
     c.name = r.text(9, 17);
     const std::string p = phases[i];
     c.vstall_kt = r.real(cfg_b(0), cfg_e(0), "Vstall," + p, "E10.5");
-    c.cd0 = r.real(cfg_b(1), cfg_e(1), "C_D0," + p, "E10.5", true);
-    c.cd2 = r.real(cfg_b(2), cfg_e(2), "C_D2," + p, "E10.5", true);
+    // Clean drag is required; the other configurations may leave it blank (then unused).
+    c.cd0 = r.real(cfg_b(1), cfg_e(1), "C_D0," + p, "E10.5", i != 0);
+    c.cd2 = r.real(cfg_b(2), cfg_e(2), "C_D2," + p, "E10.5", i != 0);
   }
   k++;  // spoiler RET (unused)
   {
@@ -226,18 +260,21 @@ Opf parse_opf(const std::string& text, const std::string& file) {
     FieldReader(file, *cd[cd_index].line).fail(b, e, field, expected);
   };
   if (!(o.m_min_t > 0)) bad(1, col_b(1), col_e(1), "m_min", "a positive mass");
-  if (!(o.m_min_t <= o.m_ref_t)) bad(1, col_b(0), col_e(0), "m_ref", "m_min <= m_ref");
-  if (!(o.m_ref_t <= o.m_max_t)) bad(1, col_b(2), col_e(2), "m_max", "m_ref <= m_max");
-  if (!(o.m_max_t > o.m_min_t)) bad(1, col_b(2), col_e(2), "m_max", "m_max > m_min");
+  if (!(o.m_min_t <= o.m_ref_t)) bad(1, col_b(1), col_e(1), "m_min", "a minimum mass m_min <= m_ref");
+  if (!(o.m_ref_t <= o.m_max_t)) bad(1, col_b(2), col_e(2), "m_max", "a maximum mass m_max >= m_ref");
+  if (!(o.m_max_t > o.m_min_t)) bad(1, col_b(2), col_e(2), "m_max", "a maximum mass m_max > m_min");
   if (!(o.s_m2 > 0)) bad(3, col_b(0), col_e(0), "S", "a positive wing area");
   if (!(o.h_mo_ft > 0)) bad(2, col_b(2), col_e(2), "h_MO", "a positive altitude");
   if (!(o.vmo_kt > 0)) bad(2, col_b(0), col_e(0), "VMO", "a positive speed");
   if (!(o.mmo > 0 && o.mmo < 1)) bad(2, col_b(1), col_e(1), "MMO", "a Mach number in (0, 1)");
   for (int i = 0; i < 5; ++i)
     if (!(o.config[i].vstall_kt > 0)) bad(4 + i, cfg_b(0), cfg_e(0), std::string("Vstall,") + phases[i], "a positive stall speed");
-  if (o.engine != EngineType::Piston && !(o.cf2 != 0)) bad(19, col_b(1), col_e(1), "C_f2", "a non-zero coefficient");
-  if (o.engine != EngineType::Piston && !(o.cf4 != 0)) bad(20, col_b(1), col_e(1), "C_f4", "a non-zero coefficient");
+  if (!(o.config[0].cd0 > 0)) bad(4, cfg_b(1), cfg_e(1), "C_D0,CR", "a positive drag coefficient");
+  if (!(o.config[0].cd2 > 0)) bad(4, cfg_b(2), cfg_e(2), "C_D2,CR", "a positive drag coefficient");
+  if (o.engine != EngineType::Piston && !(o.cf2 != 0)) bad(18, col_b(1), col_e(1), "C_f2", "a non-zero coefficient");
+  if (o.engine != EngineType::Piston && !(o.cf4 != 0)) bad(19, col_b(1), col_e(1), "C_f4", "a non-zero coefficient");
   if (!(o.ctc[1] != 0)) bad(15, col_b(1), col_e(1), "C_Tc,2", "a non-zero coefficient");
+  stall_order_warnings(o, file, cfg_lines, warnings);
   return o;
 }
 

@@ -34,3 +34,45 @@ function(badatp_add_test name)
 endfunction()
 
 badatp_add_test(test_tables DEMO SOURCES test_tables.cpp)
+badatp_add_test(test_manual_a306 SOURCES test_manual_a306.cpp)
+
+# --- Packaging checks --------------------------------------------------------------------------
+# Every public header compiles alone as strict C++17 (part of the build; re-run as a ctest entry).
+add_subdirectory(header_check)
+
+# tests/consumer built against badatp as a downstream project would use it: installed prefix
+# (find_package + CMAKE_PREFIX_PATH), build tree (badatp_DIR) and add_subdirectory. Same generator,
+# compiler and flags as this build; offline.
+function(badatp_add_consumer_test mode)
+  add_test(NAME consumer_${mode}
+           COMMAND "${CMAKE_COMMAND}"
+                   "-DMODE=${mode}"
+                   "-DBADATP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                   "-DBADATP_BINARY_DIR=${PROJECT_BINARY_DIR}"
+                   "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode}"
+                   "-DCONFIG=$<CONFIG>"
+                   "-DGENERATOR=${CMAKE_GENERATOR}"
+                   "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                   "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                   "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                   ${ARGN}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+  set_tests_properties(consumer_${mode} PROPERTIES LABELS "packaging" TIMEOUT 600)
+endfunction()
+if(BADATP_INSTALL)
+  badatp_add_consumer_test(install)
+  badatp_add_consumer_test(build-tree)
+endif()
+# Compiles the loader again from source: give it both cores rather than sharing them.
+badatp_add_consumer_test(subdirectory -DJOBS=2)
+set_tests_properties(consumer_subdirectory PROPERTIES PROCESSORS 2)
+if(TARGET ptf-generator AND TARGET ptf-diff)
+  include(tools.cmake)
+endif()
+badatp_add_test(test_trajectory DEMO SOURCES test_trajectory.cpp)
+badatp_add_test(test_core SOURCES test_core.cpp)
+badatp_add_test(test_core_envelope SOURCES test_core_envelope.cpp)
+badatp_add_test(test_core_conventions SOURCES test_core_conventions.cpp)
+badatp_add_test(test_core_ptd SOURCES test_core_ptd.cpp)
+badatp_add_test(test_core_sweep SOURCES test_core_sweep.cpp)
+badatp_add_test(test_loader DEMO SOURCES test_loader.cpp test_loader_malformed.cpp)

@@ -1,4 +1,40 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Embed data/ (the manual's A306 example) into the tools.
+set(BADATP_EMBEDDED_ENTRIES "")
+foreach(f A306__.OPF A306__.APF BADA.GPF SYNONYM.NEW)
+  set(path "${PROJECT_SOURCE_DIR}/data/${f}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${path}")
+  file(READ "${path}" content)
+  string(APPEND BADATP_EMBEDDED_ENTRIES "      {\"${f}\", R\"badatp_data(${content})badatp_data\"},\n")
+endforeach()
+configure_file(embedded_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp @ONLY)
+
+add_library(badatp_tool_support STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp tool_support.cpp svg_plot.cpp)
+target_include_directories(badatp_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(badatp_tool_support PUBLIC badatp::loader PRIVATE fmt::fmt)
+target_compile_options(badatp_tool_support PRIVATE ${BADATP_WARNINGS})
+
 add_executable(ptf-generator ptf_generator.cpp)
-target_link_libraries(ptf-generator PRIVATE badatp::loader fmt::fmt)
-target_compile_definitions(ptf-generator PRIVATE BADATP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(ptf-generator PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11 Threads::Threads)
 target_compile_options(ptf-generator PRIVATE ${BADATP_WARNINGS})
+
+
+if(BADATP_INSTALL)
+  install(TARGETS ptf-generator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+add_executable(ptf-diff ptf_diff.cpp)
+target_link_libraries(ptf-diff PRIVATE badatp::loader fmt::fmt CLI11::CLI11)
+target_compile_options(ptf-diff PRIVATE ${BADATP_WARNINGS})
+if(BADATP_INSTALL)
+  install(TARGETS ptf-diff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+add_executable(trajectory-generator trajectory_generator.cpp)
+target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11)
+target_compile_options(trajectory-generator PRIVATE ${BADATP_WARNINGS})
+if(BADATP_INSTALL)
+  install(TARGETS trajectory-generator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

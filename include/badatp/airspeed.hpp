@@ -7,10 +7,18 @@
 
 namespace badatp {
 
+namespace detail {
+/// x^(1/μ) = x^3.5 for γ = 1.4, as x³·√x (one square root instead of a pow).
+inline double pow_inv_mu(double x) noexcept {
+  static_assert(constants::gamma == 1.4, "pow_inv_mu assumes gamma = 1.4");
+  return x * x * x * std::sqrt(x);
+}
+}  // namespace detail
+
 /// TAS [m/s] from CAS [m/s] at the given air (eq. 3.2-12). Valid for subsonic CAS (0 ≤ CAS < a0).
 inline double cas_to_tas(double vcas, const Air& air) noexcept {
   using namespace constants;
-  const double inner = std::pow(1.0 + mu / 2.0 * rho0 / p0 * vcas * vcas, 1.0 / mu) - 1.0;
+  const double inner = detail::pow_inv_mu(1.0 + mu / 2.0 * rho0 / p0 * vcas * vcas) - 1.0;
   return std::sqrt(2.0 * air.p / (mu * air.rho) *
                    (std::pow(1.0 + p0 / air.p * inner, mu) - 1.0));  // eq. 3.2-12
 }
@@ -18,7 +26,7 @@ inline double cas_to_tas(double vcas, const Air& air) noexcept {
 /// CAS [m/s] from TAS [m/s] at the given air (eq. 3.2-13).
 inline double tas_to_cas(double vtas, const Air& air) noexcept {
   using namespace constants;
-  const double inner = std::pow(1.0 + mu / 2.0 * air.rho / air.p * vtas * vtas, 1.0 / mu) - 1.0;
+  const double inner = detail::pow_inv_mu(1.0 + mu / 2.0 * air.rho / air.p * vtas * vtas) - 1.0;
   return std::sqrt(2.0 * p0 / (mu * rho0) *
                    (std::pow(1.0 + air.p / p0 * inner, mu) - 1.0));  // eq. 3.2-13
 }

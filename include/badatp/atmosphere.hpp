@@ -58,14 +58,16 @@ inline Air atmosphere(double h_m, const Environment& env) noexcept {
   const bool pa = env.model == AtmosphereModel::PressureAltitude;
   // Sea-level temperature of the temperature profile that defines pressure.
   const double T0_p = pa ? T0 : T0 + env.dT_isa_K;           // eq. 3.2-2
-  const double T_trop_p = T0_p + kappa_T * h_trop;           // = 216.65 K in both models
+  const double T_trop_p = T0_p + kappa_T * h_trop;           // = 216.65 K (to rounding) in both models
   const double p_trop = p0 * std::pow(T_trop_p / T0_p, detail::p_exponent);  // eq. 3.2-15 at h_trop
   double T_p, p;
   if (h_m < h_trop) {
     T_p = T0_p + kappa_T * h_m;                              // eq. 3.2-5
     p = p0 * std::pow(T_p / T0_p, detail::p_exponent);       // eq. 3.2-15
   } else {
-    T_p = pa ? T_trop_p : T_trop;                            // eq. 3.2-4
+    // eq. 3.2-4: T_trop = 216.65 K in both models. (T0 + κ_T·11000 is 216.64999999999998 in double;
+    // using it in one model only broke the bit-for-bit agreement of the models at ΔT = 0.)
+    T_p = T_trop;
     p = p_trop * std::exp(-g0 / (R * T_trop) * (h_m - h_trop));  // eq. 3.2-16
   }
   const double T = pa ? T_p + env.dT_isa_K : T_p;

@@ -15,3 +15,4 @@
 #include "badatp/speed_schedule.hpp"
 #include "badatp/point.hpp"
 #include "badatp/performance_table.hpp"
+#include "badatp/trajectory.hpp"

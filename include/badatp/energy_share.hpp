@@ -35,8 +35,10 @@ inline double energy_share_factor(SpeedLaw law, double mach, bool above_tropopau
     case SpeedLaw::ConstantMach:
       return 1.0 / (1.0 + kt_term);  // eq. 3.1-5 (above tropopause), eq. 3.1-6 (below)
     case SpeedLaw::ConstantCas: {
+      // b^(−1/(γ−1)) · (b^(γ/(γ−1)) − 1) with γ = 1.4: b^−2.5 (b^3.5 − 1) = b − b^−2.5 (no pow needed)
+      static_assert(gamma == 1.4, "the closed form below assumes gamma = 1.4");
       const double b = 1.0 + (gamma - 1.0) / 2.0 * mach * mach;
-      const double cas_term = std::pow(b, -1.0 / (gamma - 1.0)) * (std::pow(b, gamma / (gamma - 1.0)) - 1.0);
+      const double cas_term = b - 1.0 / (b * b * std::sqrt(b));
       return 1.0 / (1.0 + kt_term + cas_term);  // eq. 3.1-7 (below tropopause), eq. 3.1-8 (above)
     }
     case SpeedLaw::Accelerate:

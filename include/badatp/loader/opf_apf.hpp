@@ -1,0 +1,30 @@
+// badatp loader: OPF (BADA 3.7 section 6.4) and APF (6.5) readers.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "badatp/loader/error.hpp"
+#include "badatp/model.hpp"
+
+namespace badatp {
+
+/// Parse an OPF (6.4) from its text; `file` names it in errors.
+Opf parse_opf(const std::string& text, const std::string& file);
+/// As parse_opf, appending non-fatal findings (stall-speed ordering, ...) to `warnings`.
+Opf parse_opf(const std::string& text, const std::string& file, std::vector<LoadWarning>& warnings);
+/// Parse an APF (6.5) from its text.
+Apf parse_apf(const std::string& text, const std::string& file);
+/// As parse_apf, appending non-fatal findings to `warnings`.
+Apf parse_apf(const std::string& text, const std::string& file, std::vector<LoadWarning>& warnings);
+/// Read and parse an OPF file.
+Opf load_opf(const std::filesystem::path& path);
+/// Read and parse an APF file.
+Apf load_apf(const std::filesystem::path& path);
+
+/// Checks of a parsed OPF that do not reject it (3.5: V_CR >= V_IC >= V_TO >= V_AP >= V_LD).
+/// Line numbers are those of the standard layout (0 if the model was not read from a file).
+std::vector<LoadWarning> check_opf(const Opf& opf, const std::string& file);
+
+}  // namespace badatp

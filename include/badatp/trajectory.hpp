@@ -1,0 +1,571 @@
+// Trajectory predictor: fixed-step integration of the total-energy model (BADA 3.7 eq. 3.1-1 … 3.1-8)
+// along the airline procedures of section 4, from take-off to landing.
+//
+// Scheme: classical RK4 over a fixed step dt for the state (h, distance, TAS, mass). The right-hand
+// side is piecewise (speed bands, CAS/Mach switch, tropopause, configurations, h_des, reduced-power
+// cut-off, end of an acceleration, top of climb/descent, landing). At the start of a step the
+// discrete *mode* is fixed; if the mode at the end of the step differs, the switching instant is
+// located by bisection on the step fraction and the rest of the step is integrated under the new
+// mode, so the scheme keeps its order across switches instead of dropping to first order.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "badatp/point.hpp"
+
+namespace badatp {
+
+/// Phase of the flight.
+enum class FlightPhase { Climb, Cruise, Descent, Landed };
+
+/// Bit flags of a sample: a limit bound or was violated.
+enum SampleFlag : std::uint32_t {
+  kFlagBelowMinSpeed = 1u << 0,     ///< CAS below V_min (stall, buffet above 15,000 ft for jets) (3.5, 3.6.2)
+  kFlagAboveMaxSpeed = 1u << 1,     ///< CAS above VMO or Mach above MMO (3.5)
+  kFlagMaxCruiseThrust = 1u << 2,   ///< cruise drag above (T_cruise)_MAX (3.7-8): thrust capped
+  kFlagCeiling = 1u << 3,           ///< the climb levelled off below the intended cruise level
+  kFlagAccelLimited = 1u << 4,      ///< the longitudinal acceleration limit (5.2-1) bound
+};
+
+/// Along-track wind as a function of altitude: piecewise linear in a table, constant beyond it.
+struct WindProfile {
+  std::vector<double> h_m;          ///< increasing altitudes [m]
+  std::vector<double> tailwind_mps; ///< tailwind (>0) or headwind (<0) [m/s]
+  /// Tailwind [m/s] at altitude h [m]; 0 for an empty table.
+  double at(double h) const noexcept {
+    if (h_m.empty()) return 0.0;
+    if (h <= h_m.front()) return tailwind_mps.front();
+    if (h >= h_m.back()) return tailwind_mps.back();
+    const auto it = std::upper_bound(h_m.begin(), h_m.end(), h);
+    const std::size_t i = static_cast<std::size_t>(it - h_m.begin());
+    const double f = (h - h_m[i - 1]) / (h_m[i] - h_m[i - 1]);
+    return tailwind_mps[i - 1] + f * (tailwind_mps[i] - tailwind_mps[i - 1]);
+  }
+  static WindProfile constant(double tailwind_mps) { return WindProfile{{0.0}, {tailwind_mps}}; }
+};
+
+/// Everything about the flight that is not the aircraft or the intent.
+struct FlightEnvironment {
+  Environment atmosphere{};      ///< ΔT_ISA and atmosphere model
+  WindProfile wind{};            ///< along-track wind
+  double h_departure_m = 0.0;    ///< departure field elevation [m]
+  double h_destination_m = 0.0;  ///< destination field elevation [m]
+};
+
+/// What the flight is asked to do.
+struct Intent {
+  double cruise_h_m = -1.0;       ///< cruise altitude [m]; < 0: the highest reachable (h_max/act, eq. 3.5-1)
+  double distance_m = 0.0;        ///< ground distance from departure to destination [m]
+  double tod_distance_m = -1.0;   ///< explicit top-of-descent distance [m]; < 0: solved so the flight lands at distance_m
+  double takeoff_mass_kg = -1.0;  ///< take-off mass [kg]; < 0: m_ref
+  SpeedOverride climb_speeds{}, cruise_speeds{}, descent_speeds{};  ///< APF overrides (section 4)
+  bool reduced_power = true;      ///< reduced climb power (3.8)
+  bool expedited_descent = false; ///< drag × C_des,exp in descent (5.4)
+};
+
+/// State of one aircraft: plain data the caller owns, copies and rolls back.
+struct State {
+  double t_s = 0.0;        ///< time since take-off [s]
+  double dist_m = 0.0;     ///< along-track ground distance [m]
+  double h_m = 0.0;        ///< altitude [m]
+  double vtas = 0.0;       ///< true airspeed [m/s]
+  double mass_kg = 0.0;    ///< mass [kg]
+  double fuel_kg = 0.0;    ///< fuel used [kg]
+  FlightPhase phase = FlightPhase::Climb;
+  double cruise_h_m = 0.0; ///< altitude held in cruise [m] (set at top of climb)
+  double tod_m = 0.0;      ///< top-of-descent distance [m] used by step()
+  std::uint32_t flags = 0; ///< sticky flags (kFlagCeiling once the climb levelled off early)
+};
+
+/// One recorded point of a profile (SI).
+struct Sample {
+  double t_s, dist_m, h_m, vcas, vtas, mach, ground_speed, rocd_mps, gamma_rad, mass_kg;
+  double fuel_flow_kgps, fuel_kg, thrust_N, drag_N, esf;
+  Configuration config;
+  FlightPhase phase;
+  std::uint32_t flags;
+};
+
+namespace detail {
+
+/// Discrete mode of the right-hand side (constant over an integration stage).
+struct Mode {
+  FlightPhase phase = FlightPhase::Climb;
+  SpeedLaw law = SpeedLaw::ConstantCas;
+  int band = 0;
+  Configuration config = Configuration::CR;
+  bool above_trop = false, high_descent_thrust = false, reduced = false;
+  bool operator==(const Mode& o) const noexcept {
+    return phase == o.phase && law == o.law && band == o.band && config == o.config && above_trop == o.above_trop &&
+           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced;
+  }
+  bool operator!=(const Mode& o) const noexcept { return !(*this == o); }
+};
+
+struct Context {
+  Context(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e) noexcept
+      : ac(a), gl(g), intent(i), env(e),
+        x(schedule_crossovers(a, e.atmosphere, i.climb_speeds, i.cruise_speeds, i.descent_speeds)),
+        h_trop(tropopause_m(e.atmosphere)), h_des(descent_thrust_altitude_m(a.opf, g)) {}
+  const AircraftModel& ac;
+  const Globals& gl;
+  const Intent& intent;
+  const FlightEnvironment& env;
+  Crossovers x;     ///< crossover altitudes of the three schedules (constant over a flight)
+  double h_trop;    ///< tropopause altitude [m]
+  double h_des;     ///< altitude of the descent thrust change [m]
+};
+
+/// Residual rate of climb defining the ceiling (3.5 (a): h_max allows about 300 fpm of residual ROC).
+inline constexpr double kResidualRocMps = 300.0 * units::fpm;
+/// Speed tolerance [m/s] within which an acceleration counts as complete (the switch is located by
+/// bisection to far better than this; this only decides the law at a step start).
+inline constexpr double kSpeedTol = 1e-6;
+
+inline ScheduledSpeed target_speed(const Context& c, FlightPhase ph, double h, double m) noexcept {
+  switch (ph) {
+    case FlightPhase::Climb:
+      return climb_speed_at(c.ac, c.gl, h, m, c.x.climb_m, c.env.h_departure_m, c.intent.climb_speeds);
+    case FlightPhase::Cruise: return cruise_speed_at(c.ac, h, c.x.cruise_m, c.intent.cruise_speeds);
+    default:
+      return descent_speed_at(c.ac, c.gl, h, m, c.x.descent_m, c.env.h_destination_m, c.intent.descent_speeds);
+  }
+}
+
+/// TAS [m/s] of a scheduled speed at altitude h.
+inline double scheduled_tas(const ScheduledSpeed& s, double h, const Environment& env) noexcept {
+  const Air air = atmosphere(h, env);
+  return s.is_mach ? mach_to_tas(s.mach, air) : cas_to_tas(s.vcas, air);
+}
+
+/// Signed speed error (current − target) in the target's own measure (CAS m/s, or Mach × a0 so that
+/// both are in m/s and the tolerance means the same).
+inline double speed_error(const ScheduledSpeed& s, double vtas, double h, const Environment& env) noexcept {
+  const Air air = atmosphere(h, env);
+  if (s.is_mach) return (tas_to_mach(vtas, air) - s.mach) * speed_of_sound(constants::T0);
+  return tas_to_cas(vtas, air) - s.vcas;
+}
+
+/// The physical quantities at one state under one mode.
+struct Eval {
+  PointPerformance p;   ///< thrust, drag, fuel, ESF, ROCD, speeds, configuration
+  double dv_dt = 0.0;   ///< TAS rate [m/s^2] (0 for constant-speed laws)
+  double gs = 0.0;      ///< ground speed [m/s]
+  std::uint32_t flags = 0;
+};
+
+inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
+  const Environment& atm = c.env.atmosphere;
+  Eval e;
+  const double h = s.h_m, m = s.mass_kg;
+  const Phase ph = md.phase == FlightPhase::Climb ? Phase::Climb
+                   : md.phase == FlightPhase::Cruise ? Phase::Cruise
+                                                     : Phase::Descent;
+  PointOptions opt;
+  opt.h_field_m = md.phase == FlightPhase::Climb ? c.env.h_departure_m : c.env.h_destination_m;
+  opt.reduced_power = c.intent.reduced_power;
+  opt.expedited = c.intent.expedited_descent;
+  const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
+  // The speed flown: the schedule's (constant laws) or the state's TAS (accelerations).
+  ScheduledSpeed spd = target_speed(c, md.phase, h, m);
+  if (!constant) spd = ScheduledSpeed{false, tas_to_cas(s.vtas, atmosphere(h, atm)), 0.0, spd.band};
+  e.p = point_at_speed(c.ac, c.gl, ph, h, m, spd, atm, opt);
+  const double a_max = c.gl.a_l_max_civ_fps2 * units::ft;  // eq. 5.2-1
+  const double tr = temperature_ratio(e.p.air, atm);
+  if (md.phase == FlightPhase::Cruise) {
+    const double t_max = e.p.max_cruise_thrust_N;
+    if (constant) {
+      // T = D, capped at (T_cruise)_MAX (3.7.2, eq. 3.7-8); the speed is held and the sample flagged.
+      if (e.p.thrust_limited) {
+        e.flags |= kFlagMaxCruiseThrust;
+        e.p.thrust_N = t_max;
+      }
+    } else {
+      // Level acceleration/deceleration to the cruise speed within the limit of eq. 5.2-1.
+      const double a = md.law == SpeedLaw::Accelerate ? std::min(a_max, (t_max - e.p.drag_N) / m) : -a_max;
+      if (md.law == SpeedLaw::Accelerate && a == a_max) e.flags |= kFlagAccelLimited;
+      e.p.thrust_N = std::max(0.0, e.p.drag_N + m * a);
+      e.dv_dt = (e.p.thrust_N - e.p.drag_N) / m;
+    }
+    // eq. 3.9-5, never below idle (eq. 3.9-4) when the thrust is throttled back to decelerate
+    e.p.fuel_kgps = std::max(cruise_fuel_flow(c.ac.opf, e.p.thrust_N, e.p.vtas), idle_fuel_flow(c.ac.opf, h));
+    e.p.rocd_mps = 0.0;
+    e.p.esf = 1.0;
+  } else if (!constant) {
+    // Acceleration (climb) or deceleration (descent) with the constant ESF of 3.1, limited by 5.2-1.
+    const Vertical dir = md.phase == FlightPhase::Climb ? Vertical::Climb : Vertical::Descent;
+    const double f = energy_share_factor(md.law, e.p.mach, md.above_trop, dir);
+    const double power = (e.p.thrust_N - e.p.drag_N) * e.p.vtas * e.p.cpow_red;  // 3.8-2
+    double dv = (1.0 - f) * power / (m * e.p.vtas);                              // eq. 3.1-1 with f{M}
+    if (std::fabs(dv) > a_max) {
+      dv = std::copysign(a_max, dv);
+      e.flags |= kFlagAccelLimited;
+    }
+    e.dv_dt = dv;
+    e.p.esf = f;
+    e.p.rocd_mps = tr * (power - m * e.p.vtas * dv) / (m * constants::g0);  // eq. 3.1-1 solved for dh/dt
+  }
+  const double gamma = std::asin(std::clamp(e.p.rocd_mps / e.p.vtas, -1.0, 1.0));
+  e.gs = e.p.vtas * std::cos(gamma) + c.env.wind.at(h);
+  // Envelope flags (3.5, 3.6.2).
+  const double vmin = min_speed(c.ac.opf, c.gl, e.p.config, m, h, atm);
+  if (e.p.vcas < vmin * (1.0 - 1e-12)) e.flags |= kFlagBelowMinSpeed;
+  if (e.p.vcas > units::kt_to_mps(c.ac.opf.vmo_kt) * (1.0 + 1e-12) || e.p.mach > c.ac.opf.mmo * (1.0 + 1e-12))
+    e.flags |= kFlagAboveMaxSpeed;
+  return e;
+}
+
+inline Mode mode_of(const Context& c, const State& s) noexcept {
+  Mode md;
+  md.phase = s.phase;
+  const Environment& atm = c.env.atmosphere;
+  const ScheduledSpeed t = target_speed(c, s.phase, s.h_m, s.mass_kg);
+  md.band = t.band;
+  const double err = speed_error(t, s.vtas, s.h_m, atm);
+  if (err < -kSpeedTol) md.law = SpeedLaw::Accelerate;
+  else if (err > kSpeedTol) md.law = SpeedLaw::Decelerate;
+  else md.law = t.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas;
+  md.above_trop = s.h_m >= c.h_trop;
+  if (s.phase == FlightPhase::Climb) {
+    md.config = climb_configuration(s.h_m - c.env.h_departure_m, c.gl);
+    md.reduced = c.intent.reduced_power &&
+                 s.h_m < 0.8 * max_altitude_m(c.ac.opf, s.mass_kg, atm.dT_isa_K);  // 3.8 cut-off
+  } else if (s.phase == FlightPhase::Descent) {
+    const Air air = atmosphere(s.h_m, atm);
+    md.config = descent_configuration(s.h_m - c.env.h_destination_m, tas_to_cas(s.vtas, air), s.mass_kg,
+                                      c.ac.opf, c.gl);
+    md.high_descent_thrust = s.h_m > c.h_des;
+  }
+  return md;
+}
+
+struct Deriv {
+  double dh, dx, dv, dm;
+};
+
+inline Deriv deriv(const Context& c, const State& s, const Mode& md) noexcept {
+  const Eval e = evaluate(c, s, md);
+  return Deriv{e.p.rocd_mps, e.gs, e.dv_dt, -e.p.fuel_kgps};
+}
+
+/// In a constant-speed law the TAS is not a state but follows the schedule at the current h and m.
+inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept {
+  if (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) {
+    s.vtas = scheduled_tas(target_speed(c, md.phase, s.h_m, s.mass_kg), s.h_m, c.env.atmosphere);
+  }
+}
+
+/// One classical RK4 step of length dt under a fixed mode.
+inline State rk4(const Context& c, const State& s0, const Mode& md, double dt) noexcept {
+  auto shifted = [&](const Deriv& d, double f) {
+    State s = s0;
+    s.h_m += f * dt * d.dh;
+    s.dist_m += f * dt * d.dx;
+    s.vtas += f * dt * d.dv;
+    s.mass_kg += f * dt * d.dm;
+    constrain_speed(c, s, md);
+    return s;
+  };
+  const Deriv k1 = deriv(c, s0, md);
+  const Deriv k2 = deriv(c, shifted(k1, 0.5), md);
+  const Deriv k3 = deriv(c, shifted(k2, 0.5), md);
+  const Deriv k4 = deriv(c, shifted(k3, 1.0), md);
+  State s = s0;
+  s.h_m += dt / 6.0 * (k1.dh + 2 * k2.dh + 2 * k3.dh + k4.dh);
+  s.dist_m += dt / 6.0 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
+  s.vtas += dt / 6.0 * (k1.dv + 2 * k2.dv + 2 * k3.dv + k4.dv);
+  const double dm = dt / 6.0 * (k1.dm + 2 * k2.dm + 2 * k3.dm + k4.dm);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
+  s.t_s += dt;
+  constrain_speed(c, s, md);
+  return s;
+}
+
+/// Phase transitions at the end of a sub-step (top of climb, top of descent, landing); returns true
+/// if the phase changed. `event` tells whether the state is exactly at the switching point.
+inline bool phase_transition(const Context& c, State& s) noexcept {
+  switch (s.phase) {
+    case FlightPhase::Climb: {
+      const double h_max = max_altitude_m(c.ac.opf, s.mass_kg, c.env.atmosphere.dT_isa_K);
+      const double target = c.intent.cruise_h_m < 0 ? h_max : std::min(c.intent.cruise_h_m, h_max);
+      const Eval e = evaluate(c, s, mode_of(c, s));
+      const bool at_top = s.h_m >= target - 1e-6;
+      const bool stalled_climb = e.p.rocd_mps < kResidualRocMps && mode_of(c, s).law != SpeedLaw::Accelerate;
+      if (at_top || stalled_climb) {
+        if (c.intent.cruise_h_m >= 0 && s.h_m < c.intent.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
+        s.cruise_h_m = s.h_m;
+        s.phase = FlightPhase::Cruise;
+        return true;
+      }
+      return false;
+    }
+    case FlightPhase::Cruise:
+      if (s.dist_m >= s.tod_m) {
+        s.phase = FlightPhase::Descent;
+        return true;
+      }
+      return false;
+    case FlightPhase::Descent:
+      if (s.h_m <= c.env.h_destination_m) {
+        s.phase = FlightPhase::Landed;
+        return true;
+      }
+      return false;
+    default: return false;
+  }
+}
+
+/// Phase a state would switch to (without modifying it) — used by the event search.
+inline bool would_transition(const Context& c, const State& s) noexcept {
+  State t = s;
+  return phase_transition(c, t);
+}
+
+}  // namespace detail
+
+namespace detail {
+/// Advance `s` by up to `dt` under the piecewise law, locating every switch inside the interval by
+/// bisection. With `stop_on_phase`, return right after a phase change (top of climb, top of descent,
+/// landing). Returns the time advanced.
+inline double advance(const Context& c, State& s, double dt, bool stop_on_phase) noexcept {
+  double left = dt;
+  int events = 0;
+  constexpr int kMaxEvents = 16;  // bound on switches per step (a chattering law cannot hang the step)
+  while (left > 0.0 && s.phase != FlightPhase::Landed) {
+    const Mode md = mode_of(c, s);
+    constrain_speed(c, s, md);
+    const State end = rk4(c, s, md, left);
+    const bool changed = mode_of(c, end) != md || would_transition(c, end);
+    if (!changed || events >= kMaxEvents) {
+      s = end;
+      const bool ph = phase_transition(c, s);
+      if (ph && s.phase == FlightPhase::Cruise) s.h_m = s.cruise_h_m;
+      left = 0.0;
+      break;
+    }
+    // Bisection on the step fraction for the first point where the mode or the phase changes.
+    double lo = 0.0, hi = left;
+    for (int it = 0; it < 64 && hi - lo > 1e-10 * dt; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const State sm = rk4(c, s, md, mid);
+      if (mode_of(c, sm) != md || would_transition(c, sm)) hi = mid;
+      else lo = mid;
+    }
+    s = rk4(c, s, md, hi);
+    left -= hi;
+    ++events;
+    if (s.phase == FlightPhase::Descent && s.h_m < c.env.h_destination_m) s.h_m = c.env.h_destination_m;
+    if (phase_transition(c, s)) {
+      if (s.phase == FlightPhase::Cruise) s.h_m = s.cruise_h_m;
+      if (stop_on_phase) break;
+    }
+  }
+  return dt - left;
+}
+}  // namespace detail
+
+/// Advance `s` by one fixed step dt [s] (> 0, finite; std::invalid_argument otherwise). Switches
+/// inside the step (speed bands, end of an acceleration, configuration, tropopause, h_des,
+/// reduced-power cut-off, top of climb, top of descent at s.tod_m, landing) are located by bisection
+/// and the rest of the step is flown under the new law. A landed state does not move. No allocation.
+inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
+                 const FlightEnvironment& env, double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
+  const detail::Context c(ac, gl, intent, env);
+  detail::advance(c, s, dt, false);
+}
+
+/// The sample of a state (the quantities the integrator uses at that state).
+inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
+                        const FlightEnvironment& env) noexcept {
+  const detail::Context c(ac, gl, intent, env);
+  State q = s;
+  if (q.phase == FlightPhase::Landed) q.phase = FlightPhase::Descent;
+  const detail::Mode md = detail::mode_of(c, q);
+  const detail::Eval e = detail::evaluate(c, q, md);
+  Sample r{};
+  r.t_s = s.t_s;
+  r.dist_m = s.dist_m;
+  r.h_m = s.h_m;
+  r.vcas = e.p.vcas;
+  r.vtas = e.p.vtas;
+  r.mach = e.p.mach;
+  r.ground_speed = e.gs;
+  r.rocd_mps = s.phase == FlightPhase::Landed ? 0.0 : e.p.rocd_mps;
+  r.gamma_rad = std::asin(std::clamp(r.rocd_mps / r.vtas, -1.0, 1.0));
+  r.mass_kg = s.mass_kg;
+  r.fuel_flow_kgps = e.p.fuel_kgps;
+  r.fuel_kg = s.fuel_kg;
+  r.thrust_N = e.p.thrust_N;
+  r.drag_N = e.p.drag_N;
+  r.esf = e.p.esf;
+  r.config = md.phase == FlightPhase::Cruise ? Configuration::CR : e.p.config;
+  r.phase = s.phase;
+  r.flags = e.flags | s.flags;
+  return r;
+}
+
+/// Why a prediction could not produce a complete profile.
+struct PredictionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Totals of one phase.
+struct PhaseTotals {
+  double time_s = 0, distance_m = 0, fuel_kg = 0;
+};
+
+/// A whole predicted profile.
+struct Prediction {
+  std::vector<Sample> samples;
+  double toc_t_s = 0, toc_dist_m = 0, tod_t_s = 0, tod_dist_m = 0;
+  double cruise_h_m = 0;          ///< altitude of the cruise (may be below the intent: see ceiling_limited)
+  bool ceiling_limited = false;   ///< the climb levelled off below the intended cruise level
+  std::string note;               ///< human-readable remarks (ceiling, capped thrust)
+  PhaseTotals climb, cruise, descent;
+  double landing_error_m = 0;     ///< landing distance − intended distance
+};
+
+namespace detail {
+
+inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
+                           const FlightEnvironment& env) {
+  State s;
+  s.h_m = env.h_departure_m;
+  s.mass_kg = intent.takeoff_mass_kg > 0 ? intent.takeoff_mass_kg : ac.opf.m_ref_t * units::tonne;
+  s.phase = FlightPhase::Climb;
+  s.tod_m = HUGE_VAL;
+  const Context c(ac, gl, intent, env);
+  s.vtas = scheduled_tas(target_speed(c, FlightPhase::Climb, s.h_m, s.mass_kg), s.h_m, env.atmosphere);
+  return s;
+}
+
+/// Fly from `s` on the fixed step grid until its phase becomes `until` (or landed), recording a
+/// sample per step and one exactly at each phase change when `out` is given. Bounded in time:
+/// throws PredictionError if the phase does not end within max_time_s.
+inline void fly(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
+                const FlightEnvironment& env, double dt, FlightPhase until, std::vector<Sample>* out,
+                double max_time_s) {
+  const Context c(ac, gl, intent, env);
+  const double t_end = s.t_s + max_time_s;
+  double left = dt;
+  while (s.phase != until && s.phase != FlightPhase::Landed) {
+    const FlightPhase before = s.phase;
+    left -= advance(c, s, left, true);
+    if (out) out->push_back(sample_of(ac, gl, s, intent, env));
+    if (!(left > 1e-9 * dt) || s.phase == before) left = dt;
+    if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
+      throw PredictionError("the profile did not converge: the " +
+                            std::string(before == FlightPhase::Climb ? "climb" : before == FlightPhase::Cruise ? "cruise" : "descent") +
+                            " did not end within " + std::to_string(static_cast<int>(max_time_s / 3600)) + " h");
+  }
+}
+
+}  // namespace detail
+
+/// Predict a whole flight: climb from the departure field, cruise, descent to the destination field.
+/// The top of descent is solved (unless given) so that the landing point is within 0.1 NM of
+/// intent.distance_m. Throws PredictionError with the reason if no complete profile exists (e.g. the
+/// distance is too short for the climb and the descent) and std::invalid_argument for bad input.
+inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Intent& intent,
+                          const FlightEnvironment& env = {}, double dt = 1.0) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::predict: dt must be positive and finite");
+  if (!(intent.distance_m > 0.0) || !std::isfinite(intent.distance_m))
+    throw std::invalid_argument("badatp::predict: distance must be positive and finite");
+  if (intent.takeoff_mass_kg > 0 && (intent.takeoff_mass_kg > ac.opf.m_max_t * units::tonne * (1 + 1e-12) ||
+                                     intent.takeoff_mass_kg < ac.opf.m_min_t * units::tonne))
+    throw std::invalid_argument("badatp::predict: take-off mass outside [m_min, m_max] of the OPF");
+  if (std::isnan(intent.cruise_h_m) || std::isnan(env.h_departure_m) || std::isnan(env.h_destination_m))
+    throw std::invalid_argument("badatp::predict: NaN altitude");
+  constexpr double kLandingTol = 0.1 * units::nm;
+  const double bound = 24.0 * 3600.0;
+  Prediction pr;
+  State s = detail::initial_state(ac, gl, intent, env);
+  pr.samples.push_back(sample_of(ac, gl, s, intent, env));
+  {
+    const detail::Context c(ac, gl, intent, env);
+    if (detail::evaluate(c, s, detail::mode_of(c, s)).p.rocd_mps <= 0.0)
+      throw PredictionError("cannot take off: no positive rate of climb at the departure field");
+  }
+  detail::fly(ac, gl, s, intent, env, dt, FlightPhase::Cruise, &pr.samples, bound);
+  pr.toc_t_s = s.t_s;
+  pr.toc_dist_m = s.dist_m;
+  pr.cruise_h_m = s.cruise_h_m;
+  pr.ceiling_limited = (s.flags & kFlagCeiling) != 0;
+  pr.climb = PhaseTotals{s.t_s, s.dist_m, s.fuel_kg};
+  if (pr.ceiling_limited)
+    pr.note = "levelled off at FL" + std::to_string(static_cast<int>(std::lround(units::m_to_ft(s.cruise_h_m) / 100.0))) +
+              " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
+  const State toc = s;
+
+  // Landing distance for a top of descent at `tod` (flies cruise and descent from the TOC state).
+  auto landing_distance = [&](double tod, std::vector<Sample>* out, State* final_state) {
+    State q = toc;
+    q.tod_m = tod;
+    if (tod <= toc.dist_m) q.phase = FlightPhase::Descent;
+    detail::fly(ac, gl, q, intent, env, dt, FlightPhase::Landed, out, bound);
+    if (final_state) *final_state = q;
+    return q.dist_m;
+  };
+  double tod;
+  if (intent.tod_distance_m >= 0) {
+    tod = intent.tod_distance_m;
+  } else {
+    // Secant iteration on the TOD; the landing distance grows with the TOD almost one for one.
+    double t0 = intent.distance_m - 3.0 * units::m_to_ft(toc.h_m - env.h_destination_m) / 1000.0 * units::nm;
+    t0 = std::max(t0, toc.dist_m);
+    double f0 = landing_distance(t0, nullptr, nullptr) - intent.distance_m;
+    if (t0 <= toc.dist_m && f0 > kLandingTol)
+      throw PredictionError("distance too short: the climb to FL" +
+                            std::to_string(static_cast<int>(std::lround(units::m_to_ft(toc.h_m) / 100.0))) +
+                            " and the descent need " + std::to_string(static_cast<int>((f0 + intent.distance_m) / units::nm)) +
+                            " NM, more than the " + std::to_string(static_cast<int>(intent.distance_m / units::nm)) +
+                            " NM given");
+    double t1 = std::max(toc.dist_m, t0 - f0);
+    double f1 = landing_distance(t1, nullptr, nullptr) - intent.distance_m;
+    for (int it = 0; it < 20 && std::fabs(f1) > 0.01 * kLandingTol; ++it) {
+      const double slope = (t1 != t0 && f1 != f0) ? (f1 - f0) / (t1 - t0) : 1.0;
+      const double t2 = std::max(toc.dist_m, t1 - f1 / (std::fabs(slope) > 0.2 ? slope : 1.0));
+      t0 = t1;
+      f0 = f1;
+      t1 = t2;
+      f1 = landing_distance(t1, nullptr, nullptr) - intent.distance_m;
+      if (t1 <= toc.dist_m && f1 > kLandingTol)
+        throw PredictionError("distance too short: climb and descent alone need " +
+                              std::to_string(static_cast<int>((f1 + intent.distance_m) / units::nm)) + " NM");
+    }
+    tod = t1;
+  }
+  State fin;
+  landing_distance(tod, &pr.samples, &fin);
+  pr.landing_error_m = fin.dist_m - intent.distance_m;
+  // The top of descent is a sample of its own (fly() records one at each phase change).
+  const Sample* tod_sample = nullptr;
+  for (const auto& x : pr.samples)
+    if (x.phase == FlightPhase::Descent || x.phase == FlightPhase::Landed) {
+      tod_sample = &x;
+      break;
+    }
+  const double fuel_tod = tod_sample ? tod_sample->fuel_kg : toc.fuel_kg;
+  pr.tod_t_s = tod_sample ? tod_sample->t_s : toc.t_s;
+  pr.tod_dist_m = tod_sample ? tod_sample->dist_m : toc.dist_m;
+  pr.cruise = PhaseTotals{pr.tod_t_s - pr.toc_t_s, pr.tod_dist_m - pr.toc_dist_m, fuel_tod - toc.fuel_kg};
+  pr.descent = PhaseTotals{fin.t_s - pr.tod_t_s, fin.dist_m - pr.tod_dist_m, fin.fuel_kg - fuel_tod};
+  if (intent.tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol)
+    throw PredictionError("top of descent not found: landing point " +
+                          std::to_string(pr.landing_error_m / units::nm) + " NM from the destination");
+  for (const auto& x : pr.samples)
+    if (x.flags & kFlagMaxCruiseThrust) {
+      pr.note += std::string(pr.note.empty() ? "" : "; ") + "cruise drag exceeded the max cruise thrust (3.7-8)";
+      break;
+    }
+  return pr;
+}
+
+}  // namespace badatp

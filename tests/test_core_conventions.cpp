@@ -1,0 +1,236 @@
+// Core unit tests, part 3: the cases where EUROCONTROL's table generator decides between readings
+// of the manual (/work/shared/REFERENCE-TABLES.md). Each test names the convention, explains it,
+// and checks a value that differs between the two readings, so that flipping the convention fails.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "badatp/badatp.hpp"
+#include "test_core_oracle.hpp"
+
+using namespace badatp;
+
+namespace {
+constexpr double kRound = 1e-12;  // same formula, different evaluation order (see test_core.cpp)
+constexpr double KT = oracle::KT;
+constexpr double FT = oracle::FT;
+const Globals gl{};
+const Environment isa{};
+}  // namespace
+
+TEST_CASE("cas_tas_uses_rho0_from_p0_over_R_T0", "[core][convention]") {
+  // (ρ0)ISA in 3.2-12/3.2-13 is P0/(R T0) = 1.2250000181 kg/m^3, not the printed 1.225 (3.2-8):
+  // with 1.225 the sea-level CAS→TAS is not the identity (ρ(0) = P0/(R T0) in the atmosphere) and
+  // two demo cells change. The two choices differ by 1.5e-8 in ρ0, ~7e-9 in TAS.
+  CHECK(oracle::printed(constants::rho0, 10) == "1.2250000181");
+  CHECK(constants::rho0 != 1.225);
+  const Air msl = atmosphere(0.0, isa);
+  // J2M FL0 climb: CAS = 1.3·125 + 5 = 167.5 kt must give TAS = 167.5 kt at MSL (the demo's tie cell).
+  const double v = 167.5 * KT;
+  CHECK_REL(cas_to_tas(v, msl), v, 1e-13);
+  const double tas_1225 = oracle::cas2tas(v, msl.p, msl.rho, 1.225);
+  CHECK(std::abs(tas_1225 - v) / v > 1e-9);  // what the other reading would give
+  // away from MSL: the library agrees with the P0/(R T0) oracle and not with the 1.225 one
+  const Air a = atmosphere(10000.0 * FT, isa);
+  const double t = cas_to_tas(300.0 * KT, a);
+  CHECK_REL(t, oracle::cas2tas(300.0 * KT, a.p, a.rho), kRound);
+  CHECK(std::abs(t - oracle::cas2tas(300.0 * KT, a.p, a.rho, 1.225)) / t > 1e-9);
+}
+
+TEST_CASE("ptf_rocd_factor_196_85", "[core][convention]") {
+  // EUROCONTROL's tables convert m/s to ft/min with 196.85, not 60/0.3048 = 196.850394 (the BZJT
+  // FL5 descent ROD cell needs a factor in [196.84991, 196.85023]). The core keeps the exact
+  // factor in units::mps_to_fpm; the table writer uses units::fpm_per_mps_tables.
+  CHECK(units::fpm_per_mps_tables == 196.85);
+  CHECK(units::fpm_per_mps_tables >= 196.84991);
+  CHECK(units::fpm_per_mps_tables <= 196.85023);
+  // A ROCD at which the two factors print differently: 196.85·v = 1000.499 → "1000", exact → "1001".
+  const double v = 1000.499 / 196.85;
+  CHECK(oracle::printed(v * units::fpm_per_mps_tables, 0) == "1000");
+  CHECK(oracle::printed(units::mps_to_fpm(v), 0) == "1001");
+}
+
+TEST_CASE("speed_of_sound_is_sqrt_gamma_R_T_not_340_29", "[core][convention]") {
+  // 3.2-17 a = sqrt(γ R T) everywhere — not 3.2-11's 340.29·sqrt(T/T0) (1.2e-5 lower) nor the
+  // rounded 295.07 of 3.2-10 above the tropopause (1.7e-6 higher).
+  for (double T : {216.65, 250.0, 288.15, 303.15}) {
+    const double a = speed_of_sound(T);
+    CHECK_REL(a, std::sqrt(1.4 * 287.05287 * T), 1e-15);
+    CHECK(std::abs(a - 340.29 * std::sqrt(T / 288.15)) / a > 5e-6);
+  }
+  const Air s = atmosphere(11500.0, isa);
+  CHECK_REL(s.a, std::sqrt(1.4 * 287.05287 * 216.65), 1e-15);
+  CHECK(std::abs(s.a - 295.07) / s.a > 1e-6);
+  // and the crossover's (a0)ISA is sqrt(γ R T0) = 340.294, not 340.29 (3.2-20)
+  const double a0 = std::sqrt(1.4 * 287.05287 * 288.15);
+  CHECK(oracle::printed(a0, 3) == "340.294");
+  CHECK_REL(crossover_pressure_ratio(300.0 * KT, 0.79),
+            (std::pow(1.0 + 0.2 * std::pow(300.0 * KT / a0, 2), 3.5) - 1.0) / (std::pow(1.0 + 0.2 * 0.79 * 0.79, 3.5) - 1.0),
+            kRound);
+}
+
+TEST_CASE("pressure_exponent_is_computed_not_5_25583", "[core][convention]") {
+  // −g/(κ_T R) is computed from g = 9.80665 and R = 287.05287: 5.2558798… The manual prints
+  // "≈ 5.25583" (3.2-15; a value that the 3.7 constants do not give — they were changed in 3.7,
+  // see the revision table), and 249 demo cells break with it. At 10,000 m the two differ by 1.3e-5 in p.
+  const double n = 9.80665 / (0.0065 * 287.05287);
+  CHECK(oracle::printed(n, 6) == "5.255880");
+  CHECK(std::abs(n - 5.25583) < 1e-4);  // "≈" holds to 1e-4 only
+  CHECK_REL(detail::p_exponent, n, 1e-15);
+  const double T = 288.15 - 65.0;  // 10,000 m
+  const double p = atmosphere(10000.0, isa).p;
+  CHECK_REL(p, 101325.0 * std::pow(T / 288.15, n), kRound);
+  CHECK(std::abs(p - 101325.0 * std::pow(T / 288.15, 5.25583)) / p > 1e-6);
+}
+
+TEST_CASE("low_mass_is_rounded_to_kg", "[core][convention]") {
+  // 6.6: low mass = 1.2·m_min; EUROCONTROL's tables round it to whole kg: the demo GA (m_min 0.613 t)
+  // uses 736 kg, not 735.6 (23 cells). The hand-built piston has the same m_min.
+  const auto px = oracle::piston();
+  const auto m = table_masses(px.opf, TableOptions{});
+  CHECK(m[0] == 736.0);
+  CHECK(m[1] == 1050.0);
+  CHECK(m[2] == 1100.0);
+  CHECK(oracle::printed(1.2 * 613.0, 1) == "735.6");
+  // A306: 1.2·87000 = 104400 (the 104399.99999999999 of 1.2·87·1000 in double rounds back to it)
+  const auto a = table_masses(oracle::a306().opf, TableOptions{});
+  CHECK(a[0] == 104400.0);
+  CHECK(a[1] == 140000.0);
+  CHECK(a[2] == 171700.0);
+  // explicit masses are taken as given
+  TableOptions o;
+  o.mass_low_kg = 735.6;
+  CHECK(table_masses(px.opf, o)[0] == 735.6);
+}
+
+TEST_CASE("speed_bands_are_half_open", "[core][convention][schedule]") {
+  // Section 4 prints bands as "from 1,500 to 2,999 ft", "from 10,000 ft to …": a boundary altitude
+  // belongs to the upper band (854 demo cells). At exactly 10,000 ft the A306 climbs at V_cl2 = 300
+  // kt (the manual's PTD prints CAS 300.00 at FL100), at exactly 1,500 ft at base + 10 (PTD FL15: 141.35).
+  const auto ac = oracle::a306();
+  const double m = 104400.0, base = 1.3 * 117.0 * std::sqrt(m / 140000.0);
+  CHECK_REL(climb_speed(ac, gl, 10000.0 * FT, m, isa).vcas, 300.0 * KT, kRound);
+  CHECK_REL(climb_speed(ac, gl, std::nextafter(10000.0 * FT, 0.0), m, isa).vcas, 250.0 * KT, kRound);
+  CHECK_REL(climb_speed(ac, gl, 1500.0 * FT, m, isa).vcas, (base + 10.0) * KT, kRound);
+  CHECK_REL(climb_speed(ac, gl, std::nextafter(1500.0 * FT, 0.0), m, isa).vcas, (base + 5.0) * KT, kRound);
+  CHECK_REL(climb_speed(ac, gl, 6000.0 * FT, m, isa).vcas, 250.0 * KT, kRound);
+  // cruise: 14,000 ft (jet) is V_cr2, 3,000 ft is min(V_cr1, 220)
+  CHECK_REL(cruise_speed(ac, 14000.0 * FT, isa).vcas, 310.0 * KT, kRound);
+  CHECK_REL(cruise_speed(ac, std::nextafter(14000.0 * FT, 0.0), isa).vcas, 250.0 * KT, kRound);
+  CHECK_REL(cruise_speed(ac, 3000.0 * FT, isa).vcas, 220.0 * KT, kRound);
+  // descent at m_ref: 3,000 ft is min(V_des1, 220) = 220, not 1.3·97 + 50 = 176.1; 1,000 ft is +10
+  CHECK_REL(descent_speed(ac, gl, 3000.0 * FT, 140000.0, isa).vcas, 220.0 * KT, kRound);
+  CHECK_REL(descent_speed(ac, gl, std::nextafter(3000.0 * FT, 0.0), 140000.0, isa).vcas, 176.1 * KT, kRound);
+  CHECK_REL(descent_speed(ac, gl, 1000.0 * FT, 140000.0, isa).vcas, (1.3 * 97.0 + 10.0) * KT, kRound);
+  CHECK_REL(descent_speed(ac, gl, 10000.0 * FT, 140000.0, isa).vcas, 280.0 * KT, kRound);
+}
+
+TEST_CASE("climb_drag_uses_clean_polar", "[core][convention]") {
+  // 3.6-2 is "valid for all situations except approach and landing": in TO and IC the climb drag
+  // is the clean polar; the configuration only sets the minimum speed (156 demo cells).
+  const auto ac = oracle::a306();
+  // (At these speeds C_L ≈ 1.2-1.3, where the clean and TO polars of the A306 are close: they
+  // differ by 0.7-4 %, still nine orders of magnitude above kRound.)
+  for (double h_ft : {0.0, 1000.0, 1500.0}) {
+    const auto p = point_performance(ac, gl, Phase::Climb, h_ft * FT, 140000.0, isa);
+    INFO("h = " << h_ft << " ft, config " << int(p.config));
+    CHECK(p.config == (h_ft < 400.0 ? Configuration::TO : Configuration::IC));
+    const oracle::Atm o = oracle::bada37(h_ft * FT, 0.0);
+    const double cl = 2.0 * 140000.0 * 9.80665 / (o.rho * p.vtas * p.vtas * 260.0);
+    const double d_clean = (0.019 + 0.053 * cl * cl) * o.rho * p.vtas * p.vtas * 260.0 / 2.0;
+    const double d_to = (0.033057 + 0.045362 * cl * cl) * o.rho * p.vtas * p.vtas * 260.0 / 2.0;
+    CHECK_REL(p.drag_N, d_clean, kRound);
+    CHECK(std::abs(p.drag_N - d_to) / d_to > 1e-3);
+  }
+}
+
+TEST_CASE("approach_landing_fuel_is_max_of_idle_and_nominal", "[core][convention][fuel]") {
+  // 3.9.1: in approach/landing the fuel flow is 3.9-3 on the AP/LD descent thrust. EUROCONTROL's
+  // tables never go below the idle flow 3.9-4: f = max(f_min, f_nom) (8 demo cells with f_nom alone).
+  const auto ac = oracle::a306();
+  const double v = 140.0 * KT, h = 1000.0 * FT;
+  const double idle = 26.805 * (1.0 - 1000.0 / 45700.0) / 60.0;
+  const double eta = 0.881 * (1.0 + 140.0 / 16900.0);
+  // small thrust: f_nom = η·5 kN = 4.4 kg/min < idle 26.2 kg/min → idle
+  const double f_small = descent_fuel_flow(ac.opf, Configuration::LD, h, 5000.0, v);
+  CHECK_REL(f_small, idle, kRound);
+  CHECK(eta * 5.0 / 60.0 < idle);
+  // large thrust: f_nom = η·100 kN = 88.9 kg/min > idle → nominal
+  CHECK_REL(descent_fuel_flow(ac.opf, Configuration::AP, h, 100000.0, v), eta * 100.0 / 60.0, kRound);
+  // clean descent: idle even at large thrust
+  CHECK_REL(descent_fuel_flow(ac.opf, Configuration::CR, h, 100000.0, v), idle, kRound);
+  // the A306 descent at FL0 is LD (1.3·97 + 5 = 131.1 kt < 1.3·109 + 10) with 0.36·T_max: nominal wins
+  const auto p = point_performance(ac, gl, Phase::Descent, 0.0, 140000.0, isa);
+  CHECK(p.config == Configuration::LD);
+  const double tmax = 304000.0;  // jet law at h = 0
+  CHECK_REL(p.thrust_N, 0.36 * tmax, kRound);
+  CHECK_REL(p.fuel_kgps * 60.0, 0.881 * (1.0 + units::mps_to_kt(p.vtas) / 16900.0) * 0.36 * 304.0, kRound);
+}
+
+TEST_CASE("reduced_power_uses_opf_m_min_and_strict_cutoff", "[core][convention][thrust]") {
+  // 3.8-1's m_min is the OPF minimum mass, not the table's low mass (788 demo cells); C_red applies
+  // only for h < 0.8·h_max/act, strictly (the demo TP2M low mass sits exactly at 20,000 ft:
+  // 0.8·25,000); h_max/act is 3.5-1 at the actual mass (84 cells if m_max is used).
+  const auto tp = oracle::turboprop();  // m_min 13 t, m_max 23 t, h_MO 25000, h_max 22000, G_w 0.8
+  const double m_low = table_masses(tp.opf, TableOptions{})[0];  // 15600 kg
+  REQUIRE(m_low == 15600.0);
+  // h_max/act(15600) = min(25000, 22000 + 0.8·(23000 − 15600) = 27920) = 25000 ft → cut at 20000 ft
+  CHECK_REL(max_altitude_m(tp.opf, m_low, 0.0), 25000.0 * FT, kRound);
+  const double c_opf = 1.0 - 0.25 * (23000.0 - 15600.0) / (23000.0 - 13000.0);  // 0.815
+  const double c_lowmass = 1.0 - 0.25 * (23000.0 - 15600.0) / (23000.0 - 15600.0);  // 0.75 (wrong reading)
+  const auto below = point_performance(tp, gl, Phase::Climb, 19000.0 * FT, m_low, isa);
+  CHECK_REL(below.cpow_red, c_opf, kRound);
+  CHECK(std::abs(below.cpow_red - c_lowmass) > 0.05);
+  const auto at = point_performance(tp, gl, Phase::Climb, units::fl_to_m(200), m_low, isa);
+  CHECK(at.cpow_red == 1.0);  // h = 0.8·h_max/act exactly: no reduction
+  CHECK_REL(reduced_climb_power(tp.opf, gl, std::nextafter(units::fl_to_m(200), 0.0), m_low, 0.0), c_opf, kRound);
+  // A306 nominal mass at FL260: h_max/act(140000) = 36069.7 ft → cut 28855.76 ft → reduced;
+  // with h_max/act at m_max (31600 ft → cut 25280 ft) it would not be.
+  const auto a = oracle::a306();
+  const auto p = point_performance(a, gl, Phase::Climb, 26000.0 * FT, 140000.0, isa);
+  CHECK_REL(p.cpow_red, 1.0 - 0.15 * (171700.0 - 140000.0) / (171700.0 - 87000.0), kRound);
+  CHECK(point_performance(a, gl, Phase::Climb, 29000.0 * FT, 140000.0, isa).cpow_red == 1.0);
+  // PointOptions::reduced_power = false switches it off
+  PointOptions off;
+  off.reduced_power = false;
+  CHECK(point_performance(a, gl, Phase::Climb, 26000.0 * FT, 140000.0, isa, off).cpow_red == 1.0);
+}
+
+TEST_CASE("descent_configuration_applies_without_non_clean_data", "[core][convention][configuration]") {
+  // Descent thrust and drag follow the 3.5 configuration even for models without non-clean data
+  // (demo GA is in LD at FL0; 25 cells): the configuration is LD, thrust uses C_Tdes,ld, the drag
+  // is the clean polar (3.6.1 last paragraph).
+  const auto px = oracle::piston();  // (V_stall)_AP = (V_stall)_LD = 44 kt; descent FL0: 1.3·44 + 5 = 62.2 kt
+  const auto p = point_performance(px, gl, Phase::Descent, 0.0, 1050.0, isa);
+  CHECK_REL(units::mps_to_kt(p.vcas), 1.3 * 44.0 + 5.0, kRound);
+  CHECK(p.config == Configuration::LD);  // 62.2 < 1.3·44 + 10 = 67.2 kt
+  const double tmax = 1100.0 + 9000.0 / units::mps_to_kt(p.vtas);  // piston law at h = 0
+  CHECK_REL(p.thrust_N, 0.04 * tmax, kRound);                          // C_Tdes,ld, not C_Tdes,low 0.16
+  const oracle::Atm o = oracle::bada37(0.0, 0.0);
+  const double cl = 2.0 * 1050.0 * 9.80665 / (o.rho * p.vtas * p.vtas * 16.0);
+  CHECK_REL(p.drag_N, (0.016 + 0.042 * cl * cl) * o.rho * p.vtas * p.vtas * 16.0 / 2.0, kRound);
+}
+
+TEST_CASE("esf_uses_mach_law_above_crossover", "[core][convention][esf]") {
+  // ESF per 3.1-6/3.1-7 with the constant-Mach law above the crossover (358 demo cells if constant
+  // CAS everywhere). The manual's A306 PTD: FL290 0.78 (constant CAS), FL310 1.09 (constant Mach).
+  const auto ac = oracle::a306();
+  const auto p290 = point_performance(ac, gl, Phase::Climb, 29000.0 * FT, 104400.0, isa);
+  const auto p310 = point_performance(ac, gl, Phase::Climb, 31000.0 * FT, 104400.0, isa);
+  CHECK_FALSE(p290.constant_mach);
+  CHECK(p310.constant_mach);
+  CHECK(oracle::printed(p290.esf, 2) == "0.78");
+  CHECK(oracle::printed(p310.esf, 2) == "1.09");
+  const double kterm = 1.4 * 287.05287 * -0.0065 / (2.0 * 9.80665) * 0.79 * 0.79;
+  CHECK_REL(p310.esf, 1.0 / (1.0 + kterm), kRound);
+  // above the tropopause constant Mach: exactly 1 (PTD FL370: 1.00)
+  CHECK(point_performance(ac, gl, Phase::Climb, 37000.0 * FT, 104400.0, isa).esf == 1.0);
+}
+
+TEST_CASE("ptd_descent_gradient_is_asin", "[core][convention]") {
+  // The PTD's last descent column is asin(ROD/TAS) (5.2-3), not atan (86 demo cells).
+  const auto ac = oracle::a306();
+  const auto p = point_performance(ac, gl, Phase::Descent, 15000.0 * FT, 140000.0, isa);
+  CHECK_REL(p.gamma_rad(), std::asin(p.rocd_mps / p.vtas), 1e-15);
+  CHECK(std::abs(p.gamma_rad() - std::atan(p.rocd_mps / p.vtas)) > 1e-6);
+}
