@@ -92,7 +92,7 @@ double buffet_bisection(double k, double clbo, double W, double S, double p) {
 }
 }  // namespace
 
-TEST_CASE("buffet onset: Appendix B as printed has no real roots; the corrected sign matches a bisection root", "[core][envelope][buffet]") {
+TEST_CASE("buffet onset: Appendix B as printed has no real roots, the corrected sign matches a bisection root", "[core][envelope][buffet]") {
   const auto ac = oracle::a306();
   const double k = 1.029, clbo = 1.53, S = 260.0, m = 171700.0, W = m * 9.80665;
   const double p = oracle::bada37(35000.0 * FT, 0.0).p;  // FL350 (PTD prints 23842 Pa)

@@ -19,6 +19,10 @@ struct PointOptions {
   bool expedited = false;       ///< expedited descent drag factor (5.4)
   double bank_rad = 0.0;        ///< bank angle in eq. 3.6-1
   SpeedOverride speeds{};       ///< APF speed overrides
+  /// Use `config` instead of the configuration rule of 3.5 (the trajectory predictor keeps the
+  /// descent configuration from going back, e.g. LD → AP, when the speed sits on a threshold).
+  bool force_config = false;
+  Configuration config = Configuration::CR;
 };
 
 /// Result of a point calculation (SI, except where the name says otherwise).
@@ -109,7 +113,7 @@ inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& g
       break;
     }
     case Phase::Descent: {
-      r.config = descent_configuration(h_m - opt.h_field_m, r.vcas, m_kg, opf, gl);
+      r.config = opt.force_config ? opt.config : descent_configuration(h_m - opt.h_field_m, r.vcas, m_kg, opf, gl);
       r.drag_N = drag(opf, gl, r.config, m_kg, r.air.rho, r.vtas, opt.bank_rad, opt.expedited);
       r.thrust_N = descent_thrust(opf, gl, h_m, r.config, t_max);             // eq. 3.7-9 … 3.7-12
       r.fuel_kgps = descent_fuel_flow(opf, r.config, h_m, r.thrust_N, r.vtas);  // 3.9

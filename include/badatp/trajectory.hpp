@@ -77,6 +77,7 @@ struct State {
   double mass_kg = 0.0;    ///< mass [kg]
   double fuel_kg = 0.0;    ///< fuel used [kg]
   FlightPhase phase = FlightPhase::Climb;
+  Configuration config = Configuration::TO;  ///< configuration flown (3.5); in descent it never goes back
   double cruise_h_m = 0.0; ///< altitude held in cruise [m] (set at top of climb)
   double tod_m = 0.0;      ///< top-of-descent distance [m] used by step()
   std::uint32_t flags = 0; ///< sticky flags (kFlagCeiling once the climb levelled off early)
@@ -143,14 +144,6 @@ inline double scheduled_tas(const ScheduledSpeed& s, double h, const Environment
   return s.is_mach ? mach_to_tas(s.mach, air) : cas_to_tas(s.vcas, air);
 }
 
-/// Signed speed error (current − target) in the target's own measure (CAS m/s, or Mach × a0 so that
-/// both are in m/s and the tolerance means the same).
-inline double speed_error(const ScheduledSpeed& s, double vtas, double h, const Environment& env) noexcept {
-  const Air air = atmosphere(h, env);
-  if (s.is_mach) return (tas_to_mach(vtas, air) - s.mach) * speed_of_sound(constants::T0);
-  return tas_to_cas(vtas, air) - s.vcas;
-}
-
 /// The physical quantities at one state under one mode.
 struct Eval {
   PointPerformance p;   ///< thrust, drag, fuel, ESF, ROCD, speeds, configuration
@@ -170,10 +163,14 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
   opt.h_field_m = md.phase == FlightPhase::Climb ? c.env.h_departure_m : c.env.h_destination_m;
   opt.reduced_power = c.intent.reduced_power;
   opt.expedited = c.intent.expedited_descent;
+  opt.force_config = md.phase == FlightPhase::Descent;
+  opt.config = md.config;
   const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
   // The speed flown: the schedule's (constant laws) or the state's TAS (accelerations).
+  // A stage that has crossed into the next speed band (only inside a step that the event search
+  // is about to cut) keeps the state's speed rather than jumping to the next band's.
   ScheduledSpeed spd = target_speed(c, md.phase, h, m);
-  if (!constant) spd = ScheduledSpeed{false, tas_to_cas(s.vtas, atmosphere(h, atm)), 0.0, spd.band};
+  if (!constant || spd.band != md.band) spd = ScheduledSpeed{false, tas_to_cas(s.vtas, atmosphere(h, atm)), 0.0, spd.band};
   e.p = point_at_speed(c.ac, c.gl, ph, h, m, spd, atm, opt);
   const double a_max = c.gl.a_l_max_civ_fps2 * units::ft;  // eq. 5.2-1
   const double tr = temperature_ratio(e.p.air, atm);
@@ -212,12 +209,18 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
   }
   const double gamma = std::asin(std::clamp(e.p.rocd_mps / e.p.vtas, -1.0, 1.0));
   e.gs = e.p.vtas * std::cos(gamma) + c.env.wind.at(h);
-  // Envelope flags (3.5, 3.6.2).
-  const double vmin = min_speed(c.ac.opf, c.gl, e.p.config, m, h, atm);
-  if (e.p.vcas < vmin * (1.0 - 1e-12)) e.flags |= kFlagBelowMinSpeed;
-  if (e.p.vcas > units::kt_to_mps(c.ac.opf.vmo_kt) * (1.0 + 1e-12) || e.p.mach > c.ac.opf.mmo * (1.0 + 1e-12))
-    e.flags |= kFlagAboveMaxSpeed;
   return e;
+}
+
+/// Envelope flags of an evaluated state (3.5, 3.6.2): computed for samples only, not in the
+/// integrator's right-hand side (the buffet cubic costs more than the rest of an evaluation).
+inline std::uint32_t envelope_flags(const Context& c, const State& s, const Eval& e) noexcept {
+  std::uint32_t f = 0;
+  const double vmin = min_speed(c.ac.opf, c.gl, e.p.config, s.mass_kg, s.h_m, c.env.atmosphere);
+  if (e.p.vcas < vmin * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
+  if (e.p.vcas > units::kt_to_mps(c.ac.opf.vmo_kt) * (1.0 + 1e-12) || e.p.mach > c.ac.opf.mmo * (1.0 + 1e-12))
+    f |= kFlagAboveMaxSpeed;
+  return f;
 }
 
 inline Mode mode_of(const Context& c, const State& s) noexcept {
@@ -226,7 +229,10 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
   const Environment& atm = c.env.atmosphere;
   const ScheduledSpeed t = target_speed(c, s.phase, s.h_m, s.mass_kg);
   md.band = t.band;
-  const double err = speed_error(t, s.vtas, s.h_m, atm);
+  const Air air = atmosphere(s.h_m, atm);
+  const double cas = tas_to_cas(s.vtas, air);
+  // Speed error in the target's own measure (Mach scaled by a0 so the tolerance is in m/s).
+  const double err = t.is_mach ? (tas_to_mach(s.vtas, air) - t.mach) * speed_of_sound(constants::T0) : cas - t.vcas;
   if (err < -kSpeedTol) md.law = SpeedLaw::Accelerate;
   else if (err > kSpeedTol) md.law = SpeedLaw::Decelerate;
   else md.law = t.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas;
@@ -236,9 +242,11 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
     md.reduced = c.intent.reduced_power &&
                  s.h_m < 0.8 * max_altitude_m(c.ac.opf, s.mass_kg, atm.dT_isa_K);  // 3.8 cut-off
   } else if (s.phase == FlightPhase::Descent) {
-    const Air air = atmosphere(s.h_m, atm);
-    md.config = descent_configuration(s.h_m - c.env.h_destination_m, tas_to_cas(s.vtas, air), s.mass_kg,
-                                      c.ac.opf, c.gl);
+    // 3.5 by altitude and speed; once extended, flaps are not retracted in descent (a speed on the
+    // threshold, e.g. the piston's V_dDES,6 schedule equal to V_min,AP + 10 kt, would otherwise flap).
+    const Configuration rule = descent_configuration(s.h_m - c.env.h_destination_m, cas, s.mass_kg, c.ac.opf, c.gl);
+    const bool extended = s.config == Configuration::AP || s.config == Configuration::LD;
+    md.config = extended && static_cast<int>(s.config) > static_cast<int>(rule) ? s.config : rule;
     md.high_descent_thrust = s.h_m > c.h_des;
   }
   return md;
@@ -256,7 +264,8 @@ inline Deriv deriv(const Context& c, const State& s, const Mode& md) noexcept {
 /// In a constant-speed law the TAS is not a state but follows the schedule at the current h and m.
 inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept {
   if (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) {
-    s.vtas = scheduled_tas(target_speed(c, md.phase, s.h_m, s.mass_kg), s.h_m, c.env.atmosphere);
+    const ScheduledSpeed t = target_speed(c, md.phase, s.h_m, s.mass_kg);
+    if (t.band == md.band) s.vtas = scheduled_tas(t, s.h_m, c.env.atmosphere);
   }
 }
 
@@ -268,8 +277,7 @@ inline State rk4(const Context& c, const State& s0, const Mode& md, double dt) n
     s.dist_m += f * dt * d.dx;
     s.vtas += f * dt * d.dv;
     s.mass_kg += f * dt * d.dm;
-    constrain_speed(c, s, md);
-    return s;
+    return s;  // a constant-speed law takes its TAS from the schedule inside evaluate()
   };
   const Deriv k1 = deriv(c, s0, md);
   const Deriv k2 = deriv(c, shifted(k1, 0.5), md);
@@ -287,44 +295,46 @@ inline State rk4(const Context& c, const State& s0, const Mode& md, double dt) n
   return s;
 }
 
-/// Phase transitions at the end of a sub-step (top of climb, top of descent, landing); returns true
-/// if the phase changed. `event` tells whether the state is exactly at the switching point.
-inline bool phase_transition(const Context& c, State& s) noexcept {
+/// The mode of a state and whether it ends its phase (top of climb: cruise level, h_max/act or a
+/// rate of climb below the residual of 3.5; top of descent: s.tod_m; landing: the destination field).
+struct Classified {
+  Mode mode;
+  bool ends_phase = false;
+};
+
+inline Classified classify(const Context& c, const State& s) noexcept {
+  Classified r{mode_of(c, s), false};
   switch (s.phase) {
     case FlightPhase::Climb: {
-      const double h_max = max_altitude_m(c.ac.opf, s.mass_kg, c.env.atmosphere.dT_isa_K);
+      const double h_max = max_altitude_m(c.ac.opf, s.mass_kg, c.env.atmosphere.dT_isa_K);  // eq. 3.5-1
       const double target = c.intent.cruise_h_m < 0 ? h_max : std::min(c.intent.cruise_h_m, h_max);
-      const Eval e = evaluate(c, s, mode_of(c, s));
-      const bool at_top = s.h_m >= target - 1e-6;
-      const bool stalled_climb = e.p.rocd_mps < kResidualRocMps && mode_of(c, s).law != SpeedLaw::Accelerate;
-      if (at_top || stalled_climb) {
-        if (c.intent.cruise_h_m >= 0 && s.h_m < c.intent.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
-        s.cruise_h_m = s.h_m;
-        s.phase = FlightPhase::Cruise;
-        return true;
-      }
-      return false;
+      r.ends_phase = s.h_m >= target - 1e-6;
+      if (!r.ends_phase && r.mode.law != SpeedLaw::Accelerate)
+        r.ends_phase = evaluate(c, s, r.mode).p.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
+      break;
     }
-    case FlightPhase::Cruise:
-      if (s.dist_m >= s.tod_m) {
-        s.phase = FlightPhase::Descent;
-        return true;
-      }
-      return false;
-    case FlightPhase::Descent:
-      if (s.h_m <= c.env.h_destination_m) {
-        s.phase = FlightPhase::Landed;
-        return true;
-      }
-      return false;
-    default: return false;
+    case FlightPhase::Cruise: r.ends_phase = s.dist_m >= s.tod_m; break;
+    case FlightPhase::Descent: r.ends_phase = s.h_m <= c.env.h_destination_m; break;
+    default: break;
   }
+  return r;
 }
 
-/// Phase a state would switch to (without modifying it) — used by the event search.
-inline bool would_transition(const Context& c, const State& s) noexcept {
-  State t = s;
-  return phase_transition(c, t);
+/// Apply the phase change of a state that ends its phase.
+inline void next_phase(const Context& c, State& s) noexcept {
+  switch (s.phase) {
+    case FlightPhase::Climb:
+      if (c.intent.cruise_h_m >= 0 && s.h_m < c.intent.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
+      s.cruise_h_m = s.h_m;
+      s.phase = FlightPhase::Cruise;
+      break;
+    case FlightPhase::Cruise: s.phase = FlightPhase::Descent; break;
+    case FlightPhase::Descent:
+      s.h_m = std::max(s.h_m, c.env.h_destination_m);
+      s.phase = FlightPhase::Landed;
+      break;
+    default: break;
+  }
 }
 
 }  // namespace detail
@@ -337,32 +347,40 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
   double left = dt;
   int events = 0;
   constexpr int kMaxEvents = 16;  // bound on switches per step (a chattering law cannot hang the step)
+  Mode md = mode_of(c, s);
   while (left > 0.0 && s.phase != FlightPhase::Landed) {
-    const Mode md = mode_of(c, s);
     constrain_speed(c, s, md);
     const State end = rk4(c, s, md, left);
-    const bool changed = mode_of(c, end) != md || would_transition(c, end);
-    if (!changed || events >= kMaxEvents) {
+    const Classified ce = classify(c, end);
+    if ((ce.mode == md && !ce.ends_phase) || events >= kMaxEvents) {
       s = end;
-      const bool ph = phase_transition(c, s);
-      if (ph && s.phase == FlightPhase::Cruise) s.h_m = s.cruise_h_m;
+      s.config = ce.mode.config;
+      if (ce.ends_phase) next_phase(c, s);
       left = 0.0;
       break;
     }
-    // Bisection on the step fraction for the first point where the mode or the phase changes.
+    // Bisection on the step fraction for the first point where the mode changes or the phase ends.
     double lo = 0.0, hi = left;
-    for (int it = 0; it < 64 && hi - lo > 1e-10 * dt; ++it) {
+    Classified ch = ce;
+    for (int it = 0; it < 48 && hi - lo > 1e-9 * dt; ++it) {
       const double mid = 0.5 * (lo + hi);
-      const State sm = rk4(c, s, md, mid);
-      if (mode_of(c, sm) != md || would_transition(c, sm)) hi = mid;
-      else lo = mid;
+      const Classified cm = classify(c, rk4(c, s, md, mid));
+      if (cm.mode != md || cm.ends_phase) {
+        hi = mid;
+        ch = cm;
+      } else {
+        lo = mid;
+      }
     }
     s = rk4(c, s, md, hi);
     left -= hi;
     ++events;
-    if (s.phase == FlightPhase::Descent && s.h_m < c.env.h_destination_m) s.h_m = c.env.h_destination_m;
-    if (phase_transition(c, s)) {
+    md = ch.mode;
+    s.config = md.config;
+    if (ch.ends_phase) {
+      next_phase(c, s);
       if (s.phase == FlightPhase::Cruise) s.h_m = s.cruise_h_m;
+      md = mode_of(c, s);
       if (stop_on_phase) break;
     }
   }
@@ -381,14 +399,12 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
   detail::advance(c, s, dt, false);
 }
 
-/// The sample of a state (the quantities the integrator uses at that state).
-inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
-                        const FlightEnvironment& env) noexcept {
-  const detail::Context c(ac, gl, intent, env);
+namespace detail {
+inline Sample sample(const Context& c, const State& s) noexcept {
   State q = s;
   if (q.phase == FlightPhase::Landed) q.phase = FlightPhase::Descent;
-  const detail::Mode md = detail::mode_of(c, q);
-  const detail::Eval e = detail::evaluate(c, q, md);
+  const Mode md = mode_of(c, q);
+  const Eval e = evaluate(c, q, md);
   Sample r{};
   r.t_s = s.t_s;
   r.dist_m = s.dist_m;
@@ -407,8 +423,15 @@ inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State&
   r.esf = e.p.esf;
   r.config = md.phase == FlightPhase::Cruise ? Configuration::CR : e.p.config;
   r.phase = s.phase;
-  r.flags = e.flags | s.flags;
+  r.flags = e.flags | envelope_flags(c, q, e) | s.flags;
   return r;
+}
+}  // namespace detail
+
+/// The sample of a state (the quantities the integrator uses at that state).
+inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
+                        const FlightEnvironment& env) noexcept {
+  return detail::sample(detail::Context(ac, gl, intent, env), s);
 }
 
 /// Why a prediction could not produce a complete profile.
@@ -458,7 +481,7 @@ inline void fly(const AircraftModel& ac, const Globals& gl, State& s, const Inte
   while (s.phase != until && s.phase != FlightPhase::Landed) {
     const FlightPhase before = s.phase;
     left -= advance(c, s, left, true);
-    if (out) out->push_back(sample_of(ac, gl, s, intent, env));
+    if (out) out->push_back(sample(c, s));
     if (!(left > 1e-9 * dt) || s.phase == before) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
       throw PredictionError("the profile did not converge: the " +
@@ -504,11 +527,39 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
               " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
   const State toc = s;
 
-  // Landing distance for a top of descent at `tod` (flies cruise and descent from the TOC state).
-  auto landing_distance = [&](double tod, std::vector<Sample>* out, State* final_state) {
+  // The cruise is flown once, from the top of climb to the destination distance, on the fixed step
+  // grid; a trial top of descent then restarts from the last cruise state before it, so each trial
+  // costs one descent (the states before the TOD are the same whatever the TOD).
+  std::vector<State> cruise{toc};
+  const detail::Context cx(ac, gl, intent, env);
+  {
+    const detail::Context& c = cx;
     State q = toc;
+    const double t_end = q.t_s + bound;
+    while (q.dist_m < intent.distance_m) {
+      const double d0 = q.dist_m;
+      detail::advance(c, q, dt, false);
+      cruise.push_back(q);
+      if (!(q.dist_m > d0))
+        throw PredictionError("no progress in cruise at FL" +
+                              std::to_string(static_cast<int>(std::lround(units::m_to_ft(q.h_m) / 100.0))) +
+                              ": the headwind is not below the true airspeed");
+      if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
+    }
+  }
+  auto cruise_start = [&](double tod) -> std::size_t {  // last cruise state strictly before the TOD
+    const auto it = std::lower_bound(cruise.begin(), cruise.end(), tod,
+                                     [](const State& a, double d) { return a.dist_m < d; });
+    return it == cruise.begin() ? 0 : static_cast<std::size_t>(it - cruise.begin()) - 1;
+  };
+  // Landing distance for a top of descent at `tod`.
+  auto landing_distance = [&](double tod, std::vector<Sample>* out, State* final_state) {
+    const std::size_t k = cruise_start(tod);
+    State q = cruise[k];
     q.tod_m = tod;
     if (tod <= toc.dist_m) q.phase = FlightPhase::Descent;
+    if (out)
+      for (std::size_t i = 1; i <= k; ++i) out->push_back(detail::sample(cx, cruise[i]));
     detail::fly(ac, gl, q, intent, env, dt, FlightPhase::Landed, out, bound);
     if (final_state) *final_state = q;
     return q.dist_m;
@@ -529,7 +580,9 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
                             " NM given");
     double t1 = std::max(toc.dist_m, t0 - f0);
     double f1 = landing_distance(t1, nullptr, nullptr) - intent.distance_m;
-    for (int it = 0; it < 20 && std::fabs(f1) > 0.01 * kLandingTol; ++it) {
+    // The landing distance is smooth in the TOD up to metre-level jitter from the located switches;
+    // iterate to 0.05 NM (half the required accuracy), at most 12 descents.
+    for (int it = 0; it < 12 && std::fabs(f1) > 0.5 * kLandingTol; ++it) {
       const double slope = (t1 != t0 && f1 != f0) ? (f1 - f0) / (t1 - t0) : 1.0;
       const double t2 = std::max(toc.dist_m, t1 - f1 / (std::fabs(slope) > 0.2 ? slope : 1.0));
       t0 = t1;
