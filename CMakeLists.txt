@@ -12,6 +12,7 @@ option(BADATP_BUILD_TOOLS "Build the command-line tools" ${BADATP_TOP_LEVEL})
 option(BADATP_BUILD_TESTS "Build the test suite" ${BADATP_TOP_LEVEL})
 option(BADATP_INSTALL "Generate the install target" ${BADATP_TOP_LEVEL})
 option(BADATP_WERROR "Treat compiler warnings as errors (badatp's own targets only)" OFF)
+option(BADATP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; ASan+UBSan; use a separate build dir)" OFF)
 set(BADATP_DEMO_DIR "" CACHE PATH "Existing copy of EUROCONTROL's BADA 3 demo dataset (else fetched from the pybada wheel at test time)")
 set(BADATP_RELEASE_DIR "" CACHE PATH "A licensed BADA 3.x release directory to run the loader tests over")
 
@@ -35,6 +36,9 @@ target_include_directories(badatp INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(badatp INTERFACE cxx_std_17)
+# Eigen for the batch and fleet headers (batch.hpp, fleet.hpp); the scalar core does not need it.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(badatp INTERFACE Eigen3::Eigen)
 
 set(BADATP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(BADATP_WERROR)
@@ -62,6 +66,10 @@ endif()
 if(BADATP_BUILD_TESTS AND BADATP_BUILD_LOADER)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(BADATP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(BADATP_INSTALL)
