@@ -45,6 +45,7 @@ TEST_CASE("trajectory samples equal the point performance in constant-speed clim
     const double v_sched = sched.is_mach ? sched.mach : units::mps_to_kt(sched.vcas);
     const double v_now = sched.is_mach ? s.mach : units::mps_to_kt(s.vcas);
     if (std::fabs(v_sched - v_now) > 1e-9 * v_sched) continue;
+    if (s.flags & kFlagGlidePath) continue;  // thrust from case (c) of 3.1, not the descent law
     const auto q = point_at_speed(ac, gl, ph, s.h_m, s.mass_kg, sched, {});
     INFO(fmt::format("t {} h {} m phase {}", s.t_s, s.h_m, static_cast<int>(ph)));
     CHECK(rel(s.rocd_mps, q.rocd_mps) < 1e-9);

@@ -16,3 +16,5 @@
 #include "badatp/point.hpp"
 #include "badatp/performance_table.hpp"
 #include "badatp/trajectory.hpp"
+#include "badatp/batch.hpp"
+#include "badatp/fleet.hpp"

@@ -30,6 +30,7 @@ enum SampleFlag : std::uint32_t {
   kFlagMaxCruiseThrust = 1u << 2,   ///< cruise drag above (T_cruise)_MAX (3.7-8): thrust capped
   kFlagCeiling = 1u << 3,           ///< the climb levelled off below the intended cruise level
   kFlagAccelLimited = 1u << 4,      ///< the longitudinal acceleration limit (5.2-1) bound
+  kFlagGlidePath = 1u << 5,         ///< approach/landing flown on the 3° path (thrust from case (c) of 3.1)
 };
 
 /// Along-track wind as a function of altitude: piecewise linear in a table, constant beyond it.
@@ -193,9 +194,33 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
     e.p.fuel_kgps = std::max(cruise_fuel_flow(c.ac.opf, e.p.thrust_N, e.p.vtas), idle_fuel_flow(c.ac.opf, h));
     e.p.rocd_mps = 0.0;
     e.p.esf = 1.0;
+  } else if (constant && md.phase == FlightPhase::Descent &&
+             (e.p.config == Configuration::AP || e.p.config == Configuration::LD)) {
+    // C_Tdes,app and C_Tdes,ld are set to give a 3° descent gradient (3.7.3 note); away from the
+    // reference mass that fixed thrust fraction can give a shallower path or even a climb, and the
+    // descent would never end. Where it is shallower than 3°, fly the 3° path with the thrust of
+    // control case (c) of 3.1 (speed and ROCD given), never below zero or above max climb thrust.
+    const double rocd_3deg = -e.p.vtas * std::sin(3.0 * units::deg);
+    if (e.p.rocd_mps > rocd_3deg) {
+      const double t_max = max_climb_thrust(c.ac.opf, h, e.p.vtas, atm.dT_isa_K);
+      const double t = std::clamp(thrust_for_rocd(rocd_3deg, e.p.drag_N, e.p.vtas, m, e.p.esf, tr), 0.0, t_max);
+      e.p.thrust_N = t;
+      e.p.rocd_mps = rocd_total_energy(t, e.p.drag_N, e.p.vtas, m, e.p.esf, 1.0, tr);  // eq. 3.1-4
+      e.p.fuel_kgps = descent_fuel_flow(c.ac.opf, e.p.config, h, t, e.p.vtas);         // 3.9
+      e.flags |= kFlagGlidePath;
+    }
   } else if (!constant) {
     // Acceleration (climb) or deceleration (descent) with the constant ESF of 3.1, limited by 5.2-1.
     const Vertical dir = md.phase == FlightPhase::Climb ? Vertical::Climb : Vertical::Descent;
+    if (md.phase == FlightPhase::Descent && md.law == SpeedLaw::Decelerate) {
+      // Decelerations in descent are flown at idle (C_Tdes,low, eq. 3.7-10): the approach and landing
+      // thrust fractions (3.7-11, 3.7-12) can equal the drag at low mass and would never slow down.
+      const double t_idle = c.ac.opf.ctdes_low * max_climb_thrust(c.ac.opf, h, e.p.vtas, atm.dT_isa_K);
+      if (t_idle < e.p.thrust_N) {
+        e.p.thrust_N = t_idle;
+        e.p.fuel_kgps = descent_fuel_flow(c.ac.opf, e.p.config, h, t_idle, e.p.vtas);  // 3.9
+      }
+    }
     const double f = energy_share_factor(md.law, e.p.mach, md.above_trop, dir);
     const double power = (e.p.thrust_N - e.p.drag_N) * e.p.vtas * e.p.cpow_red;  // 3.8-2
     double dv = (1.0 - f) * power / (m * e.p.vtas);                              // eq. 3.1-1 with f{M}
@@ -487,6 +512,10 @@ inline void fly(const AircraftModel& ac, const Globals& gl, State& s, const Inte
       throw PredictionError("the profile did not converge: the " +
                             std::string(before == FlightPhase::Climb ? "climb" : before == FlightPhase::Cruise ? "cruise" : "descent") +
                             " did not end within " + std::to_string(static_cast<int>(max_time_s / 3600)) + " h");
+    if (s.mass_kg < ac.opf.m_min_t * units::tonne)  // issue 7: fuel burnt below the minimum mass (OPF)
+      throw PredictionError("fuel exhausted: the mass fell below m_min = " +
+                            std::to_string(static_cast<int>(ac.opf.m_min_t * units::tonne)) + " kg of the OPF in the " +
+                            std::string(before == FlightPhase::Climb ? "climb" : before == FlightPhase::Cruise ? "cruise" : "descent"));
   }
 }
 
@@ -504,6 +533,8 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
   if (intent.takeoff_mass_kg > 0 && (intent.takeoff_mass_kg > ac.opf.m_max_t * units::tonne * (1 + 1e-12) ||
                                      intent.takeoff_mass_kg < ac.opf.m_min_t * units::tonne))
     throw std::invalid_argument("badatp::predict: take-off mass outside [m_min, m_max] of the OPF");
+  if (std::isnan(intent.takeoff_mass_kg))  // issue 7: NaN failed "> 0" and silently flew m_ref
+    throw std::invalid_argument("badatp::predict: NaN take-off mass");
   if (std::isnan(intent.cruise_h_m) || std::isnan(env.h_departure_m) || std::isnan(env.h_destination_m))
     throw std::invalid_argument("badatp::predict: NaN altitude");
   constexpr double kLandingTol = 0.1 * units::nm;
@@ -545,6 +576,9 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
                               std::to_string(static_cast<int>(std::lround(units::m_to_ft(q.h_m) / 100.0))) +
                               ": the headwind is not below the true airspeed");
       if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
+      // issue 7: no further cruise below the minimum mass of the OPF (fuel exhausted); a trial top of
+      // descent beyond this point fails in fly() with the reason.
+      if (q.mass_kg < ac.opf.m_min_t * units::tonne) break;
     }
   }
   auto cruise_start = [&](double tod) -> std::size_t {  // last cruise state strictly before the TOD

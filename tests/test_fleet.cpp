@@ -1,0 +1,104 @@
+// Fleet (issue 6): 1,000 mixed aircraft (jets, turboprop, piston) stepped as a fleet and one by one
+// with step(); every state variable must agree exactly after every step of the whole flights.
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <random>
+
+#include "badatp/fleet.hpp"
+#include "badatp/loader.hpp"
+#include "support/demo.hpp"
+
+using namespace badatp;
+
+TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[fleet]") {
+  const auto demo = badatp::test::demo_dir();
+  std::vector<AircraftModel> models;
+  for (const auto& stem : badatp::test::demo_models())
+    models.push_back(AircraftModel{load_opf(demo / (stem + ".OPF")), load_apf(demo / (stem + ".APF"))});
+  const Globals gl;
+  const FlightEnvironment env;
+  constexpr int kN = 1000;
+  constexpr double kDt = 2.0;
+  std::mt19937 rng(20261213);
+  std::vector<Intent> intents(kN);
+  std::vector<State> scalar(kN);
+  std::vector<FleetId> ids(kN);
+  std::vector<int> model_of(kN);
+  Fleet fleet(kN);
+  for (int i = 0; i < kN; ++i) {
+    const int k = static_cast<int>(rng() % models.size());
+    model_of[i] = k;
+    const auto& ac = models[static_cast<std::size_t>(k)];
+    const double fl = ac.opf.engine == EngineType::Piston ? 60.0 + 10.0 * static_cast<double>(rng() % 4)
+                                                          : 80.0 + 10.0 * static_cast<double>(rng() % 8);
+    intents[i].cruise_h_m = units::fl_to_m(fl);
+    intents[i].distance_m = (60.0 + static_cast<double>(rng() % 40)) * units::nm;
+    const double mmin = ac.opf.m_min_t * 1000, mmax = ac.opf.m_max_t * 1000;
+    intents[i].takeoff_mass_kg = mmin + (mmax - mmin) * static_cast<double>(rng() % 1000) / 1000.0;
+    scalar[i] = initial_state(ac, gl, intents[i], env, intents[i].distance_m - 35.0 * units::nm);
+    ids[i] = fleet.add(ac, gl, intents[i], env, scalar[i]);
+  }
+  int steps = 0, landed = 0;
+  long compared = 0;
+  auto compare_all = [&] {
+    for (int i = 0; i < kN; ++i) {
+      const State f = fleet.state(ids[i]);
+      const State& s = scalar[i];
+      const bool same = f.t_s == s.t_s && f.dist_m == s.dist_m && f.h_m == s.h_m && f.vtas == s.vtas &&
+                        f.mass_kg == s.mass_kg && f.fuel_kg == s.fuel_kg && f.phase == s.phase &&
+                        f.config == s.config && f.cruise_h_m == s.cruise_h_m && f.tod_m == s.tod_m &&
+                        f.flags == s.flags;
+      if (!same)
+        FAIL(fmt::format("aircraft {} (model {}) differs after {} steps: h {} vs {}, dist {} vs {}, mass {} vs {}", i,
+                         model_of[i], steps, f.h_m, s.h_m, f.dist_m, s.dist_m, f.mass_kg, s.mass_kg));
+      ++compared;
+    }
+  };
+  while (landed < kN && steps < 20000) {
+    fleet.step(kDt);
+    landed = 0;
+    for (int i = 0; i < kN; ++i) {
+      step(models[static_cast<std::size_t>(model_of[i])], gl, scalar[i], intents[i], env, kDt);
+      landed += scalar[i].phase == FlightPhase::Landed;
+    }
+    ++steps;
+    compare_all();
+  }
+  fmt::print("fleet vs scalar: {} aircraft, {} steps, {} states compared exactly, {} landed\n", kN, steps, compared,
+             landed);
+  for (int i = 0; i < kN; ++i)
+    if (scalar[i].phase != FlightPhase::Landed)
+      UNSCOPED_INFO(fmt::format("not landed: aircraft {} model {} phase {} h {} m dist {} NM vtas {} mass {}", i,
+                                model_of[i], static_cast<int>(scalar[i].phase), scalar[i].h_m,
+                                scalar[i].dist_m / units::nm, scalar[i].vtas, scalar[i].mass_kg));
+  CHECK(landed == kN);
+}
+
+TEST_CASE("fleet adds and removes aircraft without reallocating", "[fleet]") {
+  const std::string data = BADATP_DATA_DIR;
+  const AircraftModel ac{load_opf(data + "/A306__.OPF"), load_apf(data + "/A306__.APF")};
+  const Globals gl;
+  const FlightEnvironment env;
+  Intent in;
+  in.cruise_h_m = units::fl_to_m(200);
+  in.distance_m = 200 * units::nm;
+  Fleet fleet(8);
+  const double* storage = fleet.h_m.data();
+  std::vector<FleetId> ids;
+  for (int i = 0; i < 8; ++i) ids.push_back(fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 150 * units::nm)));
+  fleet.step(1.0);
+  const State third = fleet.state(ids[3]);
+  const State last = fleet.state(ids[7]);
+  fleet.remove(ids[3]);
+  CHECK(fleet.size() == 7);
+  CHECK_FALSE(fleet.contains(ids[3]));
+  CHECK_THROWS_AS(fleet.state(ids[3]), std::out_of_range);
+  // The last aircraft moved into the freed slot, its state unchanged; ids of the others still valid.
+  CHECK(fleet.state(ids[7]).h_m == last.h_m);
+  const FleetId again = fleet.add(ac, gl, in, env, third);
+  CHECK(again == ids[3]);  // the freed id is reused
+  CHECK(fleet.size() == 8);
+  CHECK(fleet.h_m.data() == storage);  // no reallocation while within capacity
+  CHECK_THROWS_AS(fleet.step(0.0), std::invalid_argument);
+}
