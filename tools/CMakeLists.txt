@@ -38,3 +38,9 @@ target_compile_options(trajectory-generator PRIVATE ${BADATP_WARNINGS})
 if(BADATP_INSTALL)
   install(TARGETS trajectory-generator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
+add_executable(badatp-bench benchmark.cpp)
+target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11 Threads::Threads)
+target_compile_definitions(badatp-bench PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})

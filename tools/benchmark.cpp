@@ -1,0 +1,273 @@
+// badatp-bench: measures badatp against pyBADA 0.1.14 in the same run and prints the ratios.
+//
+//   badatp-bench --bada-dir DEMO_DIR [--pybada PYTHON] [--budget SECONDS]
+//
+// Every figure is the median of repeated samples (each sample long enough for the clock), per call.
+// pyBADA is run through tools/bench_pybada.py with the given Python (a venv made by
+// tools/setup-pybada-venv.sh); without it only badatp's figures are printed.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <thread>
+
+#include "badatp/badatp.hpp"
+#include "badatp/loader.hpp"
+#include "badatp/table_writer.hpp"
+#include "tool_support.hpp"
+
+using namespace badatp;
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile double g_sink = 0;  // keeps results alive
+
+struct Timing {
+  double median_s = 0, min_s = 0;
+  long samples = 0, calls = 0;
+};
+
+/// Median per call of f(), which performs `calls_per_sample` calls; repeated for about `budget` s.
+template <class F>
+Timing measure(F&& f, long calls_per_sample, double budget_s, long min_samples = 5) {
+  using clk = std::chrono::steady_clock;
+  std::vector<double> per_call;
+  const auto t_end = clk::now() + std::chrono::duration<double>(budget_s);
+  f();  // warm-up
+  while (static_cast<long>(per_call.size()) < min_samples || clk::now() < t_end) {
+    const auto t0 = clk::now();
+    f();
+    const double dt = std::chrono::duration<double>(clk::now() - t0).count();
+    per_call.push_back(dt / static_cast<double>(calls_per_sample));
+    if (per_call.size() > 100000) break;
+  }
+  std::sort(per_call.begin(), per_call.end());
+  Timing t;
+  t.median_s = per_call[per_call.size() / 2];
+  t.min_s = per_call.front();
+  t.samples = static_cast<long>(per_call.size());
+  t.calls = t.samples * calls_per_sample;
+  return t;
+}
+
+std::string human(double s) {
+  if (s < 1e-6) return fmt::format("{:.1f} ns", s * 1e9);
+  if (s < 1e-3) return fmt::format("{:.2f} µs", s * 1e6);
+  if (s < 1) return fmt::format("{:.3f} ms", s * 1e3);
+  return fmt::format("{:.3f} s", s);
+}
+
+/// Minimal extraction of "<key>": {... "median_s": X ...} from the pyBADA JSON report.
+double json_median(const std::string& json, const std::string& key) {
+  const auto k = json.find("\"" + key + "\"");
+  if (k == std::string::npos) return 0;
+  const auto m = json.find("\"median_s\"", k);
+  if (m == std::string::npos) return 0;
+  return std::strtod(json.c_str() + json.find(':', m) + 1, nullptr);
+}
+
+std::string run_pybada(const std::string& python, const std::string& script, double budget) {
+  const std::string cmd = fmt::format("'{}' '{}' --budget {} 2>/dev/null", python, script, budget);
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {};
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  return pclose(p) == 0 ? out : std::string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"badatp-bench: badatp's speed, and pyBADA 0.1.14's for the same work in the same run", "badatp-bench"};
+  std::string dir, python = "build/pybada-venv/bin/python", script;
+  double budget = 1.0;
+  int fleet_n = 10000;
+  app.add_option("--bada-dir", dir, "EUROCONTROL's BADA 3 demo dataset (from the pybada wheel)")->required();
+  app.add_option("--pybada", python, "Python with pybada 0.1.14 (tools/setup-pybada-venv.sh); 'none' to skip")
+      ->capture_default_str();
+  app.add_option("--pybada-script", script, "tools/bench_pybada.py (default: next to the source tree)");
+  app.add_option("--budget", budget, "seconds per measurement")->capture_default_str();
+  app.add_option("--fleet", fleet_n, "aircraft in the fleet step")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (script.empty()) script = std::string(BADATP_SOURCE_DIR) + "/tools/bench_pybada.py";
+
+  const Database db = Database::open(dir);
+  const Globals gl = db.globals();
+  const AircraftModel j2m = db.load("J2M___");
+  std::map<std::string, Timing> t;
+
+  // (1) scalar point: atmosphere + CAS->TAS, and the full climb point (thrust, drag, ESF, ROCD, fuel).
+  {
+    constexpr int kCalls = 20000;
+    std::vector<double> hs(kCalls);
+    for (int i = 0; i < kCalls; ++i) hs[static_cast<std::size_t>(i)] = units::ft_to_m(20000.0 + 0.01 * i);
+    const double vcas = units::kt_to_mps(290);
+    t["atmosphere_cas2tas"] = measure(
+        [&] {
+          double acc = 0;
+          for (double h : hs) {
+            const Air air = atmosphere(h, {});
+            acc += cas_to_tas(vcas, air) + air.T;
+          }
+          g_sink = g_sink + acc;
+        },
+        kCalls, budget);
+    t["full_point"] = measure(
+        [&] {
+          double acc = 0;
+          for (double h : hs) acc += point_performance(j2m, gl, Phase::Climb, h, 58000.0).rocd_mps;
+          g_sink = g_sink + acc;
+        },
+        kCalls, budget);
+  }
+  // (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition.
+  {
+    PointBatch b;
+    constexpr int kN = 10000;
+    b.h_m.resize(kN);
+    b.mass_kg.resize(kN);
+    for (int i = 0; i < kN; ++i) {
+      b.h_m[i] = units::ft_to_m(37000.0 * i / kN);
+      b.mass_kg[i] = 40000.0 + 2.8 * i;
+    }
+    t["batch_point"] = measure(
+        [&] {
+          point_performance_batch(j2m, gl, Phase::Climb, b, {});
+          g_sink = g_sink + b.rocd_mps[kN / 2];
+        },
+        kN, budget);
+  }
+  // (3) one PTF and one PTD for J2M, and --all over the demo dataset (6 models, PTF + PTD, files written).
+  {
+    t["ptf_create"] = measure(
+        [&] {
+          const auto tab = performance_table(j2m, gl);
+          g_sink = g_sink + static_cast<double>(format_ptf(j2m, tab, TableHeader{"Nov 17 2020"}).size());
+        },
+        1, budget);
+    t["ptd_create"] = measure(
+        [&] {
+          const auto tab = performance_table(j2m, gl);
+          g_sink = g_sink + static_cast<double>(format_ptd(j2m, tab).size());
+        },
+        1, budget);
+    const fs::path out = fs::temp_directory_path() / "badatp-bench-all";
+    fs::create_directories(out);
+    std::vector<AircraftModel> all;
+    std::vector<std::string> stems;
+    for (const auto& m : db.models()) {
+      all.push_back(db.load(m.stem));
+      stems.push_back(m.stem);
+    }
+    t["all_demo"] = measure(
+        [&] {
+          std::vector<std::thread> th;
+          const unsigned nt = std::max(1u, std::thread::hardware_concurrency());
+          for (unsigned w = 0; w < nt; ++w)
+            th.emplace_back([&, w] {
+              for (std::size_t k = w; k < all.size(); k += nt) {
+                const auto tab = performance_table(all[k], gl);
+                tools::write_file_atomic(out / (stems[k] + ".PTF"), format_ptf(all[k], tab, TableHeader{"Nov 17 2020"}));
+                tools::write_file_atomic(out / (stems[k] + ".PTD"), format_ptd(all[k], tab));
+              }
+            });
+          for (auto& x : th) x.join();
+        },
+        1, budget);
+    fs::remove_all(out);
+  }
+  // (4) a complete J2M flight: climb to FL350, 300 NM cruise, descent, dt = 1 s (no reduced power, as
+  // pyBADA's TCL mission). The total distance is set so that the cruise is 300 NM.
+  Prediction mission;
+  {
+    Intent in;
+    in.cruise_h_m = units::fl_to_m(350);
+    in.reduced_power = false;
+    in.distance_m = 600 * units::nm;
+    Prediction p0 = predict(j2m, gl, in);
+    in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
+    for (int it = 0; it < 3; ++it) {
+      p0 = predict(j2m, gl, in);
+      in.distance_m += 300 * units::nm - p0.cruise.distance_m;
+    }
+    t["mission"] = measure(
+        [&] {
+          mission = predict(j2m, gl, in);
+          g_sink = g_sink + mission.samples.back().fuel_kg;
+        },
+        1, budget, 3);
+  }
+  // (5) one fleet step of N mixed aircraft (all demo models, random phases of flight), per aircraft-step.
+  double fleet_bytes = 0;
+  {
+    std::vector<AircraftModel> models;
+    for (const auto& m : db.models()) models.push_back(db.load(m.stem));
+    const FlightEnvironment env;
+    std::vector<Intent> intents(static_cast<std::size_t>(fleet_n));
+    Fleet fleet(static_cast<std::size_t>(fleet_n));
+    std::mt19937 rng(7);
+    for (int i = 0; i < fleet_n; ++i) {
+      const auto& ac = models[rng() % models.size()];
+      Intent& in = intents[static_cast<std::size_t>(i)];
+      in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 10.0 * static_cast<double>(rng() % 10));
+      in.distance_m = 400 * units::nm;
+      State s = initial_state(ac, gl, in, env, 300 * units::nm);
+      fleet.add(ac, gl, in, env, s);
+    }
+    for (int k = 0; k < 600; ++k) fleet.step(1.0);  // spread the fleet over climb and cruise
+    t["fleet_step"] = measure([&] { fleet.step(1.0); }, fleet_n, budget, 3);
+    // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state, 4 pointers of its slot, 2 index entries.
+    fleet_bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) + 4 * sizeof(void*) +
+                                      sizeof(std::size_t) + sizeof(FleetId));
+  }
+
+  // pyBADA, same run.
+  std::string py;
+  if (python != "none" && fs::exists(python)) {
+    std::fprintf(stderr, "badatp-bench: running pyBADA 0.1.14 (%s)...\n", python.c_str());
+    py = run_pybada(python, script, budget);
+  }
+  auto peer = [&](const char* key) { return py.empty() ? 0.0 : json_median(py, key); };
+
+  std::printf("badatp %s benchmark (median per call; %u hardware threads)\n\n", version_string,
+              std::thread::hardware_concurrency());
+  std::printf("| # | measurement | badatp | pyBADA 0.1.14 | speed-up |\n|---|---|---|---|---|\n");
+  struct Row {
+    const char* n;
+    const char* name;
+    const char* key;
+    const char* peer_key;
+  };
+  const Row rows[] = {
+      {"1", "atmosphere + CAS→TAS, scalar", "atmosphere_cas2tas", "atmosphere_cas2tas"},
+      {"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point", "full_point"},
+      {"2", "full climb point, batch of 10,000 (per condition)", "batch_point", nullptr},
+      {"3", "J2M PTF (table + text)", "ptf_create", "ptf_create"},
+      {"3", "J2M PTD (table + text)", "ptd_create", "ptd_create"},
+      {"3", "--all over the demo dataset (6 × PTF + PTD, files written)", "all_demo", nullptr},
+      {"4", "J2M flight FL350, 300 NM cruise, dt = 1 s (pyBADA: TCL, 1,000 ft steps)", "mission", "mission"},
+      {"5", "fleet step, per aircraft-step (N mixed aircraft)", "fleet_step", nullptr},
+  };
+  for (const auto& r : rows) {
+    const double ours = t[r.key].median_s;
+    const double theirs = r.peer_key ? peer(r.peer_key) : 0.0;
+    std::printf("| %s | %s | %s | %s | %s |\n", r.n, r.name, human(ours).c_str(),
+                theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
+  }
+  std::printf("\nfleet: N = %d, state %.0f bytes per aircraft (+ shared model data); %.1f µs for 10,000 aircraft at 1 Hz = %.4f %% of a core\n",
+              fleet_n, fleet_bytes, t["fleet_step"].median_s * 10000 * 1e6, t["fleet_step"].median_s * 10000 * 100);
+  std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
+              mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
+              mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,
+              mission.descent.distance_m / units::nm, mission.descent.fuel_kg, mission.samples.size());
+  if (py.empty()) std::printf("pyBADA: not run (make a venv with tools/setup-pybada-venv.sh and pass --pybada)\n");
+  return 0;
+}
