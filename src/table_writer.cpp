@@ -10,22 +10,44 @@
 namespace badatp {
 
 double round_for_print(double x, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", x * scale);
-  const double snapped = std::strtod(buf, nullptr);
-  const double r = std::floor(std::fabs(snapped) + 0.5);
-  return std::copysign(r, snapped) / scale;
+  static constexpr double p10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                   1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (decimals < 0 || decimals > 6 || !std::isfinite(x)) return x;
+  const double y = x * p10[decimals];
+  const double ay = std::fabs(y);
+  if (ay == 0.0) return 0.0;
+  // Snap |y| to 12 significant digits, then round half away from zero.
+  const int e = static_cast<int>(std::floor(std::log10(ay)));
+  const int k = 11 - e;
+  double snapped = ay;
+  if (k >= 0 && k <= 22) snapped = std::nearbyint(ay * p10[k]) / p10[k];
+  else if (k < 0 && -k <= 22) snapped = std::nearbyint(ay / p10[-k]) * p10[-k];
+  return std::copysign(std::floor(snapped + 0.5), y) / p10[decimals];
 }
 
 namespace {
 long iround(double x) { return static_cast<long>(round_for_print(x, 0)); }
-std::string f(double x, int width, int decimals) {
-  double r = round_for_print(x, decimals);
-  if (r == 0.0) r = 0.0;  // no "-0.0"
-  return fmt::format("{:{}.{}f}", r, width, decimals);
+/// Right-aligned decimal text of the already rounded value r with `decimals` digits after the point.
+void put_fixed(std::string& o, double r, int width, int decimals) {
+  static constexpr double p10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
+  unsigned long long n = static_cast<unsigned long long>(std::llround(std::fabs(r) * p10[decimals]));
+  const bool neg = r < 0 && n != 0;  // no "-0.0"
+  char tmp[48];
+  int k = 0;
+  for (int j = 0; j < decimals; ++j, n /= 10) tmp[k++] = static_cast<char>('0' + n % 10);
+  if (decimals > 0) tmp[k++] = '.';
+  do {
+    tmp[k++] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n != 0 && k < 40);
+  if (neg) tmp[k++] = '-';
+  if (width > k) o.append(static_cast<std::size_t>(width - k), ' ');
+  while (k > 0) o += tmp[--k];
 }
-std::string i(double x, int width) { return fmt::format("{:{}d}", iround(x), width); }
+/// Fixed-point field (Fortran Fw.d): the value rounded as round_for_print, then printed.
+void f(std::string& o, double x, int width, int decimals) { put_fixed(o, round_for_print(x, decimals), width, decimals); }
+/// Integer field (Fortran Iw).
+void i(std::string& o, double x, int width) { put_fixed(o, round_for_print(x, 0), width, 0); }
 
 constexpr double kg_per_min(double kgps) { return kgps * units::minute; }
 double fpm(double mps) { return mps * units::fpm_per_mps_tables; }
@@ -61,55 +83,87 @@ std::string format_ptf(const AircraftModel& ac, const PerformanceTable& t, const
   o += rule + "\n";
   for (const auto& r : t.rows) {
     // I3, 4X, I3, 2X, 3(1X, F5.1), 5X, I3, 2X, 3(1X, I5), 3X, F5.1, 5X, I3, 2X, I5, 2X, F5.1 (6.6, with separators)
-    o += fmt::format("{:3} |", r.fl);
+    fmt::format_to(std::back_inserter(o), "{:3} |", r.fl);
     if (r.has_cruise) {
-      o += "  " + i(units::mps_to_kt(r.cruise[1].vtas), 3) + "  ";
-      for (const auto& c : r.cruise) o += " " + f(kg_per_min(c.fuel_kgps), 5, 1);
+      o += "  ";
+      i(o, units::mps_to_kt(r.cruise[1].vtas), 3);
+      o += "  ";
+      for (const auto& c : r.cruise) {
+        o += ' ';
+        f(o, kg_per_min(c.fuel_kgps), 5, 1);
+      }
       o += "  |";
     } else {
-      o += std::string(27, ' ') + "|";
+      o.append(27, ' ');
+      o += '|';
     }
-    o += "  " + i(units::mps_to_kt(r.climb[1].vtas), 3) + "  ";
-    for (const auto& c : r.climb) o += " " + i(std::max(0.0, fpm(c.rocd_mps)), 5);  // negative ROCD prints 0
-    o += "   " + f(kg_per_min(r.climb[1].fuel_kgps), 5, 1) + "  |";
-    o += "  " + i(units::mps_to_kt(r.descent.vtas), 3) + "  " + i(-fpm(r.descent.rocd_mps), 5) + "  " +
-         f(kg_per_min(r.descent.fuel_kgps), 5, 1) + "  \n";
-    o += "    |                           |                                   | \n";
+    o += "  ";
+    i(o, units::mps_to_kt(r.climb[1].vtas), 3);
+    o += "  ";
+    for (const auto& c : r.climb) {
+      o += ' ';
+      i(o, std::max(0.0, fpm(c.rocd_mps)), 5);  // negative ROCD prints 0
+    }
+    o += "   ";
+    f(o, kg_per_min(r.climb[1].fuel_kgps), 5, 1);
+    o += "  |  ";
+    i(o, units::mps_to_kt(r.descent.vtas), 3);
+    o += "  ";
+    i(o, -fpm(r.descent.rocd_mps), 5);
+    o += "  ";
+    f(o, kg_per_min(r.descent.fuel_kgps), 5, 1);
+    o += "  \n    |                           |                                   | \n";
   }
   o += rule + "\n";
   return o;
 }
 
 namespace {
-std::string ptd_row(const PointPerformance& p, bool descent) {
+void ptd_row(std::string& o, const PointPerformance& p, bool descent) {
   // I6, 1X, I3, 1X, I6, 1X, F7.3, 1X, I7, 2(1X, F8.2), 1X, F7.2, 1X, I6, 2(1X, I9), 1X, F7.1, 1X, F7.2,
   // 1X, I7, 1X, I8, 1X, F7.2 (climb) / F8.2 (descent)   (6.7)
-  std::string o;
-  o += i(units::m_to_ft(p.h_m) / 100.0, 6);
-  o += " " + i(p.air.T, 3);
-  o += " " + i(p.air.p, 6);
-  o += " " + f(p.air.rho, 7, 3);
-  o += " " + i(p.air.a, 7);
-  o += " " + f(units::mps_to_kt(p.vtas), 8, 2);
-  o += " " + f(units::mps_to_kt(p.vcas), 8, 2);
-  o += " " + f(p.mach, 7, 2);
-  o += " " + i(p.mass_kg, 6);
-  o += " " + i(p.thrust_N, 9);
-  o += " " + i(p.drag_N, 9);
-  o += " " + f(kg_per_min(p.fuel_kgps), 7, 1);
-  o += " " + f(p.esf, 7, 2);
-  o += " " + i(descent ? -fpm(p.rocd_mps) : fpm(p.rocd_mps), 7);
-  o += " " + i(p.tdc_N(), 8);
+  i(o, units::m_to_ft(p.h_m) / 100.0, 6);
+  o += ' ';
+  i(o, p.air.T, 3);
+  o += ' ';
+  i(o, p.air.p, 6);
+  o += ' ';
+  f(o, p.air.rho, 7, 3);
+  o += ' ';
+  i(o, p.air.a, 7);
+  o += ' ';
+  f(o, units::mps_to_kt(p.vtas), 8, 2);
+  o += ' ';
+  f(o, units::mps_to_kt(p.vcas), 8, 2);
+  o += ' ';
+  f(o, p.mach, 7, 2);
+  o += ' ';
+  i(o, p.mass_kg, 6);
+  o += ' ';
+  i(o, p.thrust_N, 9);
+  o += ' ';
+  i(o, p.drag_N, 9);
+  o += ' ';
+  f(o, kg_per_min(p.fuel_kgps), 7, 1);
+  o += ' ';
+  f(o, p.esf, 7, 2);
+  o += ' ';
+  i(o, descent ? -fpm(p.rocd_mps) : fpm(p.rocd_mps), 7);
+  o += ' ';
+  i(o, p.tdc_N(), 8);
+  o += ' ';
   if (descent)
-    o += " " + f(p.gamma_rad() / units::deg, 8, 2);
+    f(o, p.gamma_rad() / units::deg, 8, 2);
   else
-    o += " " + f(p.cpow_red, 7, 2);
-  return o + " \n";
+    f(o, p.cpow_red, 7, 2);
+  o += " \n";
 }
 }  // namespace
 
 std::string format_ptd(const AircraftModel&, const PerformanceTable& t) {
-  std::string o = "BADA PERFORMANCE FILE RESULTS\n=============================\n=============================\n\n";
+  std::string o;
+  o.reserve(200 * (4 * t.rows.size() + 20));
+  o += "BADA PERFORMANCE FILE RESULTS\n=============================\n=============================\n\n";
   static const char* const names[] = {"Low", "Medium", "High"};
   const std::string climb_head =
       " FL[-] T[K] p[Pa] rho[kg/m3] a[m/s] TAS[kt] CAS[kt]    M[-] mass[kg] Thrust[N] Drag[N] Fuel[kgm] ESF[-] "
@@ -117,14 +171,14 @@ std::string format_ptd(const AircraftModel&, const PerformanceTable& t) {
   for (int m = 0; m < 3; ++m) {
     const std::string title = fmt::format("{} mass CLIMBS", names[m]);
     o += title + "\n" + std::string(title.size(), '=') + "\n\n" + climb_head;
-    for (const auto& r : t.rows) o += ptd_row(r.climb[m], false);
+    for (const auto& r : t.rows) ptd_row(o, r.climb[m], false);
     o += m < 2 ? "\n\n" : "\n";
   }
   const std::string title = "Medium mass DESCENTS";
   o += title + "\n" + std::string(title.size(), '=') + "\n\n";
   o += " FL[-] T[K] p[Pa] rho[kg/m3] a[m/s] TAS[kt] CAS[kt]    M[-] mass[kg] Thrust[N] Drag[N] Fuel[kgm] ESF[-] "
        "ROD[fpm] TDC[N] gammaTAS[deg]\n";
-  for (const auto& r : t.rows) o += ptd_row(r.descent, true);
+  for (const auto& r : t.rows) ptd_row(o, r.descent, true);
   o += "\nTDC stands for (Thrust - Drag) * Cred\n";
   return o;
 }

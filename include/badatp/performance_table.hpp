@@ -62,16 +62,22 @@ inline PerformanceTable performance_table(const AircraftModel& ac, const Globals
   PerformanceTable t;
   t.mass_kg = table_masses(ac.opf, o);
   t.env = o.env;
-  for (int fl : table_flight_levels(ac.opf)) {
+  const Crossovers x = schedule_crossovers(ac, o.env);  // once per table, not per point
+  const auto fls = table_flight_levels(ac.opf);
+  t.rows.reserve(fls.size());
+  for (int fl : fls) {
     TableRow row;
     row.fl = fl;
     const double h = units::fl_to_m(fl);
     row.has_cruise = fl >= 30;
     for (int i = 0; i < 3; ++i) {
-      row.climb[i] = point_performance(ac, gl, Phase::Climb, h, t.mass_kg[i], o.env);
-      if (row.has_cruise) row.cruise[i] = point_performance(ac, gl, Phase::Cruise, h, t.mass_kg[i], o.env);
+      const double m = t.mass_kg[static_cast<std::size_t>(i)];
+      row.climb[i] = point_at_speed(ac, gl, Phase::Climb, h, m, climb_speed_at(ac, gl, h, m, x.climb_m), o.env);
+      if (row.has_cruise)
+        row.cruise[i] = point_at_speed(ac, gl, Phase::Cruise, h, m, cruise_speed_at(ac, h, x.cruise_m), o.env);
     }
-    row.descent = point_performance(ac, gl, Phase::Descent, h, t.mass_kg[1], o.env);
+    const double m = t.mass_kg[1];
+    row.descent = point_at_speed(ac, gl, Phase::Descent, h, m, descent_speed_at(ac, gl, h, m, x.descent_m), o.env);
     t.rows.push_back(row);
   }
   return t;

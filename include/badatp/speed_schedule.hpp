@@ -160,20 +160,26 @@ inline Crossovers schedule_crossovers(const AircraftModel& ac, const Environment
 inline ScheduledSpeed climb_speed(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
                                   const Environment& env, double h_field_m = 0.0,
                                   const SpeedOverride& ov = {}) noexcept {
-  return climb_speed_at(ac, gl, h_m, m_kg, schedule_crossovers(ac, env, ov, {}, {}).climb_m, h_field_m, ov);
+  const auto& s = ac.apf.nominal();
+  const double h_x = crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, s.v_cl2_kt)), detail::pick(ov.mach, s.m_cl), env);
+  return climb_speed_at(ac, gl, h_m, m_kg, h_x, h_field_m, ov);
 }
 
 /// Cruise speed schedule (4.2) at altitude h [m] (the crossover computed here).
 inline ScheduledSpeed cruise_speed(const AircraftModel& ac, double h_m, const Environment& env,
                                    const SpeedOverride& ov = {}) noexcept {
-  return cruise_speed_at(ac, h_m, schedule_crossovers(ac, env, {}, ov, {}).cruise_m, ov);
+  const auto& s = ac.apf.nominal();
+  const double h_x = crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, s.v_cr2_kt)), detail::pick(ov.mach, s.m_cr), env);
+  return cruise_speed_at(ac, h_m, h_x, ov);
 }
 
 /// Descent speed schedule (4.3) at altitude h [m] for mass m [kg] (the crossover computed here).
 inline ScheduledSpeed descent_speed(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
                                     const Environment& env, double h_field_m = 0.0,
                                     const SpeedOverride& ov = {}) noexcept {
-  return descent_speed_at(ac, gl, h_m, m_kg, schedule_crossovers(ac, env, {}, {}, ov).descent_m, h_field_m, ov);
+  const auto& s = ac.apf.nominal();
+  const double h_x = crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, s.v_des2_kt)), detail::pick(ov.mach, s.m_des), env);
+  return descent_speed_at(ac, gl, h_m, m_kg, h_x, h_field_m, ov);
 }
 
 /// The schedule of a phase (climb, cruise or descent).
