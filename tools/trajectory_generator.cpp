@@ -123,7 +123,12 @@ std::string json(const Prediction& p, const std::string& stem) {
 std::string plot(const Prediction& p, const std::string& stem) {
   tools::Series alt{"altitude [ft]", "#1f77b4", {}, {}}, cas{"CAS [kt]", "#d62728", {}, {}},
       tas{"TAS [kt]", "#2ca02c", {}, {}}, gs{"ground speed [kt]", "#9467bd", {}, {}};
-  for (const auto& s : p.samples) {
+  // At most ~800 points per line (a 1 s flight has thousands of samples); keep phase changes and the end.
+  const std::size_t every = std::max<std::size_t>(1, p.samples.size() / 800);
+  for (std::size_t k = 0; k < p.samples.size(); ++k) {
+    const auto& s = p.samples[k];
+    const bool keep = k % every == 0 || k + 1 == p.samples.size() || (k > 0 && p.samples[k - 1].phase != s.phase);
+    if (!keep) continue;
     const double x = s.dist_m / units::nm;
     alt.x.push_back(x);
     alt.y.push_back(units::m_to_ft(s.h_m));
