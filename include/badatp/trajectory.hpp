@@ -241,8 +241,14 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
 /// integrator's right-hand side (the buffet cubic costs more than the rest of an evaluation).
 inline std::uint32_t envelope_flags(const Context& c, const State& s, const Eval& e) noexcept {
   std::uint32_t f = 0;
-  const double vmin = min_speed(c.ac.opf, c.gl, e.p.config, s.mass_kg, s.h_m, c.env.atmosphere);
-  if (e.p.vcas < vmin * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
+  const Opf& o = c.ac.opf;
+  // V_min from stall (3.5-2/3.5-3) in CAS; above 15,000 ft for jets with buffet data the buffet onset
+  // Mach (3.6-6), compared as Mach at the same air (the MAX of 3.6.2 in either unit; no conversion).
+  if (e.p.vcas < min_speed_stall(o, c.gl, e.p.config, s.mass_kg) * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
+  if (o.engine == EngineType::Jet && o.c_lbo != 0.0 && o.k_buffet != 0.0 && s.h_m > units::ft_to_m(15000.0)) {
+    const double mb = buffet_onset_mach(o, s.mass_kg, e.p.air.p);
+    if (std::isnan(mb) || e.p.mach < mb * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;  // NaN: above the buffet ceiling
+  }
   if (e.p.vcas > units::kt_to_mps(c.ac.opf.vmo_kt) * (1.0 + 1e-12) || e.p.mach > c.ac.opf.mmo * (1.0 + 1e-12))
     f |= kFlagAboveMaxSpeed;
   return f;
@@ -295,7 +301,8 @@ inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept
 }
 
 /// One classical RK4 step of length dt under a fixed mode.
-inline State rk4(const Context& c, const State& s0, const Mode& md, double dt) noexcept {
+/// `k4_dh`, when given, receives the last stage's rate of climb (a cheap estimate of the end state's).
+inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, double* k4_dh = nullptr) noexcept {
   auto shifted = [&](const Deriv& d, double f) {
     State s = s0;
     s.h_m += f * dt * d.dh;
@@ -308,6 +315,7 @@ inline State rk4(const Context& c, const State& s0, const Mode& md, double dt) n
   const Deriv k2 = deriv(c, shifted(k1, 0.5), md);
   const Deriv k3 = deriv(c, shifted(k2, 0.5), md);
   const Deriv k4 = deriv(c, shifted(k3, 1.0), md);
+  if (k4_dh) *k4_dh = k4.dh;
   State s = s0;
   s.h_m += dt / 6.0 * (k1.dh + 2 * k2.dh + 2 * k3.dh + k4.dh);
   s.dist_m += dt / 6.0 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
@@ -327,14 +335,16 @@ struct Classified {
   bool ends_phase = false;
 };
 
-inline Classified classify(const Context& c, const State& s) noexcept {
+/// `rocd_hint`: an estimate of the state's rate of climb; when it is well above the residual the
+/// exact evaluation of the ceiling test is skipped.
+inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
   Classified r{mode_of(c, s), false};
   switch (s.phase) {
     case FlightPhase::Climb: {
       const double h_max = max_altitude_m(c.ac.opf, s.mass_kg, c.env.atmosphere.dT_isa_K);  // eq. 3.5-1
       const double target = c.intent.cruise_h_m < 0 ? h_max : std::min(c.intent.cruise_h_m, h_max);
       r.ends_phase = s.h_m >= target - 1e-6;
-      if (!r.ends_phase && r.mode.law != SpeedLaw::Accelerate)
+      if (!r.ends_phase && r.mode.law != SpeedLaw::Accelerate && !(rocd_hint > 2.0 * kResidualRocMps))
         r.ends_phase = evaluate(c, s, r.mode).p.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
       break;
     }
@@ -375,8 +385,9 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
   Mode md = mode_of(c, s);
   while (left > 0.0 && s.phase != FlightPhase::Landed) {
     constrain_speed(c, s, md);
-    const State end = rk4(c, s, md, left);
-    const Classified ce = classify(c, end);
+    double hint;
+    const State end = rk4(c, s, md, left, &hint);
+    const Classified ce = classify(c, end, hint);
     if ((ce.mode == md && !ce.ends_phase) || events >= kMaxEvents) {
       s = end;
       s.config = ce.mode.config;
@@ -389,7 +400,8 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
     Classified ch = ce;
     for (int it = 0; it < 48 && hi - lo > 1e-9 * dt; ++it) {
       const double mid = 0.5 * (lo + hi);
-      const Classified cm = classify(c, rk4(c, s, md, mid));
+      const State sm = rk4(c, s, md, mid, &hint);
+      const Classified cm = classify(c, sm, hint);
       if (cm.mode != md || cm.ends_phase) {
         hi = mid;
         ch = cm;
