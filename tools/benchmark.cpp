@@ -204,6 +204,16 @@ int main(int argc, char** argv) {
           g_sink = g_sink + mission.samples.back().fuel_kg;
         },
         1, budget, 3);
+    // The same flight in one pass with its top of descent given (the TCL composes its segments the
+    // same way: no search for the top of descent).
+    Intent one = in;
+    one.tod_distance_m = mission.tod_dist_m;
+    t["mission_one_pass"] = measure(
+        [&] {
+          const Prediction q = predict(j2m, gl, one);
+          g_sink = g_sink + q.samples.back().fuel_kg;
+        },
+        1, budget, 3);
   }
   // (5) one fleet step of N mixed aircraft (all demo models, random phases of flight), per aircraft-step.
   double fleet_bytes = 0;
@@ -253,7 +263,8 @@ int main(int argc, char** argv) {
       {"3", "J2M PTF (table + text)", "ptf_create", "ptf_create"},
       {"3", "J2M PTD (table + text)", "ptd_create", "ptd_create"},
       {"3", "--all over the demo dataset (6 × PTF + PTD, files written)", "all_demo", nullptr},
-      {"4", "J2M flight FL350, 300 NM cruise, dt = 1 s (pyBADA: TCL, 1,000 ft steps)", "mission", "mission"},
+      {"4", "J2M flight FL350, 300 NM cruise, dt = 1 s, TOD solved (pyBADA: TCL, 1,000 ft steps)", "mission", "mission"},
+      {"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission_one_pass", "mission"},
       {"5", "fleet step, per aircraft-step (N mixed aircraft)", "fleet_step", nullptr},
   };
   for (const auto& r : rows) {
