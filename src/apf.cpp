@@ -91,7 +91,17 @@ Apf parse_apf(const std::string& text, const std::string& file, std::vector<Load
     if (c.code3.empty()) r.fail(5, 7, "company code", "a company line 'CD', 2X, A3, 1X, A2, 4X, A15");
     {
       const std::string mc = r.text(24, 25);
-      if (mc == "LO" || mc == "AV" || mc == "HI")
+      // A procedure line where the company line should be; a company name that merely has "LO",
+      // "AV" or "HI" in columns 24-25 (e.g. "Default CAVpany") is not one.
+      bool procedure_line = false;
+      if (mc == "LO" || mc == "AV" || mc == "HI") {
+        try {
+          (void)read_speeds(file, *cd[k], mc.c_str());
+          procedure_line = true;
+        } catch (const LoadError&) {
+        }
+      }
+      if (procedure_line)
         r.fail(5, 7, "company code", "a company line 'CD', 2X, A3, 1X, A2, 4X, A15 (found a " + mc +
                                           " procedure line: extra or misplaced mass-class line?)");
     }

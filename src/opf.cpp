@@ -265,6 +265,9 @@ Opf parse_opf(const std::string& text, const std::string& file, std::vector<Load
   if (!(o.m_max_t > o.m_min_t)) bad(1, col_b(2), col_e(2), "m_max", "a maximum mass m_max > m_min");
   if (!(o.s_m2 > 0)) bad(3, col_b(0), col_e(0), "S", "a positive wing area");
   if (!(o.h_mo_ft > 0)) bad(2, col_b(2), col_e(2), "h_MO", "a positive altitude");
+  // The performance-table grid and the atmosphere need a bounded altitude (a fuzzed h_MO of 1e99 ft
+  // overflowed the flight-level int; 1e7 ft gave zero density and infinite drag).
+  if (!(o.h_mo_ft <= 100000)) bad(2, col_b(2), col_e(2), "h_MO", "an altitude of at most 100,000 ft");
   if (!(o.vmo_kt > 0)) bad(2, col_b(0), col_e(0), "VMO", "a positive speed");
   if (!(o.mmo > 0 && o.mmo < 1)) bad(2, col_b(1), col_e(1), "MMO", "a Mach number in (0, 1)");
   for (int i = 0; i < 5; ++i)

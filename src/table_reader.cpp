@@ -23,7 +23,7 @@ bool number(const std::string& s, double& v) { return detail::parse_fortran_real
 
 bool integer_text(const std::string& s) {
   std::size_t i = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
-  if (i >= s.size()) return false;
+  if (i >= s.size() || s.size() - i > 9) return false;  // at most 9 digits: std::stoi must not overflow
   for (; i < s.size(); ++i)
     if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
   return true;
@@ -87,12 +87,14 @@ void parse_header_line(const std::string& t, TableFileHeader& h) {
   if (std::regex_search(t, m, speed_re)) {
     const std::string which = detail::upper(m[1]);
     TableSpeedLine& s = which == "CLIMB" ? h.climb : which == "CRUISE" ? h.cruise : h.descent;
-    s.v1_kt = std::stod(m[2]);
-    s.v2_kt = std::stod(m[3]);
-    s.mach = std::stod(m[4]);
-    s.mass_kg = std::stod(m[6]);
+    // The header is informational: a field that is not a number ("." for the Mach, 400 digits)
+    // is left at 0. std::stod threw std::invalid_argument/out_of_range here (issue 7, fuzz_ptf).
+    (void)number(m[2], s.v1_kt);
+    (void)number(m[3], s.v2_kt);
+    (void)number(m[4], s.mach);
+    (void)number(m[6], s.mass_kg);
   }
-  if (std::regex_search(t, m, maxalt_re)) h.max_alt_ft = std::stod(m[1]);
+  if (std::regex_search(t, m, maxalt_re)) (void)number(m[1], h.max_alt_ft);
 }
 
 const char* const kCruiseCols[] = {"TAS", "fuel_lo", "fuel_nom", "fuel_hi"};
@@ -233,6 +235,10 @@ TableFile parse_ptd(const std::string& text, const std::string& file) {
   for (const auto& l : lines) {
     const std::string& t = l.text;
     if (std::regex_match(t, title_re)) {
+      // Sections are looked up by name (TableFile::section, compare_tables): each name once.
+      if (f.section(std::string(trim(t))))
+        throw LoadError(file, l.number, 1, static_cast<int>(t.size()), "section", "each section title once",
+                        detail::printable(trim(t)));
       f.sections.emplace_back();
       cur = &f.sections.back();
       cur->name = std::string(trim(t));
@@ -249,7 +255,13 @@ TableFile parse_ptd(const std::string& text, const std::string& file) {
       if (toks.empty() || norm_key(toks[0].text) != "FL")
         throw LoadError(file, l.number, 1, static_cast<int>(t.size()), cur->name, "a column caption line 'FL[-] T[K] ...'",
                         detail::printable(t));
-      for (std::size_t i = 1; i < toks.size(); ++i) cur->columns.push_back(toks[i].text);
+      for (std::size_t i = 1; i < toks.size(); ++i) {
+        // Columns are looked up by name (TableSection::column): each name once.
+        if (cur->column(toks[i].text) >= 0)
+          throw LoadError(file, l.number, toks[i].b, toks[i].e, cur->name, "each column name once",
+                          detail::printable(toks[i].text));
+        cur->columns.push_back(toks[i].text);
+      }
       have_columns = true;
       continue;
     }

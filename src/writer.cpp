@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <fstream>
 
@@ -69,17 +70,23 @@ int i100(double m) { return static_cast<int>(std::lround(m * 100.0)); }
 std::string format_e10_5(double v) {
   if (v == 0 || !std::isfinite(v)) return ".00000E+00";
   const bool neg = v < 0;
-  const int digits = neg ? 4 : 5;  // "-.DDDDE+XX" keeps 10 columns
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*E", digits - 1, std::fabs(v));  // d.ddddE+xx
-  // d.dddd E xx  ->  .ddddd E (xx+1)
-  const std::string s(buf);
-  const auto epos = s.find('E');
-  std::string mant = s.substr(0, 1) + s.substr(2, epos - 2);
-  int exp = std::atoi(s.c_str() + epos + 1) + 1;
-  char out[32];
-  std::snprintf(out, sizeof out, "%s.%sE%c%02d", neg ? "-" : "", mant.c_str(), exp < 0 ? '-' : '+', std::abs(exp));
-  return out;
+  // 10 columns "[-].D...DE+XX": 5 mantissa digits (4 when negative); a three-digit exponent
+  // (|v| >= 1e99 or < 1e-99) costs one more digit, so that the field still fits its 10 columns.
+  for (int digits = neg ? 4 : 5;; --digits) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*E", digits - 1, std::fabs(v));  // d.ddddE+xx
+    // d.dddd E xx  ->  .ddddd E (xx+1)
+    const std::string s(buf);
+    const auto epos = s.find('E');
+    std::string mant = s.substr(0, 1) + s.substr(2, epos - 2);
+    int exp = std::atoi(s.c_str() + epos + 1) + 1;
+    char out[32];
+    std::snprintf(out, sizeof out, "%s.%sE%c%02d", neg ? "-" : "", mant.c_str(), exp < 0 ? '-' : '+', std::abs(exp));
+    if (std::strlen(out) > 10 && digits > 1) continue;
+    // Rounding up next to DBL_MAX would print a number that reads back as infinity.
+    if (!std::isfinite(std::strtod(out, nullptr))) return neg ? "-.179E+309" : ".1797E+309";
+    return out;
+  }
 }
 
 std::string format_opf(const Opf& o) {

@@ -311,7 +311,12 @@ TEST_CASE("descent thrust: high above h_des, low/app/ld at and below (3.7-9 to 3
   CHECK_REL(descent_thrust(ac.opf, gl, hdes, Configuration::CR, tmax), 0.0073 * tmax, kUlps);  // h ≤ h_des
   CHECK_REL(descent_thrust(ac.opf, gl, hdes - 1.0, Configuration::AP, tmax), 0.12 * tmax, kUlps);
   CHECK_REL(descent_thrust(ac.opf, gl, hdes - 1.0, Configuration::LD, tmax), 0.36 * tmax, kUlps);
-  CHECK_REL(descent_thrust(ac.opf, gl, 30000.0 * FT, Configuration::LD, tmax), 0.0206 * tmax, kUlps);
+  // Decision (thrust.hpp): AP and LD use their coefficients at any altitude. 3.7-9 read literally
+  // would give the high-altitude thrust to an approach above h_des, which happens at a high field
+  // (configurations are chosen by height above the field, h_des is an altitude); with non-clean data
+  // 3.7.3 keeps h_des ≥ H_max,AP, so at field elevation 0 both readings agree (all demo cells).
+  CHECK_REL(descent_thrust(ac.opf, gl, 30000.0 * FT, Configuration::LD, tmax), 0.36 * tmax, kUlps);
+  CHECK_REL(descent_thrust(ac.opf, gl, 30000.0 * FT, Configuration::AP, tmax), 0.12 * tmax, kUlps);
 }
 
 TEST_CASE("h_des is raised to H_max,AP when non-clean data exist (3.7.3 note)", "[core][thrust][edge]") {

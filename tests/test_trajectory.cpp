@@ -82,14 +82,20 @@ TEST_CASE("halving dt changes totals of a whole flight by less than 0.1 %", "[tr
 TEST_CASE("energy balance of eq. 3.1-1 holds between samples", "[trajectory]") {
   const auto ac = demo("J2M___");
   const auto p = predict(ac, Globals{}, mission(350, 400), {}, 1.0);
-  int checked = 0;
+  int checked = 0, candidates = 0;
   for (std::size_t i = 1; i + 1 < p.samples.size(); ++i) {
     const Sample &a = p.samples[i - 1], &s = p.samples[i], &b = p.samples[i + 1];
     if (a.phase != s.phase || b.phase != s.phase || s.phase == FlightPhase::Cruise) continue;
     if (b.t_s - a.t_s < 1.5 || a.config != b.config) continue;  // central difference over two full steps
+    // ... and not across a change of speed law (the ESF is 0.3/1.7 during accelerations) or of the
+    // approach thrust law: a central difference across a kink is not the derivative.
+    auto law = [](const Sample& x) {
+      return (x.esf == 0.3 || x.esf == 1.7 ? 1 : 0) + ((x.flags & kFlagGlidePath) ? 2 : 0);
+    };
+    if (law(a) != law(s) || law(b) != law(s)) continue;
     const double dt = b.t_s - a.t_s;
     const double dhdt = (b.h_m - a.h_m) / dt, dvdt = (b.vtas - a.vtas) / dt;
-    const double lhs = (s.thrust_N - s.drag_N) * s.vtas * (s.phase == FlightPhase::Climb ? 1.0 : 1.0);
+    const double lhs = (s.thrust_N - s.drag_N) * s.vtas;
     // In climb the reduced-power factor scales the available power (eq. 3.8-2).
     const double cpow = s.phase == FlightPhase::Climb
                             ? reduced_climb_power(ac.opf, Globals{}, s.h_m, s.mass_kg, 0.0)
@@ -99,10 +105,15 @@ TEST_CASE("energy balance of eq. 3.1-1 holds between samples", "[trajectory]") {
     INFO(fmt::format("t {} h {} phase {} lhs {} rhs {}", s.t_s, s.h_m, static_cast<int>(s.phase), lhs * cpow, rhs));
     // Central differences of a smooth profile are second order: at dt = 1 s the residual is far
     // below 0.5 % of the power; samples straddling a switch are skipped by the mode checks above.
+    ++candidates;
     if (std::fabs(rhs - lhs * cpow) / std::fabs(lhs * cpow) < 5e-3) ++checked;
+    else if (std::getenv("BADATP_DEBUG_ENERGY"))
+      fmt::print("energy residual t {} h {} ph {} cfg {} esf {} flags {} rel {}\n", s.t_s, s.h_m, static_cast<int>(s.phase),
+                 static_cast<int>(s.config), s.esf, s.flags, (rhs - lhs * cpow) / std::fabs(lhs * cpow));
   }
-  fmt::print("energy balance: {} samples within 0.5 %\n", checked);
-  CHECK(checked > 1500);
+  fmt::print("energy balance: {} of {} samples within 0.5 %\n", checked, candidates);
+  CHECK(candidates > 1500);
+  CHECK(checked >= 0.99 * candidates);
 }
 
 TEST_CASE("phases, configurations and altitude are monotone, landing within 0.1 NM", "[trajectory]") {
@@ -137,4 +148,47 @@ TEST_CASE("phases, configurations and altitude are monotone, landing within 0.1 
                p.toc_dist_m / units::nm, units::m_to_ft(p.cruise_h_m) / 100, p.tod_dist_m / units::nm,
                p.landing_error_m, p.samples.back().fuel_kg, p.samples.back().t_s);
   }
+}
+
+// Airports above sea level, non-ISA temperatures and winds that change with altitude (review
+// findings): the low-altitude speed bands and the AP/LD configurations are flown above the field.
+TEST_CASE("high fields, temperature deviation and altitude-varying wind", "[trajectory]") {
+  const auto ac = demo("J2M___");
+  const Globals gl;
+  for (const double field_ft : {0.0, 2000.0, 5500.0, 8000.0}) {
+    for (const auto model : {AtmosphereModel::Bada37, AtmosphereModel::PressureAltitude}) {
+      FlightEnvironment env;
+      env.h_departure_m = env.h_destination_m = units::ft_to_m(field_ft);
+      env.atmosphere = Environment{15.0, model};
+      env.wind = WindProfile{{0.0, units::ft_to_m(20000), units::ft_to_m(40000)},
+                             {units::kt_to_mps(-10), units::kt_to_mps(-40), units::kt_to_mps(-60)}};
+      const auto p = predict(ac, gl, mission(330, 350), env);
+      INFO(fmt::format("field {} ft, model {}", field_ft, static_cast<int>(model)));
+      const Sample& first = p.samples.front();
+      const Sample& last = p.samples.back();
+      // Take-off on the stall-based band of 4.1 (1.3·V_stall,TO + 5 kt = 167.5 kt at m_ref), not V1.
+      CHECK(units::mps_to_kt(first.vcas) == Approx(1.3 * 125.0 + 5.0).epsilon(1e-9));
+      CHECK(first.config == Configuration::TO);
+      CHECK(last.phase == FlightPhase::Landed);
+      CHECK(last.h_m == Approx(units::ft_to_m(field_ft)));
+      CHECK(std::fabs(p.landing_error_m) <= 0.1 * units::nm);
+      // Landing in LD on the descent band of 4.3 (1.3·V_stall,LD + 5 kt = 146.7 kt at m_ref, less at
+      // the landing mass).
+      CHECK(last.config == Configuration::LD);
+      CHECK(units::mps_to_kt(last.vcas) < 1.3 * 109.0 + 5.0);
+      CHECK(units::mps_to_kt(last.vcas) > 1.3 * 109.0 * std::sqrt(ac.opf.m_min_t / ac.opf.m_ref_t));
+    }
+  }
+}
+
+TEST_CASE("a top of descent at or before the top of climb is a sample of its own", "[trajectory]") {
+  const auto ac = demo("J2M___");
+  Intent in = mission(250, 300);
+  in.tod_distance_m = 0.0;
+  const auto p = predict(ac, Globals{}, in);
+  CHECK(p.tod_dist_m == p.toc_dist_m);
+  CHECK(p.tod_t_s == p.toc_t_s);
+  CHECK(p.cruise.time_s == 0.0);
+  CHECK(p.cruise.fuel_kg == 0.0);
+  CHECK(p.samples.back().phase == FlightPhase::Landed);
 }

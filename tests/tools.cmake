@@ -52,3 +52,79 @@ set_tests_properties(tool_ptf_generator_version PROPERTIES PASS_REGULAR_EXPRESSI
 # Non-ISA table: the temperature line says so.
 add_test(NAME tool_ptf_generator_isa_dev COMMAND ${PTFGEN} --isa-dev 10 --date "Apr 23 2002")
 set_tests_properties(tool_ptf_generator_isa_dev PROPERTIES PASS_REGULAR_EXPRESSION "Temperature:  ISA\\+10")
+
+# --- Tool edge cases (issue 7): missing files, unreadable directory, unknown aircraft, full disk. ---
+# Each runs a small sh script; exit status 77 means "skipped" (SKIP_RETURN_CODE).
+set(EDGE ${TOOLS_OUT}/edge)
+set(DATA ${PROJECT_SOURCE_DIR}/data)
+function(badatp_tool_edge name script)
+  add_test(NAME ${name} COMMAND sh -c "${script}" sh ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "tools;edge")
+endfunction()
+# A directory with BADA.GPF and an OPF but no APF: load error (status 1) naming the missing APF.
+badatp_tool_edge(tool_ptf_generator_missing_apf [=[
+  d=$1/missing_apf; rm -rf "$d"; mkdir -p "$d" && cp "$2/BADA.GPF" "$2/A306__.OPF" "$d"/ || exit 1
+  out=$("$3" --bada-dir "$d" --aircraft A306__ --out "$d/A306__.PTF" 2>&1); rc=$?; echo "$out"
+  [ "$rc" -eq 1 ] && echo "$out" | grep -q "no APF" && [ ! -e "$d/A306__.PTF" ]]=] ${EDGE} ${DATA} ${PTFGEN})
+# A truncated OPF: the loader's message with file and line, status 1, no output file.
+badatp_tool_edge(tool_ptf_generator_truncated_opf [=[
+  d=$1/truncated_opf; rm -rf "$d"; mkdir -p "$d" && cp "$2/BADA.GPF" "$2/A306__.APF" "$d"/ && head -c 1000 "$2/A306__.OPF" >"$d/A306__.OPF" || exit 1
+  out=$("$3" --bada-dir "$d" --aircraft A306__ --out "$d/A306__.PTF" 2>&1); rc=$?; echo "$out"
+  [ "$rc" -eq 1 ] && echo "$out" | grep -q "A306__.OPF:[0-9]" && [ ! -e "$d/A306__.PTF" ]]=] ${EDGE} ${DATA} ${PTFGEN})
+# ptf-diff with one existing and one missing file.
+badatp_tool_error(tool_ptf_diff_second_file_missing "nope\\.PTF"
+                  ${PTFDIFF} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/ptf/A306__.PTF ${TOOLS_OUT}/nope.PTF)
+# An unknown code in a real directory: status 2 and the closest known codes.
+badatp_tool_error(tool_ptf_generator_unknown_code_in_dir "unknown aircraft code 'B744'.*closest known codes"
+                  ${PTFGEN} --bada-dir ${DATA} --aircraft B744 --out ${TOOLS_OUT}/tool_ptf_generator_unknown_code_in_dir.out)
+# A directory without read permission. Root reads it anyway, so as root the tool runs as 'nobody'
+# through setpriv; skipped (77) when that is not possible (no setpriv, or the binary is not
+# reachable for nobody).
+badatp_tool_edge(tool_ptf_generator_unreadable_dir [=[
+  d=$1/unreadable; chmod -R u+rwx "$d" 2>/dev/null; rm -rf "$d"; mkdir -p "$d" && cp "$2/BADA.GPF" "$2/A306__.OPF" "$2/A306__.APF" "$d"/ || exit 1
+  chmod 711 "$1"; chmod 000 "$d"; run=""
+  if [ "$(id -u)" -eq 0 ]; then
+    command -v setpriv >/dev/null 2>&1 || { chmod 700 "$d"; echo "skipped: root and no setpriv"; exit 77; }
+    run="setpriv --reuid=65534 --regid=65534 --clear-groups"
+    $run test -x "$3" || { chmod 700 "$d"; echo "skipped: $3 not executable for nobody"; exit 77; }
+  fi
+  out=$($run "$3" --bada-dir "$d" --aircraft A306 2>&1); rc=$?; chmod 700 "$d"; echo "$out"
+  [ "$rc" -eq 2 ] && echo "$out" | grep -q -E "not a readable directory|cannot list directory|ermission denied"]=] ${EDGE} ${DATA} ${PTFGEN})
+# Disk full on a device (/dev/full semantics): a message, status 1, and the device left a device.
+# As root a private copy of /dev/full (mknod c 1 7) is used: the real /dev/full must never be put
+# at risk by a tool that would rename a temporary file over it.
+badatp_tool_edge(tool_ptf_generator_out_dev_full [=[
+  mkdir -p "$1" || exit 1; f=/dev/full
+  if [ "$(id -u)" -eq 0 ]; then f=$1/full; rm -f "$f"; mknod "$f" c 1 7 || { echo "skipped: mknod failed"; exit 77; }; fi
+  [ -c "$f" ] || { echo "skipped: no $f"; exit 77; }
+  out=$("$2" --date "Apr 23 2002" --out "$f" 2>&1); rc=$?; echo "$out"
+  ok=0; [ "$rc" -eq 1 ] && echo "$out" | grep -q "write failed" && [ -c "$f" ] && ok=1
+  ls -a "$(dirname "$f")" | grep -q "^\.full\.tmp" && { echo "temporary file left behind"; ok=0; }
+  [ "$f" = /dev/full ] || rm -f "$f"; [ "$ok" -eq 1 ]]=] ${EDGE} ${PTFGEN})
+# Disk full on a regular file, simulated with RLIMIT_FSIZE (ulimit -f; SIGXFSZ ignored so that the
+# write fails with EFBIG): a message, status 1, neither the file nor a temporary file left behind.
+badatp_tool_edge(tool_ptf_generator_out_file_too_large [=[
+  d=$1/fsize; rm -rf "$d"; mkdir -p "$d" || exit 1
+  out=$(trap '' XFSZ; ulimit -f 2 && "$2" --date "Apr 23 2002" --out "$d/A306__.PTF" 2>&1); rc=$?; echo "$out"
+  left=$(ls -A "$d"); [ -z "$left" ] || echo "left behind: $left"
+  [ "$rc" -eq 1 ] && echo "$out" | grep -q "write failed" && [ -z "$left" ]]=] ${EDGE} ${PTFGEN})
+
+# trajectory-generator: the default flight (embedded A306, FL350, 500 NM) as CSV and JSON, the SVG
+# profile checked for well-formedness and content, the summary on standard error, and its errors.
+if(TARGET trajectory-generator)
+  set(TRAJGEN $<TARGET_FILE:trajectory-generator>)
+  add_test(NAME tool_trajectory_csv_svg
+    COMMAND ${CMAKE_COMMAND} -DTRAJGEN=${TRAJGEN} -DOUT=${TOOLS_OUT} -DPY=${Python3_EXECUTABLE}
+            -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools_trajectory.cmake)
+  add_test(NAME tool_trajectory_summary COMMAND ${TRAJGEN} --out ${TOOLS_OUT}/summary.csv)
+  set_tests_properties(tool_trajectory_summary PROPERTIES PASS_REGULAR_EXPRESSION
+    "top of climb.*top of descent.*climb.*cruise.*descent.*total +[0-9.]+ min +500\\.0 NM")
+  badatp_tool_error(tool_trajectory_mass_out_of_range "--mass: 1000 kg is outside the OPF range"
+                    ${TRAJGEN} --mass 1000 --out ${TOOLS_OUT}/tool_trajectory_mass_out_of_range.out)
+  badatp_tool_error(tool_trajectory_bad_wind "--wind: '/nonexistent/wind' is neither a number"
+                    ${TRAJGEN} --wind /nonexistent/wind)
+  add_test(NAME tool_trajectory_distance_too_short
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 -DOUTFILE=${TOOLS_OUT}/short.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
+            ${TRAJGEN} --distance-nm 20 --out ${TOOLS_OUT}/short.csv)
+  set_tests_properties(tool_trajectory_distance_too_short PROPERTIES PASS_REGULAR_EXPRESSION "distance too short")
+endif()

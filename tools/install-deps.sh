@@ -4,17 +4,23 @@
 #
 #   tools/install-deps.sh            install what is missing
 #   tools/install-deps.sh --check    only report; exit 1 when something is missing
+#   tools/install-deps.sh --fuzz     also the optional fuzz group (clang, libFuzzer runtime) used
+#                                    only by tests/fuzz/run-fuzzers.sh; combine: --fuzz --check
 set -euo pipefail
 
 PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libfmt-dev libcli11-dev python3 python3-pip python3-venv)
+# Optional group for the fuzz stage (Debian 12: clang 14; libFuzzer and the sanitizer runtimes).
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
 check_only=0
-case "${1:-}" in
-  --check) check_only=1 ;;
-  "") ;;
-  -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  *) echo "install-deps.sh: unknown argument '$1'" >&2; exit 2 ;;
-esac
+for arg in "$@"; do
+  case "$arg" in
+    --check) check_only=1 ;;
+    --fuzz) PACKAGES+=("${FUZZ_PACKAGES[@]}") ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-deps.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
 
 log() { echo "install-deps: $*"; }
 

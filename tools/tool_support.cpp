@@ -15,6 +15,20 @@ namespace badatp::tools {
 void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  {
+    // A device or FIFO (/dev/stdout, /dev/null, /dev/full): write in place. Renaming a temporary
+    // file over it would replace the device node with a regular file (issue 7).
+    std::error_code sec;
+    const fs::file_status st = fs::status(path, sec);
+    if (!sec && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st)) {
+      std::ofstream out(path, std::ios::binary);
+      if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+      out.flush();
+      if (!out) throw std::runtime_error(path.string() + ": write failed (disk full?); output incomplete");
+      return;
+    }
+  }
   std::random_device rd;
   const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
   {

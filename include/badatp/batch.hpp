@@ -92,7 +92,7 @@ inline void point_performance_batch(const AircraftModel& ac, const Globals& gl, 
   // (so that a speed on a configuration threshold compares the same way in both).
   auto vstall = [&](AeroConfigIndex i) -> Arr { return units::kt_to_mps(opf.aero(i).vstall_kt) * sq; };
   Arr cas_kt;
-  double mach_sched, h_x;
+  double mach_sched, h_x, top_lower_ft;
   const bool jet = opf.engine == EngineType::Jet, piston = opf.engine == EngineType::Piston;
   auto C = [n](double v) { return Arr::Constant(n, v); };
   auto I = [n](Configuration c) { return Eigen::ArrayXi::Constant(n, static_cast<int>(c)); };
@@ -113,6 +113,7 @@ inline void point_performance_batch(const AircraftModel& ac, const Globals& gl, 
     }
     mach_sched = s.m_cl;
     h_x = x.climb_m;
+    top_lower_ft = 10000;
   } else if (phase == Phase::Cruise) {
     const double lo[] = {0, 3000, 6000, jet ? 14000.0 : 10000.0};
     const bool agl[] = {false, false, false, false};
@@ -121,6 +122,7 @@ inline void point_performance_batch(const AircraftModel& ac, const Globals& gl, 
     cas_kt = detail::band_cas_kt(h, h, lo, agl, v, false);
     mach_sched = s.m_cr;
     h_x = x.cruise_m;
+    top_lower_ft = jet ? 14000 : 10000;
   } else {
     const Arr base = gl.c_vmin * (vstall(AeroConfigIndex::LD) / units::kt);
     if (!piston) {
@@ -138,8 +140,9 @@ inline void point_performance_batch(const AircraftModel& ac, const Globals& gl, 
     }
     mach_sched = s.m_des;
     h_x = x.descent_m;
+    top_lower_ft = 10000;
   }
-  const auto is_mach = (h >= h_x);
+  const auto is_mach = (h >= h_x) && (h >= units::ft_to_m(top_lower_ft));  // Mach only from the V2 band up
   // CAS -> TAS (eq. 3.2-12) and Mach -> TAS (eq. 3.2-17), selected at the crossover.
   const Arr vc = cas_kt * units::kt;
   const Arr inner_c = (1.0 + mu / 2.0 * rho0 / p0 * vc * vc);
@@ -224,7 +227,7 @@ inline void point_performance_batch(const AircraftModel& ac, const Globals& gl, 
     const double h_des = descent_thrust_altitude_m(opf, gl);
     const Arr t_low = (b.config == LD).select(opf.ctdes_ld * t_max, (b.config == AP).select(opf.ctdes_app * t_max,
                                                                                            opf.ctdes_low * t_max));
-    b.thrust_N = (h > h_des).select(opf.ctdes_high * t_max, t_low);                             // eq. 3.7-9 … 3.7-12
+    b.thrust_N = (b.config == CR && h > h_des).select(opf.ctdes_high * t_max, t_low);          // eq. 3.7-9 … 3.7-12
     const Arr f_min = piston ? Arr::Constant(n, opf.cf3 / units::minute)
                              : Arr(opf.cf3 * (1.0 - h_ft / opf.cf4) / units::minute);         // eq. 3.9-4, 3.9-7
     const Arr f_nom = eta * (b.thrust_N / 1000.0) / units::minute;                              // eq. 3.9-3

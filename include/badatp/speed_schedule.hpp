@@ -3,6 +3,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
 
 #include "badatp/airspeed.hpp"
 #include "badatp/envelope.hpp"
@@ -44,10 +46,15 @@ struct Band {
 template <std::size_t N>
 inline double band_speed_kt(const Band (&bands)[N], double h_m, double h_field_m, bool monotonic,
                             int* band = nullptr) noexcept {
+  // Lower bounds in one reference (altitude): the stall-based bands above the field, the others above
+  // sea level; made non-decreasing so that at a high field every band is still flown in order (at
+  // 6,000 ft the take-off bands come before the V1 band instead of being skipped).
   std::size_t k = 0;
+  double lower_prev = -HUGE_VAL;
   for (std::size_t i = 0; i < N; ++i) {
-    const double h = bands[i].agl ? h_m - h_field_m : h_m;
-    if (h >= units::ft_to_m(bands[i].lower_ft)) k = i;
+    const double lower = std::max(lower_prev, (bands[i].agl ? h_field_m : 0.0) + units::ft_to_m(bands[i].lower_ft));
+    lower_prev = lower;
+    if (h_m >= lower) k = i;
   }
   double v = bands[k].vcas_kt;
   if (monotonic)
@@ -56,8 +63,11 @@ inline double band_speed_kt(const Band (&bands)[N], double h_m, double h_field_m
   return v;
 }
 
-inline ScheduledSpeed above_crossover(double h_m, double h_trans_m, double mach, double v_below_kt, int band) noexcept {
-  if (h_m >= h_trans_m) return ScheduledSpeed{true, 0.0, mach, ScheduledSpeed::kMachBand};  // 3.2 (g), 4
+/// Mach above the crossover altitude, but only from the V2 band up (`top_band`): a CAS/Mach pair
+/// whose crossover lies below that band (possible with user overrides) does not fly Mach off the runway.
+inline ScheduledSpeed above_crossover(double h_m, double h_trans_m, double mach, double v_below_kt, int band,
+                                      int top_band) noexcept {
+  if (h_m >= h_trans_m && band == top_band) return ScheduledSpeed{true, 0.0, mach, ScheduledSpeed::kMachBand};  // 3.2 (g), 4
   return ScheduledSpeed{false, units::kt_to_mps(v_below_kt), 0.0, band};
 }
 }  // namespace detail
@@ -74,7 +84,7 @@ inline ScheduledSpeed climb_speed_at(const AircraftModel& ac, const Globals& gl,
   const double vs_to = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::TO, m_kg));  // eq. 3.4-1
   const double base = gl.c_vmin * vs_to;
   double v;
-  int band = 0;
+  int band = 0, top = 0;
   if (ac.opf.engine == EngineType::Jet) {
     const detail::Band bands[] = {
         {0, base + gl.v_dcl_kt[0], true},     {1500, base + gl.v_dcl_kt[1], true},  // eq. 4.1-1, 4.1-2
@@ -82,14 +92,16 @@ inline ScheduledSpeed climb_speed_at(const AircraftModel& ac, const Globals& gl,
         {5000, base + gl.v_dcl_kt[4], true},  {6000, std::min(v1, 250.0), false},  // eq. 4.1-5, 4.1
         {10000, v2, false}};
     v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
+    top = static_cast<int>(std::size(bands)) - 1;
   } else {
     const detail::Band bands[] = {
         {0, base + gl.v_dcl_kt[5], true},    {500, base + gl.v_dcl_kt[6], true},   // eq. 4.1-6, 4.1-7
         {1000, base + gl.v_dcl_kt[7], true}, {1500, std::min(v1, 250.0), false},   // eq. 4.1-8, 4.1
         {10000, v2, false}};
     v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
+    top = static_cast<int>(std::size(bands)) - 1;
   }
-  return detail::above_crossover(h_m, h_trans_m, m, v, band);
+  return detail::above_crossover(h_m, h_trans_m, m, v, band, top);
 }
 
 /// Cruise speed schedule (4.2) at altitude h [m]. Pistons follow the turboprop schedule.
@@ -99,17 +111,19 @@ inline ScheduledSpeed cruise_speed_at(const AircraftModel& ac, double h_m, doubl
   const double v1 = detail::pick(ov.v1_kt, s.v_cr1_kt), v2 = detail::pick(ov.v2_kt, s.v_cr2_kt);
   const double m = detail::pick(ov.mach, s.m_cr);
   double v;
-  int band = 0;
+  int band = 0, top = 0;
   if (ac.opf.engine == EngineType::Jet) {
     const detail::Band bands[] = {{0, 170.0, false}, {3000, std::min(v1, 220.0), false},
                                   {6000, std::min(v1, 250.0), false}, {14000, v2, false}};  // 4.2
     v = detail::band_speed_kt(bands, h_m, 0.0, false, &band);
+    top = static_cast<int>(std::size(bands)) - 1;
   } else {
     const detail::Band bands[] = {{0, 150.0, false}, {3000, std::min(v1, 180.0), false},
                                   {6000, std::min(v1, 250.0), false}, {10000, v2, false}};  // 4.2
     v = detail::band_speed_kt(bands, h_m, 0.0, false, &band);
+    top = static_cast<int>(std::size(bands)) - 1;
   }
-  return detail::above_crossover(h_m, h_trans_m, m, v, band);
+  return detail::above_crossover(h_m, h_trans_m, m, v, band, top);
 }
 
 /// Descent speed schedule (4.3) at altitude h [m] for mass m [kg]; the low-altitude bands are
@@ -122,7 +136,7 @@ inline ScheduledSpeed descent_speed_at(const AircraftModel& ac, const Globals& g
   const double vs_ld = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::LD, m_kg));  // eq. 3.4-1
   const double base = gl.c_vmin * vs_ld;
   double v;
-  int band = 0;
+  int band = 0, top = 0;
   if (ac.opf.engine != EngineType::Piston) {
     const detail::Band bands[] = {
         {0, base + gl.v_ddes_kt[0], true},    {1000, base + gl.v_ddes_kt[1], true},  // eq. 4.3-1, 4.3-2
@@ -130,14 +144,16 @@ inline ScheduledSpeed descent_speed_at(const AircraftModel& ac, const Globals& g
         {3000, std::min(v1, 220.0), false},   {6000, std::min(v1, 250.0), false},    // 4.3
         {10000, v2, false}};
     v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
+    top = static_cast<int>(std::size(bands)) - 1;
   } else {
     const detail::Band bands[] = {
         {0, base + gl.v_ddes_kt[4], true},    {500, base + gl.v_ddes_kt[5], true},   // eq. 4.3-5, 4.3-6
         {1000, base + gl.v_ddes_kt[6], true}, {1500, v1, false},                     // eq. 4.3-7, 4.3
         {10000, v2, false}};
     v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
+    top = static_cast<int>(std::size(bands)) - 1;
   }
-  return detail::above_crossover(h_m, h_trans_m, m, v, band);
+  return detail::above_crossover(h_m, h_trans_m, m, v, band, top);
 }
 
 /// Crossover altitudes [m] of the climb, cruise and descent schedules (eq. 3.2-18 … 3.2-20 with the

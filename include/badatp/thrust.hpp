@@ -49,15 +49,16 @@ inline double descent_thrust_altitude_m(const Opf& opf, const Globals& gl) noexc
 }
 
 /// Descent thrust [N] at altitude h [m] in configuration c, given the max climb thrust [N] at the
-/// same condition (eq. 3.7-9 to 3.7-12).
+/// same condition (eq. 3.7-9 to 3.7-12). Approach and landing always use their own coefficients:
+/// they are low-altitude configurations (3.7.3: h_des is not below H_max,AP where non-clean data
+/// exist), and h_des is an altitude while AP/LD are chosen by height above the field, so at a high
+/// field the AP/LD configuration can be above h_des.
 inline double descent_thrust(const Opf& opf, const Globals& gl, double h_m, Configuration c,
                              double t_max_climb) noexcept {
+  if (c == Configuration::AP) return opf.ctdes_app * t_max_climb;                      // eq. 3.7-11
+  if (c == Configuration::LD) return opf.ctdes_ld * t_max_climb;                       // eq. 3.7-12
   if (h_m > descent_thrust_altitude_m(opf, gl)) return opf.ctdes_high * t_max_climb;  // eq. 3.7-9
-  switch (c) {
-    case Configuration::AP: return opf.ctdes_app * t_max_climb;  // eq. 3.7-11
-    case Configuration::LD: return opf.ctdes_ld * t_max_climb;   // eq. 3.7-12
-    default: return opf.ctdes_low * t_max_climb;                 // eq. 3.7-10
-  }
+  return opf.ctdes_low * t_max_climb;                                                  // eq. 3.7-10
 }
 
 /// C_red of the engine type (5.11).

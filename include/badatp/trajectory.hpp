@@ -187,11 +187,14 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
       // Level acceleration/deceleration to the cruise speed within the limit of eq. 5.2-1.
       const double a = md.law == SpeedLaw::Accelerate ? std::min(a_max, (t_max - e.p.drag_N) / m) : -a_max;
       if (md.law == SpeedLaw::Accelerate && a == a_max) e.flags |= kFlagAccelLimited;
+      // Max cruise thrust barely above the drag: the schedule's speed is (almost) out of reach.
+      if (md.law == SpeedLaw::Accelerate && t_max - e.p.drag_N < 1e-3 * m * a_max) e.flags |= kFlagMaxCruiseThrust;
       e.p.thrust_N = std::max(0.0, e.p.drag_N + m * a);
       e.dv_dt = (e.p.thrust_N - e.p.drag_N) / m;
     }
-    // eq. 3.9-5, never below idle (eq. 3.9-4) when the thrust is throttled back to decelerate
-    e.p.fuel_kgps = std::max(cruise_fuel_flow(c.ac.opf, e.p.thrust_N, e.p.vtas), idle_fuel_flow(c.ac.opf, h));
+    // eq. 3.9-5; throttled back to decelerate, never below idle (eq. 3.9-4)
+    e.p.fuel_kgps = cruise_fuel_flow(c.ac.opf, e.p.thrust_N, e.p.vtas);
+    if (md.law == SpeedLaw::Decelerate) e.p.fuel_kgps = std::max(e.p.fuel_kgps, idle_fuel_flow(c.ac.opf, h));
     e.p.rocd_mps = 0.0;
     e.p.esf = 1.0;
   } else if (constant && md.phase == FlightPhase::Descent &&
@@ -388,10 +391,11 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
     double hint;
     const State end = rk4(c, s, md, left, &hint);
     const Classified ce = classify(c, end, hint);
-    if ((ce.mode == md && !ce.ends_phase) || events >= kMaxEvents) {
+    // After kMaxEvents switches in one step, mode changes are taken at the step's end, but a phase
+    // end (top of climb/descent, landing) is always located.
+    if (!ce.ends_phase && (ce.mode == md || events >= kMaxEvents)) {
       s = end;
       s.config = ce.mode.config;
-      if (ce.ends_phase) next_phase(c, s);
       left = 0.0;
       break;
     }
@@ -402,7 +406,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
       const double mid = 0.5 * (lo + hi);
       const State sm = rk4(c, s, md, mid, &hint);
       const Classified cm = classify(c, sm, hint);
-      if (cm.mode != md || cm.ends_phase) {
+      if (cm.ends_phase || (cm.mode != md && events < kMaxEvents)) {
         hi = mid;
         ch = cm;
       } else {
@@ -416,7 +420,6 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
     s.config = md.config;
     if (ch.ends_phase) {
       next_phase(c, s);
-      if (s.phase == FlightPhase::Cruise) s.h_m = s.cruise_h_m;
       md = mode_of(c, s);
       if (stop_on_phase) break;
     }
@@ -549,6 +552,18 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
     throw std::invalid_argument("badatp::predict: NaN take-off mass");
   if (std::isnan(intent.cruise_h_m) || std::isnan(env.h_departure_m) || std::isnan(env.h_destination_m))
     throw std::invalid_argument("badatp::predict: NaN altitude");
+  if (!std::isfinite(env.atmosphere.dT_isa_K))
+    throw std::invalid_argument("badatp::predict: temperature deviation must be finite");
+  if (intent.cruise_h_m >= 0 && intent.cruise_h_m < std::max(env.h_departure_m, env.h_destination_m))
+    throw std::invalid_argument("badatp::predict: cruise altitude below a field elevation");
+  {
+    const auto& w = env.wind;
+    bool ok = w.h_m.size() == w.tailwind_mps.size();
+    for (std::size_t i = 0; ok && i < w.h_m.size(); ++i)
+      ok = std::isfinite(w.h_m[i]) && std::isfinite(w.tailwind_mps[i]) && (i == 0 || w.h_m[i] > w.h_m[i - 1]);
+    if (!ok)
+      throw std::invalid_argument("badatp::predict: wind table needs equal sizes, finite values and increasing altitudes");
+  }
   constexpr double kLandingTol = 0.1 * units::nm;
   const double bound = 24.0 * 3600.0;
   Prediction pr;
@@ -556,8 +571,13 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
   pr.samples.push_back(sample_of(ac, gl, s, intent, env));
   {
     const detail::Context c(ac, gl, intent, env);
-    if (detail::evaluate(c, s, detail::mode_of(c, s)).p.rocd_mps <= 0.0)
-      throw PredictionError("cannot take off: no positive rate of climb at the departure field");
+    // The climb ends where the rate of climb falls below the residual of 3.5; below it at the field
+    // there is no climb to fly.
+    const double roc = detail::evaluate(c, s, detail::mode_of(c, s)).p.rocd_mps;
+    if (!(roc >= detail::kResidualRocMps))
+      throw PredictionError("cannot take off: rate of climb at the departure field " +
+                            std::to_string(static_cast<int>(std::lround(units::mps_to_fpm(roc)))) +
+                            " fpm, below the residual 300 fpm of 3.5");
   }
   detail::fly(ac, gl, s, intent, env, dt, FlightPhase::Cruise, &pr.samples, bound);
   pr.toc_t_s = s.t_s;
@@ -603,9 +623,12 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
     const std::size_t k = cruise_start(tod);
     State q = cruise[k];
     q.tod_m = tod;
-    if (tod <= toc.dist_m) q.phase = FlightPhase::Descent;
     if (out)
       for (std::size_t i = 1; i <= k; ++i) out->push_back(detail::sample(cx, cruise[i]));
+    if (tod <= toc.dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
+      q.phase = FlightPhase::Descent;
+      if (out) out->push_back(detail::sample(cx, q));
+    }
     detail::fly(ac, gl, q, intent, env, dt, FlightPhase::Landed, out, bound);
     if (final_state) *final_state = q;
     return q.dist_m;

@@ -1,0 +1,13 @@
+# The fuzz harnesses (tests/fuzz/fuzz_<name>.cpp) and the committed seeds each one is replayed over.
+set(BADATP_FUZZ_HARNESSES opf apf gpf synonym_new synonym_lst synonym_all ptf ptd database)
+set(_d ${CMAKE_CURRENT_LIST_DIR})
+set(_data ${CMAKE_CURRENT_LIST_DIR}/../../data)
+set(BADATP_FUZZ_SEEDS_opf ${_data}/A306__.OPF)
+set(BADATP_FUZZ_SEEDS_apf ${_data}/A306__.APF)
+set(BADATP_FUZZ_SEEDS_gpf ${_data}/BADA.GPF)
+set(BADATP_FUZZ_SEEDS_synonym_new ${_data}/SYNONYM.NEW)
+set(BADATP_FUZZ_SEEDS_synonym_lst ${_d}/seeds/synonym_lst)
+set(BADATP_FUZZ_SEEDS_synonym_all ${_d}/seeds/synonym_all)
+set(BADATP_FUZZ_SEEDS_ptf ${_d}/seeds/ptf)
+set(BADATP_FUZZ_SEEDS_ptd ${_d}/seeds/ptd)
+set(BADATP_FUZZ_SEEDS_database @dir:${_data})
