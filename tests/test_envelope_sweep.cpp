@@ -36,20 +36,8 @@ using namespace badatp;
 
 namespace {
 
-struct Model {
-  std::string name;
-  AircraftModel ac;
-  Globals gl;
-};
-
-std::vector<Model> sweep_models() {
-  std::vector<Model> out;
-  const Database demo = Database::open(test::demo_dir());
-  for (const auto& stem : test::demo_models()) out.push_back(Model{stem, demo.load(stem), demo.globals()});
-  const Database data = Database::open(BADATP_DATA_DIR);
-  out.push_back(Model{"A306__", data.load("A306__"), data.globals()});
-  return out;
-}
+using test::Model;
+std::vector<Model> sweep_models() { return test::demo_and_a306_models(); }
 
 const char* phase_name(Phase p) {
   switch (p) {

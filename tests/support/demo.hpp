@@ -10,12 +10,34 @@
 
 #include <catch2/catch.hpp>
 
+#include "badatp/loader.hpp"
+
 namespace badatp::test {
 
 /// The six models of the demo dataset.
 inline const std::vector<std::string>& demo_models() {
   static const std::vector<std::string> m{"GA____", "TP2M__", "J2H___", "J2M___", "J4H___", "BZJT__"};
   return m;
+}
+
+/// Directory of the demo dataset (env BADATP_DEMO_DIR, set by ctest).
+inline std::filesystem::path demo_dir();
+
+/// A model with its name and the globals of its directory.
+struct Model {
+  std::string name;
+  AircraftModel ac;
+  Globals gl;
+};
+
+/// Every demo model and the manual's A306 of data/ (with their directories' BADA.GPF).
+inline std::vector<Model> demo_and_a306_models() {
+  std::vector<Model> out;
+  const Database demo = Database::open(demo_dir());
+  for (const auto& stem : demo_models()) out.push_back(Model{stem, demo.load(stem), demo.globals()});
+  const Database data = Database::open(BADATP_DATA_DIR);
+  out.push_back(Model{"A306__", data.load("A306__"), data.globals()});
+  return out;
 }
 
 /// Directory of the demo dataset (env BADATP_DEMO_DIR, set by ctest).
