@@ -234,9 +234,10 @@ int main(int argc, char** argv) {
     }
     for (int k = 0; k < 600; ++k) fleet.step(1.0);  // spread the fleet over climb and cruise
     t["fleet_step"] = measure([&] { fleet.step(1.0); }, fleet_n, budget, 3);
-    // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state, 4 pointers of its slot, 2 index entries.
+    // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state; its slot (4 pointers, 3 crossovers,
+    // tropopause and h_des); 2 index entries.
     fleet_bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) + 4 * sizeof(void*) +
-                                      sizeof(std::size_t) + sizeof(FleetId));
+                                      5 * sizeof(double) + sizeof(std::size_t) + sizeof(FleetId));
   }
 
   // pyBADA, same run.

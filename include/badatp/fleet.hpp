@@ -31,7 +31,10 @@ class Fleet {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
     const Eigen::Index i = static_cast<Eigen::Index>(size_);
     put(i, s);
-    slots_[size_] = Slot{&ac, &gl, &intent, &env};
+    {
+      const detail::Context c(ac, gl, intent, env);  // the flight constants, computed once per aircraft
+      slots_[size_] = Slot{&ac, &gl, &intent, &env, c.x, c.h_trop, c.h_des};
+    }
     FleetId id;
     if (!free_ids_.empty()) {
       id = free_ids_.back();
@@ -69,7 +72,7 @@ class Fleet {
       if (static_cast<FlightPhase>(phase[i]) == FlightPhase::Landed) continue;
       State s = get(i);
       const Slot& sl = slots_[k];
-      const detail::Context c(*sl.ac, *sl.gl, *sl.intent, *sl.env);
+      const detail::Context c(*sl.ac, *sl.gl, *sl.intent, *sl.env, sl.x, sl.h_trop, sl.h_des);
       detail::advance(c, s, dt, false);
       put(i, s);
     }
@@ -107,6 +110,8 @@ class Fleet {
     const Globals* gl = nullptr;
     const Intent* intent = nullptr;
     const FlightEnvironment* env = nullptr;
+    Crossovers x{};           ///< crossover altitudes of the aircraft's schedules
+    double h_trop = 0, h_des = 0;
   };
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 

@@ -114,6 +114,10 @@ struct Context {
       : ac(a), gl(g), intent(i), env(e),
         x(schedule_crossovers(a, e.atmosphere, i.climb_speeds, i.cruise_speeds, i.descent_speeds)),
         h_trop(tropopause_m(e.atmosphere)), h_des(descent_thrust_altitude_m(a.opf, g)) {}
+  /// With the flight constants precomputed (a fleet keeps them per aircraft).
+  Context(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, const Crossovers& xo,
+          double trop, double des) noexcept
+      : ac(a), gl(g), intent(i), env(e), x(xo), h_trop(trop), h_des(des) {}
   const AircraftModel& ac;
   const Globals& gl;
   const Intent& intent;
