@@ -48,6 +48,7 @@ std::string flag_names(std::uint32_t f) {
   add(kFlagMaxCruiseThrust, "max_cruise_thrust");
   add(kFlagCeiling, "ceiling");
   add(kFlagAccelLimited, "accel_limit");
+  add(kFlagGlidePath, "glide_path");
   return s;
 }
 

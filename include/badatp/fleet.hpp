@@ -99,7 +99,9 @@ class Fleet {
     id_of_index_.resize(n);
   }
 
-  // Structure of arrays (first size() elements are live), in the units of State.
+  // Structure of arrays (the first size() elements are live), in the units of State, for vectorised
+  // reads by the caller (e.g. all altitudes at once). Element values may be written between steps
+  // (or use set_state); never resize these arrays: reserve() does, consistently.
   Eigen::ArrayXd t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m;
   Eigen::ArrayXi phase, config;
   Eigen::Array<std::uint32_t, Eigen::Dynamic, 1> flags;
