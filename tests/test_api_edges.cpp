@@ -119,9 +119,8 @@ TEST_CASE("NaN altitude in the core gives NaN out, no exception", "[api][edges]"
   const Air air = atmosphere(kNaN, {});
   CHECK(std::isnan(air.p));
   CHECK(std::isnan(air.rho));
-  // Note: T is not NaN — a NaN altitude fails "h < h_trop" and takes the tropopause branch,
-  // T = 216.65 K ("NaN in, NaN out" in atmosphere.hpp holds for p and rho, not for T).
-  CHECK(air.T == Approx(216.65));
+  CHECK(std::isnan(air.T));  // (a NaN once took the tropopause branch and gave T = 216.65 K)
+  CHECK(std::isnan(air.a));
   const PointPerformance p = point_performance(ac, gl, Phase::Cruise, kNaN, ac.opf.m_ref_t * units::tonne);
   CHECK(std::isnan(p.vtas));
   // Altitude of a pressure: finite for p > 0 (documented domain), and the inverse of atmosphere().

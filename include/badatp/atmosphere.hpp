@@ -61,7 +61,7 @@ inline Air atmosphere(double h_m, const Environment& env) noexcept {
   const double T_trop_p = T0_p + kappa_T * h_trop;           // = 216.65 K (to rounding) in both models
   const double p_trop = p0 * std::pow(T_trop_p / T0_p, detail::p_exponent);  // eq. 3.2-15 at h_trop
   double T_p, p;
-  if (h_m < h_trop) {
+  if (!(h_m >= h_trop)) {  // (a NaN altitude takes this branch: NaN in, NaN out for T too)
     T_p = T0_p + kappa_T * h_m;                              // eq. 3.2-5
     p = p0 * std::pow(T_p / T0_p, detail::p_exponent);       // eq. 3.2-15
   } else {
