@@ -39,14 +39,6 @@ namespace {
 using test::Model;
 std::vector<Model> sweep_models() { return test::demo_and_a306_models(); }
 
-const char* phase_name(Phase p) {
-  switch (p) {
-    case Phase::Climb: return "climb";
-    case Phase::Cruise: return "cruise";
-    case Phase::Descent: return "descent";
-  }
-  return "?";
-}
 
 std::vector<double> altitudes_ft(const Opf& opf) {
   std::vector<double> h;
@@ -73,7 +65,7 @@ struct Flags {
 
 std::string at(const std::string& model, Phase ph, double h_ft, double dT, double m, AtmosphereModel am) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%s %s h=%.0f ft dT=%+.0f K m=%.0f kg %s", model.c_str(), phase_name(ph), h_ft, dT, m,
+  std::snprintf(buf, sizeof buf, "%s %s h=%.0f ft dT=%+.0f K m=%.0f kg %s", model.c_str(), to_string(ph), h_ft, dT, m,
                 am == AtmosphereModel::Bada37 ? "Bada37" : "PressureAltitude");
   return buf;
 }
@@ -139,9 +131,9 @@ TEST_CASE("envelope sweep: every point finite and physical, schedules monotonic,
               // Envelope: the scheduled speed within [V_min, min(VMO, MMO)] (counted, not failed).
               const double vmin = min_speed(opf, M.gl, p.config, m, h, env);
               const double vmax = max_speed(opf, h, env);
-              if (std::isinf(vmin)) flagged.add(M.name + " " + phase_name(ph) + " above buffet ceiling (V_min = inf)", where);
-              else if (p.vcas < vmin * (1 - 1e-12)) flagged.add(M.name + " " + phase_name(ph) + " CAS < V_min", where);
-              if (p.vcas > vmax * (1 + 1e-12)) flagged.add(M.name + " " + phase_name(ph) + " CAS > VMO/MMO", where);
+              if (std::isinf(vmin)) flagged.add(M.name + " " + to_string(ph) + " above buffet ceiling (V_min = inf)", where);
+              else if (p.vcas < vmin * (1 - 1e-12)) flagged.add(M.name + " " + to_string(ph) + " CAS < V_min", where);
+              if (p.vcas > vmax * (1 + 1e-12)) flagged.add(M.name + " " + to_string(ph) + " CAS > VMO/MMO", where);
               // Monotonic rule (see the file comment).
               if (ph != Phase::Cruise) {
                 const double xover = ph == Phase::Climb ? x.climb_m : x.descent_m;

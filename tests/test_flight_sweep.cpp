@@ -55,21 +55,12 @@ std::vector<Model> sweep_models() { return test::demo_and_a306_models(); }
 const char* const kReasons[] = {"distance too short", "did not converge", "cannot take off", "top of descent not found",
                                 "fuel exhausted",     "no progress in cruise", "did not end within 24 h"};
 
-const char* phase_name(FlightPhase p) {
-  switch (p) {
-    case FlightPhase::Climb: return "climb";
-    case FlightPhase::Cruise: return "cruise";
-    case FlightPhase::Descent: return "descent";
-    case FlightPhase::Landed: return "landed";
-  }
-  return "?";
-}
 
 /// Empty if the profile is complete and sound, else what is wrong with it.
 std::string check_profile(const Prediction& p) {
   if (p.samples.empty()) return "no samples";
   if (p.samples.back().phase != FlightPhase::Landed)
-    return std::string("truncated profile: last sample in ") + phase_name(p.samples.back().phase);
+    return std::string("truncated profile: last sample in ") + to_string(p.samples.back().phase);
   if (!(std::fabs(p.landing_error_m) <= 0.1 * units::nm))
     return "landing " + std::to_string(p.landing_error_m / units::nm) + " NM from the destination";
   for (std::size_t i = 0; i < p.samples.size(); ++i) {

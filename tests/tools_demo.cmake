@@ -1,11 +1,5 @@
 # ptf-generator on EUROCONTROL's demo dataset, compared with the shipped PTF/PTD files.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}${err}")
-  endif()
-  message("${out}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
 if(MODE STREQUAL "all")
   file(REMOVE_RECURSE ${OUT}/all)
   # The demo files carry two creation dates (BZJT__ Apr 06 2012, the others Nov 17 2020): byte

@@ -1,11 +1,5 @@
 # trajectory-generator output checks (CSV, JSON, SVG) with the Python checkers next to this file.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}${err}")
-  endif()
-  message("${out}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
 run(${TRAJGEN} --out ${OUT}/a306.csv --plot ${OUT}/a306.svg)
 run(${PY} ${SRC}/check_csv_json.py csv ${OUT}/a306.csv 500)
 run(${PY} ${SRC}/check_svg.py ${OUT}/a306.svg A306__)

@@ -5,7 +5,6 @@
 // Every figure is the median of repeated samples (each sample long enough for the clock), per call.
 // pyBADA is run through tools/bench_pybada.py with the given Python (a venv made by
 // tools/setup-pybada-venv.sh); without it only badatp's figures are printed.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,6 +19,7 @@
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
 #include "badatp/table_writer.hpp"
+#include "cli.hpp"
 #include "tool_support.hpp"
 
 using namespace badatp;
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   app.add_option("--pybada-script", script, "tools/bench_pybada.py (default: next to the source tree)");
   app.add_option("--budget", budget, "seconds per measurement")->capture_default_str();
   app.add_option("--fleet", fleet_n, "aircraft in the fleet step")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
   if (script.empty()) script = std::string(BADATP_SOURCE_DIR) + "/tools/bench_pybada.py";
 
   const Database db = Database::open(dir);

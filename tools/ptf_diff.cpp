@@ -1,7 +1,6 @@
 // ptf-diff: compare two PTF (BADA 3.7 section 6.6) or PTD (6.7) files cell by cell.
 //
 // Exit status: 0 the tables agree (within the tolerances), 1 cells differ, 2 usage or read errors.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include "badatp/loader.hpp"
 #include "badatp/version.hpp"
+#include "cli.hpp"
 
 using namespace badatp;
 
@@ -27,12 +27,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("-q,--quiet", quiet, "print only the summary line");
   app.set_version_flag("--version", std::string("ptf-diff (badatp) ") + version_string);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
   try {
     Tolerances t;
     t.default_tol = default_tol;

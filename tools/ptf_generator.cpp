@@ -3,7 +3,6 @@
 //
 // Exit status: 0 success, 1 a model failed to load or a file could not be written, 2 usage errors
 // (unknown option, unreadable directory, unknown aircraft code, bad --date).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
 #include "badatp/table_writer.hpp"
+#include "cli.hpp"
 #include "tool_support.hpp"
 
 namespace fs = std::filesystem;
@@ -43,12 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--date", date, "creation date in the header, \"Mon DD YYYY\" (default: today)");
   app.add_option("--out", out, "output file (one aircraft) or directory (several, --all); default stdout");
   app.set_version_flag("--version", std::string("ptf-generator (badatp) ") + version_string);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
 
   try {
     if (date.empty()) date = tools::today();

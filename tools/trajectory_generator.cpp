@@ -2,7 +2,6 @@
 // the airline procedures (BADA 3.7 sections 3-5), as CSV or JSON, with an optional SVG profile plot.
 //
 // Exit status: 0 success, 1 no complete profile (the reason is printed) or a write error, 2 usage errors.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -13,31 +12,13 @@
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
 #include "svg_plot.hpp"
+#include "cli.hpp"
 #include "tool_support.hpp"
 
 using namespace badatp;
 
 namespace {
 
-const char* config_name(Configuration c) {
-  switch (c) {
-    case Configuration::TO: return "TO";
-    case Configuration::IC: return "IC";
-    case Configuration::CR: return "CR";
-    case Configuration::AP: return "AP";
-    case Configuration::LD: return "LD";
-  }
-  return "?";
-}
-const char* phase_name(FlightPhase p) {
-  switch (p) {
-    case FlightPhase::Climb: return "climb";
-    case FlightPhase::Cruise: return "cruise";
-    case FlightPhase::Descent: return "descent";
-    case FlightPhase::Landed: return "landed";
-  }
-  return "?";
-}
 std::string flag_names(std::uint32_t f) {
   std::string s;
   auto add = [&](std::uint32_t bit, const char* n) {
@@ -90,7 +71,7 @@ std::string csv(const Prediction& p) {
                      s.t_s, s.dist_m / units::nm, units::m_to_ft(s.h_m), units::mps_to_kt(s.vcas),
                      units::mps_to_kt(s.vtas), s.mach, units::mps_to_kt(s.ground_speed), units::mps_to_fpm(s.rocd_mps),
                      s.gamma_rad / units::deg, s.mass_kg, s.fuel_flow_kgps * 60.0, s.fuel_kg, s.thrust_N, s.drag_N,
-                     s.esf, config_name(s.config), phase_name(s.phase), flag_names(s.flags));
+                     s.esf, to_string(s.config), to_string(s.phase), flag_names(s.flags));
   return o;
 }
 
@@ -115,7 +96,7 @@ std::string json(const Prediction& p, const std::string& stem) {
         "\"config\": \"{}\", \"phase\": \"{}\", \"flags\": \"{}\"}}{}\n",
         s.t_s, s.dist_m / units::nm, units::m_to_ft(s.h_m), units::mps_to_kt(s.vcas), units::mps_to_kt(s.vtas), s.mach,
         units::mps_to_kt(s.ground_speed), units::mps_to_fpm(s.rocd_mps), s.gamma_rad / units::deg, s.mass_kg,
-        s.fuel_flow_kgps * 60.0, s.fuel_kg, s.thrust_N, s.drag_N, s.esf, config_name(s.config), phase_name(s.phase),
+        s.fuel_flow_kgps * 60.0, s.fuel_kg, s.thrust_N, s.drag_N, s.esf, to_string(s.config), to_string(s.phase),
         flag_names(s.flags), i + 1 < p.samples.size() ? "," : "");
   }
   return o + "  ]\n}\n";
@@ -169,12 +150,7 @@ int main(int argc, char** argv) {
   app.add_flag("--expedited-descent", expedited, "expedited descent: drag x C_des,exp (5.4)");
   app.add_flag("--no-reduced-power", no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
   try {
     Globals gl;
     const auto models = tools::load_models(bada_dir, code.empty() ? std::vector<std::string>{} : std::vector<std::string>{code}, false, gl);

@@ -14,6 +14,18 @@ enum class EngineType { Jet, Turboprop, Piston };
 /// Aircraft configuration (3.5): take-off, initial climb, cruise (clean), approach, landing.
 enum class Configuration { TO, IC, CR, AP, LD };
 
+/// "TO", "IC", "CR", "AP" or "LD".
+constexpr const char* to_string(Configuration c) noexcept {
+  switch (c) {
+    case Configuration::TO: return "TO";
+    case Configuration::IC: return "IC";
+    case Configuration::CR: return "CR";
+    case Configuration::AP: return "AP";
+    case Configuration::LD: return "LD";
+  }
+  return "?";
+}
+
 /// Index of the OPF aerodynamic configuration lines (6.4.5): CR, IC, TO, AP, LD in file order.
 enum class AeroConfigIndex { CR = 0, IC = 1, TO = 2, AP = 3, LD = 4 };
 

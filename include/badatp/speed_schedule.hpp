@@ -14,6 +14,11 @@ namespace badatp {
 /// Flight phase of a speed schedule or a point calculation.
 enum class Phase { Climb, Cruise, Descent };
 
+/// "climb", "cruise" or "descent".
+constexpr const char* to_string(Phase p) noexcept {
+  return p == Phase::Climb ? "climb" : p == Phase::Cruise ? "cruise" : "descent";
+}
+
 /// Speed asked for by a schedule: a CAS, or (above the crossover altitude) a Mach number.
 struct ScheduledSpeed {
   bool is_mach = false;

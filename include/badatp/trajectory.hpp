@@ -23,6 +23,17 @@ namespace badatp {
 /// Phase of the flight.
 enum class FlightPhase { Climb, Cruise, Descent, Landed };
 
+/// "climb", "cruise", "descent" or "landed".
+constexpr const char* to_string(FlightPhase p) noexcept {
+  switch (p) {
+    case FlightPhase::Climb: return "climb";
+    case FlightPhase::Cruise: return "cruise";
+    case FlightPhase::Descent: return "descent";
+    case FlightPhase::Landed: return "landed";
+  }
+  return "?";
+}
+
 /// Bit flags of a sample: a limit bound or was violated.
 enum SampleFlag : std::uint32_t {
   kFlagBelowMinSpeed = 1u << 0,     ///< CAS below V_min (stall, buffet above 15,000 ft for jets) (3.5, 3.6.2)
@@ -529,12 +540,12 @@ inline void fly(const AircraftModel& ac, const Globals& gl, State& s, const Inte
     if (!(left > 1e-9 * dt) || s.phase == before) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
       throw PredictionError("the profile did not converge: the " +
-                            std::string(before == FlightPhase::Climb ? "climb" : before == FlightPhase::Cruise ? "cruise" : "descent") +
+                            std::string(to_string(before)) +
                             " did not end within " + std::to_string(static_cast<int>(max_time_s / 3600)) + " h");
     if (s.mass_kg < ac.opf.m_min_t * units::tonne)  // issue 7: fuel burnt below the minimum mass (OPF)
       throw PredictionError("fuel exhausted: the mass fell below m_min = " +
                             std::to_string(static_cast<int>(ac.opf.m_min_t * units::tonne)) + " kg of the OPF in the " +
-                            std::string(before == FlightPhase::Climb ? "climb" : before == FlightPhase::Cruise ? "cruise" : "descent"));
+                            std::string(to_string(before)));
   }
 }
 
