@@ -89,21 +89,30 @@ Apf parse_apf(const std::string& text, const std::string& file, std::vector<Load
     if (auto slash = c.name.rfind('/'); slash != std::string::npos && slash + 1 == c.name.size())
       c.name = std::string(detail::trim(c.name.substr(0, slash)));
     if (c.code3.empty()) r.fail(5, 7, "company code", "a company line 'CD', 2X, A3, 1X, A2, 4X, A15");
-    {
-      const std::string mc = r.text(24, 25);
-      // A procedure line where the company line should be; a company name that merely has "LO",
-      // "AV" or "HI" in columns 24-25 (e.g. "Default CAVpany") is not one.
+    // A procedure line where the company line should be; a company name that merely has "LO",
+    // "AV" or "HI" in columns 24-25 (e.g. "Default CAVpany") is not one. The test also runs on the
+    // line as format_apf lays it out (codes at columns 5 and 9, name from column 15): a name whose
+    // leading blanks hide a procedure-line layout would otherwise not survive a write and re-read.
+    std::string canonical = "CD";
+    detail::put_at(canonical, 5, c.code3);
+    detail::put_at(canonical, 9, c.code2);
+    detail::put_at(canonical, 15, c.name);
+    const Line as_written{cd[k]->number, canonical};
+    for (const Line* candidate : {cd[k], &as_written}) {
+      const std::string mc(detail::trim(detail::columns(candidate->text, 24, 25)));
       bool procedure_line = false;
       if (mc == "LO" || mc == "AV" || mc == "HI") {
         try {
-          (void)read_speeds(file, *cd[k], mc.c_str());
+          (void)read_speeds(file, *candidate, mc.c_str());
           procedure_line = true;
         } catch (const LoadError&) {
         }
       }
       if (procedure_line)
-        r.fail(5, 7, "company code", "a company line 'CD', 2X, A3, 1X, A2, 4X, A15 (found a " + mc +
-                                          " procedure line: extra or misplaced mass-class line?)");
+        r.fail(5, 7, "company code",
+               "a company line 'CD', 2X, A3, 1X, A2, 4X, A15 (found a " + mc + " procedure line" +
+                   (candidate == cd[k] ? "" : " once the company name is written from column 15") +
+                   ": extra or misplaced mass-class line?)");
     }
     ++k;
     for (int i = 0; i < 3; ++i, ++k) {

@@ -87,6 +87,13 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+void put_at(std::string& s, int col, std::string_view text) {
+  const std::size_t at = static_cast<std::size_t>(col - 1);
+  if (s.size() < at) s.append(at - s.size(), ' ');
+  if (s.size() > at) s.resize(at);
+  s += text;
+}
+
 std::string printable(std::string_view s) {
   std::string out;
   for (unsigned char c : s) {

@@ -24,6 +24,11 @@ std::string_view columns(const std::string& s, int b, int e);
 /// Trim spaces and tabs.
 std::string_view trim(std::string_view s);
 
+/// Place text at 1-based column `col` of a line being written: pads with blanks, and cuts whatever
+/// the line already holds from that column on (the writers' layout, also used by the APF reader to
+/// check what format_apf would write).
+void put_at(std::string& s, int col, std::string_view text);
+
 /// Reads fields of one line, reporting errors with file, line and columns.
 class FieldReader {
  public:

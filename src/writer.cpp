@@ -17,13 +17,7 @@ std::string row(std::string s, std::size_t width) {
   s.append(width - s.size(), ' ');
   return s + "/\n";
 }
-/// Place text at 1-based column `col` (padding with blanks; never truncating earlier text).
-void put(std::string& s, int col, const std::string& text) {
-  const std::size_t at = static_cast<std::size_t>(col - 1);
-  if (s.size() < at) s.append(at - s.size(), ' ');
-  if (s.size() > at) s.resize(at);
-  s += text;
-}
+void put(std::string& s, int col, const std::string& text) { detail::put_at(s, col, text); }
 std::string banner(const std::string& name, std::size_t width, std::size_t left) {
   std::string s(left, 'C');
   s += " " + name + " ";

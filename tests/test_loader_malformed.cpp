@@ -85,6 +85,12 @@ std::vector<Case> catalogue() {
   c.push_back({"APF Mach of zero", [] { apf(set_cols(j2m_apf(), 21, 56, 57, " 0")); }, A, 21, 56, 57, "M_cr", "positive"});
   c.push_back({"APF decimal speed 29.5", [] { apf(set_cols(j2m_apf(), 22, 48, 50, "2.5")); }, A, 22, 48, 50, "V_cr,1", "I3"});
   c.push_back({"APF company line missing", [] { apf(delete_line(j2m_apf(), 20)); }, A, 20, 5, 7, "company code", "procedure line"});
+  // A company name written one column late ("x" in column 16, then the LO line's columns 16-98): its
+  // own columns 24-25 are " L", but format_apf writes names from column 15, where it reads as a LO
+  // line (found by fuzz_apf; tests/fuzz/regressions/apf/company_name_with_leading_blank_hiding_a_LO_line).
+  c.push_back({"APF company name that is a shifted procedure line",
+               [] { apf(set_cols(j2m_apf(), 20, 15, 99, " x" + line_of(j2m_apf(), 21).substr(15, 83))); }, A, 20, 5, 7,
+               "company code", "procedure line once the company name is written from column 15"});
   c.push_back({"APF without data lines", [] { apf(keep_lines(j2m_apf(), 19)); }, A, 19, 1, 2, "company line", "no data"});
   // ---- GPF
   c.push_back({"empty GPF", [] { gpf(""); }, G, 0, 0, 0, "", "empty file"});
