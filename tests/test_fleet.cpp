@@ -17,26 +17,46 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
   for (const auto& stem : badatp::test::demo_models())
     models.push_back(AircraftModel{load_opf(demo / (stem + ".OPF")), load_apf(demo / (stem + ".APF"))});
   const Globals gl;
-  const FlightEnvironment env;
+  // Four environments: ISA; ΔT +15 K in the PressureAltitude model with a tailwind rising with
+  // altitude; ΔT −10 K (Bada37) with high fields and a headwind; ISA with expedited descents and
+  // full climb power (set per intent below).
+  std::vector<FlightEnvironment> envs(4);
+  envs[1].atmosphere = Environment{15.0, AtmosphereModel::PressureAltitude};
+  envs[1].wind = WindProfile{{0.0, 3000.0, 10000.0}, {5.0, 20.0, 45.0}};
+  envs[2].atmosphere = Environment{-10.0, AtmosphereModel::Bada37};
+  envs[2].h_departure_m = units::ft_to_m(1500.0);
+  envs[2].h_destination_m = units::ft_to_m(800.0);
+  envs[2].wind = WindProfile::constant(-15.0);
   constexpr int kN = 1000;
   constexpr double kDt = 2.0;
   std::mt19937 rng(20261213);
   std::vector<Intent> intents(kN);
   std::vector<State> scalar(kN);
   std::vector<FleetId> ids(kN);
-  std::vector<int> model_of(kN);
+  std::vector<int> model_of(kN), env_of(kN);
   Fleet fleet(kN);
   for (int i = 0; i < kN; ++i) {
     const int k = static_cast<int>(rng() % models.size());
+    const int e = static_cast<int>(rng() % envs.size());
     model_of[i] = k;
+    env_of[i] = e;
     const auto& ac = models[static_cast<std::size_t>(k)];
-    const double fl = ac.opf.engine == EngineType::Piston ? 60.0 + 10.0 * static_cast<double>(rng() % 4)
-                                                          : 80.0 + 10.0 * static_cast<double>(rng() % 8);
+    const double r = static_cast<double>(rng() % 8);
+    const double fl = ac.opf.engine == EngineType::Piston      ? 60.0 + 5.0 * r
+                      : ac.opf.engine == EngineType::Turboprop ? 150.0 + 15.0 * r
+                                                               : 200.0 + 20.0 * r;
     intents[i].cruise_h_m = units::fl_to_m(fl);
-    intents[i].distance_m = (60.0 + static_cast<double>(rng() % 40)) * units::nm;
+    intents[i].distance_m = (ac.opf.engine == EngineType::Piston ? 80.0 : 180.0) * units::nm +
+                            static_cast<double>(rng() % 120) * units::nm;
     const double mmin = ac.opf.m_min_t * 1000, mmax = ac.opf.m_max_t * 1000;
-    intents[i].takeoff_mass_kg = mmin + (mmax - mmin) * static_cast<double>(rng() % 1000) / 1000.0;
-    scalar[i] = initial_state(ac, gl, intents[i], env, intents[i].distance_m - 35.0 * units::nm);
+    intents[i].takeoff_mass_kg = mmin + (mmax - mmin) * (0.2 + 0.8 * static_cast<double>(rng() % 1000) / 1000.0);
+    if (e == 3) {
+      intents[i].expedited_descent = true;
+      intents[i].reduced_power = false;
+    }
+    const FlightEnvironment& env = envs[static_cast<std::size_t>(e)];
+    const double descent_nm = ac.opf.engine == EngineType::Piston ? 25.0 : 0.33 * fl;
+    scalar[i] = initial_state(ac, gl, intents[i], env, intents[i].distance_m - descent_nm * units::nm);
     ids[i] = fleet.add(ac, gl, intents[i], env, scalar[i]);
   }
   int steps = 0, landed = 0;
@@ -50,23 +70,32 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
                         f.config == s.config && f.cruise_h_m == s.cruise_h_m && f.tod_m == s.tod_m &&
                         f.flags == s.flags;
       if (!same)
-        FAIL(fmt::format("aircraft {} (model {}) differs after {} steps: h {} vs {}, dist {} vs {}, mass {} vs {}", i,
-                         model_of[i], steps, f.h_m, s.h_m, f.dist_m, s.dist_m, f.mass_kg, s.mass_kg));
+        FAIL(fmt::format("aircraft {} (model {}, environment {}) differs after {} steps: h {} vs {}, dist {} vs {}, "
+                         "vtas {} vs {}, mass {} vs {}, fuel {} vs {}, phase {} vs {}, config {} vs {}, flags {} vs {}",
+                         i, model_of[i], env_of[i], steps, f.h_m, s.h_m, f.dist_m, s.dist_m, f.vtas, s.vtas, f.mass_kg,
+                         s.mass_kg, f.fuel_kg, s.fuel_kg, to_string(f.phase), to_string(s.phase), to_string(f.config),
+                         to_string(s.config), f.flags, s.flags));
       ++compared;
     }
   };
-  while (landed < kN && steps < 20000) {
+  while (landed < kN && steps < 40000) {
     fleet.step(kDt);
     landed = 0;
     for (int i = 0; i < kN; ++i) {
-      step(models[static_cast<std::size_t>(model_of[i])], gl, scalar[i], intents[i], env, kDt);
+      step(models[static_cast<std::size_t>(model_of[i])], gl, scalar[i], intents[i],
+           envs[static_cast<std::size_t>(env_of[i])], kDt);
       landed += scalar[i].phase == FlightPhase::Landed;
     }
     ++steps;
     compare_all();
   }
-  fmt::print("fleet vs scalar: {} aircraft, {} steps, {} states compared exactly, {} landed\n", kN, steps, compared,
-             landed);
+  const auto& st = fleet.stats();
+  const double share = static_cast<double>(st.vectorised) / static_cast<double>(st.vectorised + st.scalar);
+  fmt::print("fleet vs scalar: {} aircraft, {} steps, {} states compared exactly, {} landed; aircraft-steps "
+             "{} vectorised, {} scalar ({:.1f} % vectorised)\n",
+             kN, steps, compared, landed, st.vectorised, st.scalar, 100 * share);
+  // The comparison must exercise the vectorised kernel, not only the scalar fallback.
+  CHECK(share > 0.7);
   for (int i = 0; i < kN; ++i)
     if (scalar[i].phase != FlightPhase::Landed)
       UNSCOPED_INFO(fmt::format("not landed: aircraft {} model {} phase {} h {} m dist {} NM vtas {} mass {}", i,

@@ -215,8 +215,10 @@ int main(int argc, char** argv) {
         },
         1, budget, 3);
   }
-  // (5) one fleet step of N mixed aircraft (all demo models, random phases of flight), per aircraft-step.
-  double fleet_bytes = 0;
+  // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step. The fleet is built as
+  // traffic arrives: N/60 departures a minute for an hour (400 NM flights), so the measured steps mix
+  // climbs, cruises, descents and approaches as a sector's traffic does.
+  double fleet_bytes = 0, fleet_vectorised = 0;
   {
     std::vector<AircraftModel> models;
     for (const auto& m : db.models()) models.push_back(db.load(m.stem));
@@ -224,20 +226,27 @@ int main(int argc, char** argv) {
     std::vector<Intent> intents(static_cast<std::size_t>(fleet_n));
     Fleet fleet(static_cast<std::size_t>(fleet_n));
     std::mt19937 rng(7);
-    for (int i = 0; i < fleet_n; ++i) {
-      const auto& ac = models[rng() % models.size()];
-      Intent& in = intents[static_cast<std::size_t>(i)];
-      in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 10.0 * static_cast<double>(rng() % 10));
-      in.distance_m = 400 * units::nm;
-      State s = initial_state(ac, gl, in, env, 300 * units::nm);
-      fleet.add(ac, gl, in, env, s);
+    for (int minute = 0, added = 0; minute < 60; ++minute) {
+      for (const int until = fleet_n * (minute + 1) / 60; added < until; ++added) {
+        const auto& ac = models[rng() % models.size()];
+        Intent& in = intents[static_cast<std::size_t>(added)];
+        in.cruise_h_m =
+            units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
+        in.distance_m = 400 * units::nm;
+        fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
+      }
+      for (int k = 0; k < 60; ++k) fleet.step(1.0);
     }
-    for (int k = 0; k < 600; ++k) fleet.step(1.0);  // spread the fleet over climb and cruise
+    const Fleet::Stats before = fleet.stats();
     t["fleet_step"] = measure([&] { fleet.step(1.0); }, fleet_n, budget, 3);
+    const Fleet::Stats after = fleet.stats();
+    fleet_vectorised = static_cast<double>(after.vectorised - before.vectorised) /
+                       static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar);
     // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state; its slot (4 pointers, 3 crossovers,
-    // tropopause and h_des); 2 index entries.
+    // tropopause and h_des); 2 index entries; the kernel's lane (FleetKernel::lane_bytes) and Lane.
     fleet_bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) + 4 * sizeof(void*) +
-                                      5 * sizeof(double) + sizeof(std::size_t) + sizeof(FleetId));
+                                      5 * sizeof(double) + sizeof(std::size_t) + sizeof(FleetId)) +
+                  static_cast<double>(Fleet::kernel_bytes_per_aircraft());
   }
 
   // pyBADA, same run.
@@ -274,8 +283,10 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %s | %s | %s |\n", r.n, r.name, human(ours).c_str(),
                 theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
   }
-  std::printf("\nfleet: N = %d, state %.0f bytes per aircraft (+ shared model data); %.1f µs for 10,000 aircraft at 1 Hz = %.4f %% of a core\n",
-              fleet_n, fleet_bytes, t["fleet_step"].median_s * 10000 * 1e6, t["fleet_step"].median_s * 10000 * 100);
+  std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% of the aircraft-steps by the "
+              "vectorised kernel; %.1f µs for 10,000 aircraft at 1 Hz = %.4f %% of a core\n",
+              fleet_n, fleet_bytes, 100 * fleet_vectorised, t["fleet_step"].median_s * 10000 * 1e6,
+              t["fleet_step"].median_s * 10000 * 100);
   std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
               mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
               mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,

@@ -1,10 +1,13 @@
 // Fleet: N aircraft of mixed types stepped together by one fixed dt, state held as a structure of
 // arrays (Eigen::Array), with the same physics as the scalar step() of trajectory.hpp.
 //
-// The integrator of trajectory.hpp locates every switch of the piecewise model inside a step
-// (bisection per aircraft), so the fleet advances each aircraft with that same kernel: the scalar
-// and the fleet paths agree bit for bit. Vectorising the steady part of a step across aircraft
-// (Eigen's select(), as batch.hpp does for point performance) is the next step; see README.
+// A step has two paths. The steps that the scalar integrator takes in one RK4 piece under a
+// constant-CAS or constant-Mach law (most of a flight: the climb and descent segments between speed
+// bands, the whole cruise) are taken for all aircraft at once by detail::FleetKernel, Eigen array
+// expressions with select() for the piecewise laws. The others (accelerations, approach and landing
+// configurations, and every step in which a mode changes or a phase ends) go to the scalar
+// detail::advance() with its event location. Both paths make the same floating-point operations, so
+// the fleet and step() agree bit for bit (test_fleet).
 #pragma once
 
 #include <Eigen/Core>
@@ -12,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "badatp/detail/fleet_kernel.hpp"
 #include "badatp/trajectory.hpp"
 
 namespace badatp {
@@ -34,6 +38,8 @@ class Fleet {
     {
       const detail::Context c(ac, gl, intent, env);  // the flight constants, computed once per aircraft
       slots_[size_] = Slot{&ac, &gl, &intent, &env, c.x, c.h_trop, c.h_des};
+      kernel_.set_flight(i, c);
+      lane_[size_] = Lane{};
     }
     FleetId id;
     if (!free_ids_.empty()) {
@@ -55,6 +61,8 @@ class Fleet {
     const std::size_t last = size_ - 1;
     if (i != last) {
       put(static_cast<Eigen::Index>(i), state(id_of_index_[last]));
+      kernel_.move_lane(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(last));
+      lane_[i] = lane_[last];
       slots_[i] = slots_[last];
       id_of_index_[i] = id_of_index_[last];
       index_of_id_[id_of_index_[i]] = i;
@@ -64,24 +72,79 @@ class Fleet {
     --size_;
   }
 
-  /// Advance every aircraft by dt [s] (> 0). Landed aircraft stay where they are.
+  /// Advance every aircraft by dt [s] (> 0, finite; std::invalid_argument otherwise), exactly as
+  /// step() advances each one. Landed aircraft stay where they are. No allocation once the fleet has
+  /// been stepped at its size.
   void step(double dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::Fleet::step: dt must be positive and finite");
-    for (std::size_t k = 0; k < size_; ++k) {
-      const Eigen::Index i = static_cast<Eigen::Index>(k);
+    const Eigen::Index n = static_cast<Eigen::Index>(size_);
+    if (take_.size() < n) take_.resize(std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity())));
+    // 1. Which aircraft the vectorised kernel may step: a constant-speed law (not an acceleration),
+    //    clean in descent. The mode of a state (mode_of) is kept from the last vectorised step while
+    //    the state is unchanged; otherwise it is recomputed, as advance() does at its start.
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Lane& ln = lane_[static_cast<std::size_t>(i)];
+      const FlightPhase ph = static_cast<FlightPhase>(phase[i]);
+      take_[i] = 0.0;
+      if (ph == FlightPhase::Landed) continue;
+      if (!(ln.valid && ln.h == h_m[i] && ln.mass == mass_kg[i] && ln.vtas == vtas[i] && ln.phase == phase[i] &&
+            ln.config == config[i])) {
+        const detail::Context c = context(static_cast<std::size_t>(i));
+        const State s = get(i);
+        const detail::Mode md = detail::mode_of(c, s);
+        if (ln.schedule_phase != phase[i]) {
+          kernel_.set_schedule(i, c, ph);
+          ln.schedule_phase = phase[i];
+        }
+        kernel_.set_mode(i, md);
+        kernel_.cache_valid[i] = 0;
+        ln.steady = (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) &&
+                    (ph != FlightPhase::Descent || md.config == Configuration::CR);
+      }
+      take_[i] = ln.steady ? 1.0 : 0.0;
+    }
+    // 2. The vectorised step, then 3. the scalar step (with its event location) for the others.
+    kernel_.step(n, dt, phase, tod_m, take_, t_s, dist_m, h_m, vtas, mass_kg, fuel_kg);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Lane& ln = lane_[static_cast<std::size_t>(i)];
+      if (take_[i] != 0.0) {
+        ++stats_.vectorised;
+        ln.valid = true;
+        ln.h = h_m[i];
+        ln.mass = mass_kg[i];
+        ln.vtas = vtas[i];
+        ln.phase = phase[i];
+        ln.config = config[i];
+        continue;
+      }
+      ln.valid = false;
       if (static_cast<FlightPhase>(phase[i]) == FlightPhase::Landed) continue;
       State s = get(i);
-      const Slot& sl = slots_[k];
-      const detail::Context c(*sl.ac, *sl.gl, *sl.intent, *sl.env, sl.x, sl.h_trop, sl.h_des);
-      detail::advance(c, s, dt, false);
+      detail::advance(context(static_cast<std::size_t>(i)), s, dt, false);
       put(i, s);
+      ++stats_.scalar;
     }
+  }
+
+  /// Aircraft-steps taken so far by each path (landed aircraft are not counted).
+  struct Stats {
+    std::uint64_t vectorised = 0;  ///< by the vectorised kernel (constant-speed law, no mode change)
+    std::uint64_t scalar = 0;      ///< by the scalar step with event location
+  };
+  const Stats& stats() const noexcept { return stats_; }
+  /// Memory of the vectorised kernel's per-aircraft constants and caches [bytes].
+  static constexpr std::size_t kernel_bytes_per_aircraft() noexcept {
+    return detail::FleetKernel::kLaneDoubles * sizeof(double) + sizeof(void*) + sizeof(Lane) + sizeof(double);
   }
 
   /// The state of an aircraft.
   State state(FleetId id) const { return get(static_cast<Eigen::Index>(index(id))); }
   /// Overwrite the state of an aircraft (e.g. a controller's new intent took effect).
-  void set_state(FleetId id, const State& s) { put(static_cast<Eigen::Index>(index(id)), s); }
+  void set_state(FleetId id, const State& s) {
+    const std::size_t i = index(id);
+    put(static_cast<Eigen::Index>(i), s);
+    lane_[i].valid = false;
+  }
   /// Whether an id names an aircraft of the fleet.
   bool contains(FleetId id) const noexcept { return id < index_of_id_.size() && index_of_id_[id] != kNone; }
 
@@ -95,13 +158,16 @@ class Fleet {
     for (auto* a : {&t_s, &dist_m, &h_m, &vtas, &mass_kg, &fuel_kg, &cruise_h_m, &tod_m}) a->conservativeResize(c);
     for (auto* a : {&phase, &config}) a->conservativeResize(c);
     flags.conservativeResize(c);
+    kernel_.resize(c);
+    lane_.resize(n);
     slots_.resize(n);
     id_of_index_.resize(n);
   }
 
   // Structure of arrays (the first size() elements are live), in the units of State, for vectorised
   // reads by the caller (e.g. all altitudes at once). Element values may be written between steps
-  // (or use set_state); never resize these arrays: reserve() does, consistently.
+  // (the next step notices and re-derives that aircraft's mode; or use set_state); never resize
+  // these arrays: reserve() does, consistently.
   Eigen::ArrayXd t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m;
   Eigen::ArrayXi phase, config;
   Eigen::Array<std::uint32_t, Eigen::Dynamic, 1> flags;
@@ -116,6 +182,20 @@ class Fleet {
     double h_trop = 0, h_des = 0;
   };
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  /// What the vectorised kernel knows about an aircraft: its mode is that of the state (h, mass,
+  /// vtas, phase, config) it left after its last vectorised step (`valid`), and whether that mode is
+  /// one the kernel integrates (`steady`).
+  struct Lane {
+    bool valid = false, steady = false;
+    double h = 0, mass = 0, vtas = 0;
+    int phase = -1, config = -1;
+    int schedule_phase = -1;  ///< phase whose speed schedule the kernel holds for this aircraft
+  };
+
+  detail::Context context(std::size_t k) const noexcept {
+    const Slot& sl = slots_[k];
+    return detail::Context(*sl.ac, *sl.gl, *sl.intent, *sl.env, sl.x, sl.h_trop, sl.h_des);
+  }
 
   std::size_t index(FleetId id) const {
     if (!contains(id)) throw std::out_of_range("badatp::Fleet: unknown aircraft id");
@@ -151,6 +231,10 @@ class Fleet {
   }
 
   std::size_t size_ = 0;
+  Stats stats_;
+  detail::FleetKernel kernel_;
+  std::vector<Lane> lane_;
+  Eigen::ArrayXd take_;
   std::vector<Slot> slots_;
   std::vector<FleetId> id_of_index_;
   std::vector<std::size_t> index_of_id_;

@@ -250,8 +250,10 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
     e.p.esf = f;
     e.p.rocd_mps = tr * (power - m * e.p.vtas * dv) / (m * constants::g0);  // eq. 3.1-1 solved for dh/dt
   }
-  const double gamma = std::asin(std::clamp(e.p.rocd_mps / e.p.vtas, -1.0, 1.0));
-  e.gs = e.p.vtas * std::cos(gamma) + c.env.wind.at(h);
+  // Ground speed: V cos γ + tailwind with sin γ = ROCD/V (eq. 5.2-3); cos(asin x) = sqrt(1 − x²)
+  // needs no transcendental call (the fleet kernel uses the same expression, bit for bit).
+  const double sin_gamma = std::clamp(e.p.rocd_mps / e.p.vtas, -1.0, 1.0);
+  e.gs = e.p.vtas * std::sqrt(1.0 - sin_gamma * sin_gamma) + c.env.wind.at(h);
   return e;
 }
 
