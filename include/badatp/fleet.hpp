@@ -11,6 +11,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <type_traits>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -38,7 +40,7 @@ class Fleet {
     {
       const detail::Context c(ac, gl, intent, env);  // the flight constants, computed once per aircraft
       slots_[size_] = Slot{&ac, &gl, &intent, &env, c.x, c.h_trop, c.h_des};
-      kernel_.set_flight(i, c);
+      lanes_[size_].set_flight(c);
       lane_[size_] = Lane{};
     }
     FleetId id;
@@ -61,7 +63,7 @@ class Fleet {
     const std::size_t last = size_ - 1;
     if (i != last) {
       put(static_cast<Eigen::Index>(i), state(id_of_index_[last]));
-      kernel_.move_lane(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(last));
+      lanes_[i] = lanes_[last];
       lane_[i] = lane_[last];
       slots_[i] = slots_[last];
       id_of_index_[i] = id_of_index_[last];
@@ -80,31 +82,36 @@ class Fleet {
     const Eigen::Index n = static_cast<Eigen::Index>(size_);
     if (take_.size() < n) take_.resize(std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity())));
     // 1. Which aircraft the vectorised kernel may step: a constant-speed law (not an acceleration),
-    //    clean in descent. The mode of a state (mode_of) is kept from the last vectorised step while
-    //    the state is unchanged; otherwise it is recomputed, as advance() does at its start.
+    //    clean in descent; grouped by phase and engine type. The mode of a state (mode_of) is kept
+    //    from the last vectorised step while the state is unchanged; otherwise it is recomputed, as
+    //    advance() does at its start.
+    for (auto& g : groups_) g.clear();
     for (Eigen::Index i = 0; i < n; ++i) {
       Lane& ln = lane_[static_cast<std::size_t>(i)];
       const FlightPhase ph = static_cast<FlightPhase>(phase[i]);
       take_[i] = 0.0;
       if (ph == FlightPhase::Landed) continue;
+      detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
       if (!(ln.valid && ln.h == h_m[i] && ln.mass == mass_kg[i] && ln.vtas == vtas[i] && ln.phase == phase[i] &&
             ln.config == config[i])) {
         const detail::Context c = context(static_cast<std::size_t>(i));
-        const State s = get(i);
-        const detail::Mode md = detail::mode_of(c, s);
+        const detail::Mode md = detail::mode_of(c, get(i));
         if (ln.schedule_phase != phase[i]) {
-          kernel_.set_schedule(i, c, ph);
+          L.set_schedule(c, ph);
           ln.schedule_phase = phase[i];
         }
-        kernel_.set_mode(i, md);
-        kernel_.cache_valid[i] = 0;
+        L.set_mode(md);
         ln.steady = (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) &&
                     (ph != FlightPhase::Descent || md.config == Configuration::CR);
       }
-      take_[i] = ln.steady ? 1.0 : 0.0;
+      if (ln.steady) groups_[3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine)].push_back(static_cast<int>(i));
     }
-    // 2. The vectorised step, then 3. the scalar step (with its event location) for the others.
-    kernel_.step(n, dt, phase, tod_m, take_, t_s, dist_m, h_m, vtas, mass_kg, fuel_kg);
+    // 2. The vectorised step, group by group, then 3. the scalar step (with its event location) for
+    //    the others.
+    const detail::FleetKernel::StateArrays st{t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, tod_m};
+    run<FlightPhase::Climb>(dt, st);
+    run<FlightPhase::Cruise>(dt, st);
+    run<FlightPhase::Descent>(dt, st);
     for (Eigen::Index i = 0; i < n; ++i) {
       Lane& ln = lane_[static_cast<std::size_t>(i)];
       if (take_[i] != 0.0) {
@@ -134,7 +141,7 @@ class Fleet {
   const Stats& stats() const noexcept { return stats_; }
   /// Memory of the vectorised kernel's per-aircraft constants and caches [bytes].
   static constexpr std::size_t kernel_bytes_per_aircraft() noexcept {
-    return detail::FleetKernel::kLaneDoubles * sizeof(double) + sizeof(void*) + sizeof(Lane) + sizeof(double);
+    return sizeof(detail::FleetLane) + sizeof(Lane) + sizeof(double) + sizeof(int);
   }
 
   /// The state of an aircraft.
@@ -158,8 +165,9 @@ class Fleet {
     for (auto* a : {&t_s, &dist_m, &h_m, &vtas, &mass_kg, &fuel_kg, &cruise_h_m, &tod_m}) a->conservativeResize(c);
     for (auto* a : {&phase, &config}) a->conservativeResize(c);
     flags.conservativeResize(c);
-    kernel_.resize(c);
+    lanes_.resize(n);
     lane_.resize(n);
+    for (auto& g : groups_) g.reserve(n);
     slots_.resize(n);
     id_of_index_.resize(n);
   }
@@ -191,6 +199,17 @@ class Fleet {
     int phase = -1, config = -1;
     int schedule_phase = -1;  ///< phase whose speed schedule the kernel holds for this aircraft
   };
+
+  template <FlightPhase P>
+  void run(double dt, const detail::FleetKernel::StateArrays& st) {
+    const std::size_t g = 3 * static_cast<std::size_t>(P);
+    auto go = [&](auto e, const std::vector<int>& idx) {
+      if (!idx.empty()) kernel_.step<P, decltype(e)::value>(lanes_, idx.data(), static_cast<int>(idx.size()), dt, st, take_);
+    };
+    go(std::integral_constant<EngineType, EngineType::Jet>{}, groups_[g]);
+    go(std::integral_constant<EngineType, EngineType::Turboprop>{}, groups_[g + 1]);
+    go(std::integral_constant<EngineType, EngineType::Piston>{}, groups_[g + 2]);
+  }
 
   detail::Context context(std::size_t k) const noexcept {
     const Slot& sl = slots_[k];
@@ -233,6 +252,8 @@ class Fleet {
   std::size_t size_ = 0;
   Stats stats_;
   detail::FleetKernel kernel_;
+  std::vector<detail::FleetLane> lanes_;
+  std::array<std::vector<int>, 9> groups_;  ///< aircraft for the kernel, by phase and engine type
   std::vector<Lane> lane_;
   Eigen::ArrayXd take_;
   std::vector<Slot> slots_;

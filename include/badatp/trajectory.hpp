@@ -321,8 +321,10 @@ inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept
 }
 
 /// One classical RK4 step of length dt under a fixed mode.
-/// `k4_dh`, when given, receives the last stage's rate of climb (a cheap estimate of the end state's).
-inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, double* k4_dh = nullptr) noexcept {
+/// `k4_dh`, when given, receives the last stage's rate of climb (a cheap estimate of the end state's);
+/// `stages`, when given, receives the four stage derivatives (for dense_output()).
+inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, double* k4_dh = nullptr,
+                 Deriv* stages = nullptr) noexcept {
   auto shifted = [&](const Deriv& d, double f) {
     State s = s0;
     s.h_m += f * dt * d.dh;
@@ -336,6 +338,12 @@ inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, d
   const Deriv k3 = deriv(c, shifted(k2, 0.5), md);
   const Deriv k4 = deriv(c, shifted(k3, 1.0), md);
   if (k4_dh) *k4_dh = k4.dh;
+  if (stages) {
+    stages[0] = k1;
+    stages[1] = k2;
+    stages[2] = k3;
+    stages[3] = k4;
+  }
   State s = s0;
   s.h_m += dt / 6.0 * (k1.dh + 2 * k2.dh + 2 * k3.dh + k4.dh);
   s.dist_m += dt / 6.0 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
@@ -344,6 +352,29 @@ inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, d
   s.mass_kg += dm;
   s.fuel_kg -= dm;
   s.t_s += dt;
+  constrain_speed(c, s, md);
+  return s;
+}
+
+/// The state at fraction theta of an RK4 step of length dt from s0 with stage derivatives k, from
+/// the step's third-order continuous extension (b1 = θ − 3θ²/2 + 2θ³/3, b2 = b3 = θ² − 2θ³/3,
+/// b4 = −θ²/2 + 2θ³/3; θ = 1 gives the step's own end). `dh_dt` receives the interpolant's rate of
+/// climb there. Used to locate a switch inside a step without an RK4 step per bisection probe.
+inline State dense_output(const Context& c, const State& s0, const Mode& md, const Deriv (&k)[4], double dt,
+                          double theta, double* dh_dt) noexcept {
+  const double t2 = theta * theta, t3 = t2 * theta;
+  const double b1 = theta - 1.5 * t2 + 2.0 / 3.0 * t3, b23 = t2 - 2.0 / 3.0 * t3, b4 = -0.5 * t2 + 2.0 / 3.0 * t3;
+  auto y = [&](double Deriv::*f) { return dt * (b1 * (k[0].*f) + b23 * (k[1].*f + k[2].*f) + b4 * (k[3].*f)); };
+  State s = s0;
+  s.h_m += y(&Deriv::dh);
+  s.dist_m += y(&Deriv::dx);
+  s.vtas += y(&Deriv::dv);
+  const double dm = y(&Deriv::dm);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
+  s.t_s += theta * dt;
+  const double d1 = 1.0 - 3.0 * theta + 2.0 * t2, d23 = 2.0 * theta - 2.0 * t2, d4 = -theta + 2.0 * t2;
+  *dh_dt = d1 * k[0].dh + d23 * (k[1].dh + k[2].dh) + d4 * k[3].dh;
   constrain_speed(c, s, md);
   return s;
 }
@@ -406,7 +437,8 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
   while (left > 0.0 && s.phase != FlightPhase::Landed) {
     constrain_speed(c, s, md);
     double hint;
-    const State end = rk4(c, s, md, left, &hint);
+    Deriv k[4];
+    const State end = rk4(c, s, md, left, &hint, k);
     const Classified ce = classify(c, end, hint);
     // After kMaxEvents switches in one step, mode changes are taken at the step's end, but a phase
     // end (top of climb/descent, landing) is always located.
@@ -416,12 +448,14 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
       left = 0.0;
       break;
     }
-    // Bisection on the step fraction for the first point where the mode changes or the phase ends.
+    // Bisection on the step fraction for the first point where the mode changes or the phase ends,
+    // probing the step's continuous extension (one classification per probe, no RK4 step); the
+    // state at the switch is then integrated by RK4 from the step's start.
     double lo = 0.0, hi = left;
     Classified ch = ce;
     for (int it = 0; it < 48 && hi - lo > 1e-9 * dt; ++it) {
       const double mid = 0.5 * (lo + hi);
-      const State sm = rk4(c, s, md, mid, &hint);
+      const State sm = dense_output(c, s, md, k, left, mid / left, &hint);
       const Classified cm = classify(c, sm, hint);
       if (cm.ends_phase || (cm.mode != md && events < kMaxEvents)) {
         hi = mid;
