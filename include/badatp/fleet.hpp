@@ -101,8 +101,7 @@ class Fleet {
           ln.schedule_phase = phase[i];
         }
         L.set_mode(md);
-        ln.steady = (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) &&
-                    (ph != FlightPhase::Descent || md.config == Configuration::CR);
+        ln.steady = steady(md);
       }
       if (ln.steady) groups_[3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine)].push_back(static_cast<int>(i));
     }
@@ -116,20 +115,27 @@ class Fleet {
       Lane& ln = lane_[static_cast<std::size_t>(i)];
       if (take_[i] != 0.0) {
         ++stats_.vectorised;
-        ln.valid = true;
-        ln.h = h_m[i];
-        ln.mass = mass_kg[i];
-        ln.vtas = vtas[i];
-        ln.phase = phase[i];
-        ln.config = config[i];
+        remember(ln, i);
         continue;
       }
       ln.valid = false;
       if (static_cast<FlightPhase>(phase[i]) == FlightPhase::Landed) continue;
       State s = get(i);
-      detail::advance(context(static_cast<std::size_t>(i)), s, dt, false);
+      const detail::Context c = context(static_cast<std::size_t>(i));
+      detail::Mode md;
+      detail::advance(c, s, dt, false, &md);
       put(i, s);
       ++stats_.scalar;
+      // advance() knows the mode of the state it leaves: the next step need not derive it again.
+      if (s.phase != FlightPhase::Landed) {
+        if (ln.schedule_phase != phase[i]) {
+          lanes_[static_cast<std::size_t>(i)].set_schedule(c, s.phase);
+          ln.schedule_phase = phase[i];
+        }
+        lanes_[static_cast<std::size_t>(i)].set_mode(md);
+        ln.steady = steady(md);
+        remember(ln, i);
+      }
     }
   }
 
@@ -199,6 +205,21 @@ class Fleet {
     int phase = -1, config = -1;
     int schedule_phase = -1;  ///< phase whose speed schedule the kernel holds for this aircraft
   };
+
+  /// Whether the kernel integrates a mode: a constant-speed law, clean in descent.
+  static bool steady(const detail::Mode& md) noexcept {
+    return (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) &&
+           (md.phase != FlightPhase::Descent || md.config == Configuration::CR);
+  }
+  /// The lane's mode is that of aircraft i's current state.
+  void remember(Lane& ln, Eigen::Index i) const noexcept {
+    ln.valid = true;
+    ln.h = h_m[i];
+    ln.mass = mass_kg[i];
+    ln.vtas = vtas[i];
+    ln.phase = phase[i];
+    ln.config = config[i];
+  }
 
   template <FlightPhase P>
   void run(double dt, const detail::FleetKernel::StateArrays& st) {

@@ -428,8 +428,8 @@ inline void next_phase(const Context& c, State& s) noexcept {
 namespace detail {
 /// Advance `s` by up to `dt` under the piecewise law, locating every switch inside the interval by
 /// bisection. With `stop_on_phase`, return right after a phase change (top of climb, top of descent,
-/// landing). Returns the time advanced.
-inline double advance(const Context& c, State& s, double dt, bool stop_on_phase) noexcept {
+/// landing). Returns the time advanced. `final_mode`, when given, receives mode_of() of the final state.
+inline double advance(const Context& c, State& s, double dt, bool stop_on_phase, Mode* final_mode = nullptr) noexcept {
   double left = dt;
   int events = 0;
   constexpr int kMaxEvents = 16;  // bound on switches per step (a chattering law cannot hang the step)
@@ -445,8 +445,10 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
     if (!ce.ends_phase && (ce.mode == md || events >= kMaxEvents)) {
       s = end;
       s.config = ce.mode.config;
-      left = 0.0;
-      break;
+      // mode_of(s) is ce.mode: only the sticky descent configuration reads s.config, and it is
+      // idempotent (the configuration it returns gives itself again).
+      if (final_mode) *final_mode = ce.mode;
+      return dt;
     }
     // Bisection on the step fraction for the first point where the mode changes or the phase ends,
     // probing the step's continuous extension (one classification per probe, no RK4 step); the
@@ -475,6 +477,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase)
       if (stop_on_phase) break;
     }
   }
+  if (final_mode) *final_mode = mode_of(c, s);  // the switch was located on the continuous extension
   return dt - left;
 }
 }  // namespace detail
