@@ -103,7 +103,7 @@ class Fleet {
         L.set_mode(md);
         ln.steady = steady(md);
       }
-      if (ln.steady) groups_[3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine)].push_back(static_cast<int>(i));
+      if (ln.steady) groups_[group_of(L, ph)].push_back(static_cast<int>(i));
     }
     // 2. The vectorised step, group by group, then 3. the scalar step (with its event location) for
     //    the others.
@@ -208,8 +208,18 @@ class Fleet {
 
   /// Whether the kernel integrates a mode: a constant-speed law, clean in descent.
   static bool steady(const detail::Mode& md) noexcept {
-    return (md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach) &&
-           (md.phase != FlightPhase::Descent || md.config == Configuration::CR);
+    const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
+    switch (md.phase) {
+      case FlightPhase::Climb: return constant || md.law == SpeedLaw::Accelerate;
+      case FlightPhase::Cruise: return constant;
+      case FlightPhase::Descent: return md.config == Configuration::CR && (constant || md.law == SpeedLaw::Decelerate);
+      default: return false;
+    }
+  }
+  /// Kernel group of a lane: [acceleration][phase][engine type].
+  static std::size_t group_of(const detail::FleetLane& L, FlightPhase ph) noexcept {
+    const bool accel = L.md_law == SpeedLaw::Accelerate || L.md_law == SpeedLaw::Decelerate;
+    return 9 * accel + 3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine);
   }
   /// The lane's mode is that of aircraft i's current state.
   void remember(Lane& ln, Eigen::Index i) const noexcept {
@@ -223,13 +233,23 @@ class Fleet {
 
   template <FlightPhase P>
   void run(double dt, const detail::FleetKernel::StateArrays& st) {
-    const std::size_t g = 3 * static_cast<std::size_t>(P);
-    auto go = [&](auto e, const std::vector<int>& idx) {
-      if (!idx.empty()) kernel_.step<P, decltype(e)::value>(lanes_, idx.data(), static_cast<int>(idx.size()), dt, st, take_);
+    auto go = [&](auto e, auto accel) {
+      const std::vector<int>& idx = groups_[9 * accel.value + 3 * static_cast<std::size_t>(P) + static_cast<std::size_t>(e.value)];
+      if (!idx.empty())
+        kernel_.step<P, decltype(e)::value, decltype(accel)::value>(lanes_, idx.data(), static_cast<int>(idx.size()), dt,
+                                                                    st, take_);
     };
-    go(std::integral_constant<EngineType, EngineType::Jet>{}, groups_[g]);
-    go(std::integral_constant<EngineType, EngineType::Turboprop>{}, groups_[g + 1]);
-    go(std::integral_constant<EngineType, EngineType::Piston>{}, groups_[g + 2]);
+    using Jet = std::integral_constant<EngineType, EngineType::Jet>;
+    using Turboprop = std::integral_constant<EngineType, EngineType::Turboprop>;
+    using Piston = std::integral_constant<EngineType, EngineType::Piston>;
+    go(Jet{}, std::false_type{});
+    go(Turboprop{}, std::false_type{});
+    go(Piston{}, std::false_type{});
+    if constexpr (P != FlightPhase::Cruise) {
+      go(Jet{}, std::true_type{});
+      go(Turboprop{}, std::true_type{});
+      go(Piston{}, std::true_type{});
+    }
   }
 
   detail::Context context(std::size_t k) const noexcept {
@@ -274,7 +294,7 @@ class Fleet {
   Stats stats_;
   detail::FleetKernel kernel_;
   std::vector<detail::FleetLane> lanes_;
-  std::array<std::vector<int>, 9> groups_;  ///< aircraft for the kernel, by phase and engine type
+  std::array<std::vector<int>, 18> groups_;  ///< aircraft for the kernel, by law, phase and engine type
   std::vector<Lane> lane_;
   Eigen::ArrayXd take_;
   std::vector<Slot> slots_;

@@ -47,6 +47,7 @@ struct FleetLane {
   double ctdes_high = 0, ctdes_low = 0, h_des = 0, c_tcr = 1, des_drag_factor = 1;
   double cruise_h_target = -1, h_dep = 0, h_dest = 0, h_to_m = 0, h_ic_m = 0, h_ld_m = 0, h_ap_m = 0;
   double vs_cr_mps = 0, vs_ap_mps = 0, c_vmin = 1;
+  double a_max = 0;      ///< longitudinal acceleration limit [m/s^2] (eq. 5.2-1)
   const FlightEnvironment* env = nullptr;
   // speed schedule of the current phase: band lower bounds [m], CAS = min(base + inc, cap) [kt]
   double lower[kBands + 1]{}, inc[kBands]{}, cap[kBands]{};
@@ -54,6 +55,7 @@ struct FleetLane {
   int sched_top = -1;
   // the mode at the start of the step, and its band's numbers
   int md_band = 0, md_config = 0;
+  SpeedLaw md_law = SpeedLaw::ConstantCas;
   bool md_above = false, md_reduced = false, md_high = false, md_mach = false;
   double b_inc = 0, b_cap = 0, b_lo = 0, b_hi = 0;
   int b_mach_req = 0;  ///< +1: the band is Mach (h ≥ h_x needed); −1: top CAS band (h < h_x needed)
@@ -107,6 +109,7 @@ struct FleetLane {
     vs_cr_mps = units::kt_to_mps(o.aero(AeroConfigIndex::CR).vstall_kt);
     vs_ap_mps = units::kt_to_mps(o.aero(AeroConfigIndex::AP).vstall_kt);
     c_vmin = g.c_vmin;
+    a_max = g.a_l_max_civ_fps2 * units::ft;
     env = &c.env;
     sched_top = -1;
     cache_valid = false;
@@ -188,6 +191,7 @@ struct FleetLane {
   /// The mode at the start of a step (what the kernel must find again at its end).
   void set_mode(const Mode& md) {
     md_band = md.band;
+    md_law = md.law;
     md_above = md.above_trop;
     md_config = static_cast<int>(md.config);
     md_reduced = md.reduced;
@@ -229,11 +233,13 @@ class FleetKernel {
     const Arr& tod_m;
   };
 
-  /// Step the lanes `idx[0..n)` (all of phase P and engine type E) by dt; ok[lane] = 1 where the
-  /// step was taken exactly (the state arrays are updated there), 0 where the scalar path must take it.
-  template <FlightPhase P, EngineType E>
+  /// Step the lanes `idx[0..n)` (all of phase P and engine type E; constant-speed laws, or with
+  /// `Accel` the climb's acceleration or the clean descent's deceleration) by dt; ok[lane] = 1 where
+  /// the step was taken exactly (the state arrays are updated there), 0 where the scalar path must.
+  template <FlightPhase P, EngineType E, bool Accel>
   void step(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st, Arr& ok) {
-    for (int j0 = 0; j0 < n; j0 += kChunk) chunk<P, E>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, ok);
+    for (int j0 = 0; j0 < n; j0 += kChunk)
+      chunk<P, E, Accel>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, ok);
   }
 
  private:
@@ -241,23 +247,25 @@ class FleetKernel {
 
   // Per-chunk data gathered from the lanes, and the scratch of one stage.
   Blk c_vmin_, vs_, mref_, inc_, cap_, ctc0_, ctc1_, ctc2_, tf_, cf1_, cf2_, cf3_, cf4_, cfcr_, s_, cd0_, cd2_;
-  Blk mmax_, mmin_, cred_, hmaxa_, gw_, hmo_, dTT_, tcr_, ddf_, cflag_;
-  Blk ok_, h_, m_, T_, rho_, a_, vcas_, v_, mach_, below_, ctdes_, rocd_, gs_, fuel_;
+  Blk mmax_, mmin_, cred_, hmaxa_, gw_, hmo_, dTT_, tcr_, ddf_, cflag_, amax_;
+  Blk ok_, h_, m_, T_, rho_, a_, vcas_, v_, mach_, below_, ctdes_, ctdes_low_, rocd_, gs_, fuel_, vs_state_, dv_;
 
-  template <FlightPhase P, EngineType E>
+  template <FlightPhase P, EngineType E, bool Accel>
   void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st, Arr& ok) {
     using namespace constants;
     for (Blk* b : {&c_vmin_, &vs_, &mref_, &inc_, &cap_, &ctc0_, &ctc1_, &ctc2_, &tf_, &cf1_, &cf2_, &cf3_, &cf4_,
                    &cfcr_, &s_, &cd0_, &cd2_, &mmax_, &mmin_, &cred_, &hmaxa_, &gw_, &hmo_, &dTT_, &tcr_, &ddf_,
-                   &cflag_, &ok_, &h_, &m_, &T_, &rho_, &a_, &vcas_, &v_, &mach_, &below_, &ctdes_, &rocd_, &gs_,
-                   &fuel_})
+                   &cflag_, &amax_, &ok_, &h_, &m_, &T_, &rho_, &a_, &vcas_, &v_, &mach_, &below_, &ctdes_, &rocd_,
+                   &gs_, &fuel_, &vs_state_, &dv_, &ctdes_low_})
       b->resize(n);
-    Blk h0(n), m0(n), x0(n);
+    Blk h0(n), m0(n), x0(n), v0(n);
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
       h0[j] = st.h_m[idx[j]];
       m0[j] = st.mass_kg[idx[j]];
       x0[j] = st.dist_m[idx[j]];
+      v0[j] = st.vtas[idx[j]];
+      amax_[j] = L.a_max;
       c_vmin_[j] = L.c_vmin;
       vs_[j] = L.sched_vs_mps;
       mref_[j] = L.m_ref_kg;
@@ -309,6 +317,28 @@ class FleetKernel {
         wind(lanes, idx, n, h_, dx[k]);
         dm[k] = -fuel_;
       }
+    } else if constexpr (Accel) {
+      Blk dv[4];
+      for (int k = 0; k < 4; ++k) {
+        if (k == 0) {
+          h_ = h0;
+          m_ = m0;
+          vs_state_ = v0;
+        } else {
+          const double f = k == 3 ? 1.0 : 0.5;
+          h_ = h0 + f * dt * dh[k - 1];
+          m_ = m0 + f * dt * dm[k - 1];
+          vs_state_ = v0 + f * dt * dv[k - 1];
+        }
+        air_from_state(lanes, idx, n);
+        evaluate<P, E, true>();
+        dh[k] = rocd_;
+        dx[k] = gs_;
+        wind(lanes, idx, n, h_, dx[k]);
+        dv[k] = dv_;
+        dm[k] = -fuel_;
+      }
+      v_ = v0 + dt / 6.0 * (dv[0] + 2 * dv[1] + 2 * dv[2] + dv[3]);
     } else {
       for (int k = 0; k < 4; ++k) {
         if (k == 0) {
@@ -320,7 +350,7 @@ class FleetKernel {
           m_ = m0 + f * dt * dm[k - 1];
         }
         air_and_speed<P>(lanes, idx, n, k == 0);
-        evaluate<P, E>();
+        evaluate<P, E, false>();
         dh[k] = rocd_;
         dx[k] = gs_;
         wind(lanes, idx, n, h_, dx[k]);
@@ -333,7 +363,22 @@ class FleetKernel {
     const Blk m1 = m0 + dmass;
     // The end state: the schedule's speed there (constrain_speed; in cruise the same as stage 1),
     // then the mode and phase-end tests of classify() with the last stage's rate of climb as hint.
-    if constexpr (P != FlightPhase::Cruise) {
+    if constexpr (Accel) {
+      // the law at the end (mode_of): the speed error to the schedule keeps its sign beyond the tolerance
+      h_ = h1;
+      m_ = m1;
+      vcas_ = (c_vmin_ * (vs_ * (m_ / mref_).sqrt() / units::kt) + inc_).min(cap_) * units::kt;
+      for (int j = 0; j < n; ++j) {
+        const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
+        const Air air = atmosphere(h1[j], L.env->atmosphere);
+        const double err = L.md_mach ? (tas_to_mach(v_[j], air) - L.sched_mach) * speed_of_sound(constants::T0)
+                                     : tas_to_cas(v_[j], air) - vcas_[j];
+        const SpeedLaw law = err < -kSpeedTol ? SpeedLaw::Accelerate : err > kSpeedTol ? SpeedLaw::Decelerate
+                                                                                        : SpeedLaw::ConstantCas;
+        if (law != L.md_law) ok_[j] = 0.0;
+        vcas_[j] = L.md_mach ? 0.0 : tas_to_cas(v_[j], air);  // the CAS mode_of() compares in descent
+      }
+    } else if constexpr (P != FlightPhase::Cruise) {
       h_ = h1;
       m_ = m1;
       air_and_speed<P>(lanes, idx, n, false);
@@ -349,7 +394,7 @@ class FleetKernel {
                                          : agl < L.h_ic_m ? Configuration::IC
                                                           : Configuration::CR);
         same = same && cfg == L.md_config && (L.reduced_on && h1[j] < 0.8 * hmax) == L.md_reduced &&
-               !(h1[j] >= target - 1e-6) && dh[3][j] > 2.0 * kResidualRocMps;
+               !(h1[j] >= target - 1e-6) && (Accel || dh[3][j] > 2.0 * kResidualRocMps);
       } else if constexpr (P == FlightPhase::Cruise) {
         same = same && x1[j] < st.tod_m[idx[j]];
       } else {
@@ -364,7 +409,7 @@ class FleetKernel {
         same = same && (h1[j] > L.h_des) == L.md_high && h1[j] > L.h_dest;
       }
       ok[idx[j]] = same ? 1.0 : 0.0;
-      L.cache_valid = same;
+      L.cache_valid = same && !Accel;
       if (!same) continue;
       const Eigen::Index i = idx[j];
       st.h_m[i] = h1[j];
@@ -435,9 +480,27 @@ class FleetKernel {
     }
   }
 
+  /// Air at h_ and the TAS an acceleration flies from the state's TAS vs_state_, as evaluate() gets
+  /// it (the state's TAS through CAS and back: tas_to_cas(), then point_at_speed()'s cas_to_tas()).
+  void air_from_state(const std::vector<FleetLane>& lanes, const int* idx, int n) {
+    for (int j = 0; j < n; ++j) {
+      const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
+      const double h = h_[j];
+      const Air air = atmosphere(h, L.env->atmosphere);
+      T_[j] = air.T;
+      rho_[j] = air.rho;
+      a_[j] = air.a;
+      v_[j] = cas_to_tas(tas_to_cas(vs_state_[j], air), air);                  // eq. 3.2-13, 3.2-12
+      mach_[j] = v_[j] / a_[j];
+      below_[j] = !(h >= L.h_trop) ? 1.0 : 0.0;
+      ctdes_[j] = h > L.h_des ? L.ctdes_high : L.ctdes_low;                     // eq. 3.7-9, 3.7-10
+      ctdes_low_[j] = L.ctdes_low;
+    }
+  }
+
   /// Rate of climb, ground speed (without wind) and fuel flow of climb or descent at (h_, m_) under
   /// the constant-speed law, as evaluate() computes them.
-  template <FlightPhase P, EngineType E>
+  template <FlightPhase P, EngineType E, bool Accel>
   void evaluate() {
     using namespace constants;
     const Blk& h = h_;
@@ -452,7 +515,28 @@ class FleetKernel {
     const Blk kt_term = gamma * R * kappa_T / (2.0 * g0) * mach_ * mach_ * tr * below_;
     const Blk b = 1.0 + (gamma - 1.0) / 2.0 * mach_ * mach_;
     const Blk esf = 1.0 / (1.0 + kt_term + (b - 1.0 / (b * b * b.sqrt())) * cflag_);
-    if constexpr (P == FlightPhase::Climb) {
+    if constexpr (Accel) {
+      // acceleration in climb / deceleration in descent (at idle, C_Tdes,low) with the constant
+      // energy share of 3.1 (0.3), limited by eq. 5.2-1; ROCD from eq. 3.1-1
+      Blk thrust, red;
+      if constexpr (P == FlightPhase::Climb) {
+        const Blk hmax = hmo_.min(hmaxa_ + gw_ * (mmax_ - m)) * units::ft;
+        red = 1.0 - cred_ * (h < 0.8 * hmax).cast<double>() * (mmax_ - m) / (mmax_ - mmin_);  // eq. 3.8-1
+        thrust = t_max;
+      } else {
+        red = Blk::Ones(v.size());
+        const Blk t_idle = ctdes_low_ * t_max;                                                      // eq. 3.7-10
+        thrust = (t_idle < ctdes_ * t_max).select(t_idle, ctdes_ * t_max);
+      }
+      const Blk drag = P == FlightPhase::Descent ? Blk(ddf_ * d) : d;
+      const Blk power = (thrust - drag) * v * red;                                                  // eq. 3.8-2
+      dv_ = ((1.0 - 0.3) * power / (m * v)).max(-amax_).min(amax_);                                 // eq. 3.1-1, 5.2-1
+      rocd_ = tr * (power - m * v * dv_) / (m * g0);
+      if constexpr (P == FlightPhase::Climb && E == EngineType::Piston) fuel_ = cf1_ / units::minute;
+      else if constexpr (P == FlightPhase::Climb) fuel_ = tsfc<E>(v_kt) * (t_max / 1000.0) / units::minute;
+      else if constexpr (E == EngineType::Piston) fuel_ = cf3_ / units::minute;
+      else fuel_ = cf3_ * (1.0 - h_ft / cf4_) / units::minute;
+    } else if constexpr (P == FlightPhase::Climb) {
       // max climb thrust, reduced power below 0.8 h_max/act (eq. 3.8-1), ROCD (eq. 3.8-2)
       const Blk hmax = hmo_.min(hmaxa_ + gw_ * (mmax_ - m)) * units::ft;
       const Blk cut = (h < 0.8 * hmax).cast<double>();
