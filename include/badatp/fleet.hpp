@@ -211,7 +211,7 @@ class Fleet {
     const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
     switch (md.phase) {
       case FlightPhase::Climb: return constant || md.law == SpeedLaw::Accelerate;
-      case FlightPhase::Cruise: return constant;
+      case FlightPhase::Cruise: return true;
       case FlightPhase::Descent: return md.config == Configuration::CR && (constant || md.law == SpeedLaw::Decelerate);
       default: return false;
     }
@@ -245,11 +245,9 @@ class Fleet {
     go(Jet{}, std::false_type{});
     go(Turboprop{}, std::false_type{});
     go(Piston{}, std::false_type{});
-    if constexpr (P != FlightPhase::Cruise) {
-      go(Jet{}, std::true_type{});
-      go(Turboprop{}, std::true_type{});
-      go(Piston{}, std::true_type{});
-    }
+    go(Jet{}, std::true_type{});
+    go(Turboprop{}, std::true_type{});
+    go(Piston{}, std::true_type{});
   }
 
   detail::Context context(std::size_t k) const noexcept {

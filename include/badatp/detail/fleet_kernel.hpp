@@ -249,6 +249,7 @@ class FleetKernel {
   Blk c_vmin_, vs_, mref_, inc_, cap_, ctc0_, ctc1_, ctc2_, tf_, cf1_, cf2_, cf3_, cf4_, cfcr_, s_, cd0_, cd2_;
   Blk mmax_, mmin_, cred_, hmaxa_, gw_, hmo_, dTT_, tcr_, ddf_, cflag_, amax_;
   Blk ok_, h_, m_, T_, rho_, a_, vcas_, v_, mach_, below_, ctdes_, ctdes_low_, rocd_, gs_, fuel_, vs_state_, dv_;
+  Blk rocd_end_;
 
   template <FlightPhase P, EngineType E, bool Accel>
   void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st, Arr& ok) {
@@ -256,7 +257,7 @@ class FleetKernel {
     for (Blk* b : {&c_vmin_, &vs_, &mref_, &inc_, &cap_, &ctc0_, &ctc1_, &ctc2_, &tf_, &cf1_, &cf2_, &cf3_, &cf4_,
                    &cfcr_, &s_, &cd0_, &cd2_, &mmax_, &mmin_, &cred_, &hmaxa_, &gw_, &hmo_, &dTT_, &tcr_, &ddf_,
                    &cflag_, &amax_, &ok_, &h_, &m_, &T_, &rho_, &a_, &vcas_, &v_, &mach_, &below_, &ctdes_, &rocd_,
-                   &gs_, &fuel_, &vs_state_, &dv_, &ctdes_low_})
+                   &gs_, &fuel_, &vs_state_, &dv_, &ctdes_low_, &rocd_end_})
       b->resize(n);
     Blk h0(n), m0(n), x0(n), v0(n);
     for (int j = 0; j < n; ++j) {
@@ -296,7 +297,40 @@ class FleetKernel {
       ok_[j] = 1.0;
     }
     Blk dh[4], dx[4], dm[4];
-    if constexpr (P == FlightPhase::Cruise) {
+    if constexpr (P == FlightPhase::Cruise && Accel) {
+      // Level acceleration (max cruise thrust, at most eq. 5.2-1) or deceleration (−a_max, never below
+      // zero thrust or idle fuel) from the state's TAS through CAS and back, as evaluate().
+      h_ = h0;
+      Blk dv[4];
+      for (int k = 0; k < 4; ++k) {
+        const double f = k == 3 ? 1.0 : 0.5;
+        m_ = k == 0 ? m0 : Blk(m0 + f * dt * dm[k - 1]);
+        vs_state_ = k == 0 ? v0 : Blk(v0 + f * dt * dv[k - 1]);
+        air_from_state(lanes, idx, n);
+        const Blk h_ft = h_ / units::ft, v_kt = v_ / units::kt;
+        const Blk t_cr_max = tcr_ * max_climb_thrust<E>(h_ft, v_kt);                    // eq. 3.7-8
+        const Blk cl = 2.0 * m_ * g0 / (rho_ * v_ * v_ * s_);                           // eq. 3.6-1
+        const Blk d = (cd0_ + cd2_ * cl * cl) * rho_ * v_ * v_ * s_ / 2.0;              // eq. 3.6-2, 3.6-5
+        Blk thrust(n);
+        for (int j = 0; j < n; ++j) {
+          const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
+          const double a = L.md_law == SpeedLaw::Accelerate ? std::min(amax_[j], (t_cr_max[j] - d[j]) / m_[j]) : -amax_[j];
+          thrust[j] = std::max(0.0, d[j] + m_[j] * a);
+        }
+        dv[k] = (thrust - d) / m_;
+        if constexpr (E == EngineType::Piston) fuel_ = cf1_ * cfcr_ / units::minute;    // eq. 3.9-8
+        else fuel_ = tsfc<E>(v_kt) * (thrust / 1000.0) * cfcr_ / units::minute;         // eq. 3.9-5
+        for (int j = 0; j < n; ++j)                                                     // eq. 3.9-4 floor
+          if (lanes[static_cast<std::size_t>(idx[j])].md_law == SpeedLaw::Decelerate)
+            fuel_[j] = std::max(fuel_[j], E == EngineType::Piston ? cf3_[j] / units::minute
+                                                                  : cf3_[j] * (1.0 - h_ft[j] / cf4_[j]) / units::minute);
+        dh[k] = Blk::Zero(n);
+        dx[k] = v_ * std::sqrt(1.0);
+        wind(lanes, idx, n, h_, dx[k]);
+        dm[k] = -fuel_;
+      }
+      v_ = v0 + dt / 6.0 * (dv[0] + 2 * dv[1] + 2 * dv[2] + dv[3]);
+    } else if constexpr (P == FlightPhase::Cruise) {
       // Level flight at a constant-speed law: altitude, air and TAS are those of stage 1 throughout,
       // and so is everything that depends on them only (computed once, the same numbers).
       h_ = h0;
@@ -382,6 +416,15 @@ class FleetKernel {
       h_ = h1;
       m_ = m1;
       air_and_speed<P>(lanes, idx, n, false);
+      if constexpr (P == FlightPhase::Climb) {
+        // classify(): a rate of climb hint not well above the residual is checked at the end state
+        if (!(dh[3] > 2.0 * kResidualRocMps).all()) {
+          evaluate<P, E, false>();
+          rocd_end_ = rocd_;
+        } else {
+          rocd_end_ = Blk::Constant(n, HUGE_VAL);
+        }
+      }
     }
     for (int j = 0; j < n; ++j) {
       FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
@@ -394,7 +437,8 @@ class FleetKernel {
                                          : agl < L.h_ic_m ? Configuration::IC
                                                           : Configuration::CR);
         same = same && cfg == L.md_config && (L.reduced_on && h1[j] < 0.8 * hmax) == L.md_reduced &&
-               !(h1[j] >= target - 1e-6) && (Accel || dh[3][j] > 2.0 * kResidualRocMps);
+               !(h1[j] >= target - 1e-6) &&
+               (Accel || dh[3][j] > 2.0 * kResidualRocMps || !(rocd_end_[j] < kResidualRocMps));  // 3.5 residual
       } else if constexpr (P == FlightPhase::Cruise) {
         same = same && x1[j] < st.tod_m[idx[j]];
       } else {
