@@ -143,6 +143,9 @@ inline constexpr double kResidualRocMps = 300.0 * units::fpm;
 /// Speed tolerance [m/s] within which an acceleration counts as complete (the switch is located by
 /// bisection to far better than this; this only decides the law at a step start).
 inline constexpr double kSpeedTol = 1e-6;
+/// Resolution of the switch location, as a fraction of the step: 1e-6 s at dt = 1 s, a quarter of a
+/// millimetre at 250 m/s (20 bisection probes).
+inline constexpr double kEventTimeTol = 1e-6;
 
 inline ScheduledSpeed target_speed(const Context& c, FlightPhase ph, double h, double m) noexcept {
   switch (ph) {
@@ -455,7 +458,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase,
     // state at the switch is then integrated by RK4 from the step's start.
     double lo = 0.0, hi = left;
     Classified ch = ce;
-    for (int it = 0; it < 48 && hi - lo > 1e-9 * dt; ++it) {
+    for (int it = 0; it < 48 && hi - lo > kEventTimeTol * dt; ++it) {
       const double mid = 0.5 * (lo + hi);
       const State sm = dense_output(c, s, md, k, left, mid / left, &hint);
       const Classified cm = classify(c, sm, hint);
