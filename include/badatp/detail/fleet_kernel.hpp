@@ -30,38 +30,37 @@ namespace badatp::detail {
 /// Everything the kernel needs about one aircraft, in the numbers the scalar functions use.
 struct FleetLane {
   static constexpr int kBands = 7;
+  // Read at every RK4 stage (kept together: the first cache lines of the lane).
+  double b_lo = 0, b_hi = 0;         ///< altitude band of the mode's speed band [m]
+  double sched_hx = 0, sched_mach = 0;  ///< crossover altitude [m] and Mach of the schedule
+  double h_trop = constants::h_trop_isa, T0_p = constants::T0, p_trop = constants::p0;
+  double dT_T = 0;                   ///< ΔT added to T (PressureAltitude) or 0
+  double h_des = 0, ctdes_high = 0, ctdes_low = 0;
+  double cT = 0, crho = 0, ca = 0, cvtas = 0;  ///< air and TAS at the state (valid: cache_valid)
+  const FlightEnvironment* env = nullptr;
+  int b_mach_req = 0;  ///< +1: the band is Mach (h ≥ h_x needed); −1: top CAS band (h < h_x needed)
+  bool md_mach = false, cache_valid = false;
+  SpeedLaw md_law = SpeedLaw::ConstantCas;
   EngineType engine = EngineType::Jet;
-  // engine, aerodynamics, masses (3.6 … 3.9)
+  // Gathered once per step: engine, aerodynamics, masses (3.6 … 3.9), schedule numbers of the band.
+  double c_vmin = 1, sched_vs_mps = 0, m_ref_kg = 1, b_inc = 0, b_cap = 0;
   double ctc0 = 0, ctc1 = 1, ctc2 = 0, thrust_factor = 1;
   double cf1 = 0, cf2 = 1, cf3 = 0, cf4 = 1, cfcr = 1;
   double s_m2 = 1, cd0 = 0, cd2 = 0;
-  double m_ref_kg = 1, m_max_kg = 1, m_min_kg = 0;
+  double m_max_kg = 1, m_min_kg = 0;
   double c_red_on = 0;   ///< C_red when reduced climb power is on, else 0 (eq. 3.8-1)
-  bool reduced_on = false;
   double hmax_a_ft = 0;  ///< h_max + G_t ΔT_eff [ft] (eq. 3.5-1); +inf when h_max = 0 (h_MO then)
   double g_w = 0, h_mo_ft = 0;
-  // atmosphere (3.2)
-  double dT_T = 0;       ///< ΔT added to T (PressureAltitude) or 0
-  double T0_p = constants::T0, h_trop = constants::h_trop_isa, p_trop = constants::p0;
-  // thrust and drag laws of the phases, intent and fields
-  double ctdes_high = 0, ctdes_low = 0, h_des = 0, c_tcr = 1, des_drag_factor = 1;
-  double cruise_h_target = -1, h_dep = 0, h_dest = 0, h_to_m = 0, h_ic_m = 0, h_ld_m = 0, h_ap_m = 0;
-  double vs_cr_mps = 0, vs_ap_mps = 0, c_vmin = 1;
+  double c_tcr = 1, des_drag_factor = 1;
   double a_max = 0;      ///< longitudinal acceleration limit [m/s^2] (eq. 5.2-1)
-  const FlightEnvironment* env = nullptr;
-  // speed schedule of the current phase: band lower bounds [m], CAS = min(base + inc, cap) [kt]
-  double lower[kBands + 1]{}, inc[kBands]{}, cap[kBands]{};
-  double sched_vs_mps = 0, sched_hx = 0, sched_mach = 0;
-  int sched_top = -1;
-  // the mode at the start of the step, and its band's numbers
+  // Read at the end of a step: the mode and the phase-end tests.
+  double cruise_h_target = -1, h_dep = 0, h_dest = 0, h_to_m = 0, h_ic_m = 0, h_ld_m = 0, h_ap_m = 0;
+  double vs_cr_mps = 0, vs_ap_mps = 0;
   int md_band = 0, md_config = 0;
-  SpeedLaw md_law = SpeedLaw::ConstantCas;
-  bool md_above = false, md_reduced = false, md_high = false, md_mach = false;
-  double b_inc = 0, b_cap = 0, b_lo = 0, b_hi = 0;
-  int b_mach_req = 0;  ///< +1: the band is Mach (h ≥ h_x needed); −1: top CAS band (h < h_x needed)
-  // air and TAS at the state, valid after a step the kernel took (the next step's stage 1)
-  bool cache_valid = false;
-  double cT = 0, cp = 0, crho = 0, ca = 0, cvtas = 0;
+  bool md_above = false, md_reduced = false, md_high = false, reduced_on = false;
+  // The schedule of the current phase: band lower bounds [m], CAS = min(base + inc, cap) [kt].
+  double lower[kBands + 1]{}, inc[kBands]{}, cap[kBands]{};
+  int sched_top = -1;
 
   /// The constants of a flight (the aircraft, its intent and environment).
   void set_flight(const Context& c) {
