@@ -131,3 +131,62 @@ TEST_CASE("fleet adds and removes aircraft without reallocating", "[fleet]") {
   CHECK(fleet.h_m.data() == storage);  // no reallocation while within capacity
   CHECK_THROWS_AS(fleet.step(0.0), std::invalid_argument);
 }
+
+TEST_CASE("fleet follows a changed intent after set_state and direct writes to its arrays", "[fleet]") {
+  const std::string data = BADATP_DATA_DIR;
+  const AircraftModel ac{load_opf(data + "/A306__.OPF"), load_apf(data + "/A306__.APF")};
+  const Globals gl;
+  const FlightEnvironment env;
+  constexpr int kN = 40;
+  std::vector<Intent> intents(kN);
+  std::vector<State> scalar(kN);
+  std::vector<FleetId> ids(kN);
+  Fleet fleet(kN);
+  for (int i = 0; i < kN; ++i) {
+    intents[i].cruise_h_m = units::fl_to_m(330);
+    intents[i].distance_m = (250.0 + i) * units::nm;
+    intents[i].takeoff_mass_kg = 110000.0 + 1000.0 * i;
+    scalar[i] = initial_state(ac, gl, intents[i], env, intents[i].distance_m - 110 * units::nm);
+    ids[i] = fleet.add(ac, gl, intents[i], env, scalar[i]);
+  }
+  auto step_both = [&](int steps) {
+    for (int k = 0; k < steps; ++k) {
+      fleet.step(1.0);
+      for (int i = 0; i < kN; ++i) step(ac, gl, scalar[i], intents[i], env, 1.0);
+    }
+  };
+  auto expect_same = [&](const char* when) {
+    for (int i = 0; i < kN; ++i) {
+      const State f = fleet.state(ids[i]);
+      INFO(when << ": aircraft " << i);
+      REQUIRE(f.h_m == scalar[i].h_m);
+      REQUIRE(f.dist_m == scalar[i].dist_m);
+      REQUIRE(f.vtas == scalar[i].vtas);
+      REQUIRE(f.mass_kg == scalar[i].mass_kg);
+      REQUIRE(f.phase == scalar[i].phase);
+    }
+  };
+  step_both(400);
+  expect_same("before the new clearance");
+  // A new clearance for the even aircraft, mid-climb: FL370 instead of FL330, climb at 320 kt / M0.80
+  // instead of the APF's 300 kt / M0.79, cruise at M0.76.
+  for (int i = 0; i < kN; i += 2) {
+    intents[i].cruise_h_m = units::fl_to_m(370);
+    intents[i].climb_speeds.v2_kt = 320.0;
+    intents[i].climb_speeds.mach = 0.80;
+    intents[i].cruise_speeds.mach = 0.76;
+    fleet.set_state(ids[i], fleet.state(ids[i]));
+  }
+  step_both(1500);
+  expect_same("after the new clearance");
+  CHECK(fleet.state(ids[0]).cruise_h_m > units::fl_to_m(369));
+  CHECK(fleet.state(ids[1]).cruise_h_m < units::fl_to_m(331));
+  // Writing a state element directly (500 kg less mass; no aircraft removed, so element i is
+  // aircraft i) is noticed by the next step.
+  for (int i = 0; i < kN; ++i) {
+    fleet.mass_kg[static_cast<Eigen::Index>(i)] -= 500.0;
+    scalar[i].mass_kg -= 500.0;
+  }
+  step_both(300);
+  expect_same("after the mass change");
+}

@@ -31,7 +31,8 @@ class Fleet {
   explicit Fleet(std::size_t capacity = 0) { reserve(capacity); }
 
   /// Add an aircraft in state `s`; the model, globals, intent and environment are referenced, not
-  /// copied: they must outlive the aircraft's membership. Returns its id.
+  /// copied: they must outlive the aircraft's membership, and a change to them takes effect at the
+  /// next set_state() of that aircraft. Returns its id.
   FleetId add(const AircraftModel& ac, const Globals& gl, const Intent& intent, const FlightEnvironment& env,
               const State& s) {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
@@ -152,11 +153,18 @@ class Fleet {
 
   /// The state of an aircraft.
   State state(FleetId id) const { return get(static_cast<Eigen::Index>(index(id))); }
-  /// Overwrite the state of an aircraft (e.g. a controller's new intent took effect).
+  /// Overwrite the state of an aircraft and read its intent and environment again (the fleet keeps
+  /// what it derives from them): call it when a controller's new clearance changed the Intent.
   void set_state(FleetId id, const State& s) {
     const std::size_t i = index(id);
     put(static_cast<Eigen::Index>(i), s);
-    lane_[i].valid = false;
+    Slot& sl = slots_[i];
+    const detail::Context c(*sl.ac, *sl.gl, *sl.intent, *sl.env);
+    sl.x = c.x;
+    sl.h_trop = c.h_trop;
+    sl.h_des = c.h_des;
+    lanes_[i].set_flight(c);
+    lane_[i] = Lane{};
   }
   /// Whether an id names an aircraft of the fleet.
   bool contains(FleetId id) const noexcept { return id < index_of_id_.size() && index_of_id_[id] != kNone; }
