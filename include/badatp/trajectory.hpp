@@ -5,8 +5,9 @@
 // side is piecewise (speed bands, CAS/Mach switch, tropopause, configurations, h_des, reduced-power
 // cut-off, end of an acceleration, top of climb/descent, landing). At the start of a step the
 // discrete *mode* is fixed; if the mode at the end of the step differs, the switching instant is
-// located by bisection on the step fraction and the rest of the step is integrated under the new
-// mode, so the scheme keeps its order across switches instead of dropping to first order.
+// located by bisection on the step fraction (probing the step's continuous extension, to 1e-6 of
+// the step), the state there is integrated by RK4, and the rest of the step is integrated under the
+// new mode, so the scheme keeps its order across switches instead of dropping to first order.
 #pragma once
 
 #include <algorithm>
