@@ -16,33 +16,49 @@ double round_for_print(double x, int decimals) {
   const double y = x * p10[decimals];
   const double ay = std::fabs(y);
   if (ay == 0.0) return 0.0;
-  // Snap |y| to 12 significant digits, then round half away from zero.
-  const int e = static_cast<int>(std::floor(std::log10(ay)));
+  // Snap |y| to 12 significant digits, then round half away from zero. The decimal exponent comes
+  // from the exact powers of ten (they differ from floor(log10) only within an ulp or so of a power of
+  // ten, where snapping to 12 or 13 digits gives that power either way) — log10 cost most of a field.
+  int e;
+  if (ay >= 1.0 && ay < 1e22) {
+    e = 0;
+    while (p10[e + 1] <= ay) ++e;
+  } else {
+    e = static_cast<int>(std::floor(std::log10(ay)));
+  }
   const int k = 11 - e;
+  // Round to an integer, half to even as nearbyint() in the default rounding mode: adding and
+  // subtracting 2^52 leaves no fraction bits (the scaled value is below 10^12 < 2^52).
+  constexpr double two52 = 4503599627370496.0;
   double snapped = ay;
-  if (k >= 0 && k <= 22) snapped = std::nearbyint(ay * p10[k]) / p10[k];
-  else if (k < 0 && -k <= 22) snapped = std::nearbyint(ay / p10[-k]) * p10[-k];
-  return std::copysign(std::floor(snapped + 0.5), y) / p10[decimals];
+  if (k >= 0 && k <= 22) snapped = (ay * p10[k] + two52 - two52) / p10[k];
+  else if (k < 0 && -k <= 22) snapped = (ay / p10[-k] + two52 - two52) * p10[-k];
+  // floor(snapped + 0.5) of a non-negative value: truncation, exact below 2^63 (else keep floor)
+  const double half_up = snapped + 0.5;
+  const double rounded = half_up < 9.2e18 ? static_cast<double>(static_cast<long long>(half_up)) : std::floor(half_up);
+  return std::copysign(rounded, y) / p10[decimals];
 }
 
 namespace {
 long iround(double x) { return static_cast<long>(round_for_print(x, 0)); }
-/// Right-aligned decimal text of the already rounded value r with `decimals` digits after the point.
+/// Right-aligned decimal text of the already rounded value r with `decimals` digits after the point
+/// (the field is built from the right in a local buffer and appended once).
 void put_fixed(std::string& o, double r, int width, int decimals) {
   static constexpr double p10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6};
   unsigned long long n = static_cast<unsigned long long>(std::llround(std::fabs(r) * p10[decimals]));
   const bool neg = r < 0 && n != 0;  // no "-0.0"
-  char tmp[48];
-  int k = 0;
-  for (int j = 0; j < decimals; ++j, n /= 10) tmp[k++] = static_cast<char>('0' + n % 10);
-  if (decimals > 0) tmp[k++] = '.';
+  char buf[64];
+  char* end = buf + sizeof buf;
+  char* b = end;
+  for (int j = 0; j < decimals; ++j, n /= 10) *--b = static_cast<char>('0' + n % 10);
+  if (decimals > 0) *--b = '.';
   do {
-    tmp[k++] = static_cast<char>('0' + n % 10);
+    *--b = static_cast<char>('0' + n % 10);
     n /= 10;
-  } while (n != 0 && k < 40);
-  if (neg) tmp[k++] = '-';
-  if (width > k) o.append(static_cast<std::size_t>(width - k), ' ');
-  while (k > 0) o += tmp[--k];
+  } while (n != 0 && b > buf + 1);
+  if (neg) *--b = '-';
+  while (end - b < width && b > buf) *--b = ' ';
+  o.append(b, static_cast<std::size_t>(end - b));
 }
 /// Fixed-point field (Fortran Fw.d): the value rounded as round_for_print, then printed.
 void f(std::string& o, double x, int width, int decimals) { put_fixed(o, round_for_print(x, decimals), width, decimals); }
