@@ -14,11 +14,14 @@
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
+#include "badatp/table_writer.hpp"
 
 using namespace badatp;
 
@@ -172,4 +175,41 @@ TEST_CASE("format_e10_5 fits 10 columns for every finite double and reads back",
   }
   CHECK(format_e10_5(0.0) == ".00000E+00");
   CHECK(format_e10_5(kNaN) == ".00000E+00");
+}
+
+TEST_CASE("round_for_print equals its definition with log10 (snap to 12 digits, half away from zero)", "[api][writer]") {
+  // The writer finds the decimal exponent by comparing with exact powers of ten; the definition uses
+  // floor(log10). They may disagree only within an ulp or so of a power of ten, where snapping to 12
+  // or 13 significant digits gives the same power of ten. Check both on random values and on the
+  // neighbours of every power of ten and of decimal ties.
+  auto reference = [](double x, int d) {
+    if (!std::isfinite(x)) return x;
+    const double y = x * std::pow(10.0, d), ay = std::fabs(y);
+    if (ay == 0.0) return 0.0;
+    const int k = 11 - static_cast<int>(std::floor(std::log10(ay)));
+    const double snapped = k >= 0 ? std::nearbyint(ay * std::pow(10.0, k)) / std::pow(10.0, k)
+                                   : std::nearbyint(ay / std::pow(10.0, -k)) * std::pow(10.0, -k);
+    return std::copysign(std::floor(snapped + 0.5), y) / std::pow(10.0, d);
+  };
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> exponent(-6.0, 9.0);
+  long n = 0, differ = 0;
+  auto check = [&](double x, int d) {
+    ++n;
+    if (round_for_print(x, d) != reference(x, d)) {
+      if (++differ <= 5) UNSCOPED_INFO("x = " << std::setprecision(17) << x << ", decimals " << d);
+    }
+  };
+  for (int i = 0; i < 1000000; ++i) check(std::pow(10.0, exponent(rng)) * ((rng() & 1) ? 1.0 : -1.0), static_cast<int>(rng() % 7));
+  for (int e = -6; e <= 15; ++e)
+    for (int d = 0; d < 7; ++d) {
+      double up = std::pow(10.0, e), down = up;
+      for (int j = 0; j < 64; ++j, up = std::nextafter(up, HUGE_VAL), down = std::nextafter(down, 0.0)) {
+        check(up / std::pow(10.0, d), d);
+        check(down / std::pow(10.0, d), d);
+        check((std::round(up * 1e3) + 0.5) / 1e3, d);
+      }
+    }
+  INFO(differ << " of " << n << " values differ");
+  CHECK(differ == 0);
 }
