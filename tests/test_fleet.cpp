@@ -16,10 +16,10 @@ using namespace badatp;
 
 namespace {
 // Both paths make the same operations in the same order, so they agree bit for bit — unless the
-// compiler contracts a*b+c into fused multiply-adds (e.g. -march=native on an FMA machine), which it
-// does differently in the array and the scalar code. Then the last bits differ and the tests demand
-// agreement to 1e-11 (relative; measured 2.4e-12 in altitude, 7e-14 in TAS over the 1,000 flights
-// below with GCC 12 -march=native).
+// compiler contracts a*b+c into fused multiply-adds (e.g. -march=native on an FMA machine without
+// -ffp-contract=off), which it does differently in the array and the scalar code. Then the last bits
+// differ and the tests demand agreement to 1e-11 (relative; measured 2.4e-12 in altitude, 7e-14 in
+// TAS over the 1,000 flights below with GCC 12 -march=native; 0 with -march=native -ffp-contract=off).
 #if defined(__FMA__)
 constexpr double kTol = 1e-11;
 #else
@@ -215,4 +215,46 @@ TEST_CASE("fleet follows a changed intent after set_state and direct writes to i
   }
   step_both(300);
   expect_same("after the mass change");
+}
+
+TEST_CASE("fleet writes the configuration back as step() does", "[fleet]") {
+  // Found in review: the kernel left State::config as it was, step() sets it to the mode's.
+  const std::string data = BADATP_DATA_DIR;
+  const AircraftModel ac{load_opf(data + "/A306__.OPF"), load_apf(data + "/A306__.APF")};
+  const Globals gl;
+  const FlightEnvironment env;
+  Intent in;
+  in.cruise_h_m = units::fl_to_m(330);
+  in.distance_m = 600 * units::nm;
+  // (a) a hand-built cruise state with the State default configuration (TO)
+  State s;
+  s.phase = FlightPhase::Cruise;
+  s.h_m = units::fl_to_m(330);
+  s.cruise_h_m = s.h_m;
+  s.mass_kg = 140000;
+  s.tod_m = 500 * units::nm;
+  const ScheduledSpeed v = cruise_speed(ac, s.h_m, env.atmosphere);  // on the schedule: a steady step
+  const Air air = atmosphere(s.h_m, env.atmosphere);
+  s.vtas = v.is_mach ? mach_to_tas(v.mach, air) : cas_to_tas(v.vcas, air);
+  REQUIRE(s.config == Configuration::TO);
+  // (b) a climb that ends in the last 1e-6 of a step (cruise at 1,500 ft, dt = 36.0256 s): the step
+  // leaves the climb's configuration, the next one sets the cruise's
+  Intent low = in;
+  low.cruise_h_m = units::ft_to_m(1500.0);
+  const State t = initial_state(ac, gl, low, env, 500 * units::nm);
+  Fleet fleet(2);
+  const FleetId a = fleet.add(ac, gl, in, env, s);
+  const FleetId b = fleet.add(ac, gl, low, env, t);
+  State sa = s, sb = t;
+  for (int k = 0; k < 5; ++k) {
+    fleet.step(36.0256);
+    step(ac, gl, sa, in, env, 36.0256);
+    step(ac, gl, sb, low, env, 36.0256);
+    INFO("step " << k);
+    CHECK(fleet.state(a).config == sa.config);
+    CHECK(fleet.state(b).config == sb.config);
+    CHECK(relative_difference(fleet.state(a).dist_m, sa.dist_m) <= kTol);
+    CHECK(relative_difference(fleet.state(b).h_m, sb.h_m) <= kTol);
+  }
+  CHECK(sa.config == Configuration::CR);
 }

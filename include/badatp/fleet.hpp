@@ -31,8 +31,8 @@ class Fleet {
   explicit Fleet(std::size_t capacity = 0) { reserve(capacity); }
 
   /// Add an aircraft in state `s`; the model, globals, intent and environment are referenced, not
-  /// copied: they must outlive the aircraft's membership, and a change to them takes effect at the
-  /// next set_state() of that aircraft. Returns its id.
+  /// copied: they must outlive the aircraft's membership, and may change only together with a
+  /// set_state() of that aircraft (which reads them again). Returns its id.
   FleetId add(const AircraftModel& ac, const Globals& gl, const Intent& intent, const FlightEnvironment& env,
               const State& s) {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
@@ -116,6 +116,7 @@ class Fleet {
       Lane& ln = lane_[static_cast<std::size_t>(i)];
       if (take_[i] != 0.0) {
         ++stats_.vectorised;
+        config[i] = lanes_[static_cast<std::size_t>(i)].md_config;  // advance(): s.config = the mode's
         remember(ln, i);
         continue;
       }
@@ -148,7 +149,7 @@ class Fleet {
   const Stats& stats() const noexcept { return stats_; }
   /// Memory of the vectorised kernel's per-aircraft constants and caches [bytes].
   static constexpr std::size_t kernel_bytes_per_aircraft() noexcept {
-    return sizeof(detail::FleetLane) + sizeof(Lane) + sizeof(double) + sizeof(int);
+    return sizeof(detail::FleetLane) + sizeof(Lane) + sizeof(double) + 18 * sizeof(int);
   }
 
   /// The state of an aircraft.

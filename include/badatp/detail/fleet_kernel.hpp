@@ -258,6 +258,8 @@ class FleetKernel {
                    &cflag_, &amax_, &ok_, &h_, &m_, &T_, &rho_, &a_, &vcas_, &v_, &mach_, &below_, &ctdes_, &rocd_,
                    &gs_, &fuel_, &vs_state_, &dv_, &ctdes_low_, &rocd_end_})
       b->resize(n);
+    // Lanes dropped at a stage are not computed further; give their scratch defined values.
+    for (Blk* b : {&T_, &rho_, &a_, &v_, &mach_, &below_, &ctdes_, &ctdes_low_}) b->setZero();
     Blk h0(n), m0(n), x0(n), v0(n);
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
@@ -284,7 +286,8 @@ class FleetKernel {
       cd0_[j] = L.cd0;
       cd2_[j] = L.cd2;
       mmax_[j] = L.m_max_kg;
-      mmin_[j] = L.m_min_kg;
+      // (m_max − m_min) divides only a zero C_red without reduced power: keep it non-zero then
+      mmin_[j] = L.reduced_on ? L.m_min_kg : L.m_max_kg - 1.0;
       cred_[j] = L.c_red_on;
       hmaxa_[j] = L.hmax_a_ft;
       gw_[j] = L.g_w;
@@ -400,7 +403,7 @@ class FleetKernel {
       // the law at the end (mode_of): the speed error to the schedule keeps its sign beyond the tolerance
       h_ = h1;
       m_ = m1;
-      vcas_ = (c_vmin_ * (vs_ * (m_ / mref_).sqrt() / units::kt) + inc_).min(cap_) * units::kt;
+      vcas_ = (c_vmin_ * (vs_ * sqrt_exact(m_ / mref_) / units::kt) + inc_).min(cap_) * units::kt;
       for (int j = 0; j < n; ++j) {
         const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
         const Air air = atmosphere(h1[j], L.env->atmosphere);
@@ -468,6 +471,15 @@ class FleetKernel {
     }
   }
 
+  /// Square root, correctly rounded as std::sqrt: Eigen's vectorised sqrt is an approximation under
+  /// EIGEN_FAST_MATH (its default) with AVX-512.
+  template <class Expr>
+  static Blk sqrt_exact(const Expr& x) {
+    Blk r = x;
+    for (Eigen::Index j = 0; j < r.size(); ++j) r[j] = std::sqrt(r[j]);
+    return r;
+  }
+
   /// Max climb thrust [N] at h [ft] and TAS [kt] (eq. 3.7-1 … 3.7-4).
   template <EngineType E>
   Blk max_climb_thrust(const Blk& h_ft, const Blk& v_kt) const {
@@ -490,7 +502,7 @@ class FleetKernel {
     using namespace constants;
     // CAS [kt] of the band: min(base + inc, cap), base = C_Vmin V_stall sqrt(m/m_ref) in kt (eq. 3.4-1)
     if constexpr (P == FlightPhase::Cruise) vcas_ = cap_ * units::kt;
-    else vcas_ = (c_vmin_ * (vs_ * (m_ / mref_).sqrt() / units::kt) + inc_).min(cap_) * units::kt;
+    else vcas_ = (c_vmin_ * (vs_ * sqrt_exact(m_ / mref_) / units::kt) + inc_).min(cap_) * units::kt;
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
       const double h = h_[j];
@@ -557,7 +569,7 @@ class FleetKernel {
     const Blk tr = (T_ - dTT_) / T_;
     const Blk kt_term = gamma * R * kappa_T / (2.0 * g0) * mach_ * mach_ * tr * below_;
     const Blk b = 1.0 + (gamma - 1.0) / 2.0 * mach_ * mach_;
-    const Blk esf = 1.0 / (1.0 + kt_term + (b - 1.0 / (b * b * b.sqrt())) * cflag_);
+    const Blk esf = 1.0 / (1.0 + kt_term + (b - 1.0 / (b * b * sqrt_exact(b))) * cflag_);
     if constexpr (Accel) {
       // acceleration in climb / deceleration in descent (at idle, C_Tdes,low) with the constant
       // energy share of 3.1 (0.3), limited by eq. 5.2-1; ROCD from eq. 3.1-1
@@ -595,7 +607,7 @@ class FleetKernel {
       else fuel_ = cf3_ * (1.0 - h_ft / cf4_) / units::minute;                                      // eq. 3.9-4
     }
     const Blk sin_gamma = (rocd_ / v).max(-1.0).min(1.0);
-    gs_ = v * (1.0 - sin_gamma * sin_gamma).sqrt();  // V cos γ (eq. 5.2-3), as evaluate()
+    gs_ = v * sqrt_exact(1.0 - sin_gamma * sin_gamma);  // V cos γ (eq. 5.2-3), as evaluate()
   }
 
   /// Add the tailwind at altitude h to the ground speed of the lanes that have a wind profile.
