@@ -1,20 +1,20 @@
 // Fleet: N aircraft of mixed types stepped together by one fixed dt, state held as a structure of
 // arrays (Eigen::Array), with the same physics as the scalar step() of trajectory.hpp.
 //
-// A step has two paths. The steps that the scalar integrator takes in one RK4 piece under a
-// constant-CAS or constant-Mach law (most of a flight: the climb and descent segments between speed
-// bands, the whole cruise) are taken for all aircraft at once by detail::FleetKernel, Eigen array
-// expressions with select() for the piecewise laws. The others (accelerations, approach and landing
-// configurations, and every step in which a mode changes or a phase ends) go to the scalar
-// detail::advance() with its event location. Both paths make the same floating-point operations, so
-// the fleet and step() agree bit for bit (test_fleet).
+// A step has two paths. The steps that the scalar integrator takes in one RK4 piece (constant CAS or
+// Mach in any phase, the climb's accelerations, the clean descent's decelerations, level speed
+// changes in cruise: most of a flight) are taken for all aircraft at once by detail::FleetKernel,
+// grouped by law, phase and engine type, with Eigen array expressions inside a group. The others
+// (approach and landing configurations, and every step in which a mode changes or a phase ends) go
+// to the scalar detail::advance() with its event location. Both paths make the same floating-point
+// operations, so the fleet and step() agree bit for bit (test_fleet; see there for FMA builds).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
-#include <type_traits>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "badatp/detail/fleet_kernel.hpp"
@@ -143,7 +143,7 @@ class Fleet {
 
   /// Aircraft-steps taken so far by each path (landed aircraft are not counted).
   struct Stats {
-    std::uint64_t vectorised = 0;  ///< by the vectorised kernel (constant-speed law, no mode change)
+    std::uint64_t vectorised = 0;  ///< by the vectorised kernel (one RK4 piece, no mode change)
     std::uint64_t scalar = 0;      ///< by the scalar step with event location
   };
   const Stats& stats() const noexcept { return stats_; }

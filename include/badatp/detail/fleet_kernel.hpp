@@ -1,20 +1,22 @@
 // Internal: the vectorised step of badatp::Fleet (fleet.hpp).
 //
 // It integrates the steps that the scalar detail::advance() (trajectory.hpp) takes in one RK4 piece
-// — a constant-CAS or constant-Mach law whose mode does not change within the step — with exactly
-// the scalar path's floating-point operations in the same order, so the results are the same bit
-// for bit. Aircraft are grouped by phase and engine type (one compiled kernel per group, no
-// per-element branches on either); within a group, chunks of up to kChunk aircraft are gathered into
-// Eigen arrays on the stack and evaluated with array expressions. The piecewise laws inside a group
-// are branch-free: flags of 1 or 0 that multiply or pick (tropopause, CAS/Mach energy share, reduced
-// power cut-off, PressureAltitude temperature ratio), min/max for the ceiling rule of the schedules
-// and the capped cruise thrust. The transcendental functions (std::pow, std::exp) are called per
-// aircraft, the library's own: Eigen's vectorised versions would differ from them in the last bit.
+// — constant CAS or Mach in any phase, an acceleration in climb, a clean deceleration in descent, a
+// level speed change in cruise, with no mode change within the step — with exactly the scalar path's
+// floating-point operations in the same order, so the results are the same bit for bit. Aircraft are
+// grouped by law, phase and engine type (one compiled kernel per group, no per-element branches on
+// any of them); within a group, chunks of up to kChunk aircraft are gathered into Eigen arrays on the
+// stack and evaluated with array expressions. The piecewise laws inside a group are flags of 1 or 0
+// that multiply (tropopause, CAS/Mach energy share, reduced-power cut-off), an exact ratio of 1 for
+// the Bada37 temperature ratio, min/max for the ceiling rule of the schedules and the cruise thrust
+// cap, and one select (idle against descent thrust). The transcendental functions and square roots
+// (std::pow, std::exp, std::sqrt) are called per aircraft, the library's own: Eigen's vectorised
+// versions differ from them in the last bit (its sqrt under EIGEN_FAST_MATH with AVX-512), and the
+// band test and the tropopause branch of the atmosphere sit in that same per-aircraft loop.
 //
-// An aircraft whose step the kernel cannot take exactly (an acceleration, an approach or landing
-// configuration, a mode change or a phase end inside the step, a speed on a configuration threshold,
-// a rate of climb near the ceiling residual) is flagged, and Fleet::step() gives it to the scalar
-// detail::advance() instead.
+// An aircraft whose step the kernel cannot take exactly (an approach or landing configuration, a
+// mode change or a phase end inside the step, a speed on a configuration threshold, a ceiling at the
+// step's end) is flagged, and Fleet::step() gives it to the scalar detail::advance() instead.
 #pragma once
 
 #include <Eigen/Core>
