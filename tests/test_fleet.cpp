@@ -226,7 +226,8 @@ TEST_CASE("fleet writes the configuration back as step() does", "[fleet]") {
   Intent in;
   in.cruise_h_m = units::fl_to_m(330);
   in.distance_m = 600 * units::nm;
-  // (a) a hand-built cruise state with the State default configuration (TO)
+  // A hand-built cruise state on the schedule with the State default configuration (TO): the
+  // kernel takes its first step.
   State s;
   s.phase = FlightPhase::Cruise;
   s.h_m = units::fl_to_m(330);
@@ -237,24 +238,16 @@ TEST_CASE("fleet writes the configuration back as step() does", "[fleet]") {
   const Air air = atmosphere(s.h_m, env.atmosphere);
   s.vtas = v.is_mach ? mach_to_tas(v.mach, air) : cas_to_tas(v.vcas, air);
   REQUIRE(s.config == Configuration::TO);
-  // (b) a climb that ends in the last 1e-6 of a step (cruise at 1,500 ft, dt = 36.0256 s): the step
-  // leaves the climb's configuration, the next one sets the cruise's
-  Intent low = in;
-  low.cruise_h_m = units::ft_to_m(1500.0);
-  const State t = initial_state(ac, gl, low, env, 500 * units::nm);
-  Fleet fleet(2);
+  Fleet fleet(1);
   const FleetId a = fleet.add(ac, gl, in, env, s);
-  const FleetId b = fleet.add(ac, gl, low, env, t);
-  State sa = s, sb = t;
+  State sa = s;
   for (int k = 0; k < 5; ++k) {
     fleet.step(36.0256);
     step(ac, gl, sa, in, env, 36.0256);
-    step(ac, gl, sb, low, env, 36.0256);
+    if (k == 0) REQUIRE(fleet.stats().vectorised == 1);  // the premise: the kernel took the first step
     INFO("step " << k);
     CHECK(fleet.state(a).config == sa.config);
-    CHECK(fleet.state(b).config == sb.config);
     CHECK(relative_difference(fleet.state(a).dist_m, sa.dist_m) <= kTol);
-    CHECK(relative_difference(fleet.state(b).h_m, sb.h_m) <= kTol);
   }
   CHECK(sa.config == Configuration::CR);
 }

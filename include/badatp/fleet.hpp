@@ -42,7 +42,6 @@ class Fleet {
       const detail::Context c(ac, gl, intent, env);  // the flight constants, computed once per aircraft
       slots_[size_] = Slot{&ac, &gl, &intent, &env, c.x, c.h_trop, c.h_des};
       lanes_[size_].set_flight(c);
-      lane_[size_] = Lane{};
     }
     FleetId id;
     if (!free_ids_.empty()) {
@@ -65,7 +64,6 @@ class Fleet {
     if (i != last) {
       put(static_cast<Eigen::Index>(i), state(id_of_index_[last]));
       lanes_[i] = lanes_[last];
-      lane_[i] = lane_[last];
       slots_[i] = slots_[last];
       id_of_index_[i] = id_of_index_[last];
       index_of_id_[id_of_index_[i]] = i;
@@ -82,29 +80,21 @@ class Fleet {
     if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::Fleet::step: dt must be positive and finite");
     const Eigen::Index n = static_cast<Eigen::Index>(size_);
     if (take_.size() < n) take_.resize(std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity())));
-    // 1. Which aircraft the vectorised kernel may step: a constant-speed law (not an acceleration),
-    //    clean in descent; grouped by phase and engine type. The mode of a state (mode_of) is kept
-    //    from the last vectorised step while the state is unchanged; otherwise it is recomputed, as
-    //    advance() does at its start.
+    // 1. Which aircraft the vectorised kernel may step (steady()), grouped by law, phase and engine
+    //    type. The mode of a state (mode_of) is kept from the last step while the state is unchanged;
+    //    otherwise it is derived again, as advance() does at its start.
     for (auto& g : groups_) g.clear();
     for (Eigen::Index i = 0; i < n; ++i) {
-      Lane& ln = lane_[static_cast<std::size_t>(i)];
       const FlightPhase ph = static_cast<FlightPhase>(phase[i]);
       take_[i] = 0.0;
       if (ph == FlightPhase::Landed) continue;
       detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
-      if (!(ln.valid && ln.h == h_m[i] && ln.mass == mass_kg[i] && ln.vtas == vtas[i] && ln.phase == phase[i] &&
-            ln.config == config[i])) {
+      if (!(L.mode_known && L.known_h == h_m[i] && L.known_mass == mass_kg[i] && L.known_vtas == vtas[i] &&
+            L.known_phase == phase[i] && L.known_config == config[i])) {
         const detail::Context c = context(static_cast<std::size_t>(i));
-        const detail::Mode md = detail::mode_of(c, get(i));
-        if (ln.schedule_phase != phase[i]) {
-          L.set_schedule(c, ph);
-          ln.schedule_phase = phase[i];
-        }
-        L.set_mode(md);
-        ln.steady = steady(md);
+        learn_mode(L, c, detail::mode_of(c, get(i)), i);
       }
-      if (ln.steady) groups_[group_of(L, ph)].push_back(static_cast<int>(i));
+      if (L.steady) groups_[group_of(L, ph)].push_back(static_cast<int>(i));
     }
     // 2. The vectorised step, group by group, then 3. the scalar step (with its event location) for
     //    the others.
@@ -113,14 +103,14 @@ class Fleet {
     run<FlightPhase::Cruise>(dt, st);
     run<FlightPhase::Descent>(dt, st);
     for (Eigen::Index i = 0; i < n; ++i) {
-      Lane& ln = lane_[static_cast<std::size_t>(i)];
+      detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
       if (take_[i] != 0.0) {
         ++stats_.vectorised;
-        config[i] = lanes_[static_cast<std::size_t>(i)].md_config;  // advance(): s.config = the mode's
-        remember(ln, i);
+        config[i] = L.md_config;  // advance(): s.config = the mode's
+        remember(L, i);
         continue;
       }
-      ln.valid = false;
+      L.mode_known = false;
       if (static_cast<FlightPhase>(phase[i]) == FlightPhase::Landed) continue;
       State s = get(i);
       const detail::Context c = context(static_cast<std::size_t>(i));
@@ -129,15 +119,7 @@ class Fleet {
       put(i, s);
       ++stats_.scalar;
       // advance() knows the mode of the state it leaves: the next step need not derive it again.
-      if (s.phase != FlightPhase::Landed) {
-        if (ln.schedule_phase != phase[i]) {
-          lanes_[static_cast<std::size_t>(i)].set_schedule(c, s.phase);
-          ln.schedule_phase = phase[i];
-        }
-        lanes_[static_cast<std::size_t>(i)].set_mode(md);
-        ln.steady = steady(md);
-        remember(ln, i);
-      }
+      if (s.phase != FlightPhase::Landed) learn_mode(L, c, md, i);
     }
   }
 
@@ -149,7 +131,7 @@ class Fleet {
   const Stats& stats() const noexcept { return stats_; }
   /// Memory of the vectorised kernel's per-aircraft constants and caches [bytes].
   static constexpr std::size_t kernel_bytes_per_aircraft() noexcept {
-    return sizeof(detail::FleetLane) + sizeof(Lane) + sizeof(double) + 18 * sizeof(int);
+    return sizeof(detail::FleetLane) + sizeof(double) + 18 * sizeof(int);
   }
 
   /// The state of an aircraft.
@@ -165,7 +147,6 @@ class Fleet {
     sl.h_trop = c.h_trop;
     sl.h_des = c.h_des;
     lanes_[i].set_flight(c);
-    lane_[i] = Lane{};
   }
   /// Whether an id names an aircraft of the fleet.
   bool contains(FleetId id) const noexcept { return id < index_of_id_.size() && index_of_id_[id] != kNone; }
@@ -181,7 +162,6 @@ class Fleet {
     for (auto* a : {&phase, &config}) a->conservativeResize(c);
     flags.conservativeResize(c);
     lanes_.resize(n);
-    lane_.resize(n);
     for (auto& g : groups_) g.reserve(n);
     slots_.resize(n);
     id_of_index_.resize(n);
@@ -205,17 +185,8 @@ class Fleet {
     double h_trop = 0, h_des = 0;
   };
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  /// What the vectorised kernel knows about an aircraft: its mode is that of the state (h, mass,
-  /// vtas, phase, config) it left after its last vectorised step (`valid`), and whether that mode is
-  /// one the kernel integrates (`steady`).
-  struct Lane {
-    bool valid = false, steady = false;
-    double h = 0, mass = 0, vtas = 0;
-    int phase = -1, config = -1;
-    int schedule_phase = -1;  ///< phase whose speed schedule the kernel holds for this aircraft
-  };
-
-  /// Whether the kernel integrates a mode: a constant-speed law, clean in descent.
+  /// Whether the kernel integrates a mode: constant speed, the climb's accelerations, clean constant
+  /// speed or deceleration in descent, any law in cruise.
   static bool steady(const detail::Mode& md) noexcept {
     const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
     switch (md.phase) {
@@ -230,14 +201,21 @@ class Fleet {
     const bool accel = L.md_law == SpeedLaw::Accelerate || L.md_law == SpeedLaw::Decelerate;
     return 9 * accel + 3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine);
   }
+  /// Give the kernel the mode `md` of aircraft i's current state (and the schedule of its phase).
+  void learn_mode(detail::FleetLane& L, const detail::Context& c, const detail::Mode& md, Eigen::Index i) const {
+    if (L.schedule_phase != phase[i]) L.set_schedule(c, static_cast<FlightPhase>(phase[i]));
+    L.set_mode(md);
+    L.steady = steady(md);
+    remember(L, i);
+  }
   /// The lane's mode is that of aircraft i's current state.
-  void remember(Lane& ln, Eigen::Index i) const noexcept {
-    ln.valid = true;
-    ln.h = h_m[i];
-    ln.mass = mass_kg[i];
-    ln.vtas = vtas[i];
-    ln.phase = phase[i];
-    ln.config = config[i];
+  void remember(detail::FleetLane& L, Eigen::Index i) const noexcept {
+    L.mode_known = true;
+    L.known_h = h_m[i];
+    L.known_mass = mass_kg[i];
+    L.known_vtas = vtas[i];
+    L.known_phase = phase[i];
+    L.known_config = config[i];
   }
 
   template <FlightPhase P>
@@ -302,7 +280,6 @@ class Fleet {
   detail::FleetKernel kernel_;
   std::vector<detail::FleetLane> lanes_;
   std::array<std::vector<int>, 18> groups_;  ///< aircraft for the kernel, by law, phase and engine type
-  std::vector<Lane> lane_;
   Eigen::ArrayXd take_;
   std::vector<Slot> slots_;
   std::vector<FleetId> id_of_index_;

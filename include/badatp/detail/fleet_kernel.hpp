@@ -63,6 +63,12 @@ struct FleetLane {
   // The schedule of the current phase: band lower bounds [m], CAS = min(base + inc, cap) [kt].
   double lower[kBands + 1]{}, inc[kBands]{}, cap[kBands]{};
   int sched_top = -1;
+  int schedule_phase = -1;  ///< the FlightPhase (as int) whose schedule this is
+  // Fleet bookkeeping: the mode above is that of the state (h, mass, TAS, phase, configuration) the
+  // aircraft had after its last step (`mode_known`), and whether the kernel integrates it (`steady`).
+  bool mode_known = false, steady = false;
+  double known_h = 0, known_mass = 0, known_vtas = 0;
+  int known_phase = -1, known_config = -1;
 
   /// The constants of a flight (the aircraft, its intent and environment).
   void set_flight(const Context& c) {
@@ -113,6 +119,8 @@ struct FleetLane {
     a_max = g.a_l_max_civ_fps2 * units::ft;
     env = &c.env;
     sched_top = -1;
+    schedule_phase = -1;
+    mode_known = false;
     cache_valid = false;
   }
 
@@ -186,6 +194,7 @@ struct FleetLane {
     }
     sched_vs_mps = units::kt_to_mps(vs_kt);
     sched_top = n - 1;
+    schedule_phase = static_cast<int>(phase);
     cache_valid = false;
   }
 
@@ -249,7 +258,7 @@ class FleetKernel {
   // Per-chunk data gathered from the lanes, and the scratch of one stage.
   Blk c_vmin_, vs_, mref_, inc_, cap_, ctc0_, ctc1_, ctc2_, tf_, cf1_, cf2_, cf3_, cf4_, cfcr_, s_, cd0_, cd2_;
   Blk mmax_, mmin_, cred_, hmaxa_, gw_, hmo_, dTT_, tcr_, ddf_, cflag_, amax_;
-  Blk ok_, h_, m_, T_, rho_, a_, vcas_, v_, mach_, below_, ctdes_, ctdes_low_, rocd_, gs_, fuel_, vs_state_, dv_;
+  Blk ok_, h_, m_, T_, p_, rho_, a_, vcas_, v_, mach_, below_, ctdes_, ctdes_low_, rocd_, gs_, fuel_, vs_state_, dv_;
   Blk rocd_end_;
 
   template <FlightPhase P, EngineType E, bool Accel>
@@ -257,11 +266,11 @@ class FleetKernel {
     using namespace constants;
     for (Blk* b : {&c_vmin_, &vs_, &mref_, &inc_, &cap_, &ctc0_, &ctc1_, &ctc2_, &tf_, &cf1_, &cf2_, &cf3_, &cf4_,
                    &cfcr_, &s_, &cd0_, &cd2_, &mmax_, &mmin_, &cred_, &hmaxa_, &gw_, &hmo_, &dTT_, &tcr_, &ddf_,
-                   &cflag_, &amax_, &ok_, &h_, &m_, &T_, &rho_, &a_, &vcas_, &v_, &mach_, &below_, &ctdes_, &rocd_,
+                   &cflag_, &amax_, &ok_, &h_, &m_, &T_, &p_, &rho_, &a_, &vcas_, &v_, &mach_, &below_, &ctdes_, &rocd_,
                    &gs_, &fuel_, &vs_state_, &dv_, &ctdes_low_, &rocd_end_})
       b->resize(n);
     // Lanes dropped at a stage are not computed further; give their scratch defined values.
-    for (Blk* b : {&T_, &rho_, &a_, &v_, &mach_, &below_, &ctdes_, &ctdes_low_}) b->setZero();
+    for (Blk* b : {&T_, &p_, &rho_, &a_, &v_, &mach_, &below_, &ctdes_, &ctdes_low_}) b->setZero();
     Blk h0(n), m0(n), x0(n), v0(n);
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
@@ -310,11 +319,10 @@ class FleetKernel {
         const double f = k == 3 ? 1.0 : 0.5;
         m_ = k == 0 ? m0 : Blk(m0 + f * dt * dm[k - 1]);
         vs_state_ = k == 0 ? v0 : Blk(v0 + f * dt * dv[k - 1]);
-        air_from_state(lanes, idx, n);
+        air_from_state(lanes, idx, n, k > 0);
         const Blk h_ft = h_ / units::ft, v_kt = v_ / units::kt;
         const Blk t_cr_max = tcr_ * max_climb_thrust<E>(h_ft, v_kt);                    // eq. 3.7-8
-        const Blk cl = 2.0 * m_ * g0 / (rho_ * v_ * v_ * s_);                           // eq. 3.6-1
-        const Blk d = (cd0_ + cd2_ * cl * cl) * rho_ * v_ * v_ * s_ / 2.0;              // eq. 3.6-2, 3.6-5
+        const Blk d = clean_drag(m_);
         Blk thrust(n);
         for (int j = 0; j < n; ++j) {
           const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
@@ -333,7 +341,7 @@ class FleetKernel {
         wind(lanes, idx, n, h_, dx[k]);
         dm[k] = -fuel_;
       }
-      v_ = v0 + dt / 6.0 * (dv[0] + 2 * dv[1] + 2 * dv[2] + dv[3]);
+      v_ = v0 + rk4_increment(dt, dv);
     } else if constexpr (P == FlightPhase::Cruise) {
       // Level flight at a constant-speed law: altitude, air and TAS are those of stage 1 throughout,
       // and so is everything that depends on them only (computed once, the same numbers).
@@ -345,8 +353,7 @@ class FleetKernel {
       const Blk eta = tsfc<E>(v_kt);
       for (int k = 0; k < 4; ++k) {
         const Blk m = k == 0 ? m0 : Blk(m0 + (k == 3 ? 1.0 : 0.5) * dt * dm[k - 1]);
-        const Blk cl = 2.0 * m * g0 / (rho_ * v_ * v_ * s_);                             // eq. 3.6-1
-        const Blk d = (cd0_ + cd2_ * cl * cl) * rho_ * v_ * v_ * s_ / 2.0;               // eq. 3.6-2, 3.6-5
+        const Blk d = clean_drag(m);
         const Blk thrust = d.min(t_cr_max);                                              // 3.7.2, eq. 3.7-8
         if constexpr (E == EngineType::Piston) fuel_ = cf1_ * cfcr_ / units::minute;     // eq. 3.9-8
         else fuel_ = eta * (thrust / 1000.0) * cfcr_ / units::minute;                    // eq. 3.9-5
@@ -355,49 +362,31 @@ class FleetKernel {
         wind(lanes, idx, n, h_, dx[k]);
         dm[k] = -fuel_;
       }
-    } else if constexpr (Accel) {
+    } else {
+      // Climb and descent: the altitude, mass (and for an acceleration the TAS) of each stage.
       Blk dv[4];
       for (int k = 0; k < 4; ++k) {
-        if (k == 0) {
-          h_ = h0;
-          m_ = m0;
-          vs_state_ = v0;
+        const double f = k == 3 ? 1.0 : 0.5;
+        h_ = k == 0 ? h0 : Blk(h0 + f * dt * dh[k - 1]);
+        m_ = k == 0 ? m0 : Blk(m0 + f * dt * dm[k - 1]);
+        if constexpr (Accel) {
+          vs_state_ = k == 0 ? v0 : Blk(v0 + f * dt * dv[k - 1]);
+          air_from_state(lanes, idx, n);
         } else {
-          const double f = k == 3 ? 1.0 : 0.5;
-          h_ = h0 + f * dt * dh[k - 1];
-          m_ = m0 + f * dt * dm[k - 1];
-          vs_state_ = v0 + f * dt * dv[k - 1];
+          air_and_speed<P>(lanes, idx, n, k == 0);
         }
-        air_from_state(lanes, idx, n);
-        evaluate<P, E, true>();
+        evaluate<P, E, Accel>();
         dh[k] = rocd_;
         dx[k] = gs_;
         wind(lanes, idx, n, h_, dx[k]);
-        dv[k] = dv_;
+        if constexpr (Accel) dv[k] = dv_;
         dm[k] = -fuel_;
       }
-      v_ = v0 + dt / 6.0 * (dv[0] + 2 * dv[1] + 2 * dv[2] + dv[3]);
-    } else {
-      for (int k = 0; k < 4; ++k) {
-        if (k == 0) {
-          h_ = h0;
-          m_ = m0;
-        } else {
-          const double f = k == 3 ? 1.0 : 0.5;
-          h_ = h0 + f * dt * dh[k - 1];
-          m_ = m0 + f * dt * dm[k - 1];
-        }
-        air_and_speed<P>(lanes, idx, n, k == 0);
-        evaluate<P, E, false>();
-        dh[k] = rocd_;
-        dx[k] = gs_;
-        wind(lanes, idx, n, h_, dx[k]);
-        dm[k] = -fuel_;
-      }
+      if constexpr (Accel) v_ = v0 + rk4_increment(dt, dv);
     }
-    const Blk h1 = h0 + dt / 6.0 * (dh[0] + 2 * dh[1] + 2 * dh[2] + dh[3]);
-    const Blk x1 = x0 + dt / 6.0 * (dx[0] + 2 * dx[1] + 2 * dx[2] + dx[3]);
-    const Blk dmass = dt / 6.0 * (dm[0] + 2 * dm[1] + 2 * dm[2] + dm[3]);
+    const Blk h1 = h0 + rk4_increment(dt, dh);
+    const Blk x1 = x0 + rk4_increment(dt, dx);
+    const Blk dmass = rk4_increment(dt, dm);
     const Blk m1 = m0 + dmass;
     // The end state: the schedule's speed there (constrain_speed; in cruise the same as stage 1),
     // then the mode and phase-end tests of classify() with the last stage's rate of climb as hint.
@@ -405,7 +394,7 @@ class FleetKernel {
       // the law at the end (mode_of): the speed error to the schedule keeps its sign beyond the tolerance
       h_ = h1;
       m_ = m1;
-      vcas_ = (c_vmin_ * (vs_ * sqrt_exact(m_ / mref_) / units::kt) + inc_).min(cap_) * units::kt;
+      vcas_ = scheduled_cas();
       for (int j = 0; j < n; ++j) {
         const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
         const Air air = atmosphere(h1[j], L.env->atmosphere);
@@ -473,6 +462,21 @@ class FleetKernel {
     }
   }
 
+  /// dt/6 (k1 + 2 k2 + 2 k3 + k4): the RK4 increment, in rk4()'s order of operations.
+  static Blk rk4_increment(double dt, const Blk (&k)[4]) { return dt / 6.0 * (k[0] + 2 * k[1] + 2 * k[2] + k[3]); }
+
+  /// Clean drag [N] at mass m with the stage's air and TAS (eq. 3.6-1, 3.6-2, 3.6-5), as drag().
+  Blk clean_drag(const Blk& m) const {
+    const Blk cl = 2.0 * m * constants::g0 / (rho_ * v_ * v_ * s_);
+    return (cd0_ + cd2_ * cl * cl) * rho_ * v_ * v_ * s_ / 2.0;
+  }
+
+  /// Scheduled CAS [m/s] of the mode's band at mass m_: min(base + inc, cap), base = C_Vmin V_stall
+  /// sqrt(m/m_ref) in kt (eq. 3.4-1), as band_speed_kt().
+  Blk scheduled_cas() const {
+    return (c_vmin_ * (vs_ * sqrt_exact(m_ / mref_) / units::kt) + inc_).min(cap_) * units::kt;
+  }
+
   /// Square root, correctly rounded as std::sqrt: Eigen's vectorised sqrt is an approximation under
   /// EIGEN_FAST_MATH (its default) with AVX-512.
   template <class Expr>
@@ -502,9 +506,8 @@ class FleetKernel {
   template <FlightPhase P>
   void air_and_speed(const std::vector<FleetLane>& lanes, const int* idx, int n, bool first) {
     using namespace constants;
-    // CAS [kt] of the band: min(base + inc, cap), base = C_Vmin V_stall sqrt(m/m_ref) in kt (eq. 3.4-1)
-    if constexpr (P == FlightPhase::Cruise) vcas_ = cap_ * units::kt;
-    else vcas_ = (c_vmin_ * (vs_ * sqrt_exact(m_ / mref_) / units::kt) + inc_).min(cap_) * units::kt;
+    if constexpr (P == FlightPhase::Cruise) vcas_ = cap_ * units::kt;  // the cruise bands' own speeds
+    else vcas_ = scheduled_cas();
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
       const double h = h_[j];
@@ -539,12 +542,14 @@ class FleetKernel {
 
   /// Air at h_ and the TAS an acceleration flies from the state's TAS vs_state_, as evaluate() gets
   /// it (the state's TAS through CAS and back: tas_to_cas(), then point_at_speed()'s cas_to_tas()).
-  void air_from_state(const std::vector<FleetLane>& lanes, const int* idx, int n) {
+  void air_from_state(const std::vector<FleetLane>& lanes, const int* idx, int n, bool same_altitude = false) {
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
       const double h = h_[j];
-      const Air air = atmosphere(h, L.env->atmosphere);
+      // level flight: the air of the previous stage (the same altitude gives the same numbers)
+      const Air air = same_altitude ? Air{T_[j], p_[j], rho_[j], a_[j]} : atmosphere(h, L.env->atmosphere);
       T_[j] = air.T;
+      p_[j] = air.p;
       rho_[j] = air.rho;
       a_[j] = air.a;
       v_[j] = cas_to_tas(tas_to_cas(vs_state_[j], air), air);                  // eq. 3.2-13, 3.2-12
@@ -554,6 +559,7 @@ class FleetKernel {
       ctdes_low_[j] = L.ctdes_low;
     }
   }
+
 
   /// Rate of climb, ground speed (without wind) and fuel flow of climb or descent at (h_, m_) under
   /// the constant-speed law, as evaluate() computes them.
@@ -565,8 +571,7 @@ class FleetKernel {
     const Blk& v = v_;
     const Blk h_ft = h / units::ft, v_kt = v / units::kt;
     const Blk t_max = max_climb_thrust<E>(h_ft, v_kt);
-    const Blk cl = 2.0 * m * g0 / (rho_ * v * v * s_);                                  // eq. 3.6-1
-    const Blk d = (cd0_ + cd2_ * cl * cl) * rho_ * v * v * s_ / 2.0;                    // eq. 3.6-2, 3.6-5
+    const Blk d = clean_drag(m);
     // energy share factor of the constant-speed law (eq. 3.1-5 … 3.1-8); (T − ΔT)/T is 1 in Bada37
     const Blk tr = (T_ - dTT_) / T_;
     const Blk kt_term = gamma * R * kappa_T / (2.0 * g0) * mach_ * mach_ * tr * below_;
