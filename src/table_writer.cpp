@@ -1,5 +1,5 @@
 // PTF and PTD writers (BADA 3.7 sections 6.6 and 6.7) in the layout of EUROCONTROL's demo files.
-#include "badatp/table_writer.hpp"
+#include "badatp/loader/table_writer.hpp"
 
 #include <cmath>
 #include <cstdio>

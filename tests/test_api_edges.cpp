@@ -21,7 +21,7 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/table_writer.hpp"
+#include "badatp/loader/table_writer.hpp"
 
 using namespace badatp;
 
@@ -79,7 +79,7 @@ TEST_CASE("predict: negative mass means m_ref; infeasible flights give Predictio
   in.takeoff_mass_kg = -5;  // documented: < 0 → m_ref
   const Prediction p = predict(ac, gl, in);
   CHECK(p.samples.front().mass_kg == ac.opf.m_ref_t * units::tonne);
-  CHECK(p.samples.back().phase == FlightPhase::Landed);
+  CHECK(p.samples.back().phase == Phase::Landed);
   // Too short for the climb and the descent.
   try {
     (void)predict(ac, gl, flight(20, 350));
@@ -108,7 +108,7 @@ TEST_CASE("step rejects dt <= 0, NaN and inf; a landed state does not move", "[a
   s.tod_m = HUGE_VAL;
   for (double dt : {0.0, -1.0, kNaN, kInf, -kInf}) CHECK_THROWS_AS(step(ac, gl, s, in, {}, dt), std::invalid_argument);
   State landed = s;
-  landed.phase = FlightPhase::Landed;
+  landed.phase = Phase::Landed;
   const State before = landed;
   step(ac, gl, landed, in, {}, 10.0);
   CHECK(landed.t_s == before.t_s);

@@ -136,19 +136,19 @@ TEST_CASE("ESF: all cases of 3.1", "[core][esf]") {
     CHECK(energy_share_factor(SpeedLaw::ConstantCas, M, false) < 1.0);
     CHECK_REL(energy_share_factor(SpeedLaw::ConstantCas, M, true), esf_cas(M, false), kRound);  // 3.1-8
     // "apply equally well to descent as to climb"
-    CHECK(energy_share_factor(SpeedLaw::ConstantCas, M, false, Vertical::Descent) ==
-          energy_share_factor(SpeedLaw::ConstantCas, M, false, Vertical::Climb));
+    CHECK(energy_share_factor(SpeedLaw::ConstantCas, M, false, Phase::Descent) ==
+          energy_share_factor(SpeedLaw::ConstantCas, M, false, Phase::Climb));
     // pressure-altitude temperature ratio multiplies the κ_T term only
-    CHECK_REL(energy_share_factor(SpeedLaw::ConstantCas, M, false, Vertical::Climb, 0.95), esf_cas(M, true, 0.95),
+    CHECK_REL(energy_share_factor(SpeedLaw::ConstantCas, M, false, Phase::Climb, 0.95), esf_cas(M, true, 0.95),
               kRound);
-    CHECK_REL(energy_share_factor(SpeedLaw::ConstantMach, M, false, Vertical::Climb, 0.95),
+    CHECK_REL(energy_share_factor(SpeedLaw::ConstantMach, M, false, Phase::Climb, 0.95),
               esf_mach_below(M, 0.95), kRound);
   }
   // Accelerating/decelerating: the four constants of 3.1.
-  CHECK(energy_share_factor(SpeedLaw::Accelerate, 0.5, false, Vertical::Climb) == 0.3);
-  CHECK(energy_share_factor(SpeedLaw::Decelerate, 0.5, false, Vertical::Descent) == 0.3);
-  CHECK(energy_share_factor(SpeedLaw::Decelerate, 0.5, false, Vertical::Climb) == 1.7);
-  CHECK(energy_share_factor(SpeedLaw::Accelerate, 0.5, false, Vertical::Descent) == 1.7);
+  CHECK(energy_share_factor(SpeedLaw::Accelerate, 0.5, false, Phase::Climb) == 0.3);
+  CHECK(energy_share_factor(SpeedLaw::Decelerate, 0.5, false, Phase::Descent) == 0.3);
+  CHECK(energy_share_factor(SpeedLaw::Decelerate, 0.5, false, Phase::Climb) == 1.7);
+  CHECK(energy_share_factor(SpeedLaw::Accelerate, 0.5, false, Phase::Descent) == 1.7);
 }
 
 TEST_CASE("ESF formulas equal the definition f = [1 + (V/g) dV/dh]^-1 of 3.1-3", "[core][esf]") {
@@ -183,7 +183,7 @@ TEST_CASE("ESF formulas equal the definition f = [1 + (V/g) dV/dh]^-1 of 3.1-3",
       const double tau = (pa.T - dT) / pa.T;
       const double Vp = cas2tas(vc, pa.p, pa.rho);
       const double dVpdh = (cas2tas(vc, phi.p, phi.rho) - cas2tas(vc, plo.p, plo.rho)) / (2.0 * dh);
-      CHECK_REL(energy_share_factor(SpeedLaw::ConstantCas, Vp / pa.a, !below_pa, Vertical::Climb, tau),
+      CHECK_REL(energy_share_factor(SpeedLaw::ConstantCas, Vp / pa.a, !below_pa, Phase::Climb, tau),
                 1.0 / (1.0 + tau * Vp / g * dVpdh), kDerivative);
       const Air air_pa = atmosphere(h, Environment{dT, AtmosphereModel::PressureAltitude});
       CHECK_REL(temperature_ratio(air_pa, Environment{dT, AtmosphereModel::PressureAltitude}), tau, kRound);

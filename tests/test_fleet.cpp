@@ -109,7 +109,7 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
     for (int i = 0; i < kN; ++i) {
       step(models[static_cast<std::size_t>(model_of[i])], gl, scalar[i], intents[i],
            envs[static_cast<std::size_t>(env_of[i])], kDt);
-      landed += scalar[i].phase == FlightPhase::Landed;
+      landed += scalar[i].phase == Phase::Landed;
     }
     ++steps;
     compare_all();
@@ -123,7 +123,7 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
   // The comparison must exercise the vectorised kernel, not only the scalar fallback.
   CHECK(share > 0.7);
   for (int i = 0; i < kN; ++i)
-    if (scalar[i].phase != FlightPhase::Landed)
+    if (scalar[i].phase != Phase::Landed)
       UNSCOPED_INFO(fmt::format("not landed: aircraft {} model {} phase {} h {} m dist {} NM vtas {} mass {}", i,
                                 model_of[i], static_cast<int>(scalar[i].phase), scalar[i].h_m,
                                 scalar[i].dist_m / units::nm, scalar[i].vtas, scalar[i].mass_kg));
@@ -229,7 +229,7 @@ TEST_CASE("fleet writes the configuration back as step() does", "[fleet]") {
   // A hand-built cruise state on the schedule with the State default configuration (TO): the
   // kernel takes its first step.
   State s;
-  s.phase = FlightPhase::Cruise;
+  s.phase = Phase::Cruise;
   s.h_m = units::fl_to_m(330);
   s.cruise_h_m = s.h_m;
   s.mass_kg = 140000;

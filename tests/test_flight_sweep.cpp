@@ -59,7 +59,7 @@ const char* const kReasons[] = {"distance too short", "did not converge", "canno
 /// Empty if the profile is complete and sound, else what is wrong with it.
 std::string check_profile(const Prediction& p) {
   if (p.samples.empty()) return "no samples";
-  if (p.samples.back().phase != FlightPhase::Landed)
+  if (p.samples.back().phase != Phase::Landed)
     return std::string("truncated profile: last sample in ") + to_string(p.samples.back().phase);
   if (!(std::fabs(p.landing_error_m) <= 0.1 * units::nm))
     return "landing " + std::to_string(p.landing_error_m / units::nm) + " NM from the destination";
@@ -70,7 +70,7 @@ std::string check_profile(const Prediction& p) {
     for (double x : v)
       if (!std::isfinite(x)) return "non-finite value in sample " + std::to_string(i);
     if (!(s.fuel_flow_kgps >= 0)) return "negative fuel flow in sample " + std::to_string(i);
-    if (s.phase == FlightPhase::Landed && i + 1 != p.samples.size()) return "a Landed sample before the end";
+    if (s.phase == Phase::Landed && i + 1 != p.samples.size()) return "a Landed sample before the end";
     if (i > 0) {
       const Sample& q = p.samples[i - 1];
       if (s.mass_kg > q.mass_kg * (1 + 1e-12)) return "mass increases at sample " + std::to_string(i);

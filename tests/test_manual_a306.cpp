@@ -14,7 +14,7 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/table_writer.hpp"
+#include "badatp/loader/table_writer.hpp"
 
 using namespace badatp;
 

@@ -6,7 +6,7 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/table_writer.hpp"
+#include "badatp/loader/table_writer.hpp"
 #include "support/demo.hpp"
 
 using namespace badatp;

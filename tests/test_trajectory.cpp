@@ -38,8 +38,8 @@ TEST_CASE("trajectory samples equal the point performance in constant-speed clim
   int checked = 0;
   for (std::size_t i = 1; i + 1 < p.samples.size(); ++i) {
     const Sample& s = p.samples[i];
-    if (s.phase != FlightPhase::Climb && s.phase != FlightPhase::Descent) continue;
-    const Phase ph = s.phase == FlightPhase::Climb ? Phase::Climb : Phase::Descent;
+    if (s.phase != Phase::Climb && s.phase != Phase::Descent) continue;
+    const Phase ph = s.phase == Phase::Climb ? Phase::Climb : Phase::Descent;
     const auto sched = scheduled_speed(ac, gl, ph, s.h_m, s.mass_kg, {});
     // Only samples flown at the scheduled speed (not inside an acceleration).
     const double v_sched = sched.is_mach ? sched.mach : units::mps_to_kt(sched.vcas);
@@ -85,7 +85,7 @@ TEST_CASE("energy balance of eq. 3.1-1 holds between samples", "[trajectory]") {
   int checked = 0, candidates = 0;
   for (std::size_t i = 1; i + 1 < p.samples.size(); ++i) {
     const Sample &a = p.samples[i - 1], &s = p.samples[i], &b = p.samples[i + 1];
-    if (a.phase != s.phase || b.phase != s.phase || s.phase == FlightPhase::Cruise) continue;
+    if (a.phase != s.phase || b.phase != s.phase || s.phase == Phase::Cruise) continue;
     if (b.t_s - a.t_s < 1.5 || a.config != b.config) continue;  // central difference over two full steps
     // ... and not across a change of speed law (the ESF is 0.3/1.7 during accelerations) or of the
     // approach thrust law: a central difference across a kink is not the derivative.
@@ -97,7 +97,7 @@ TEST_CASE("energy balance of eq. 3.1-1 holds between samples", "[trajectory]") {
     const double dhdt = (b.h_m - a.h_m) / dt, dvdt = (b.vtas - a.vtas) / dt;
     const double lhs = (s.thrust_N - s.drag_N) * s.vtas;
     // In climb the reduced-power factor scales the available power (eq. 3.8-2).
-    const double cpow = s.phase == FlightPhase::Climb
+    const double cpow = s.phase == Phase::Climb
                             ? reduced_climb_power(ac.opf, Globals{}, s.h_m, s.mass_kg, 0.0)
                             : 1.0;
     const double rhs = s.mass_kg * constants::g0 * dhdt + s.mass_kg * s.vtas * dvdt;
@@ -123,7 +123,7 @@ TEST_CASE("phases, configurations and altitude are monotone, landing within 0.1 
     const auto p = predict(ac, Globals{}, mission(fl, 300));
     INFO(stem);
     CHECK(std::fabs(p.landing_error_m) <= 0.1 * units::nm);
-    CHECK(p.samples.back().phase == FlightPhase::Landed);
+    CHECK(p.samples.back().phase == Phase::Landed);
     std::vector<Configuration> climb_cfg, descent_cfg;
     for (std::size_t i = 1; i < p.samples.size(); ++i) {
       const Sample &a = p.samples[i - 1], &b = p.samples[i];
@@ -133,10 +133,10 @@ TEST_CASE("phases, configurations and altitude are monotone, landing within 0.1 
       CHECK(b.t_s >= a.t_s);
       CHECK(b.dist_m >= a.dist_m);
       CHECK(static_cast<int>(b.phase) >= static_cast<int>(a.phase));
-      if (a.phase == FlightPhase::Climb && b.phase == FlightPhase::Climb) CHECK(b.h_m >= a.h_m);
-      if (a.phase == FlightPhase::Descent && b.phase != FlightPhase::Climb) CHECK(b.h_m <= a.h_m);
-      auto& v = b.phase == FlightPhase::Climb ? climb_cfg : descent_cfg;
-      if (b.phase == FlightPhase::Climb || b.phase == FlightPhase::Descent)
+      if (a.phase == Phase::Climb && b.phase == Phase::Climb) CHECK(b.h_m >= a.h_m);
+      if (a.phase == Phase::Descent && b.phase != Phase::Climb) CHECK(b.h_m <= a.h_m);
+      auto& v = b.phase == Phase::Climb ? climb_cfg : descent_cfg;
+      if (b.phase == Phase::Climb || b.phase == Phase::Descent)
         if (v.empty() || v.back() != b.config) v.push_back(b.config);
     }
     CHECK(climb_cfg == std::vector<Configuration>{Configuration::TO, Configuration::IC, Configuration::CR});
@@ -169,7 +169,7 @@ TEST_CASE("high fields, temperature deviation and altitude-varying wind", "[traj
       // Take-off on the stall-based band of 4.1 (1.3·V_stall,TO + 5 kt = 167.5 kt at m_ref), not V1.
       CHECK(units::mps_to_kt(first.vcas) == Approx(1.3 * 125.0 + 5.0).epsilon(1e-9));
       CHECK(first.config == Configuration::TO);
-      CHECK(last.phase == FlightPhase::Landed);
+      CHECK(last.phase == Phase::Landed);
       CHECK(last.h_m == Approx(units::ft_to_m(field_ft)));
       CHECK(std::fabs(p.landing_error_m) <= 0.1 * units::nm);
       // Landing in LD on the descent band of 4.3 (1.3·V_stall,LD + 5 kt = 146.7 kt at m_ref, less at
@@ -190,5 +190,5 @@ TEST_CASE("a top of descent at or before the top of climb is a sample of its own
   CHECK(p.tod_t_s == p.toc_t_s);
   CHECK(p.cruise.time_s == 0.0);
   CHECK(p.cruise.fuel_kg == 0.0);
-  CHECK(p.samples.back().phase == FlightPhase::Landed);
+  CHECK(p.samples.back().phase == Phase::Landed);
 }

@@ -79,7 +79,7 @@ TEST_CASE("TP2M mission against pyBADA's TCL", "[trajectory][regression]") {
   // speed and fuel flow at the end of the cruise (the mass differs slightly: 0.5 % in fuel flow).
   const Sample* last_cruise = nullptr;
   for (const auto& x : p.samples)
-    if (x.phase == FlightPhase::Cruise) last_cruise = &x;
+    if (x.phase == Phase::Cruise) last_cruise = &x;
   REQUIRE(last_cruise != nullptr);
   fmt::print("  cruise   badatp {:.2f} kt, {:.5f} kg/s at the end | pyBADA {:.2f} kt, {:.5f} kg/s (average)\n",
              units::mps_to_kt(last_cruise->vtas), last_cruise->fuel_flow_kgps, 200.0 * 3600 / 2604.5, 498.1 / 2604.5);

@@ -15,7 +15,7 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/table_writer.hpp"
+#include "badatp/loader/table_writer.hpp"
 #include "cli.hpp"
 #include "tool_support.hpp"
 

@@ -3,6 +3,7 @@
 
 #include "badatp/version.hpp"
 #include "badatp/units.hpp"
+#include "badatp/phase.hpp"
 #include "badatp/atmosphere.hpp"
 #include "badatp/airspeed.hpp"
 #include "badatp/energy_share.hpp"

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "badatp/phase.hpp"
 #include "badatp/units.hpp"
 
 namespace badatp {
@@ -15,7 +16,7 @@ enum class SpeedLaw {
   Decelerate,  ///< speed decreases (deceleration)
 };
 
-/// Vertical direction of flight.
+/// Phase direction of flight.
 enum class Vertical { Climb, Level, Descent };
 
 /// Energy share factor [-] (section 3.1).
@@ -26,7 +27,7 @@ enum class Vertical { Climb, Level, Descent };
 /// @param temp_ratio    (T − ΔT)/T of the PressureAltitude atmosphere, 1 for Bada37
 ///                      (it multiplies the κ_T term: the temperature lapse is felt through ISA T).
 inline double energy_share_factor(SpeedLaw law, double mach, bool above_tropopause,
-                                  Vertical direction = Vertical::Climb,
+                                  Phase direction = Phase::Climb,
                                   double temp_ratio = 1.0) noexcept {
   using namespace constants;
   const double kt_term =
@@ -42,9 +43,9 @@ inline double energy_share_factor(SpeedLaw law, double mach, bool above_tropopau
       return 1.0 / (1.0 + kt_term + cas_term);  // eq. 3.1-7 (below tropopause), eq. 3.1-8 (above)
     }
     case SpeedLaw::Accelerate:
-      return direction == Vertical::Descent ? 1.7 : 0.3;  // 3.1: acceleration in climb 0.3 / descent 1.7
+      return direction == Phase::Descent ? 1.7 : 0.3;  // 3.1: acceleration in climb 0.3 / descent 1.7
     case SpeedLaw::Decelerate:
-      return direction == Vertical::Descent ? 0.3 : 1.7;  // 3.1: deceleration in descent 0.3 / climb 1.7
+      return direction == Phase::Descent ? 0.3 : 1.7;  // 3.1: deceleration in descent 0.3 / climb 1.7
   }
   return 1.0;
 }

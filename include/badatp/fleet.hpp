@@ -85,9 +85,9 @@ class Fleet {
     //    otherwise it is derived again, as advance() does at its start.
     for (auto& g : groups_) g.clear();
     for (Eigen::Index i = 0; i < n; ++i) {
-      const FlightPhase ph = static_cast<FlightPhase>(phase[i]);
+      const Phase ph = static_cast<Phase>(phase[i]);
       take_[i] = 0.0;
-      if (ph == FlightPhase::Landed) continue;
+      if (ph == Phase::Landed) continue;
       detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
       if (!(L.mode_known && L.known_h == h_m[i] && L.known_mass == mass_kg[i] && L.known_vtas == vtas[i] &&
             L.known_phase == phase[i] && L.known_config == config[i])) {
@@ -99,9 +99,9 @@ class Fleet {
     // 2. The vectorised step, group by group, then 3. the scalar step (with its event location) for
     //    the others.
     const detail::FleetKernel::StateArrays st{t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, tod_m};
-    run<FlightPhase::Climb>(dt, st);
-    run<FlightPhase::Cruise>(dt, st);
-    run<FlightPhase::Descent>(dt, st);
+    run<Phase::Climb>(dt, st);
+    run<Phase::Cruise>(dt, st);
+    run<Phase::Descent>(dt, st);
     for (Eigen::Index i = 0; i < n; ++i) {
       detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
       if (take_[i] != 0.0) {
@@ -111,7 +111,7 @@ class Fleet {
         continue;
       }
       L.mode_known = false;
-      if (static_cast<FlightPhase>(phase[i]) == FlightPhase::Landed) continue;
+      if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
       State s = get(i);
       const detail::Context c = context(static_cast<std::size_t>(i));
       detail::Mode md;
@@ -119,7 +119,7 @@ class Fleet {
       put(i, s);
       ++stats_.scalar;
       // advance() knows the mode of the state it leaves: the next step need not derive it again.
-      if (s.phase != FlightPhase::Landed) learn_mode(L, c, md, i);
+      if (s.phase != Phase::Landed) learn_mode(L, c, md, i);
     }
   }
 
@@ -190,20 +190,20 @@ class Fleet {
   static bool steady(const detail::Mode& md) noexcept {
     const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
     switch (md.phase) {
-      case FlightPhase::Climb: return constant || md.law == SpeedLaw::Accelerate;
-      case FlightPhase::Cruise: return true;
-      case FlightPhase::Descent: return md.config == Configuration::CR && (constant || md.law == SpeedLaw::Decelerate);
+      case Phase::Climb: return constant || md.law == SpeedLaw::Accelerate;
+      case Phase::Cruise: return true;
+      case Phase::Descent: return md.config == Configuration::CR && (constant || md.law == SpeedLaw::Decelerate);
       default: return false;
     }
   }
   /// Kernel group of a lane: [acceleration][phase][engine type].
-  static std::size_t group_of(const detail::FleetLane& L, FlightPhase ph) noexcept {
+  static std::size_t group_of(const detail::FleetLane& L, Phase ph) noexcept {
     const bool accel = L.md_law == SpeedLaw::Accelerate || L.md_law == SpeedLaw::Decelerate;
     return 9 * accel + 3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine);
   }
   /// Give the kernel the mode `md` of aircraft i's current state (and the schedule of its phase).
   void learn_mode(detail::FleetLane& L, const detail::Context& c, const detail::Mode& md, Eigen::Index i) const {
-    if (L.schedule_phase != phase[i]) L.set_schedule(c, static_cast<FlightPhase>(phase[i]));
+    if (L.schedule_phase != phase[i]) L.set_schedule(c, static_cast<Phase>(phase[i]));
     L.set_mode(md);
     L.steady = steady(md);
     remember(L, i);
@@ -218,7 +218,7 @@ class Fleet {
     L.known_config = config[i];
   }
 
-  template <FlightPhase P>
+  template <Phase P>
   void run(double dt, const detail::FleetKernel::StateArrays& st) {
     auto go = [&](auto e, auto accel) {
       const std::vector<int>& idx = groups_[9 * accel.value + 3 * static_cast<std::size_t>(P) + static_cast<std::size_t>(e.value)];
@@ -254,7 +254,7 @@ class Fleet {
     s.vtas = vtas[i];
     s.mass_kg = mass_kg[i];
     s.fuel_kg = fuel_kg[i];
-    s.phase = static_cast<FlightPhase>(phase[i]);
+    s.phase = static_cast<Phase>(phase[i]);
     s.config = static_cast<Configuration>(config[i]);
     s.cruise_h_m = cruise_h_m[i];
     s.tod_m = tod_m[i];

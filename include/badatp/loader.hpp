@@ -10,3 +10,4 @@
 #include "badatp/loader/tables.hpp"
 #include "badatp/loader/database.hpp"
 #include "badatp/loader/writer.hpp"
+#include "badatp/loader/table_writer.hpp"

@@ -97,7 +97,7 @@ inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& g
       r.fuel_kgps = nominal_fuel_flow(opf, r.thrust_N, r.vtas);  // eq. 3.9-3 / 3.9-6
       r.cpow_red = opt.reduced_power ? reduced_climb_power(opf, gl, h_m, m_kg, env.dT_isa_K) : 1.0;  // eq. 3.8-1
       r.esf = energy_share_factor(speed.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas, r.mach,
-                                  above_trop, Vertical::Climb, tr);
+                                  above_trop, Phase::Climb, tr);
       r.rocd_mps = rocd_total_energy(r.thrust_N, r.drag_N, r.vtas, m_kg, r.esf, r.cpow_red, tr);  // eq. 3.8-2
       break;
     }
@@ -112,13 +112,14 @@ inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& g
       r.rocd_mps = 0.0;
       break;
     }
-    case Phase::Descent: {
+    case Phase::Descent:
+    case Phase::Landed: {
       r.config = opt.force_config ? opt.config : descent_configuration(h_m - opt.h_field_m, r.vcas, m_kg, opf, gl);
       r.drag_N = drag(opf, gl, r.config, m_kg, r.air.rho, r.vtas, opt.bank_rad, opt.expedited);
       r.thrust_N = descent_thrust(opf, gl, h_m, r.config, t_max);             // eq. 3.7-9 … 3.7-12
       r.fuel_kgps = descent_fuel_flow(opf, r.config, h_m, r.thrust_N, r.vtas);  // 3.9
       r.esf = energy_share_factor(speed.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas, r.mach,
-                                  above_trop, Vertical::Descent, tr);
+                                  above_trop, Phase::Descent, tr);
       r.rocd_mps = rocd_total_energy(r.thrust_N, r.drag_N, r.vtas, m_kg, r.esf, 1.0, tr);  // eq. 3.1-4
       break;
     }

@@ -8,16 +8,9 @@
 
 #include "badatp/airspeed.hpp"
 #include "badatp/envelope.hpp"
+#include "badatp/phase.hpp"
 
 namespace badatp {
-
-/// Flight phase of a speed schedule or a point calculation.
-enum class Phase { Climb, Cruise, Descent };
-
-/// "climb", "cruise" or "descent".
-constexpr const char* to_string(Phase p) noexcept {
-  return p == Phase::Climb ? "climb" : p == Phase::Cruise ? "cruise" : "descent";
-}
 
 /// Speed asked for by a schedule: a CAS, or (above the crossover altitude) a Mach number.
 struct ScheduledSpeed {
@@ -210,7 +203,8 @@ inline ScheduledSpeed scheduled_speed(const AircraftModel& ac, const Globals& gl
   switch (phase) {
     case Phase::Climb: return climb_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
     case Phase::Cruise: return cruise_speed(ac, h_m, env, ov);
-    case Phase::Descent: return descent_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
+    case Phase::Descent:
+    case Phase::Landed: return descent_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
   }
   return {};
 }

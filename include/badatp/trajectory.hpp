@@ -21,20 +21,6 @@
 
 namespace badatp {
 
-/// Phase of the flight.
-enum class FlightPhase { Climb, Cruise, Descent, Landed };
-
-/// "climb", "cruise", "descent" or "landed".
-constexpr const char* to_string(FlightPhase p) noexcept {
-  switch (p) {
-    case FlightPhase::Climb: return "climb";
-    case FlightPhase::Cruise: return "cruise";
-    case FlightPhase::Descent: return "descent";
-    case FlightPhase::Landed: return "landed";
-  }
-  return "?";
-}
-
 /// Bit flags of a sample: a limit bound or was violated.
 enum SampleFlag : std::uint32_t {
   kFlagBelowMinSpeed = 1u << 0,     ///< CAS below V_min (stall, buffet above 15,000 ft for jets) (3.5, 3.6.2)
@@ -89,7 +75,7 @@ struct State {
   double vtas = 0.0;       ///< true airspeed [m/s]
   double mass_kg = 0.0;    ///< mass [kg]
   double fuel_kg = 0.0;    ///< fuel used [kg]
-  FlightPhase phase = FlightPhase::Climb;
+  Phase phase = Phase::Climb;
   Configuration config = Configuration::TO;  ///< configuration flown (3.5); in descent it never goes back
   double cruise_h_m = 0.0; ///< altitude held in cruise [m] (set at top of climb)
   double tod_m = 0.0;      ///< top-of-descent distance [m] used by step()
@@ -101,7 +87,7 @@ struct Sample {
   double t_s, dist_m, h_m, vcas, vtas, mach, ground_speed, rocd_mps, gamma_rad, mass_kg;
   double fuel_flow_kgps, fuel_kg, thrust_N, drag_N, esf;
   Configuration config;
-  FlightPhase phase;
+  Phase phase;
   std::uint32_t flags;
 };
 
@@ -109,7 +95,7 @@ namespace detail {
 
 /// Discrete mode of the right-hand side (constant over an integration stage).
 struct Mode {
-  FlightPhase phase = FlightPhase::Climb;
+  Phase phase = Phase::Climb;
   SpeedLaw law = SpeedLaw::ConstantCas;
   int band = 0;
   Configuration config = Configuration::CR;
@@ -148,11 +134,11 @@ inline constexpr double kSpeedTol = 1e-6;
 /// millimetre at 250 m/s (20 bisection probes).
 inline constexpr double kEventTimeTol = 1e-6;
 
-inline ScheduledSpeed target_speed(const Context& c, FlightPhase ph, double h, double m) noexcept {
+inline ScheduledSpeed target_speed(const Context& c, Phase ph, double h, double m) noexcept {
   switch (ph) {
-    case FlightPhase::Climb:
+    case Phase::Climb:
       return climb_speed_at(c.ac, c.gl, h, m, c.x.climb_m, c.env.h_departure_m, c.intent.climb_speeds);
-    case FlightPhase::Cruise: return cruise_speed_at(c.ac, h, c.x.cruise_m, c.intent.cruise_speeds);
+    case Phase::Cruise: return cruise_speed_at(c.ac, h, c.x.cruise_m, c.intent.cruise_speeds);
     default:
       return descent_speed_at(c.ac, c.gl, h, m, c.x.descent_m, c.env.h_destination_m, c.intent.descent_speeds);
   }
@@ -176,14 +162,12 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
   const Environment& atm = c.env.atmosphere;
   Eval e;
   const double h = s.h_m, m = s.mass_kg;
-  const Phase ph = md.phase == FlightPhase::Climb ? Phase::Climb
-                   : md.phase == FlightPhase::Cruise ? Phase::Cruise
-                                                     : Phase::Descent;
+  const Phase ph = md.phase;
   PointOptions opt;
-  opt.h_field_m = md.phase == FlightPhase::Climb ? c.env.h_departure_m : c.env.h_destination_m;
+  opt.h_field_m = md.phase == Phase::Climb ? c.env.h_departure_m : c.env.h_destination_m;
   opt.reduced_power = c.intent.reduced_power;
   opt.expedited = c.intent.expedited_descent;
-  opt.force_config = md.phase == FlightPhase::Descent;
+  opt.force_config = md.phase == Phase::Descent;
   opt.config = md.config;
   const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
   // The speed flown: the schedule's (constant laws) or the state's TAS (accelerations).
@@ -194,7 +178,7 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
   e.p = point_at_speed(c.ac, c.gl, ph, h, m, spd, atm, opt);
   const double a_max = c.gl.a_l_max_civ_fps2 * units::ft;  // eq. 5.2-1
   const double tr = temperature_ratio(e.p.air, atm);
-  if (md.phase == FlightPhase::Cruise) {
+  if (md.phase == Phase::Cruise) {
     const double t_max = e.p.max_cruise_thrust_N;
     if (constant) {
       // T = D, capped at (T_cruise)_MAX (3.7.2, eq. 3.7-8); the speed is held and the sample flagged.
@@ -216,7 +200,7 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
     if (md.law == SpeedLaw::Decelerate) e.p.fuel_kgps = std::max(e.p.fuel_kgps, idle_fuel_flow(c.ac.opf, h));
     e.p.rocd_mps = 0.0;
     e.p.esf = 1.0;
-  } else if (constant && md.phase == FlightPhase::Descent &&
+  } else if (constant && md.phase == Phase::Descent &&
              (e.p.config == Configuration::AP || e.p.config == Configuration::LD)) {
     // C_Tdes,app and C_Tdes,ld are set to give a 3° descent gradient (3.7.3 note); away from the
     // reference mass that fixed thrust fraction can give a shallower path or even a climb, and the
@@ -233,8 +217,8 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
     }
   } else if (!constant) {
     // Acceleration (climb) or deceleration (descent) with the constant ESF of 3.1, limited by 5.2-1.
-    const Vertical dir = md.phase == FlightPhase::Climb ? Vertical::Climb : Vertical::Descent;
-    if (md.phase == FlightPhase::Descent && md.law == SpeedLaw::Decelerate) {
+    const Phase dir = md.phase == Phase::Climb ? Phase::Climb : Phase::Descent;
+    if (md.phase == Phase::Descent && md.law == SpeedLaw::Decelerate) {
       // Decelerations in descent are flown at idle (C_Tdes,low, eq. 3.7-10): the approach and landing
       // thrust fractions (3.7-11, 3.7-12) can equal the drag at low mass and would never slow down.
       const double t_idle = c.ac.opf.ctdes_low * max_climb_thrust(c.ac.opf, h, e.p.vtas, atm.dT_isa_K);
@@ -292,11 +276,11 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
   else if (err > kSpeedTol) md.law = SpeedLaw::Decelerate;
   else md.law = t.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas;
   md.above_trop = s.h_m >= c.h_trop;
-  if (s.phase == FlightPhase::Climb) {
+  if (s.phase == Phase::Climb) {
     md.config = climb_configuration(s.h_m - c.env.h_departure_m, c.gl);
     md.reduced = c.intent.reduced_power &&
                  s.h_m < 0.8 * max_altitude_m(c.ac.opf, s.mass_kg, atm.dT_isa_K);  // 3.8 cut-off
-  } else if (s.phase == FlightPhase::Descent) {
+  } else if (s.phase == Phase::Descent) {
     // 3.5 by altitude and speed; once extended, flaps are not retracted in descent (a speed on the
     // threshold, e.g. the piston's V_dDES,6 schedule equal to V_min,AP + 10 kt, would otherwise flap).
     const Configuration rule = descent_configuration(s.h_m - c.env.h_destination_m, cas, s.mass_kg, c.ac.opf, c.gl);
@@ -395,7 +379,7 @@ struct Classified {
 inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
   Classified r{mode_of(c, s), false};
   switch (s.phase) {
-    case FlightPhase::Climb: {
+    case Phase::Climb: {
       const double h_max = max_altitude_m(c.ac.opf, s.mass_kg, c.env.atmosphere.dT_isa_K);  // eq. 3.5-1
       const double target = c.intent.cruise_h_m < 0 ? h_max : std::min(c.intent.cruise_h_m, h_max);
       r.ends_phase = s.h_m >= target - 1e-6;
@@ -403,8 +387,8 @@ inline Classified classify(const Context& c, const State& s, double rocd_hint = 
         r.ends_phase = evaluate(c, s, r.mode).p.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
       break;
     }
-    case FlightPhase::Cruise: r.ends_phase = s.dist_m >= s.tod_m; break;
-    case FlightPhase::Descent: r.ends_phase = s.h_m <= c.env.h_destination_m; break;
+    case Phase::Cruise: r.ends_phase = s.dist_m >= s.tod_m; break;
+    case Phase::Descent: r.ends_phase = s.h_m <= c.env.h_destination_m; break;
     default: break;
   }
   return r;
@@ -413,15 +397,15 @@ inline Classified classify(const Context& c, const State& s, double rocd_hint = 
 /// Apply the phase change of a state that ends its phase.
 inline void next_phase(const Context& c, State& s) noexcept {
   switch (s.phase) {
-    case FlightPhase::Climb:
+    case Phase::Climb:
       if (c.intent.cruise_h_m >= 0 && s.h_m < c.intent.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
       s.cruise_h_m = s.h_m;
-      s.phase = FlightPhase::Cruise;
+      s.phase = Phase::Cruise;
       break;
-    case FlightPhase::Cruise: s.phase = FlightPhase::Descent; break;
-    case FlightPhase::Descent:
+    case Phase::Cruise: s.phase = Phase::Descent; break;
+    case Phase::Descent:
       s.h_m = std::max(s.h_m, c.env.h_destination_m);
-      s.phase = FlightPhase::Landed;
+      s.phase = Phase::Landed;
       break;
     default: break;
   }
@@ -438,7 +422,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase,
   int events = 0;
   constexpr int kMaxEvents = 16;  // bound on switches per step (a chattering law cannot hang the step)
   Mode md = mode_of(c, s);
-  while (left > 0.0 && s.phase != FlightPhase::Landed) {
+  while (left > 0.0 && s.phase != Phase::Landed) {
     constrain_speed(c, s, md);
     double hint;
     Deriv k[4];
@@ -500,7 +484,7 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
 namespace detail {
 inline Sample sample(const Context& c, const State& s) noexcept {
   State q = s;
-  if (q.phase == FlightPhase::Landed) q.phase = FlightPhase::Descent;
+  if (q.phase == Phase::Landed) q.phase = Phase::Descent;
   const Mode md = mode_of(c, q);
   const Eval e = evaluate(c, q, md);
   Sample r{};
@@ -511,7 +495,7 @@ inline Sample sample(const Context& c, const State& s) noexcept {
   r.vtas = e.p.vtas;
   r.mach = e.p.mach;
   r.ground_speed = e.gs;
-  r.rocd_mps = s.phase == FlightPhase::Landed ? 0.0 : e.p.rocd_mps;
+  r.rocd_mps = s.phase == Phase::Landed ? 0.0 : e.p.rocd_mps;
   r.gamma_rad = std::asin(std::clamp(r.rocd_mps / r.vtas, -1.0, 1.0));
   r.mass_kg = s.mass_kg;
   r.fuel_flow_kgps = e.p.fuel_kgps;
@@ -519,7 +503,7 @@ inline Sample sample(const Context& c, const State& s) noexcept {
   r.thrust_N = e.p.thrust_N;
   r.drag_N = e.p.drag_N;
   r.esf = e.p.esf;
-  r.config = md.phase == FlightPhase::Cruise ? Configuration::CR : e.p.config;
+  r.config = md.phase == Phase::Cruise ? Configuration::CR : e.p.config;
   r.phase = s.phase;
   r.flags = e.flags | envelope_flags(c, q, e) | s.flags;
   return r;
@@ -560,10 +544,10 @@ inline State initial_state(const AircraftModel& ac, const Globals& gl, const Int
   State s;
   s.h_m = env.h_departure_m;
   s.mass_kg = intent.takeoff_mass_kg > 0 ? intent.takeoff_mass_kg : ac.opf.m_ref_t * units::tonne;
-  s.phase = FlightPhase::Climb;
+  s.phase = Phase::Climb;
   s.tod_m = HUGE_VAL;
   const Context c(ac, gl, intent, env);
-  s.vtas = scheduled_tas(target_speed(c, FlightPhase::Climb, s.h_m, s.mass_kg), s.h_m, env.atmosphere);
+  s.vtas = scheduled_tas(target_speed(c, Phase::Climb, s.h_m, s.mass_kg), s.h_m, env.atmosphere);
   return s;
 }
 
@@ -571,13 +555,13 @@ inline State initial_state(const AircraftModel& ac, const Globals& gl, const Int
 /// sample per step and one exactly at each phase change when `out` is given. Bounded in time:
 /// throws PredictionError if the phase does not end within max_time_s.
 inline void fly(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
-                const FlightEnvironment& env, double dt, FlightPhase until, std::vector<Sample>* out,
+                const FlightEnvironment& env, double dt, Phase until, std::vector<Sample>* out,
                 double max_time_s) {
   const Context c(ac, gl, intent, env);
   const double t_end = s.t_s + max_time_s;
   double left = dt;
-  while (s.phase != until && s.phase != FlightPhase::Landed) {
-    const FlightPhase before = s.phase;
+  while (s.phase != until && s.phase != Phase::Landed) {
+    const Phase before = s.phase;
     left -= advance(c, s, left, true);
     if (out) out->push_back(sample(c, s));
     if (!(left > 1e-9 * dt) || s.phase == before) left = dt;
@@ -637,7 +621,7 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
                             std::to_string(static_cast<int>(std::lround(units::mps_to_fpm(roc)))) +
                             " fpm, below the residual 300 fpm of 3.5");
   }
-  detail::fly(ac, gl, s, intent, env, dt, FlightPhase::Cruise, &pr.samples, bound);
+  detail::fly(ac, gl, s, intent, env, dt, Phase::Cruise, &pr.samples, bound);
   pr.toc_t_s = s.t_s;
   pr.toc_dist_m = s.dist_m;
   pr.cruise_h_m = s.cruise_h_m;
@@ -684,10 +668,10 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
     if (out)
       for (std::size_t i = 1; i <= k; ++i) out->push_back(detail::sample(cx, cruise[i]));
     if (tod <= toc.dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
-      q.phase = FlightPhase::Descent;
+      q.phase = Phase::Descent;
       if (out) out->push_back(detail::sample(cx, q));
     }
-    detail::fly(ac, gl, q, intent, env, dt, FlightPhase::Landed, out, bound);
+    detail::fly(ac, gl, q, intent, env, dt, Phase::Landed, out, bound);
     if (final_state) *final_state = q;
     return q.dist_m;
   };
@@ -728,7 +712,7 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
   // The top of descent is a sample of its own (fly() records one at each phase change).
   const Sample* tod_sample = nullptr;
   for (const auto& x : pr.samples)
-    if (x.phase == FlightPhase::Descent || x.phase == FlightPhase::Landed) {
+    if (x.phase == Phase::Descent || x.phase == Phase::Landed) {
       tod_sample = &x;
       break;
     }

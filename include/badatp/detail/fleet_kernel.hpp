@@ -63,7 +63,7 @@ struct FleetLane {
   // The schedule of the current phase: band lower bounds [m], CAS = min(base + inc, cap) [kt].
   double lower[kBands + 1]{}, inc[kBands]{}, cap[kBands]{};
   int sched_top = -1;
-  int schedule_phase = -1;  ///< the FlightPhase (as int) whose schedule this is
+  int schedule_phase = -1;  ///< the Phase (as int) whose schedule this is
   // Fleet bookkeeping: the mode above is that of the state (h, mass, TAS, phase, configuration) the
   // aircraft had after its last step (`mode_known`), and whether the kernel integrates it (`steady`).
   bool mode_known = false, steady = false;
@@ -125,7 +125,7 @@ struct FleetLane {
   }
 
   /// The speed schedule of `phase` (4.1 … 4.3) as band tables, in the scalar schedules' numbers.
-  void set_schedule(const Context& c, FlightPhase phase) {
+  void set_schedule(const Context& c, Phase phase) {
     const Opf& o = c.ac.opf;
     const Globals& g = c.gl;
     const auto& s = c.ac.apf.nominal();
@@ -138,7 +138,7 @@ struct FleetLane {
       n = static_cast<int>(b.size());
       std::copy(b.begin(), b.end(), bands);
     };
-    if (phase == FlightPhase::Climb) {
+    if (phase == Phase::Climb) {
       const SpeedOverride& ov = c.intent.climb_speeds;
       const double v1 = pick(ov.v1_kt, s.v_cl1_kt), v2 = pick(ov.v2_kt, s.v_cl2_kt);
       field = c.env.h_departure_m;
@@ -153,7 +153,7 @@ struct FleetLane {
               {1500, std::min(v1, 250.0), false}, {10000, v2, false}});
       sched_mach = pick(ov.mach, s.m_cl);
       sched_hx = c.x.climb_m;
-    } else if (phase == FlightPhase::Cruise) {
+    } else if (phase == Phase::Cruise) {
       const SpeedOverride& ov = c.intent.cruise_speeds;
       const double v1 = pick(ov.v1_kt, s.v_cr1_kt), v2 = pick(ov.v2_kt, s.v_cr2_kt);
       monotonic = false;
@@ -246,7 +246,7 @@ class FleetKernel {
   /// Step the lanes `idx[0..n)` (all of phase P and engine type E; constant-speed laws, or with
   /// `Accel` the climb's acceleration or the clean descent's deceleration) by dt; ok[lane] = 1 where
   /// the step was taken exactly (the state arrays are updated there), 0 where the scalar path must.
-  template <FlightPhase P, EngineType E, bool Accel>
+  template <Phase P, EngineType E, bool Accel>
   void step(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st, Arr& ok) {
     for (int j0 = 0; j0 < n; j0 += kChunk)
       chunk<P, E, Accel>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, ok);
@@ -261,7 +261,7 @@ class FleetKernel {
   Blk ok_, h_, m_, T_, p_, rho_, a_, vcas_, v_, mach_, below_, ctdes_, ctdes_low_, rocd_, gs_, fuel_, vs_state_, dv_;
   Blk rocd_end_;
 
-  template <FlightPhase P, EngineType E, bool Accel>
+  template <Phase P, EngineType E, bool Accel>
   void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st, Arr& ok) {
     using namespace constants;
     for (Blk* b : {&c_vmin_, &vs_, &mref_, &inc_, &cap_, &ctc0_, &ctc1_, &ctc2_, &tf_, &cf1_, &cf2_, &cf3_, &cf4_,
@@ -310,7 +310,7 @@ class FleetKernel {
       ok_[j] = 1.0;
     }
     Blk dh[4], dx[4], dm[4];
-    if constexpr (P == FlightPhase::Cruise && Accel) {
+    if constexpr (P == Phase::Cruise && Accel) {
       // Level acceleration (max cruise thrust, at most eq. 5.2-1) or deceleration (−a_max, never below
       // zero thrust or idle fuel) from the state's TAS through CAS and back, as evaluate().
       h_ = h0;
@@ -342,7 +342,7 @@ class FleetKernel {
         dm[k] = -fuel_;
       }
       v_ = v0 + rk4_increment(dt, dv);
-    } else if constexpr (P == FlightPhase::Cruise) {
+    } else if constexpr (P == Phase::Cruise) {
       // Level flight at a constant-speed law: altitude, air and TAS are those of stage 1 throughout,
       // and so is everything that depends on them only (computed once, the same numbers).
       h_ = h0;
@@ -405,11 +405,11 @@ class FleetKernel {
         if (law != L.md_law) ok_[j] = 0.0;
         vcas_[j] = L.md_mach ? 0.0 : tas_to_cas(v_[j], air);  // the CAS mode_of() compares in descent
       }
-    } else if constexpr (P != FlightPhase::Cruise) {
+    } else if constexpr (P != Phase::Cruise) {
       h_ = h1;
       m_ = m1;
       air_and_speed<P>(lanes, idx, n, false);
-      if constexpr (P == FlightPhase::Climb) {
+      if constexpr (P == Phase::Climb) {
         // classify(): a rate of climb hint not well above the residual is checked at the end state
         if (!(dh[3] > 2.0 * kResidualRocMps).all()) {
           evaluate<P, E, false>();
@@ -422,7 +422,7 @@ class FleetKernel {
     for (int j = 0; j < n; ++j) {
       FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
       bool same = ok_[j] != 0 && L.in_band(h1[j]) && (h1[j] >= L.h_trop) == L.md_above;
-      if constexpr (P == FlightPhase::Climb) {
+      if constexpr (P == Phase::Climb) {
         const double hmax = L.max_altitude(m1[j]);
         const double target = L.cruise_h_target < 0 ? hmax : std::min(L.cruise_h_target, hmax);
         const double agl = h1[j] - L.h_dep;
@@ -432,7 +432,7 @@ class FleetKernel {
         same = same && cfg == L.md_config && (L.reduced_on && h1[j] < 0.8 * hmax) == L.md_reduced &&
                !(h1[j] >= target - 1e-6) &&
                (Accel || dh[3][j] > 2.0 * kResidualRocMps || !(rocd_end_[j] < kResidualRocMps));  // 3.5 residual
-      } else if constexpr (P == FlightPhase::Cruise) {
+      } else if constexpr (P == Phase::Cruise) {
         same = same && x1[j] < st.tod_m[idx[j]];
       } else {
         // still clean (3.5), with a margin so that the CAS mode_of() derives from the TAS decides
@@ -503,10 +503,10 @@ class FleetKernel {
 
   /// Scheduled speed, air and TAS at (h_, m_): target_speed(), atmosphere(), cas_to_tas() or
   /// mach_to_tas(); lanes whose altitude has left the mode's band are dropped (ok_ = 0).
-  template <FlightPhase P>
+  template <Phase P>
   void air_and_speed(const std::vector<FleetLane>& lanes, const int* idx, int n, bool first) {
     using namespace constants;
-    if constexpr (P == FlightPhase::Cruise) vcas_ = cap_ * units::kt;  // the cruise bands' own speeds
+    if constexpr (P == Phase::Cruise) vcas_ = cap_ * units::kt;  // the cruise bands' own speeds
     else vcas_ = scheduled_cas();
     for (int j = 0; j < n; ++j) {
       const FleetLane& L = lanes[static_cast<std::size_t>(idx[j])];
@@ -514,7 +514,7 @@ class FleetKernel {
       if (!L.in_band(h)) ok_[j] = 0.0;
       if (ok_[j] == 0) continue;
       below_[j] = !(h >= L.h_trop) ? 1.0 : 0.0;
-      if constexpr (P == FlightPhase::Descent) ctdes_[j] = h > L.h_des ? L.ctdes_high : L.ctdes_low;  // eq. 3.7-9/10
+      if constexpr (P == Phase::Descent) ctdes_[j] = h > L.h_des ? L.ctdes_high : L.ctdes_low;  // eq. 3.7-9/10
       if (first && L.cache_valid) {
         T_[j] = L.cT;
         rho_[j] = L.crho;
@@ -563,7 +563,7 @@ class FleetKernel {
 
   /// Rate of climb, ground speed (without wind) and fuel flow of climb or descent at (h_, m_) under
   /// the constant-speed law, as evaluate() computes them.
-  template <FlightPhase P, EngineType E, bool Accel>
+  template <Phase P, EngineType E, bool Accel>
   void evaluate() {
     using namespace constants;
     const Blk& h = h_;
@@ -581,7 +581,7 @@ class FleetKernel {
       // acceleration in climb / deceleration in descent (at idle, C_Tdes,low) with the constant
       // energy share of 3.1 (0.3), limited by eq. 5.2-1; ROCD from eq. 3.1-1
       Blk thrust, red;
-      if constexpr (P == FlightPhase::Climb) {
+      if constexpr (P == Phase::Climb) {
         const Blk hmax = hmo_.min(hmaxa_ + gw_ * (mmax_ - m)) * units::ft;
         red = 1.0 - cred_ * (h < 0.8 * hmax).cast<double>() * (mmax_ - m) / (mmax_ - mmin_);  // eq. 3.8-1
         thrust = t_max;
@@ -590,15 +590,15 @@ class FleetKernel {
         const Blk t_idle = ctdes_low_ * t_max;                                                      // eq. 3.7-10
         thrust = (t_idle < ctdes_ * t_max).select(t_idle, ctdes_ * t_max);
       }
-      const Blk drag = P == FlightPhase::Descent ? Blk(ddf_ * d) : d;
+      const Blk drag = P == Phase::Descent ? Blk(ddf_ * d) : d;
       const Blk power = (thrust - drag) * v * red;                                                  // eq. 3.8-2
       dv_ = ((1.0 - 0.3) * power / (m * v)).max(-amax_).min(amax_);                                 // eq. 3.1-1, 5.2-1
       rocd_ = tr * (power - m * v * dv_) / (m * g0);
-      if constexpr (P == FlightPhase::Climb && E == EngineType::Piston) fuel_ = cf1_ / units::minute;
-      else if constexpr (P == FlightPhase::Climb) fuel_ = tsfc<E>(v_kt) * (t_max / 1000.0) / units::minute;
+      if constexpr (P == Phase::Climb && E == EngineType::Piston) fuel_ = cf1_ / units::minute;
+      else if constexpr (P == Phase::Climb) fuel_ = tsfc<E>(v_kt) * (t_max / 1000.0) / units::minute;
       else if constexpr (E == EngineType::Piston) fuel_ = cf3_ / units::minute;
       else fuel_ = cf3_ * (1.0 - h_ft / cf4_) / units::minute;
-    } else if constexpr (P == FlightPhase::Climb) {
+    } else if constexpr (P == Phase::Climb) {
       // max climb thrust, reduced power below 0.8 h_max/act (eq. 3.8-1), ROCD (eq. 3.8-2)
       const Blk hmax = hmo_.min(hmaxa_ + gw_ * (mmax_ - m)) * units::ft;
       const Blk cut = (h < 0.8 * hmax).cast<double>();
