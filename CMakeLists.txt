@@ -36,9 +36,17 @@ target_include_directories(badatp INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(badatp INTERFACE cxx_std_17)
-# Eigen for the batch and fleet headers (batch.hpp, fleet.hpp); the scalar core does not need it.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-target_link_libraries(badatp INTERFACE Eigen3::Eigen)
+# The Eigen-array part (badatp/arrays.hpp: the batch and the fleet): badatp::arrays. The scalar core
+# (badatp::badatp) needs only C++17. Without Eigen there is no badatp::arrays (and no tools or tests).
+find_package(Eigen3 3.4 NO_MODULE)
+if(TARGET Eigen3::Eigen)
+  add_library(badatp_arrays INTERFACE)
+  add_library(badatp::arrays ALIAS badatp_arrays)
+  set_target_properties(badatp_arrays PROPERTIES EXPORT_NAME arrays)
+  target_link_libraries(badatp_arrays INTERFACE badatp::badatp Eigen3::Eigen)
+elseif(BADATP_BUILD_TOOLS OR BADATP_BUILD_TESTS)
+  message(FATAL_ERROR "Eigen 3.4 (Debian: libeigen3-dev) is needed for the tools and the tests")
+endif()
 
 set(BADATP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(BADATP_WERROR)

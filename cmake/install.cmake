@@ -2,9 +2,11 @@
 #
 # Consumers:
 #   find_package(badatp 0.1 REQUIRED)           # installed prefix (CMAKE_PREFIX_PATH) or build tree (badatp_DIR)
-#   target_link_libraries(app PRIVATE badatp::badatp)   # header-only core
+#   target_link_libraries(app PRIVATE badatp::badatp)   # header-only core (C++17, no dependencies)
+#   target_link_libraries(app PRIVATE badatp::arrays)   # + the batch and the fleet (Eigen 3.4)
 #   target_link_libraries(app PRIVATE badatp::loader)   # compiled BADA file loader (static; needs fmt at link time)
-# Components: `find_package(badatp 0.1 REQUIRED COMPONENTS loader)` fails when the loader was not built.
+# Components: `find_package(badatp 0.1 REQUIRED COMPONENTS loader arrays)` fails when the loader was
+# not built or Eigen is not found.
 include(CMakePackageConfigHelpers)
 
 set(BADATP_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/badatp"
@@ -18,6 +20,9 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/badatp"
         FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 
 set(_badatp_export_targets badatp)
+if(TARGET badatp_arrays)
+  list(APPEND _badatp_export_targets badatp_arrays)
+endif()
 if(TARGET badatp_loader)
   list(APPEND _badatp_export_targets badatp_loader)
 endif()

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "badatp/numeric.hpp"
 #include "badatp/units.hpp"
 
 namespace badatp {
@@ -26,76 +27,117 @@ struct Environment {
   AtmosphereModel model = AtmosphereModel::Bada37;
 };
 
-/// State of the air at one altitude (SI).
-struct Air {
-  double T;    ///< temperature [K]
-  double p;    ///< pressure [Pa]
-  double rho;  ///< density [kg/m^3]
-  double a;    ///< speed of sound [m/s]
+/// State of the air (SI) at one altitude (V = double) or at a block of altitudes (V = an array).
+template <class V>
+struct BasicAir {
+  V T;    ///< temperature [K]
+  V p;    ///< pressure [Pa]
+  V rho;  ///< density [kg/m^3]
+  V a;    ///< speed of sound [m/s]
 };
 
-namespace detail {
-/// −g/(κ_T R) ≈ 5.25583, computed rather than the printed rounded value (eq. 3.2-15).
+/// State of the air at one altitude (SI).
+using Air = BasicAir<double>;
+
+/// The constants of an atmosphere (one Environment): C = double, or an array of one per aircraft.
+template <class C>
+struct AtmosphereParams {
+  C T0_p;    ///< sea-level temperature of the profile that defines pressure [K]
+  C h_trop;  ///< tropopause altitude [m]
+  C dT_T;    ///< ΔT_ISA added to the ISA temperature [K]: PressureAltitude; 0 in Bada37
+};
+
+/// The generic model: each formula of the manual once, over its number type (numeric.hpp).
+namespace generic {
+
+/// −g/(κ_T R) ≈ 5.25588, computed rather than the printed rounded 5.25583 (eq. 3.2-15).
 inline constexpr double p_exponent = -constants::g0 / (constants::kappa_T * constants::R);
-}  // namespace detail
 
-/// Tropopause altitude [m] for ΔT_ISA [K]. Bada37: eq. 3.2-1; PressureAltitude: 11,000 m.
-inline double tropopause_m(const Environment& env) noexcept {
-  if (env.model == AtmosphereModel::PressureAltitude) return constants::h_trop_isa;
-  return constants::h_trop_isa + 1000.0 * env.dT_isa_K / 6.5;  // eq. 3.2-1
+/// Tropopause altitude [m] for ΔT_ISA [K] in the Bada37 model.
+template <class T>
+T tropopause_m(const T& dT_isa_K) {
+  return constants::h_trop_isa + 1000.0 * dT_isa_K / 6.5;  // eq. 3.2-1
 }
 
-/// Speed of sound [m/s] at temperature T [K]: sqrt(γ R T) (eq. 3.2-17; 3.2-10 and 3.2-11 print rounded forms).
-inline double speed_of_sound(double T_K) noexcept {
-  return std::sqrt(constants::gamma * constants::R * T_K);  // eq. 3.2-17
+/// The constants of the atmosphere of `env`.
+inline AtmosphereParams<double> atmosphere_params(const Environment& env) noexcept {
+  const bool pa = env.model == AtmosphereModel::PressureAltitude;
+  return AtmosphereParams<double>{pa ? constants::T0 : constants::T0 + env.dT_isa_K,  // eq. 3.2-2
+                                  pa ? constants::h_trop_isa : tropopause_m(env.dT_isa_K),
+                                  pa ? env.dT_isa_K : 0.0};
 }
+
+/// Speed of sound [m/s] at temperature T [K]: sqrt(γ R T) (3.2-10 and 3.2-11 print rounded forms).
+template <class Num = num::Exact, class T>
+num::value_t<T> speed_of_sound(const T& T_K) {
+  return Num::sqrt(constants::gamma * constants::R * T_K);  // eq. 3.2-10, 3.2-11
+}
+
+/// Whether altitude h [m] is at or above the tropopause (a NaN altitude is below).
+template <class T, class C>
+num::mask_t<T> above_tropopause(const AtmosphereParams<C>& a, const T& h_m) {
+  return h_m >= a.h_trop;
+}
+
+/// Air at altitude h [m]. Below the tropopause the temperature falls linearly; above it the
+/// pressure decays exponentially at T_trop. Both laws are one expression: the power law is taken
+/// at min(h, h_trop) and the exponential of max(h, h_trop) − h_trop, which is exp(0) = 1 below the
+/// tropopause (the same numbers as the two branches, and NaN in gives NaN out).
+template <class Num = num::Exact, class T, class C>
+BasicAir<T> atmosphere(const T& h_m, const AtmosphereParams<C>& a) {
+  using namespace constants;
+  const T T_lin = a.T0_p + kappa_T * num::min(h_m, a.h_trop);                          // eq. 3.2-5
+  const T p = p0 * Num::pow(T_lin / a.T0_p, p_exponent) *
+              Num::exp(-g0 / (R * T_trop) * (num::max(h_m, a.h_trop) - a.h_trop));    // eq. 3.2-15, 3.2-16
+  // eq. 3.2-4: T_trop = 216.65 K in both models. (T0 + κ_T·11000 is 216.64999999999998 in double;
+  // using it in one model only broke the bit-for-bit agreement of the models at ΔT = 0.)
+  const T T_K = num::select(above_tropopause(a, h_m), T_trop, T_lin) + a.dT_T;                   // eq. 3.2-4
+  // ρ = p/(R T): eq. 3.2-6/3.2-7/3.2-9 with (ρ0)ISA = p0/(R T0) (test "cas_tas_uses_rho0_from_p0_over_R_T0").
+  const T rho = p / (R * T_K);                                                          // eq. 3.2-6, 3.2-7, 3.2-9
+  return BasicAir<T>{T_K, p, rho, speed_of_sound<Num>(T_K)};
+}
+
+/// Temperature ratio (T − ΔT)/T that the PressureAltitude model applies to the ROCD of the
+/// total-energy model and to the energy share factor; exactly 1 in Bada37 (ΔT_T = 0).
+template <class T, class C>
+T temperature_ratio(const BasicAir<T>& air, const AtmosphereParams<C>& a) {
+  return (air.T - a.dT_T) / air.T;
+}
+
+/// Altitude [m] at which the pressure is p [Pa] (the inverse of `atmosphere`), for p > 0.
+template <class Num = num::Exact, class T, class C>
+T altitude_at_pressure(const T& p_Pa, const AtmosphereParams<C>& a) {
+  using namespace constants;
+  const C T_trop_p = a.T0_p + kappa_T * a.h_trop;
+  const C p_trop = p0 * Num::pow(T_trop_p / a.T0_p, p_exponent);
+  const T theta = Num::pow(p_Pa / p0, 1.0 / p_exponent);                               // eq. 3.2-19
+  const T h_below = a.T0_p * (1.0 - theta) / -kappa_T;                                 // eq. 3.2-18 (in metres)
+  const T h_above = a.h_trop - Num::log(p_Pa / p_trop) * R * T_trop / g0;               // the p(h) law above h_trop, for h
+  return num::select(p_Pa > p_trop, h_below, h_above);
+}
+
+}  // namespace generic
+
+/// Tropopause altitude [m] for ΔT_ISA [K]: eq. 3.2-1 in Bada37; 11,000 m in PressureAltitude.
+inline double tropopause_m(const Environment& env) noexcept { return generic::atmosphere_params(env).h_trop; }
+
+/// Speed of sound [m/s] at temperature T [K] (T > 0).
+inline double speed_of_sound(double T_K) noexcept { return generic::speed_of_sound(T_K); }
 
 /// Air at altitude h [m] (geometric in Bada37, pressure altitude in PressureAltitude), any h below
 /// about 20 km (the two-layer model of 3.2 has no stratospheric gradient). NaN in, NaN out.
 inline Air atmosphere(double h_m, const Environment& env) noexcept {
-  using namespace constants;
-  const double h_trop = tropopause_m(env);
-  const bool pa = env.model == AtmosphereModel::PressureAltitude;
-  // Sea-level temperature of the temperature profile that defines pressure.
-  const double T0_p = pa ? T0 : T0 + env.dT_isa_K;           // eq. 3.2-2
-  const double T_trop_p = T0_p + kappa_T * h_trop;           // = 216.65 K (to rounding) in both models
-  const double p_trop = p0 * std::pow(T_trop_p / T0_p, detail::p_exponent);  // eq. 3.2-15 at h_trop
-  double T_p, p;
-  if (!(h_m >= h_trop)) {  // (a NaN altitude takes this branch: NaN in, NaN out for T too)
-    T_p = T0_p + kappa_T * h_m;                              // eq. 3.2-5
-    p = p0 * std::pow(T_p / T0_p, detail::p_exponent);       // eq. 3.2-15
-  } else {
-    // eq. 3.2-4: T_trop = 216.65 K in both models. (T0 + κ_T·11000 is 216.64999999999998 in double;
-    // using it in one model only broke the bit-for-bit agreement of the models at ΔT = 0.)
-    T_p = T_trop;
-    p = p_trop * std::exp(-g0 / (R * T_trop) * (h_m - h_trop));  // eq. 3.2-16
-  }
-  const double T = pa ? T_p + env.dT_isa_K : T_p;
-  // ρ = p/(R T): identical to eq. 3.2-6/3.2-7/3.2-9 with (ρ0)ISA = p0/(R T0).
-  const double rho = p / (R * T);
-  return Air{T, p, rho, speed_of_sound(T)};
+  return generic::atmosphere(h_m, generic::atmosphere_params(env));
 }
 
-/// Temperature ratio (T − ΔT)/T that the PressureAltitude model applies to the ROCD of the
-/// total-energy model and to the energy share factor; 1 in Bada37.
+/// Temperature ratio (T − ΔT)/T of the PressureAltitude atmosphere (1 in Bada37) at the air `air`.
 inline double temperature_ratio(const Air& air, const Environment& env) noexcept {
-  if (env.model == AtmosphereModel::Bada37) return 1.0;
-  return (air.T - env.dT_isa_K) / air.T;
+  return generic::temperature_ratio(air, generic::atmosphere_params(env));
 }
 
 /// Altitude [m] at which the pressure is p [Pa] (inverse of `atmosphere`), for p > 0.
 inline double altitude_at_pressure(double p_Pa, const Environment& env) noexcept {
-  using namespace constants;
-  const double h_trop = tropopause_m(env);
-  const bool pa = env.model == AtmosphereModel::PressureAltitude;
-  const double T0_p = pa ? T0 : T0 + env.dT_isa_K;
-  const double T_trop_p = T0_p + kappa_T * h_trop;
-  const double p_trop = p0 * std::pow(T_trop_p / T0_p, detail::p_exponent);
-  if (p_Pa > p_trop) {
-    const double theta = std::pow(p_Pa / p0, 1.0 / detail::p_exponent);  // eq. 3.2-19
-    return T0_p * (1.0 - theta) / -kappa_T;                              // eq. 3.2-18 (in metres)
-  }
-  return h_trop - std::log(p_Pa / p_trop) * R * T_trop / g0;             // eq. 3.2-16 inverted
+  return generic::altitude_at_pressure(p_Pa, generic::atmosphere_params(env));
 }
 
 }  // namespace badatp

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "badatp/numeric.hpp"
 #include "badatp/phase.hpp"
 #include "badatp/units.hpp"
 
@@ -16,36 +17,48 @@ enum class SpeedLaw {
   Decelerate,  ///< speed decreases (deceleration)
 };
 
-/// Phase direction of flight.
-enum class Vertical { Climb, Level, Descent };
+namespace generic {
+
+/// Energy share factor [-] of a constant-speed law: constant CAS where `cas` holds, constant Mach
+/// elsewhere; the κ_T term applies where `below_trop` holds. `temp_ratio` is (T − ΔT)/T of the
+/// PressureAltitude atmosphere, 1 in Bada37 (it multiplies the κ_T term: the temperature lapse is
+/// felt through the ISA temperature).
+template <class Num = num::Exact, class T, class MaskCas, class MaskBelow>
+T energy_share_constant_speed(const T& mach, const MaskCas& cas, const MaskBelow& below_trop, const T& temp_ratio) {
+  using namespace constants;
+  const T kt_term = num::select(below_trop, gamma * R * kappa_T / (2.0 * g0) * mach * mach * temp_ratio, 0.0);
+  // b^(−1/(γ−1)) · (b^(γ/(γ−1)) − 1) with γ = 1.4: b^−2.5 (b^3.5 − 1) = b − b^−2.5 (no pow needed)
+  static_assert(gamma == 1.4, "the closed form below assumes gamma = 1.4");
+  const T b = 1.0 + (gamma - 1.0) / 2.0 * mach * mach;
+  const T cas_term = num::select(cas, b - 1.0 / (b * b * Num::sqrt(b)), 0.0);
+  return 1.0 / (1.0 + kt_term + cas_term);  // eq. 3.1-5 … 3.1-8
+}
+
+/// Energy share factor [-] of a speed change in `direction` (section 3.1): 0.3 for an acceleration
+/// in climb or a deceleration in descent (most of the power goes to the speed), 1.7 for a
+/// deceleration in climb or an acceleration in descent.
+constexpr double energy_share_speed_change(bool accelerate, Phase direction) noexcept {
+  return (direction == Phase::Descent) != accelerate ? 0.3 : 1.7;
+}
+
+}  // namespace generic
 
 /// Energy share factor [-] (section 3.1).
-/// @param law           the speed law followed
-/// @param mach          Mach number [-] (used by the constant-speed laws)
+/// @param law               the speed law followed
+/// @param mach              Mach number [-] (used by the constant-speed laws)
 /// @param above_tropopause  true at or above the tropopause
-/// @param direction     climb or descent (only matters for Accelerate/Decelerate)
-/// @param temp_ratio    (T − ΔT)/T of the PressureAltitude atmosphere, 1 for Bada37
-///                      (it multiplies the κ_T term: the temperature lapse is felt through ISA T).
-inline double energy_share_factor(SpeedLaw law, double mach, bool above_tropopause,
-                                  Phase direction = Phase::Climb,
+/// @param direction         climb or descent (only matters for Accelerate/Decelerate; Cruise counts
+///                          as climb)
+/// @param temp_ratio        (T − ΔT)/T of the PressureAltitude atmosphere, 1 for Bada37
+inline double energy_share_factor(SpeedLaw law, double mach, bool above_tropopause, Phase direction = Phase::Climb,
                                   double temp_ratio = 1.0) noexcept {
-  using namespace constants;
-  const double kt_term =
-      above_tropopause ? 0.0 : gamma * R * kappa_T / (2.0 * g0) * mach * mach * temp_ratio;
   switch (law) {
     case SpeedLaw::ConstantMach:
-      return 1.0 / (1.0 + kt_term);  // eq. 3.1-5 (above tropopause), eq. 3.1-6 (below)
-    case SpeedLaw::ConstantCas: {
-      // b^(−1/(γ−1)) · (b^(γ/(γ−1)) − 1) with γ = 1.4: b^−2.5 (b^3.5 − 1) = b − b^−2.5 (no pow needed)
-      static_assert(gamma == 1.4, "the closed form below assumes gamma = 1.4");
-      const double b = 1.0 + (gamma - 1.0) / 2.0 * mach * mach;
-      const double cas_term = b - 1.0 / (b * b * std::sqrt(b));
-      return 1.0 / (1.0 + kt_term + cas_term);  // eq. 3.1-7 (below tropopause), eq. 3.1-8 (above)
-    }
+    case SpeedLaw::ConstantCas:
+      return generic::energy_share_constant_speed(mach, law == SpeedLaw::ConstantCas, !above_tropopause, temp_ratio);
     case SpeedLaw::Accelerate:
-      return direction == Phase::Descent ? 1.7 : 0.3;  // 3.1: acceleration in climb 0.3 / descent 1.7
     case SpeedLaw::Decelerate:
-      return direction == Phase::Descent ? 0.3 : 1.7;  // 3.1: deceleration in descent 0.3 / climb 1.7
+      return generic::energy_share_speed_change(law == SpeedLaw::Accelerate, direction);
   }
   return 1.0;
 }

@@ -9,26 +9,50 @@
 #include "badatp/model.hpp"
 
 namespace badatp {
+namespace generic {
 
-/// Speed at mass m [kg] from the speed v_ref at the reference mass m_ref [kg] (eq. 3.4-1); any unit.
+/// Speed at mass m [kg] from the speed v_ref at the reference mass m_ref [kg]; any speed unit.
+template <class Num = num::Exact, class T, class V, class C>
+num::common_t<T, V, C> mass_corrected_speed(const V& v_ref, const T& m_kg, const C& m_ref_kg) {
+  return v_ref * Num::sqrt(m_kg / m_ref_kg);  // eq. 3.4-1
+}
+
+/// The part of h_max/act [ft] that does not depend on the mass: h_max + G_t (ΔT − C_Tc,4) with the
+/// difference clipped at 0, or +inf when the OPF's h_max is 0 (then h_max/act is h_MO: 3.5 (a)).
+inline double max_altitude_base_ft(const Opf& opf, double dT_isa_K) noexcept {
+  return opf.h_max_ft == 0.0 ? HUGE_VAL : opf.h_max_ft + opf.g_t_ft_per_K * std::max(0.0, dT_isa_K - opf.ctc[3]);
+}
+
+/// Maximum altitude h_max/act [m] at mass m [kg], from max_altitude_base_ft(), G_w [ft/kg], m_max
+/// [kg] and h_MO [ft].
+template <class T, class C>
+T max_altitude_m(const C& base_ft, const C& g_w_ft_per_kg, const C& m_max_kg, const T& m_kg, const C& h_mo_ft) {
+  return num::min(h_mo_ft, base_ft + g_w_ft_per_kg * (m_max_kg - m_kg)) * units::ft;  // eq. 3.5-1
+}
+
+/// Minimum speed from stall [m/s CAS]: C_Vmin (or C_Vmin,TO) times the stall speed at mass m.
+template <class Num = num::Exact, class T, class C>
+T min_speed_stall(const C& c_vmin, const C& v_stall_ref_mps, const T& m_kg, const C& m_ref_kg) {
+  return c_vmin * mass_corrected_speed<Num>(v_stall_ref_mps, m_kg, m_ref_kg);  // eq. 3.5-2, 3.5-3
+}
+
+}  // namespace generic
+
+/// Speed at mass m [kg] from the speed v_ref at the reference mass m_ref [kg] (section 3.4); any unit.
 inline double mass_corrected_speed(double v_ref, double m_kg, double m_ref_kg) noexcept {
-  return v_ref * std::sqrt(m_kg / m_ref_kg);  // eq. 3.4-1
+  return generic::mass_corrected_speed(v_ref, m_kg, m_ref_kg);
 }
 
-/// Maximum altitude h_max/act [m] at mass m [kg] and ΔT_ISA (eq. 3.5-1). With h_max = 0 in the
-/// OPF it is h_MO. (ΔT − C_Tc,4) is clipped at 0; G_w is applied as stored (ft/kg), G_t (ft/K).
+/// Maximum altitude h_max/act [m] at mass m [kg] and ΔT_ISA [K] (section 3.5 (a)). With h_max = 0
+/// in the OPF it is h_MO. (ΔT − C_Tc,4) is clipped at 0; G_w is applied as stored (ft/kg), G_t (ft/K).
 inline double max_altitude_m(const Opf& opf, double m_kg, double dT_isa_K) noexcept {
-  if (opf.h_max_ft == 0.0) return units::ft_to_m(opf.h_mo_ft);  // 3.5 (a): "h_max = 0" rule
-  const double dT_eff = std::max(0.0, dT_isa_K - opf.ctc[3]);
-  const double h_ft = opf.h_max_ft + opf.g_t_ft_per_K * dT_eff +
-                      opf.g_w_ft_per_kg * (opf.m_max_t * units::tonne - m_kg);  // eq. 3.5-1
-  return units::ft_to_m(std::min(opf.h_mo_ft, h_ft));
+  return generic::max_altitude_m(generic::max_altitude_base_ft(opf, dT_isa_K), opf.g_w_ft_per_kg,
+                                 opf.m_max_t * units::tonne, m_kg, opf.h_mo_ft);
 }
 
-/// Stall speed [m/s CAS] of a configuration at mass m [kg] (table 3.5 stall speeds, eq. 3.4-1).
+/// Stall speed [m/s CAS] of a configuration at mass m [kg] (the OPF's stall speed at m_ref, mass-corrected).
 inline double stall_speed(const Opf& opf, AeroConfigIndex c, double m_kg) noexcept {
-  return mass_corrected_speed(units::kt_to_mps(opf.aero(c).vstall_kt), m_kg,
-                              opf.m_ref_t * units::tonne);  // eq. 3.4-1
+  return mass_corrected_speed(units::kt_to_mps(opf.aero(c).vstall_kt), m_kg, opf.m_ref_t * units::tonne);
 }
 
 /// Aerodynamic data line used for a configuration (TO/IC/CR/AP/LD map one to one to the OPF lines).
@@ -43,13 +67,14 @@ constexpr AeroConfigIndex aero_index(Configuration c) noexcept {
   return AeroConfigIndex::CR;
 }
 
-/// Minimum speed from stall [m/s CAS] in configuration c at mass m [kg] (eq. 3.5-2, 3.5-3).
+/// Minimum speed from stall [m/s CAS] in configuration c at mass m [kg] (section 3.5 (b):
+/// C_Vmin,TO in take-off, C_Vmin otherwise).
 inline double min_speed_stall(const Opf& opf, const Globals& gl, Configuration c, double m_kg) noexcept {
-  const double coeff = c == Configuration::TO ? gl.c_vmin_to : gl.c_vmin;  // eq. 3.5-2 / 3.5-3
-  return coeff * stall_speed(opf, aero_index(c), m_kg);
+  return generic::min_speed_stall(c == Configuration::TO ? gl.c_vmin_to : gl.c_vmin,
+                                  units::kt_to_mps(opf.aero(aero_index(c)).vstall_kt), m_kg, opf.m_ref_t * units::tonne);
 }
 
-/// Lowest positive root of the buffet onset cubic k M^3 − C_Lbo M^2 + W/(S p 0.583) = 0 (eq. 3.6-6).
+/// Lowest positive root of the buffet onset cubic k M^3 − C_Lbo M^2 + W/(S p 0.583) = 0 (3.6.2).
 /// Appendix B as printed sets a1 = +C_Lbo/k; in the monic form M^3 + a1 M^2 + a2 M + a3 = 0 it is
 /// a1 = −C_Lbo/k (with +C_Lbo/k the discriminant is positive and there are no real roots).
 /// Returns NaN when the cubic has no positive real root below the local maximum (i.e. the weight

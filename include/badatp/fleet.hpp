@@ -1,18 +1,19 @@
 // Fleet: N aircraft of mixed types stepped together by one fixed dt, state held as a structure of
-// arrays (Eigen::Array), with the same physics as the scalar step() of trajectory.hpp.
+// arrays (Eigen::Array), with the physics of the scalar step() (trajectory.hpp) evaluated on blocks.
 //
-// A step has two paths. The steps that the scalar integrator takes in one RK4 piece (constant CAS or
-// Mach in any phase, the climb's accelerations, the clean descent's decelerations, level speed
-// changes in cruise: most of a flight) are taken for all aircraft at once by detail::FleetKernel,
-// grouped by law, phase and engine type, with Eigen array expressions inside a group. The others
-// (approach and landing configurations, and every step in which a mode changes or a phase ends) go
-// to the scalar detail::advance() with its event location. Both paths make the same floating-point
-// operations, so the fleet and step() agree bit for bit (test_fleet; see there for FMA builds).
+// A step has two paths. Every aircraft first goes to the vectorised kernel (detail/fleet_kernel.hpp),
+// grouped by phase, speed law and engine type, which integrates one RK4 piece under its current
+// mode with the generic model on arrays. The aircraft whose mode changes or whose phase ends inside
+// the step are given to the scalar detail::advance() with its event location instead. With the
+// exact numeric policy (Fleet) both paths make the same floating-point operations, so the fleet and
+// step() agree bit for bit (test_fleet; see there for FMA builds); FastFleet uses vectorised
+// pow/exp/log in the kernel (agreement to about 1e-12 relative over whole flights, test_fleet).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -25,10 +26,12 @@ namespace badatp {
 /// Identifier of an aircraft in a Fleet; stays valid until that aircraft is removed.
 using FleetId = std::uint32_t;
 
-class Fleet {
+/// A fleet whose vectorised kernel uses the numeric policy Num (num::Exact or num::Fast).
+template <class Num>
+class BasicFleet {
  public:
   /// Reserve room for `capacity` aircraft (adding beyond it grows the arrays geometrically).
-  explicit Fleet(std::size_t capacity = 0) { reserve(capacity); }
+  explicit BasicFleet(std::size_t capacity = 0) { reserve(capacity); }
 
   /// Add an aircraft in state `s`; the model, globals, intent and environment are referenced, not
   /// copied: they must outlive the aircraft's membership, and may change only together with a
@@ -38,11 +41,9 @@ class Fleet {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
     const Eigen::Index i = static_cast<Eigen::Index>(size_);
     put(i, s);
-    {
-      const detail::Context c(ac, gl, intent, env);  // the flight constants, computed once per aircraft
-      slots_[size_] = Slot{&ac, &gl, &intent, &env, c.x, c.h_trop, c.h_des};
-      lanes_[size_].set_flight(c);
-    }
+    contexts_[size_] = std::make_unique<detail::Context>(ac, gl, intent, env);  // the flight's constants, once
+    lanes_[size_] = detail::FleetLane{};
+    lanes_[size_].context = contexts_[size_].get();
     FleetId id;
     if (!free_ids_.empty()) {
       id = free_ids_.back();
@@ -64,10 +65,11 @@ class Fleet {
     if (i != last) {
       put(static_cast<Eigen::Index>(i), state(id_of_index_[last]));
       lanes_[i] = lanes_[last];
-      slots_[i] = slots_[last];
+      std::swap(contexts_[i], contexts_[last]);
       id_of_index_[i] = id_of_index_[last];
       index_of_id_[id_of_index_[i]] = i;
     }
+    contexts_[last].reset();
     index_of_id_[id] = kNone;
     free_ids_.push_back(id);
     --size_;
@@ -79,47 +81,44 @@ class Fleet {
   void step(double dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::Fleet::step: dt must be positive and finite");
     const Eigen::Index n = static_cast<Eigen::Index>(size_);
-    if (take_.size() < n) take_.resize(std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity())));
-    // 1. Which aircraft the vectorised kernel may step (steady()), grouped by law, phase and engine
-    //    type. The mode of a state (mode_of) is kept from the last step while the state is unchanged;
-    //    otherwise it is derived again, as advance() does at its start.
+    if (taken_.size() < n) taken_.resize(std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity())));
+    // 1. The mode of every aircraft (kept from its last step while its state is unchanged, otherwise
+    //    derived again as advance() does at its start), grouped by phase, law and engine type.
     for (auto& g : groups_) g.clear();
     for (Eigen::Index i = 0; i < n; ++i) {
-      const Phase ph = static_cast<Phase>(phase[i]);
-      take_[i] = 0.0;
-      if (ph == Phase::Landed) continue;
-      detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
-      if (!(L.mode_known && L.known_h == h_m[i] && L.known_mass == mass_kg[i] && L.known_vtas == vtas[i] &&
-            L.known_phase == phase[i] && L.known_config == config[i])) {
-        const detail::Context c = context(static_cast<std::size_t>(i));
-        learn_mode(L, c, detail::mode_of(c, get(i)), i);
+      taken_[i] = 0;
+      if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
+      detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
+      if (!(l.mode_known && l.known_h == h_m[i] && l.known_mass == mass_kg[i] && l.known_vtas == vtas[i] &&
+            l.known_phase == phase[i] && l.known_config == config[i])) {
+        l.set_mode(detail::mode_of(*l.context, get(i)));
+        remember(l, i);
       }
-      if (L.steady) groups_[group_of(L, ph)].push_back(static_cast<int>(i));
+      groups_[group_of(l.mode.phase, l.mode.law, l.context->engine)].push_back(static_cast<int>(i));
     }
-    // 2. The vectorised step, group by group, then 3. the scalar step (with its event location) for
-    //    the others.
-    const detail::FleetKernel::StateArrays st{t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, tod_m};
-    run<Phase::Climb>(dt, st);
-    run<Phase::Cruise>(dt, st);
-    run<Phase::Descent>(dt, st);
+    // 2. The vectorised step, group by group; 3. the scalar step (with its event location) for the
+    //    aircraft it did not take.
+    const typename detail::FleetKernel<Num>::StateArrays st{t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, tod_m, config};
+    run_all(dt, st);
     for (Eigen::Index i = 0; i < n; ++i) {
-      detail::FleetLane& L = lanes_[static_cast<std::size_t>(i)];
-      if (take_[i] != 0.0) {
+      detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
+      if (taken_[i]) {
         ++stats_.vectorised;
-        config[i] = L.md_config;  // advance(): s.config = the mode's
-        remember(L, i);
+        remember(l, i);
         continue;
       }
-      L.mode_known = false;
       if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
       State s = get(i);
-      const detail::Context c = context(static_cast<std::size_t>(i));
       detail::Mode md;
-      detail::advance(c, s, dt, false, &md);
+      detail::advance(*l.context, s, dt, false, &md);
       put(i, s);
       ++stats_.scalar;
+      l.mode_known = false;
       // advance() knows the mode of the state it leaves: the next step need not derive it again.
-      if (s.phase != Phase::Landed) learn_mode(L, c, md, i);
+      if (s.phase != Phase::Landed) {
+        l.set_mode(md);
+        remember(l, i);
+      }
     }
   }
 
@@ -129,9 +128,11 @@ class Fleet {
     std::uint64_t scalar = 0;      ///< by the scalar step with event location
   };
   const Stats& stats() const noexcept { return stats_; }
-  /// Memory of the vectorised kernel's per-aircraft constants and caches [bytes].
-  static constexpr std::size_t kernel_bytes_per_aircraft() noexcept {
-    return sizeof(detail::FleetLane) + sizeof(double) + 18 * sizeof(int);
+  /// Memory of the fleet's per-aircraft data beyond the state arrays [bytes]: the flight's
+  /// constants (coefficients, schedules), the kernel's lane, the group lists and index maps.
+  static constexpr std::size_t bytes_per_aircraft() noexcept {
+    return sizeof(detail::Context) + sizeof(std::unique_ptr<detail::Context>) + sizeof(detail::FleetLane) +
+           sizeof(std::uint8_t) + 36 * sizeof(int) + sizeof(FleetId) + sizeof(std::size_t);
   }
 
   /// The state of an aircraft.
@@ -141,12 +142,10 @@ class Fleet {
   void set_state(FleetId id, const State& s) {
     const std::size_t i = index(id);
     put(static_cast<Eigen::Index>(i), s);
-    Slot& sl = slots_[i];
-    const detail::Context c(*sl.ac, *sl.gl, *sl.intent, *sl.env);
-    sl.x = c.x;
-    sl.h_trop = c.h_trop;
-    sl.h_des = c.h_des;
-    lanes_[i].set_flight(c);
+    const detail::Context& c = *contexts_[i];
+    *contexts_[i] = detail::Context(*c.ac, *c.gl, *c.intent, *c.env);
+    lanes_[i].mode_known = false;
+    lanes_[i].cache_valid = false;
   }
   /// Whether an id names an aircraft of the fleet.
   bool contains(FleetId id) const noexcept { return id < index_of_id_.size() && index_of_id_[id] != kNone; }
@@ -162,8 +161,8 @@ class Fleet {
     for (auto* a : {&phase, &config}) a->conservativeResize(c);
     flags.conservativeResize(c);
     lanes_.resize(n);
+    contexts_.resize(n);
     for (auto& g : groups_) g.reserve(n);
-    slots_.resize(n);
     id_of_index_.resize(n);
   }
 
@@ -176,70 +175,33 @@ class Fleet {
   Eigen::Array<std::uint32_t, Eigen::Dynamic, 1> flags;
 
  private:
-  struct Slot {
-    const AircraftModel* ac = nullptr;
-    const Globals* gl = nullptr;
-    const Intent* intent = nullptr;
-    const FlightEnvironment* env = nullptr;
-    Crossovers x{};           ///< crossover altitudes of the aircraft's schedules
-    double h_trop = 0, h_des = 0;
-  };
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  /// Whether the kernel integrates a mode: constant speed, the climb's accelerations, clean constant
-  /// speed or deceleration in descent, any law in cruise.
-  static bool steady(const detail::Mode& md) noexcept {
-    const bool constant = md.law == SpeedLaw::ConstantCas || md.law == SpeedLaw::ConstantMach;
-    switch (md.phase) {
-      case Phase::Climb: return constant || md.law == SpeedLaw::Accelerate;
-      case Phase::Cruise: return true;
-      case Phase::Descent: return md.config == Configuration::CR && (constant || md.law == SpeedLaw::Decelerate);
-      default: return false;
-    }
-  }
-  /// Kernel group of a lane: [acceleration][phase][engine type].
-  static std::size_t group_of(const detail::FleetLane& L, Phase ph) noexcept {
-    const bool accel = L.md_law == SpeedLaw::Accelerate || L.md_law == SpeedLaw::Decelerate;
-    return 9 * accel + 3 * static_cast<std::size_t>(ph) + static_cast<std::size_t>(L.engine);
-  }
-  /// Give the kernel the mode `md` of aircraft i's current state (and the schedule of its phase).
-  void learn_mode(detail::FleetLane& L, const detail::Context& c, const detail::Mode& md, Eigen::Index i) const {
-    if (L.schedule_phase != phase[i]) L.set_schedule(c, static_cast<Phase>(phase[i]));
-    L.set_mode(md);
-    L.steady = steady(md);
-    remember(L, i);
+  static constexpr std::size_t kGroups = 36;
+  /// Kernel group of a mode: [phase][speed law][engine type].
+  static std::size_t group_of(Phase p, SpeedLaw l, EngineType e) noexcept {
+    return 12 * static_cast<std::size_t>(p) + 3 * static_cast<std::size_t>(l) + static_cast<std::size_t>(e);
   }
   /// The lane's mode is that of aircraft i's current state.
-  void remember(detail::FleetLane& L, Eigen::Index i) const noexcept {
-    L.mode_known = true;
-    L.known_h = h_m[i];
-    L.known_mass = mass_kg[i];
-    L.known_vtas = vtas[i];
-    L.known_phase = phase[i];
-    L.known_config = config[i];
+  void remember(detail::FleetLane& l, Eigen::Index i) const noexcept {
+    l.mode_known = true;
+    l.known_h = h_m[i];
+    l.known_mass = mass_kg[i];
+    l.known_vtas = vtas[i];
+    l.known_phase = phase[i];
+    l.known_config = config[i];
   }
 
-  template <Phase P>
-  void run(double dt, const detail::FleetKernel::StateArrays& st) {
-    auto go = [&](auto e, auto accel) {
-      const std::vector<int>& idx = groups_[9 * accel.value + 3 * static_cast<std::size_t>(P) + static_cast<std::size_t>(e.value)];
-      if (!idx.empty())
-        kernel_.step<P, decltype(e)::value, decltype(accel)::value>(lanes_, idx.data(), static_cast<int>(idx.size()), dt,
-                                                                    st, take_);
-    };
-    using Jet = std::integral_constant<EngineType, EngineType::Jet>;
-    using Turboprop = std::integral_constant<EngineType, EngineType::Turboprop>;
-    using Piston = std::integral_constant<EngineType, EngineType::Piston>;
-    go(Jet{}, std::false_type{});
-    go(Turboprop{}, std::false_type{});
-    go(Piston{}, std::false_type{});
-    go(Jet{}, std::true_type{});
-    go(Turboprop{}, std::true_type{});
-    go(Piston{}, std::true_type{});
-  }
-
-  detail::Context context(std::size_t k) const noexcept {
-    const Slot& sl = slots_[k];
-    return detail::Context(*sl.ac, *sl.gl, *sl.intent, *sl.env, sl.x, sl.h_trop, sl.h_des);
+  void run_all(double dt, const typename detail::FleetKernel<Num>::StateArrays& st) {
+    for (const Phase p : {Phase::Climb, Phase::Cruise, Phase::Descent})
+      for (const SpeedLaw l : {SpeedLaw::ConstantMach, SpeedLaw::ConstantCas, SpeedLaw::Accelerate, SpeedLaw::Decelerate})
+        for (const EngineType e : {EngineType::Jet, EngineType::Turboprop, EngineType::Piston}) {
+          const std::vector<int>& idx = groups_[group_of(p, l, e)];
+          if (idx.empty()) continue;
+          detail::with_mode(p, l, e, [&](auto P, auto L, auto E) {
+            kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value>(
+                lanes_, idx.data(), static_cast<int>(idx.size()), dt, st, taken_);
+          });
+        }
   }
 
   std::size_t index(FleetId id) const {
@@ -277,23 +239,19 @@ class Fleet {
 
   std::size_t size_ = 0;
   Stats stats_;
-  detail::FleetKernel kernel_;
+  detail::FleetKernel<Num> kernel_;
   std::vector<detail::FleetLane> lanes_;
-  std::array<std::vector<int>, 18> groups_;  ///< aircraft for the kernel, by law, phase and engine type
-  Eigen::ArrayXd take_;
-  std::vector<Slot> slots_;
+  std::vector<std::unique_ptr<detail::Context>> contexts_;
+  std::array<std::vector<int>, kGroups> groups_;  ///< aircraft for the kernel, by phase, law and engine type
+  Eigen::Array<std::uint8_t, Eigen::Dynamic, 1> taken_;
   std::vector<FleetId> id_of_index_;
   std::vector<std::size_t> index_of_id_;
   std::vector<FleetId> free_ids_;
 };
 
-/// The initial state of a flight (at the departure field on the climb schedule, take-off mass from
-/// the intent or m_ref) with its top of descent at `tod_m` — for stepping with step() or a Fleet.
-inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
-                           const FlightEnvironment& env, double tod_m) {
-  State s = detail::initial_state(ac, gl, intent, env);
-  s.tod_m = tod_m;
-  return s;
-}
+/// The fleet with the exact numeric policy: bit for bit the scalar step().
+using Fleet = BasicFleet<num::Exact>;
+/// The fleet with vectorised pow/exp/log in its kernel (num::Fast).
+using FastFleet = BasicFleet<num::Fast>;
 
 }  // namespace badatp

@@ -3,50 +3,122 @@
 
 #include <algorithm>
 
+#include "badatp/configuration.hpp"
 #include "badatp/model.hpp"
+#include "badatp/numeric.hpp"
 #include "badatp/units.hpp"
 
 namespace badatp {
 
+/// The fuel coefficients of a model (3.9): C_f1 … C_f4, C_fcr as in the OPF.
+template <class C>
+struct FuelCoefficients {
+  C cf1, cf2, cf3, cf4, cfcr;
+};
+
+inline FuelCoefficients<double> fuel_coefficients(const Opf& opf) noexcept {
+  return {opf.cf1, opf.cf2, opf.cf3, opf.cf4, opf.cfcr};
+}
+
+namespace generic {
+
+/// Thrust specific fuel consumption η [kg/(min·kN)] of a jet or turboprop at TAS v [kt].
+template <EngineType E, class T, class C>
+T tsfc_kg_per_min_kN(const FuelCoefficients<C>& f, const T& v_kt) {
+  static_assert(E != EngineType::Piston, "pistons have no thrust specific fuel consumption (3.9.2)");
+  if constexpr (E == EngineType::Jet) return f.cf1 * (1.0 + v_kt / f.cf2);  // eq. 3.9-1
+  else return f.cf1 * (1.0 - v_kt / f.cf2) * (v_kt / 1000.0);              // eq. 3.9-2
+}
+
+/// Nominal fuel flow [kg/s] at thrust T [N] and TAS v [kt].
+template <EngineType E, class T, class C>
+T nominal_fuel_flow(const FuelCoefficients<C>& f, const T& thrust_N, const T& v_kt) {
+  if constexpr (E == EngineType::Piston) {
+    return num::constant_like(thrust_N, f.cf1) / units::minute;  // eq. 3.9-6
+  } else {
+    return tsfc_kg_per_min_kN<E>(f, v_kt) * (thrust_N / 1000.0) / units::minute;  // eq. 3.9-3
+  }
+}
+
+/// Minimum (idle descent) fuel flow [kg/s] at altitude h [ft].
+template <EngineType E, class T, class C>
+T idle_fuel_flow(const FuelCoefficients<C>& f, const T& h_ft) {
+  if constexpr (E == EngineType::Piston) {
+    return num::constant_like(h_ft, f.cf3) / units::minute;  // eq. 3.9-7
+  } else {
+    return f.cf3 * (1.0 - h_ft / f.cf4) / units::minute;  // eq. 3.9-4
+  }
+}
+
+/// Cruise fuel flow [kg/s] at thrust T [N] and TAS v [kt].
+template <EngineType E, class T, class C>
+T cruise_fuel_flow(const FuelCoefficients<C>& f, const T& thrust_N, const T& v_kt) {
+  if constexpr (E == EngineType::Piston) {
+    return num::constant_like(thrust_N, f.cf1 * f.cfcr) / units::minute;  // eq. 3.9-8
+  } else {
+    return tsfc_kg_per_min_kN<E>(f, v_kt) * (thrust_N / 1000.0) * f.cfcr / units::minute;  // eq. 3.9-5
+  }
+}
+
+/// Descent fuel flow [kg/s] in configuration (code) c at altitude h [ft], thrust T [N], TAS v [kt]
+/// (3.9.1 note): idle in clean configuration; in approach and landing the nominal flow on the descent
+/// thrust, never below idle, as EUROCONTROL's tables do (test
+/// "approach_landing_fuel_is_max_of_idle_and_nominal"). Pistons: idle throughout (3.9.2).
+template <EngineType E, class T, class C>
+T descent_fuel_flow(const FuelCoefficients<C>& f, const T& config, const T& h_ft, const T& thrust_N,
+                    const T& v_kt) {
+  const T f_min = idle_fuel_flow<E>(f, h_ft);
+  if constexpr (E == EngineType::Piston) {
+    (void)config, (void)thrust_N, (void)v_kt;
+    return f_min;
+  } else {
+    return num::select(config >= code(Configuration::AP), num::max(f_min, nominal_fuel_flow<E>(f, thrust_N, v_kt)),
+                       f_min);
+  }
+}
+
+}  // namespace generic
+
 /// Thrust specific fuel consumption η [kg/(min·kN)] at TAS v [m/s] for jets and turboprops
-/// (eq. 3.9-1, 3.9-2; the formulas take TAS in kt). Not defined for pistons (returns 0).
+/// (3.9.1; the formulas take TAS in kt). Not defined for pistons (returns 0).
 inline double tsfc_kg_per_min_kN(const Opf& opf, double vtas) noexcept {
   const double v = units::mps_to_kt(vtas);
   switch (opf.engine) {
-    case EngineType::Jet: return opf.cf1 * (1.0 + v / opf.cf2);                     // eq. 3.9-1
-    case EngineType::Turboprop: return opf.cf1 * (1.0 - v / opf.cf2) * (v / 1000.0);  // eq. 3.9-2
+    case EngineType::Jet: return generic::tsfc_kg_per_min_kN<EngineType::Jet>(fuel_coefficients(opf), v);
+    case EngineType::Turboprop: return generic::tsfc_kg_per_min_kN<EngineType::Turboprop>(fuel_coefficients(opf), v);
     case EngineType::Piston: return 0.0;
   }
   return 0.0;
 }
 
-/// Nominal fuel flow [kg/s] at thrust T [N] and TAS v [m/s] (eq. 3.9-3; pistons: eq. 3.9-6).
+/// Nominal fuel flow [kg/s] at thrust T [N] and TAS v [m/s] (3.9.1, 3.9.2).
 inline double nominal_fuel_flow(const Opf& opf, double thrust_N, double vtas) noexcept {
-  if (opf.engine == EngineType::Piston) return opf.cf1 / units::minute;              // eq. 3.9-6
-  return tsfc_kg_per_min_kN(opf, vtas) * (thrust_N / 1000.0) / units::minute;        // eq. 3.9-3
+  return detail::with_engine(opf.engine, [&](auto e) {
+    return generic::nominal_fuel_flow<decltype(e)::value>(fuel_coefficients(opf), thrust_N, units::mps_to_kt(vtas));
+  });
 }
 
-/// Minimum (idle descent) fuel flow [kg/s] at altitude h [m] (eq. 3.9-4; pistons: eq. 3.9-7).
+/// Minimum (idle descent) fuel flow [kg/s] at altitude h [m] (3.9.1, 3.9.2).
 inline double idle_fuel_flow(const Opf& opf, double h_m) noexcept {
-  if (opf.engine == EngineType::Piston) return opf.cf3 / units::minute;              // eq. 3.9-7
-  return opf.cf3 * (1.0 - units::m_to_ft(h_m) / opf.cf4) / units::minute;            // eq. 3.9-4
+  return detail::with_engine(opf.engine, [&](auto e) {
+    return generic::idle_fuel_flow<decltype(e)::value>(fuel_coefficients(opf), units::m_to_ft(h_m));
+  });
 }
 
-/// Cruise fuel flow [kg/s] at thrust T [N] and TAS v [m/s] (eq. 3.9-5; pistons: eq. 3.9-8).
+/// Cruise fuel flow [kg/s] at thrust T [N] and TAS v [m/s] (3.9.1, 3.9.2).
 inline double cruise_fuel_flow(const Opf& opf, double thrust_N, double vtas) noexcept {
-  if (opf.engine == EngineType::Piston) return opf.cf1 * opf.cfcr / units::minute;   // eq. 3.9-8
-  return tsfc_kg_per_min_kN(opf, vtas) * (thrust_N / 1000.0) * opf.cfcr / units::minute;  // eq. 3.9-5
+  return detail::with_engine(opf.engine, [&](auto e) {
+    return generic::cruise_fuel_flow<decltype(e)::value>(fuel_coefficients(opf), thrust_N, units::mps_to_kt(vtas));
+  });
 }
 
-/// Descent fuel flow [kg/s] (3.9.1 note): idle (eq. 3.9-4) in clean configuration; in approach and
-/// landing the nominal flow on the descent thrust (eq. 3.9-3), never below idle, as EUROCONTROL's
-/// tables do (test "approach_landing_fuel_is_max_of_idle_and_nominal"). Pistons: eq. 3.9-7 throughout.
+/// Descent fuel flow [kg/s] in configuration c at altitude h [m], thrust T [N], TAS v [m/s] (3.9.1
+/// note; see generic::descent_fuel_flow()).
 inline double descent_fuel_flow(const Opf& opf, Configuration c, double h_m, double thrust_N, double vtas) noexcept {
-  const double f_min = idle_fuel_flow(opf, h_m);
-  if (opf.engine == EngineType::Piston) return f_min;                                    // eq. 3.9-7
-  if (c == Configuration::AP || c == Configuration::LD)
-    return std::max(f_min, nominal_fuel_flow(opf, thrust_N, vtas));                     // eq. 3.9-3
-  return f_min;                                                                          // eq. 3.9-4
+  return detail::with_engine(opf.engine, [&](auto e) {
+    return generic::descent_fuel_flow<decltype(e)::value>(fuel_coefficients(opf), generic::code(c), units::m_to_ft(h_m),
+                                                          thrust_N, units::mps_to_kt(vtas));
+  });
 }
 
 }  // namespace badatp

@@ -4,12 +4,27 @@
 
 #include <array>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace badatp {
 
 /// Engine type (3.3).
 enum class EngineType { Jet, Turboprop, Piston };
+
+namespace detail {
+/// Call f with the engine type as a compile-time constant (std::integral_constant<EngineType, e>):
+/// the generic model takes the engine type as a template argument.
+template <class F>
+decltype(auto) with_engine(EngineType e, F&& f) {
+  switch (e) {
+    case EngineType::Turboprop: return f(std::integral_constant<EngineType, EngineType::Turboprop>{});
+    case EngineType::Piston: return f(std::integral_constant<EngineType, EngineType::Piston>{});
+    case EngineType::Jet: break;
+  }
+  return f(std::integral_constant<EngineType, EngineType::Jet>{});
+}
+}  // namespace detail
 
 /// Aircraft configuration (3.5): take-off, initial climb, cruise (clean), approach, landing.
 enum class Configuration { TO, IC, CR, AP, LD };

@@ -62,7 +62,14 @@ inline PerformanceTable performance_table(const AircraftModel& ac, const Globals
   PerformanceTable t;
   t.mass_kg = table_masses(ac.opf, o);
   t.env = o.env;
-  const Crossovers x = schedule_crossovers(ac, o.env);  // once per table, not per point
+  // Once per table, not per point: the coefficients, the crossovers and the three schedules.
+  const generic::Coefficients<double> k = generic::coefficients(ac, gl, o.env);
+  const Crossovers x = schedule_crossovers(ac, o.env);
+  const SpeedSchedule climb = speed_schedule(ac, gl, Phase::Climb, x.climb_m);
+  const SpeedSchedule cruise = speed_schedule(ac, gl, Phase::Cruise, x.cruise_m);
+  const SpeedSchedule descent = speed_schedule(ac, gl, Phase::Descent, x.descent_m);
+  const EngineType e = ac.opf.engine;
+  const PointOptions opt{};
   const auto fls = table_flight_levels(ac.opf);
   t.rows.reserve(fls.size());
   for (int fl : fls) {
@@ -70,14 +77,14 @@ inline PerformanceTable performance_table(const AircraftModel& ac, const Globals
     row.fl = fl;
     const double h = units::fl_to_m(fl);
     row.has_cruise = fl >= 30;
-    for (int i = 0; i < 3; ++i) {
-      const double m = t.mass_kg[static_cast<std::size_t>(i)];
-      row.climb[i] = point_at_speed(ac, gl, Phase::Climb, h, m, climb_speed_at(ac, gl, h, m, x.climb_m), o.env);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double m = t.mass_kg[i];
+      row.climb[i] = detail::point_at_speed(k, e, Phase::Climb, h, m, scheduled_speed(climb, h, m), opt);
       if (row.has_cruise)
-        row.cruise[i] = point_at_speed(ac, gl, Phase::Cruise, h, m, cruise_speed_at(ac, h, x.cruise_m), o.env);
+        row.cruise[i] = detail::point_at_speed(k, e, Phase::Cruise, h, m, scheduled_speed(cruise, h, m), opt);
     }
     const double m = t.mass_kg[1];
-    row.descent = point_at_speed(ac, gl, Phase::Descent, h, m, descent_speed_at(ac, gl, h, m, x.descent_m), o.env);
+    row.descent = detail::point_at_speed(k, e, Phase::Descent, h, m, scheduled_speed(descent, h, m), opt);
     t.rows.push_back(row);
   }
   return t;

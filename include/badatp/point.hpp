@@ -1,9 +1,11 @@
-// Point performance: one flight condition, no integration over time (BADA 3.7 6.6 note j).
-// Total-energy model rate of climb/descent (eq. 3.1-4, 3.8-2) and the two other control cases of 3.1.
+// Point performance: one flight condition, no integration over time (BADA 3.7 6.6 note j), and the
+// control cases of the total-energy model (3.1) that the trajectory predictor flies. Each is a
+// function generic over its number type: one condition (double) or a block of conditions (arrays).
 #pragma once
 
 #include <cmath>
 
+#include "badatp/coefficients.hpp"
 #include "badatp/configuration.hpp"
 #include "badatp/energy_share.hpp"
 #include "badatp/fuel.hpp"
@@ -17,7 +19,7 @@ struct PointOptions {
   double h_field_m = 0.0;       ///< field elevation [m] (departure in climb, destination in descent)
   bool reduced_power = true;    ///< apply C_pow,red in climb (3.8)
   bool expedited = false;       ///< expedited descent drag factor (5.4)
-  double bank_rad = 0.0;        ///< bank angle in eq. 3.6-1
+  double bank_rad = 0.0;        ///< bank angle [rad] in the lift coefficient (3.6.1)
   SpeedOverride speeds{};       ///< APF speed overrides
   /// Use `config` instead of the configuration rule of 3.5 (the trajectory predictor keeps the
   /// descent configuration from going back, e.g. LD → AP, when the speed sits on a threshold).
@@ -42,89 +44,317 @@ struct PointPerformance {
   double max_cruise_thrust_N = 0;     ///< cruise: (T_cruise)_MAX
   /// (T − D)·C_pow,red [N], the PTD's "TDC" column.
   double tdc_N() const noexcept { return (thrust_N - drag_N) * cpow_red; }
-  /// Flight-path angle [rad] = asin(ROCD/TAS) (eq. 5.2-3).
+  /// Flight-path angle [rad] = asin(ROCD/TAS) (5.2).
   double gamma_rad() const noexcept { return std::asin(rocd_mps / vtas); }
 };
 
-/// Rate of climb/descent [m/s] from the total-energy model (eq. 3.1-4, with C_pow,red eq. 3.8-2)
-/// including the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
-inline double rocd_total_energy(double thrust_N, double drag_N, double vtas, double m_kg, double esf,
-                                double cpow_red = 1.0, double temp_ratio = 1.0) noexcept {
+namespace generic {
+
+/// TAS, CAS [m/s] and Mach [-] of one condition or a block.
+template <class T>
+struct Speeds {
+  T vtas, vcas, mach;
+};
+
+/// The speeds flown at a CAS [m/s].
+template <class Num = num::Exact, class T>
+Speeds<T> speeds_at_cas(const T& vcas, const BasicAir<T>& air) {
+  const T vtas = cas_to_tas<Num>(vcas, air);
+  return Speeds<T>{vtas, vcas, tas_to_mach(vtas, air)};
+}
+
+/// The speeds flown at a Mach number [-] (a number or one per element).
+template <class Num = num::Exact, class T, class M>
+Speeds<T> speeds_at_mach(const M& mach, const BasicAir<T>& air) {
+  const T vtas = mach_to_tas(mach, air);
+  return Speeds<T>{vtas, tas_to_cas<Num>(vtas, air), num::constant_like(air.a, mach)};
+}
+
+/// What a control case gives at one condition or a block (SI).
+template <class T>
+struct Forces {
+  T thrust_N, drag_N, fuel_kgps;
+  T esf;              ///< energy share factor [-]
+  T cpow_red;         ///< reduced climb power coefficient [-] (1 outside climb)
+  T rocd_mps;         ///< rate of climb (> 0) or descent (< 0) [m/s]
+  T dv_dt;            ///< TAS rate [m/s^2] (0 at constant speed)
+  T max_cruise_thrust_N;
+  num::mask_t<T> thrust_limited;  ///< cruise: the drag exceeds the max cruise thrust (capped in flight)
+  num::mask_t<T> accel_limited;   ///< the longitudinal acceleration limit of 5.2 bound
+  num::mask_t<T> glide_path;      ///< approach/landing flown on the 3° path (control case (c) of 3.1)
+};
+
+/// Rate of climb/descent [m/s] from the total-energy model with the reduced climb power C_pow,red
+/// (1 outside climb) and the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
+template <class T, class P>
+T rocd_total_energy(const T& thrust_N, const T& drag_N, const T& vtas, const T& m_kg, const T& esf, const P& cpow_red,
+                    const T& temp_ratio) {
   return temp_ratio * (thrust_N - drag_N) * vtas * cpow_red / (m_kg * constants::g0) * esf;  // eq. 3.1-4, 3.8-2
 }
 
-/// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f (control case (c) of 3.1, eq. 3.1-4 solved for T).
+/// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f: control case (c) of 3.1, the
+/// inverse of rocd_total_energy() (C_pow,red = 1).
+template <class T>
+T thrust_for_rocd(const T& rocd_mps, const T& drag_N, const T& vtas, const T& m_kg, const T& esf,
+                  const T& temp_ratio) {
+  return drag_N + rocd_mps * m_kg * constants::g0 / (vtas * esf * temp_ratio);
+}
+
+/// Rate of climb [m/s] that the power P = (T − D)·V [W] leaves when the TAS changes at dV/dt [m/s^2].
+template <class T>
+T rocd_for_tas_rate(const T& power_W, const T& vtas, const T& m_kg, const T& dv_dt, const T& temp_ratio) {
+  return temp_ratio * (power_W - m_kg * vtas * dv_dt) / (m_kg * constants::g0);  // eq. 3.1-1
+}
+
+/// Clean drag [N] at mass m, air and TAS v with the bank angle's cos φ (3.6.1).
+template <class T, class C, class B>
+T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, const T& vtas, const B& cos_phi) {
+  return drag_force(drag_coefficient(k.cd0_cr, k.cd2_cr, lift_coefficient(m_kg, air.rho, vtas, k.s_m2, cos_phi)),
+                    air.rho, vtas, k.s_m2);
+}
+
+/// Drag [N] in configuration (code) `config`, C_des,exp applied (descent).
+template <class T, class C, class B>
+T descent_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const BasicAir<T>& air, const T& vtas,
+               const B& cos_phi) {
+  const T cd0 = num::select(config == code(Configuration::LD), k.cd0_ld,
+                            num::select(config == code(Configuration::AP), k.cd0_ap, k.cd0_cr));
+  const T cd2 = num::select(config == code(Configuration::LD), k.cd2_ld,
+                            num::select(config == code(Configuration::AP), k.cd2_ap, k.cd2_cr));
+  const T d = drag_force(drag_coefficient(cd0, cd2, lift_coefficient(m_kg, air.rho, vtas, k.s_m2, cos_phi)), air.rho,
+                         vtas, k.s_m2);
+  return expedited_drag(d, k.des_drag_factor);
+}
+
+/// Max climb thrust [N] of engine type E at altitude h [m] and TAS v [m/s] in the flight's ΔT_ISA.
+template <EngineType E, class T, class C>
+T max_climb_thrust_at(const Coefficients<C>& k, const T& h_m, const T& vtas) {
+  return max_climb_thrust(max_climb_thrust_isa<E>(T(h_m / units::ft), T(vtas / units::kt), k.ctc1, k.ctc2, k.ctc3),
+                          k.thrust_factor);
+}
+
+/// Whether C_red applies at altitude h [m] and mass m [kg]: strictly below 0.8 h_max/act (3.8;
+/// h_max/act at the actual mass).
+template <class T, class C>
+num::mask_t<T> below_reduced_power_cutoff(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
+  return h_m < 0.8 * max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m_kg, k.h_mo_ft);
+}
+
+/// Reduced climb power coefficient [-] at altitude h [m] and mass m [kg]: C_red below the cut-off
+/// (below_reduced_power_cutoff()), 1 where it does not apply.
+template <class T, class C>
+T reduced_power_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
+  const T c_red = num::select(below_reduced_power_cutoff(k, h_m, m_kg), k.c_red, 0.0);
+  return num::select(c_red == 0.0, 1.0, reduced_climb_power(c_red, m_kg, k.m_max_kg, k.m_min_kg));
+}
+
+/// Control case (a) of 3.1 in climb: max climb thrust, clean drag (also in TO and IC: the
+/// configuration only sets V_min), reduced power, the given energy share factor.
+template <EngineType E, class T, class C, class B>
+Forces<T> climb_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
+                         const T& vtas, const T& esf, const B& cos_phi) {
+  Forces<T> f{};
+  f.thrust_N = max_climb_thrust_at<E>(k, h_m, vtas);
+  f.drag_N = clean_drag(k, m_kg, air, vtas, cos_phi);
+  f.fuel_kgps = nominal_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
+  f.cpow_red = reduced_power_at(k, h_m, m_kg);
+  f.esf = esf;
+  f.rocd_mps = rocd_total_energy(f.thrust_N, f.drag_N, vtas, m_kg, esf, f.cpow_red, temperature_ratio(air, k.atm));
+  f.dv_dt = num::constant_like(h_m, 0.0);
+  f.max_cruise_thrust_N = num::constant_like(h_m, 0.0);
+  f.thrust_limited = f.accel_limited = f.glide_path = num::mask_like(h_m, false);
+  return f;
+}
+
+/// The cruise of the tables (3.7.2): thrust = drag, cruise fuel flow on it (not capped by the max
+/// cruise thrust: test "ptf_cruise_fuel_is_not_capped_by_max_cruise_thrust").
+template <EngineType E, class T, class C, class B>
+Forces<T> cruise_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
+                          const T& vtas, const B& cos_phi) {
+  Forces<T> f{};
+  f.drag_N = clean_drag(k, m_kg, air, vtas, cos_phi);
+  f.max_cruise_thrust_N = max_cruise_thrust(max_climb_thrust_at<E>(k, h_m, vtas), k.c_tcr);
+  f.thrust_limited = f.drag_N > f.max_cruise_thrust_N;
+  f.thrust_N = f.drag_N;
+  f.fuel_kgps = cruise_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
+  f.esf = f.cpow_red = num::constant_like(h_m, 1.0);
+  f.rocd_mps = f.dv_dt = num::constant_like(h_m, 0.0);
+  f.accel_limited = f.glide_path = num::mask_like(h_m, false);
+  return f;
+}
+
+/// Control case (a) of 3.1 in descent: descent thrust of the configuration (code) and altitude,
+/// its drag (C_des,exp applied), descent fuel flow, the given energy share factor.
+template <EngineType E, class T, class C, class B>
+Forces<T> descent_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
+                           const T& vtas, const T& esf, const T& config, const B& cos_phi) {
+  Forces<T> f{};
+  const T t_max = max_climb_thrust_at<E>(k, h_m, vtas);
+  f.drag_N = descent_drag(k, config, m_kg, air, vtas, cos_phi);
+  f.thrust_N = descent_thrust(k.des, h_m, config, t_max);
+  f.fuel_kgps = descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), f.thrust_N, T(vtas / units::kt));
+  f.esf = esf;
+  f.cpow_red = num::constant_like(h_m, 1.0);
+  f.rocd_mps = rocd_total_energy(f.thrust_N, f.drag_N, vtas, m_kg, esf, 1.0, temperature_ratio(air, k.atm));
+  f.dv_dt = f.max_cruise_thrust_N = num::constant_like(h_m, 0.0);
+  f.thrust_limited = f.accel_limited = f.glide_path = num::mask_like(h_m, false);
+  return f;
+}
+
+/// Approach and landing on at least a 3° path, control case (c) of 3.1. C_Tdes,app and C_Tdes,ld are
+/// set to give a 3° descent gradient (3.7.3 note); away from the reference mass that fixed thrust
+/// fraction can give a shallower path or even a climb, and the descent would never end. Where the
+/// configuration is AP or LD and the path is shallower than 3°, the thrust is the one that flies
+/// the 3° path at the speed (never below zero or above max climb thrust); `f` is the result of
+/// descent_at_speed() for the same condition.
+template <EngineType E, class T, class C>
+void glide_path(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air, const T& vtas,
+                const T& config, Forces<T>& f) {
+  const T rocd_3deg = -vtas * std::sin(3.0 * units::deg);
+  const T tr = temperature_ratio(air, k.atm);
+  f.glide_path = (config >= code(Configuration::AP)) && (f.rocd_mps > rocd_3deg);
+  const T t = num::clamp(thrust_for_rocd(rocd_3deg, f.drag_N, vtas, m_kg, f.esf, tr), 0.0,
+                         max_climb_thrust_at<E>(k, h_m, vtas));
+  f.thrust_N = num::select(f.glide_path, t, f.thrust_N);
+  f.rocd_mps = num::select(f.glide_path, rocd_total_energy(t, f.drag_N, vtas, m_kg, f.esf, 1.0, tr), f.rocd_mps);
+  f.fuel_kgps = num::select(
+      f.glide_path, descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), t, T(vtas / units::kt)), f.fuel_kgps);
+}
+
+/// Level flight in cruise (3.7.2, 5.2). At a constant speed (`law` 0): thrust = drag capped at the
+/// max cruise thrust (the speed is held; thrust_limited says so). Accelerating (`law` +1) at the
+/// smaller of the longitudinal limit of 5.2 and what the max cruise thrust leaves; decelerating
+/// (`law` −1) at the limit, throttled back but never below zero thrust or idle fuel flow.
+template <EngineType E, class T, class C, class B>
+Forces<T> level_flight(const Coefficients<C>& k, int law, const T& h_m, const T& m_kg, const BasicAir<T>& air,
+                       const T& vtas, const B& cos_phi) {
+  Forces<T> f = cruise_at_speed<E>(k, h_m, m_kg, air, vtas, cos_phi);
+  const T t_max = f.max_cruise_thrust_N;
+  if (law == 0) {
+    f.thrust_N = num::min(f.drag_N, t_max);
+  } else {
+    const T a = law > 0 ? num::min(k.a_l_max_mps2, (t_max - f.drag_N) / m_kg) : T(num::constant_like(h_m, -k.a_l_max_mps2));
+    // accelerating: the limit bound, or the max cruise thrust barely above the drag (the schedule's
+    // speed is then almost out of reach: thrust_limited)
+    f.accel_limited = num::mask_like(h_m, false);
+    f.thrust_limited = num::mask_like(h_m, false);
+    if (law > 0) {
+      f.accel_limited = a == k.a_l_max_mps2;
+      f.thrust_limited = t_max - f.drag_N < 1e-3 * m_kg * k.a_l_max_mps2;
+    }
+    f.thrust_N = num::max(0.0, f.drag_N + m_kg * a);
+    f.dv_dt = (f.thrust_N - f.drag_N) / m_kg;
+  }
+  f.fuel_kgps = cruise_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
+  if (law < 0) f.fuel_kgps = num::max(f.fuel_kgps, idle_fuel_flow<E>(k.fuel, T(h_m / units::ft)));
+  return f;
+}
+
+/// A speed change in climb or descent (3.1): the constant energy share factor of the law splits the
+/// power between speed and altitude, within the longitudinal limit of 5.2. In climb max climb thrust
+/// with reduced power; in descent the descent thrust of the configuration (code), a deceleration at
+/// idle (C_Tdes,low: the approach and landing fractions can equal the drag at low mass and would never
+/// slow down).
+template <Phase P, EngineType E, class T, class C, class B>
+Forces<T> speed_change(const Coefficients<C>& k, bool accelerate, const T& h_m, const T& m_kg,
+                       const BasicAir<T>& air, const T& vtas, const T& config, const B& cos_phi) {
+  static_assert(P == Phase::Climb || P == Phase::Descent, "speed changes in cruise are level_flight()");
+  Forces<T> f = P == Phase::Climb ? climb_at_speed<E>(k, h_m, m_kg, air, vtas, num::constant_like(h_m, 1.0), cos_phi)
+                                  : descent_at_speed<E>(k, h_m, m_kg, air, vtas, num::constant_like(h_m, 1.0), config, cos_phi);
+  if (P == Phase::Descent && !accelerate) {
+    const T t_idle = k.des.low * max_climb_thrust_at<E>(k, h_m, vtas);
+    const num::mask_t<T> lower = t_idle < f.thrust_N;
+    f.thrust_N = num::select(lower, t_idle, f.thrust_N);
+    f.fuel_kgps = num::select(
+        lower, descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), t_idle, T(vtas / units::kt)), f.fuel_kgps);
+  }
+  const double share = energy_share_speed_change(accelerate, P);
+  const T power = (f.thrust_N - f.drag_N) * vtas * f.cpow_red;
+  const T dv = (1.0 - share) * power / (m_kg * vtas);  // the share 1 − f{M} of the power goes to the speed (3.1)
+  f.accel_limited = num::max(dv, -dv) > k.a_l_max_mps2;
+  f.dv_dt = num::clamp(dv, -k.a_l_max_mps2, k.a_l_max_mps2);  // 5.2
+  f.esf = num::constant_like(h_m, share);
+  f.rocd_mps = rocd_for_tas_rate(power, vtas, m_kg, f.dv_dt, temperature_ratio(air, k.atm));
+  return f;
+}
+
+}  // namespace generic
+
+/// Rate of climb/descent [m/s] from the total-energy model (3.1, with C_pow,red of 3.8) including
+/// the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
+inline double rocd_total_energy(double thrust_N, double drag_N, double vtas, double m_kg, double esf,
+                                double cpow_red = 1.0, double temp_ratio = 1.0) noexcept {
+  return generic::rocd_total_energy(thrust_N, drag_N, vtas, m_kg, esf, cpow_red, temp_ratio);
+}
+
+/// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f (control case (c) of 3.1).
 inline double thrust_for_rocd(double rocd_mps, double drag_N, double vtas, double m_kg, double esf,
                               double temp_ratio = 1.0) noexcept {
-  return drag_N + rocd_mps * m_kg * constants::g0 / (vtas * esf * temp_ratio);  // eq. 3.1-4
+  return generic::thrust_for_rocd(rocd_mps, drag_N, vtas, m_kg, esf, temp_ratio);
 }
 
-/// TAS rate of change [m/s^2] for given thrust, drag and ROCD (control case (b) of 3.1, eq. 3.1-1 solved for dV/dt).
+/// TAS rate of change [m/s^2] for given thrust, drag and ROCD (control case (b) of 3.1).
 inline double tas_rate(double thrust_N, double drag_N, double vtas, double m_kg, double rocd_mps) noexcept {
-  return ((thrust_N - drag_N) * vtas - m_kg * constants::g0 * rocd_mps) / (m_kg * vtas);  // eq. 3.1-1
+  // (T − D)V = m g dh/dt + m V dV/dt, solved for dV/dt: the inverse of rocd_for_tas_rate()
+  return ((thrust_N - drag_N) * vtas - m_kg * constants::g0 * rocd_mps) / (m_kg * vtas);
 }
 
-/// Point performance at altitude h [m] and mass m [kg] in `phase`, flying the given speed, with
-/// max climb thrust (climb), thrust = drag (cruise) or descent thrust (descent), as in the PTF/PTD.
-inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& gl, Phase phase, double h_m,
-                                       double m_kg, const ScheduledSpeed& speed, const Environment& env,
-                                       const PointOptions& opt = {}) noexcept {
-  const Opf& opf = ac.opf;
+namespace detail {
+/// Point performance with the coefficients of the flight given (the table engine computes them once).
+inline PointPerformance point_at_speed(const generic::Coefficients<double>& k, EngineType engine, Phase phase, double h_m,
+                                       double m_kg, const ScheduledSpeed& speed, const PointOptions& opt) noexcept {
+  using namespace generic;
   PointPerformance r;
   r.phase = phase;
   r.h_m = h_m;
   r.mass_kg = m_kg;
-  r.air = atmosphere(h_m, env);
+  r.air = atmosphere(h_m, k.atm);
   r.constant_mach = speed.is_mach;
-  if (speed.is_mach) {
-    r.mach = speed.mach;
-    r.vtas = mach_to_tas(speed.mach, r.air);   // eq. 3.2-17
-    r.vcas = tas_to_cas(r.vtas, r.air);        // eq. 3.2-13
-  } else {
-    r.vcas = speed.vcas;
-    r.vtas = cas_to_tas(speed.vcas, r.air);    // eq. 3.2-12
-    r.mach = tas_to_mach(r.vtas, r.air);       // eq. 3.2-17
+  const Speeds<double> v = speed.is_mach ? speeds_at_mach(speed.mach, r.air) : speeds_at_cas(speed.vcas, r.air);
+  r.vtas = v.vtas, r.vcas = v.vcas, r.mach = v.mach;
+  const double cos_phi = std::cos(opt.bank_rad);
+  double config = code(Configuration::CR);
+  if (phase == Phase::Climb) {
+    config = climb_configuration(h_m - opt.h_field_m, k.h_max_to_m, k.h_max_ic_m);
+  } else if (phase != Phase::Cruise) {
+    config = opt.force_config ? code(opt.config)
+                              : descent_configuration(h_m - opt.h_field_m, r.vcas,
+                                                      min_speed_stall(k.c_vmin, k.vs_cr_mps, m_kg, k.m_ref_kg),
+                                                      min_speed_stall(k.c_vmin, k.vs_ap_mps, m_kg, k.m_ref_kg),
+                                                      k.h_max_ap_m, k.h_max_ld_m);
   }
-  const bool above_trop = h_m >= tropopause_m(env);
-  const double tr = temperature_ratio(r.air, env);
-  const double t_max = max_climb_thrust(opf, h_m, r.vtas, env.dT_isa_K);
-  switch (phase) {
-    case Phase::Climb: {
-      r.config = climb_configuration(h_m - opt.h_field_m, gl);
-      // Climb drag uses the clean polar in TO and IC too (eq. 3.6-2); the configuration only sets V_min.
-      r.drag_N = drag(opf, gl, Configuration::CR, m_kg, r.air.rho, r.vtas, opt.bank_rad);
-      r.thrust_N = t_max;
-      r.fuel_kgps = nominal_fuel_flow(opf, r.thrust_N, r.vtas);  // eq. 3.9-3 / 3.9-6
-      r.cpow_red = opt.reduced_power ? reduced_climb_power(opf, gl, h_m, m_kg, env.dT_isa_K) : 1.0;  // eq. 3.8-1
-      r.esf = energy_share_factor(speed.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas, r.mach,
-                                  above_trop, Phase::Climb, tr);
-      r.rocd_mps = rocd_total_energy(r.thrust_N, r.drag_N, r.vtas, m_kg, r.esf, r.cpow_red, tr);  // eq. 3.8-2
-      break;
+  r.config = static_cast<Configuration>(static_cast<int>(config));
+  const double esf = phase == Phase::Cruise ? 1.0
+                                            : energy_share_constant_speed(r.mach, !speed.is_mach, !above_tropopause(k.atm, h_m),
+                                                                          temperature_ratio(r.air, k.atm));
+  const Forces<double> f = badatp::detail::with_engine(engine, [&](auto e) {
+    constexpr EngineType E = decltype(e)::value;
+    switch (phase) {
+      case Phase::Climb: return climb_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, esf, cos_phi);
+      case Phase::Cruise: return cruise_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, cos_phi);
+      default: return descent_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, esf, config, cos_phi);
     }
-    case Phase::Cruise: {
-      r.config = Configuration::CR;
-      r.drag_N = drag(opf, gl, Configuration::CR, m_kg, r.air.rho, r.vtas, opt.bank_rad);
-      r.max_cruise_thrust_N = gl.c_tcr * t_max;          // eq. 3.7-8
-      r.thrust_limited = r.drag_N > r.max_cruise_thrust_N;
-      r.thrust_N = r.drag_N;                             // 3.7.2: T = D
-      r.fuel_kgps = cruise_fuel_flow(opf, r.thrust_N, r.vtas);  // eq. 3.9-5 / 3.9-8
-      r.esf = 1.0;
-      r.rocd_mps = 0.0;
-      break;
-    }
-    case Phase::Descent:
-    case Phase::Landed: {
-      r.config = opt.force_config ? opt.config : descent_configuration(h_m - opt.h_field_m, r.vcas, m_kg, opf, gl);
-      r.drag_N = drag(opf, gl, r.config, m_kg, r.air.rho, r.vtas, opt.bank_rad, opt.expedited);
-      r.thrust_N = descent_thrust(opf, gl, h_m, r.config, t_max);             // eq. 3.7-9 … 3.7-12
-      r.fuel_kgps = descent_fuel_flow(opf, r.config, h_m, r.thrust_N, r.vtas);  // 3.9
-      r.esf = energy_share_factor(speed.is_mach ? SpeedLaw::ConstantMach : SpeedLaw::ConstantCas, r.mach,
-                                  above_trop, Phase::Descent, tr);
-      r.rocd_mps = rocd_total_energy(r.thrust_N, r.drag_N, r.vtas, m_kg, r.esf, 1.0, tr);  // eq. 3.1-4
-      break;
-    }
-  }
+  });
+  r.thrust_N = f.thrust_N;
+  r.drag_N = f.drag_N;
+  r.fuel_kgps = f.fuel_kgps;
+  r.esf = f.esf;
+  r.cpow_red = f.cpow_red;
+  r.rocd_mps = f.rocd_mps;
+  r.thrust_limited = f.thrust_limited;
+  r.max_cruise_thrust_N = f.max_cruise_thrust_N;
   return r;
+}
+}  // namespace detail
+
+/// Point performance at altitude h [m] and mass m [kg] in `phase`, flying the given speed, with
+/// max climb thrust (climb), thrust = drag (cruise) or descent thrust (descent), as in the PTF/PTD
+/// (6.6 note j). Landed counts as descent.
+inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& gl, Phase phase, double h_m,
+                                       double m_kg, const ScheduledSpeed& speed, const Environment& env,
+                                       const PointOptions& opt = {}) noexcept {
+  return detail::point_at_speed(generic::coefficients(ac, gl, env, opt.reduced_power, opt.expedited), ac.opf.engine,
+                                phase, h_m, m_kg, speed, opt);
 }
 
 /// Point performance on the airline procedure speed schedule of `phase` (section 4).

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
+#include <initializer_list>
 
 #include "badatp/airspeed.hpp"
 #include "badatp/envelope.hpp"
@@ -27,186 +27,270 @@ struct SpeedOverride {
   double v1_kt = 0, v2_kt = 0, mach = 0;
 };
 
+/// The speed schedule of one phase (4.1, 4.2 or 4.3) of one flight — aircraft, speed overrides,
+/// field elevation and crossover altitude — as a table of altitude bands. Band b spans
+/// [lower_m[b], lower_m[b+1]) (band 0 also everything below); its CAS [kt] at mass m is
+/// min(C_Vmin·V_stall(m) + inc_kt[b], cap_kt[b]): the stall-based bands of 4.1 and 4.3 carry their
+/// increment V_dCL/V_dDES (cap: the bands above), the others their speed as cap (inc = +inf), and
+/// the top-down ceiling rule of 4.1 and 4.3 (each band capped by every band above) is folded in.
+/// At or above the crossover altitude, in the top band, the schedule flies Mach.
+struct SpeedSchedule {
+  static constexpr int kMaxBands = 7;
+  int n = 0;                          ///< number of bands
+  double lower_m[kMaxBands + 1]{};    ///< lower bounds [m], non-decreasing; lower_m[n] = +inf
+  double inc_kt[kMaxBands]{};         ///< increment over C_Vmin·V_stall [kt] (+inf: not stall-based)
+  double cap_kt[kMaxBands]{};         ///< CAS cap [kt] (+inf: none)
+  double c_vmin = 1.3;                ///< C_Vmin (5.7)
+  double v_stall_ref_mps = 0;         ///< (V_stall)_TO (climb) or (V_stall)_LD (descent) at m_ref [m/s CAS]
+  double m_ref_kg = 1;                ///< reference mass [kg]
+  double mach = 0;                    ///< Mach above the crossover
+  double h_trans_m = HUGE_VAL;        ///< crossover altitude [m]
+  int top() const noexcept { return n - 1; }
+};
+
 namespace detail {
 inline double pick(double override_value, double apf_value) noexcept {
   return override_value > 0.0 ? override_value : apf_value;
 }
-
-/// One CAS band of a schedule: applies from `lower_ft` (inclusive) to the next band's lower bound.
+/// One band of a schedule as section 4 prints it: from `lower_ft` (inclusive) up, measured above
+/// the field when `agl` (the stall-speed based bands, whose value is an increment [kt]), else above
+/// sea level (whose value is a CAS [kt]).
 struct Band {
   double lower_ft;
-  double vcas_kt;
-  bool agl;  ///< band bounds measured above the field (the stall-speed based bands)
+  double value_kt;
+  bool agl;
 };
+}  // namespace detail
 
-/// CAS of the band containing h, with the top-down ceiling rule when `monotonic`: each band is
-/// capped by every band above it (notes of 4.1 and 4.3).
-template <std::size_t N>
-inline double band_speed_kt(const Band (&bands)[N], double h_m, double h_field_m, bool monotonic,
-                            int* band = nullptr) noexcept {
+/// The schedule of `phase` for a model (4.1 – 4.3, with the increments of 5.8): `h_trans_m` is its
+/// crossover altitude (schedule_crossovers()), `h_field_m` the elevation of the departure (climb)
+/// or destination (descent) field; cruise bands are above sea level. Landed counts as descent.
+inline SpeedSchedule speed_schedule(const AircraftModel& ac, const Globals& gl, Phase phase, double h_trans_m,
+                                    double h_field_m = 0.0, const SpeedOverride& ov = {}) noexcept {
+  using detail::Band;
+  using detail::pick;
+  const auto& s = ac.apf.nominal();
+  const Opf& o = ac.opf;
+  const bool jet = o.engine == EngineType::Jet;
+  SpeedSchedule r;
+  Band b[SpeedSchedule::kMaxBands]{};
+  bool monotonic = true;
+  double field = h_field_m;
+  auto take = [&](std::initializer_list<Band> bands) {
+    r.n = static_cast<int>(bands.size());
+    std::copy(bands.begin(), bands.end(), b);
+  };
+  if (phase == Phase::Climb) {
+    const double v1 = pick(ov.v1_kt, s.v_cl1_kt), v2 = pick(ov.v2_kt, s.v_cl2_kt);
+    r.mach = pick(ov.mach, s.m_cl);
+    r.v_stall_ref_mps = units::kt_to_mps(o.aero(AeroConfigIndex::TO).vstall_kt);
+    if (jet)
+      take({{0, gl.v_dcl_kt[0], true},                                       // eq. 4.1-1
+            {1500, gl.v_dcl_kt[1], true},                                    // eq. 4.1-2
+            {3000, gl.v_dcl_kt[2], true},                                    // eq. 4.1-3
+            {4000, gl.v_dcl_kt[3], true},                                    // eq. 4.1-4
+            {5000, gl.v_dcl_kt[4], true},                                    // eq. 4.1-5
+            {6000, std::min(v1, 250.0), false},
+            {10000, v2, false}});
+    else
+      take({{0, gl.v_dcl_kt[5], true},                                       // eq. 4.1-6
+            {500, gl.v_dcl_kt[6], true},                                     // eq. 4.1-7
+            {1000, gl.v_dcl_kt[7], true},                                    // eq. 4.1-8
+            {1500, std::min(v1, 250.0), false},
+            {10000, v2, false}});
+  } else if (phase == Phase::Cruise) {
+    const double v1 = pick(ov.v1_kt, s.v_cr1_kt), v2 = pick(ov.v2_kt, s.v_cr2_kt);
+    r.mach = pick(ov.mach, s.m_cr);
+    monotonic = false;
+    field = 0.0;
+    // 4.2: pistons follow the turboprop schedule
+    take({{0, jet ? 170.0 : 150.0, false},
+          {3000, std::min(v1, jet ? 220.0 : 180.0), false},
+          {6000, std::min(v1, 250.0), false},
+          {jet ? 14000.0 : 10000.0, v2, false}});
+  } else {
+    const double v1 = pick(ov.v1_kt, s.v_des1_kt), v2 = pick(ov.v2_kt, s.v_des2_kt);
+    r.mach = pick(ov.mach, s.m_des);
+    r.v_stall_ref_mps = units::kt_to_mps(o.aero(AeroConfigIndex::LD).vstall_kt);
+    if (o.engine != EngineType::Piston)
+      take({{0, gl.v_ddes_kt[0], true},                                      // eq. 4.3-1
+            {1000, gl.v_ddes_kt[1], true},                                   // eq. 4.3-2
+            {1500, gl.v_ddes_kt[2], true},                                   // eq. 4.3-3
+            {2000, gl.v_ddes_kt[3], true},                                   // eq. 4.3-4
+            {3000, std::min(v1, 220.0), false},
+            {6000, std::min(v1, 250.0), false},
+            {10000, v2, false}});
+    else
+      take({{0, gl.v_ddes_kt[4], true},                                      // eq. 4.3-5
+            {500, gl.v_ddes_kt[5], true},                                    // eq. 4.3-6
+            {1000, gl.v_ddes_kt[6], true},                                   // eq. 4.3-7
+            {1500, v1, false},
+            {10000, v2, false}});
+  }
+  r.c_vmin = gl.c_vmin;
+  r.m_ref_kg = o.m_ref_t * units::tonne;
+  r.h_trans_m = h_trans_m;
   // Lower bounds in one reference (altitude): the stall-based bands above the field, the others above
   // sea level; made non-decreasing so that at a high field every band is still flown in order (at
   // 6,000 ft the take-off bands come before the V1 band instead of being skipped).
-  std::size_t k = 0;
-  double lower_prev = -HUGE_VAL;
-  for (std::size_t i = 0; i < N; ++i) {
-    const double lower = std::max(lower_prev, (bands[i].agl ? h_field_m : 0.0) + units::ft_to_m(bands[i].lower_ft));
-    lower_prev = lower;
-    if (h_m >= lower) k = i;
+  double prev = -HUGE_VAL;
+  for (int i = 0; i <= SpeedSchedule::kMaxBands; ++i) {
+    if (i < r.n) prev = std::max(prev, (b[i].agl ? field : 0.0) + units::ft_to_m(b[i].lower_ft));
+    r.lower_m[i] = i < r.n ? prev : HUGE_VAL;
   }
-  double v = bands[k].vcas_kt;
-  if (monotonic)
-    for (std::size_t i = k + 1; i < N; ++i) v = std::min(v, bands[i].vcas_kt);
-  if (band) *band = static_cast<int>(k);
-  return v;
+  // Band i: the minimum over the bands from i up (the ceiling rule; cruise: band i alone). The
+  // stall-based bands are base + increment with one base, so their minimum is base + min(increment)
+  // (rounding is monotonic).
+  for (int i = 0; i < SpeedSchedule::kMaxBands; ++i) {
+    double inc = HUGE_VAL, cap = HUGE_VAL;
+    for (int j = i; j < (i < r.n ? (monotonic ? r.n : i + 1) : i); ++j)
+      (b[j].agl ? inc : cap) = std::min(b[j].agl ? inc : cap, b[j].value_kt);
+    r.inc_kt[i] = inc;
+    r.cap_kt[i] = cap;
+  }
+  return r;
 }
 
-/// Mach above the crossover altitude, but only from the V2 band up (`top_band`): a CAS/Mach pair
-/// whose crossover lies below that band (possible with user overrides) does not fly Mach off the runway.
-inline ScheduledSpeed above_crossover(double h_m, double h_trans_m, double mach, double v_below_kt, int band,
-                                      int top_band) noexcept {
-  if (h_m >= h_trans_m && band == top_band) return ScheduledSpeed{true, 0.0, mach, ScheduledSpeed::kMachBand};  // 3.2 (g), 4
-  return ScheduledSpeed{false, units::kt_to_mps(v_below_kt), 0.0, band};
+namespace generic {
+
+/// One band of a schedule with what its speed needs (C = double, or one per element): it spans
+/// [lo_m, hi_m); its CAS at mass m is band_cas(); in the top band (`top` = 1) the schedule flies
+/// `mach` at or above the crossover altitude h_trans_m.
+template <class C>
+struct ScheduleBand {
+  C lo_m, hi_m;                          ///< altitude bounds [m]
+  C inc_kt, cap_kt;                      ///< CAS = min(C_Vmin·V_stall(m) + inc, cap) [kt]
+  C top;                                 ///< 1 in the top band, else 0
+  C mach, h_trans_m;                     ///< the schedule's Mach and crossover altitude [m]
+  C c_vmin, v_stall_ref_mps, m_ref_kg;   ///< C_Vmin, V_stall at m_ref [m/s CAS], m_ref [kg]
+};
+
+/// Whether altitude h [m] lies in the band. The bands of a schedule partition the altitudes (the
+/// lowest one also takes everything below), so exactly one band holds a given altitude.
+template <class T, class C>
+num::mask_t<T> in_band(const ScheduleBand<C>& b, const T& h_m) {
+  return (h_m >= b.lo_m) && (h_m < b.hi_m);
 }
-}  // namespace detail
+
+/// CAS [m/s] of the band at mass m [kg]: min(C_Vmin·V_stall(m) + inc, cap) with V_stall mass-corrected.
+template <class Num = num::Exact, class T, class C>
+T band_cas(const ScheduleBand<C>& b, const T& m_kg) {
+  return num::min(b.c_vmin * (mass_corrected_speed<Num>(b.v_stall_ref_mps, m_kg, b.m_ref_kg) / units::kt) + b.inc_kt,
+                  b.cap_kt) *
+         units::kt;  // 4.1, 4.3 (the bands and their ceiling rule), 4.2
+}
+
+/// Whether the schedule flies Mach at altitude h [m] in the band: at or above the crossover
+/// altitude, and only in the top band (a CAS/Mach pair whose crossover lies below it, possible with
+/// user overrides, does not fly Mach off the runway).
+template <class T, class C>
+num::mask_t<T> schedule_is_mach(const ScheduleBand<C>& b, const T& h_m) {
+  return (h_m >= b.h_trans_m) && (b.top != 0.0);
+}
+
+}  // namespace generic
+
+/// Band i of a schedule.
+inline generic::ScheduleBand<double> schedule_band(const SpeedSchedule& s, int i) noexcept {
+  return generic::ScheduleBand<double>{i == 0 ? -HUGE_VAL : s.lower_m[i],
+                                       s.lower_m[i + 1],
+                                       s.inc_kt[i],
+                                       s.cap_kt[i],
+                                       i == s.top() ? 1.0 : 0.0,
+                                       s.mach,
+                                       s.h_trans_m,
+                                       s.c_vmin,
+                                       s.v_stall_ref_mps,
+                                       s.m_ref_kg};
+}
+
+/// The band of altitude h [m] in a schedule (0 for NaN).
+inline int band_of(const SpeedSchedule& s, double h_m) noexcept {
+  for (int i = 0; i < s.n; ++i)
+    if (generic::in_band(schedule_band(s, i), h_m)) return i;
+  return 0;
+}
+
+/// The speed of a schedule at altitude h [m] and mass m [kg].
+inline ScheduledSpeed scheduled_speed(const SpeedSchedule& s, double h_m, double m_kg) noexcept {
+  const int i = band_of(s, h_m);
+  const generic::ScheduleBand<double> b = schedule_band(s, i);
+  if (generic::schedule_is_mach(b, h_m)) return ScheduledSpeed{true, 0.0, s.mach, ScheduledSpeed::kMachBand};
+  return ScheduledSpeed{false, generic::band_cas(b, m_kg), 0.0, i};
+}
 
 /// Climb speed schedule (4.1) at altitude h [m] for mass m [kg]; the low-altitude bands are
-/// measured above the departure field h_field [m] and use the mass-corrected (V_stall)_TO (eq. 3.4-1).
+/// measured above the departure field h_field [m] and use the mass-corrected (V_stall)_TO.
 ///
 /// `h_trans_m` is the crossover altitude of the schedule (see `schedule_crossovers`).
 inline ScheduledSpeed climb_speed_at(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
                                      double h_trans_m, double h_field_m = 0.0, const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double v1 = detail::pick(ov.v1_kt, s.v_cl1_kt), v2 = detail::pick(ov.v2_kt, s.v_cl2_kt);
-  const double m = detail::pick(ov.mach, s.m_cl);
-  const double vs_to = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::TO, m_kg));  // eq. 3.4-1
-  const double base = gl.c_vmin * vs_to;
-  double v;
-  int band = 0, top = 0;
-  if (ac.opf.engine == EngineType::Jet) {
-    const detail::Band bands[] = {
-        {0, base + gl.v_dcl_kt[0], true},     {1500, base + gl.v_dcl_kt[1], true},  // eq. 4.1-1, 4.1-2
-        {3000, base + gl.v_dcl_kt[2], true},  {4000, base + gl.v_dcl_kt[3], true},  // eq. 4.1-3, 4.1-4
-        {5000, base + gl.v_dcl_kt[4], true},  {6000, std::min(v1, 250.0), false},  // eq. 4.1-5, 4.1
-        {10000, v2, false}};
-    v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
-    top = static_cast<int>(std::size(bands)) - 1;
-  } else {
-    const detail::Band bands[] = {
-        {0, base + gl.v_dcl_kt[5], true},    {500, base + gl.v_dcl_kt[6], true},   // eq. 4.1-6, 4.1-7
-        {1000, base + gl.v_dcl_kt[7], true}, {1500, std::min(v1, 250.0), false},   // eq. 4.1-8, 4.1
-        {10000, v2, false}};
-    v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
-    top = static_cast<int>(std::size(bands)) - 1;
-  }
-  return detail::above_crossover(h_m, h_trans_m, m, v, band, top);
+  return scheduled_speed(speed_schedule(ac, gl, Phase::Climb, h_trans_m, h_field_m, ov), h_m, m_kg);
 }
 
 /// Cruise speed schedule (4.2) at altitude h [m]. Pistons follow the turboprop schedule.
 inline ScheduledSpeed cruise_speed_at(const AircraftModel& ac, double h_m, double h_trans_m,
                                       const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double v1 = detail::pick(ov.v1_kt, s.v_cr1_kt), v2 = detail::pick(ov.v2_kt, s.v_cr2_kt);
-  const double m = detail::pick(ov.mach, s.m_cr);
-  double v;
-  int band = 0, top = 0;
-  if (ac.opf.engine == EngineType::Jet) {
-    const detail::Band bands[] = {{0, 170.0, false}, {3000, std::min(v1, 220.0), false},
-                                  {6000, std::min(v1, 250.0), false}, {14000, v2, false}};  // 4.2
-    v = detail::band_speed_kt(bands, h_m, 0.0, false, &band);
-    top = static_cast<int>(std::size(bands)) - 1;
-  } else {
-    const detail::Band bands[] = {{0, 150.0, false}, {3000, std::min(v1, 180.0), false},
-                                  {6000, std::min(v1, 250.0), false}, {10000, v2, false}};  // 4.2
-    v = detail::band_speed_kt(bands, h_m, 0.0, false, &band);
-    top = static_cast<int>(std::size(bands)) - 1;
-  }
-  return detail::above_crossover(h_m, h_trans_m, m, v, band, top);
+  return scheduled_speed(speed_schedule(ac, Globals{}, Phase::Cruise, h_trans_m, 0.0, ov), h_m, 0.0);
 }
 
 /// Descent speed schedule (4.3) at altitude h [m] for mass m [kg]; the low-altitude bands are
-/// measured above the destination field and use the mass-corrected (V_stall)_LD (eq. 3.4-1).
+/// measured above the destination field and use the mass-corrected (V_stall)_LD.
 inline ScheduledSpeed descent_speed_at(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
                                        double h_trans_m, double h_field_m = 0.0, const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double v1 = detail::pick(ov.v1_kt, s.v_des1_kt), v2 = detail::pick(ov.v2_kt, s.v_des2_kt);
-  const double m = detail::pick(ov.mach, s.m_des);
-  const double vs_ld = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::LD, m_kg));  // eq. 3.4-1
-  const double base = gl.c_vmin * vs_ld;
-  double v;
-  int band = 0, top = 0;
-  if (ac.opf.engine != EngineType::Piston) {
-    const detail::Band bands[] = {
-        {0, base + gl.v_ddes_kt[0], true},    {1000, base + gl.v_ddes_kt[1], true},  // eq. 4.3-1, 4.3-2
-        {1500, base + gl.v_ddes_kt[2], true}, {2000, base + gl.v_ddes_kt[3], true},  // eq. 4.3-3, 4.3-4
-        {3000, std::min(v1, 220.0), false},   {6000, std::min(v1, 250.0), false},    // 4.3
-        {10000, v2, false}};
-    v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
-    top = static_cast<int>(std::size(bands)) - 1;
-  } else {
-    const detail::Band bands[] = {
-        {0, base + gl.v_ddes_kt[4], true},    {500, base + gl.v_ddes_kt[5], true},   // eq. 4.3-5, 4.3-6
-        {1000, base + gl.v_ddes_kt[6], true}, {1500, v1, false},                     // eq. 4.3-7, 4.3
-        {10000, v2, false}};
-    v = detail::band_speed_kt(bands, h_m, h_field_m, true, &band);
-    top = static_cast<int>(std::size(bands)) - 1;
-  }
-  return detail::above_crossover(h_m, h_trans_m, m, v, band, top);
+  return scheduled_speed(speed_schedule(ac, gl, Phase::Descent, h_trans_m, h_field_m, ov), h_m, m_kg);
 }
 
-/// Crossover altitudes [m] of the climb, cruise and descent schedules (eq. 3.2-18 … 3.2-20 with the
+/// Crossover altitudes [m] of the climb, cruise and descent schedules (section 3.2 (g) with the
 /// V2/M pair of each phase). They depend only on the model, the overrides and the atmosphere, so a
 /// trajectory computes them once.
 struct Crossovers {
   double climb_m = 0, cruise_m = 0, descent_m = 0;
+  double of(Phase p) const noexcept { return p == Phase::Climb ? climb_m : p == Phase::Cruise ? cruise_m : descent_m; }
 };
+
+/// The crossover altitude [m] of a phase's schedule (its V2 and M, with the overrides).
+inline double schedule_crossover_m(const AircraftModel& ac, Phase phase, const Environment& env,
+                                   const SpeedOverride& ov = {}) noexcept {
+  const auto& s = ac.apf.nominal();
+  const double v2 = phase == Phase::Climb ? s.v_cl2_kt : phase == Phase::Cruise ? s.v_cr2_kt : s.v_des2_kt;
+  const double m = phase == Phase::Climb ? s.m_cl : phase == Phase::Cruise ? s.m_cr : s.m_des;
+  return crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, v2)), detail::pick(ov.mach, m), env);
+}
 
 inline Crossovers schedule_crossovers(const AircraftModel& ac, const Environment& env, const SpeedOverride& climb = {},
                                       const SpeedOverride& cruise = {}, const SpeedOverride& descent = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  auto h = [&](double v2_kt, double m) { return crossover_altitude_m(units::kt_to_mps(v2_kt), m, env); };  // eq. 3.2-18
-  return Crossovers{h(detail::pick(climb.v2_kt, s.v_cl2_kt), detail::pick(climb.mach, s.m_cl)),
-                    h(detail::pick(cruise.v2_kt, s.v_cr2_kt), detail::pick(cruise.mach, s.m_cr)),
-                    h(detail::pick(descent.v2_kt, s.v_des2_kt), detail::pick(descent.mach, s.m_des))};
+  return Crossovers{schedule_crossover_m(ac, Phase::Climb, env, climb), schedule_crossover_m(ac, Phase::Cruise, env, cruise),
+                    schedule_crossover_m(ac, Phase::Descent, env, descent)};
 }
 
 /// Climb speed schedule (4.1) at altitude h [m] for mass m [kg] (the crossover computed here).
 inline ScheduledSpeed climb_speed(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
                                   const Environment& env, double h_field_m = 0.0,
                                   const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double h_x = crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, s.v_cl2_kt)), detail::pick(ov.mach, s.m_cl), env);
-  return climb_speed_at(ac, gl, h_m, m_kg, h_x, h_field_m, ov);
+  return climb_speed_at(ac, gl, h_m, m_kg, schedule_crossover_m(ac, Phase::Climb, env, ov), h_field_m, ov);
 }
 
 /// Cruise speed schedule (4.2) at altitude h [m] (the crossover computed here).
 inline ScheduledSpeed cruise_speed(const AircraftModel& ac, double h_m, const Environment& env,
                                    const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double h_x = crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, s.v_cr2_kt)), detail::pick(ov.mach, s.m_cr), env);
-  return cruise_speed_at(ac, h_m, h_x, ov);
+  return cruise_speed_at(ac, h_m, schedule_crossover_m(ac, Phase::Cruise, env, ov), ov);
 }
 
 /// Descent speed schedule (4.3) at altitude h [m] for mass m [kg] (the crossover computed here).
 inline ScheduledSpeed descent_speed(const AircraftModel& ac, const Globals& gl, double h_m, double m_kg,
                                     const Environment& env, double h_field_m = 0.0,
                                     const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double h_x = crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, s.v_des2_kt)), detail::pick(ov.mach, s.m_des), env);
-  return descent_speed_at(ac, gl, h_m, m_kg, h_x, h_field_m, ov);
+  return descent_speed_at(ac, gl, h_m, m_kg, schedule_crossover_m(ac, Phase::Descent, env, ov), h_field_m, ov);
 }
 
-/// The schedule of a phase (climb, cruise or descent).
+/// The schedule of a phase (climb, cruise or descent; landed counts as descent).
 inline ScheduledSpeed scheduled_speed(const AircraftModel& ac, const Globals& gl, Phase phase, double h_m,
                                       double m_kg, const Environment& env, double h_field_m = 0.0,
                                       const SpeedOverride& ov = {}) noexcept {
-  switch (phase) {
-    case Phase::Climb: return climb_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
-    case Phase::Cruise: return cruise_speed(ac, h_m, env, ov);
-    case Phase::Descent:
-    case Phase::Landed: return descent_speed(ac, gl, h_m, m_kg, env, h_field_m, ov);
-  }
-  return {};
+  const Phase p = phase == Phase::Landed ? Phase::Descent : phase;
+  return scheduled_speed(speed_schedule(ac, gl, p, schedule_crossover_m(ac, p, env, ov), p == Phase::Cruise ? 0.0 : h_field_m, ov),
+                         h_m, m_kg);
 }
 
 }  // namespace badatp

@@ -4,40 +4,106 @@
 #include <algorithm>
 
 #include "badatp/aerodynamics.hpp"
+#include "badatp/configuration.hpp"
 #include "badatp/envelope.hpp"
 
 namespace badatp {
+namespace generic {
 
-/// Maximum climb thrust at ISA [N], altitude h [m], TAS v [m/s] (eq. 3.7-1 to 3.7-3; the formulas
-/// take h in ft and TAS in kt). The turboprop and piston laws need v > 0.
+/// Maximum climb thrust at ISA [N] of engine type E at altitude h [ft] and TAS v [kt] from
+/// C_Tc,1..3 (the turboprop and piston laws need v > 0).
+template <EngineType E, class T, class C>
+T max_climb_thrust_isa(const T& h_ft, const T& v_kt, const C& ctc1, const C& ctc2, const C& ctc3) {
+  if constexpr (E == EngineType::Jet) {
+    (void)v_kt;
+    return ctc1 * (1.0 - h_ft / ctc2 + ctc3 * h_ft * h_ft);  // eq. 3.7-1
+  } else if constexpr (E == EngineType::Turboprop) {
+    return ctc1 * (1.0 - h_ft / ctc2) / v_kt + ctc3;  // eq. 3.7-2
+  } else {
+    return ctc1 * (1.0 - h_ft / ctc2) + ctc3 / v_kt;  // eq. 3.7-3
+  }
+}
+
+/// Factor (1 − C_Tc,5 (ΔT_ISA)_eff) of the temperature correction at ΔT_ISA [K] (one per flight).
+inline double thrust_temperature_factor(double ctc4, double ctc5, double dT_isa_K) noexcept {
+  const double c5 = std::max(0.0, ctc5);                  // eq. 3.7-7
+  const double dT_eff = dT_isa_K - ctc4;                  // eq. 3.7-5
+  const double x = std::clamp(dT_eff * c5, 0.0, 0.4);     // eq. 3.7-6
+  return 1.0 - x;
+}
+
+/// Maximum climb (and take-off) thrust [N] from the ISA thrust and the temperature factor.
+template <class T, class C>
+T max_climb_thrust(const T& t_isa_N, const C& temperature_factor) {
+  return t_isa_N * temperature_factor;  // eq. 3.7-4
+}
+
+/// Maximum cruise thrust [N] from the max climb thrust and C_Tcr.
+template <class T, class C>
+T max_cruise_thrust(const T& t_max_climb_N, const C& c_tcr) {
+  return c_tcr * t_max_climb_N;  // eq. 3.7-8
+}
+
+/// The coefficients of the descent thrust (3.7.3), one per flight.
+template <class C>
+struct DescentThrust {
+  C low, high, app, ld;  ///< C_Tdes,low, C_Tdes,high, C_Tdes,app, C_Tdes,ld
+  C h_des_m;             ///< altitude of the high/low change [m] (descent_thrust_altitude_m())
+};
+
+/// Whether altitude h [m] is above h_des, where the clean descent flies C_Tdes,high (3.7.3).
+template <class T, class C>
+num::mask_t<T> above_h_des(const DescentThrust<C>& k, const T& h_m) {
+  return h_m > k.h_des_m;
+}
+
+/// Descent thrust [N] at altitude h [m] in configuration (code) c, given the max climb thrust [N].
+/// Approach and landing always use their own coefficients: they are low-altitude configurations
+/// (3.7.3: h_des is not below H_max,AP where non-clean data exist), and h_des is an altitude while
+/// AP/LD are chosen by height above the field, so at a high field AP/LD can be above h_des.
+template <class T, class C>
+T descent_thrust(const DescentThrust<C>& k, const T& h_m, const T& config, const T& t_max_climb_N) {
+  const T coeff = num::select(config == code(Configuration::LD), k.ld,
+                              num::select(config == code(Configuration::AP), k.app,
+                                          num::select(above_h_des(k, h_m), k.high, k.low)));
+  return coeff * t_max_climb_N;  // eq. 3.7-9 … 3.7-12
+}
+
+/// Reduced climb power coefficient C_pow,red [-] at mass m [kg] from C_red [-] (already 0 where it
+/// does not apply: at or above 0.8 h_max/act, or without reduced power) and the OPF's m_min, m_max [kg].
+template <class T, class CR, class C>
+T reduced_climb_power(const CR& c_red, const T& m_kg, const C& m_max_kg, const C& m_min_kg) {
+  return 1.0 - c_red * (m_max_kg - m_kg) / (m_max_kg - m_min_kg);  // eq. 3.8-1
+}
+
+}  // namespace generic
+
+/// Maximum climb thrust at ISA [N], altitude h [m], TAS v [m/s] (3.7.1; the formulas take h in ft
+/// and TAS in kt). The turboprop and piston laws need v > 0.
 inline double max_climb_thrust_isa(const Opf& opf, double h_m, double vtas) noexcept {
-  const double h = units::m_to_ft(h_m);
-  const double v = units::mps_to_kt(vtas);
+  const double h = units::m_to_ft(h_m), v = units::mps_to_kt(vtas);
   const auto& c = opf.ctc;
   switch (opf.engine) {
-    case EngineType::Jet: return c[0] * (1.0 - h / c[1] + c[2] * h * h);   // eq. 3.7-1
-    case EngineType::Turboprop: return c[0] * (1.0 - h / c[1]) / v + c[2];  // eq. 3.7-2
-    case EngineType::Piston: return c[0] * (1.0 - h / c[1]) + c[2] / v;     // eq. 3.7-3
+    case EngineType::Jet: return generic::max_climb_thrust_isa<EngineType::Jet>(h, v, c[0], c[1], c[2]);
+    case EngineType::Turboprop: return generic::max_climb_thrust_isa<EngineType::Turboprop>(h, v, c[0], c[1], c[2]);
+    case EngineType::Piston: return generic::max_climb_thrust_isa<EngineType::Piston>(h, v, c[0], c[1], c[2]);
   }
   return 0.0;
 }
 
-/// Factor (1 − C_Tc,5 (ΔT_ISA)_eff) of the temperature correction (eq. 3.7-4 to 3.7-7).
+/// Factor (1 − C_Tc,5 (ΔT_ISA)_eff) of the temperature correction (3.7.1) at ΔT_ISA [K].
 inline double thrust_temperature_factor(const Opf& opf, double dT_isa_K) noexcept {
-  const double ctc5 = std::max(0.0, opf.ctc[4]);                  // eq. 3.7-7
-  const double dT_eff = dT_isa_K - opf.ctc[3];                    // eq. 3.7-5
-  const double x = std::clamp(dT_eff * ctc5, 0.0, 0.4);           // eq. 3.7-6
-  return 1.0 - x;                                                 // eq. 3.7-4
+  return generic::thrust_temperature_factor(opf.ctc[3], opf.ctc[4], dT_isa_K);
 }
 
-/// Maximum climb (and take-off) thrust [N] (eq. 3.7-4).
+/// Maximum climb (and take-off) thrust [N] at altitude h [m], TAS v [m/s], ΔT_ISA [K] (3.7.1).
 inline double max_climb_thrust(const Opf& opf, double h_m, double vtas, double dT_isa_K) noexcept {
-  return max_climb_thrust_isa(opf, h_m, vtas) * thrust_temperature_factor(opf, dT_isa_K);  // eq. 3.7-4
+  return generic::max_climb_thrust(max_climb_thrust_isa(opf, h_m, vtas), thrust_temperature_factor(opf, dT_isa_K));
 }
 
-/// Maximum cruise thrust [N] (eq. 3.7-8).
+/// Maximum cruise thrust [N] at altitude h [m], TAS v [m/s], ΔT_ISA [K] (3.7.2).
 inline double max_cruise_thrust(const Opf& opf, const Globals& gl, double h_m, double vtas, double dT_isa_K) noexcept {
-  return gl.c_tcr * max_climb_thrust(opf, h_m, vtas, dT_isa_K);  // eq. 3.7-8
+  return generic::max_cruise_thrust(max_climb_thrust(opf, h_m, vtas, dT_isa_K), gl.c_tcr);
 }
 
 /// Altitude [m] below which the low/approach/landing descent thrust applies: h_des, raised to
@@ -48,17 +114,16 @@ inline double descent_thrust_altitude_m(const Opf& opf, const Globals& gl) noexc
   return units::ft_to_m(h_ft);
 }
 
+/// The descent thrust coefficients of a model (3.7.3).
+inline generic::DescentThrust<double> descent_thrust_coefficients(const Opf& opf, const Globals& gl) noexcept {
+  return {opf.ctdes_low, opf.ctdes_high, opf.ctdes_app, opf.ctdes_ld, descent_thrust_altitude_m(opf, gl)};
+}
+
 /// Descent thrust [N] at altitude h [m] in configuration c, given the max climb thrust [N] at the
-/// same condition (eq. 3.7-9 to 3.7-12). Approach and landing always use their own coefficients:
-/// they are low-altitude configurations (3.7.3: h_des is not below H_max,AP where non-clean data
-/// exist), and h_des is an altitude while AP/LD are chosen by height above the field, so at a high
-/// field the AP/LD configuration can be above h_des.
+/// same condition (3.7.3; see generic::descent_thrust()).
 inline double descent_thrust(const Opf& opf, const Globals& gl, double h_m, Configuration c,
                              double t_max_climb) noexcept {
-  if (c == Configuration::AP) return opf.ctdes_app * t_max_climb;                      // eq. 3.7-11
-  if (c == Configuration::LD) return opf.ctdes_ld * t_max_climb;                       // eq. 3.7-12
-  if (h_m > descent_thrust_altitude_m(opf, gl)) return opf.ctdes_high * t_max_climb;  // eq. 3.7-9
-  return opf.ctdes_low * t_max_climb;                                                  // eq. 3.7-10
+  return generic::descent_thrust(descent_thrust_coefficients(opf, gl), h_m, generic::code(c), t_max_climb);
 }
 
 /// C_red of the engine type (5.11).
@@ -71,15 +136,14 @@ inline double reduced_power_coefficient(const Opf& opf, const Globals& gl) noexc
   return 0.0;
 }
 
-/// Reduced climb power coefficient C_pow,red [-] at altitude h [m] for mass m [kg] (eq. 3.8-1):
-/// C_red applies only strictly below 0.8 h_max/act (h_max/act from eq. 3.5-1 at the actual mass);
-/// the mass range is the OPF's m_min … m_max.
+/// Reduced climb power coefficient C_pow,red [-] at altitude h [m] for mass m [kg] and ΔT_ISA [K]
+/// (3.8): C_red applies only strictly below 0.8 h_max/act (h_max/act at the actual mass); the mass
+/// range is the OPF's m_min … m_max.
 inline double reduced_climb_power(const Opf& opf, const Globals& gl, double h_m, double m_kg,
                                   double dT_isa_K) noexcept {
   const double h_cut = 0.8 * max_altitude_m(opf, m_kg, dT_isa_K);
   const double c_red = h_m < h_cut ? reduced_power_coefficient(opf, gl) : 0.0;  // 3.8
-  const double m_max = opf.m_max_t * units::tonne, m_min = opf.m_min_t * units::tonne;
-  return 1.0 - c_red * (m_max - m_kg) / (m_max - m_min);  // eq. 3.8-1
+  return generic::reduced_climb_power(c_red, m_kg, opf.m_max_t * units::tonne, opf.m_min_t * units::tonne);
 }
 
 }  // namespace badatp

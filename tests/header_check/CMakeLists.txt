@@ -1,12 +1,17 @@
 # Every public header must compile on its own (self-contained, no missing includes) as strict
-# C++17, whatever CMAKE_CXX_STANDARD the rest of the build uses. One generated TU per header,
+# C++17, whatever CMAKE_CXX_STANDARD the rest of the build uses. The scalar core compiles without
+# Eigen on the include path (badatp::badatp only); the Eigen-array headers with badatp::arrays. One generated TU per header,
 # each including its header twice (checks the include guard). A failure breaks the normal build;
 # the ctest entry `header_check` re-runs that build so the result is also visible in ctest.
 file(GLOB_RECURSE _badatp_public_headers CONFIGURE_DEPENDS
      RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/badatp/*.hpp")
 list(SORT _badatp_public_headers)
 
+# The headers that need Eigen (badatp::arrays); every other header must compile without it.
+set(_badatp_eigen_headers badatp/arrays.hpp badatp/batch.hpp badatp/fleet.hpp badatp/numeric_eigen.hpp
+    badatp/detail/fleet_kernel.hpp)
 set(_badatp_header_tus)
+set(_badatp_eigen_tus)
 foreach(header IN LISTS _badatp_public_headers)
   string(MAKE_C_IDENTIFIER "${header}" stem)
   set(tu "${CMAKE_CURRENT_BINARY_DIR}/tu/${stem}.cpp")
@@ -15,7 +20,11 @@ foreach(header IN LISTS _badatp_public_headers)
 #include <${header}>
 #include <${header}>
 " @ONLY)
-  list(APPEND _badatp_header_tus "${tu}")
+  if(header IN_LIST _badatp_eigen_headers)
+    list(APPEND _badatp_eigen_tus "${tu}")
+  else()
+    list(APPEND _badatp_header_tus "${tu}")
+  endif()
 endforeach()
 
 if(_badatp_header_tus)
@@ -24,9 +33,14 @@ if(_badatp_header_tus)
   set_target_properties(badatp_header_check PROPERTIES
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   target_compile_options(badatp_header_check PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  add_library(badatp_header_check_arrays OBJECT ${_badatp_eigen_tus})
+  target_link_libraries(badatp_header_check_arrays PRIVATE badatp::arrays)
+  set_target_properties(badatp_header_check_arrays PROPERTIES
+    CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(badatp_header_check_arrays PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
   add_test(NAME header_check
            COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --config $<CONFIG>
-                   --target badatp_header_check)
+                   --target badatp_header_check badatp_header_check_arrays)
   set_tests_properties(header_check PROPERTIES LABELS "packaging" TIMEOUT 300)
 endif()

@@ -1,0 +1,368 @@
+// Internal: the fixed-step integrator behind step(), predict() and the fleet's scalar path
+// (trajectory.hpp, fleet.hpp).
+//
+// Scheme: classical RK4 over a fixed step dt for the state (h, distance, TAS, mass). The right-hand
+// side (rhs.hpp) is piecewise: speed bands, CAS/Mach switch, tropopause, configurations, h_des,
+// reduced-power cut-off, end of an acceleration, top of climb/descent. At the start of a step the
+// discrete *mode* is fixed; if the mode at the end of the step differs, the switching instant is
+// located by bisection on the step fraction (probing the step's continuous extension, to 1e-6 of
+// the step), the state there is integrated by RK4, and the rest of the step is integrated under the
+// new mode, so the scheme keeps its order across switches instead of dropping to first order.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "badatp/detail/rhs.hpp"
+#include "badatp/flight.hpp"
+
+namespace badatp::detail {
+
+/// Resolution of the switch location, as a fraction of the step: 1e-6 s at dt = 1 s, a quarter of a
+/// millimetre at 250 m/s (20 bisection probes).
+inline constexpr double kEventTimeTol = 1e-6;
+
+/// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
+/// schedules of its three phases, its fields. Refers to the model, globals, intent and environment.
+struct Context {
+  Context(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e) noexcept
+      : ac(&a), gl(&g), intent(&i), env(&e), engine(a.opf.engine),
+        k(generic::coefficients(a, g, e.atmosphere, i.reduced_power, i.expedited_descent)),
+        flight{e.h_departure_m, e.h_destination_m, i.cruise_h_m, i.reduced_power ? 1.0 : 0.0},
+        x(schedule_crossovers(a, e.atmosphere, i.climb_speeds, i.cruise_speeds, i.descent_speeds)),
+        schedule{speed_schedule(a, g, Phase::Climb, x.climb_m, e.h_departure_m, i.climb_speeds),
+                 speed_schedule(a, g, Phase::Cruise, x.cruise_m, 0.0, i.cruise_speeds),
+                 speed_schedule(a, g, Phase::Descent, x.descent_m, e.h_destination_m, i.descent_speeds)} {}
+  const AircraftModel* ac;
+  const Globals* gl;
+  const Intent* intent;
+  const FlightEnvironment* env;
+  EngineType engine;
+  generic::Coefficients<double> k;  ///< the coefficients of the flight (constant over it)
+  FlightFacts<double> flight;
+  Crossovers x;                     ///< crossover altitudes of the three schedules
+  std::array<SpeedSchedule, 3> schedule;  ///< climb, cruise, descent
+  const SpeedSchedule& schedule_of(Phase p) const noexcept {
+    return schedule[p == Phase::Climb ? 0 : p == Phase::Cruise ? 1 : 2];
+  }
+};
+
+/// Discrete mode of the right-hand side (constant over an integration stage).
+struct Mode {
+  Phase phase = Phase::Climb;
+  SpeedLaw law = SpeedLaw::ConstantCas;
+  int band = 0;
+  Configuration config = Configuration::CR;
+  bool above_trop = false, high_descent_thrust = false, reduced = false;
+  bool operator==(const Mode& o) const noexcept {
+    return phase == o.phase && law == o.law && band == o.band && config == o.config && above_trop == o.above_trop &&
+           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced;
+  }
+  bool operator!=(const Mode& o) const noexcept { return !(*this == o); }
+  /// The mode's numbers (as a block holds them).
+  ModeNumbers<double> numbers() const noexcept {
+    return {static_cast<double>(band), law_code(law), generic::code(config), above_trop ? 1.0 : 0.0,
+            high_descent_thrust ? 1.0 : 0.0, reduced ? 1.0 : 0.0};
+  }
+};
+
+/// The mode of a state (the schedule's band at its altitude, the law from its speed error, ...).
+inline Mode mode_of(const Context& c, const State& s) noexcept {
+  Mode md;
+  md.phase = s.phase;
+  if (s.phase == Phase::Landed) {
+    md.config = s.config;
+    return md;
+  }
+  const SpeedSchedule& sc = c.schedule_of(s.phase);
+  const int i = band_of(sc, s.h_m);
+  const generic::ScheduleBand<double> b = schedule_band(sc, i);
+  const int band = generic::schedule_is_mach(b, s.h_m) ? ScheduledSpeed::kMachBand : i;
+  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  double cas;
+  const ModeNumbers<double> n = with_phase(s.phase, [&](auto p) {
+    return mode_at<decltype(p)::value, num::Exact>(c.k, b, c.flight, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
+                                                   generic::code(s.config), air, cas);
+  });
+  md.band = band;
+  md.law = static_cast<SpeedLaw>(static_cast<int>(n.law));
+  md.config = static_cast<Configuration>(static_cast<int>(n.config));
+  md.above_trop = n.above_trop != 0.0;
+  md.high_descent_thrust = n.high_thrust != 0.0;
+  md.reduced = n.reduced != 0.0;
+  return md;
+}
+
+/// The physical quantities at one state under one mode.
+struct Eval {
+  StageValues<double> v;
+  double gs = 0.0;  ///< ground speed [m/s] (with the wind)
+};
+
+/// The speeds flown by a state under a mode: the schedule's in a constant law (while the state's
+/// altitude is in the mode's band), else the state's TAS (through CAS, as a point calculation
+/// takes a speed); `cas_law` receives whether a constant law's ESF is the CAS one.
+inline generic::Speeds<double> speeds_flown(const Context& c, const State& s, const Mode& md, const Air& air,
+                                            bool& cas_law) noexcept {
+  cas_law = true;
+  if (is_constant(md.law)) {
+    // A stage that has crossed into the next speed band (only inside a step that the event search
+    // is about to cut) keeps the state's speed rather than jumping to the next band's.
+    const ScheduledSpeed t = scheduled_speed(c.schedule_of(md.phase), s.h_m, s.mass_kg);
+    if (t.band == md.band) {
+      cas_law = !t.is_mach;
+      return t.is_mach ? generic::speeds_at_mach(t.mach, air) : generic::speeds_at_cas(t.vcas, air);
+    }
+  }
+  return generic::speeds_at_cas(generic::tas_to_cas(s.vtas, air), air);
+}
+
+/// The configuration (code) of a state under a mode: by height above the departure field in
+/// climb, clean in cruise, the mode's in descent.
+inline double configuration_of(const Context& c, const State& s, const Mode& md) noexcept {
+  if (md.phase == Phase::Climb)
+    return generic::climb_configuration(s.h_m - c.flight.h_dep_m, c.k.h_max_to_m, c.k.h_max_ic_m);
+  if (md.phase == Phase::Cruise) return generic::code(Configuration::CR);
+  return generic::code(md.config);
+}
+
+inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
+  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  bool cas_law;
+  const generic::Speeds<double> spd = speeds_flown(c, s, md, air, cas_law);
+  const double config = configuration_of(c, s, md);
+  Eval e;
+  e.v = with_mode(md.phase, md.law, c.engine, [&](auto p, auto l, auto en) {
+    return stage_values<decltype(p)::value, decltype(l)::value, decltype(en)::value, num::Exact>(
+        c.k, s.h_m, s.mass_kg, air, spd, cas_law, config, 1.0);
+  });
+  e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
+  return e;
+}
+
+/// The sample flags of an evaluation (limits that bound).
+inline std::uint32_t limit_flags(const Eval& e) noexcept {
+  return (e.v.f.thrust_limited ? kFlagMaxCruiseThrust : 0u) | (e.v.f.accel_limited ? kFlagAccelLimited : 0u) |
+         (e.v.f.glide_path ? kFlagGlidePath : 0u);
+}
+
+/// Envelope flags of an evaluated state (3.5, 3.6.2): computed for samples only, not in the
+/// integrator's right-hand side (the buffet cubic costs more than the rest of an evaluation).
+inline std::uint32_t envelope_flags(const Context& c, const State& s, const Eval& e) noexcept {
+  std::uint32_t f = 0;
+  const Opf& o = c.ac->opf;
+  const Configuration config = static_cast<Configuration>(static_cast<int>(e.v.config));
+  // V_min from stall (3.5 (b)) in CAS; above 15,000 ft for jets with buffet data the buffet onset
+  // Mach (3.6.2), compared as Mach at the same air (the MAX of 3.6.2 in either unit; no conversion).
+  if (e.v.speed.vcas < min_speed_stall(o, *c.gl, config, s.mass_kg) * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
+  if (o.engine == EngineType::Jet && o.c_lbo != 0.0 && o.k_buffet != 0.0 && s.h_m > units::ft_to_m(15000.0)) {
+    const double mb = buffet_onset_mach(o, s.mass_kg, e.v.air.p);
+    if (std::isnan(mb) || e.v.speed.mach < mb * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;  // NaN: above the buffet ceiling
+  }
+  if (e.v.speed.vcas > units::kt_to_mps(o.vmo_kt) * (1.0 + 1e-12) || e.v.speed.mach > o.mmo * (1.0 + 1e-12))
+    f |= kFlagAboveMaxSpeed;
+  return f;
+}
+
+/// Time derivatives of the integrated state (h, distance, TAS, mass).
+struct Deriv {
+  double dh, dx, dv, dm;
+};
+
+inline Deriv deriv(const Context& c, const State& s, const Mode& md) noexcept {
+  const Eval e = evaluate(c, s, md);
+  return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
+}
+
+/// In a constant-speed law the TAS is not a state but follows the schedule at the current h and m.
+inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept {
+  if (!is_constant(md.law)) return;
+  const ScheduledSpeed t = scheduled_speed(c.schedule_of(md.phase), s.h_m, s.mass_kg);
+  if (t.band != md.band) return;
+  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
+}
+
+/// One classical RK4 step of length dt under a fixed mode.
+/// `k4_dh`, when given, receives the last stage's rate of climb (a cheap estimate of the end state's);
+/// `stages`, when given, receives the four stage derivatives (for dense_output()).
+inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, double* k4_dh = nullptr,
+                 Deriv* stages = nullptr) noexcept {
+  auto shifted = [&](const Deriv& d, double f) {
+    State s = s0;
+    s.h_m += f * dt * d.dh;
+    s.dist_m += f * dt * d.dx;
+    s.vtas += f * dt * d.dv;
+    s.mass_kg += f * dt * d.dm;
+    return s;  // a constant-speed law takes its TAS from the schedule inside evaluate()
+  };
+  const Deriv k1 = deriv(c, s0, md);
+  const Deriv k2 = deriv(c, shifted(k1, 0.5), md);
+  const Deriv k3 = deriv(c, shifted(k2, 0.5), md);
+  const Deriv k4 = deriv(c, shifted(k3, 1.0), md);
+  if (k4_dh) *k4_dh = k4.dh;
+  if (stages) {
+    stages[0] = k1;
+    stages[1] = k2;
+    stages[2] = k3;
+    stages[3] = k4;
+  }
+  State s = s0;
+  s.h_m += dt / 6.0 * (k1.dh + 2 * k2.dh + 2 * k3.dh + k4.dh);
+  s.dist_m += dt / 6.0 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
+  s.vtas += dt / 6.0 * (k1.dv + 2 * k2.dv + 2 * k3.dv + k4.dv);
+  const double dm = dt / 6.0 * (k1.dm + 2 * k2.dm + 2 * k3.dm + k4.dm);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
+  s.t_s += dt;
+  constrain_speed(c, s, md);
+  return s;
+}
+
+/// The state at fraction theta of an RK4 step of length dt from s0 with stage derivatives k, from
+/// the step's third-order continuous extension (b1 = θ − 3θ²/2 + 2θ³/3, b2 = b3 = θ² − 2θ³/3,
+/// b4 = −θ²/2 + 2θ³/3; θ = 1 gives the step's own end). `dh_dt` receives the interpolant's rate of
+/// climb there. Used to locate a switch inside a step without an RK4 step per bisection probe.
+inline State dense_output(const Context& c, const State& s0, const Mode& md, const Deriv (&k)[4], double dt,
+                          double theta, double* dh_dt) noexcept {
+  const double t2 = theta * theta, t3 = t2 * theta;
+  const double b1 = theta - 1.5 * t2 + 2.0 / 3.0 * t3, b23 = t2 - 2.0 / 3.0 * t3, b4 = -0.5 * t2 + 2.0 / 3.0 * t3;
+  auto y = [&](double Deriv::*f) { return dt * (b1 * (k[0].*f) + b23 * (k[1].*f + k[2].*f) + b4 * (k[3].*f)); };
+  State s = s0;
+  s.h_m += y(&Deriv::dh);
+  s.dist_m += y(&Deriv::dx);
+  s.vtas += y(&Deriv::dv);
+  const double dm = y(&Deriv::dm);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
+  s.t_s += theta * dt;
+  const double d1 = 1.0 - 3.0 * theta + 2.0 * t2, d23 = 2.0 * theta - 2.0 * t2, d4 = -theta + 2.0 * t2;
+  *dh_dt = d1 * k[0].dh + d23 * (k[1].dh + k[2].dh) + d4 * k[3].dh;
+  constrain_speed(c, s, md);
+  return s;
+}
+
+/// The mode of a state and whether it ends its phase (top of climb: cruise level, h_max/act or a
+/// rate of climb below the residual of 3.5; top of descent: s.tod_m; landing: the destination field).
+struct Classified {
+  Mode mode;
+  bool ends_phase = false;
+};
+
+/// `rocd_hint`: an estimate of the state's rate of climb; when it is well above the residual the
+/// exact evaluation of the ceiling test is skipped.
+inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
+  Classified r{mode_of(c, s), false};
+  if (s.phase == Phase::Landed) return r;
+  r.ends_phase = with_phase(s.phase, [&](auto p) {
+    return reaches_phase_end<decltype(p)::value>(c.k, c.flight, s.h_m, s.dist_m, s.mass_kg, s.tod_m);
+  });
+  if (s.phase == Phase::Climb && !r.ends_phase && r.mode.law != SpeedLaw::Accelerate &&
+      !(rocd_hint > 2.0 * kResidualRocMps))
+    r.ends_phase = evaluate(c, s, r.mode).v.f.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
+  return r;
+}
+
+/// Apply the phase change of a state that ends its phase.
+inline void next_phase(const Context& c, State& s) noexcept {
+  switch (s.phase) {
+    case Phase::Climb:
+      if (c.flight.cruise_h_m >= 0 && s.h_m < c.flight.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
+      s.cruise_h_m = s.h_m;
+      s.phase = Phase::Cruise;
+      break;
+    case Phase::Cruise: s.phase = Phase::Descent; break;
+    case Phase::Descent:
+      s.h_m = std::max(s.h_m, c.flight.h_dest_m);
+      s.phase = Phase::Landed;
+      break;
+    default: break;
+  }
+}
+
+/// Advance `s` by up to `dt` under the piecewise law, locating every switch inside the interval by
+/// bisection. With `stop_on_phase`, return right after a phase change (top of climb, top of descent,
+/// landing). Returns the time advanced. `final_mode`, when given, receives mode_of() of the final state.
+inline double advance(const Context& c, State& s, double dt, bool stop_on_phase, Mode* final_mode = nullptr) noexcept {
+  double left = dt;
+  int events = 0;
+  constexpr int kMaxEvents = 16;  // bound on switches per step (a chattering law cannot hang the step)
+  Mode md = mode_of(c, s);
+  while (left > 0.0 && s.phase != Phase::Landed) {
+    constrain_speed(c, s, md);
+    double hint;
+    Deriv k[4];
+    const State end = rk4(c, s, md, left, &hint, k);
+    const Classified ce = classify(c, end, hint);
+    // After kMaxEvents switches in one step, mode changes are taken at the step's end, but a phase
+    // end (top of climb/descent, landing) is always located.
+    if (!ce.ends_phase && (ce.mode == md || events >= kMaxEvents)) {
+      s = end;
+      s.config = ce.mode.config;
+      // mode_of(s) is ce.mode: only the sticky descent configuration reads s.config, and it is
+      // idempotent (the configuration it returns gives itself again).
+      if (final_mode) *final_mode = ce.mode;
+      return dt;
+    }
+    // Bisection on the step fraction for the first point where the mode changes or the phase ends,
+    // probing the step's continuous extension (one classification per probe, no RK4 step); the
+    // state at the switch is then integrated by RK4 from the step's start.
+    double lo = 0.0, hi = left;
+    Classified ch = ce;
+    for (int it = 0; it < 48 && hi - lo > kEventTimeTol * dt; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const State sm = dense_output(c, s, md, k, left, mid / left, &hint);
+      const Classified cm = classify(c, sm, hint);
+      if (cm.ends_phase || (cm.mode != md && events < kMaxEvents)) {
+        hi = mid;
+        ch = cm;
+      } else {
+        lo = mid;
+      }
+    }
+    s = rk4(c, s, md, hi);
+    left -= hi;
+    ++events;
+    md = ch.mode;
+    s.config = md.config;
+    if (ch.ends_phase) {
+      next_phase(c, s);
+      md = mode_of(c, s);
+      if (stop_on_phase) break;
+    }
+  }
+  if (final_mode) *final_mode = mode_of(c, s);  // the switch was located on the continuous extension
+  return dt - left;
+}
+
+/// The sample of a state: the quantities the integrator uses there.
+inline Sample sample(const Context& c, const State& s) noexcept {
+  State q = s;
+  if (q.phase == Phase::Landed) q.phase = Phase::Descent;
+  const Mode md = mode_of(c, q);
+  const Eval e = evaluate(c, q, md);
+  Sample r{};
+  r.t_s = s.t_s;
+  r.dist_m = s.dist_m;
+  r.h_m = s.h_m;
+  r.vcas = e.v.speed.vcas;
+  r.vtas = e.v.speed.vtas;
+  r.mach = e.v.speed.mach;
+  r.ground_speed = e.gs;
+  r.rocd_mps = s.phase == Phase::Landed ? 0.0 : e.v.f.rocd_mps;
+  r.gamma_rad = std::asin(std::clamp(r.rocd_mps / r.vtas, -1.0, 1.0));
+  r.mass_kg = s.mass_kg;
+  r.fuel_flow_kgps = e.v.f.fuel_kgps;
+  r.fuel_kg = s.fuel_kg;
+  r.thrust_N = e.v.f.thrust_N;
+  r.drag_N = e.v.f.drag_N;
+  r.esf = e.v.f.esf;
+  r.config = static_cast<Configuration>(static_cast<int>(e.v.config));
+  r.phase = s.phase;
+  r.flags = limit_flags(e) | envelope_flags(c, q, e) | s.flags;
+  return r;
+}
+
+}  // namespace badatp::detail

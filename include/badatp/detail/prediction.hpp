@@ -1,0 +1,157 @@
+// Internal: the steps of predict() (trajectory.hpp): fly the climb, integrate the cruise once,
+// solve the top of descent by trial descents, add up the phases.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "badatp/detail/integrator.hpp"
+
+namespace badatp::detail {
+
+/// Bound on the time a phase may take [s] (a phase that does not end is an error, not a hang).
+inline constexpr double kMaxPhaseTime = 24.0 * 3600.0;
+/// Required distance between the landing point and the destination [m].
+inline constexpr double kLandingTol = 0.1 * units::nm;
+
+inline std::string fl_text(double h_m) {
+  return "FL" + std::to_string(static_cast<int>(std::lround(units::m_to_ft(h_m) / 100.0)));
+}
+
+/// Fly from `s` on the fixed step grid until its phase becomes `until` (or landed), recording a
+/// sample per step and one exactly at each phase change when `out` is given. Throws PredictionError
+/// when the phase does not end within kMaxPhaseTime, the state stops being finite, or the fuel
+/// burnt takes the mass below the OPF's m_min.
+inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<Sample>* out) {
+  const double t_end = s.t_s + kMaxPhaseTime;
+  const double m_min = c.k.m_min_kg;
+  double left = dt;
+  while (s.phase != until && s.phase != Phase::Landed) {
+    const Phase before = s.phase;
+    left -= advance(c, s, left, true);
+    if (out) out->push_back(sample(c, s));
+    if (!(left > 1e-9 * dt) || s.phase == before) left = dt;
+    if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
+      throw PredictionError("the profile did not converge: the " + std::string(to_string(before)) + " did not end within " +
+                            std::to_string(static_cast<int>(kMaxPhaseTime / 3600)) + " h");
+    if (s.mass_kg < m_min)
+      throw PredictionError("fuel exhausted: the mass fell below m_min = " + std::to_string(static_cast<int>(m_min)) +
+                            " kg of the OPF in the " + std::string(to_string(before)));
+  }
+}
+
+/// The take-off needs a rate of climb at the departure field of at least the residual of 3.5 (the
+/// climb ends where the rate of climb falls below it, so below it there is no climb to fly).
+inline void check_takeoff(const Context& c, const State& s) {
+  const double roc = evaluate(c, s, mode_of(c, s)).v.f.rocd_mps;
+  if (!(roc >= kResidualRocMps))
+    throw PredictionError("cannot take off: rate of climb at the departure field " +
+                          std::to_string(static_cast<int>(std::lround(units::mps_to_fpm(roc)))) +
+                          " fpm, below the residual 300 fpm of 3.5");
+}
+
+/// The cruise from the top of climb to the destination distance, flown once on the fixed step grid
+/// (one state per step, the top of climb first). It stops early where the mass falls below m_min
+/// (a top of descent beyond that point then fails in fly() with the reason).
+inline std::vector<State> cruise_track(const Context& c, const State& toc, double distance_m, double dt) {
+  std::vector<State> track{toc};
+  State q = toc;
+  const double t_end = q.t_s + kMaxPhaseTime;
+  while (q.dist_m < distance_m) {
+    const double d0 = q.dist_m;
+    advance(c, q, dt, false);
+    track.push_back(q);
+    if (!(q.dist_m > d0))
+      throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
+    if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
+    if (q.mass_kg < c.k.m_min_kg) break;
+  }
+  return track;
+}
+
+/// Trial descents from a cruise track: the states before a top of descent are the same whatever
+/// the top of descent, so each trial restarts from the last cruise state before it and costs one
+/// descent.
+class DescentTrials {
+ public:
+  DescentTrials(const Context& c, const std::vector<State>& cruise, double dt) : c_(c), cruise_(cruise), dt_(dt) {}
+
+  /// The landing state for a top of descent at `tod_m`; with `out`, the cruise samples up to it
+  /// and the descent's are appended.
+  State land(double tod_m, std::vector<Sample>* out) const {
+    const std::size_t k = last_before(tod_m);
+    State q = cruise_[k];
+    q.tod_m = tod_m;
+    if (out)
+      for (std::size_t i = 1; i <= k; ++i) out->push_back(sample(c_, cruise_[i]));
+    if (tod_m <= toc().dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
+      q.phase = Phase::Descent;
+      if (out) out->push_back(sample(c_, q));
+    }
+    fly(c_, q, dt_, Phase::Landed, out);
+    return q;
+  }
+  const State& toc() const noexcept { return cruise_.front(); }
+
+ private:
+  std::size_t last_before(double tod_m) const {  // last cruise state strictly before the TOD
+    const auto it = std::lower_bound(cruise_.begin(), cruise_.end(), tod_m,
+                                     [](const State& a, double d) { return a.dist_m < d; });
+    return it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
+  }
+  const Context& c_;
+  const std::vector<State>& cruise_;
+  double dt_;
+};
+
+/// The top of descent [m] that lands within kLandingTol/2 of `distance_m`, by a secant iteration
+/// on the landing distance (which grows with the TOD almost one for one; it is smooth up to
+/// metre-level jitter from the located switches): at most 12 trial descents after the first two.
+inline double solve_top_of_descent(const DescentTrials& trials, double distance_m, double h_dest_m) {
+  const State& toc = trials.toc();
+  auto miss = [&](double tod) { return trials.land(tod, nullptr).dist_m - distance_m; };
+  // First guess: 3 NM per 1,000 ft to lose.
+  double t0 = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
+  double f0 = miss(t0);
+  if (t0 <= toc.dist_m && f0 > kLandingTol)
+    throw PredictionError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
+                          std::to_string(static_cast<int>((f0 + distance_m) / units::nm)) + " NM, more than the " +
+                          std::to_string(static_cast<int>(distance_m / units::nm)) + " NM given");
+  double t1 = std::max(toc.dist_m, t0 - f0);
+  double f1 = miss(t1);
+  for (int it = 0; it < 12 && std::fabs(f1) > 0.5 * kLandingTol; ++it) {
+    const double slope = (t1 != t0 && f1 != f0) ? (f1 - f0) / (t1 - t0) : 1.0;
+    const double t2 = std::max(toc.dist_m, t1 - f1 / (std::fabs(slope) > 0.2 ? slope : 1.0));
+    t0 = t1;
+    f0 = f1;
+    t1 = t2;
+    f1 = miss(t1);
+    if (t1 <= toc.dist_m && f1 > kLandingTol)
+      throw PredictionError("distance too short: climb and descent alone need " +
+                            std::to_string(static_cast<int>((f1 + distance_m) / units::nm)) + " NM");
+  }
+  return t1;
+}
+
+/// The phase totals, the top of descent and the notes of a prediction from its samples, the top of
+/// climb and the landing state.
+inline void add_up(Prediction& pr, const State& toc, const State& fin, double distance_m) {
+  pr.landing_error_m = fin.dist_m - distance_m;
+  pr.climb = PhaseTotals{toc.t_s, toc.dist_m, toc.fuel_kg};
+  // The top of descent is a sample of its own (fly() records one at each phase change).
+  const auto tod = std::find_if(pr.samples.begin(), pr.samples.end(), [](const Sample& x) {
+    return x.phase == Phase::Descent || x.phase == Phase::Landed;
+  });
+  const bool found = tod != pr.samples.end();
+  const double fuel_tod = found ? tod->fuel_kg : toc.fuel_kg;
+  pr.tod_t_s = found ? tod->t_s : toc.t_s;
+  pr.tod_dist_m = found ? tod->dist_m : toc.dist_m;
+  pr.cruise = PhaseTotals{pr.tod_t_s - pr.toc_t_s, pr.tod_dist_m - pr.toc_dist_m, fuel_tod - toc.fuel_kg};
+  pr.descent = PhaseTotals{fin.t_s - pr.tod_t_s, fin.dist_m - pr.tod_dist_m, fin.fuel_kg - fuel_tod};
+  if (std::any_of(pr.samples.begin(), pr.samples.end(), [](const Sample& x) { return x.flags & kFlagMaxCruiseThrust; }))
+    pr.note += std::string(pr.note.empty() ? "" : "; ") + "cruise drag exceeded the max cruise thrust (3.7-8)";
+}
+
+}  // namespace badatp::detail
