@@ -1,4 +1,5 @@
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # trajectory-generator's JSON output, badatp-bench's pyBADA report
 find_package(Threads REQUIRED)
 
 # Embed data/ (the manual's A306 example) into the tools.
@@ -13,7 +14,8 @@ configure_file(embedded_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cp
 
 add_library(badatp_tool_support STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cpp tool_support.cpp svg_plot.cpp)
 target_include_directories(badatp_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(badatp_tool_support PUBLIC badatp::loader PRIVATE fmt::fmt)
+target_link_libraries(badatp_tool_support PUBLIC badatp::loader CLI11::CLI11 PRIVATE fmt::fmt)
+target_compile_features(badatp_tool_support PRIVATE cxx_std_20)  # std::chrono calendar (check of --date)
 target_compile_options(badatp_tool_support PRIVATE ${BADATP_WARNINGS})
 
 add_executable(ptf-generator ptf_generator.cpp)
@@ -26,14 +28,15 @@ if(BADATP_INSTALL)
 endif()
 
 add_executable(ptf-diff ptf_diff.cpp)
-target_link_libraries(ptf-diff PRIVATE badatp::loader fmt::fmt CLI11::CLI11)
+target_link_libraries(ptf-diff PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11)
 target_compile_options(ptf-diff PRIVATE ${BADATP_WARNINGS})
 if(BADATP_INSTALL)
   install(TARGETS ptf-diff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 add_executable(trajectory-generator trajectory_generator.cpp)
-target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11)
+target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 target_compile_options(trajectory-generator PRIVATE ${BADATP_WARNINGS})
 if(BADATP_INSTALL)
   install(TARGETS trajectory-generator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -41,6 +44,7 @@ endif()
 
 # The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
 add_executable(badatp-bench benchmark.cpp)
-target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11 Threads::Threads)
+target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11 Threads::Threads
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(badatp-bench PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})

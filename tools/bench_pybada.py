@@ -9,6 +9,10 @@ Run it with the python of the venv made by tools/setup-pybada-venv.sh:
 Prints ONE JSON object on stdout; progress and anything pyBADA itself prints go to stderr.
 Only pyBADA's public API is called; nothing of pyBADA is copied here.
 
+Three parts: the harness (measure(): the timing method, the same as tools/benchmark.cpp's, which
+passes its budget and sample counts on the command line), the scenarios (what is computed, one
+callable each) and the report (the JSON object; badatp-bench reads benchmarks.<name>.median_s).
+
 Measurements (all for aircraft J2M of pyBADA's bundled BADA3 "DUMMY" data set, ISA, no wind;
 every time is seconds per call, the median and the min over samples):
 
@@ -40,12 +44,12 @@ import importlib.metadata  # noqa: E402
 import json  # noqa: E402
 import math  # noqa: E402
 import platform  # noqa: E402
-import shutil  # noqa: E402
 import statistics  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 import warnings  # noqa: E402
+from typing import Callable, NamedTuple, Optional  # noqa: E402
 
 FT2M = 0.3048
 KT2MS = 1852.0 / 3600.0
@@ -55,30 +59,14 @@ def log(msg):
     print(f"bench_pybada: {msg}", file=sys.stderr, flush=True)
 
 
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            for line in f:
-                if line.lower().startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
+# ====================================================================== harness
 
 
-def version_of(dist):
-    try:
-        return importlib.metadata.version(dist)
-    except importlib.metadata.PackageNotFoundError:
-        return None
+def measure(fn, budget_s, min_samples, sample_target_s, max_samples=100000):
+    """Time fn() as tools/benchmark.cpp times badatp: the median per call of repeated samples.
 
-
-def measure(fn, budget_s, min_samples, max_samples=100000, sample_target_s=0.005):
-    """Time fn(): one warm-up call, then samples of `number` back-to-back calls each.
-
-    `number` is chosen so that one sample lasts about sample_target_s (timer resolution and loop
-    overhead become negligible for microsecond calls). Samples are taken until they add up to
-    budget_s, and at least min_samples of them. Returns per-call statistics.
+    One warm-up call; `number` calls per sample, calibrated on >= 20 ms of calls so that a sample
+    lasts >= sample_target_s; samples until budget_s has passed and at least min_samples were taken.
     """
     gc.collect()
     t0 = time.perf_counter()
@@ -109,7 +97,6 @@ def measure(fn, budget_s, min_samples, max_samples=100000, sample_target_s=0.005
         times.append((t1 - t0) / number)
         if len(times) >= max_samples or (len(times) >= min_samples and t1 - wall0 >= budget_s):
             break
-    wall = time.perf_counter() - wall0
     return {
         "median_s": statistics.median(times),
         "min_s": min(times),
@@ -117,75 +104,24 @@ def measure(fn, budget_s, min_samples, max_samples=100000, sample_target_s=0.005
         "samples": len(times),
         "calls_per_sample": number,
         "n": len(times) * number,
-        "total_s": wall,
+        "total_s": time.perf_counter() - wall0,
         "first_call_s": warm,
     }
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--aircraft", default="J2M", help="BADA3 aircraft code (default J2M)")
-    ap.add_argument(
-        "--dataset",
-        default=None,
-        help="BADA3 data directory (default: pyBADA/aircraft/BADA3/DUMMY of the installed pyBADA)",
-    )
-    ap.add_argument("--budget", type=float, default=2.0, help="target seconds per measurement")
-    ap.add_argument("--min-samples", type=int, default=5, help="min samples per measurement")
-    ap.add_argument(
-        "--mission-min-samples",
-        type=int,
-        default=3,
-        help="min samples for the mission (one mission takes ~1.5 s here)",
-    )
-    ap.add_argument("--cruise-fl", type=float, default=350.0, help="cruise flight level")
-    ap.add_argument("--cruise-nm", type=float, default=300.0, help="cruise distance [NM]")
-    ap.add_argument(
-        "--accel-kind",
-        default="BEFORE",
-        choices=["AT", "BEFORE", "AFTER"],
-        help="where the TCL CAS/Mach climb/descent changes speed relative to the altitude"
-        " thresholds (pyBADA's BADAClimb/BADADescent examples use BEFORE)",
-    )
-    ap.add_argument(
-        "--speed-step",
-        type=float,
-        default=10.0,
-        help="CAS step [kt] of TCL acceleration/deceleration segments (pyBADA's examples: 10)",
-    )
-    ap.add_argument("--alt-step", type=float, default=1000.0, help="TCL altitude step [ft]")
-    ap.add_argument(
-        "--cruise-step-nm",
-        type=float,
-        default=100.0,
-        help="TCL cruise integration step [NM] (the segment's own default is 100)",
-    )
-    ap.add_argument(
-        "--only",
-        default=None,
-        help="comma list of measurements to run (default: all)",
-    )
-    args = ap.parse_args()
-
-    real_stdout = sys.stdout
-    notes = []
-    with contextlib.redirect_stdout(sys.stderr), warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        # pyBADA's PTF/PTD writers re-open their output file without closing it.
-        warnings.filterwarnings("ignore", category=ResourceWarning)
-        report = run(args, notes)
-    seen = []
-    for w in caught:
-        msg = f"{w.category.__name__}: {w.message} ({os.path.basename(w.filename)}:{w.lineno})"
-        if msg not in seen:
-            seen.append(msg)
-    report["pybada_warnings"] = seen
-    report["notes"] = notes
-    json.dump(report, real_stdout, indent=2)
-    real_stdout.write("\n")
+# ====================================================================== scenarios
 
 
-def run(args, notes):
+class Scenario(NamedTuple):
+    """One measurement: its name in the report, what it covers, the timed callable."""
+
+    name: str
+    covers: str
+    fn: Callable[[], object]
+    min_samples: Optional[int] = None  # default: --min-samples
+
+
+def import_pybada():
     import numpy as np
     import pandas as pd
 
@@ -195,87 +131,24 @@ def run(args, notes):
     from pyBADA import constants as const
     from pyBADA.bada3 import PTD, PTF, Bada3Aircraft
 
-    all_names = {"aircraft_load", "atmosphere", "atmosphere_cas2tas", "full_point",
-                 "ptf_create", "ptd_create", "mission"}
-    only = set(args.only.split(",")) if args.only else None
-    if only and not only <= all_names:
-        raise SystemExit(f"bench_pybada: unknown --only names {sorted(only - all_names)};"
-                         f" choose from {sorted(all_names)}")
+    return argparse.Namespace(np=np, pd=pd, pyBADA=pyBADA, TCL=TCL, configuration=configuration,
+                              myTypes=myTypes, atm=atm, const=const, PTD=PTD, PTF=PTF,
+                              Bada3Aircraft=Bada3Aircraft)
 
-    def wanted(name):
-        return only is None or name in only
 
-    dataset = args.dataset or configuration.getBadaVersionPath(
-        badaFamily="BADA3", badaVersion="DUMMY"
-    )
-    dataset = os.path.abspath(dataset)
+def aircraft_loader(pb, dataset, name):
+    return lambda: pb.Bada3Aircraft(badaVersion="DUMMY", acName=name, filePath=dataset)
 
-    def load():
-        return Bada3Aircraft(badaVersion="DUMMY", acName=args.aircraft, filePath=dataset)
 
-    try:
-        AC = load()
-    except Exception as e:  # pyBADA raises OSError when the OPF/APF (or XML) files are missing
-        raise SystemExit(f"bench_pybada: cannot load {args.aircraft!r} from {dataset}: {e}")
-    if not getattr(AC, "ACModelAvailable", False):
-        raise SystemExit(f"bench_pybada: aircraft {args.aircraft!r} not found in {dataset}")
+def point_scenarios(pb, AC):
+    """The atmosphere, + CAS->TAS, and the full climb point of J2M at FL200, CAS 290 kt, m_ref, ISA.
 
-    report = {
-        "tool": "bench_pybada",
-        "schema": 1,
-        "units": "seconds per call (median_s, min_s, max_s); n = total timed calls",
-        "versions": {
-            "python": platform.python_version(),
-            "pybada": version_of("pybada"),
-            "numpy": np.__version__,
-            "pandas": pd.__version__,
-            "scipy": version_of("scipy"),
-            "xarray": version_of("xarray"),
-        },
-        "machine": {
-            "cpu_model": cpu_model(),
-            "logical_cpus": os.cpu_count(),
-            "platform": platform.platform(),
-            "loadavg_1_5_15_start": list(os.getloadavg()),
-        },
-        "config": {
-            "aircraft": args.aircraft,
-            "aircraft_file_name": AC.acName,
-            "dataset": dataset,
-            "pybada_package": os.path.dirname(pyBADA.__file__),
-            "budget_s": args.budget,
-            "min_samples": args.min_samples,
-            "deltaTemp_K": 0.0,
-            "wind_kt": 0.0,
-        },
-        "benchmarks": {},
-    }
-    bench = report["benchmarks"]
-
-    def record(name, what, fn, min_samples=None):
-        log(f"measuring {name} ...")
-        r = measure(fn, args.budget, min_samples or args.min_samples)
-        r["covers"] = what
-        bench[name] = r
-        log(f"  {name}: median {r['median_s'] * 1e6:.2f} us/call (n={r['n']})")
-
-    # ------------------------------------------------------------------ aircraft load
-    if wanted("aircraft_load"):
-        record(
-            "aircraft_load",
-            "Bada3Aircraft(badaVersion, acName, filePath): parse OPF+APF (+GPF, SYNONYM) of one"
-            " aircraft into the pyBADA model object",
-            load,
-        )
-
-    # ------------------------------------------------------------------ point evaluations
-    Hp_ft = 20000.0
-    cas_kt = 290.0
+    Returns the scenarios and the report's "point" entry (inputs and the values computed)."""
+    atm, const = pb.atm, pb.const
+    Hp_ft, cas_kt, dT, config = 20000.0, 290.0, 0.0, "CR"
     mass = float(AC.mass["reference"])
-    dT = 0.0
     h = Hp_ft * FT2M
     cas = cas_kt * KT2MS
-    config = "CR"
 
     def atmosphere_point():
         theta, delta, sigma = atm.atmosphereProperties(h, dT)
@@ -311,78 +184,66 @@ def run(args, notes):
         ff = AC.ff(h=h, v=tas, T=thr, config=config, flightPhase="Climb")
         return T, p, rho, a, tas, M, CL, CD, D, thr, esf, rocd, ff
 
-    vals = full_point()
     names = ["T_K", "p_Pa", "rho_kgm3", "a_ms", "TAS_ms", "M", "CL", "CD", "drag_N",
              "thrust_N", "ESF", "ROCD_ms", "fuel_flow_kgs"]
-    point_values = {k: float(v) for k, v in zip(names, vals)}
-    point_values["TAS_kt"] = point_values["TAS_ms"] / KT2MS
-    point_values["ROCD_fpm"] = point_values["ROCD_ms"] / FT2M * 60.0
-    point_values["fuel_flow_kgmin"] = point_values["fuel_flow_kgs"] * 60.0
-    report["point"] = {
+    values = {k: float(v) for k, v in zip(names, full_point())}
+    values["TAS_kt"] = values["TAS_ms"] / KT2MS
+    values["ROCD_fpm"] = values["ROCD_ms"] / FT2M * 60.0
+    values["fuel_flow_kgmin"] = values["fuel_flow_kgs"] * 60.0
+    point = {
         "inputs": {"Hp_ft": Hp_ft, "CAS_kt": cas_kt, "mass_kg": mass, "deltaTemp_K": dT,
                    "config": config, "rating": "MCMB", "flightEvolution": "constCAS",
                    "flightPhase": "Climb"},
-        "values": point_values,
+        "values": values,
     }
+    scenarios = [
+        Scenario("atmosphere",
+                 "atmosphereProperties(h, dT) -> theta, delta, sigma; T=theta*T0, p=delta*p0,"
+                 " rho=sigma*rho0; aSound(theta). Scalar Python floats, h = FL200 in m, ISA.",
+                 atmosphere_point),
+        Scenario("atmosphere_cas2tas",
+                 "atmosphere (as above) + cas2Tas(cas, delta, sigma); CAS 290 kt at FL200, ISA.",
+                 atmosphere_cas2tas_point),
+        Scenario("full_point",
+                 "atmosphere + cas2Tas + tas2Mach + AC.CL + AC.CD('CR') + AC.D + AC.Thrust('MCMB')"
+                 " + AC.esf(constCAS) + AC.ROCD + AC.ff(flightPhase='Climb'); J2M, FL200, CAS 290 kt,"
+                 " reference mass, ISA.",
+                 full_point),
+    ]
+    return scenarios, point
 
-    if wanted("atmosphere"):
-        record(
-            "atmosphere",
-            "atmosphereProperties(h, dT) -> theta, delta, sigma; T=theta*T0, p=delta*p0,"
-            " rho=sigma*rho0; aSound(theta). Scalar Python floats, h = FL200 in m, ISA.",
-            atmosphere_point,
-        )
-    if wanted("atmosphere_cas2tas"):
-        record(
-            "atmosphere_cas2tas",
-            "atmosphere (as above) + cas2Tas(cas, delta, sigma); CAS 290 kt at FL200, ISA.",
-            atmosphere_cas2tas_point,
-        )
-    if wanted("full_point"):
-        record(
-            "full_point",
-            "atmosphere + cas2Tas + tas2Mach + AC.CL + AC.CD('CR') + AC.D + AC.Thrust('MCMB')"
-            " + AC.esf(constCAS) + AC.ROCD + AC.ff(flightPhase='Climb'); J2M, FL200, CAS 290 kt,"
-            " reference mass, ISA.",
-            full_point,
-        )
 
-    # ------------------------------------------------------------------ PTF / PTD
-    tmp = tempfile.mkdtemp(prefix="bench_pybada_")
-    try:
-        # pyBADA builds the output name as saveToPath + name, so the directory needs its separator.
-        out_dir = tmp + os.sep
-        ptf = PTF(AC)
-        ptd = PTD(AC)
-        if wanted("ptf_create"):
-            record(
-                "ptf_create",
-                "PTF(AC).create(deltaTemp=0.0, saveToPath=tmpdir): BADA3 PTF table (cruise, climb,"
-                " descent x 3 masses x PTF altitude list up to hmo) computed and written to disk."
-                " PTF(AC) construction is outside the timed call.",
-                lambda: ptf.create(deltaTemp=0.0, saveToPath=out_dir),
-            )
-        if wanted("ptd_create"):
-            record(
-                "ptd_create",
-                "PTD(AC).create(deltaTemp=0.0, saveToPath=tmpdir): BADA3 PTD (climb x 3 masses,"
-                " descent at reference mass) computed and written to disk. PTD(AC) construction is"
-                " outside the timed call.",
-                lambda: ptd.create(deltaTemp=0.0, saveToPath=out_dir),
-            )
-        files = sorted(os.listdir(tmp))
-        report["ptf_ptd_files"] = {
-            f: os.path.getsize(os.path.join(tmp, f)) for f in files
-        }
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+def table_scenarios(pb, AC, out_dir):
+    """PTF and PTD of the aircraft, computed and written into out_dir."""
+    # pyBADA builds the output name as saveToPath + name, so the directory needs its separator.
+    out_dir = out_dir + os.sep
+    ptf, ptd = pb.PTF(AC), pb.PTD(AC)
+    return [
+        Scenario("ptf_create",
+                 "PTF(AC).create(deltaTemp=0.0, saveToPath=tmpdir): BADA3 PTF table (cruise, climb,"
+                 " descent x 3 masses x PTF altitude list up to hmo) computed and written to disk."
+                 " PTF(AC) construction is outside the timed call.",
+                 lambda: ptf.create(deltaTemp=0.0, saveToPath=out_dir)),
+        Scenario("ptd_create",
+                 "PTD(AC).create(deltaTemp=0.0, saveToPath=tmpdir): BADA3 PTD (climb x 3 masses,"
+                 " descent at reference mass) computed and written to disk. PTD(AC) construction is"
+                 " outside the timed call.",
+                 lambda: ptd.create(deltaTemp=0.0, saveToPath=out_dir)),
+    ]
 
-    # ------------------------------------------------------------------ TCL mission
+
+def mission_scenario(pb, AC, args):
+    """TCL climb to the cruise level, cruise at constant Mach, descent to 0 ft (BADA schedules).
+
+    Returns the scenario (its callable returns the phases as (name, FlightTrajectory)) and the
+    report's description of its inputs."""
+    TCL, myTypes = pb.TCL, pb.myTypes
+    mass = float(AC.mass["reference"])
     cruise_hp = args.cruise_fl * 100.0
     accel_kind = myTypes.AccelerationLevelKind[args.accel_kind]
     meteo = myTypes.Meteo(wS=0.0, deltaTemp=0.0)
     Mcr = float(AC.flightEnvelope.getSpeedSchedule(phase="Cruise")[2])
-    mission_inputs = {
+    inputs = {
         "initial_mass_kg": mass,
         "climb": f"TCL.apcClimbCalculation(CASMACH, BADA speed schedule, 0 -> {cruise_hp:.0f} ft,"
         f" step {args.alt_step:.0f} ft, accelerationLevelKind={args.accel_kind},"
@@ -394,18 +255,15 @@ def run(args, notes):
         f" stepSpeed={args.speed_step:g} kt)",
     }
 
+    def altitudes(initial, final):
+        return myTypes.PressureAltitude(initPressureAltitude=initial, finalPressureAltitude=final,
+                                        stepPressureAltitude=args.alt_step)
+
     def mission():
         climb = TCL.apcClimbCalculation(
-            climbType=myTypes.ClimbType.CASMACH,
-            AC=AC,
-            pressureAltitude=myTypes.PressureAltitude(
-                initPressureAltitude=0.0,
-                finalPressureAltitude=cruise_hp,
-                stepPressureAltitude=args.alt_step,
-            ),
+            climbType=myTypes.ClimbType.CASMACH, AC=AC, pressureAltitude=altitudes(0.0, cruise_hp),
             speed=myTypes.Speed(accelerationLevelKind=accel_kind, stepSpeed=args.speed_step),
-            mass=mass,
-            meteo=meteo,
+            mass=mass, meteo=meteo,
             CASMACHProfileConfiguration=myTypes.ClimbCASMACHProfileConfiguration(),
         )
         phases = [("climb", climb)]
@@ -413,120 +271,241 @@ def run(args, notes):
         if abs(mach - Mcr) > 1e-6:
             # climb Mach differs from the cruise Mach: level acceleration/deceleration first
             acc = TCL.apcLevelCalculation(
-                cruiseType=myTypes.CruiseType.ACCELERATION,
-                AC=AC,
+                cruiseType=myTypes.CruiseType.ACCELERATION, AC=AC,
                 calculationType=myTypes.CalculationType.INTEGRATED,
                 pressureAltitude=myTypes.PressureAltitude(initPressureAltitude=hp),
                 speed=myTypes.Speed(speedType=myTypes.SpeedType.M, initSpeed=mach,
                                     finalSpeed=Mcr, stepSpeed=0.01),
-                mass=m,
-                meteo=meteo,
+                mass=m, meteo=meteo,
             )
             phases.append(("cruise_speed_change", acc))
             hp, m = acc.getFinalValue(AC, ["Hp", "mass"])
         cruise = TCL.apcLevelCalculation(
-            cruiseType=myTypes.CruiseType.CONSTANTSPEED,
-            AC=AC,
-            calculationType=myTypes.CalculationType.INTEGRATED,
-            pressureAltitude=myTypes.PressureAltitude(
-                initPressureAltitude=hp, finalPressureAltitude=hp,
-                stepPressureAltitude=args.alt_step,
-            ),
+            cruiseType=myTypes.CruiseType.CONSTANTSPEED, AC=AC,
+            calculationType=myTypes.CalculationType.INTEGRATED, pressureAltitude=altitudes(hp, hp),
             speed=myTypes.Speed(speedType=myTypes.SpeedType.M, initSpeed=Mcr),
-            mass=m,
-            meteo=meteo,
-            integrationType=myTypes.IntegrationType.DISTANCE,
-            cruiseLength=args.cruise_nm,
-            stepSize=args.cruise_step_nm,
-            stepClimb=False,
+            mass=m, meteo=meteo, integrationType=myTypes.IntegrationType.DISTANCE,
+            cruiseLength=args.cruise_nm, stepSize=args.cruise_step_nm, stepClimb=False,
         )
         phases.append(("cruise", cruise))
         hp, m = cruise.getFinalValue(AC, ["Hp", "mass"])
         descent = TCL.apcDescentCalculation(
-            descentType=myTypes.DescentType.CASMACH,
-            AC=AC,
-            pressureAltitude=myTypes.PressureAltitude(
-                initPressureAltitude=hp,
-                finalPressureAltitude=0.0,
-                stepPressureAltitude=args.alt_step,
-            ),
+            descentType=myTypes.DescentType.CASMACH, AC=AC, pressureAltitude=altitudes(hp, 0.0),
             speed=myTypes.Speed(accelerationLevelKind=accel_kind, stepSpeed=args.speed_step),
-            mass=m,
-            meteo=meteo,
+            mass=m, meteo=meteo,
             CASMACHProfileConfiguration=myTypes.DescentCASMACHProfileConfiguration(),
         )
         phases.append(("descent", descent))
         return phases
 
-    if wanted("mission"):
-        phases = mission()
-        totals = {}
-        t_acc = d_acc = f_acc = 0.0
-        rows = 0
-        events = {}
-        for name, traj in phases:
-            df = traj.getFT(AC)
-            rows += len(df)
-            t = float(df["time"].iloc[-1] - df["time"].iloc[0])
-            d = float(df["dist"].iloc[-1] - df["dist"].iloc[0])
-            f = float(df["FUELCONSUMED"].iloc[-1] - df["FUELCONSUMED"].iloc[0])
-            totals[name] = {
-                "time_s": t,
-                "dist_nm": d,
-                "fuel_kg": f,
-                "rows": len(df),
-                "Hp_start_ft": float(df["Hp"].iloc[0]),
-                "Hp_end_ft": float(df["Hp"].iloc[-1]),
-                "mass_end_kg": float(df["mass"].iloc[-1]),
-            }
-            if name == "descent":
-                events["TOD"] = {"time_s": t_acc, "dist_nm": d_acc, "fuel_kg": f_acc,
-                                 "Hp_ft": float(df["Hp"].iloc[0]),
-                                 "mass_kg": float(df["mass"].iloc[0])}
-            t_acc += t
-            d_acc += d
-            f_acc += f
-            if name == "climb":
-                events["TOC"] = {"time_s": t_acc, "dist_nm": d_acc, "fuel_kg": f_acc,
-                                 "Hp_ft": float(df["Hp"].iloc[-1]),
-                                 "mass_kg": float(df["mass"].iloc[-1]),
-                                 "M": float(df["M"].iloc[-1])}
-        last = phases[-1][1].getFT(AC)
-        totals["total"] = {"time_s": t_acc, "dist_nm": d_acc, "fuel_kg": f_acc, "rows": rows,
-                           "mass_end_kg": float(last["mass"].iloc[-1])}
+    covers = ("one complete mission: " + "; ".join(inputs[k] for k in ("climb", "cruise", "descent"))
+              + "; FlightTrajectory results (pandas DataFrames) included, no file output.")
+    return Scenario("mission", covers, mission, args.mission_min_samples), inputs
+
+
+# ====================================================================== report
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                if line.lower().startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def version_of(dist):
+    try:
+        return importlib.metadata.version(dist)
+    except importlib.metadata.PackageNotFoundError:
+        return None
+
+
+def report_header(pb, AC, dataset, args):
+    return {
+        "tool": "bench_pybada",
+        "schema": 1,
+        "units": "seconds per call (median_s, min_s, max_s); n = total timed calls",
+        "versions": {
+            "python": platform.python_version(),
+            "pybada": version_of("pybada"),
+            "numpy": pb.np.__version__,
+            "pandas": pb.pd.__version__,
+            "scipy": version_of("scipy"),
+            "xarray": version_of("xarray"),
+        },
+        "machine": {
+            "cpu_model": cpu_model(),
+            "logical_cpus": os.cpu_count(),
+            "platform": platform.platform(),
+            "loadavg_1_5_15_start": list(os.getloadavg()),
+        },
+        "config": {
+            "aircraft": args.aircraft,
+            "aircraft_file_name": AC.acName,
+            "dataset": dataset,
+            "pybada_package": os.path.dirname(pb.pyBADA.__file__),
+            "budget_s": args.budget,
+            "min_samples": args.min_samples,
+            "sample_target_s": args.sample_target,
+            "deltaTemp_K": 0.0,
+            "wind_kt": 0.0,
+        },
+        "benchmarks": {},
+    }
+
+
+def mission_summary(AC, phases, cruise_hp):
+    """Totals per phase and the TOC/TOD events of one mission's FlightTrajectory results."""
+    totals, events = {}, {}
+    t_acc = d_acc = f_acc = 0.0
+    rows = 0
+    for name, traj in phases:
+        df = traj.getFT(AC)
+        rows += len(df)
+        t = float(df["time"].iloc[-1] - df["time"].iloc[0])
+        d = float(df["dist"].iloc[-1] - df["dist"].iloc[0])
+        f = float(df["FUELCONSUMED"].iloc[-1] - df["FUELCONSUMED"].iloc[0])
+        totals[name] = {
+            "time_s": t,
+            "dist_nm": d,
+            "fuel_kg": f,
+            "rows": len(df),
+            "Hp_start_ft": float(df["Hp"].iloc[0]),
+            "Hp_end_ft": float(df["Hp"].iloc[-1]),
+            "mass_end_kg": float(df["mass"].iloc[-1]),
+        }
+        if name == "descent":
+            events["TOD"] = {"time_s": t_acc, "dist_nm": d_acc, "fuel_kg": f_acc,
+                             "Hp_ft": float(df["Hp"].iloc[0]), "mass_kg": float(df["mass"].iloc[0])}
+        t_acc += t
+        d_acc += d
+        f_acc += f
+        if name == "climb":
+            events["TOC"] = {"time_s": t_acc, "dist_nm": d_acc, "fuel_kg": f_acc,
+                             "Hp_ft": float(df["Hp"].iloc[-1]), "mass_kg": float(df["mass"].iloc[-1]),
+                             "M": float(df["M"].iloc[-1])}
+    last = phases[-1][1].getFT(AC)
+    totals["total"] = {"time_s": t_acc, "dist_nm": d_acc, "fuel_kg": f_acc, "rows": rows,
+                       "mass_end_kg": float(last["mass"].iloc[-1])}
+    complete = totals["descent"]["Hp_end_ft"] <= 1.0 and totals["climb"]["Hp_end_ft"] >= cruise_hp - 1.0
+    return totals, events, complete
+
+
+NOTES = [
+    "pyBADA PTF/PTD create(saveToPath=...) concatenates path and file name without a"
+    " separator, so the benchmark passes the temp dir with a trailing '/'.",
+    "pyBADA 0.1.14's TCL needs values that its dataclasses default to None: with"
+    " Speed.accelerationLevelKind=None the CAS/Mach climb never follows the speed schedule"
+    " and stops at 1000 ft (out of the speed envelope); with stepSpeed=None it raises"
+    " TypeError (unary - on None); apcLevelCalculation with stepSize=None raises TypeError"
+    " (None is passed on over the 100 NM segment default). The benchmark sets them all.",
+]
+
+
+def run(args):
+    """Every wanted scenario measured; the report without the warnings."""
+    pb = import_pybada()
+    all_names = ["aircraft_load", "atmosphere", "atmosphere_cas2tas", "full_point",
+                 "ptf_create", "ptd_create", "mission"]
+    only = set(args.only.split(",")) if args.only else set(all_names)
+    if not only <= set(all_names):
+        raise SystemExit(f"bench_pybada: unknown --only names {sorted(only - set(all_names))};"
+                         f" choose from {all_names}")
+
+    dataset = os.path.abspath(args.dataset or pb.configuration.getBadaVersionPath(
+        badaFamily="BADA3", badaVersion="DUMMY"))
+    load = aircraft_loader(pb, dataset, args.aircraft)
+    try:
+        AC = load()
+    except Exception as e:  # pyBADA raises OSError when the OPF/APF (or XML) files are missing
+        raise SystemExit(f"bench_pybada: cannot load {args.aircraft!r} from {dataset}: {e}")
+    if not getattr(AC, "ACModelAvailable", False):
+        raise SystemExit(f"bench_pybada: aircraft {args.aircraft!r} not found in {dataset}")
+
+    report = report_header(pb, AC, dataset, args)
+    notes = []
+    points, report["point"] = point_scenarios(pb, AC)
+    mission, mission_inputs = mission_scenario(pb, AC, args)
+    if "mission" in only:
+        cruise_hp = args.cruise_fl * 100.0
+        totals, events, complete = mission_summary(AC, mission.fn(), cruise_hp)
         report["mission"] = {"inputs": mission_inputs, "totals": totals, "events": events}
-        if totals["descent"]["Hp_end_ft"] > 1.0 or totals["climb"]["Hp_end_ft"] < cruise_hp - 1.0:
+        if not complete:
             notes.append("mission did not reach its target altitudes: see mission.totals")
 
-        record(
-            "mission",
-            "one complete mission: " + "; ".join(mission_inputs[k] for k in
-                                                 ("climb", "cruise", "descent"))
-            + "; FlightTrajectory results (pandas DataFrames) included, no file output.",
-            mission,
-            min_samples=args.mission_min_samples,
-        )
+    with tempfile.TemporaryDirectory(prefix="bench_pybada_") as tmp:
+        loading = Scenario("aircraft_load",
+                           "Bada3Aircraft(badaVersion, acName, filePath): parse OPF+APF (+GPF, SYNONYM)"
+                           " of one aircraft into the pyBADA model object", load)
+        for sc in [loading, *points, *table_scenarios(pb, AC, tmp), mission]:
+            if sc.name not in only:
+                continue
+            log(f"measuring {sc.name} ...")
+            r = measure(sc.fn, args.budget, sc.min_samples or args.min_samples, args.sample_target)
+            r["covers"] = sc.covers
+            report["benchmarks"][sc.name] = r
+            log(f"  {sc.name}: median {r['median_s'] * 1e6:.2f} us/call (n={r['n']})")
+        report["ptf_ptd_files"] = {f: os.path.getsize(os.path.join(tmp, f)) for f in sorted(os.listdir(tmp))}
 
-    notes.append(
-        "pyBADA PTF/PTD create(saveToPath=...) concatenates path and file name without a"
-        " separator, so the benchmark passes the temp dir with a trailing '/'."
-    )
-    notes.append(
-        "pyBADA 0.1.14's TCL needs values that its dataclasses default to None: with"
-        " Speed.accelerationLevelKind=None the CAS/Mach climb never follows the speed schedule"
-        " and stops at 1000 ft (out of the speed envelope); with stepSpeed=None it raises"
-        " TypeError (unary - on None); apcLevelCalculation with stepSize=None raises TypeError"
-        " (None is passed on over the 100 NM segment default). The benchmark sets them all."
-    )
+    notes += NOTES
     report["machine"]["loadavg_1_5_15_end"] = list(os.getloadavg())
-    load = max(report["machine"]["loadavg_1_5_15_start"][0], report["machine"]["loadavg_1_5_15_end"][0])
-    if load > 0.5 * (os.cpu_count() or 1):
+    load_avg = max(report["machine"]["loadavg_1_5_15_start"][0], report["machine"]["loadavg_1_5_15_end"][0])
+    if load_avg > 0.5 * (os.cpu_count() or 1):
         notes.append(
-            f"the machine was busy (1-min load average up to {load:.2f} on {os.cpu_count()}"
+            f"the machine was busy (1-min load average up to {load_avg:.2f} on {os.cpu_count()}"
             " logical CPUs): medians are inflated by other processes; min_s is the least disturbed"
             " figure"
         )
+    report["notes"] = notes
     return report
+
+
+def parse_args():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--aircraft", default="J2M", help="BADA3 aircraft code (default J2M)")
+    ap.add_argument("--dataset", default=None,
+                    help="BADA3 data directory (default: pyBADA/aircraft/BADA3/DUMMY of the installed pyBADA)")
+    # The harness's parameters: badatp-bench passes its own, so that both sides are timed alike.
+    ap.add_argument("--budget", type=float, default=1.0, help="seconds per measurement")
+    ap.add_argument("--min-samples", type=int, default=5, help="min samples per measurement")
+    ap.add_argument("--mission-min-samples", type=int, default=3,
+                    help="min samples for the mission (one mission takes ~1 s here)")
+    ap.add_argument("--sample-target", type=float, default=0.005,
+                    help="least duration of one sample [s]: calls per sample are calibrated to it")
+    ap.add_argument("--cruise-fl", type=float, default=350.0, help="cruise flight level")
+    ap.add_argument("--cruise-nm", type=float, default=300.0, help="cruise distance [NM]")
+    ap.add_argument("--accel-kind", default="BEFORE", choices=["AT", "BEFORE", "AFTER"],
+                    help="where the TCL CAS/Mach climb/descent changes speed relative to the altitude"
+                    " thresholds (pyBADA's BADAClimb/BADADescent examples use BEFORE)")
+    ap.add_argument("--speed-step", type=float, default=10.0,
+                    help="CAS step [kt] of TCL acceleration/deceleration segments (pyBADA's examples: 10)")
+    ap.add_argument("--alt-step", type=float, default=1000.0, help="TCL altitude step [ft]")
+    ap.add_argument("--cruise-step-nm", type=float, default=100.0,
+                    help="TCL cruise integration step [NM] (the segment's own default is 100)")
+    ap.add_argument("--only", default=None, help="comma list of measurements to run (default: all)")
+    return ap.parse_args()
+
+
+def main():
+    args = parse_args()
+    real_stdout = sys.stdout
+    with contextlib.redirect_stdout(sys.stderr), warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        # pyBADA's PTF/PTD writers re-open their output file without closing it.
+        warnings.filterwarnings("ignore", category=ResourceWarning)
+        report = run(args)
+    seen = []
+    for w in caught:
+        msg = f"{w.category.__name__}: {w.message} ({os.path.basename(w.filename)}:{w.lineno})"
+        if msg not in seen:
+            seen.append(msg)
+    report["pybada_warnings"] = seen
+    json.dump(report, real_stdout, indent=2)
+    real_stdout.write("\n")
 
 
 if __name__ == "__main__":

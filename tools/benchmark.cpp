@@ -2,21 +2,25 @@
 //
 //   badatp-bench --bada-dir DEMO_DIR [--pybada PYTHON] [--budget SECONDS]
 //
-// Every figure is the median of repeated samples (each sample long enough for the clock), per call.
-// pyBADA is run through tools/bench_pybada.py with the given Python (a venv made by
-// tools/setup-pybada-venv.sh); without it only badatp's figures are printed.
+// Every figure is the median per call of repeated samples (each sample >= 5 ms of calls) within the
+// budget; pyBADA is run through tools/bench_pybada.py with the given Python (a venv made by
+// tools/setup-pybada-venv.sh), which times its side the same way with the same budget; without it
+// only badatp's figures are printed. A row of the table: a name, badatp's time, the key of pyBADA's
+// measurement of the same work (or none); the speed-up is computed from the two.
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <random>
 #include <thread>
 
-#include "badatp/badatp.hpp"
+#include <sys/wait.h>
+
+#include "badatp/arrays.hpp"
 #include "badatp/loader.hpp"
 #include "badatp/loader/table_writer.hpp"
 #include "cli.hpp"
@@ -29,31 +33,52 @@ namespace {
 
 volatile double g_sink = 0;  // keeps results alive
 
+// The timing method of both sides (tools/bench_pybada.py's measure() is the same, and gets the same
+// budget and sample counts on its command line): one warm-up call; the calls per sample calibrated on
+// >= 20 ms of calls so that a sample lasts >= kSampleTarget_s; samples until the budget has passed and
+// at least `min_samples` were taken; the median per call (mean of the middle two for an even count).
+constexpr double kSampleTarget_s = 0.005;
+constexpr long kMinSamples = 5, kMinSamplesMission = 3;
+constexpr std::size_t kMaxSamples = 100000;
+
 struct Timing {
   double median_s = 0, min_s = 0;
   long samples = 0, calls = 0;
 };
 
-/// Median per call of f(), which performs `calls_per_sample` calls; repeated for about `budget` s.
+/// Per-call timing of f(), which performs `calls` calls of the measured work, within `budget_s`.
 template <class F>
-Timing measure(F&& f, long calls_per_sample, double budget_s, long min_samples = 5) {
+Timing measure(F&& f, long calls, double budget_s, long min_samples = kMinSamples) {
   using clk = std::chrono::steady_clock;
-  std::vector<double> per_call;
-  const auto t_end = clk::now() + std::chrono::duration<double>(budget_s);
+  const auto since = [](clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); };
+  auto t0 = clk::now();
   f();  // warm-up
-  while (static_cast<long>(per_call.size()) < min_samples || clk::now() < t_end) {
-    const auto t0 = clk::now();
-    f();
-    const double dt = std::chrono::duration<double>(clk::now() - t0).count();
-    per_call.push_back(dt / static_cast<double>(calls_per_sample));
-    if (per_call.size() > 100000) break;
+  long reps = 1;
+  if (since(t0) < kSampleTarget_s) {
+    long k = 1;
+    double dt = 0;
+    for (;; k *= 2) {
+      t0 = clk::now();
+      for (long i = 0; i < k; ++i) f();
+      if ((dt = since(t0)) >= 0.02) break;
+    }
+    reps = std::max(1L, static_cast<long>(std::ceil(kSampleTarget_s / (dt / static_cast<double>(k)))));
   }
+  std::vector<double> per_call;
+  const auto start = clk::now();
+  do {
+    t0 = clk::now();
+    for (long i = 0; i < reps; ++i) f();
+    per_call.push_back(since(t0) / static_cast<double>(reps * calls));
+  } while (per_call.size() < kMaxSamples &&
+           (static_cast<long>(per_call.size()) < min_samples || since(start) < budget_s));
   std::sort(per_call.begin(), per_call.end());
+  const std::size_t n = per_call.size();
   Timing t;
-  t.median_s = per_call[per_call.size() / 2];
+  t.median_s = n % 2 ? per_call[n / 2] : 0.5 * (per_call[n / 2 - 1] + per_call[n / 2]);
   t.min_s = per_call.front();
-  t.samples = static_cast<long>(per_call.size());
-  t.calls = t.samples * calls_per_sample;
+  t.samples = static_cast<long>(n);
+  t.calls = t.samples * reps * calls;
   return t;
 }
 
@@ -64,24 +89,41 @@ std::string human(double s) {
   return fmt::format("{:.3f} s", s);
 }
 
-/// Minimal extraction of "<key>": {... "median_s": X ...} from the pyBADA JSON report.
-double json_median(const std::string& json, const std::string& key) {
-  const auto k = json.find("\"" + key + "\"");
-  if (k == std::string::npos) return 0;
-  const auto m = json.find("\"median_s\"", k);
-  if (m == std::string::npos) return 0;
-  return std::strtod(json.c_str() + json.find(':', m) + 1, nullptr);
-}
-
-std::string run_pybada(const std::string& python, const std::string& script, double budget) {
-  const std::string cmd = fmt::format("'{}' '{}' --budget {} 2>/dev/null", python, script, budget);
+/// pyBADA's report: the JSON object that tools/bench_pybada.py prints; std::runtime_error if the run
+/// fails or prints no JSON.
+nlohmann::json run_pybada(const std::string& python, const std::string& script, double budget) {
+  const std::string cmd =
+      fmt::format("'{}' '{}' --budget {} --min-samples {} --mission-min-samples {} --sample-target {} 2>/dev/null",
+                  python, script, budget, kMinSamples, kMinSamplesMission, kSampleTarget_s);
   std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {};
+  if (!p) throw std::runtime_error("cannot run " + cmd);
   std::string out;
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  return pclose(p) == 0 ? out : std::string();
+  if (const int status = pclose(p); status != 0)
+    throw std::runtime_error(fmt::format("pyBADA run failed (exit status {}); run it by hand to see why: {}",
+                                         WIFEXITED(status) ? WEXITSTATUS(status) : status, cmd));
+  try {
+    return nlohmann::json::parse(out);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("pyBADA report (tools/bench_pybada.py) is not JSON: ") + e.what());
+  }
 }
+
+/// pyBADA's median per call of the measurement `key` ("benchmarks": {key: {"median_s": ...}}).
+double pybada_median(const nlohmann::json& report, const std::string& key) {
+  const nlohmann::json::json_pointer field("/benchmarks/" + key + "/median_s");
+  if (!report.contains(field) || !report[field].is_number())
+    throw std::runtime_error("pyBADA report (tools/bench_pybada.py): no number at '" + field.to_string() + "'");
+  return report[field].get<double>();
+}
+
+/// A line of the table: its group and name, the key of pyBADA's measurement of the same work in the
+/// report (empty: none) and badatp's time; the table prints both times and their ratio.
+struct Row {
+  std::string group, name, pybada_key;
+  Timing ours;
+};
 
 }  // namespace
 
@@ -94,203 +136,190 @@ int main(int argc, char** argv) {
   app.add_option("--pybada", python, "Python with pybada 0.1.14 (tools/setup-pybada-venv.sh); 'none' to skip")
       ->capture_default_str();
   app.add_option("--pybada-script", script, "tools/bench_pybada.py (default: next to the source tree)");
-  app.add_option("--budget", budget, "seconds per measurement")->capture_default_str();
-  app.add_option("--fleet", fleet_n, "aircraft in the fleet step")->capture_default_str();
-  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
-  if (script.empty()) script = std::string(BADATP_SOURCE_DIR) + "/tools/bench_pybada.py";
+  app.add_option("--budget", budget, "seconds per measurement, on both sides")
+      ->check(tools::positive_number())->capture_default_str();
+  app.add_option("--fleet", fleet_n, "aircraft in the fleet step")
+      ->check(tools::positive_number())
+      ->capture_default_str();
+  return tools::run_tool(app, argc, argv, [&] {
+    if (script.empty()) script = std::string(BADATP_SOURCE_DIR) + "/tools/bench_pybada.py";
 
-  const Database db = Database::open(dir);
-  const Globals gl = db.globals();
-  const AircraftModel j2m = db.load("J2M___");
-  std::map<std::string, Timing> t;
+    const Database db = tools::open_bada_dir(dir);
+    const Globals gl = db.globals();
+    const AircraftModel j2m = db.load("J2M___");
+    std::vector<Row> rows;
 
-  // (1) scalar point: atmosphere + CAS->TAS, and the full climb point (thrust, drag, ESF, ROCD, fuel).
-  {
-    constexpr int kCalls = 20000;
-    std::vector<double> hs(kCalls);
-    for (int i = 0; i < kCalls; ++i) hs[static_cast<std::size_t>(i)] = units::ft_to_m(20000.0 + 0.01 * i);
-    const double vcas = units::kt_to_mps(290);
-    t["atmosphere_cas2tas"] = measure(
-        [&] {
-          double acc = 0;
-          for (double h : hs) {
-            const Air air = atmosphere(h, {});
-            acc += cas_to_tas(vcas, air) + air.T;
-          }
-          g_sink = g_sink + acc;
-        },
-        kCalls, budget);
-    t["full_point"] = measure(
-        [&] {
-          double acc = 0;
-          for (double h : hs) acc += point_performance(j2m, gl, Phase::Climb, h, 58000.0).rocd_mps;
-          g_sink = g_sink + acc;
-        },
-        kCalls, budget);
-  }
-  // (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition.
-  {
-    PointBatch b;
-    constexpr int kN = 10000;
-    b.h_m.resize(kN);
-    b.mass_kg.resize(kN);
-    for (int i = 0; i < kN; ++i) {
-      b.h_m[i] = units::ft_to_m(37000.0 * i / kN);
-      b.mass_kg[i] = 40000.0 + 2.8 * i;
+    // (1) scalar point: atmosphere + CAS->TAS, and the full climb point (thrust, drag, ESF, ROCD, fuel).
+    {
+      constexpr int kCalls = 20000;
+      std::vector<double> hs(kCalls);
+      for (int i = 0; i < kCalls; ++i) hs[static_cast<std::size_t>(i)] = units::ft_to_m(20000.0 + 0.01 * i);
+      const double vcas = units::kt_to_mps(290);
+      const auto air = [&] {
+        double acc = 0;
+        for (double h : hs) {
+          const Air a = atmosphere(h, {});
+          acc += cas_to_tas(vcas, a) + a.T;
+        }
+        g_sink = g_sink + acc;
+      };
+      const auto point = [&] {
+        double acc = 0;
+        for (double h : hs) acc += point_performance(j2m, gl, Phase::Climb, h, 58000.0).rocd_mps;
+        g_sink = g_sink + acc;
+      };
+      rows.push_back({"1", "atmosphere + CAS→TAS, scalar", "atmosphere_cas2tas", measure(air, kCalls, budget)});
+      rows.push_back({"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point",
+                      measure(point, kCalls, budget)});
     }
-    t["batch_point"] = measure(
-        [&] {
-          point_performance_batch(j2m, gl, Phase::Climb, b, {});
-          g_sink = g_sink + b.rocd_mps[kN / 2];
-        },
-        kN, budget);
-  }
-  // (3) one PTF and one PTD for J2M, and --all over the demo dataset (6 models, PTF + PTD, files written).
-  {
-    t["ptf_create"] = measure(
-        [&] {
-          const auto tab = performance_table(j2m, gl);
-          g_sink = g_sink + static_cast<double>(format_ptf(j2m, tab, TableHeader{"Nov 17 2020"}).size());
-        },
-        1, budget);
-    t["ptd_create"] = measure(
-        [&] {
-          const auto tab = performance_table(j2m, gl);
-          g_sink = g_sink + static_cast<double>(format_ptd(j2m, tab).size());
-        },
-        1, budget);
-    const fs::path out = fs::temp_directory_path() / "badatp-bench-all";
-    fs::create_directories(out);
-    std::vector<AircraftModel> all;
-    std::vector<std::string> stems;
-    for (const auto& m : db.models()) {
-      all.push_back(db.load(m.stem));
-      stems.push_back(m.stem);
-    }
-    t["all_demo"] = measure(
-        [&] {
-          std::vector<std::thread> th;
-          const unsigned nt = std::max(1u, std::thread::hardware_concurrency());
-          for (unsigned w = 0; w < nt; ++w)
-            th.emplace_back([&, w] {
-              for (std::size_t k = w; k < all.size(); k += nt) {
-                const auto tab = performance_table(all[k], gl);
-                tools::write_file_atomic(out / (stems[k] + ".PTF"), format_ptf(all[k], tab, TableHeader{"Nov 17 2020"}));
-                tools::write_file_atomic(out / (stems[k] + ".PTD"), format_ptd(all[k], tab));
-              }
-            });
-          for (auto& x : th) x.join();
-        },
-        1, budget);
-    fs::remove_all(out);
-  }
-  // (4) a complete J2M flight: climb to FL350, 300 NM cruise, descent, dt = 1 s (no reduced power, as
-  // pyBADA's TCL mission). The total distance is set so that the cruise is 300 NM.
-  Prediction mission;
-  {
-    Intent in;
-    in.cruise_h_m = units::fl_to_m(350);
-    in.reduced_power = false;
-    in.distance_m = 600 * units::nm;
-    Prediction p0 = predict(j2m, gl, in);
-    in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
-    for (int it = 0; it < 3; ++it) {
-      p0 = predict(j2m, gl, in);
-      in.distance_m += 300 * units::nm - p0.cruise.distance_m;
-    }
-    t["mission"] = measure(
-        [&] {
-          mission = predict(j2m, gl, in);
-          g_sink = g_sink + mission.samples.back().fuel_kg;
-        },
-        1, budget, 3);
-    // The same flight in one pass with its top of descent given (the TCL composes its segments the
-    // same way: no search for the top of descent).
-    Intent one = in;
-    one.tod_distance_m = mission.tod_dist_m;
-    t["mission_one_pass"] = measure(
-        [&] {
-          const Prediction q = predict(j2m, gl, one);
-          g_sink = g_sink + q.samples.back().fuel_kg;
-        },
-        1, budget, 3);
-  }
-  // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step. The fleet is built as
-  // traffic arrives: N/60 departures a minute for an hour (400 NM flights), so the measured steps mix
-  // climbs, cruises, descents and approaches as a sector's traffic does.
-  double fleet_bytes = 0, fleet_vectorised = 0;
-  {
-    std::vector<AircraftModel> models;
-    for (const auto& m : db.models()) models.push_back(db.load(m.stem));
-    const FlightEnvironment env;
-    std::vector<Intent> intents(static_cast<std::size_t>(fleet_n));
-    Fleet fleet(static_cast<std::size_t>(fleet_n));
-    std::mt19937 rng(7);
-    for (int minute = 0, added = 0; minute < 60; ++minute) {
-      for (const int until = fleet_n * (minute + 1) / 60; added < until; ++added) {
-        const auto& ac = models[rng() % models.size()];
-        Intent& in = intents[static_cast<std::size_t>(added)];
-        in.cruise_h_m =
-            units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
-        in.distance_m = 400 * units::nm;
-        fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
+    // (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition.
+    {
+      PointBatch b;
+      constexpr int kN = 10000;
+      b.h_m.resize(kN);
+      b.mass_kg.resize(kN);
+      for (int i = 0; i < kN; ++i) {
+        b.h_m[i] = units::ft_to_m(37000.0 * i / kN);
+        b.mass_kg[i] = 40000.0 + 2.8 * i;
       }
-      for (int k = 0; k < 60; ++k) fleet.step(1.0);
+      const auto batch = [&] {
+        point_performance_batch(j2m, gl, Phase::Climb, b, {});
+        g_sink = g_sink + b.rocd_mps[kN / 2];
+      };
+      rows.push_back({"2", "full climb point, batch of 10,000 (per condition)", "", measure(batch, kN, budget)});
     }
-    const Fleet::Stats before = fleet.stats();
-    t["fleet_step"] = measure([&] { fleet.step(1.0); }, fleet_n, budget, 3);
-    const Fleet::Stats after = fleet.stats();
-    fleet_vectorised = static_cast<double>(after.vectorised - before.vectorised) /
-                       static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar);
-    // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state; its slot (4 pointers, 3 crossovers,
-    // tropopause and h_des); 2 index entries; the kernel's lane (FleetKernel::lane_bytes) and Lane.
-    fleet_bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) + 4 * sizeof(void*) +
-                                      5 * sizeof(double) + sizeof(std::size_t) + sizeof(FleetId)) +
-                  static_cast<double>(Fleet::kernel_bytes_per_aircraft());
-  }
+    // (3) one PTF and one PTD for J2M, and --all over the demo dataset (6 models, PTF + PTD, files written).
+    {
+      const auto ptf = [&] {
+        const auto tab = performance_table(j2m, gl);
+        g_sink = g_sink + static_cast<double>(format_ptf(j2m, tab, TableHeader{"Nov 17 2020"}).size());
+      };
+      const auto ptd = [&] {
+        const auto tab = performance_table(j2m, gl);
+        g_sink = g_sink + static_cast<double>(format_ptd(j2m, tab).size());
+      };
+      rows.push_back({"3", "J2M PTF (table + text)", "ptf_create", measure(ptf, 1, budget)});
+      rows.push_back({"3", "J2M PTD (table + text)", "ptd_create", measure(ptd, 1, budget)});
+      const fs::path out = fs::temp_directory_path() / "badatp-bench-all";
+      fs::create_directories(out);
+      std::vector<AircraftModel> all;
+      std::vector<std::string> stems;
+      for (const auto& m : db.models()) {
+        all.push_back(db.load(m.stem));
+        stems.push_back(m.stem);
+      }
+      const auto all_demo = [&] {
+        std::vector<std::thread> th;
+        const unsigned nt = std::max(1u, std::thread::hardware_concurrency());
+        for (unsigned w = 0; w < nt; ++w)
+          th.emplace_back([&, w] {
+            for (std::size_t k = w; k < all.size(); k += nt) {
+              const auto tab = performance_table(all[k], gl);
+              tools::write_file_atomic(out / (stems[k] + ".PTF"), format_ptf(all[k], tab, TableHeader{"Nov 17 2020"}));
+              tools::write_file_atomic(out / (stems[k] + ".PTD"), format_ptd(all[k], tab));
+            }
+          });
+        for (auto& x : th) x.join();
+      };
+      rows.push_back({"3", "--all over the demo dataset (6 × PTF + PTD, files written)", "",
+                      measure(all_demo, 1, budget)});
+      fs::remove_all(out);
+    }
+    // (4) a complete J2M flight: climb to FL350, 300 NM cruise, descent, dt = 1 s (no reduced power, as
+    // pyBADA's TCL mission). The total distance is set so that the cruise is 300 NM.
+    Prediction mission;
+    {
+      Intent in;
+      in.cruise_h_m = units::fl_to_m(350);
+      in.reduced_power = false;
+      in.distance_m = 600 * units::nm;
+      Prediction p0 = predict(j2m, gl, in);
+      in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
+      for (int it = 0; it < 3; ++it) {
+        p0 = predict(j2m, gl, in);
+        in.distance_m += 300 * units::nm - p0.cruise.distance_m;
+      }
+      const auto flight = [&] {
+        mission = predict(j2m, gl, in);
+        g_sink = g_sink + mission.samples.back().fuel_kg;
+      };
+      rows.push_back({"4", "J2M flight FL350, 300 NM cruise, dt = 1 s, TOD solved (pyBADA: TCL, 1,000 ft steps)",
+                      "mission", measure(flight, 1, budget, kMinSamplesMission)});
+      // The same flight in one pass with its top of descent given (the TCL composes its segments the
+      // same way: no search for the top of descent).
+      Intent one = in;
+      one.tod_distance_m = mission.tod_dist_m;
+      const auto one_pass = [&] {
+        const Prediction q = predict(j2m, gl, one);
+        g_sink = g_sink + q.samples.back().fuel_kg;
+      };
+      rows.push_back({"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission",
+                      measure(one_pass, 1, budget, kMinSamplesMission)});
+    }
+    // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step. The fleet is built as
+    // traffic arrives: N/60 departures a minute for an hour (400 NM flights), so the measured steps mix
+    // climbs, cruises, descents and approaches as a sector's traffic does.
+    double fleet_bytes = 0, fleet_vectorised = 0;
+    Timing fleet_step;
+    {
+      std::vector<AircraftModel> models;
+      for (const auto& m : db.models()) models.push_back(db.load(m.stem));
+      const FlightEnvironment env;
+      std::vector<Intent> intents(static_cast<std::size_t>(fleet_n));
+      Fleet fleet(static_cast<std::size_t>(fleet_n));
+      std::mt19937 rng(7);
+      for (int minute = 0, added = 0; minute < 60; ++minute) {
+        for (const int until = fleet_n * (minute + 1) / 60; added < until; ++added) {
+          const auto& ac = models[rng() % models.size()];
+          Intent& in = intents[static_cast<std::size_t>(added)];
+          in.cruise_h_m =
+              units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
+          in.distance_m = 400 * units::nm;
+          fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
+        }
+        for (int k = 0; k < 60; ++k) fleet.step(1.0);
+      }
+      const Fleet::Stats before = fleet.stats();
+      fleet_step = measure([&] { fleet.step(1.0); }, fleet_n, budget, kMinSamplesMission);
+      rows.push_back({"5", "fleet step, per aircraft-step (N mixed aircraft)", "", fleet_step});
+      const Fleet::Stats after = fleet.stats();
+      fleet_vectorised = static_cast<double>(after.vectorised - before.vectorised) /
+                         static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar);
+      // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state; its slot (4 pointers, 3 crossovers,
+      // tropopause and h_des); 2 index entries; the kernel's lane (FleetKernel::lane_bytes) and Lane.
+      fleet_bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) + 4 * sizeof(void*) +
+                                        5 * sizeof(double) + sizeof(std::size_t) + sizeof(FleetId)) +
+                    static_cast<double>(Fleet::bytes_per_aircraft());
+    }
 
-  // pyBADA, same run.
-  std::string py;
-  if (python != "none" && fs::exists(python)) {
-    std::fprintf(stderr, "badatp-bench: running pyBADA 0.1.14 (%s)...\n", python.c_str());
-    py = run_pybada(python, script, budget);
-  }
-  auto peer = [&](const char* key) { return py.empty() ? 0.0 : json_median(py, key); };
+    // pyBADA, same run.
+    nlohmann::json py;
+    if (python != "none" && fs::exists(python)) {
+      std::fprintf(stderr, "badatp-bench: running pyBADA 0.1.14 (%s)...\n", python.c_str());
+      py = run_pybada(python, script, budget);
+    }
 
-  std::printf("badatp %s benchmark (median per call; %u hardware threads)\n\n", version_string,
-              std::thread::hardware_concurrency());
-  std::printf("| # | measurement | badatp | pyBADA 0.1.14 | speed-up |\n|---|---|---|---|---|\n");
-  struct Row {
-    const char* n;
-    const char* name;
-    const char* key;
-    const char* peer_key;
-  };
-  const Row rows[] = {
-      {"1", "atmosphere + CAS→TAS, scalar", "atmosphere_cas2tas", "atmosphere_cas2tas"},
-      {"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point", "full_point"},
-      {"2", "full climb point, batch of 10,000 (per condition)", "batch_point", nullptr},
-      {"3", "J2M PTF (table + text)", "ptf_create", "ptf_create"},
-      {"3", "J2M PTD (table + text)", "ptd_create", "ptd_create"},
-      {"3", "--all over the demo dataset (6 × PTF + PTD, files written)", "all_demo", nullptr},
-      {"4", "J2M flight FL350, 300 NM cruise, dt = 1 s, TOD solved (pyBADA: TCL, 1,000 ft steps)", "mission", "mission"},
-      {"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission_one_pass", "mission"},
-      {"5", "fleet step, per aircraft-step (N mixed aircraft)", "fleet_step", nullptr},
-  };
-  for (const auto& r : rows) {
-    const double ours = t[r.key].median_s;
-    const double theirs = r.peer_key ? peer(r.peer_key) : 0.0;
-    std::printf("| %s | %s | %s | %s | %s |\n", r.n, r.name, human(ours).c_str(),
-                theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
-  }
-  std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% of the aircraft-steps by the "
-              "vectorised kernel; %.1f µs for 10,000 aircraft at 1 Hz = %.4f %% of a core\n",
-              fleet_n, fleet_bytes, 100 * fleet_vectorised, t["fleet_step"].median_s * 10000 * 1e6,
-              t["fleet_step"].median_s * 10000 * 100);
-  std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
-              mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
-              mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,
-              mission.descent.distance_m / units::nm, mission.descent.fuel_kg, mission.samples.size());
-  if (py.empty()) std::printf("pyBADA: not run (make a venv with tools/setup-pybada-venv.sh and pass --pybada)\n");
-  return 0;
+    std::printf("badatp %s benchmark (median per call over %.3g s per measurement; %u hardware threads)\n\n",
+                version_string, budget, std::thread::hardware_concurrency());
+    std::printf("| # | measurement | badatp | pyBADA 0.1.14 | speed-up |\n|---|---|---|---|---|\n");
+    std::vector<double> peer;  // pyBADA's time per row, 0 for none (looked up before the table is printed)
+    for (const auto& r : rows)
+      peer.push_back(py.is_null() || r.pybada_key.empty() ? 0.0 : pybada_median(py, r.pybada_key));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows[i];
+      const double ours = r.ours.median_s, theirs = peer[i];
+      std::printf("| %s | %s | %s | %s | %s |\n", r.group.c_str(), r.name.c_str(), human(ours).c_str(),
+                  theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
+    }
+    std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% of the aircraft-steps by the "
+                "vectorised kernel; %.1f µs for 10,000 aircraft at 1 Hz = %.4f %% of a core\n",
+                fleet_n, fleet_bytes, 100 * fleet_vectorised, fleet_step.median_s * 10000 * 1e6,
+                fleet_step.median_s * 10000 * 100);
+    std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
+                mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
+                mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,
+                mission.descent.distance_m / units::nm, mission.descent.fuel_kg, mission.samples.size());
+    if (py.is_null()) std::printf("pyBADA: not run (make a venv with tools/setup-pybada-venv.sh and pass --pybada)\n");
+    return 0;
+  });
 }

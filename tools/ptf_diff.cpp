@@ -3,12 +3,10 @@
 // Exit status: 0 the tables agree (within the tolerances), 1 cells differ, 2 usage or read errors.
 #include <fmt/format.h>
 
-#include <cmath>
-#include <iostream>
-
 #include "badatp/loader.hpp"
 #include "badatp/version.hpp"
 #include "cli.hpp"
+#include "tool_support.hpp"
 
 using namespace badatp;
 
@@ -24,19 +22,19 @@ int main(int argc, char** argv) {
   app.add_option("--tol", tols, "absolute tolerance COLUMN=VALUE or SECTION.COLUMN=VALUE (repeatable), "
                                "e.g. --tol ROCD=10 --tol TAS[kt]=0.01");
   app.add_option("--default-tol", default_tol, "tolerance of the other columns (default 0: exact)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(tools::non_negative_number());
   app.add_flag("-q,--quiet", quiet, "print only the summary line");
   app.set_version_flag("--version", std::string("ptf-diff (badatp) ") + version_string);
-  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
-  try {
+  return tools::run_tool(app, argc, argv, [&] {
+    // The tables and tolerances are named on the command line: reading them is a usage error (2),
+    // which keeps status 1 for "cells differ".
     Tolerances t;
     t.default_tol = default_tol;
-    for (const auto& s : tols) add_tolerance(t, s);
-    const TableFile ta = load_table(a), tb = load_table(b);
-    if (ta.kind != tb.kind) {
-      std::cerr << "ptf-diff: error: " << a << " and " << b << " are not the same kind of table (PTF vs PTD)\n";
-      return 2;
-    }
+    for (const auto& s : tols) tools::as_usage_error([&] { add_tolerance(t, s); });
+    const TableFile ta = tools::as_usage_error([&] { return load_table(a); });
+    const TableFile tb = tools::as_usage_error([&] { return load_table(b); });
+    if (ta.kind != tb.kind)
+      throw tools::UsageError(a + " and " + b + " are not the same kind of table (PTF vs PTD)");
     const auto diffs = compare_tables(ta, tb, t);
     int cells = 0;
     for (const auto& s : ta.sections)
@@ -53,8 +51,5 @@ int main(int argc, char** argv) {
     }
     fmt::print("ptf-diff: {} cells in {}, {} differ\n", cells, a, diffs.size());
     return diffs.empty() ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "ptf-diff: error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }

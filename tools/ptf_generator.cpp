@@ -1,14 +1,13 @@
 // ptf-generator: BADA 3 Performance Table File (PTF, BADA 3.7 section 6.6) and Performance Table Data
 // (PTD, 6.7) of one or more aircraft, in the layout of EUROCONTROL's files.
 //
-// Exit status: 0 success, 1 a model failed to load or a file could not be written, 2 usage errors
-// (unknown option, unreadable directory, unknown aircraft code, bad --date).
+// Exit status (tools::run_tool): 0 success, 1 a model failed to load or a file could not be written,
+// 2 usage errors (unknown option, bad option value, unreadable directory, unknown aircraft code, bad
+// --date).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
-#include <cmath>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -34,23 +33,19 @@ int main(int argc, char** argv) {
   app.add_option("--aircraft", codes, "aircraft code(s): ICAO designator (via synonyms) or file stem");
   app.add_flag("--all", all, "every model of the directory (needs --out DIR); uses all cores");
   app.add_flag("--ptd", ptd, "write the PTD instead of the PTF (with --all: both)");
-  app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]");
+  app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]")->check(tools::number_in(-50, 50));
   app.add_option("--atmosphere", atmosphere, "atmosphere model: bada37 (manual 3.2) or pressure-altitude")
       ->check(CLI::IsMember({"bada37", "pressure-altitude"}));
-  app.add_option("--mass-low", m_low, "low mass [kg] (default 1.2 m_min, rounded to kg)")->check(CLI::PositiveNumber);
-  app.add_option("--mass-nominal", m_nom, "nominal mass [kg] (default m_ref)")->check(CLI::PositiveNumber);
-  app.add_option("--mass-high", m_high, "high mass [kg] (default m_max)")->check(CLI::PositiveNumber);
-  app.add_option("--date", date, "creation date in the header, \"Mon DD YYYY\" (default: today)");
+  app.add_option("--mass-low", m_low, "low mass [kg] (default 1.2 m_min, rounded to kg)")
+      ->check(tools::positive_number());
+  app.add_option("--mass-nominal", m_nom, "nominal mass [kg] (default m_ref)")->check(tools::positive_number());
+  app.add_option("--mass-high", m_high, "high mass [kg] (default m_max)")->check(tools::positive_number());
+  app.add_option("--date", date, "creation date in the header, \"Mon DD YYYY\" (default: today)")
+      ->check(tools::calendar_date);
   app.add_option("--out", out, "output file (one aircraft) or directory (several, --all); default stdout");
   app.set_version_flag("--version", std::string("ptf-generator (badatp) ") + version_string);
-  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
-
-  try {
+  return tools::run_tool(app, argc, argv, [&] {
     if (date.empty()) date = tools::today();
-    tools::check_date(date);
-    if (!std::isfinite(isa_dev) || std::fabs(isa_dev) > 50)
-      throw tools::UsageError(fmt::format("--isa-dev: expected a deviation within ±50 K, found {}", isa_dev));
-
     TableOptions topt;
     topt.mass_low_kg = m_low;
     topt.mass_nominal_kg = m_nom;
@@ -61,8 +56,7 @@ int main(int argc, char** argv) {
     Globals globals;
     const std::vector<tools::LoadedModel> jobs = tools::load_models(bada_dir, codes, all, globals);
     for (const auto& j : jobs) {
-      const double lo = m_low > 0 ? m_low : std::round(1.2 * j.model.opf.m_min_t * 1000.0);
-      const double hi = m_high > 0 ? m_high : j.model.opf.m_max_t * 1000.0;
+      const auto [lo, nominal, hi] = table_masses(j.model.opf, topt);
       if (lo > hi) throw tools::UsageError(fmt::format("{}: low mass {} kg above high mass {} kg", j.stem, lo, hi));
     }
 
@@ -115,16 +109,7 @@ int main(int argc, char** argv) {
     std::vector<std::thread> threads;
     for (unsigned t = 0; t < n; ++t) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
-    for (const auto& e : errors) std::cerr << "ptf-generator: error: " << e << "\n";
+    for (const auto& e : errors) tools::print_error(app.get_name(), e);
     return errors.empty() ? 0 : 1;
-  } catch (const tools::UsageError& e) {
-    std::cerr << "ptf-generator: error: " << e.what() << "\n";
-    return 2;
-  } catch (const LoadError& e) {
-    std::cerr << "ptf-generator: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "ptf-generator: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -1,16 +1,46 @@
 #include "tool_support.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cctype>
+#include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iostream>
 #include <random>
+#include <string_view>
 #include <system_error>
 
 #include "badatp/loader.hpp"
 #include "embedded_data.hpp"
 
 namespace badatp::tools {
+
+void print_error(const std::string& tool, const std::string& message) {
+  std::cerr << tool << ": error: " << message << "\n";
+}
+
+int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  const auto fail = [&](const std::string& message, int status) {
+    print_error(app.get_name(), message);
+    return status;
+  };
+  try {
+    app.parse(argc, argv);
+    return body();
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    return fail(std::string(e.what()) + "\nRun with --help for more information.", 2);
+  } catch (const UsageError& e) {
+    return fail(e.what(), 2);
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what(), 2);
+  } catch (const std::exception& e) {  // LoadError, PredictionError, write errors
+    return fail(e.what(), 1);
+  }
+}
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
   namespace fs = std::filesystem;
@@ -61,17 +91,30 @@ std::string today() {
   return buf;
 }
 
-void check_date(const std::string& d) {
-  static const char* const months[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
-                                       "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
-  bool ok = d.size() == 11 && d[3] == ' ' && d[6] == ' ';
-  if (ok) {
-    bool month = false;
-    for (const char* m : months) month = month || d.compare(0, 3, m) == 0;
-    ok = month;
-    for (int i : {4, 5, 7, 8, 9, 10}) ok = ok && d[static_cast<std::size_t>(i)] >= '0' && d[static_cast<std::size_t>(i)] <= '9';
-  }
-  if (!ok) throw UsageError("--date: expected \"Mon DD YYYY\" (e.g. \"Nov 17 2020\"), found \"" + d + "\"");
+std::string date_error(const std::string& d) {
+  static constexpr std::string_view months[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                                "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+  const auto number = [&](std::size_t at, std::size_t n, int& v) {  // n digits at `at`
+    for (std::size_t i = at; i < at + n; ++i)
+      if (!std::isdigit(static_cast<unsigned char>(d[i]))) return false;
+    return std::from_chars(d.data() + at, d.data() + at + n, v).ec == std::errc();
+  };
+  unsigned month = 0;
+  int day = 0, year = 0;
+  if (d.size() == 11 && d[3] == ' ' && d[6] == ' ' && number(4, 2, day) && number(7, 4, year))
+    for (unsigned m = 0; m < 12; ++m)
+      if (d.compare(0, 3, months[m]) == 0) month = m + 1;
+  if (month == 0) return "expected \"Mon DD YYYY\" (e.g. \"Nov 17 2020\"), found \"" + d + "\"";
+  const std::chrono::year_month_day ymd{std::chrono::year{year}, std::chrono::month{month},
+                                        std::chrono::day{static_cast<unsigned>(day)}};
+  if (!ymd.ok()) return "\"" + d + "\" is not a calendar date";
+  return {};
+}
+
+Database open_bada_dir(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--bada-dir: '" + dir + "' is not a readable directory");
+  return as_usage_error([&] { return Database::open(dir); });
 }
 
 namespace {
@@ -104,15 +147,7 @@ std::vector<LoadedModel> load_models(const std::string& dir, std::vector<std::st
     }
     return out;
   }
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--bada-dir: '" + dir + "' is not a readable directory");
-  Database db = [&] {
-    try {
-      return Database::open(dir);
-    } catch (const LoadError& e) {
-      throw UsageError(e.what());
-    }
-  }();
+  const Database db = open_bada_dir(dir);
   globals = db.globals();
   if (all) {
     if (!codes.empty()) throw UsageError("--all and --aircraft exclude each other");
@@ -121,12 +156,7 @@ std::vector<LoadedModel> load_models(const std::string& dir, std::vector<std::st
     throw UsageError("--bada-dir given without --aircraft CODE");
   }
   for (const auto& c : codes) {
-    Resolution r;
-    try {
-      r = db.resolve(c);
-    } catch (const LoadError& e) {
-      throw UsageError(e.what());
-    }
+    const Resolution r = as_usage_error([&] { return db.resolve(c); });
     out.push_back(LoadedModel{r.stem, db.load(r.stem)});
   }
   return out;

@@ -1,10 +1,14 @@
 // trajectory-generator: a whole predicted flight (climb, cruise, descent) from BADA 3 performance and
 // the airline procedures (BADA 3.7 sections 3-5), as CSV or JSON, with an optional SVG profile plot.
 //
-// Exit status: 0 success, 1 no complete profile (the reason is printed) or a write error, 2 usage errors.
+// Exit status (tools::run_tool): 0 success, 1 no complete profile (the reason is printed) or a write
+// error, 2 usage errors (unknown option, bad option value such as --cruise-fl nan or a --mass outside
+// the OPF's range, unreadable directory, unknown aircraft code).
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -61,45 +65,83 @@ WindProfile parse_wind(const std::string& arg) {
   return w;
 }
 
+/// A column of the samples, the one schema of both outputs: its CSV header and JSON key (the unit is
+/// in the name), and the value of a number (printed with `decimals` digits) or of a text column.
+struct Column {
+  const char* name;
+  int decimals;
+  double (*number)(const Sample&);
+  std::string (*text)(const Sample&) = nullptr;
+};
+
+const Column kColumns[] = {
+    {"t_s", 3, [](const Sample& s) { return s.t_s; }},
+    {"dist_nm", 4, [](const Sample& s) { return s.dist_m / units::nm; }},
+    {"h_ft", 2, [](const Sample& s) { return units::m_to_ft(s.h_m); }},
+    {"cas_kt", 3, [](const Sample& s) { return units::mps_to_kt(s.vcas); }},
+    {"tas_kt", 3, [](const Sample& s) { return units::mps_to_kt(s.vtas); }},
+    {"mach", 5, [](const Sample& s) { return s.mach; }},
+    {"gs_kt", 3, [](const Sample& s) { return units::mps_to_kt(s.ground_speed); }},
+    {"rocd_fpm", 2, [](const Sample& s) { return units::mps_to_fpm(s.rocd_mps); }},
+    {"gamma_deg", 4, [](const Sample& s) { return s.gamma_rad / units::deg; }},
+    {"mass_kg", 3, [](const Sample& s) { return s.mass_kg; }},
+    {"fuel_flow_kgpm", 4, [](const Sample& s) { return s.fuel_flow_kgps * units::minute; }},
+    {"fuel_kg", 4, [](const Sample& s) { return s.fuel_kg; }},
+    {"thrust_N", 1, [](const Sample& s) { return s.thrust_N; }},
+    {"drag_N", 1, [](const Sample& s) { return s.drag_N; }},
+    {"esf", 5, [](const Sample& s) { return s.esf; }},
+    {"config", 0, nullptr, [](const Sample& s) { return std::string(to_string(s.config)); }},
+    {"phase", 0, nullptr, [](const Sample& s) { return std::string(to_string(s.phase)); }},
+    {"flags", 0, nullptr, [](const Sample& s) { return flag_names(s.flags); }},
+};
+
+std::string fixed(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
+
+/// The number a CSV cell prints: JSON carries the same values as CSV.
+double rounded(double v, int decimals) { return std::strtod(fixed(v, decimals).c_str(), nullptr); }
+
 std::string csv(const Prediction& p) {
-  std::string o =
-      "t_s,dist_nm,h_ft,cas_kt,tas_kt,mach,gs_kt,rocd_fpm,gamma_deg,mass_kg,fuel_flow_kgpm,fuel_kg,thrust_N,drag_N,"
-      "esf,config,phase,flags\n";
+  std::string o;
+  const auto row = [&o](auto&& cell) {
+    for (const auto& c : kColumns) {
+      if (&c != kColumns) o += ',';
+      o += cell(c);
+    }
+    o += '\n';
+  };
+  row([](const Column& c) { return std::string(c.name); });
   for (const auto& s : p.samples)
-    o += fmt::format("{:.3f},{:.4f},{:.2f},{:.3f},{:.3f},{:.5f},{:.3f},{:.2f},{:.4f},{:.3f},{:.4f},{:.4f},{:.1f},{:.1f},"
-                     "{:.5f},{},{},{}\n",
-                     s.t_s, s.dist_m / units::nm, units::m_to_ft(s.h_m), units::mps_to_kt(s.vcas),
-                     units::mps_to_kt(s.vtas), s.mach, units::mps_to_kt(s.ground_speed), units::mps_to_fpm(s.rocd_mps),
-                     s.gamma_rad / units::deg, s.mass_kg, s.fuel_flow_kgps * 60.0, s.fuel_kg, s.thrust_N, s.drag_N,
-                     s.esf, to_string(s.config), to_string(s.phase), flag_names(s.flags));
+    row([&s](const Column& c) { return c.text ? c.text(s) : fixed(c.number(s), c.decimals); });
   return o;
 }
 
 std::string json(const Prediction& p, const std::string& stem) {
-  auto totals = [](const PhaseTotals& t) {
-    return fmt::format("{{\"time_s\": {:.3f}, \"distance_nm\": {:.4f}, \"fuel_kg\": {:.4f}}}", t.time_s,
-                       t.distance_m / units::nm, t.fuel_kg);
+  using Json = nlohmann::ordered_json;
+  const auto totals = [](const PhaseTotals& t) {
+    return Json{{"time_s", rounded(t.time_s, 3)}, {"distance_nm", rounded(t.distance_m / units::nm, 4)},
+                {"fuel_kg", rounded(t.fuel_kg, 4)}};
   };
-  std::string o = fmt::format(
-      "{{\n  \"aircraft\": \"{}\",\n  \"cruise_fl\": {:.1f},\n  \"ceiling_limited\": {},\n  \"note\": \"{}\",\n"
-      "  \"toc\": {{\"t_s\": {:.3f}, \"dist_nm\": {:.4f}}},\n  \"tod\": {{\"t_s\": {:.3f}, \"dist_nm\": {:.4f}}},\n"
-      "  \"climb\": {},\n  \"cruise\": {},\n  \"descent\": {},\n  \"landing_error_m\": {:.4f},\n  \"samples\": [\n",
-      stem, units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? "true" : "false", tools::xml_escape(p.note),
-      p.toc_t_s, p.toc_dist_m / units::nm, p.tod_t_s, p.tod_dist_m / units::nm, totals(p.climb), totals(p.cruise),
-      totals(p.descent), p.landing_error_m);
-  for (std::size_t i = 0; i < p.samples.size(); ++i) {
-    const auto& s = p.samples[i];
-    o += fmt::format(
-        "    {{\"t_s\": {:.3f}, \"dist_nm\": {:.4f}, \"h_ft\": {:.2f}, \"cas_kt\": {:.3f}, \"tas_kt\": {:.3f}, "
-        "\"mach\": {:.5f}, \"gs_kt\": {:.3f}, \"rocd_fpm\": {:.2f}, \"gamma_deg\": {:.4f}, \"mass_kg\": {:.3f}, "
-        "\"fuel_flow_kgpm\": {:.4f}, \"fuel_kg\": {:.4f}, \"thrust_N\": {:.1f}, \"drag_N\": {:.1f}, \"esf\": {:.5f}, "
-        "\"config\": \"{}\", \"phase\": \"{}\", \"flags\": \"{}\"}}{}\n",
-        s.t_s, s.dist_m / units::nm, units::m_to_ft(s.h_m), units::mps_to_kt(s.vcas), units::mps_to_kt(s.vtas), s.mach,
-        units::mps_to_kt(s.ground_speed), units::mps_to_fpm(s.rocd_mps), s.gamma_rad / units::deg, s.mass_kg,
-        s.fuel_flow_kgps * 60.0, s.fuel_kg, s.thrust_N, s.drag_N, s.esf, to_string(s.config), to_string(s.phase),
-        flag_names(s.flags), i + 1 < p.samples.size() ? "," : "");
+  const auto event = [](double t_s, double dist_m) {
+    return Json{{"t_s", rounded(t_s, 3)}, {"dist_nm", rounded(dist_m / units::nm, 4)}};
+  };
+  Json samples = Json::array();
+  for (const auto& s : p.samples) {
+    Json row = Json::object();
+    for (const auto& c : kColumns) row[c.name] = c.text ? Json(c.text(s)) : Json(rounded(c.number(s), c.decimals));
+    samples.push_back(std::move(row));
   }
-  return o + "  ]\n}\n";
+  const Json doc = {{"aircraft", stem},
+                    {"cruise_fl", rounded(units::m_to_ft(p.cruise_h_m) / 100.0, 1)},
+                    {"ceiling_limited", p.ceiling_limited},
+                    {"note", p.note},
+                    {"toc", event(p.toc_t_s, p.toc_dist_m)},
+                    {"tod", event(p.tod_t_s, p.tod_dist_m)},
+                    {"climb", totals(p.climb)},
+                    {"cruise", totals(p.cruise)},
+                    {"descent", totals(p.descent)},
+                    {"landing_error_m", rounded(p.landing_error_m, 4)},
+                    {"samples", std::move(samples)}};
+  return doc.dump(2) + "\n";
 }
 
 std::string plot(const Prediction& p, const std::string& stem) {
@@ -121,7 +163,7 @@ std::string plot(const Prediction& p, const std::string& stem) {
   }
   const std::string title = fmt::format("{}: FL{:.0f}, {:.0f} NM, {:.0f} min, {:.0f} kg fuel (badatp)", stem,
                                         units::m_to_ft(p.cruise_h_m) / 100.0, p.samples.back().dist_m / units::nm,
-                                        p.samples.back().t_s / 60.0, p.samples.back().fuel_kg);
+                                        p.samples.back().t_s / units::minute, p.samples.back().fuel_kg);
   return tools::svg_chart(title, "distance [NM]", {tools::Panel{"altitude [ft]", {alt}}, tools::Panel{"speed [kt]", {cas, tas, gs}}});
 }
 
@@ -136,13 +178,15 @@ int main(int argc, char** argv) {
   bool expedited = false, no_reduced = false;
   app.add_option("--bada-dir", bada_dir, "BADA 3 directory (OPF, APF, BADA.GPF, synonym files)");
   app.add_option("--aircraft", code, "aircraft code: ICAO designator (via synonyms) or file stem");
-  app.add_option("--mass", mass, "take-off mass [kg] (default m_ref)")->check(CLI::PositiveNumber);
+  auto* mass_opt = app.add_option("--mass", mass, "take-off mass [kg] within the OPF's [m_min, m_max] (default m_ref)")
+                       ->check(tools::positive_number());
   app.add_option("--cruise-fl", cruise_fl, "cruise flight level (0 or negative: the highest reachable); "
-                                           "above the ceiling the climb levels off there")->capture_default_str();
+                                           "above the ceiling the climb levels off there")
+      ->check(tools::finite_number())->capture_default_str();
   app.add_option("--distance-nm", distance_nm, "ground distance to the destination [NM]")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--dt", dt, "integration step [s]")->check(CLI::Range(0.01, 60.0))->capture_default_str();
-  app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]")->check(CLI::Range(-50.0, 50.0));
+      ->check(tools::positive_number())->capture_default_str();
+  app.add_option("--dt", dt, "integration step [s]")->check(tools::number_in(0.01, 60))->capture_default_str();
+  app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]")->check(tools::number_in(-50, 50));
   app.add_option("--wind", wind, "tailwind in kt (negative: headwind) or a file of 'altitude_ft tailwind_kt' lines");
   app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
   app.add_option("--plot", plot_file, "write an SVG of altitude and speeds against distance");
@@ -150,8 +194,7 @@ int main(int argc, char** argv) {
   app.add_flag("--expedited-descent", expedited, "expedited descent: drag x C_des,exp (5.4)");
   app.add_flag("--no-reduced-power", no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
-  if (const int rc = tools::parse_command_line(app, argc, argv); rc >= 0) return rc;
-  try {
+  return tools::run_tool(app, argc, argv, [&] {
     Globals gl;
     const auto models = tools::load_models(bada_dir, code.empty() ? std::vector<std::string>{} : std::vector<std::string>{code}, false, gl);
     const auto& m = models.front();
@@ -160,9 +203,6 @@ int main(int argc, char** argv) {
     in.takeoff_mass_kg = mass;
     in.reduced_power = !no_reduced;
     in.expedited_descent = expedited;
-    if (mass > 0 && (mass < m.model.opf.m_min_t * 1000.0 || mass > m.model.opf.m_max_t * 1000.0))
-      throw tools::UsageError(fmt::format("--mass: {} kg is outside the OPF range {} … {} kg of {}", mass,
-                                          m.model.opf.m_min_t * 1000.0, m.model.opf.m_max_t * 1000.0, m.stem));
     // The default FL350 "or its ceiling": above h_max/act the climb levels off where it can.
     in.cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
     FlightEnvironment env;
@@ -171,33 +211,33 @@ int main(int argc, char** argv) {
     Prediction p;
     try {
       p = predict(m.model, gl, in, env, dt);
+    } catch (const std::invalid_argument& e) {
+      // predict() checks the take-off mass against the OPF; the other inputs were checked above.
+      if (mass_opt->count() == 0) throw;
+      throw tools::UsageError(
+          fmt::format("--mass: {} kg is outside the OPF range of {} ({})", mass, m.stem, e.what()));
     } catch (const PredictionError& e) {
-      std::cerr << "trajectory-generator: no complete profile for " << m.stem << ": " << e.what() << "\n";
-      return 1;
+      throw PredictionError(fmt::format("no complete profile for {}: {}", m.stem, e.what()));
     }
     const std::string text = format == "json" ? json(p, m.stem) : csv(p);
     if (out.empty()) std::cout << text << std::flush;
     else tools::write_file_atomic(out, text);
     if (!plot_file.empty()) tools::write_file_atomic(plot_file, plot(p, m.stem));
     auto line = [](const char* n, const PhaseTotals& t) {
-      return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / 60.0, t.distance_m / units::nm,
-                         t.fuel_kg);
+      return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / units::minute,
+                         t.distance_m / units::nm, t.fuel_kg);
     };
     std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}\n", m.stem, p.samples.front().mass_kg,
                              units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "")
-              << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / 60.0, p.toc_dist_m / units::nm)
-              << fmt::format("  top of descent {:8.1f} min {:9.1f} NM\n", p.tod_t_s / 60.0, p.tod_dist_m / units::nm)
+              << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / units::minute,
+                             p.toc_dist_m / units::nm)
+              << fmt::format("  top of descent {:8.1f} min {:9.1f} NM\n", p.tod_t_s / units::minute,
+                             p.tod_dist_m / units::nm)
               << line("climb", p.climb) << line("cruise", p.cruise) << line("descent", p.descent)
               << fmt::format("  total    {:8.1f} min {:9.1f} NM {:9.1f} kg (landing {:+.1f} m from the destination)\n",
-                             p.samples.back().t_s / 60.0, p.samples.back().dist_m / units::nm, p.samples.back().fuel_kg,
-                             p.landing_error_m);
+                             p.samples.back().t_s / units::minute, p.samples.back().dist_m / units::nm,
+                             p.samples.back().fuel_kg, p.landing_error_m);
     if (!p.note.empty()) std::cerr << "  note: " << p.note << "\n";
     return 0;
-  } catch (const tools::UsageError& e) {
-    std::cerr << "trajectory-generator: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "trajectory-generator: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
