@@ -26,9 +26,9 @@ inline bool has_non_clean_data(const Opf& opf) noexcept {
 /// The polar flown in configuration c (3.6.1): TO, IC and CR use the clean polar ("valid for all
 /// situations except approach and landing"); AP and LD their own, the landing one with the gear's
 /// increment; without non-clean data the clean polar everywhere.
-inline DragPolar drag_polar(const Opf& opf, Configuration c) noexcept {
+inline DragPolar drag_polar(const Opf& opf, Configuration c, bool non_clean) noexcept {
   const auto& cr = opf.aero(AeroConfigIndex::CR);
-  if (has_non_clean_data(opf)) {
+  if (non_clean) {
     if (c == Configuration::AP) return {opf.aero(AeroConfigIndex::AP).cd0, opf.aero(AeroConfigIndex::AP).cd2};
     if (c == Configuration::LD) {
       const auto& ld = opf.aero(AeroConfigIndex::LD);
@@ -37,6 +37,7 @@ inline DragPolar drag_polar(const Opf& opf, Configuration c) noexcept {
   }
   return {cr.cd0, cr.cd2};
 }
+inline DragPolar drag_polar(const Opf& opf, Configuration c) noexcept { return drag_polar(opf, c, has_non_clean_data(opf)); }
 
 namespace generic {
 

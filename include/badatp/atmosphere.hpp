@@ -79,22 +79,31 @@ num::mask_t<T> above_tropopause(const AtmosphereParams<C>& a, const T& h_m) {
   return h_m >= a.h_trop;
 }
 
-/// Air at altitude h [m]. Below the tropopause the temperature falls linearly; above it the
-/// pressure decays exponentially at T_trop. Both laws are one expression: the power law is taken
-/// at min(h, h_trop) and the exponential of max(h, h_trop) − h_trop, which is exp(0) = 1 below the
-/// tropopause (the same numbers as the two branches, and NaN in gives NaN out).
-template <class Num = num::Exact, class T, class C>
-BasicAir<T> atmosphere(const T& h_m, const AtmosphereParams<C>& a) {
+/// Air at altitude h [m] in the layer `above` says (true: the tropopause layer, false: the layer
+/// below it), each layer's law extended beyond its bounds: the trajectory integrator evaluates a
+/// step under one law and locates the tropopause as a switch. The power law of the lower layer is
+/// taken at h (or h_trop in the upper layer) and the exponential decay of the upper layer from
+/// h_trop to h (or not at all in the lower layer), so the layer of the altitude itself
+/// (atmosphere(h, a)) gives the two branches of 3.2 (and NaN in gives NaN out).
+template <class Num = num::Exact, class T, class C, class M>
+BasicAir<T> atmosphere(const T& h_m, const AtmosphereParams<C>& a, const M& above) {
   using namespace constants;
-  const T T_lin = a.T0_p + kappa_T * num::min(h_m, a.h_trop);                          // eq. 3.2-5
-  const T p = p0 * Num::pow(T_lin / a.T0_p, p_exponent) *
-              Num::exp(-g0 / (R * T_trop) * (num::max(h_m, a.h_trop) - a.h_trop));    // eq. 3.2-15, 3.2-16
+  const T T_lin = a.T0_p + kappa_T * num::select(above, a.h_trop, h_m);                // eq. 3.2-5
+  T p = p0 * Num::pow(T_lin / a.T0_p, p_exponent);
+  // (in the lower layer the exponential factor is exactly 1: skipped when no element is above)
+  if (num::any(above)) p = p * Num::exp(-g0 / (R * T_trop) * (num::select(above, h_m, a.h_trop) - a.h_trop));  // eq. 3.2-15, 3.2-16
   // eq. 3.2-4: T_trop = 216.65 K in both models. (T0 + κ_T·11000 is 216.64999999999998 in double;
   // using it in one model only broke the bit-for-bit agreement of the models at ΔT = 0.)
-  const T T_K = num::select(above_tropopause(a, h_m), T_trop, T_lin) + a.dT_T;                   // eq. 3.2-4
+  const T T_K = num::select(above, T_trop, T_lin) + a.dT_T;                             // eq. 3.2-4
   // ρ = p/(R T): eq. 3.2-6/3.2-7/3.2-9 with (ρ0)ISA = p0/(R T0) (test "cas_tas_uses_rho0_from_p0_over_R_T0").
   const T rho = p / (R * T_K);                                                          // eq. 3.2-6, 3.2-7, 3.2-9
   return BasicAir<T>{T_K, p, rho, speed_of_sound<Num>(T_K)};
+}
+
+/// Air at altitude h [m] (the layer of h).
+template <class Num = num::Exact, class T, class C>
+BasicAir<T> atmosphere(const T& h_m, const AtmosphereParams<C>& a) {
+  return atmosphere<Num>(h_m, a, above_tropopause(a, h_m));
 }
 
 /// Temperature ratio (T − ΔT)/T that the PressureAltitude model applies to the ROCD of the

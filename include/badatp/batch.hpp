@@ -86,13 +86,14 @@ void point_performance_batch(const AircraftModel& ac, const Globals& gl, Phase p
                                               generic::min_speed_stall<Num>(k.c_vmin, k.vs_ap_mps, m, k.m_ref_kg),
                                               k.h_max_ap_m, k.h_max_ld_m);
     }
-    const Block esf = generic::energy_share_constant_speed<Num>(spd.mach, !is_mach, !generic::above_tropopause(k.atm, h),
+    const generic::Laws<num::mask_t<Block>> laws = generic::laws_at(k, h, m);
+    const Block esf = generic::energy_share_constant_speed<Num>(spd.mach, !is_mach, !laws.above_trop,
                                                                 generic::temperature_ratio(air, k.atm));
     const generic::Forces<Block> f = detail::with_engine(ac.opf.engine, [&](auto e) {
       constexpr EngineType E = decltype(e)::value;
-      if (ph == Phase::Climb) return generic::climb_at_speed<E>(k, h, m, air, spd.vtas, esf, 1.0);
+      if (ph == Phase::Climb) return generic::climb_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, 1.0);
       if (ph == Phase::Cruise) return generic::cruise_at_speed<E>(k, h, m, air, spd.vtas, 1.0);
-      return generic::descent_at_speed<E>(k, h, m, air, spd.vtas, esf, config, 1.0);
+      return generic::descent_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, config, 1.0);
     });
     b.T.segment(j0, len) = air.T;
     b.p.segment(j0, len) = air.p;

@@ -43,7 +43,7 @@ struct Coefficients {
 /// Visit the coefficients of a and b pairwise (one number at a time): `f(a.x, b.x)` for every x.
 /// A fleet gathers its aircraft's coefficients into arrays with it.
 template <class A, class B, class F>
-void for_each_coefficient(A& a, B& b, F&& f) {
+void for_each_coefficient(A& a, const B& b, F&& f) {
   f(a.atm.T0_p, b.atm.T0_p), f(a.atm.h_trop, b.atm.h_trop), f(a.atm.dT_T, b.atm.dT_T);
   f(a.ctc1, b.ctc1), f(a.ctc2, b.ctc2), f(a.ctc3, b.ctc3), f(a.thrust_factor, b.thrust_factor), f(a.c_tcr, b.c_tcr);
   f(a.des.low, b.des.low), f(a.des.high, b.des.high), f(a.des.app, b.des.app), f(a.des.ld, b.des.ld);
@@ -68,8 +68,9 @@ static_assert(sizeof(Coefficients<double>) == kCoefficientCount * sizeof(double)
 inline Coefficients<double> coefficients(const AircraftModel& ac, const Globals& gl, const Environment& env,
                                          bool reduced_power = true, bool expedited_descent = false) noexcept {
   const Opf& o = ac.opf;
-  const DragPolar cr = drag_polar(o, Configuration::CR), ap = drag_polar(o, Configuration::AP),
-                  ld = drag_polar(o, Configuration::LD);
+  const bool nc = has_non_clean_data(o);
+  const DragPolar cr = drag_polar(o, Configuration::CR, nc), ap = drag_polar(o, Configuration::AP, nc),
+                  ld = drag_polar(o, Configuration::LD, nc);
   Coefficients<double> k{};
   k.atm = atmosphere_params(env);
   k.ctc1 = o.ctc[0];
@@ -77,7 +78,7 @@ inline Coefficients<double> coefficients(const AircraftModel& ac, const Globals&
   k.ctc3 = o.ctc[2];
   k.thrust_factor = thrust_temperature_factor(o, env.dT_isa_K);
   k.c_tcr = gl.c_tcr;
-  k.des = descent_thrust_coefficients(o, gl);
+  k.des = {o.ctdes_low, o.ctdes_high, o.ctdes_app, o.ctdes_ld, descent_thrust_altitude_m(o, gl, nc)};
   k.s_m2 = o.s_m2;
   k.cd0_cr = cr.cd0, k.cd2_cr = cr.cd2, k.cd0_ap = ap.cd0, k.cd2_ap = ap.cd2, k.cd0_ld = ld.cd0, k.cd2_ld = ld.cd2;
   k.des_drag_factor = expedited_descent ? gl.c_des_exp : 1.0;

@@ -81,12 +81,19 @@ class BasicFleet {
   void step(double dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::Fleet::step: dt must be positive and finite");
     const Eigen::Index n = static_cast<Eigen::Index>(size_);
-    if (taken_.size() < n) taken_.resize(std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity())));
+    if (taken_.size() < n) {
+      const Eigen::Index c = std::max<Eigen::Index>(n, static_cast<Eigen::Index>(capacity()));
+      taken_.resize(c);
+      group_.resize(c);
+      order_.resize(static_cast<std::size_t>(c));
+    }
     // 1. The mode of every aircraft (kept from its last step while its state is unchanged, otherwise
-    //    derived again as advance() does at its start), grouped by phase, law and engine type.
-    for (auto& g : groups_) g.clear();
+    //    derived again as advance() does at its start) and its kernel group; the aircraft ordered by
+    //    group (a counting sort into order_).
+    std::fill(group_begin_.begin(), group_begin_.end(), 0);
     for (Eigen::Index i = 0; i < n; ++i) {
       taken_[i] = 0;
+      group_[i] = kNoGroup;
       if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
       detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
       if (!(l.mode_known && l.known_h == h_m[i] && l.known_mass == mass_kg[i] && l.known_vtas == vtas[i] &&
@@ -94,8 +101,13 @@ class BasicFleet {
         l.set_mode(detail::mode_of(*l.context, get(i)));
         remember(l, i);
       }
-      groups_[group_of(l.mode.phase, l.mode.law, l.context->engine)].push_back(static_cast<int>(i));
+      group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.context->engine, l.cache_valid));
+      ++group_begin_[group_[i] + 1u];
     }
+    for (std::size_t g = 0; g < kGroups; ++g) group_begin_[g + 1] += group_begin_[g];
+    std::array<int, kGroups + 1> next = group_begin_;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (group_[i] != kNoGroup) order_[static_cast<std::size_t>(next[group_[i]]++)] = static_cast<int>(i);
     // 2. The vectorised step, group by group; 3. the scalar step (with its event location) for the
     //    aircraft it did not take.
     const typename detail::FleetKernel<Num>::StateArrays st{t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, tod_m, config};
@@ -132,7 +144,7 @@ class BasicFleet {
   /// constants (coefficients, schedules), the kernel's lane, the group lists and index maps.
   static constexpr std::size_t bytes_per_aircraft() noexcept {
     return sizeof(detail::Context) + sizeof(std::unique_ptr<detail::Context>) + sizeof(detail::FleetLane) +
-           sizeof(std::uint8_t) + 36 * sizeof(int) + sizeof(FleetId) + sizeof(std::size_t);
+           2 * sizeof(std::uint8_t) + sizeof(int) + sizeof(FleetId) + sizeof(std::size_t);
   }
 
   /// The state of an aircraft.
@@ -162,7 +174,6 @@ class BasicFleet {
     flags.conservativeResize(c);
     lanes_.resize(n);
     contexts_.resize(n);
-    for (auto& g : groups_) g.reserve(n);
     id_of_index_.resize(n);
   }
 
@@ -176,10 +187,11 @@ class BasicFleet {
 
  private:
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  static constexpr std::size_t kGroups = 36;
-  /// Kernel group of a mode: [phase][speed law][engine type].
-  static std::size_t group_of(Phase p, SpeedLaw l, EngineType e) noexcept {
-    return 12 * static_cast<std::size_t>(p) + 3 * static_cast<std::size_t>(l) + static_cast<std::size_t>(e);
+  static constexpr std::size_t kGroups = 72;
+  static constexpr std::uint8_t kNoGroup = 0xff;
+  /// Kernel group of a mode: [phase][speed law][engine type][cache valid].
+  static std::size_t group_of(Phase p, SpeedLaw l, EngineType e, bool cached) noexcept {
+    return 24 * static_cast<std::size_t>(p) + 6 * static_cast<std::size_t>(l) + 2 * static_cast<std::size_t>(e) + cached;
   }
   /// The lane's mode is that of aircraft i's current state.
   void remember(detail::FleetLane& l, Eigen::Index i) const noexcept {
@@ -194,14 +206,21 @@ class BasicFleet {
   void run_all(double dt, const typename detail::FleetKernel<Num>::StateArrays& st) {
     for (const Phase p : {Phase::Climb, Phase::Cruise, Phase::Descent})
       for (const SpeedLaw l : {SpeedLaw::ConstantMach, SpeedLaw::ConstantCas, SpeedLaw::Accelerate, SpeedLaw::Decelerate})
-        for (const EngineType e : {EngineType::Jet, EngineType::Turboprop, EngineType::Piston}) {
-          const std::vector<int>& idx = groups_[group_of(p, l, e)];
-          if (idx.empty()) continue;
-          detail::with_mode(p, l, e, [&](auto P, auto L, auto E) {
-            kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value>(
-                lanes_, idx.data(), static_cast<int>(idx.size()), dt, st, taken_);
-          });
-        }
+        for (const EngineType e : {EngineType::Jet, EngineType::Turboprop, EngineType::Piston})
+          for (const bool cached : {false, true}) {
+            const std::size_t g = group_of(p, l, e, cached);
+            const int* idx = order_.data() + group_begin_[g];
+            const int count = group_begin_[g + 1] - group_begin_[g];
+            if (count == 0) continue;
+            detail::with_mode(p, l, e, [&](auto P, auto L, auto E) {
+              if (cached)
+                kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value, true>(
+                    lanes_, idx, count, dt, st, taken_);
+              else
+                kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value, false>(
+                    lanes_, idx, count, dt, st, taken_);
+            });
+          }
   }
 
   std::size_t index(FleetId id) const {
@@ -242,8 +261,10 @@ class BasicFleet {
   detail::FleetKernel<Num> kernel_;
   std::vector<detail::FleetLane> lanes_;
   std::vector<std::unique_ptr<detail::Context>> contexts_;
-  std::array<std::vector<int>, kGroups> groups_;  ///< aircraft for the kernel, by phase, law and engine type
-  Eigen::Array<std::uint8_t, Eigen::Dynamic, 1> taken_;
+  Eigen::Array<std::uint8_t, Eigen::Dynamic, 1> taken_;       ///< whether the kernel took an aircraft's step
+  Eigen::Array<std::uint8_t, Eigen::Dynamic, 1> group_;       ///< kernel group of each aircraft (kNoGroup: landed)
+  std::vector<int> order_;                                     ///< the aircraft, by group
+  std::array<int, kGroups + 1> group_begin_{};                 ///< where each group starts in order_
   std::vector<FleetId> id_of_index_;
   std::vector<std::size_t> index_of_id_;
   std::vector<FleetId> free_ids_;

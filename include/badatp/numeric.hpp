@@ -67,6 +67,7 @@ struct Ops<double> {
   static double fast_log(double x) noexcept { return std::log(x); }
   static double constant(double x, double /*like*/) noexcept { return x; }
   static bool mask(bool b, double /*like*/) noexcept { return b; }
+  static bool any(bool b) noexcept { return b; }
 };
 
 /// The mask (comparison result) type of a number type: bool for double.
@@ -102,6 +103,11 @@ common_t<L, X> constant_like(const L& like, const X& x) {
 template <class L>
 mask_t<common_t<L>> mask_like(const L& like, bool b) {
   return Ops<common_t<L>>::mask(b, like);
+}
+/// Whether the mask holds anywhere (for a bool: whether it holds).
+template <class M>
+bool any(const M& m) {
+  return Ops<common_t<M>>::any(m);
 }
 /// 1 where c holds, 0 elsewhere.
 template <class M>

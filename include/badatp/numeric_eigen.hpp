@@ -58,17 +58,26 @@ struct Ops<A, std::enable_if_t<detail::is_eigen_array_v<A> && std::is_same_v<typ
       return c.select(detail::broadcast<A>(a, n), detail::broadcast<A>(b, n));
   }
   template <class X, class Y>
-  static A min(const X& a, const Y& b) {
-    const Eigen::Index n = detail::size_of(a, detail::size_of(b, 1));
-    const A aa = detail::broadcast<A>(a, n), bb = detail::broadcast<A>(b, n);
-    return (bb < aa).select(bb, aa);
+  static A min(const X& a, const Y& b) {  // b < a ? b : a
+    if constexpr (detail::is_eigen_array_v<X> && detail::is_eigen_array_v<Y>)
+      return (b < a).select(b, a);
+    else if constexpr (detail::is_eigen_array_v<X>)
+      return (a > b).select(A::Constant(a.size(), b), a);
+    else
+      return (b < a).select(b, A::Constant(b.size(), a));
   }
   template <class X, class Y>
-  static A max(const X& a, const Y& b) {
-    const Eigen::Index n = detail::size_of(a, detail::size_of(b, 1));
-    const A aa = detail::broadcast<A>(a, n), bb = detail::broadcast<A>(b, n);
-    return (aa < bb).select(bb, aa);
+  static A max(const X& a, const Y& b) {  // a < b ? b : a
+    if constexpr (detail::is_eigen_array_v<X> && detail::is_eigen_array_v<Y>)
+      return (a < b).select(b, a);
+    else if constexpr (detail::is_eigen_array_v<X>)
+      return (a < b).select(A::Constant(a.size(), b), a);
+    else
+      return (b > a).select(b, A::Constant(b.size(), a));
   }
+  /// Whether any element of the mask holds.
+  template <class M>
+  static bool any(const M& m) { return m.any(); }
 
   template <class X, class L>
   static A constant(const X& x, const L& like) {
@@ -100,8 +109,10 @@ struct Ops<A, std::enable_if_t<detail::is_eigen_array_v<A> && std::is_same_v<typ
 
   template <class X>
   static A fast_sqrt(const X& x) { return A(x).sqrt(); }
+  // x^y as exp(y log x): Eigen's own vectorised pow needs SSE4.1 rounding (it is per element on
+  // the x86-64 baseline); exp and log are vectorised on SSE2.
   template <class X>
-  static A fast_pow(const X& x, double y) { return A(x).pow(y); }
+  static A fast_pow(const X& x, double y) { return (y * A(x).log()).exp(); }
   template <class X>
   static A fast_exp(const X& x) { return A(x).exp(); }
   template <class X>

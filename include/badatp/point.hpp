@@ -140,24 +140,39 @@ num::mask_t<T> below_reduced_power_cutoff(const Coefficients<C>& k, const T& h_m
   return h_m < 0.8 * max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m_kg, k.h_mo_ft);
 }
 
-/// Reduced climb power coefficient [-] at altitude h [m] and mass m [kg]: C_red below the cut-off
-/// (below_reduced_power_cutoff()), 1 where it does not apply.
+/// The discrete choices of the laws at a condition: whether it is above the tropopause (3.2), below
+/// the reduced-power cut-off (3.8) and above h_des (3.7.3). A point calculation takes them from its
+/// altitude and mass (laws_at()); the trajectory integrator from the mode of its step, so that the
+/// right-hand side of a step is one smooth law and every switch is located inside the step instead
+/// of being crossed by a stage.
+template <class M>
+struct Laws {
+  M above_trop, reduced, high_thrust;
+};
+
 template <class T, class C>
-T reduced_power_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
-  const T c_red = num::select(below_reduced_power_cutoff(k, h_m, m_kg), k.c_red, 0.0);
+Laws<num::mask_t<T>> laws_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
+  return {above_tropopause(k.atm, h_m), below_reduced_power_cutoff(k, h_m, m_kg), above_h_des(k.des, h_m)};
+}
+
+/// Reduced climb power coefficient [-] at mass m [kg]: C_red where `reduced` holds (below the
+/// cut-off), 1 elsewhere.
+template <class T, class C, class M>
+T reduced_power_at(const Coefficients<C>& k, const M& reduced, const T& m_kg) {
+  const T c_red = num::select(reduced, k.c_red, num::constant_like(m_kg, 0.0));
   return num::select(c_red == 0.0, 1.0, reduced_climb_power(c_red, m_kg, k.m_max_kg, k.m_min_kg));
 }
 
 /// Control case (a) of 3.1 in climb: max climb thrust, clean drag (also in TO and IC: the
 /// configuration only sets V_min), reduced power, the given energy share factor.
-template <EngineType E, class T, class C, class B>
-Forces<T> climb_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
-                         const T& vtas, const T& esf, const B& cos_phi) {
+template <EngineType E, class T, class C, class M, class B>
+Forces<T> climb_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T& h_m, const T& m_kg,
+                         const BasicAir<T>& air, const T& vtas, const T& esf, const B& cos_phi) {
   Forces<T> f{};
   f.thrust_N = max_climb_thrust_at<E>(k, h_m, vtas);
   f.drag_N = clean_drag(k, m_kg, air, vtas, cos_phi);
   f.fuel_kgps = nominal_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
-  f.cpow_red = reduced_power_at(k, h_m, m_kg);
+  f.cpow_red = reduced_power_at(k, laws.reduced, m_kg);
   f.esf = esf;
   f.rocd_mps = rocd_total_energy(f.thrust_N, f.drag_N, vtas, m_kg, esf, f.cpow_red, temperature_ratio(air, k.atm));
   f.dv_dt = num::constant_like(h_m, 0.0);
@@ -185,13 +200,13 @@ Forces<T> cruise_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg,
 
 /// Control case (a) of 3.1 in descent: descent thrust of the configuration (code) and altitude,
 /// its drag (C_des,exp applied), descent fuel flow, the given energy share factor.
-template <EngineType E, class T, class C, class B>
-Forces<T> descent_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
-                           const T& vtas, const T& esf, const T& config, const B& cos_phi) {
+template <EngineType E, class T, class C, class M, class B>
+Forces<T> descent_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T& h_m, const T& m_kg,
+                           const BasicAir<T>& air, const T& vtas, const T& esf, const T& config, const B& cos_phi) {
   Forces<T> f{};
   const T t_max = max_climb_thrust_at<E>(k, h_m, vtas);
   f.drag_N = descent_drag(k, config, m_kg, air, vtas, cos_phi);
-  f.thrust_N = descent_thrust(k.des, h_m, config, t_max);
+  f.thrust_N = descent_thrust(k.des, laws.high_thrust, config, t_max);
   f.fuel_kgps = descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), f.thrust_N, T(vtas / units::kt));
   f.esf = esf;
   f.cpow_red = num::constant_like(h_m, 1.0);
@@ -211,8 +226,9 @@ template <EngineType E, class T, class C>
 void glide_path(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air, const T& vtas,
                 const T& config, Forces<T>& f) {
   const T rocd_3deg = -vtas * std::sin(3.0 * units::deg);
-  const T tr = temperature_ratio(air, k.atm);
   f.glide_path = (config >= code(Configuration::AP)) && (f.rocd_mps > rocd_3deg);
+  if (!num::any(f.glide_path)) return;
+  const T tr = temperature_ratio(air, k.atm);
   const T t = num::clamp(thrust_for_rocd(rocd_3deg, f.drag_N, vtas, m_kg, f.esf, tr), 0.0,
                          max_climb_thrust_at<E>(k, h_m, vtas));
   f.thrust_N = num::select(f.glide_path, t, f.thrust_N);
@@ -255,12 +271,13 @@ Forces<T> level_flight(const Coefficients<C>& k, int law, const T& h_m, const T&
 /// with reduced power; in descent the descent thrust of the configuration (code), a deceleration at
 /// idle (C_Tdes,low: the approach and landing fractions can equal the drag at low mass and would never
 /// slow down).
-template <Phase P, EngineType E, class T, class C, class B>
-Forces<T> speed_change(const Coefficients<C>& k, bool accelerate, const T& h_m, const T& m_kg,
+template <Phase P, EngineType E, class T, class C, class M, class B>
+Forces<T> speed_change(const Coefficients<C>& k, const Laws<M>& laws, bool accelerate, const T& h_m, const T& m_kg,
                        const BasicAir<T>& air, const T& vtas, const T& config, const B& cos_phi) {
   static_assert(P == Phase::Climb || P == Phase::Descent, "speed changes in cruise are level_flight()");
-  Forces<T> f = P == Phase::Climb ? climb_at_speed<E>(k, h_m, m_kg, air, vtas, num::constant_like(h_m, 1.0), cos_phi)
-                                  : descent_at_speed<E>(k, h_m, m_kg, air, vtas, num::constant_like(h_m, 1.0), config, cos_phi);
+  const T one = num::constant_like(h_m, 1.0);
+  Forces<T> f = P == Phase::Climb ? climb_at_speed<E>(k, laws, h_m, m_kg, air, vtas, one, cos_phi)
+                                  : descent_at_speed<E>(k, laws, h_m, m_kg, air, vtas, one, config, cos_phi);
   if (P == Phase::Descent && !accelerate) {
     const T t_idle = k.des.low * max_climb_thrust_at<E>(k, h_m, vtas);
     const num::mask_t<T> lower = t_idle < f.thrust_N;
@@ -324,15 +341,16 @@ inline PointPerformance point_at_speed(const generic::Coefficients<double>& k, E
                                                       k.h_max_ap_m, k.h_max_ld_m);
   }
   r.config = static_cast<Configuration>(static_cast<int>(config));
+  const Laws<bool> laws = laws_at(k, h_m, m_kg);
   const double esf = phase == Phase::Cruise ? 1.0
-                                            : energy_share_constant_speed(r.mach, !speed.is_mach, !above_tropopause(k.atm, h_m),
+                                            : energy_share_constant_speed(r.mach, !speed.is_mach, !laws.above_trop,
                                                                           temperature_ratio(r.air, k.atm));
   const Forces<double> f = badatp::detail::with_engine(engine, [&](auto e) {
     constexpr EngineType E = decltype(e)::value;
     switch (phase) {
-      case Phase::Climb: return climb_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, esf, cos_phi);
+      case Phase::Climb: return climb_at_speed<E>(k, laws, h_m, m_kg, r.air, r.vtas, esf, cos_phi);
       case Phase::Cruise: return cruise_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, cos_phi);
-      default: return descent_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, esf, config, cos_phi);
+      default: return descent_at_speed<E>(k, laws, h_m, m_kg, r.air, r.vtas, esf, config, cos_phi);
     }
   });
   r.thrust_N = f.thrust_N;

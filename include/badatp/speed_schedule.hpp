@@ -141,12 +141,12 @@ inline SpeedSchedule speed_schedule(const AircraftModel& ac, const Globals& gl, 
   // Band i: the minimum over the bands from i up (the ceiling rule; cruise: band i alone). The
   // stall-based bands are base + increment with one base, so their minimum is base + min(increment)
   // (rounding is monotonic).
-  for (int i = 0; i < SpeedSchedule::kMaxBands; ++i) {
-    double inc = HUGE_VAL, cap = HUGE_VAL;
-    for (int j = i; j < (i < r.n ? (monotonic ? r.n : i + 1) : i); ++j)
-      (b[j].agl ? inc : cap) = std::min(b[j].agl ? inc : cap, b[j].value_kt);
-    r.inc_kt[i] = inc;
-    r.cap_kt[i] = cap;
+  double inc = HUGE_VAL, cap = HUGE_VAL;
+  for (int i = SpeedSchedule::kMaxBands - 1; i >= 0; --i) {
+    if (!monotonic) inc = cap = HUGE_VAL;
+    if (i < r.n) (b[i].agl ? inc : cap) = std::min(b[i].agl ? inc : cap, b[i].value_kt);
+    r.inc_kt[i] = i < r.n ? inc : HUGE_VAL;
+    r.cap_kt[i] = i < r.n ? cap : HUGE_VAL;
   }
   return r;
 }

@@ -57,15 +57,16 @@ num::mask_t<T> above_h_des(const DescentThrust<C>& k, const T& h_m) {
   return h_m > k.h_des_m;
 }
 
-/// Descent thrust [N] at altitude h [m] in configuration (code) c, given the max climb thrust [N].
+/// Descent thrust [N] in configuration (code) c, given the max climb thrust [N] at the condition.
 /// Approach and landing always use their own coefficients: they are low-altitude configurations
 /// (3.7.3: h_des is not below H_max,AP where non-clean data exist), and h_des is an altitude while
 /// AP/LD are chosen by height above the field, so at a high field AP/LD can be above h_des.
-template <class T, class C>
-T descent_thrust(const DescentThrust<C>& k, const T& h_m, const T& config, const T& t_max_climb_N) {
+/// `high` says where the clean descent is above h_des (above_h_des(); the integrator takes it from
+/// the mode of its step).
+template <class T, class C, class M>
+T descent_thrust(const DescentThrust<C>& k, const M& high, const T& config, const T& t_max_climb_N) {
   const T coeff = num::select(config == code(Configuration::LD), k.ld,
-                              num::select(config == code(Configuration::AP), k.app,
-                                          num::select(above_h_des(k, h_m), k.high, k.low)));
+                              num::select(config == code(Configuration::AP), k.app, num::select(high, k.high, k.low)));
   return coeff * t_max_climb_N;  // eq. 3.7-9 … 3.7-12
 }
 
@@ -108,10 +109,11 @@ inline double max_cruise_thrust(const Opf& opf, const Globals& gl, double h_m, d
 
 /// Altitude [m] below which the low/approach/landing descent thrust applies: h_des, raised to
 /// H_max,AP for models with non-clean data (3.7.3 note).
+inline double descent_thrust_altitude_m(const Opf& opf, const Globals& gl, bool non_clean) noexcept {
+  return units::ft_to_m(non_clean ? std::max(opf.h_des_ft, gl.h_max_ap_ft) : opf.h_des_ft);  // 3.7.3: h_des ≥ H_max,AP
+}
 inline double descent_thrust_altitude_m(const Opf& opf, const Globals& gl) noexcept {
-  double h_ft = opf.h_des_ft;
-  if (has_non_clean_data(opf)) h_ft = std::max(h_ft, gl.h_max_ap_ft);  // 3.7.3: h_des ≥ H_max,AP
-  return units::ft_to_m(h_ft);
+  return descent_thrust_altitude_m(opf, gl, has_non_clean_data(opf));
 }
 
 /// The descent thrust coefficients of a model (3.7.3).
@@ -123,7 +125,8 @@ inline generic::DescentThrust<double> descent_thrust_coefficients(const Opf& opf
 /// same condition (3.7.3; see generic::descent_thrust()).
 inline double descent_thrust(const Opf& opf, const Globals& gl, double h_m, Configuration c,
                              double t_max_climb) noexcept {
-  return generic::descent_thrust(descent_thrust_coefficients(opf, gl), h_m, generic::code(c), t_max_climb);
+  const generic::DescentThrust<double> k = descent_thrust_coefficients(opf, gl);
+  return generic::descent_thrust(k, generic::above_h_des(k, h_m), generic::code(c), t_max_climb);
 }
 
 /// C_red of the engine type (5.11).

@@ -55,9 +55,9 @@ inline State initial_state(const AircraftModel& ac, const Globals& gl, const Int
   s.phase = Phase::Climb;
   s.tod_m = tod_m;
   const detail::Context c(ac, gl, intent, env);
-  const detail::Mode md{Phase::Climb, SpeedLaw::ConstantCas, scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg).band};
-  s.vtas = 0.0;
-  detail::constrain_speed(c, s, md);
+  const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);  // the schedule at the field
+  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
   return s;
 }
 

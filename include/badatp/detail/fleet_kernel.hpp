@@ -52,11 +52,13 @@ struct FleetLane {
   Mode mode{};                          ///< the mode of the state the aircraft had after its last step
   ModeNumbers<double> mode_numbers{};
   generic::ScheduleBand<double> band{}; ///< the band of the mode's speed (the top band for Mach)
-  // The air and speeds at the state, computed at the end of the kernel's last step (valid while the
-  // state is the one it left: `cache_valid`); the first stage of the next step starts from them.
+  // What the end of the kernel's last step computed at the state it left (valid while the state is
+  // that one: `cache_valid`): the air, the speeds the mode flies there (constant laws) and the
+  // state's CAS. The next step starts from them instead of computing them again.
   bool cache_valid = false;
   Air air{};
-  double vtas = 0, vcas = 0, mach = 0;
+  generic::Speeds<double> speed{};
+  double state_cas = 0;
   // The state the mode above belongs to (a direct write to the fleet's arrays is noticed).
   bool mode_known = false;
   double known_h = 0, known_mass = 0, known_vtas = 0;
@@ -86,23 +88,101 @@ class FleetKernel {
     Eigen::ArrayXi& config;
   };
 
-  /// Step the aircraft idx[0..n) (all of phase P, law L, engine type E) by dt; taken[i] = 1 where the
-  /// step was taken (the state arrays are updated there), 0 where the scalar path must take it.
-  template <Phase P, SpeedLaw L, EngineType E>
+  /// Step the aircraft idx[0..n) (all of phase P, law L, engine type E; with `Cached`, all with a
+  /// valid cache) by dt; taken[i] = 1 where the step was taken (the state arrays are updated there),
+  /// 0 where the scalar path must take it.
+  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
   void step(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
             Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
-    for (int j0 = 0; j0 < n; j0 += kChunk) chunk<P, L, E>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, taken);
+    for (int j0 = 0; j0 < n; j0 += kChunk)
+      chunk<P, L, E, Cached>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, taken);
   }
 
  private:
   using Mask = num::mask_t<Block>;
 
-  template <Phase P, SpeedLaw L, EngineType E>
+  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
   void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
              Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
     constexpr bool constant = is_constant(L);
-    // Gather: coefficients, flight facts, the mode's band and numbers, the state, the cache.
-    resize(n);
+    constexpr bool level = P == Phase::Cruise;  // the altitude, and so the air, stay those of the start
+    gather<Cached>(lanes, idx, n, st);
+    // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
+    // atmosphere, band and laws; the first one from the cache.
+    const Mask above = md_.above_trop != 0.0;
+    const generic::Laws<Mask> laws = laws_of(md_);
+    Block dh[4], dx[4], dv[4], dm[4];
+    generic::Speeds<Block> spd;
+    for (int s = 0; s < 4; ++s) {
+      const double f = s == 3 ? 1.0 : 0.5;
+      const Block h = s == 0 ? h0_ : Block(h0_ + f * dt * dh[s - 1]);
+      const Block m = s == 0 ? m0_ : Block(m0_ + f * dt * dm[s - 1]);
+      const Block v = s == 0 ? v0_ : Block(v0_ + f * dt * dv[s - 1]);
+      if (s == 0 && Cached) air_ = c_air_;
+      else if (s == 0 || !level) air_ = generic::atmosphere<Num>(h, k_.atm, above);
+      // A constant law in level flight flies the same speed at every stage (the band's CAS in
+      // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
+      if (s == 0 && Cached && constant) spd = c_spd_;
+      else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
+      else if (s == 0 || !(level && constant)) spd = speeds<L>(m, v);
+      const StageValues<Block> sv =
+          stage_values<P, L, E, Num>(k_, laws, h, m, air_, spd, L == SpeedLaw::ConstantCas, configuration<P>(h), 1.0);
+      dh[s] = sv.f.rocd_mps;
+      dx[s] = sv.gs_air;
+      wind(lanes, idx, n, h, dx[s]);
+      dv[s] = sv.f.dv_dt;
+      dm[s] = -sv.f.fuel_kgps;
+    }
+    const Block h1 = h0_ + rk4_increment(dt, dh), x1 = x0_ + rk4_increment(dt, dx), dmass = rk4_increment(dt, dm);
+    const Block m1 = m0_ + dmass;
+    Block v1 = v0_ + rk4_increment(dt, dv);
+    // The end state: the mode's speed there (constrain_speed()), then its mode and the phase-end
+    // tests (classify(), with the last stage's rate of climb as the ceiling test's hint). The air is
+    // that of the mode's layer, which is the end state's own wherever the mode stays the same.
+    if constexpr (!level) air_ = generic::atmosphere<Num>(h1, k_.atm, above);
+    if constexpr (constant) {
+      if (!level) spd = speeds<L>(m1, v1);
+      v1 = spd.vtas;
+    }
+    // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
+    const Block cas1 = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(v1, air_));
+    const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, h1, m1, v1, config0_, air_, cas1);
+    Mask ends = reaches_phase_end<P>(k_, f_, h1, x1, m1, tod_);
+    if constexpr (P == Phase::Climb && L != SpeedLaw::Accelerate) {
+      const Mask check = !(dh[3] > 2.0 * kResidualRocMps) && !ends;
+      if (check.any()) {
+        const generic::Speeds<Block> s_end = constant ? spd : speeds<L>(m1, v1);
+        const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, laws, h1, m1, air_, s_end, L == SpeedLaw::ConstantCas,
+                                                                 configuration<P>(h1), 1.0);
+        ends = ends || (check && sv.f.rocd_mps < kResidualRocMps);  // 3.5: residual ROC
+      }
+    }
+    ok_ = in_band(h1);
+    const Mask take = ok_ && !ends && same_mode(md1, md_);
+    // Scatter the steps taken, with what the next step starts from.
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Index i = idx[j];
+      FleetLane& l = lanes[static_cast<std::size_t>(i)];
+      taken[i] = take[j] ? 1 : 0;
+      l.cache_valid = take[j];
+      if (!take[j]) continue;
+      st.h_m[i] = h1[j];
+      st.dist_m[i] = x1[j];
+      st.vtas[i] = v1[j];
+      st.mass_kg[i] = m1[j];
+      st.fuel_kg[i] -= dmass[j];
+      st.t_s[i] += dt;
+      st.config[i] = static_cast<int>(md_.config[j]);  // advance(): the state takes the mode's configuration
+      l.air = Air{air_.T[j], air_.p[j], air_.rho[j], air_.a[j]};
+      if constexpr (constant) l.speed = generic::Speeds<double>{spd.vtas[j], spd.vcas[j], spd.mach[j]};
+      l.state_cas = cas1[j];
+    }
+  }
+
+  /// Gather a chunk's coefficients, flight facts, band and mode, state, and (Cached) the cache.
+  template <bool Cached>
+  void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
+    resize<Cached>(n);
     for (int j = 0; j < n; ++j) {
       const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
       auto put = [j](Block& d, const double& s) { d[j] = s; };
@@ -114,82 +194,10 @@ class FleetKernel {
       h0_[j] = st.h_m[i], x0_[j] = st.dist_m[i], v0_[j] = st.vtas[i], m0_[j] = st.mass_kg[i];
       tod_[j] = st.tod_m[i];
       config0_[j] = st.config[i];
-      cached_[j] = l.cache_valid ? 1.0 : 0.0;
-      c_air_.T[j] = l.air.T, c_air_.p[j] = l.air.p, c_air_.rho[j] = l.air.rho, c_air_.a[j] = l.air.a;
-      c_spd_.vtas[j] = l.vtas, c_spd_.vcas[j] = l.vcas, c_spd_.mach[j] = l.mach;
-    }
-    const Mask use_cache = cached_ != 0.0;
-    ok_ = num::mask_like(h0_, true);
-    // The four stages of RK4 under the mode (as rk4() takes them).
-    Block dh[4], dx[4], dv[4], dm[4];
-    for (int s = 0; s < 4; ++s) {
-      const double f = s == 3 ? 1.0 : 0.5;
-      const Block h = s == 0 ? h0_ : Block(h0_ + f * dt * dh[s - 1]);
-      const Block m = s == 0 ? m0_ : Block(m0_ + f * dt * dm[s - 1]);
-      const Block v = s == 0 ? v0_ : Block(v0_ + f * dt * dv[s - 1]);
-      if (s == 0) {
-        air_ = generic::atmosphere<Num>(h, k_.atm);
-        select_cache(use_cache, air_);
-      } else if (P != Phase::Cruise) {
-        air_ = generic::atmosphere<Num>(h, k_.atm);  // level flight: the altitude, and so the air, are those of stage 1
-      }
-      const generic::Speeds<Block> spd = speeds<L>(h, m, v, s == 0 ? &use_cache : nullptr);
-      const StageValues<Block> sv =
-          stage_values<P, L, E, Num>(k_, h, m, air_, spd, L != SpeedLaw::ConstantMach, configuration<P>(h), 1.0);
-      dh[s] = sv.f.rocd_mps;
-      dx[s] = sv.gs_air;
-      wind(lanes, idx, n, h, dx[s]);
-      dv[s] = sv.f.dv_dt;
-      dm[s] = -sv.f.fuel_kgps;
-      if constexpr (P == Phase::Climb && L != SpeedLaw::Accelerate)
-        if (s == 3) hint_ = dh[3];
-    }
-    const Block h1 = h0_ + rk4_increment(dt, dh), x1 = x0_ + rk4_increment(dt, dx), dmass = rk4_increment(dt, dm);
-    const Block m1 = m0_ + dmass;
-    Block v1 = v0_ + rk4_increment(dt, dv);
-    // The end state: the schedule's speed there (constrain_speed()), then its mode and the phase-end
-    // tests (classify(), with the last stage's rate of climb as the ceiling test's hint).
-    if constexpr (P != Phase::Cruise) air_ = generic::atmosphere<Num>(h1, k_.atm);
-    generic::Speeds<Block> spd1{};
-    if constexpr (constant) {
-      spd1 = speeds<L>(h1, m1, v1, nullptr);
-      v1 = spd1.vtas;
-    }
-    Block cas1;
-    const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, h1, m1, v1, config0_, air_, cas1);
-    Mask ends = reaches_phase_end<P>(k_, f_, h1, x1, m1, tod_);
-    if constexpr (P == Phase::Climb && L != SpeedLaw::Accelerate) {
-      const Mask check = !(hint_ > 2.0 * kResidualRocMps) && !ends;
-      if (check.any()) {
-        const generic::Speeds<Block> s_end = constant ? spd1 : speeds<L>(h1, m1, v1, nullptr);
-        const StageValues<Block> sv =
-            stage_values<P, L, E, Num>(k_, h1, m1, air_, s_end, L != SpeedLaw::ConstantMach, configuration<P>(h1), 1.0);
-        ends = ends || (check && sv.f.rocd_mps < kResidualRocMps);  // 3.5: residual ROC
-      }
-    }
-    const Mask take = ok_ && !ends && same_mode(md1, md_) && in_band(h1);
-    // Scatter the steps taken; keep the end's air and speeds for the next step's first stage.
-    for (int j = 0; j < n; ++j) {
-      const Eigen::Index i = idx[j];
-      FleetLane& l = lanes[static_cast<std::size_t>(i)];
-      taken[i] = take[j] ? 1 : 0;
-      if (!take[j]) {
-        l.cache_valid = false;
-        continue;
-      }
-      st.h_m[i] = h1[j];
-      st.dist_m[i] = x1[j];
-      st.vtas[i] = v1[j];
-      st.mass_kg[i] = m1[j];
-      st.fuel_kg[i] -= dmass[j];
-      st.t_s[i] += dt;
-      st.config[i] = static_cast<int>(md_.config[j]);  // advance(): the state takes the mode's configuration
-      l.cache_valid = true;
-      l.air = Air{air_.T[j], air_.p[j], air_.rho[j], air_.a[j]};
-      if constexpr (constant) {
-        l.vtas = spd1.vtas[j], l.vcas = spd1.vcas[j], l.mach = spd1.mach[j];
-      } else {
-        l.vcas = cas1[j];  // the state's CAS: the speed the next step's first stage flies
+      if constexpr (Cached) {
+        c_air_.T[j] = l.air.T, c_air_.p[j] = l.air.p, c_air_.rho[j] = l.air.rho, c_air_.a[j] = l.air.a;
+        c_spd_.vtas[j] = l.speed.vtas, c_spd_.vcas[j] = l.speed.vcas, c_spd_.mach[j] = l.speed.mach;
+        c_cas_[j] = l.state_cas;
       }
     }
   }
@@ -203,29 +211,12 @@ class FleetKernel {
     return generic::in_band(b_, h) && (generic::schedule_is_mach(b_, h) == (md_.band == double(ScheduledSpeed::kMachBand)));
   }
 
-  /// The speeds flown at a stage (speeds_flown()): the schedule's in a constant law (aircraft whose
-  /// stage leaves the mode's band are dropped: the scalar path cuts that step), else the state's TAS
-  /// through CAS. At the first stage (`cache`) the speeds kept from the last step replace them.
+  /// The speeds flown at a stage at the air air_ (speeds_flown()): the mode's band's in a constant
+  /// law, else the state's TAS v through CAS.
   template <SpeedLaw L>
-  generic::Speeds<Block> speeds(const Block& h, const Block& m, const Block& v, const Mask* cache) {
-    generic::Speeds<Block> s;
-    if constexpr (L == SpeedLaw::ConstantMach) {
-      ok_ = ok_ && in_band(h);
-      s = generic::speeds_at_mach<Num>(b_.mach, air_);
-    } else if constexpr (L == SpeedLaw::ConstantCas) {
-      ok_ = ok_ && in_band(h);
-      s = generic::speeds_at_cas<Num>(Block(generic::band_cas<Num>(b_, m)), air_);
-    } else {
-      const Block cas = cache ? Block(num::select(*cache, c_spd_.vcas, generic::tas_to_cas<Num>(v, air_)))
-                              : Block(generic::tas_to_cas<Num>(v, air_));
-      return generic::speeds_at_cas<Num>(cas, air_);
-    }
-    if (cache) {
-      s.vtas = num::select(*cache, c_spd_.vtas, s.vtas);
-      s.vcas = num::select(*cache, c_spd_.vcas, s.vcas);
-      s.mach = num::select(*cache, c_spd_.mach, s.mach);
-    }
-    return s;
+  generic::Speeds<Block> speeds(const Block& m, const Block& v) const {
+    if constexpr (is_constant(L)) return scheduled_speeds<L, Num>(b_, air_, m);
+    else return state_speeds<Num>(air_, v);
   }
 
   /// The stage's configuration code (configuration_of()).
@@ -236,14 +227,6 @@ class FleetKernel {
     else return md_.config;
   }
 
-  /// Where the cache holds, its air replaces the computed one.
-  void select_cache(const Mask& use, BasicAir<Block>& air) const {
-    air.T = num::select(use, c_air_.T, air.T);
-    air.p = num::select(use, c_air_.p, air.p);
-    air.rho = num::select(use, c_air_.rho, air.rho);
-    air.a = num::select(use, c_air_.a, air.a);
-  }
-
   /// Add the tailwind at altitude h to the ground speed of the aircraft that have a wind profile.
   static void wind(const std::vector<FleetLane>& lanes, const int* idx, int n, const Block& h, Block& gs) {
     for (int j = 0; j < n; ++j) {
@@ -252,25 +235,27 @@ class FleetKernel {
     }
   }
 
+  template <bool Cached>
   void resize(int n) {
     auto sz = [n](Block& b, const double&) { b.resize(n); };
-    const generic::Coefficients<double> kd{};
-    generic::for_each_coefficient(k_, kd, sz);
+    generic::for_each_coefficient(k_, generic::Coefficients<double>{}, sz);
     for_each_field(f_, FlightFacts<double>{}, sz);
     for_each_field(b_, generic::ScheduleBand<double>{}, sz);
     for_each_field(md_, ModeNumbers<double>{}, sz);
-    for (Block* b : {&h0_, &x0_, &v0_, &m0_, &tod_, &config0_, &cached_, &hint_, &c_air_.T, &c_air_.p, &c_air_.rho,
-                     &c_air_.a, &c_spd_.vtas, &c_spd_.vcas, &c_spd_.mach})
-      b->resize(n);
+    for (Block* b : {&h0_, &x0_, &v0_, &m0_, &tod_, &config0_}) b->resize(n);
+    if (Cached)
+      for (Block* b : {&c_air_.T, &c_air_.p, &c_air_.rho, &c_air_.a, &c_spd_.vtas, &c_spd_.vcas, &c_spd_.mach, &c_cas_})
+        b->resize(n);
   }
 
   generic::Coefficients<Block> k_{};
   FlightFacts<Block> f_{};
   generic::ScheduleBand<Block> b_{};
   ModeNumbers<Block> md_{};
-  Block h0_, x0_, v0_, m0_, tod_, config0_, cached_, hint_;
+  Block h0_, x0_, v0_, m0_, tod_, config0_;
   BasicAir<Block> c_air_{}, air_{};
   generic::Speeds<Block> c_spd_{};
+  Block c_cas_;
   Mask ok_;
 };
 

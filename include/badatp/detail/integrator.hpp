@@ -81,7 +81,7 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
   const generic::ScheduleBand<double> b = schedule_band(sc, i);
   const int band = generic::schedule_is_mach(b, s.h_m) ? ScheduledSpeed::kMachBand : i;
   const Air air = generic::atmosphere(s.h_m, c.k.atm);
-  double cas;
+  const double cas = generic::tas_to_cas(s.vtas, air);
   const ModeNumbers<double> n = with_phase(s.phase, [&](auto p) {
     return mode_at<decltype(p)::value, num::Exact>(c.k, b, c.flight, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
                                                    generic::code(s.config), air, cas);
@@ -97,26 +97,31 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
 
 /// The physical quantities at one state under one mode.
 struct Eval {
+  Air air;
+  generic::Speeds<double> speed;
+  double config;    ///< configuration code
   StageValues<double> v;
   double gs = 0.0;  ///< ground speed [m/s] (with the wind)
 };
 
-/// The speeds flown by a state under a mode: the schedule's in a constant law (while the state's
-/// altitude is in the mode's band), else the state's TAS (through CAS, as a point calculation
-/// takes a speed); `cas_law` receives whether a constant law's ESF is the CAS one.
-inline generic::Speeds<double> speeds_flown(const Context& c, const State& s, const Mode& md, const Air& air,
-                                            bool& cas_law) noexcept {
-  cas_law = true;
-  if (is_constant(md.law)) {
-    // A stage that has crossed into the next speed band (only inside a step that the event search
-    // is about to cut) keeps the state's speed rather than jumping to the next band's.
-    const ScheduledSpeed t = scheduled_speed(c.schedule_of(md.phase), s.h_m, s.mass_kg);
-    if (t.band == md.band) {
-      cas_law = !t.is_mach;
-      return t.is_mach ? generic::speeds_at_mach(t.mach, air) : generic::speeds_at_cas(t.vcas, air);
-    }
-  }
-  return generic::speeds_at_cas(generic::tas_to_cas(s.vtas, air), air);
+/// The band of a mode's schedule (the top band for Mach).
+inline generic::ScheduleBand<double> band_of_mode(const Context& c, const Mode& md) noexcept {
+  const SpeedSchedule& s = c.schedule_of(md.phase);
+  return schedule_band(s, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1));
+}
+
+/// The air of a state under a mode: in the mode's layer of the atmosphere.
+inline Air air_of(const Context& c, const State& s, const Mode& md) noexcept {
+  return generic::atmosphere(s.h_m, c.k.atm, md.above_trop);
+}
+
+/// The speeds flown by a state under a mode: its band's in a constant law, else the state's TAS.
+inline generic::Speeds<double> speeds_flown(const Context& c, const State& s, const Mode& md, const Air& air) noexcept {
+  if (md.law == SpeedLaw::ConstantMach)
+    return scheduled_speeds<SpeedLaw::ConstantMach, num::Exact>(band_of_mode(c, md), air, s.mass_kg);
+  if (md.law == SpeedLaw::ConstantCas)
+    return scheduled_speeds<SpeedLaw::ConstantCas, num::Exact>(band_of_mode(c, md), air, s.mass_kg);
+  return state_speeds<num::Exact>(air, s.vtas);
 }
 
 /// The configuration (code) of a state under a mode: by height above the departure field in
@@ -128,15 +133,16 @@ inline double configuration_of(const Context& c, const State& s, const Mode& md)
   return generic::code(md.config);
 }
 
+/// The right-hand side at a state under a mode (the mode's laws, band and layer throughout).
 inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
-  const Air air = generic::atmosphere(s.h_m, c.k.atm);
-  bool cas_law;
-  const generic::Speeds<double> spd = speeds_flown(c, s, md, air, cas_law);
-  const double config = configuration_of(c, s, md);
   Eval e;
+  e.air = air_of(c, s, md);
+  e.speed = speeds_flown(c, s, md, e.air);
+  e.config = configuration_of(c, s, md);
+  const generic::Laws<bool> laws{md.above_trop, md.reduced, md.high_descent_thrust};
   e.v = with_mode(md.phase, md.law, c.engine, [&](auto p, auto l, auto en) {
     return stage_values<decltype(p)::value, decltype(l)::value, decltype(en)::value, num::Exact>(
-        c.k, s.h_m, s.mass_kg, air, spd, cas_law, config, 1.0);
+        c.k, laws, s.h_m, s.mass_kg, e.air, e.speed, md.law == SpeedLaw::ConstantCas, e.config, 1.0);
   });
   e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
   return e;
@@ -153,15 +159,15 @@ inline std::uint32_t limit_flags(const Eval& e) noexcept {
 inline std::uint32_t envelope_flags(const Context& c, const State& s, const Eval& e) noexcept {
   std::uint32_t f = 0;
   const Opf& o = c.ac->opf;
-  const Configuration config = static_cast<Configuration>(static_cast<int>(e.v.config));
+  const Configuration config = static_cast<Configuration>(static_cast<int>(e.config));
   // V_min from stall (3.5 (b)) in CAS; above 15,000 ft for jets with buffet data the buffet onset
   // Mach (3.6.2), compared as Mach at the same air (the MAX of 3.6.2 in either unit; no conversion).
-  if (e.v.speed.vcas < min_speed_stall(o, *c.gl, config, s.mass_kg) * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
+  if (e.speed.vcas < min_speed_stall(o, *c.gl, config, s.mass_kg) * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
   if (o.engine == EngineType::Jet && o.c_lbo != 0.0 && o.k_buffet != 0.0 && s.h_m > units::ft_to_m(15000.0)) {
-    const double mb = buffet_onset_mach(o, s.mass_kg, e.v.air.p);
-    if (std::isnan(mb) || e.v.speed.mach < mb * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;  // NaN: above the buffet ceiling
+    const double mb = buffet_onset_mach(o, s.mass_kg, e.air.p);
+    if (std::isnan(mb) || e.speed.mach < mb * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;  // NaN: above the buffet ceiling
   }
-  if (e.v.speed.vcas > units::kt_to_mps(o.vmo_kt) * (1.0 + 1e-12) || e.v.speed.mach > o.mmo * (1.0 + 1e-12))
+  if (e.speed.vcas > units::kt_to_mps(o.vmo_kt) * (1.0 + 1e-12) || e.speed.mach > o.mmo * (1.0 + 1e-12))
     f |= kFlagAboveMaxSpeed;
   return f;
 }
@@ -176,13 +182,9 @@ inline Deriv deriv(const Context& c, const State& s, const Mode& md) noexcept {
   return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
 }
 
-/// In a constant-speed law the TAS is not a state but follows the schedule at the current h and m.
+/// In a constant-speed law the TAS is not a state but follows the mode's schedule at the current h and m.
 inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept {
-  if (!is_constant(md.law)) return;
-  const ScheduledSpeed t = scheduled_speed(c.schedule_of(md.phase), s.h_m, s.mass_kg);
-  if (t.band != md.band) return;
-  const Air air = generic::atmosphere(s.h_m, c.k.atm);
-  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
+  if (is_constant(md.law)) s.vtas = speeds_flown(c, s, md, air_of(c, s, md)).vtas;
 }
 
 /// One classical RK4 step of length dt under a fixed mode.
@@ -347,9 +349,9 @@ inline Sample sample(const Context& c, const State& s) noexcept {
   r.t_s = s.t_s;
   r.dist_m = s.dist_m;
   r.h_m = s.h_m;
-  r.vcas = e.v.speed.vcas;
-  r.vtas = e.v.speed.vtas;
-  r.mach = e.v.speed.mach;
+  r.vcas = e.speed.vcas;
+  r.vtas = e.speed.vtas;
+  r.mach = e.speed.mach;
   r.ground_speed = e.gs;
   r.rocd_mps = s.phase == Phase::Landed ? 0.0 : e.v.f.rocd_mps;
   r.gamma_rad = std::asin(std::clamp(r.rocd_mps / r.vtas, -1.0, 1.0));
@@ -359,7 +361,7 @@ inline Sample sample(const Context& c, const State& s) noexcept {
   r.thrust_N = e.v.f.thrust_N;
   r.drag_N = e.v.f.drag_N;
   r.esf = e.v.f.esf;
-  r.config = static_cast<Configuration>(static_cast<int>(e.v.config));
+  r.config = static_cast<Configuration>(static_cast<int>(e.config));
   r.phase = s.phase;
   r.flags = limit_flags(e) | envelope_flags(c, q, e) | s.flags;
   return r;

@@ -59,14 +59,13 @@ T sticky_configuration(const T& rule, const T& state_config) {
 }
 
 /// The mode of a state of phase P (Climb, Cruise or Descent) whose altitude lies in band `b` of its
-/// schedule, `band_code` being that band's number (or kMachBand). `air` is the air at h; `cas`
-/// receives the state's CAS [m/s].
+/// schedule, `band_code` being that band's number (or kMachBand). `air` is the air at h and `cas`
+/// the state's CAS (tas_to_cas() of its TAS there).
 template <Phase P, class Num, class T, class C, class B>
 ModeNumbers<T> mode_at(const generic::Coefficients<C>& k, const generic::ScheduleBand<B>& b, const FlightFacts<B>& f,
                        const T& band_code, const T& h, const T& m, const T& vtas, const T& state_config,
-                       const BasicAir<T>& air, T& cas) {
+                       const BasicAir<T>& air, const T& cas) {
   using namespace generic;
-  cas = tas_to_cas<Num>(vtas, air);
   const num::mask_t<T> is_mach = schedule_is_mach(b, h);
   const T err = num::select(is_mach, (tas_to_mach(vtas, air) - b.mach) * speed_of_sound(constants::T0),
                             cas - band_cas<Num>(b, m));
@@ -102,13 +101,10 @@ num::mask_t<T> reaches_phase_end(const generic::Coefficients<C>& k, const Flight
   }
 }
 
-/// The physical quantities of a stage: the air, the speeds flown, the configuration, the forces and
-/// rates, and the ground speed in still air.
+/// The physical quantities of a stage beyond its air and speeds: the forces and rates, and the
+/// ground speed in still air.
 template <class T>
 struct StageValues {
-  BasicAir<T> air;
-  generic::Speeds<T> speed;
-  T config;
   generic::Forces<T> f;
   T gs_air;  ///< V cos γ [m/s]
 };
@@ -121,31 +117,54 @@ T ground_speed_still_air(const T& vtas, const T& rocd_mps) {
 }
 
 /// The right-hand side at a stage of mode (P, L) for engine type E: the control case of the mode at
-/// the air `air` and the speeds `spd` flown (the schedule's, or the state's for a speed change).
-/// `cas_law` says where a constant law's energy share factor is the CAS one; `config` is the
-/// configuration code (the mode's in descent). P is Climb, Cruise or Descent.
+/// the air `air` and the speeds `spd` flown (the mode's schedule, or the state's for a speed change),
+/// with the mode's discrete choices `laws` (tropopause, reduced power, h_des) rather than the
+/// stage's own. `cas_law` says whether a constant law's energy share factor is the CAS one; `config`
+/// is the configuration code (the mode's in descent). P is Climb, Cruise or Descent.
 template <Phase P, SpeedLaw L, EngineType E, class Num, class T, class C, class M, class B>
-StageValues<T> stage_values(const generic::Coefficients<C>& k, const T& h, const T& m, const BasicAir<T>& air,
-                            const generic::Speeds<T>& spd, const M& cas_law, const T& config, const B& cos_phi) {
+StageValues<T> stage_values(const generic::Coefficients<C>& k, const generic::Laws<M>& laws, const T& h, const T& m,
+                            const BasicAir<T>& air, const generic::Speeds<T>& spd, bool cas_law, const T& config,
+                            const B& cos_phi) {
   using namespace generic;
-  StageValues<T> r{air, spd, config, {}, {}};
+  StageValues<T> r{};
   if constexpr (P == Phase::Cruise) {
     r.f = level_flight<E>(k, L == SpeedLaw::Accelerate ? 1 : L == SpeedLaw::Decelerate ? -1 : 0, h, m, air, spd.vtas,
                           cos_phi);
   } else if constexpr (!is_constant(L)) {
-    r.f = speed_change<P, E>(k, L == SpeedLaw::Accelerate, h, m, air, spd.vtas, config, cos_phi);
+    r.f = speed_change<P, E>(k, laws, L == SpeedLaw::Accelerate, h, m, air, spd.vtas, config, cos_phi);
   } else {
-    const T esf = energy_share_constant_speed<Num>(spd.mach, cas_law, !above_tropopause(k.atm, h),
-                                                   temperature_ratio(air, k.atm));
+    const T esf = energy_share_constant_speed<Num>(spd.mach, cas_law, !laws.above_trop, temperature_ratio(air, k.atm));
     if constexpr (P == Phase::Climb) {
-      r.f = climb_at_speed<E>(k, h, m, air, spd.vtas, esf, cos_phi);
+      r.f = climb_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, cos_phi);
     } else {
-      r.f = descent_at_speed<E>(k, h, m, air, spd.vtas, esf, config, cos_phi);
+      r.f = descent_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, config, cos_phi);
       glide_path<E>(k, h, m, air, spd.vtas, config, r.f);
     }
   }
   r.gs_air = ground_speed_still_air<Num>(spd.vtas, r.f.rocd_mps);
   return r;
+}
+
+/// The laws of a mode (its numbers) as masks.
+template <class T>
+generic::Laws<num::mask_t<T>> laws_of(const ModeNumbers<T>& md) {
+  return {md.above_trop != 0.0, md.reduced != 0.0, md.high_thrust != 0.0};
+}
+
+/// The speeds a mode of constant law L flies at air `air` and mass m [kg] in its band `b`: the
+/// band's CAS (mass-corrected), or its Mach above the crossover. The mode's band holds over its
+/// whole step, also where a stage lies beyond the band's bounds (the switch is located instead).
+template <SpeedLaw L, class Num, class T, class B>
+generic::Speeds<T> scheduled_speeds(const generic::ScheduleBand<B>& b, const BasicAir<T>& air, const T& m) {
+  static_assert(is_constant(L), "a speed change flies the state's speed");
+  if constexpr (L == SpeedLaw::ConstantMach) return generic::speeds_at_mach<Num>(b.mach, air);
+  else return generic::speeds_at_cas<Num>(T(generic::band_cas<Num>(b, m)), air);
+}
+
+/// The speeds of a speed change: the state's TAS v, through CAS (as a point calculation takes a speed).
+template <class Num, class T>
+generic::Speeds<T> state_speeds(const BasicAir<T>& air, const T& vtas) {
+  return generic::speeds_at_cas<Num>(T(generic::tas_to_cas<Num>(vtas, air)), air);
 }
 
 /// Call f with the phase (Climb, Cruise or Descent; Landed counts as Descent) as a compile-time constant.
