@@ -20,7 +20,7 @@ target_link_libraries(badatp_test_main PUBLIC Catch2::Catch2)
 function(badatp_add_test name)
   cmake_parse_arguments(T "DEMO" "" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:badatp_test_main>)
-  target_link_libraries(${name} PRIVATE badatp::loader Catch2::Catch2 fmt::fmt)
+  target_link_libraries(${name} PRIVATE badatp::loader badatp::arrays Catch2::Catch2 fmt::fmt)
   target_compile_options(${name} PRIVATE ${BADATP_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     BADATP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -66,18 +66,66 @@ endif()
 # Compiles the loader again from source: give it both cores rather than sharing them.
 badatp_add_consumer_test(subdirectory -DJOBS=2)
 set_tests_properties(consumer_subdirectory PROPERTIES PROCESSORS 2)
+
+# --- The checkers of the command tests, tested themselves --------------------------------------
+# expect_failure.cmake and expect_output.cmake must fail (WILL_FAIL) when the command under test
+# does the wrong thing in exactly one respect, and pass on the positive controls (expect_check_ok_*)
+# that differ from the WILL_FAIL cases only in that respect; a checker that accepted everything, or
+# rejected everything, fails one of the two groups. (No ";" in the sh scripts: add_test would split
+# the argument there.)
+set(EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set(EXPECT_OUTPUT ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
+set(EXPECT_CHECK_OUT ${CMAKE_CURRENT_BINARY_DIR}/expect-check)
+file(MAKE_DIRECTORY ${EXPECT_CHECK_OUT})
+function(badatp_expect_check name will_fail)
+  add_test(NAME expect_check_${name} COMMAND ${CMAKE_COMMAND} ${ARGN})
+  set_tests_properties(expect_check_${name} PROPERTIES WILL_FAIL ${will_fail} LABELS "selftest")
+endfunction()
+set(_err "-DEXPECT_STDERR=^tool: error: bad input")
+badatp_expect_check(ok_failure OFF -DEXPECT_RC=2 ${_err} -DOUTFILE=${EXPECT_CHECK_OUT}/ok.out -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: bad input' >&2 && exit 2")
+badatp_expect_check(failure_rejects_cmake_true ON -DEXPECT_RC=2 ${_err} -P ${EXPECT_FAILURE}
+                    ${CMAKE_COMMAND} -E true)
+badatp_expect_check(failure_rejects_status_0 ON -DEXPECT_RC=2 ${_err} -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: bad input' >&2 && exit 0")
+badatp_expect_check(failure_rejects_status_1 ON -DEXPECT_RC=2 ${_err} -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: bad input' >&2 && exit 1")
+badatp_expect_check(failure_rejects_other_message ON -DEXPECT_RC=2 ${_err} -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: something else' >&2 && exit 2")
+badatp_expect_check(failure_rejects_message_on_stdout ON -DEXPECT_RC=2 ${_err} -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: bad input' && exit 2")
+badatp_expect_check(failure_rejects_partial_stdout ON -DEXPECT_RC=2 ${_err} -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: bad input' >&2 && echo 'FL  0 |' && exit 2")
+set(_file ${EXPECT_CHECK_OUT}/partial.out)
+badatp_expect_check(failure_rejects_left_file ON -DEXPECT_RC=2 ${_err} -DOUTFILE=${_file}
+                    -P ${EXPECT_FAILURE} sh -c "echo 'tool: error: bad input' >&2 && echo partial >\"$0\" && exit 2" ${_file})
+badatp_expect_check(failure_rejects_missing_regex ON -DEXPECT_RC=2 -P ${EXPECT_FAILURE}
+                    sh -c "echo 'tool: error: bad input' >&2 && exit 2")
+badatp_expect_check(failure_rejects_missing_program ON -DEXPECT_RC=2 "-DEXPECT_STDERR=.*" -P ${EXPECT_FAILURE}
+                    ${EXPECT_CHECK_OUT}/no-such-program)
+set(_out "-DEXPECT_STDOUT=^FL240 climb: [0-9]+ kt")
+badatp_expect_check(ok_output OFF ${_out} -P ${EXPECT_OUTPUT} sh -c "echo 'FL240 climb: 300 kt'")
+badatp_expect_check(ok_output_last_arg OFF ${_out} -DLAST_ARG=--version -P ${EXPECT_OUTPUT}
+                    sh -c "[ \"$0\" = --version ] && echo 'FL240 climb: 300 kt'")
+badatp_expect_check(output_rejects_status_1 ON ${_out} -P ${EXPECT_OUTPUT}
+                    sh -c "echo 'FL240 climb: 300 kt' && exit 1")
+badatp_expect_check(output_rejects_other_output ON ${_out} -P ${EXPECT_OUTPUT}
+                    sh -c "echo 'FL240 climb: fast'")
+badatp_expect_check(output_rejects_output_on_stderr ON ${_out} -P ${EXPECT_OUTPUT}
+                    sh -c "echo 'FL240 climb: 300 kt' >&2")
+
 if(TARGET ptf-generator AND TARGET ptf-diff)
   include(tools.cmake)
 endif()
 badatp_add_test(test_trajectory DEMO SOURCES test_trajectory.cpp)
 badatp_add_test(test_core SOURCES test_core.cpp)
 badatp_add_test(test_core_envelope SOURCES test_core_envelope.cpp)
-badatp_add_test(test_core_conventions SOURCES test_core_conventions.cpp)
+badatp_add_test(test_core_conventions DEMO SOURCES test_core_conventions.cpp)
 badatp_add_test(test_core_ptd SOURCES test_core_ptd.cpp)
 badatp_add_test(test_core_sweep SOURCES test_core_sweep.cpp)
 badatp_add_test(test_loader DEMO SOURCES test_loader.cpp test_loader_malformed.cpp)
-# Reliability (issue 7): fuzz-harness regression replay (every build), envelope and flight sweeps,
-# API edge cases, tool edge cases (tools.cmake).
+# Reliability: fuzz-harness regression replay (every build), envelope and flight sweeps, API edge
+# cases, tool edge cases (tools.cmake).
 include(fuzz/replay.cmake)
 badatp_add_test(test_envelope_sweep DEMO SOURCES test_envelope_sweep.cpp)
 badatp_add_test(test_batch DEMO SOURCES test_batch.cpp)
@@ -96,6 +144,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp "${CMAKE_MATCH_1}")
 add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
 target_link_libraries(readme_example PRIVATE badatp::loader)
 target_compile_options(readme_example PRIVATE ${BADATP_WARNINGS})
-add_test(NAME readme_example COMMAND readme_example ${PROJECT_SOURCE_DIR}/data)
-set_tests_properties(readme_example PROPERTIES PASS_REGULAR_EXPRESSION "FL240 climb: TAS [0-9.]+ kt.*flight: [0-9.]+ min")
+add_test(NAME readme_example
+         COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=FL240 climb: TAS [0-9.]+ kt.*flight: [0-9.]+ min"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:readme_example> ${PROJECT_SOURCE_DIR}/data)
 badatp_add_test(test_trajectory_regression DEMO SOURCES test_trajectory_regression.cpp)

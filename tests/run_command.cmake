@@ -1,3 +1,5 @@
+# Helpers for the cmake -P scripts of the tool tests.
+
 # run(cmd...): run a command in a cmake -P script, fail with its output unless it exits 0.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -5,4 +7,26 @@ function(run)
     message(FATAL_ERROR "command failed (${rc}): ${ARGN}\n${out}${err}")
   endif()
   message("${out}")
+endfunction()
+
+# command_after_script(<var>): the arguments that follow "-P <script>" on the cmake command line,
+# i.e. the command under test. (cmake 3.25 still takes --help and --version there for itself, which
+# is why expect_output.cmake has LAST_ARG.)
+function(command_after_script var)
+  set(cmd "")
+  set(state 0)  # 0: before -P, 1: next is the script, 2: the command
+  math(EXPR last "${CMAKE_ARGC} - 1")
+  foreach(i RANGE 0 ${last})
+    if(state EQUAL 2)
+      list(APPEND cmd "${CMAKE_ARGV${i}}")
+    elseif(state EQUAL 1)
+      set(state 2)
+    elseif(CMAKE_ARGV${i} STREQUAL "-P")
+      set(state 1)
+    endif()
+  endforeach()
+  if(NOT cmd)
+    message(FATAL_ERROR "no command after -P <script>")
+  endif()
+  set(${var} "${cmd}" PARENT_SCOPE)
 endfunction()

@@ -1,5 +1,6 @@
-// Bad input at the API edges (issue 7): the domain behaviour of the public core and loader
-// functions, as documented in their headers, pinned down by tests.
+// Bad input at the API edges: the domain behaviour of the public core and loader functions, as
+// documented in their headers, pinned down by tests, so that NaN, infinite or out-of-range input
+// fails loudly (an exception with the reason) instead of producing a plausible-looking number.
 //
 //   predict(): dt ≤ 0/NaN/inf, distance ≤ 0/NaN/inf, take-off mass outside [m_min, m_max] or NaN,
 //              NaN altitudes → std::invalid_argument; take-off mass < 0 → m_ref (documented default);

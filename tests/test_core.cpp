@@ -6,7 +6,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "badatp/badatp.hpp"
@@ -29,67 +33,108 @@ double ft(double x) { return x * oracle::FT; }
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------
-TEST_CASE("constants are the manual's values and the unit conversions are exact", "[core][constants]") {
-  // 3.1-1, 3.1-6, 3.2-3, 3.2-4, 3.2-8, 3.2-12, 3.2-1: compared with ==, they are literals.
-  CHECK(constants::g0 == 9.80665);
-  CHECK(constants::R == 287.05287);
-  CHECK(constants::gamma == 1.4);
-  CHECK(constants::kappa_T == -0.0065);
-  CHECK(constants::T0 == 288.15);
-  CHECK(constants::T_trop == 216.65);
-  CHECK(constants::p0 == 101325.0);
-  CHECK(constants::rho0_printed == 1.225);
-  CHECK(constants::h_trop_isa == 11000.0);
-  // 3.2-14: mu = 1/3.5 for gamma = 1.4 (0.4/1.4 and 1/3.5 may differ by one rounding).
-  CHECK_REL(constants::mu, 1.0 / 3.5, 1e-15);
-  // International knot and foot: 1 kt = 1852/3600 m/s, 1 ft = 0.3048 m (exact definitions).
-  CHECK(units::kt == 1852.0 / 3600.0);
-  CHECK(units::ft == 0.3048);
-  CHECK(units::nm == 1852.0);
-  CHECK(units::fpm == 0.3048 / 60.0);
-  CHECK(units::ft_to_m(1000.0) == 1000.0 * 0.3048);
-  CHECK(units::fl_to_m(350.0) == 35000.0 * 0.3048);
-  CHECK(units::kt_to_mps(250.0) == 250.0 * (1852.0 / 3600.0));
+// The constants of 3.1/3.2 (g0, R, γ, κ_T, T0, T_trop, P0, h_trop) are not compared with their own
+// literals here: they are exercised through what they produce, the manual's printed 340.29 m/s,
+// 295.07 m/s, 1.225 kg/m^3 and the published 22632 Pa at 11 km (tests below), the oracle agreement
+// over altitude and ΔT, and EUROCONTROL's demo tables (test_tables.cpp).
+TEST_CASE("unit conversions give the international foot, knot and nautical mile", "[core][units]") {
+  // Independent values: 1 ft = 0.3048 m and 1 kt = 1 NM/h = 1852/3600 m/s exactly, so FL350 is
+  // 10,668 m, 250 kt is 128.611111 m/s and 1 m/s is 196.850394 ft/min (60/0.3048).
+  CHECK_REL(units::ft_to_m(1000.0), 304.8, 1e-15);
+  CHECK_REL(units::fl_to_m(350.0), 10668.0, 1e-15);
+  CHECK_REL(units::m_to_ft(10668.0), 35000.0, 1e-15);
+  CHECK(oracle::printed(units::kt_to_mps(250.0), 6) == "128.611111");
+  CHECK(oracle::printed(units::mps_to_kt(128.611111), 4) == "250.0000");
+  CHECK(oracle::printed(units::mps_to_fpm(1.0), 6) == "196.850394");
+  CHECK(oracle::printed(units::fpm_to_mps(1000.0), 6) == "5.080000");
+  CHECK(oracle::printed(100.0 * units::nm / units::kt / 3600.0, 9) == "100.000000000");  // 100 NM at 1 kt: 100 h
   CHECK_REL(units::mps_to_kt(units::kt_to_mps(287.3)), 287.3, 1e-15);
-  CHECK_REL(units::mps_to_fpm(1.0), 60.0 / 0.3048, 1e-15);
-  CHECK_REL(units::deg * 180.0, 3.14159265358979323846, 1e-15);
+  CHECK_REL(std::sin(30.0 * units::deg), 0.5, 1e-15);
 }
 
-TEST_CASE("Globals defaults are the values of section 5", "[core][globals]") {
+namespace {
+/// The 44 parameter values of a BADA.GPF, read here by column (6.8.3: 'CD', 1X, A15, 1X, A7, 1X,
+/// A16, 1X, A29, 1X, E10.5): name, phase text and value. Independent of badatp's GPF reader.
+struct GpfLine {
+  std::string name, phases;
+  double value;
+};
+std::vector<GpfLine> gpf_columns(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::vector<GpfLine> out;
+  auto trim = [](std::string x) {
+    x.erase(0, x.find_first_not_of(' '));
+    x.erase(x.find_last_not_of(' ') + 1);
+    return x;
+  };
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind("CD", 0) == 0 && l.size() >= 84)  // 1-based columns 4-18, 45-73, 75-84
+      out.push_back({trim(l.substr(3, 15)), trim(l.substr(44, 29)), std::strtod(l.substr(74, 10).c_str(), nullptr)});
+  return out;
+}
+}  // namespace
+
+TEST_CASE("Globals defaults are the manual's GPF listing (6.8) and section 5", "[core][globals]") {
+  // data/BADA.GPF is the manual's 6.8 listing (its values also agree with section 5; data/README.md).
+  const auto lines = gpf_columns(std::string(BADATP_DATA_DIR) + "/BADA.GPF");
+  REQUIRE(lines.size() == 44);
   const Globals gl;
-  CHECK(gl.a_l_max_civ_fps2 == 2.0);  // 5.2
-  CHECK(gl.a_n_max_civ_fps2 == 5.0);
-  CHECK(gl.phi_nom_civ_to_ld_deg == 15);  // 5.3
-  CHECK(gl.phi_nom_civ_others_deg == 35);
-  CHECK(gl.phi_nom_mil_deg == 50);
-  CHECK(gl.phi_max_civ_to_ld_deg == 25);
-  CHECK(gl.phi_max_civ_hold_deg == 35);
-  CHECK(gl.phi_max_civ_others_deg == 45);
-  CHECK(gl.phi_max_mil_deg == 70);
-  CHECK(gl.c_des_exp == 1.6);  // 5.4
-  CHECK(gl.c_th_to == 1.2);    // 5.5
-  CHECK(gl.c_tcr == 0.95);
-  CHECK(gl.h_max_to_ft == 400);  // 5.6
-  CHECK(gl.h_max_ic_ft == 2000);
-  CHECK(gl.h_max_ap_ft == 8000);
-  CHECK(gl.h_max_ld_ft == 3000);
-  CHECK(gl.c_vmin_to == 1.2);  // 5.7
-  CHECK(gl.c_vmin == 1.3);
-  const double dcl[] = {5, 10, 30, 60, 80, 20, 30, 35};  // 5.8
-  for (int i = 0; i < 8; ++i) CHECK(gl.v_dcl_kt[i] == dcl[i]);
-  const double ddes[] = {5, 10, 20, 50, 5, 10, 20};
-  for (int i = 0; i < 7; ++i) CHECK(gl.v_ddes_kt[i] == ddes[i]);
-  CHECK(gl.v_hold1_kt == 230);  // 5.9
-  CHECK(gl.v_hold2_kt == 240);
-  CHECK(gl.v_hold3_kt == 265);
-  CHECK(gl.m_hold4 == 0.83);
-  CHECK(gl.v_backtrack_kt == 35);  // 5.10
-  CHECK(gl.v_taxi_kt == 15);
-  CHECK(gl.v_apron_kt == 10);
-  CHECK(gl.v_gate_kt == 5);
-  CHECK(gl.c_red_turbo == 0.25);  // 5.11
-  CHECK(gl.c_red_piston == 0.0);
-  CHECK(gl.c_red_jet == 0.15);
+  // (GPF name, phase text) -> the Globals field it defines.
+  const std::vector<std::tuple<std::string, std::string, double>> expected = {
+      {"acc_long_max", "to,ic,cl,cr,des,hold,app,lnd", gl.a_l_max_civ_fps2},
+      {"acc_norm_max", "to,ic,cl,cr,des,hold,app,lnd", gl.a_n_max_civ_fps2},
+      {"ang_bank_nom", "to,lnd", gl.phi_nom_civ_to_ld_deg},
+      {"ang_bank_nom", "ic,cl,cr,des,hold,app", gl.phi_nom_civ_others_deg},
+      {"ang_bank_nom", "to,ic,cl,cr,des,hold,app,lnd", gl.phi_nom_mil_deg},
+      {"ang_bank_max", "to,lnd", gl.phi_max_civ_to_ld_deg},
+      {"ang_bank_max", "hold", gl.phi_max_civ_hold_deg},
+      {"ang_bank_max", "ic,cl,cr,des,app", gl.phi_max_civ_others_deg},
+      {"ang_bank_max", "to,ic,cl,cr,des,hold,app,lnd", gl.phi_max_mil_deg},
+      {"C_des_exp", "des", gl.c_des_exp},
+      {"C_th_to", "to", gl.c_th_to},
+      {"C_th_cr", "cr", gl.c_tcr},
+      {"H_max_to", "to", gl.h_max_to_ft},
+      {"H_max_ic", "ic", gl.h_max_ic_ft},
+      {"H_max_app", "app", gl.h_max_ap_ft},
+      {"H_max_ld", "lnd", gl.h_max_ld_ft},
+      {"C_v_min", "cr,ic,cl,des,hold,app,lnd", gl.c_vmin},
+      {"C_v_min_to", "to", gl.c_vmin_to},
+      {"V_cl_1", "cl", gl.v_dcl_kt[0]},
+      {"V_cl_2", "cl", gl.v_dcl_kt[1]},
+      {"V_cl_3", "cl", gl.v_dcl_kt[2]},
+      {"V_cl_4", "cl", gl.v_dcl_kt[3]},
+      {"V_cl_5", "cl", gl.v_dcl_kt[4]},
+      {"V_cl_6", "cl", gl.v_dcl_kt[5]},
+      {"V_cl_7", "cl", gl.v_dcl_kt[6]},
+      {"V_cl_8", "cl", gl.v_dcl_kt[7]},
+      {"V_des_1", "des", gl.v_ddes_kt[0]},
+      {"V_des_2", "des", gl.v_ddes_kt[1]},
+      {"V_des_3", "des", gl.v_ddes_kt[2]},
+      {"V_des_4", "des", gl.v_ddes_kt[3]},
+      {"V_des_5", "des", gl.v_ddes_kt[4]},
+      {"V_des_6", "des", gl.v_ddes_kt[5]},
+      {"V_des_7", "des", gl.v_ddes_kt[6]},
+      {"V_hold_1", "hold", gl.v_hold1_kt},
+      {"V_hold_2", "hold", gl.v_hold2_kt},
+      {"V_hold_3", "hold", gl.v_hold3_kt},
+      {"V_hold_4", "hold", gl.m_hold4},
+      {"V_backtrack", "gnd", gl.v_backtrack_kt},
+      {"V_taxi", "gnd", gl.v_taxi_kt},
+      {"V_apron", "gnd", gl.v_apron_kt},
+      {"V_gate", "gnd", gl.v_gate_kt},
+      {"C_red_piston", "ic,cl", gl.c_red_piston},
+      {"C_red_turbo", "ic,cl", gl.c_red_turbo},
+      {"C_red_jet", "ic,cl", gl.c_red_jet}};
+  REQUIRE(expected.size() == lines.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto& [name, phases, value] = expected[i];
+    INFO("GPF line " << i + 1 << ": " << lines[i].name << " " << lines[i].phases << " = " << lines[i].value
+                     << "; Globals: " << value);
+    CHECK(lines[i].name == name);
+    CHECK(lines[i].phases == phases);
+    CHECK(value == lines[i].value);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -202,14 +247,22 @@ TEST_CASE("atmosphere: printed constants a_trop 295.07, a0 340.29, exponents 4.2
   // 3.2-11 and 3.2-20: (a0)ISA = 340.29 m/s.
   const Air msl = atmosphere(0.0, Environment{});
   CHECK(oracle::printed(msl.a, 2) == "340.29");
-  // 3.2-6 and 3.2-15: −g/(κ_T R) − 1 ≈ 4.25583, −g/(κ_T R) ≈ 5.25583. With the manual's own
-  // g = 9.80665 and R = 287.05287 the exponent is 5.2558798: the printed approximations hold to
-  // 5e-5 (3 decimals), not to their last printed digit (see "pressure_exponent_is_computed_not_5_25583").
-  CHECK(std::abs(detail::p_exponent - 5.25583) < 1e-4);
-  CHECK(std::abs(detail::p_exponent - 1.0 - 4.25583) < 1e-4);
-  CHECK(oracle::printed(detail::p_exponent, 3) == "5.256");
-  CHECK(oracle::printed(detail::p_exponent, 5) == "5.25588");
-  CHECK_REL(detail::p_exponent, -9.80665 / (-0.0065 * 287.05287), 1e-15);
+  // 3.2-6 and 3.2-15: −g/(κ_T R) − 1 ≈ 4.25583, −g/(κ_T R) ≈ 5.25583. The exponents the library
+  // uses, read off its atmosphere below the tropopause (p/P0 = (T/T0)^n, ρ/ρ0 = (T/T0)^(n−1)): with
+  // the manual's own g = 9.80665 and R = 287.05287 they are 5.2558798 and 4.2558798, so the printed
+  // approximations hold to 5e-5 (3 decimals), not to their last printed digit (see
+  // "pressure_exponent_is_computed_not_5_25583").
+  for (double h : {1000.0, 5000.0, 10000.0}) {
+    const Air a = atmosphere(h, Environment{}), s = atmosphere(0.0, Environment{});
+    const double n_p = std::log(a.p / s.p) / std::log(a.T / s.T), n_rho = std::log(a.rho / s.rho) / std::log(a.T / s.T);
+    INFO("h = " << h << ": p exponent " << n_p << ", rho exponent " << n_rho);
+    REQUIRE(std::isfinite(n_p));
+    CHECK(std::abs(n_p - 5.25583) < 1e-4);
+    CHECK(std::abs(n_rho - 4.25583) < 1e-4);
+    CHECK(oracle::printed(n_p, 3) == "5.256");
+    CHECK(oracle::printed(n_p, 5) == "5.25588");
+    CHECK(oracle::printed(n_rho, 5) == "4.25588");
+  }
 }
 
 TEST_CASE("atmosphere: ISA sea level", "[core][atmosphere]") {

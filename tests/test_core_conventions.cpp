@@ -1,11 +1,18 @@
 // Core unit tests, part 3: the cases where EUROCONTROL's table generator decides between readings
-// of the manual (/work/shared/REFERENCE-TABLES.md). Each test names the convention, explains it,
-// and checks a value that differs between the two readings, so that flipping the convention fails.
+// of the manual. They were established by reproducing every cell of the six demo PTF/PTD files; the
+// "N demo cells" quoted below are the cells that change when the convention is flipped. Each test
+// names the convention, explains it, and checks a value that differs between the two readings, so
+// that flipping the convention fails.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <cmath>
+#include <string>
 
 #include "badatp/badatp.hpp"
+#include "badatp/loader.hpp"
+#include "badatp/loader/table_writer.hpp"
+#include "support/demo.hpp"
 #include "test_core_oracle.hpp"
 
 using namespace badatp;
@@ -22,8 +29,6 @@ TEST_CASE("cas_tas_uses_rho0_from_p0_over_R_T0", "[core][convention]") {
   // (ρ0)ISA in 3.2-12/3.2-13 is P0/(R T0) = 1.2250000181 kg/m^3, not the printed 1.225 (3.2-8):
   // with 1.225 the sea-level CAS→TAS is not the identity (ρ(0) = P0/(R T0) in the atmosphere) and
   // two demo cells change. The two choices differ by 1.5e-8 in ρ0, ~7e-9 in TAS.
-  CHECK(oracle::printed(constants::rho0, 10) == "1.2250000181");
-  CHECK(constants::rho0 != 1.225);
   const Air msl = atmosphere(0.0, isa);
   // J2M FL0 climb: CAS = 1.3·125 + 5 = 167.5 kt must give TAS = 167.5 kt at MSL (the demo's tie cell).
   const double v = 167.5 * KT;
@@ -37,17 +42,77 @@ TEST_CASE("cas_tas_uses_rho0_from_p0_over_R_T0", "[core][convention]") {
   CHECK(std::abs(t - oracle::cas2tas(300.0 * KT, a.p, a.rho, 1.225)) / t > 1e-9);
 }
 
-TEST_CASE("ptf_rocd_factor_196_85", "[core][convention]") {
-  // EUROCONTROL's tables convert m/s to ft/min with 196.85, not 60/0.3048 = 196.850394 (the BZJT
-  // FL5 descent ROD cell needs a factor in [196.84991, 196.85023]). The core keeps the exact
-  // factor in units::mps_to_fpm; the table writer uses units::fpm_per_mps_tables.
-  CHECK(units::fpm_per_mps_tables == 196.85);
-  CHECK(units::fpm_per_mps_tables >= 196.84991);
-  CHECK(units::fpm_per_mps_tables <= 196.85023);
-  // A ROCD at which the two factors print differently: 196.85·v = 1000.499 → "1000", exact → "1001".
-  const double v = 1000.499 / 196.85;
-  CHECK(oracle::printed(v * units::fpm_per_mps_tables, 0) == "1000");
-  CHECK(oracle::printed(units::mps_to_fpm(v), 0) == "1001");
+namespace {
+AircraftModel demo_model(const std::string& stem) {
+  const auto d = badatp::test::demo_dir();
+  return AircraftModel{load_opf(d / (stem + ".OPF")), load_apf(d / (stem + ".APF"))};
+}
+/// The tokens of the PTF row of flight level `fl` in a PTF text.
+std::vector<std::string> ptf_row(const std::string& ptf, int fl) {
+  for (const auto& l : badatp::test::lines_of(ptf))
+    if (badatp::test::is_ptf_row(l) && std::stoi(l.substr(0, 3)) == fl) return badatp::test::tokens_of(l);
+  FAIL("no PTF row for FL" << fl);
+  return {};
+}
+std::string printed_int(double x) { return fmt::format("{:.0f}", round_for_print(x, 0)); }
+}  // namespace
+
+TEST_CASE("ptf_rocd_factor_196_85", "[core][convention][demo]") {
+  // EUROCONTROL's tables convert m/s to ft/min with 196.85, not 60/0.3048 = 196.850394. Through the
+  // writer: format_ptf() of the demo BZJT prints the FL5 descent ROD cell of BZJT__.PTF, "588", and
+  // that cell is a witness: the ROD behind it times 60/0.3048 rounds to 589 (the factor must be
+  // below 588.5/ROD = 196.85023). Then over every ROCD/ROD cell of the six demo PTFs: 196.85
+  // reproduces them all, 60/0.3048 does not.
+  const auto bz = demo_model("BZJT__");
+  const std::string ref = read_file(badatp::test::demo_dir() / "BZJT__.PTF");
+  const auto table = performance_table(bz, Globals{});
+  const std::string gen = format_ptf(bz, table, TableHeader{"Apr 06 2012"});
+  const auto g5 = ptf_row(gen, 5), r5 = ptf_row(ref, 5);
+  REQUIRE(r5.size() == 9);  // FL5: no cruise columns; the descent ROD is the 8th field
+  REQUIRE(g5.size() == r5.size());
+  CHECK(r5[7] == "588");
+  CHECK(g5[7] == r5[7]);
+  const TableRow* row5 = nullptr;
+  for (const auto& r : table.rows)
+    if (r.fl == 5) row5 = &r;
+  REQUIRE(row5 != nullptr);
+  const double rod = -row5->descent.rocd_mps;
+  REQUIRE(std::isfinite(rod));
+  INFO(fmt::format("BZJT FL5 descent ROD {:.9f} m/s: x196.85 = {:.6f}, x60/0.3048 = {:.6f} ft/min", rod, rod * 196.85,
+                   rod * 60.0 / 0.3048));
+  CHECK(printed_int(rod * 196.85) == r5[7]);
+  CHECK(printed_int(rod * 60.0 / 0.3048) != r5[7]);
+  CHECK(oracle::printed(588.5 / rod, 5) == "196.85023");
+
+  // Every climb ROCD (lo, nom, hi; negative prints 0) and descent ROD cell of the demo PTFs.
+  int cells = 0, rows_in_files = 0, wrong_196_85 = 0, wrong_exact = 0;
+  for (const auto& stem : badatp::test::demo_models()) {
+    const auto ac = demo_model(stem);
+    const std::string text = read_file(badatp::test::demo_dir() / (stem + ".PTF"));
+    for (const auto& l : badatp::test::lines_of(text)) rows_in_files += badatp::test::is_ptf_row(l) ? 1 : 0;
+    for (const auto& r : performance_table(ac, Globals{}).rows) {
+      const auto t = ptf_row(text, r.fl);
+      REQUIRE(t.size() >= 9);
+      const std::size_t n = t.size();  // ..., ROCD lo, nom, hi, climb fuel, descent TAS, ROD, descent fuel
+      const double mps[4] = {std::max(0.0, r.climb[0].rocd_mps), std::max(0.0, r.climb[1].rocd_mps),
+                             std::max(0.0, r.climb[2].rocd_mps), -r.descent.rocd_mps};
+      const std::string cell[4] = {t[n - 7], t[n - 6], t[n - 5], t[n - 2]};
+      for (int k = 0; k < 4; ++k) {
+        ++cells;
+        if (printed_int(mps[k] * 196.85) != cell[k]) {
+          ++wrong_196_85;
+          UNSCOPED_INFO(fmt::format("{} FL{} cell {}: 196.85 gives {}, file {}", stem, r.fl, k, printed_int(mps[k] * 196.85),
+                                    cell[k]));
+        }
+        if (printed_int(mps[k] * 60.0 / 0.3048) != cell[k]) ++wrong_exact;
+      }
+    }
+  }
+  fmt::print("demo PTF ROCD/ROD cells: {}; not reproduced with 196.85: {}, with 60/0.3048: {}\n", cells, wrong_196_85,
+             wrong_exact);
+  CHECK(cells == 4 * rows_in_files);  // every row of every file: 3 climb ROCD and 1 descent ROD each
+  CHECK(wrong_196_85 == 0);
+  CHECK(wrong_exact >= 1);
 }
 
 TEST_CASE("speed_of_sound_is_sqrt_gamma_R_T_not_340_29", "[core][convention]") {
@@ -63,7 +128,7 @@ TEST_CASE("speed_of_sound_is_sqrt_gamma_R_T_not_340_29", "[core][convention]") {
   CHECK(std::abs(s.a - 295.07) / s.a > 1e-6);
   // and the crossover's (a0)ISA is sqrt(γ R T0) = 340.294, not 340.29 (3.2-20)
   const double a0 = std::sqrt(1.4 * 287.05287 * 288.15);
-  CHECK(oracle::printed(a0, 3) == "340.294");
+  CHECK(oracle::printed(atmosphere(0.0, isa).a, 3) == "340.294");
   CHECK_REL(crossover_pressure_ratio(300.0 * KT, 0.79),
             (std::pow(1.0 + 0.2 * std::pow(300.0 * KT / a0, 2), 3.5) - 1.0) / (std::pow(1.0 + 0.2 * 0.79 * 0.79, 3.5) - 1.0),
             kRound);
@@ -73,25 +138,32 @@ TEST_CASE("pressure_exponent_is_computed_not_5_25583", "[core][convention]") {
   // −g/(κ_T R) is computed from g = 9.80665 and R = 287.05287: 5.2558798… The manual prints
   // "≈ 5.25583" (3.2-15; a value that the 3.7 constants do not give — they were changed in 3.7,
   // see the revision table), and 249 demo cells break with it. At 10,000 m the two differ by 1.3e-5 in p.
-  const double n = 9.80665 / (0.0065 * 287.05287);
-  CHECK(oracle::printed(n, 6) == "5.255880");
-  CHECK(std::abs(n - 5.25583) < 1e-4);  // "≈" holds to 1e-4 only
-  CHECK_REL(detail::p_exponent, n, 1e-15);
+  const double n = 9.80665 / (0.0065 * 287.05287);  // the exponent of 3.2-15, from the manual's g, κ_T, R
   const double T = 288.15 - 65.0;  // 10,000 m
   const double p = atmosphere(10000.0, isa).p;
   CHECK_REL(p, 101325.0 * std::pow(T / 288.15, n), kRound);
   CHECK(std::abs(p - 101325.0 * std::pow(T / 288.15, 5.25583)) / p > 1e-6);
+  // the exponent read off the library's atmosphere, printed as the manual prints 3.2-15's
+  CHECK(oracle::printed(std::log(p / 101325.0) / std::log(T / 288.15), 5) == "5.25588");
 }
 
-TEST_CASE("low_mass_is_rounded_to_kg", "[core][convention]") {
-  // 6.6: low mass = 1.2·m_min; EUROCONTROL's tables round it to whole kg: the demo GA (m_min 0.613 t)
-  // uses 736 kg, not 735.6 (23 cells). The hand-built piston has the same m_min.
+TEST_CASE("low_mass_is_rounded_to_kg", "[core][convention][demo]") {
+  // 6.6: low mass = 1.2·m_min = 735.6 kg for the demo GA (m_min 0.613 t); EUROCONTROL's tables round
+  // it to whole kg: GA____.PTF's header says "low     -  736" (23 cells change with 735.6).
+  const auto ga = demo_model("GA____");
+  REQUIRE(ga.opf.m_min_t == 0.613);
+  const std::string ga_ptf = read_file(badatp::test::demo_dir() / "GA____.PTF");
+  CHECK(ga_ptf.find(" climb   -  79/ 79     0.24   low     -  736\n") != std::string::npos);
+  const auto g = table_masses(ga.opf, TableOptions{});
+  CHECK(g[0] == 736.0);
+  const std::string gen = format_ptf(ga, performance_table(ga, Globals{}), TableHeader{"Nov 17 2020"});
+  CHECK(gen.find("   low     -  736\n") != std::string::npos);
+  // The hand-built piston has the same m_min; nominal and high are m_ref and m_max.
   const auto px = oracle::piston();
   const auto m = table_masses(px.opf, TableOptions{});
   CHECK(m[0] == 736.0);
   CHECK(m[1] == 1050.0);
   CHECK(m[2] == 1100.0);
-  CHECK(oracle::printed(1.2 * 613.0, 1) == "735.6");
   // A306: 1.2·87000 = 104400 (the 104399.99999999999 of 1.2·87·1000 in double rounds back to it)
   const auto a = table_masses(oracle::a306().opf, TableOptions{});
   CHECK(a[0] == 104400.0);

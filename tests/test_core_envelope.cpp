@@ -31,12 +31,16 @@ const Environment isa{};
 // 3.4 mass correction, 3.5 envelope
 
 TEST_CASE("mass correction V = V_ref sqrt(m/m_ref) (3.4-1)", "[core][envelope]") {
-  CHECK_REL(mass_corrected_speed(117.0, 104400.0, 140000.0), 117.0 * std::sqrt(104400.0 / 140000.0), kUlps);
   CHECK(mass_corrected_speed(151.0, 140000.0, 140000.0) == 151.0);
   // The A306 stall speeds of the manual's OPF, at the PTD low mass: 117·sqrt(104400/140000) = 101.035… kt
   const auto ac = oracle::a306();
-  CHECK(oracle::printed(units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::TO, 104400.0)), 3) == "101.035");
-  CHECK_REL(stall_speed(ac.opf, AeroConfigIndex::LD, 171700.0), 97.0 * KT * std::sqrt(171700.0 / 140000.0), kRound);
+  const double vs_to = units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::TO, 104400.0));
+  CHECK(oracle::printed(vs_to, 3) == "101.035");
+  // ... which the manual's A306 PTD (6.7, low mass) prints at FL0 as the climb CAS 1.3·V_stall,TO + 5:
+  CHECK(oracle::printed(1.3 * vs_to + 5.0, 2) == "136.35");
+  // at m_max: 97·sqrt(171700/140000) = 107.42 kt (LD), 167.22 kt (CR)
+  CHECK(oracle::printed(units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::LD, 171700.0)), 2) == "107.42");
+  CHECK(oracle::printed(units::mps_to_kt(stall_speed(ac.opf, AeroConfigIndex::CR, 171700.0)), 2) == "167.22");
 }
 
 TEST_CASE("minimum speed coefficients 1.2 in take-off, 1.3 otherwise (3.5-2, 3.5-3, 5.7)", "[core][envelope]") {
@@ -47,9 +51,8 @@ TEST_CASE("minimum speed coefficients 1.2 in take-off, 1.3 otherwise (3.5-2, 3.5
   CHECK_REL(min_speed_stall(ac.opf, gl, Configuration::CR, m), 1.3 * 151.0 * KT, kUlps);
   CHECK_REL(min_speed_stall(ac.opf, gl, Configuration::AP, m), 1.3 * 109.0 * KT, kUlps);
   CHECK_REL(min_speed_stall(ac.opf, gl, Configuration::LD, m), 1.3 * 97.0 * KT, kUlps);
-  // below 15,000 ft the minimum speed is the stall minimum (3.6.2)
-  CHECK(min_speed(ac.opf, gl, Configuration::CR, m, 14999.0 * FT, isa) ==
-        min_speed_stall(ac.opf, gl, Configuration::CR, m));
+  // below 15,000 ft the minimum speed is the stall minimum (3.6.2), whatever the buffet limit
+  CHECK_REL(min_speed(ac.opf, gl, Configuration::CR, m, 14999.0 * FT, isa), 1.3 * 151.0 * KT, kUlps);
 }
 
 TEST_CASE("maximum altitude h_max/act (3.5-1) for the A306", "[core][envelope][edge]") {
@@ -139,8 +142,8 @@ TEST_CASE("buffet onset above the buffet ceiling: NaN, and min_speed +inf", "[co
   auto nb = ac;
   nb.opf.c_lbo = 0.0, nb.opf.k_buffet = 0.0;
   CHECK(std::isnan(buffet_onset_mach(nb.opf, m, 20000.0)));
-  CHECK(min_speed(nb.opf, gl, Configuration::CR, m, 41000.0 * FT, isa) ==
-        min_speed_stall(nb.opf, gl, Configuration::CR, m));
+  CHECK_REL(min_speed(nb.opf, gl, Configuration::CR, m, 41000.0 * FT, isa),
+            1.3 * 151.0 * KT * std::sqrt(171700.0 / 140000.0), kRound);
 }
 
 TEST_CASE("VMO/MMO: maximum speed is the lower of VMO and MMO as CAS", "[core][envelope]") {
@@ -211,12 +214,12 @@ TEST_CASE("descent configuration of the demo J2M (LD at FL0, AP at FL15 and FL20
 // 3.6 aerodynamics, 5.3, 5.4
 
 TEST_CASE("lift coefficient with bank (3.6-1) and drag by configuration (3.6-2 to 3.6-5)", "[core][aerodynamics]") {
+  // (3.6-1 and 3.6-5 by themselves are one-line definitions; they are checked below through the
+  // drag of a banked aircraft, which combines them with the polar.)
   const auto ac = oracle::a306();
   const double m = 140000.0, rho = 0.5, v = 200.0, S = 260.0;
   const double cl0 = 2.0 * m * 9.80665 / (rho * v * v * S);
-  CHECK_REL(lift_coefficient(m, rho, v, S), cl0, kRound);
   const double phi = 35.0 * 3.14159265358979323846 / 180.0;
-  CHECK_REL(lift_coefficient(m, rho, v, S, phi), cl0 / std::cos(phi), kRound);
   // drag coefficients of the A306 polars
   const double cl = 0.6;
   CHECK_REL(drag_coefficient(ac.opf, Configuration::CR, cl), 0.019 + 0.053 * cl * cl, kRound);
@@ -227,7 +230,6 @@ TEST_CASE("lift coefficient with bank (3.6-1) and drag by configuration (3.6-2 t
   // 3.6-5 and the combination, with bank
   const double cd = 0.019 + 0.053 * std::pow(cl0 / std::cos(phi), 2);
   CHECK_REL(drag(ac.opf, gl, Configuration::CR, m, rho, v, phi), cd * rho * v * v * S / 2.0, kRound);
-  CHECK_REL(drag_force(0.03, rho, v, S), 0.03 * rho * v * v * S / 2.0, kUlps);
 }
 
 TEST_CASE("non-clean data all zero: the clean polar is used in AP and LD (3.6.1)", "[core][aerodynamics][edge]") {
@@ -245,10 +247,12 @@ TEST_CASE("non-clean data all zero: the clean polar is used in AP and LD (3.6.1)
 
 TEST_CASE("expedited descent drag is 1.6 times the nominal drag (5.4-1)", "[core][aerodynamics]") {
   const auto ac = oracle::a306();
-  for (auto c : {Configuration::CR, Configuration::AP, Configuration::LD}) {
-    const double d = drag(ac.opf, gl, c, 140000.0, 0.6, 150.0);
-    CHECK_REL(drag(ac.opf, gl, c, 140000.0, 0.6, 150.0, 0.0, true), 1.6 * d, kUlps);
-  }
+  // by hand: C_L = 2 m g / (ρ V² S), the polars of the A306 OPF (LD with the gear), times 1.6
+  const double cl = 2.0 * 140000.0 * 9.80665 / (0.6 * 150.0 * 150.0 * 260.0), q = 0.6 * 150.0 * 150.0 * 260.0 / 2.0;
+  const double cd[] = {0.019 + 0.053 * cl * cl, 0.038031 + 0.044932 * cl * cl, 0.078935 + 0.0225 + 0.044822 * cl * cl};
+  int i = 0;
+  for (auto c : {Configuration::CR, Configuration::AP, Configuration::LD})
+    CHECK_REL(drag(ac.opf, gl, c, 140000.0, 0.6, 150.0, 0.0, true), 1.6 * cd[i++] * q, kRound);
   // through the point calculation (descent at FL200)
   PointOptions opt;
   opt.expedited = true;
@@ -259,8 +263,6 @@ TEST_CASE("expedited descent drag is 1.6 times the nominal drag (5.4-1)", "[core
 }
 
 TEST_CASE("rate of turn g/V tan(phi) (5.3-1)", "[core][aerodynamics]") {
-  const double phi = 35.0 * 3.14159265358979323846 / 180.0;
-  CHECK_REL(rate_of_turn(100.0, phi), 9.80665 / 100.0 * std::tan(phi), kUlps);
   // 250 kt TAS at 25° bank: 9.80665/128.61 · 0.46631 = 0.035556 rad/s = 2.0372 °/s
   CHECK(oracle::printed(rate_of_turn(250.0 * KT, 25.0 * 3.14159265358979323846 / 180.0) * 180.0 /
                             3.14159265358979323846, 4) == "2.0372");
@@ -281,8 +283,8 @@ TEST_CASE("max climb thrust laws (3.7-1 to 3.7-3), h in ft and TAS in kt", "[cor
   CHECK_REL(max_climb_thrust_isa(px.opf, 5000.0 * FT, 100.0 * KT), 1100.0 * (1.0 - 5000.0 / 28000.0) + 9000.0 / 100.0,
             kRound);
   // max cruise = 0.95 · max climb (3.7-8)
-  CHECK_REL(max_cruise_thrust(jet.opf, gl, 10000.0 * FT, 150.0, 0.0), 0.95 * max_climb_thrust(jet.opf, 10000.0 * FT, 150.0, 0.0),
-            kUlps);
+  CHECK_REL(max_cruise_thrust(jet.opf, gl, 10000.0 * FT, 150.0, 0.0), 0.95 * 304000.0 * (1.0 - 10000.0 / 44800.0 + 1.16e-10 * 1e8),
+            kRound);
 }
 
 TEST_CASE("thrust temperature correction: 0 <= (ΔT − C_Tc,4)·C_Tc,5 <= 0.4, C_Tc,5 >= 0 (3.7-4 to 3.7-7)", "[core][thrust][edge]") {
@@ -300,7 +302,8 @@ TEST_CASE("thrust temperature correction: 0 <= (ΔT − C_Tc,4)·C_Tc,5 <= 0.4, 
   // ... also when ΔT_eff < 0, where a negative C_Tc,5 would otherwise give 36.75·0.01 = 0.3675 reduction
   CHECK(thrust_temperature_factor(neg.opf, -30.0) == 1.0);
   const double h = 20000.0 * FT, v = 200.0;
-  CHECK_REL(max_climb_thrust(ac.opf, h, v, 20.0), max_climb_thrust_isa(ac.opf, h, v) * (1.0 - 13.25 * 0.00426), kRound);
+  CHECK_REL(max_climb_thrust(ac.opf, h, v, 20.0),
+            304000.0 * (1.0 - 20000.0 / 44800.0 + 1.16e-10 * 20000.0 * 20000.0) * (1.0 - 13.25 * 0.00426), kRound);
 }
 
 TEST_CASE("descent thrust: high above h_des, low/app/ld at and below (3.7-9 to 3.7-12)", "[core][thrust][edge]") {
@@ -376,8 +379,8 @@ TEST_CASE("fuel flows (3.9-1 to 3.9-8), TAS in kt, thrust in kN, results kg/min 
   CHECK_REL(idle_fuel_flow(px.opf, 3000.0) * 60.0, 0.31, kRound);
   CHECK_REL(cruise_fuel_flow(px.opf, 1234.0, 50.0) * 60.0, 0.45 * 0.87, kRound);
   CHECK_REL(descent_fuel_flow(px.opf, Configuration::LD, 0.0, 500.0, 40.0) * 60.0, 0.31, kRound);
-  // jet descent in clean configuration: idle (3.9-4)
-  CHECK_REL(descent_fuel_flow(jet.opf, Configuration::CR, h, T, v), idle_fuel_flow(jet.opf, h), kUlps);
+  // jet descent in clean configuration: idle (3.9-4), whatever the thrust
+  CHECK_REL(descent_fuel_flow(jet.opf, Configuration::CR, h, T, v) * 60.0, 26.805 * (1.0 - 20000.0 / 45700.0), kRound);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -511,22 +514,60 @@ TEST_CASE("tas_rate (case b) satisfies 3.1-1 and agrees with the ESF split of th
   CHECK(tas_rate(T, D, v, m, rocd_total_energy(T, D, v, m, 1.0)) == Approx(0.0).margin(1e-12));
 }
 
-TEST_CASE("point performance: cruise T = D, climb max climb thrust, flight-path angle asin(ROCD/TAS)", "[core][point]") {
+namespace {
+// 3.1-7 (constant CAS below the tropopause), typed in from the manual.
+double esf_constant_cas(double M) {
+  using namespace oracle;
+  const double b = 1.0 + (gam - 1.0) / 2.0 * M * M;
+  return 1.0 / (1.0 + gam * R * kT / (2.0 * g) * M * M + std::pow(b, -1.0 / (gam - 1.0)) * (std::pow(b, gam / (gam - 1.0)) - 1.0));
+}
+}  // namespace
+
+TEST_CASE("point performance of the A306 at FL200 by hand: climb, cruise T = D, idle descent", "[core][point]") {
+  // Every expected value from the manual's formulas and the A306 OPF/APF numbers (section 4 speeds,
+  // 3.7-1 thrust, 3.6 drag, 3.1-7 ESF, 3.8-1 reduced power, 3.1-4 ROCD, 3.9 fuel), none from badatp.
   const auto ac = oracle::a306();
-  const double h = 20000.0 * FT, m = 140000.0;
-  const auto cr = point_performance(ac, gl, Phase::Cruise, h, m, isa);
-  CHECK(cr.thrust_N == cr.drag_N);
-  CHECK(cr.rocd_mps == 0.0);
-  CHECK(cr.esf == 1.0);
-  CHECK_REL(cr.max_cruise_thrust_N, 0.95 * max_climb_thrust(ac.opf, h, cr.vtas, 0.0), kUlps);
-  CHECK_FALSE(cr.thrust_limited);
+  const double h_ft = 20000.0, h = h_ft * FT, m = 140000.0, g = 9.80665, S = 260.0;
+  const oracle::Atm o = oracle::bada37(h, 0.0);
+  auto t_maxclimb = [&](double) { return 304000.0 * (1.0 - h_ft / 44800.0 + 1.16e-10 * h_ft * h_ft); };  // ΔT = 0
+  auto drag_clean = [&](double v) {
+    const double cl = 2.0 * m * g / (o.rho * v * v * S);
+    return (0.019 + 0.053 * cl * cl) * o.rho * v * v * S / 2.0;
+  };
+  auto eta = [](double v) { return 0.881 * (1.0 + v / KT / 16900.0); };  // kg/(min kN)
+
+  // climb at V_cl2 = 300 kt (above 10,000 ft, below the 300 kt/M0.79 crossover at 29,959 ft)
   const auto cl = point_performance(ac, gl, Phase::Climb, h, m, isa);
-  CHECK(cl.thrust_N == max_climb_thrust(ac.opf, h, cl.vtas, 0.0));
-  CHECK_REL(cl.rocd_mps, (cl.thrust_N - cl.drag_N) * cl.vtas * cl.cpow_red / (m * 9.80665) * cl.esf, kRound);
-  CHECK_REL(cl.tdc_N(), (cl.thrust_N - cl.drag_N) * cl.cpow_red, kUlps);
+  const double v_cl = oracle::cas2tas(300.0 * KT, o.p, o.rho);
+  const double t_cl = t_maxclimb(v_cl), d_cl = drag_clean(v_cl);
+  const double cpow = 1.0 - 0.15 * (171700.0 - 140000.0) / (171700.0 - 87000.0);  // 20,000 ft < 0.8·36,069.7 ft
+  const double esf_cl = esf_constant_cas(v_cl / o.a);
+  CHECK_REL(cl.vtas, v_cl, kRound);
+  CHECK_REL(cl.thrust_N, t_cl, kRound);
+  CHECK_REL(cl.drag_N, d_cl, kRound);
+  CHECK_REL(cl.cpow_red, cpow, kRound);
+  CHECK_REL(cl.esf, esf_cl, kRound);
+  CHECK_REL(cl.rocd_mps, (t_cl - d_cl) * v_cl * cpow / (m * g) * esf_cl, kRound);
+  CHECK_REL(cl.fuel_kgps * 60.0, eta(v_cl) * t_cl / 1000.0, kRound);
+
+  // cruise at V_cr2 = 310 kt: thrust = drag, fuel 3.9-5 with C_fcr = 1.038, no climb
+  const auto cr = point_performance(ac, gl, Phase::Cruise, h, m, isa);
+  const double v_cr = oracle::cas2tas(310.0 * KT, o.p, o.rho), d_cr = drag_clean(v_cr);
+  CHECK_REL(cr.thrust_N, d_cr, kRound);
+  CHECK_REL(cr.fuel_kgps * 60.0, eta(v_cr) * d_cr / 1000.0 * 1.038, kRound);
+  CHECK(cr.rocd_mps == 0.0);
+  CHECK_REL(cr.max_cruise_thrust_N, 0.95 * t_maxclimb(v_cr), kRound);
+  CHECK_FALSE(cr.thrust_limited);
+
+  // descent at V_des2 = 280 kt: C_Tdes,high above h_des = 8,000 ft, idle fuel, ROCD from 3.1-4
   const auto de = point_performance(ac, gl, Phase::Descent, h, m, isa);
+  const double v_de = oracle::cas2tas(280.0 * KT, o.p, o.rho);
+  const double t_de = 0.0206 * t_maxclimb(v_de), d_de = drag_clean(v_de);
+  const double rocd_de = (t_de - d_de) * v_de / (m * g) * esf_constant_cas(v_de / o.a);
+  CHECK_REL(de.thrust_N, t_de, kRound);
+  CHECK_REL(de.rocd_mps, rocd_de, kRound);
   CHECK(de.rocd_mps < 0.0);
-  CHECK_REL(de.gamma_rad(), std::asin(de.rocd_mps / de.vtas), kUlps);
-  CHECK_REL(de.thrust_N, 0.0206 * max_climb_thrust(ac.opf, h, de.vtas, 0.0), kUlps);  // above h_des
-  CHECK_REL(de.fuel_kgps * 60.0, 26.805 * (1.0 - 20000.0 / 45700.0), kRound);          // idle
+  CHECK_REL(de.fuel_kgps * 60.0, 26.805 * (1.0 - h_ft / 45700.0), kRound);  // idle (3.9-4)
+  // flight-path angle: sin γ = ROCD/TAS (5.2-3), from the hand-computed ROCD
+  CHECK_REL(de.gamma_rad(), std::asin(rocd_de / v_de), 1e-11);
 }

@@ -1,7 +1,7 @@
 // Independent reference arithmetic for the core tests, written from the BADA 3.7 User Manual
-// (/work/shared/spec/bada-3.7-user-manual.txt) with the manual's literal numbers. Nothing here
-// includes or calls badatp's atmosphere/airspeed code: these functions are the "second opinion"
-// the core is compared with. Also: small hand-built aircraft models (a turboprop, a piston and the
+// (EEC report 2009-003, sections 3.1-3.9; equations cited by number) with the manual's literal
+// numbers. Nothing here includes or calls badatp's atmosphere/airspeed code: these functions are
+// the "second opinion" the core is compared with. Also: small hand-built aircraft models (a turboprop, a piston and the
 // few fields of a J2M-like jet) used by several test files.
 #pragma once
 
@@ -27,7 +27,8 @@ inline constexpr double KT = 1852.0 / 3600.0;  // knot [m/s] (1 NM = 1852 m, exa
 inline constexpr double FT = 0.3048;           // foot [m] (exact)
 inline constexpr double mu = (gam - 1.0) / gam;  // 3.2-14
 
-/// (ρ0)ISA used in the CAS/TAS formulas: P0/(R T0) (see REFERENCE-TABLES.md; the manual prints 1.225).
+/// (ρ0)ISA used in the CAS/TAS formulas: P0/(R T0), as EUROCONTROL's demo tables need (test
+/// "cas_tas_uses_rho0_from_p0_over_R_T0"; the manual prints 1.225 in 3.2-8).
 inline double rho0_isa() { return P0 / (R * T0); }
 /// Exponent −g/(κ_T R) of 3.2-15 (the manual prints ≈ 5.25583).
 inline double n_p() { return -g / (kT * R); }

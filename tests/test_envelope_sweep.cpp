@@ -1,5 +1,6 @@
-// Envelope sweep property test (issue 7): point performance over the whole envelope of every demo
-// model and the manual's A306 (data/).
+// Envelope sweep property test: point performance over the whole envelope of every demo model and
+// the manual's A306 (data/), so that no corner of the envelope yields NaN, a negative fuel flow or a
+// silently wrong configuration.
 //
 // Grid: altitude 0 … h_MO in 500 ft steps (and h_MO itself) × ΔT_ISA −30 … +30 K in 10 K steps ×
 // mass m_min, m_ref, m_max × climb, cruise, descent (point_performance on the APF schedules) × both

@@ -1,4 +1,4 @@
-// Fleet (issue 6): 1,000 mixed aircraft (jets, turboprop, piston) stepped as a fleet and one by one
+// Fleet: 1,000 mixed aircraft (jets, turboprop, piston) stepped as a fleet and one by one
 // with step(); every state variable must agree exactly after every step of the whole flights (to
 // 1e-11 where the compiler may fuse multiply-adds).
 #include <catch2/catch.hpp>

@@ -1,5 +1,6 @@
-// Whole-flight sweep (issue 7): predict() (trajectory.hpp) over a grid of masses, distances, cruise
-// levels and constant winds for every demo model and the manual's A306 (data/).
+// Whole-flight sweep: predict() (trajectory.hpp) over a grid of masses, distances, cruise levels and
+// constant winds for every demo model and the manual's A306 (data/), so that every input either
+// gives a complete profile or fails with the reason.
 //
 // Each prediction either
 //   - returns a complete profile: last sample Landed (and only the last), phases in order

@@ -1,5 +1,5 @@
 // The manual's A306 PTF (BADA 3.7 section 6.6) against the table engine on the A306 files of data/
-// (issue 4, reference result 2). The manual's table was printed on Apr 23 2002 by a generator older
+// (the manual's own OPF/APF of section 6.4/6.5, the only published table for them). The manual's table was printed on Apr 23 2002 by a generator older
 // than the 3.7 rules, so it is compared cell by cell with the known differences documented below;
 // the test prints the full table of differences every time it runs.
 #include <catch2/catch.hpp>
@@ -51,8 +51,8 @@ std::vector<Row> read_manual_table() {
 
 // Tolerances, from the printed digits of the 2002 table:
 // - ROCD: the 2002 generator printed climb and descent rates rounded to 10 fpm; descent ROD is compared
-//   after rounding ours to 10 fpm (exact), climb ROCD within 100 fpm (the issue's bound: the 2002
-//   climb model differs by 10-90 fpm, notably g = 9.81).
+//   after rounding ours to 10 fpm (exact), climb ROCD within 100 fpm (the 2002 climb model differs
+//   by 10-90 fpm, notably g = 9.81).
 // - cruise fuel: one unit of the printed last digit (0.1 kg/min): the 2002 generator used g = 9.81,
 //   which raises lift-induced drag by about 0.07 %, enough to move some cells across a rounding boundary.
 constexpr double kClimbRocdTolFpm = 100.0;

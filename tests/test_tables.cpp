@@ -1,5 +1,6 @@
 // Regression against EUROCONTROL's own tables: the PTF and PTD of the six demo models must be
-// reproduced cell for cell (issue 4, reference result 1). Any differing cell is printed.
+// reproduced cell for cell: they are the only reference output of EUROCONTROL's own generator for
+// BADA 3.7 data. Any differing cell is printed.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -73,7 +74,8 @@ TEST_CASE("demo PTD files are reproduced cell for cell", "[tables][demo]") {
   CHECK(cells == 8100);
 }
 
-// The one fragile cell of the demo files (REFERENCE-TABLES.md): J2M FL0 climb TAS at nominal mass is
+// The one fragile cell of the demo files (every other cell is at least 2.4e-9 relative from a
+// rounding boundary): J2M FL0 climb TAS at nominal mass is
 // an exact decimal tie, CAS = TAS = 1.3·125 + 5 = 167.5 kt at MSL, printed 168. In double the
 // computed TAS lands within a few ulps of 167.5; the printer snaps to 12 significant digits before
 // rounding half away from zero, so it prints 168 whichever side it landed.

@@ -5,10 +5,17 @@ set(PTFDIFF $<TARGET_FILE:ptf-diff>)
 set(TOOLS_OUT ${CMAKE_CURRENT_BINARY_DIR}/tools-out)
 file(MAKE_DIRECTORY ${TOOLS_OUT})
 
+# badatp_tool_output(<name> <stdout regex> <command...>): exit status 0 and standard output matching
+# the regex (tests/expect_output.cmake; PASS_REGULAR_EXPRESSION would ignore the exit status).
+function(badatp_tool_output name regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=${regex}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake ${ARGN})
+endfunction()
+
 # The main job: no arguments, the embedded A306 PTF on standard output.
-add_test(NAME tool_ptf_generator_main_job COMMAND ${PTFGEN} --date "Apr 23 2002")
-set_tests_properties(tool_ptf_generator_main_job PROPERTIES PASS_REGULAR_EXPRESSION
-  "BADA PERFORMANCE FILE +Apr 23 2002.*AC/Type: A306__.*410 \\|  453    61\\.9  82\\.4 105\\.7")
+badatp_tool_output(tool_ptf_generator_main_job
+  "BADA PERFORMANCE FILE +Apr 23 2002.*AC/Type: A306__.*410 \\|  453    61\\.9  82\\.4 105\\.7"
+  ${PTFGEN} --date "Apr 23 2002")
 
 # An ICAO designator resolved through SYNONYM.NEW (A320 -> J2M___), checked against the shipped file.
 add_test(NAME tool_ptf_generator_demo_a320
@@ -22,13 +29,15 @@ add_test(NAME tool_ptf_generator_all
           -DMODE=all -P ${CMAKE_CURRENT_SOURCE_DIR}/tools_demo.cmake)
 set_tests_properties(tool_ptf_generator_all PROPERTIES FIXTURES_REQUIRED demo_data)
 
-# Error paths: message and exit status 2, no partial output left behind.
+# Error paths (tests/expect_failure.cmake): exit status exactly 2, the message on standard error,
+# nothing on standard output and no file <name>.out (the --out of the commands that have one) left
+# behind. The regex is matched in the script: PASS_REGULAR_EXPRESSION would make ctest ignore the
+# exit status.
 function(badatp_tool_error name regex)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 -DOUTFILE=${TOOLS_OUT}/${name}.out
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake ${ARGN})
-  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_STDERR=${regex}"
+           -DOUTFILE=${TOOLS_OUT}/${name}.out -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake ${ARGN})
 endfunction()
-badatp_tool_error(tool_ptf_generator_unknown_option "unknown_option|The following argument was not expected|--frobnicate"
+badatp_tool_error(tool_ptf_generator_unknown_option "The following argument was not expected: --frobnicate"
                   ${PTFGEN} --frobnicate)
 badatp_tool_error(tool_ptf_generator_bad_dir "'/nonexistent/bada' is not a readable directory"
                   ${PTFGEN} --bada-dir /nonexistent/bada --aircraft A320)
@@ -36,24 +45,26 @@ badatp_tool_error(tool_ptf_generator_unknown_code "unknown aircraft code 'B744'"
                   ${PTFGEN} --aircraft B744 --out ${TOOLS_OUT}/tool_ptf_generator_unknown_code.out)
 badatp_tool_error(tool_ptf_generator_bad_date "--date: expected \"Mon DD YYYY\""
                   ${PTFGEN} --date 2020-11-17)
-badatp_tool_error(tool_ptf_generator_dir_without_gpf "BADA.GPF"
+badatp_tool_error(tool_ptf_generator_dir_without_gpf "directory has no BADA\\.GPF"
                   ${PTFGEN} --bada-dir ${CMAKE_CURRENT_SOURCE_DIR} --aircraft A320)
-badatp_tool_error(tool_ptf_diff_missing_file "cannot open|No such file|does not exist|not found"
+badatp_tool_error(tool_ptf_diff_missing_file "nope\\.PTF: cannot open file for reading"
                   ${PTFDIFF} ${TOOLS_OUT}/nope.PTF ${TOOLS_OUT}/nope2.PTF)
-add_test(NAME tool_ptf_demo_unknown_code_suggests
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
-          ${PTFGEN} --bada-dir ${BADATP_DEMO_PATH} --aircraft J2X)
-set_tests_properties(tool_ptf_demo_unknown_code_suggests PROPERTIES FIXTURES_REQUIRED demo_data
-  PASS_REGULAR_EXPRESSION "J2X.*J2M|J2X.*J2H")
-add_test(NAME tool_ptf_generator_help COMMAND ${PTFGEN} --help)
-set_tests_properties(tool_ptf_generator_help PROPERTIES PASS_REGULAR_EXPRESSION "--bada-dir.*--isa-dev.*--date")
-add_test(NAME tool_ptf_generator_version COMMAND ${PTFGEN} --version)
-set_tests_properties(tool_ptf_generator_version PROPERTIES PASS_REGULAR_EXPRESSION "badatp\\) [0-9]+\\.[0-9]+\\.[0-9]+")
+# (the "." stands for the ";" after the code: a ";" would split the argument in add_test)
+badatp_tool_error(tool_ptf_demo_unknown_code_suggests "unknown aircraft code 'J2X'. closest known codes: J2H, J2M, J4H"
+                  ${PTFGEN} --bada-dir ${BADATP_DEMO_PATH} --aircraft J2X)
+set_tests_properties(tool_ptf_demo_unknown_code_suggests PROPERTIES FIXTURES_REQUIRED demo_data)
+# --help and --version go through LAST_ARG: cmake -P would take them for itself.
+add_test(NAME tool_ptf_generator_help
+  COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=--bada-dir.*--isa-dev.*--date" -DLAST_ARG=--help
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake ${PTFGEN})
+add_test(NAME tool_ptf_generator_version
+  COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=badatp\\) [0-9]+\\.[0-9]+\\.[0-9]+" -DLAST_ARG=--version
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake ${PTFGEN})
 # Non-ISA table: the temperature line says so.
-add_test(NAME tool_ptf_generator_isa_dev COMMAND ${PTFGEN} --isa-dev 10 --date "Apr 23 2002")
-set_tests_properties(tool_ptf_generator_isa_dev PROPERTIES PASS_REGULAR_EXPRESSION "Temperature:  ISA\\+10")
+badatp_tool_output(tool_ptf_generator_isa_dev "Temperature:  ISA\\+10" ${PTFGEN} --isa-dev 10 --date "Apr 23 2002")
 
-# --- Tool edge cases (issue 7): missing files, unreadable directory, unknown aircraft, full disk. ---
+# --- Tool edge cases: missing files, unreadable directory, unknown aircraft, full disk (each must ---
+# --- fail with a message and its documented exit status, and leave no output behind).           ---
 # Each runs a small sh script; exit status 77 means "skipped" (SKIP_RETURN_CODE).
 set(EDGE ${TOOLS_OUT}/edge)
 set(DATA ${PROJECT_SOURCE_DIR}/data)
@@ -116,15 +127,43 @@ if(TARGET trajectory-generator)
   add_test(NAME tool_trajectory_csv_svg
     COMMAND ${CMAKE_COMMAND} -DTRAJGEN=${TRAJGEN} -DOUT=${TOOLS_OUT} -DPY=${Python3_EXECUTABLE}
             -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools_trajectory.cmake)
-  add_test(NAME tool_trajectory_summary COMMAND ${TRAJGEN} --out ${TOOLS_OUT}/summary.csv)
-  set_tests_properties(tool_trajectory_summary PROPERTIES PASS_REGULAR_EXPRESSION
-    "top of climb.*top of descent.*climb.*cruise.*descent.*total +[0-9.]+ min +500\\.0 NM")
+  add_test(NAME tool_trajectory_summary
+    COMMAND ${CMAKE_COMMAND}
+            "-DEXPECT_STDERR=top of climb.*top of descent.*climb.*cruise.*descent.*total +[0-9.]+ min +500\\.0 NM"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake ${TRAJGEN} --out ${TOOLS_OUT}/summary.csv)
   badatp_tool_error(tool_trajectory_mass_out_of_range "--mass: 1000 kg is outside the OPF range"
                     ${TRAJGEN} --mass 1000 --out ${TOOLS_OUT}/tool_trajectory_mass_out_of_range.out)
   badatp_tool_error(tool_trajectory_bad_wind "--wind: '/nonexistent/wind' is neither a number"
                     ${TRAJGEN} --wind /nonexistent/wind)
+  # Not an error of the arguments but no flight: exit status 1.
   add_test(NAME tool_trajectory_distance_too_short
-    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 -DOUTFILE=${TOOLS_OUT}/short.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_STDERR=distance too short: the climb to FL350 and the descent need"
+            -DOUTFILE=${TOOLS_OUT}/short.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
             ${TRAJGEN} --distance-nm 20 --out ${TOOLS_OUT}/short.csv)
-  set_tests_properties(tool_trajectory_distance_too_short PROPERTIES PASS_REGULAR_EXPRESSION "distance too short")
+endif()
+
+# --- Option values (issue 10, part 5): every numeric option finite, --date a calendar date; each ---
+# --- error exits 2 with a message naming the option (tools::run_tool).                          ---
+badatp_tool_error(tool_ptf_generator_date_feb_31 "--date: .Feb 31 2020. is not a calendar date"
+                  ${PTFGEN} --date "Feb 31 2020" --out ${TOOLS_OUT}/tool_ptf_generator_date_feb_31.out)
+badatp_tool_error(tool_ptf_generator_date_feb_29_2021 "--date: .Feb 29 2021. is not a calendar date"
+                  ${PTFGEN} --date "Feb 29 2021")
+badatp_tool_output(tool_ptf_generator_date_feb_29_2020 "BADA PERFORMANCE FILE +Feb 29 2020"
+                   ${PTFGEN} --date "Feb 29 2020")
+badatp_tool_error(tool_ptf_generator_isa_dev_nan "--isa-dev: expected a number in \\[-50, 50\\], got 'nan'"
+                  ${PTFGEN} --isa-dev nan)
+badatp_tool_error(tool_ptf_generator_mass_low_inf "--mass-low: expected a positive number, got 'inf'"
+                  ${PTFGEN} --mass-low inf)
+badatp_tool_error(tool_ptf_diff_default_tol_nan "--default-tol: expected a number >= 0, got 'nan'"
+                  ${PTFDIFF} --default-tol nan ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/ptf/A306__.PTF
+                  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/ptf/A306__.PTF)
+if(TARGET trajectory-generator)
+  badatp_tool_error(tool_trajectory_cruise_fl_nan "--cruise-fl: expected a finite number, got 'nan'"
+                    ${TRAJGEN} --cruise-fl nan --out ${TOOLS_OUT}/tool_trajectory_cruise_fl_nan.out)
+  badatp_tool_error(tool_trajectory_cruise_fl_inf "--cruise-fl: expected a finite number, got 'inf'"
+                    ${TRAJGEN} --cruise-fl inf --out ${TOOLS_OUT}/tool_trajectory_cruise_fl_inf.out)
+  badatp_tool_error(tool_trajectory_mass_nan "--mass: expected a positive number, got 'nan'"
+                    ${TRAJGEN} --mass nan --out ${TOOLS_OUT}/tool_trajectory_mass_nan.out)
+  badatp_tool_error(tool_trajectory_dt_nan "--dt: expected a number in \\[0.01, 60\\], got 'nan'"
+                    ${TRAJGEN} --dt nan --out ${TOOLS_OUT}/tool_trajectory_dt_nan.out)
 endif()

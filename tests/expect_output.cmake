@@ -1,0 +1,35 @@
+# Successful run of a command. Runs the command given after "-P expect_output.cmake" (with LAST_ARG
+# appended if given: an argument such as --help or --version that cmake -P would otherwise take for
+# itself) and fails (non-zero exit status of this script) unless
+#   - the command's exit status is exactly EXPECT_RC (default 0),
+#   - its standard output matches the regular expression EXPECT_STDOUT, if given, and
+#   - its standard error matches EXPECT_STDERR, if given (at least one of the two is required).
+# Use it instead of PASS_REGULAR_EXPRESSION, with which ctest ignores the exit status.
+# The mechanism itself is tested (expect_check_* in tests/CMakeLists.txt).
+cmake_minimum_required(VERSION 3.25)  # policies NEW: quoted "${regex}" is never re-read as a variable name
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
+if(NOT DEFINED EXPECT_RC OR EXPECT_RC STREQUAL "")
+  set(EXPECT_RC 0)
+endif()
+if("${EXPECT_STDOUT}" STREQUAL "" AND "${EXPECT_STDERR}" STREQUAL "")
+  message(FATAL_ERROR "expect_output.cmake: set -DEXPECT_STDOUT=<regex> and/or -DEXPECT_STDERR=<regex>")
+endif()
+command_after_script(cmd)
+if(DEFINED LAST_ARG)
+  list(APPEND cmd "${LAST_ARG}")
+endif()
+execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("exit status: ${rc}\n--- standard output ---\n${out}--- standard error ---\n${err}---")
+set(problems "")
+if(NOT rc STREQUAL EXPECT_RC)
+  string(APPEND problems "\n  exit status ${rc}, expected ${EXPECT_RC}")
+endif()
+if(NOT "${EXPECT_STDOUT}" STREQUAL "" AND NOT out MATCHES "${EXPECT_STDOUT}")
+  string(APPEND problems "\n  standard output does not match \"${EXPECT_STDOUT}\"")
+endif()
+if(NOT "${EXPECT_STDERR}" STREQUAL "" AND NOT err MATCHES "${EXPECT_STDERR}")
+  string(APPEND problems "\n  standard error does not match \"${EXPECT_STDERR}\"")
+endif()
+if(problems)
+  message(FATAL_ERROR "expect_output: ${cmd}${problems}")
+endif()
