@@ -1,5 +1,6 @@
-// The batch (Eigen, select-based) point performance agrees with the scalar point_performance()
-// condition by condition, for every demo model and the A306, in climb, cruise and descent.
+// The batch point performance (the generic model on Eigen arrays) equals the scalar
+// point_performance() condition by condition, for every demo model and the A306, in climb, cruise
+// and descent: bit for bit with the exact numeric policy, within a printed bound with num::Fast.
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -12,12 +13,19 @@
 using namespace badatp;
 
 namespace {
-// Two implementations of the same formulas differ only by the rounding of Eigen's vectorised
-// pow/exp/sqrt versus libm's (an ulp or two per operation, ~1e-15 relative after the chain).
-constexpr double kRelTol = 1e-12;
-}  // namespace
+// The exact policy makes the scalar path's operations in its order: no difference at all, unless
+// the compiler contracts a*b+c into fused multiply-adds differently in array and scalar code
+// (-march=native on an FMA machine; see test_fleet).
+#if defined(__FMA__)
+constexpr double kExactTol = 1e-11;
+#else
+constexpr double kExactTol = 0.0;
+#endif
 
-TEST_CASE("batch point performance equals the scalar path condition by condition", "[batch]") {
+/// Compare the batch of policy Num with point_performance() over the grid; the largest relative
+/// difference (ROCD relative to its terms T·V/(m g), which cancel near the ceiling).
+template <class Num>
+double largest_difference(double tolerance) {
   const auto demo = badatp::test::demo_dir();
   std::vector<std::pair<std::string, AircraftModel>> models;
   for (const auto& stem : badatp::test::demo_models())
@@ -43,7 +51,7 @@ TEST_CASE("batch point performance equals the scalar path condition by condition
             b.mass_kg[k * n_h + i] = masses[k];
           }
         for (const auto phase : {Phase::Climb, Phase::Cruise, Phase::Descent}) {
-          point_performance_batch(ac, gl, phase, b, env);
+          point_performance_batch<Num>(ac, gl, phase, b, env);
           for (Eigen::Index i = 0; i < b.h_m.size(); ++i) {
             const auto q = point_performance(ac, gl, phase, b.h_m[i], b.mass_kg[i], env);
             const std::pair<double, double> pairs[] = {
@@ -60,7 +68,7 @@ TEST_CASE("batch point performance equals the scalar path condition by condition
               const double scale = ++k == 13 ? std::max(std::fabs(y), rocd_scale) : std::fabs(y);
               const double err = scale == 0.0 ? std::fabs(x - y) : std::fabs(x - y) / scale;
               worst = std::max(worst, err);
-              if (!(err <= kRelTol))
+              if (!(err <= tolerance))
                 FAIL(fmt::format("{} phase {} h {} ft m {} dT {}: batch {} scalar {}", stem, static_cast<int>(phase),
                                  units::m_to_ft(b.h_m[i]), b.mass_kg[i], dT, x, y));
             }
@@ -73,6 +81,21 @@ TEST_CASE("batch point performance equals the scalar path condition by condition
       }
     }
   }
-  fmt::print("batch vs scalar: {} conditions compared, worst relative difference {:.3g}\n", compared, worst);
   CHECK(compared > 100000);
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("batch point performance equals the scalar path condition by condition", "[batch]") {
+  const double worst = largest_difference<num::Exact>(kExactTol);
+  fmt::print("batch (exact policy) vs scalar: largest relative difference {:.3g}\n", worst);
+  CHECK(worst <= kExactTol);
+}
+
+// num::Fast: vectorised exp/log/pow. Measured 2026-12-16 (GCC 12, x86-64 baseline): 3.3e-14 relative
+// at most; required: 1e-12 (thirty times that: the policy's roundings, whatever the vector width).
+TEST_CASE("batch point performance with the fast numeric policy stays within 1e-12 of the scalar path", "[batch][fast]") {
+  const double worst = largest_difference<num::Fast>(1e-12);
+  fmt::print("batch (fast policy) vs scalar: largest relative difference {:.3g}\n", worst);
+  CHECK(worst <= 1e-12);
 }

@@ -30,54 +30,74 @@ double relative_difference(double x, double y) {
 }
 }  // namespace
 
-TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[fleet]") {
-  const auto demo = badatp::test::demo_dir();
+/// The mixed fleet of the comparisons: 1,000 aircraft of the six demo models (jets, turboprop,
+/// piston) in four environments, with random cruise levels, distances and take-off masses (fixed
+/// seed). Four environments: ISA; ΔT +15 K in the PressureAltitude model with a tailwind rising
+/// with altitude; ΔT −10 K (Bada37) with high fields and a headwind; ISA with expedited descents and
+/// full climb power (set per intent).
+struct MixedFleet {
+  static constexpr int kN = 1000;
   std::vector<AircraftModel> models;
-  for (const auto& stem : badatp::test::demo_models())
-    models.push_back(AircraftModel{load_opf(demo / (stem + ".OPF")), load_apf(demo / (stem + ".APF"))});
-  const Globals gl;
-  // Four environments: ISA; ΔT +15 K in the PressureAltitude model with a tailwind rising with
-  // altitude; ΔT −10 K (Bada37) with high fields and a headwind; ISA with expedited descents and
-  // full climb power (set per intent below).
-  std::vector<FlightEnvironment> envs(4);
-  envs[1].atmosphere = Environment{15.0, AtmosphereModel::PressureAltitude};
-  envs[1].wind = WindProfile{{0.0, 3000.0, 10000.0}, {5.0, 20.0, 45.0}};
-  envs[2].atmosphere = Environment{-10.0, AtmosphereModel::Bada37};
-  envs[2].h_departure_m = units::ft_to_m(1500.0);
-  envs[2].h_destination_m = units::ft_to_m(800.0);
-  envs[2].wind = WindProfile::constant(-15.0);
-  constexpr int kN = 1000;
-  constexpr double kDt = 2.0;
-  std::mt19937 rng(20261213);
-  std::vector<Intent> intents(kN);
-  std::vector<State> scalar(kN);
-  std::vector<FleetId> ids(kN);
-  std::vector<int> model_of(kN), env_of(kN);
-  Fleet fleet(kN);
-  for (int i = 0; i < kN; ++i) {
-    const int k = static_cast<int>(rng() % models.size());
-    const int e = static_cast<int>(rng() % envs.size());
-    model_of[i] = k;
-    env_of[i] = e;
-    const auto& ac = models[static_cast<std::size_t>(k)];
-    const double r = static_cast<double>(rng() % 8);
-    const double fl = ac.opf.engine == EngineType::Piston      ? 60.0 + 5.0 * r
-                      : ac.opf.engine == EngineType::Turboprop ? 150.0 + 15.0 * r
-                                                               : 200.0 + 20.0 * r;
-    intents[i].cruise_h_m = units::fl_to_m(fl);
-    intents[i].distance_m = (ac.opf.engine == EngineType::Piston ? 80.0 : 180.0) * units::nm +
-                            static_cast<double>(rng() % 120) * units::nm;
-    const double mmin = ac.opf.m_min_t * 1000, mmax = ac.opf.m_max_t * 1000;
-    intents[i].takeoff_mass_kg = mmin + (mmax - mmin) * (0.2 + 0.8 * static_cast<double>(rng() % 1000) / 1000.0);
-    if (e == 3) {
-      intents[i].expedited_descent = true;
-      intents[i].reduced_power = false;
+  Globals gl;
+  std::vector<FlightEnvironment> envs = std::vector<FlightEnvironment>(4);
+  std::vector<Intent> intents = std::vector<Intent>(kN);
+  std::vector<State> initial = std::vector<State>(kN);
+  std::vector<int> model_of = std::vector<int>(kN), env_of = std::vector<int>(kN);
+
+  MixedFleet() {
+    const auto demo = badatp::test::demo_dir();
+    for (const auto& stem : badatp::test::demo_models())
+      models.push_back(AircraftModel{load_opf(demo / (stem + ".OPF")), load_apf(demo / (stem + ".APF"))});
+    envs[1].atmosphere = Environment{15.0, AtmosphereModel::PressureAltitude};
+    envs[1].wind = WindProfile{{0.0, 3000.0, 10000.0}, {5.0, 20.0, 45.0}};
+    envs[2].atmosphere = Environment{-10.0, AtmosphereModel::Bada37};
+    envs[2].h_departure_m = units::ft_to_m(1500.0);
+    envs[2].h_destination_m = units::ft_to_m(800.0);
+    envs[2].wind = WindProfile::constant(-15.0);
+    std::mt19937 rng(20261213);
+    for (int i = 0; i < kN; ++i) {
+      const int k = static_cast<int>(rng() % models.size());
+      const int e = static_cast<int>(rng() % envs.size());
+      model_of[i] = k;
+      env_of[i] = e;
+      const auto& ac = models[static_cast<std::size_t>(k)];
+      const double r = static_cast<double>(rng() % 8);
+      const double fl = ac.opf.engine == EngineType::Piston      ? 60.0 + 5.0 * r
+                        : ac.opf.engine == EngineType::Turboprop ? 150.0 + 15.0 * r
+                                                                 : 200.0 + 20.0 * r;
+      intents[i].cruise_h_m = units::fl_to_m(fl);
+      intents[i].distance_m = (ac.opf.engine == EngineType::Piston ? 80.0 : 180.0) * units::nm +
+                              static_cast<double>(rng() % 120) * units::nm;
+      const double mmin = ac.opf.m_min_t * 1000, mmax = ac.opf.m_max_t * 1000;
+      intents[i].takeoff_mass_kg = mmin + (mmax - mmin) * (0.2 + 0.8 * static_cast<double>(rng() % 1000) / 1000.0);
+      if (e == 3) {
+        intents[i].expedited_descent = true;
+        intents[i].reduced_power = false;
+      }
+      const double descent_nm = ac.opf.engine == EngineType::Piston ? 25.0 : 0.33 * fl;
+      initial[i] = initial_state(ac, gl, intents[i], env(i), intents[i].distance_m - descent_nm * units::nm);
     }
-    const FlightEnvironment& env = envs[static_cast<std::size_t>(e)];
-    const double descent_nm = ac.opf.engine == EngineType::Piston ? 25.0 : 0.33 * fl;
-    scalar[i] = initial_state(ac, gl, intents[i], env, intents[i].distance_m - descent_nm * units::nm);
-    ids[i] = fleet.add(ac, gl, intents[i], env, scalar[i]);
   }
+  const AircraftModel& model(int i) const { return models[static_cast<std::size_t>(model_of[i])]; }
+  const FlightEnvironment& env(int i) const { return envs[static_cast<std::size_t>(env_of[i])]; }
+  /// Add every aircraft to `fleet` in its initial state; the ids in order.
+  template <class F>
+  std::vector<FleetId> add_to(F& fleet) const {
+    std::vector<FleetId> ids;
+    for (int i = 0; i < kN; ++i) ids.push_back(fleet.add(model(i), gl, intents[i], env(i), initial[i]));
+    return ids;
+  }
+};
+
+TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[fleet]") {
+  const MixedFleet mix;
+  constexpr int kN = MixedFleet::kN;
+  constexpr double kDt = 2.0;
+  const std::vector<int>& model_of = mix.model_of;
+  const std::vector<int>& env_of = mix.env_of;
+  std::vector<State> scalar = mix.initial;
+  Fleet fleet(kN);
+  const std::vector<FleetId> ids = mix.add_to(fleet);
   int steps = 0, landed = 0;
   long compared = 0;
   double worst = 0.0;
@@ -107,8 +127,7 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
     fleet.step(kDt);
     landed = 0;
     for (int i = 0; i < kN; ++i) {
-      step(models[static_cast<std::size_t>(model_of[i])], gl, scalar[i], intents[i],
-           envs[static_cast<std::size_t>(env_of[i])], kDt);
+      step(mix.model(i), mix.gl, scalar[i], mix.intents[i], mix.env(i), kDt);
       landed += scalar[i].phase == Phase::Landed;
     }
     ++steps;
@@ -121,7 +140,7 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
              kN, steps, compared, kTol == 0.0 ? "bit for bit" : "to 1e-11", worst, landed, st.vectorised, st.scalar,
              100 * share);
   // The comparison must exercise the vectorised kernel, not only the scalar fallback.
-  CHECK(share > 0.7);
+  CHECK(share > 0.9);
   for (int i = 0; i < kN; ++i)
     if (scalar[i].phase != Phase::Landed)
       UNSCOPED_INFO(fmt::format("not landed: aircraft {} model {} phase {} h {} m dist {} NM vtas {} mass {}", i,
@@ -250,4 +269,49 @@ TEST_CASE("fleet writes the configuration back as step() does", "[fleet]") {
     CHECK(relative_difference(fleet.state(a).dist_m, sa.dist_m) <= kTol);
   }
   CHECK(sa.config == Configuration::CR);
+}
+
+// The fast numeric policy (num::Fast: Eigen's vectorised exp, log and pow in the kernel) against the
+// exact one over the same whole flights: the relative difference of every state variable after
+// every step is bounded and printed. Measured (2026-12-16, GCC 12, x86-64 baseline): 3.5e-12 relative
+// at most (in altitude); required: at most 1e-10 relative, and the same phase, configuration and flags.
+TEST_CASE("fast numeric policy stays within 1e-10 of the exact one over whole flights", "[fleet][fast]") {
+  const MixedFleet mix;
+  constexpr int kN = MixedFleet::kN;
+  constexpr double kDt = 2.0;
+  Fleet exact(kN);
+  FastFleet fast(kN);
+  const std::vector<FleetId> ids_e = mix.add_to(exact), ids_f = mix.add_to(fast);
+  double worst = 0.0;
+  const char* worst_var = "";
+  int steps = 0, landed = 0;
+  while (landed < kN && steps < 40000) {
+    exact.step(kDt);
+    fast.step(kDt);
+    ++steps;
+    landed = 0;
+    for (int i = 0; i < kN; ++i) {
+      const State e = exact.state(ids_e[static_cast<std::size_t>(i)]), f = fast.state(ids_f[static_cast<std::size_t>(i)]);
+      const std::pair<const char*, std::pair<double, double>> vars[] = {
+          {"t", {e.t_s, f.t_s}},     {"dist", {e.dist_m, f.dist_m}},     {"h", {e.h_m, f.h_m}},
+          {"vtas", {e.vtas, f.vtas}}, {"mass", {e.mass_kg, f.mass_kg}}, {"fuel", {e.fuel_kg, f.fuel_kg}}};
+      for (const auto& [name, v] : vars) {
+        if (!std::isfinite(v.second)) FAIL(fmt::format("aircraft {} after {} steps: {} = {}", i, steps, name, v.second));
+        const double d = relative_difference(v.first, v.second);
+        if (d > worst) worst = d, worst_var = name;
+      }
+      if (e.phase != f.phase || e.config != f.config || e.flags != f.flags)
+        FAIL(fmt::format("aircraft {} after {} steps: phase {} vs {}, configuration {} vs {}", i, steps,
+                         to_string(e.phase), to_string(f.phase), to_string(e.config), to_string(f.config)));
+      landed += e.phase == Phase::Landed;
+    }
+  }
+  const auto& st = fast.stats();
+  fmt::print("fast vs exact policy: {} aircraft, {} steps, largest relative difference {:.3g} (in {}), "
+             "{:.1f} % of the fast fleet's aircraft-steps vectorised\n",
+             kN, steps, worst, worst_var,
+             100.0 * static_cast<double>(st.vectorised) / static_cast<double>(st.vectorised + st.scalar));
+  CHECK(landed == kN);
+  CHECK(worst <= 1e-10);
+  CHECK(st.vectorised > 10 * st.scalar);  // the kernel, not the scalar path, took the steps
 }

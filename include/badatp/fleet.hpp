@@ -43,7 +43,7 @@ class BasicFleet {
     put(i, s);
     contexts_[size_] = std::make_unique<detail::Context>(ac, gl, intent, env);  // the flight's constants, once
     lanes_[size_] = detail::FleetLane{};
-    lanes_[size_].context = contexts_[size_].get();
+    lanes_[size_].set_flight(*contexts_[size_]);
     FleetId id;
     if (!free_ids_.empty()) {
       id = free_ids_.back();
@@ -101,7 +101,7 @@ class BasicFleet {
         l.set_mode(detail::mode_of(*l.context, get(i)));
         remember(l, i);
       }
-      group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.context->engine, l.cache_valid));
+      group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];
     }
     for (std::size_t g = 0; g < kGroups; ++g) group_begin_[g + 1] += group_begin_[g];
@@ -156,8 +156,7 @@ class BasicFleet {
     put(static_cast<Eigen::Index>(i), s);
     const detail::Context& c = *contexts_[i];
     *contexts_[i] = detail::Context(*c.ac, *c.gl, *c.intent, *c.env);
-    lanes_[i].mode_known = false;
-    lanes_[i].cache_valid = false;
+    lanes_[i].set_flight(*contexts_[i]);
   }
   /// Whether an id names an aircraft of the fleet.
   bool contains(FleetId id) const noexcept { return id < index_of_id_.size() && index_of_id_[id] != kNone; }

@@ -48,6 +48,12 @@ static_assert(sizeof(ModeNumbers<double>) == 6 * sizeof(double), "add the new fi
 
 /// What the kernel keeps about one aircraft between steps.
 struct FleetLane {
+  // The flight's numbers, copied from its Context: the lanes of a group are read in the order of the
+  // fleet's arrays, from one contiguous vector (no pointer chasing in the gather).
+  generic::Coefficients<double> k{};
+  FlightFacts<double> flight{};
+  const WindProfile* wind = nullptr;    ///< the flight's wind (nullptr: none)
+  EngineType engine = EngineType::Jet;
   const Context* context = nullptr;
   Mode mode{};                          ///< the mode of the state the aircraft had after its last step
   ModeNumbers<double> mode_numbers{};
@@ -63,6 +69,16 @@ struct FleetLane {
   bool mode_known = false;
   double known_h = 0, known_mass = 0, known_vtas = 0;
   int known_phase = -1, known_config = -1;
+
+  /// Take the numbers of the flight of `c` (a new aircraft, or a new intent or environment).
+  void set_flight(const Context& c) {
+    context = &c;
+    engine = c.engine;
+    k = c.k;
+    flight = c.flight;
+    wind = c.env->wind.h_m.empty() ? nullptr : &c.env->wind;
+    mode_known = cache_valid = false;
+  }
 
   /// Take `md` as the mode of the aircraft's state.
   void set_mode(const Mode& md) {
@@ -183,11 +199,14 @@ class FleetKernel {
   template <bool Cached>
   void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
     resize<Cached>(n);
+    constexpr int kAhead = 4;  // lanes prefetched ahead: a group's lanes are spread over the fleet
+    for (int j = 0; j < std::min(n, kAhead); ++j) prefetch(lanes[static_cast<std::size_t>(idx[j])]);
     for (int j = 0; j < n; ++j) {
+      if (j + kAhead < n) prefetch(lanes[static_cast<std::size_t>(idx[j + kAhead])]);
       const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
       auto put = [j](Block& d, const double& s) { d[j] = s; };
-      generic::for_each_coefficient(k_, l.context->k, put);
-      for_each_field(f_, l.context->flight, put);
+      generic::for_each_coefficient(k_, l.k, put);
+      for_each_field(f_, l.flight, put);
       for_each_field(b_, l.band, put);
       for_each_field(md_, l.mode_numbers, put);
       const Eigen::Index i = idx[j];
@@ -200,6 +219,16 @@ class FleetKernel {
         c_cas_[j] = l.state_cas;
       }
     }
+  }
+
+  /// Ask for the cache lines of a lane before they are read.
+  static void prefetch(const FleetLane& l) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    const char* p = reinterpret_cast<const char*>(&l);
+    for (std::size_t o = 0; o < sizeof(FleetLane); o += 64) __builtin_prefetch(p + o);
+#else
+    (void)l;
+#endif
   }
 
   /// dt/6 (k1 + 2 k2 + 2 k3 + k4): the RK4 increment, in rk4()'s order of operations.
@@ -229,10 +258,8 @@ class FleetKernel {
 
   /// Add the tailwind at altitude h to the ground speed of the aircraft that have a wind profile.
   static void wind(const std::vector<FleetLane>& lanes, const int* idx, int n, const Block& h, Block& gs) {
-    for (int j = 0; j < n; ++j) {
-      const WindProfile& w = lanes[static_cast<std::size_t>(idx[j])].context->env->wind;
-      if (!w.h_m.empty()) gs[j] += w.at(h[j]);
-    }
+    for (int j = 0; j < n; ++j)
+      if (const WindProfile* w = lanes[static_cast<std::size_t>(idx[j])].wind) gs[j] += w->at(h[j]);
   }
 
   template <bool Cached>
