@@ -47,4 +47,16 @@ add_executable(badatp-bench benchmark.cpp)
 target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11 Threads::Threads
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(badatp-bench PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The batch and fleet rows again, compiled for this machine's vector width (-march=native), in an
+# executable of their own (mixing -march levels in one binary would break the one-definition rule
+# of the inline core); badatp-bench runs it and prints its figures.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native BADATP_HAS_MARCH_NATIVE)
+if(BADATP_HAS_MARCH_NATIVE)
+  add_executable(badatp-bench-native bench_native.cpp)
+  target_link_libraries(badatp-bench-native PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11)
+  # (-Wno-maybe-uninitialized: GCC 12 warns inside its own AVX-512 intrinsics that Eigen uses)
+  target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} -march=native -Wno-maybe-uninitialized)
+endif()
 target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})

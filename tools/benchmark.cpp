@@ -24,63 +24,19 @@
 #include "badatp/loader.hpp"
 #include "badatp/loader/table_writer.hpp"
 #include "cli.hpp"
+#include "bench_support.hpp"
 #include "tool_support.hpp"
 
 using namespace badatp;
+using tools::measure;
+using tools::Timing;
+using tools::g_sink;
+using tools::kMinSamples;
+using tools::kMinSamplesMission;
+using tools::kSampleTarget_s;
 namespace fs = std::filesystem;
 
 namespace {
-
-volatile double g_sink = 0;  // keeps results alive
-
-// The timing method of both sides (tools/bench_pybada.py's measure() is the same, and gets the same
-// budget and sample counts on its command line): one warm-up call; the calls per sample calibrated on
-// >= 20 ms of calls so that a sample lasts >= kSampleTarget_s; samples until the budget has passed and
-// at least `min_samples` were taken; the median per call (mean of the middle two for an even count).
-constexpr double kSampleTarget_s = 0.005;
-constexpr long kMinSamples = 5, kMinSamplesMission = 3;
-constexpr std::size_t kMaxSamples = 100000;
-
-struct Timing {
-  double median_s = 0, min_s = 0;
-  long samples = 0, calls = 0;
-};
-
-/// Per-call timing of f(), which performs `calls` calls of the measured work, within `budget_s`.
-template <class F>
-Timing measure(F&& f, long calls, double budget_s, long min_samples = kMinSamples) {
-  using clk = std::chrono::steady_clock;
-  const auto since = [](clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); };
-  auto t0 = clk::now();
-  f();  // warm-up
-  long reps = 1;
-  if (since(t0) < kSampleTarget_s) {
-    long k = 1;
-    double dt = 0;
-    for (;; k *= 2) {
-      t0 = clk::now();
-      for (long i = 0; i < k; ++i) f();
-      if ((dt = since(t0)) >= 0.02) break;
-    }
-    reps = std::max(1L, static_cast<long>(std::ceil(kSampleTarget_s / (dt / static_cast<double>(k)))));
-  }
-  std::vector<double> per_call;
-  const auto start = clk::now();
-  do {
-    t0 = clk::now();
-    for (long i = 0; i < reps; ++i) f();
-    per_call.push_back(since(t0) / static_cast<double>(reps * calls));
-  } while (per_call.size() < kMaxSamples &&
-           (static_cast<long>(per_call.size()) < min_samples || since(start) < budget_s));
-  std::sort(per_call.begin(), per_call.end());
-  const std::size_t n = per_call.size();
-  Timing t;
-  t.median_s = n % 2 ? per_call[n / 2] : 0.5 * (per_call[n / 2 - 1] + per_call[n / 2]);
-  t.min_s = per_call.front();
-  t.samples = static_cast<long>(n);
-  t.calls = t.samples * reps * calls;
-  return t;
-}
 
 std::string human(double s) {
   if (s < 1e-6) return fmt::format("{:.1f} ns", s * 1e9);
@@ -108,6 +64,18 @@ nlohmann::json run_pybada(const std::string& python, const std::string& script, 
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("pyBADA report (tools/bench_pybada.py) is not JSON: ") + e.what());
   }
+}
+
+/// The figures of badatp-bench-native (the same measurements compiled with -march=native): its JSON.
+nlohmann::json run_native(const std::string& exe, const std::string& dir, double budget, int fleet_n) {
+  const std::string cmd = fmt::format("'{}' --bada-dir '{}' --budget {} --fleet {}", exe, dir, budget, fleet_n);
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + cmd);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  if (pclose(p) != 0) throw std::runtime_error("badatp-bench-native failed: " + cmd);
+  return nlohmann::json::parse(out);
 }
 
 /// pyBADA's median per call of the measurement `key` ("benchmarks": {key: {"median_s": ...}}).
@@ -172,22 +140,12 @@ int main(int argc, char** argv) {
       rows.push_back({"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point",
                       measure(point, kCalls, budget)});
     }
-    // (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition.
-    {
-      PointBatch b;
-      constexpr int kN = 10000;
-      b.h_m.resize(kN);
-      b.mass_kg.resize(kN);
-      for (int i = 0; i < kN; ++i) {
-        b.h_m[i] = units::ft_to_m(37000.0 * i / kN);
-        b.mass_kg[i] = 40000.0 + 2.8 * i;
-      }
-      const auto batch = [&] {
-        point_performance_batch(j2m, gl, Phase::Climb, b, {});
-        g_sink = g_sink + b.rocd_mps[kN / 2];
-      };
-      rows.push_back({"2", "full climb point, batch of 10,000 (per condition)", "", measure(batch, kN, budget)});
-    }
+    // (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition, with each
+    // numeric policy.
+    rows.push_back({"2", "full climb point, batch of 10,000 (per condition), exact policy", "",
+                    tools::batch_points<num::Exact>(j2m, gl, budget)});
+    rows.push_back({"2", "full climb point, batch of 10,000 (per condition), fast policy", "",
+                    tools::batch_points<num::Fast>(j2m, gl, budget)});
     // (3) one PTF and one PTD for J2M, and --all over the demo dataset (6 models, PTF + PTD, files written).
     {
       const auto ptf = [&] {
@@ -256,40 +214,27 @@ int main(int argc, char** argv) {
       rows.push_back({"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission",
                       measure(one_pass, 1, budget, kMinSamplesMission)});
     }
-    // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step. The fleet is built as
-    // traffic arrives: N/60 departures a minute for an hour (400 NM flights), so the measured steps mix
-    // climbs, cruises, descents and approaches as a sector's traffic does.
-    double fleet_bytes = 0, fleet_vectorised = 0;
-    Timing fleet_step;
-    {
-      std::vector<AircraftModel> models;
-      for (const auto& m : db.models()) models.push_back(db.load(m.stem));
-      const FlightEnvironment env;
-      std::vector<Intent> intents(static_cast<std::size_t>(fleet_n));
-      Fleet fleet(static_cast<std::size_t>(fleet_n));
-      std::mt19937 rng(7);
-      for (int minute = 0, added = 0; minute < 60; ++minute) {
-        for (const int until = fleet_n * (minute + 1) / 60; added < until; ++added) {
-          const auto& ac = models[rng() % models.size()];
-          Intent& in = intents[static_cast<std::size_t>(added)];
-          in.cruise_h_m =
-              units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
-          in.distance_m = 400 * units::nm;
-          fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
-        }
-        for (int k = 0; k < 60; ++k) fleet.step(1.0);
+    // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step, with each numeric
+    // policy (tools::fleet_traffic); (6) rows 2 and 5 compiled with -march=native (badatp-bench-native).
+    std::vector<AircraftModel> models;
+    for (const auto& m : db.models()) models.push_back(db.load(m.stem));
+    const tools::FleetFigures fleet = tools::fleet_traffic<num::Exact>(models, gl, fleet_n, budget);
+    const tools::FleetFigures fast = tools::fleet_traffic<num::Fast>(models, gl, fleet_n, budget);
+    rows.push_back({"5", "fleet step, per aircraft-step (N mixed aircraft), exact policy", "", fleet.step});
+    rows.push_back({"5", "fleet step, per aircraft-step (N mixed aircraft), fast policy", "", fast.step});
+    const fs::path native = fs::path(argv[0]).parent_path() / "badatp-bench-native";
+    if (fs::exists(native)) {
+      const nlohmann::json nat = run_native(native.string(), dir, budget, fleet_n);
+      for (const auto& [key, name] : {std::pair{"batch_exact", "full climb point, batch (per condition), exact, -march=native"},
+                                      std::pair{"batch_fast", "full climb point, batch (per condition), fast, -march=native"},
+                                      std::pair{"fleet_exact", "fleet step, per aircraft-step, exact, -march=native"},
+                                      std::pair{"fleet_fast", "fleet step, per aircraft-step, fast, -march=native"}}) {
+        Timing t;
+        t.median_s = nat.at(key).get<double>();
+        rows.push_back({"6", name, "", t});
       }
-      const Fleet::Stats before = fleet.stats();
-      fleet_step = measure([&] { fleet.step(1.0); }, fleet_n, budget, kMinSamplesMission);
-      rows.push_back({"5", "fleet step, per aircraft-step (N mixed aircraft)", "", fleet_step});
-      const Fleet::Stats after = fleet.stats();
-      fleet_vectorised = static_cast<double>(after.vectorised - before.vectorised) /
-                         static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar);
-      // Per aircraft: 8 doubles + 2 ints + 1 flag word of SoA state; its slot (4 pointers, 3 crossovers,
-      // tropopause and h_des); 2 index entries; the kernel's lane (FleetKernel::lane_bytes) and Lane.
-      fleet_bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) + 4 * sizeof(void*) +
-                                        5 * sizeof(double) + sizeof(std::size_t) + sizeof(FleetId)) +
-                    static_cast<double>(Fleet::bytes_per_aircraft());
+    } else {
+      std::fprintf(stderr, "badatp-bench: %s not built (no -march=native rows)\n", native.string().c_str());
     }
 
     // pyBADA, same run.
@@ -311,10 +256,10 @@ int main(int argc, char** argv) {
       std::printf("| %s | %s | %s | %s | %s |\n", r.group.c_str(), r.name.c_str(), human(ours).c_str(),
                   theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
     }
-    std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% of the aircraft-steps by the "
-                "vectorised kernel; %.1f µs for 10,000 aircraft at 1 Hz = %.4f %% of a core\n",
-                fleet_n, fleet_bytes, 100 * fleet_vectorised, fleet_step.median_s * 10000 * 1e6,
-                fleet_step.median_s * 10000 * 100);
+    std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% (exact) and %.1f %% (fast) of the "
+                "aircraft-steps by the vectorised kernel; 10,000 aircraft at 1 Hz: %.1f µs = %.4f %% of a core (exact)\n",
+                fleet_n, fleet.bytes, 100 * fleet.vectorised, 100 * fast.vectorised, fleet.step.median_s * 10000 * 1e6,
+                fleet.step.median_s * 10000 * 100);
     std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
                 mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
                 mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,

@@ -7,10 +7,12 @@ Each equation must be implemented on exactly one line of the library: one citati
 
     tools/check-citations.py [INCLUDE_DIR]     exit 1 and list the offenders when one is cited twice
     tools/check-citations.py --list [DIR]      print every citation
+    tools/check-citations.py --self-test       the check must report a duplicate and only it
 """
 import pathlib
 import re
 import sys
+import tempfile
 from collections import defaultdict
 
 EQ = re.compile(r"\b([345])\.(\d+)-(\d+)\b")
@@ -47,10 +49,7 @@ def citations(comment):
     return out
 
 
-def main(argv):
-    listing = "--list" in argv
-    args = [a for a in argv if a != "--list"]
-    root = pathlib.Path(args[0] if args else pathlib.Path(__file__).resolve().parent.parent / "include")
+def where_cited(root):
     where = defaultdict(list)
     for path in sorted(root.rglob("*.hpp")):
         for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
@@ -59,6 +58,38 @@ def main(argv):
                 continue
             for eq in citations(comment):
                 where[eq].append(f"{path.relative_to(root.parent)}:{n}")
+    return where
+
+
+def self_test():
+    text = (
+        "// a comment-only line citing eq. 3.7-2 does not count\n"
+        "inline double a(double h) { return 1.0 - h; }  // eq. 3.7-1\n"
+        "inline double b(double h) { return 1.0 - h; }  // eq. 3.7-1\n"
+        "inline double c(double h) { return h; }  // eq. 3.9-1 ... 3.9-3, 3.1-4\n"
+        'inline const char* d() { return "// eq. 3.1-4"; }\n'
+    )
+    with tempfile.TemporaryDirectory() as d:
+        root = pathlib.Path(d) / "include"
+        root.mkdir()
+        (root / "t.hpp").write_text(text, encoding="utf-8")
+        w = where_cited(root)
+    expected = {"3.7-1": 2, "3.9-1": 1, "3.9-2": 1, "3.9-3": 1, "3.1-4": 1}
+    got = {e: len(v) for e, v in w.items()}
+    if got != expected:
+        print(f"self-test FAILED: expected {expected}, got {got}")
+        return 1
+    print("self-test passed: a duplicate, a range, a list, comment-only lines and string literals")
+    return 0
+
+
+def main(argv):
+    if "--self-test" in argv:
+        return self_test()
+    listing = "--list" in argv
+    args = [a for a in argv if a != "--list"]
+    root = pathlib.Path(args[0] if args else pathlib.Path(__file__).resolve().parent.parent / "include")
+    where = where_cited(root)
     key = lambda e: tuple(int(x) for x in re.split(r"[.-]", e))
     twice = {e: w for e, w in where.items() if len(w) > 1}
     for e in sorted(where, key=key):

@@ -84,7 +84,7 @@ inline double buffet_onset_mach(const Opf& opf, double m_kg, double p_Pa) noexce
   const double W = m_kg * constants::g0;
   const double a1 = -opf.c_lbo / opf.k_buffet;                          // App. B (sign corrected)
   const double a2 = 0.0;                                                // App. B
-  const double a3 = W / opf.s_m2 / (0.583 * p_Pa * opf.k_buffet);       // App. B
+  const double a3 = W / opf.s_m2 / (0.583 * p_Pa * opf.k_buffet);       // eq. 3.6-6 over k (App. B)
   const double Q = (3.0 * a2 - a1 * a1) / 9.0;                          // App. B
   const double R = (9.0 * a1 * a2 - 27.0 * a3 - 2.0 * a1 * a1 * a1) / 54.0;  // App. B
   const double D = Q * Q * Q + R * R;                                   // App. B discriminant

@@ -52,7 +52,7 @@ struct FlightEnvironment {
 
 /// What the flight is asked to do.
 struct Intent {
-  double cruise_h_m = -1.0;       ///< cruise altitude [m]; < 0: the highest reachable (h_max/act, eq. 3.5-1)
+  double cruise_h_m = -1.0;       ///< cruise altitude [m]; < 0: the highest reachable (h_max/act, 3.5 (a))
   double distance_m = 0.0;        ///< ground distance from departure to destination [m]
   double tod_distance_m = -1.0;   ///< explicit top-of-descent distance [m]; < 0: solved so the flight lands at distance_m
   double takeoff_mass_kg = -1.0;  ///< take-off mass [kg]; < 0: m_ref

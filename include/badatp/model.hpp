@@ -122,17 +122,17 @@ struct AircraftModel {
 /// Global aircraft parameters of section 5 (BADA.GPF, 6.8). Defaults are the manual's values.
 struct Globals {
   // 5.2 maximum acceleration [ft/s^2]
-  double a_l_max_civ_fps2 = 2.0;   ///< longitudinal, eq. 5.2-1
-  double a_n_max_civ_fps2 = 5.0;   ///< normal, eq. 5.2-2
+  double a_l_max_civ_fps2 = 2.0;   ///< longitudinal (5.2)
+  double a_n_max_civ_fps2 = 5.0;   ///< normal (5.2; not applied by the predictor)
   // 5.3 bank angles [deg]
   double phi_nom_civ_to_ld_deg = 15, phi_nom_civ_others_deg = 35, phi_nom_mil_deg = 50;
   double phi_max_civ_to_ld_deg = 25, phi_max_civ_hold_deg = 35, phi_max_civ_others_deg = 45;
   double phi_max_mil_deg = 70;
   // 5.4 expedited descent
-  double c_des_exp = 1.6;          ///< eq. 5.4-1
+  double c_des_exp = 1.6;          ///< expedited descent drag factor C_des,exp (5.4)
   // 5.5 thrust factors
   double c_th_to = 1.2;            ///< not used since BADA 3.0
-  double c_tcr = 0.95;             ///< eq. 3.7-8
+  double c_tcr = 0.95;             ///< maximum cruise thrust coefficient C_Tcr (3.7.2)
   // 5.6 configuration altitude thresholds [ft]
   double h_max_to_ft = 400, h_max_ic_ft = 2000, h_max_ap_ft = 8000, h_max_ld_ft = 3000;
   // 5.7 minimum speed coefficients

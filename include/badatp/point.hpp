@@ -289,7 +289,7 @@ Forces<T> speed_change(const Coefficients<C>& k, const Laws<M>& laws, bool accel
   const T power = (f.thrust_N - f.drag_N) * vtas * f.cpow_red;
   const T dv = (1.0 - share) * power / (m_kg * vtas);  // the share 1 − f{M} of the power goes to the speed (3.1)
   f.accel_limited = num::max(dv, -dv) > k.a_l_max_mps2;
-  f.dv_dt = num::clamp(dv, -k.a_l_max_mps2, k.a_l_max_mps2);  // 5.2
+  f.dv_dt = num::clamp(dv, -k.a_l_max_mps2, k.a_l_max_mps2);  // eq. 5.2-1
   f.esf = num::constant_like(h_m, share);
   f.rocd_mps = rocd_for_tas_rate(power, vtas, m_kg, f.dv_dt, temperature_ratio(air, k.atm));
   return f;

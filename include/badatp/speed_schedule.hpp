@@ -134,10 +134,11 @@ inline SpeedSchedule speed_schedule(const AircraftModel& ac, const Globals& gl, 
   // sea level; made non-decreasing so that at a high field every band is still flown in order (at
   // 6,000 ft the take-off bands come before the V1 band instead of being skipped).
   double prev = -HUGE_VAL;
-  for (int i = 0; i <= SpeedSchedule::kMaxBands; ++i) {
+  for (int i = 0; i < SpeedSchedule::kMaxBands; ++i) {
     if (i < r.n) prev = std::max(prev, (b[i].agl ? field : 0.0) + units::ft_to_m(b[i].lower_ft));
     r.lower_m[i] = i < r.n ? prev : HUGE_VAL;
   }
+  r.lower_m[SpeedSchedule::kMaxBands] = HUGE_VAL;
   // Band i: the minimum over the bands from i up (the ceiling rule; cruise: band i alone). The
   // stall-based bands are base + increment with one base, so their minimum is base + min(increment)
   // (rounding is monotonic).

@@ -7,17 +7,17 @@ namespace badatp {
 
 /// Physical constants of the BADA 3.7 atmosphere (SI).
 namespace constants {
-inline constexpr double g0 = 9.80665;        ///< gravitational acceleration [m/s^2], eq. 3.1-1
-inline constexpr double R = 287.05287;       ///< real gas constant of air [m^2/(K s^2)], eq. 3.1-6
-inline constexpr double gamma = 1.4;         ///< isentropic expansion coefficient [-], eq. 3.1-6
-inline constexpr double kappa_T = -0.0065;   ///< ISA temperature gradient below tropopause [K/m], eq. 3.1-6
+inline constexpr double g0 = 9.80665;        ///< gravitational acceleration [m/s^2] (3.1)
+inline constexpr double R = 287.05287;       ///< real gas constant of air [m^2/(K s^2)] (3.1)
+inline constexpr double gamma = 1.4;         ///< isentropic expansion coefficient [-] (3.1)
+inline constexpr double kappa_T = -0.0065;   ///< ISA temperature gradient below tropopause [K/m] (3.1)
 inline constexpr double T0 = 288.15;         ///< ISA sea-level temperature [K], eq. 3.2-3
-inline constexpr double T_trop = 216.65;     ///< ISA tropopause temperature [K], eq. 3.2-4
-inline constexpr double p0 = 101325.0;       ///< ISA sea-level pressure [Pa], eq. 3.2-12
+inline constexpr double T_trop = 216.65;     ///< ISA tropopause temperature [K] (3.2 (b))
+inline constexpr double p0 = 101325.0;       ///< ISA sea-level pressure [Pa] (3.2 (e))
 inline constexpr double rho0_printed = 1.225; ///< ISA sea-level density as printed [kg/m^3], eq. 3.2-8
-inline constexpr double h_trop_isa = 11000.0; ///< ISA tropopause altitude [m], eq. 3.2-1
-/// mu = (gamma - 1) / gamma, eq. 3.2-14
-inline constexpr double mu = (gamma - 1.0) / gamma;
+inline constexpr double h_trop_isa = 11000.0; ///< ISA tropopause altitude [m] (3.2 (a))
+/// mu = (gamma - 1) / gamma
+inline constexpr double mu = (gamma - 1.0) / gamma;  // eq. 3.2-14
 /// Sea-level density used everywhere: p0 / (R T0) = 1.2250000181 kg/m^3. EUROCONTROL's tables use this
 /// value, not the printed 1.225 (test "cas_tas_uses_rho0_from_p0_over_R_T0").
 inline constexpr double rho0 = p0 / (R * T0);

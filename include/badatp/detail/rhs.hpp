@@ -109,10 +109,10 @@ struct StageValues {
   T gs_air;  ///< V cos γ [m/s]
 };
 
-/// V cos γ [m/s] with sin γ = ROCD/V (5.2); cos(asin x) = sqrt(1 − x²) needs no transcendental call.
+/// V cos γ [m/s] with sin γ = ROCD/V; cos(asin x) = sqrt(1 − x²) needs no transcendental call.
 template <class Num, class T>
 T ground_speed_still_air(const T& vtas, const T& rocd_mps) {
-  const T sin_gamma = num::clamp(rocd_mps / vtas, -1.0, 1.0);
+  const T sin_gamma = num::clamp(rocd_mps / vtas, -1.0, 1.0);  // eq. 5.2-3
   return vtas * Num::sqrt(1.0 - sin_gamma * sin_gamma);
 }
 

@@ -1,0 +1,120 @@
+// Timing and the fleet traffic of badatp-bench (benchmark.cpp) and badatp-bench-native
+// (bench_native.cpp, the same measurements compiled with -march=native).
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "badatp/arrays.hpp"
+
+namespace badatp::tools {
+
+// The timing method of both sides (tools/bench_pybada.py's measure() is the same, and gets the same
+// budget and sample counts on its command line): one warm-up call; the calls per sample calibrated on
+// >= 20 ms of calls so that a sample lasts >= kSampleTarget_s; samples until the budget has passed and
+// at least `min_samples` were taken; the median per call (mean of the middle two for an even count).
+inline volatile double g_sink = 0;  // keeps results alive
+inline constexpr double kSampleTarget_s = 0.005;
+inline constexpr long kMinSamples = 5, kMinSamplesMission = 3;
+inline constexpr std::size_t kMaxSamples = 100000;
+
+struct Timing {
+  double median_s = 0, min_s = 0;
+  long samples = 0, calls = 0;
+};
+
+/// Per-call timing of f(), which performs `calls` calls of the measured work, within `budget_s`.
+template <class F>
+Timing measure(F&& f, long calls, double budget_s, long min_samples = kMinSamples) {
+  using clk = std::chrono::steady_clock;
+  const auto since = [](clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); };
+  auto t0 = clk::now();
+  f();  // warm-up
+  long reps = 1;
+  if (since(t0) < kSampleTarget_s) {
+    long k = 1;
+    double dt = 0;
+    for (;; k *= 2) {
+      t0 = clk::now();
+      for (long i = 0; i < k; ++i) f();
+      if ((dt = since(t0)) >= 0.02) break;
+    }
+    reps = std::max(1L, static_cast<long>(std::ceil(kSampleTarget_s / (dt / static_cast<double>(k)))));
+  }
+  std::vector<double> per_call;
+  const auto start = clk::now();
+  do {
+    t0 = clk::now();
+    for (long i = 0; i < reps; ++i) f();
+    per_call.push_back(since(t0) / static_cast<double>(reps * calls));
+  } while (per_call.size() < kMaxSamples &&
+           (static_cast<long>(per_call.size()) < min_samples || since(start) < budget_s));
+  std::sort(per_call.begin(), per_call.end());
+  const std::size_t n = per_call.size();
+  Timing t;
+  t.median_s = n % 2 ? per_call[n / 2] : 0.5 * (per_call[n / 2 - 1] + per_call[n / 2]);
+  t.min_s = per_call.front();
+  t.samples = static_cast<long>(n);
+  t.calls = t.samples * reps * calls;
+  return t;
+}
+
+/// Figures of a fleet step: its per-aircraft-step timing, the share of the aircraft-steps the
+/// vectorised kernel took, and the memory per aircraft.
+struct FleetFigures {
+  Timing step;
+  double vectorised = 0, bytes = 0;
+};
+
+/// One fleet step of N mixed aircraft (the given models), per aircraft-step, with the fleet of policy
+/// Num. The fleet is built as traffic arrives: N/60 departures a minute for an hour (400 NM flights),
+/// so the measured steps mix climbs, cruises, descents and approaches as a sector's traffic does.
+template <class Num>
+FleetFigures fleet_traffic(const std::vector<AircraftModel>& models, const Globals& gl, int n, double budget) {
+  const FlightEnvironment env;
+  std::vector<Intent> intents(static_cast<std::size_t>(n));
+  BasicFleet<Num> fleet(static_cast<std::size_t>(n));
+  std::mt19937 rng(7);
+  for (int minute = 0, added = 0; minute < 60; ++minute) {
+    for (const int until = n * (minute + 1) / 60; added < until; ++added) {
+      const auto& ac = models[rng() % models.size()];
+      Intent& in = intents[static_cast<std::size_t>(added)];
+      in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
+      in.distance_m = 400 * units::nm;
+      fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
+    }
+    for (int k = 0; k < 60; ++k) fleet.step(1.0);
+  }
+  FleetFigures r;
+  const auto before = fleet.stats();
+  r.step = measure([&] { fleet.step(1.0); }, n, budget, kMinSamplesMission);
+  const auto after = fleet.stats();
+  r.vectorised = static_cast<double>(after.vectorised - before.vectorised) /
+                 static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar);
+  // Per aircraft: the state arrays (8 doubles, 2 ints, 1 flag word) and what the fleet keeps beside them.
+  r.bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) +
+                                BasicFleet<Num>::bytes_per_aircraft());
+  return r;
+}
+
+/// The full climb point over 10,000 conditions in one batch of policy Num, per condition.
+template <class Num>
+Timing batch_points(const AircraftModel& ac, const Globals& gl, double budget) {
+  PointBatch b;
+  constexpr int kN = 10000;
+  b.h_m.resize(kN);
+  b.mass_kg.resize(kN);
+  for (int i = 0; i < kN; ++i) {
+    b.h_m[i] = units::ft_to_m(37000.0 * i / kN);
+    b.mass_kg[i] = 40000.0 + 2.8 * i;
+  }
+  return measure([&] {
+    point_performance_batch<Num>(ac, gl, Phase::Climb, b, {});
+    g_sink = g_sink + b.rocd_mps[kN / 2];
+  }, kN, budget);
+}
+
+}  // namespace badatp::tools
