@@ -29,26 +29,6 @@ struct PointBatch {
   }
 };
 
-namespace detail {
-/// The band of a schedule at every altitude of a block (the generic band, one per element).
-inline generic::ScheduleBand<num::Block> schedule_band_of(const SpeedSchedule& s, const num::Block& h) {
-  auto C = [&](double v) { return num::constant_like(h, v); };
-  const generic::ScheduleBand<double> b0 = schedule_band(s, 0);
-  generic::ScheduleBand<num::Block> r{C(b0.lo_m),    C(b0.hi_m), C(b0.inc_kt), C(b0.cap_kt),          C(b0.top),
-                                      C(b0.mach),    C(b0.h_trans_m), C(b0.c_vmin), C(b0.v_stall_ref_mps), C(b0.m_ref_kg)};
-  for (int i = 1; i < s.n; ++i) {
-    const generic::ScheduleBand<double> bi = schedule_band(s, i);
-    const num::mask_t<num::Block> in = generic::in_band(bi, h);
-    r.lo_m = num::select(in, bi.lo_m, r.lo_m);
-    r.hi_m = num::select(in, bi.hi_m, r.hi_m);
-    r.inc_kt = num::select(in, bi.inc_kt, r.inc_kt);
-    r.cap_kt = num::select(in, bi.cap_kt, r.cap_kt);
-    r.top = num::select(in, bi.top, r.top);
-  }
-  return r;
-}
-}  // namespace detail
-
 /// Point performance of `phase` on the airline-procedure schedule at every (h_m[i], mass_kg[i]) of
 /// `b`, as point_performance() computes it for one condition (PTF conventions: reduced climb power,
 /// thrust = drag in cruise, descent thrust by h_des and configuration; field elevation 0). `Num` is
@@ -63,11 +43,28 @@ void point_performance_batch(const AircraftModel& ac, const Globals& gl, Phase p
   const Phase ph = phase == Phase::Landed ? Phase::Descent : phase;
   const generic::Coefficients<double> k = generic::coefficients(ac, gl, env);
   const SpeedSchedule sc = speed_schedule(ac, gl, ph, schedule_crossovers(ac, env).of(ph));
+  // The band of the schedule at every altitude of a block (the generic band, one per element).
+  const auto band_at = [&sc](const Block& h) {
+    auto C = [&](double v) { return num::constant_like(h, v); };
+    const generic::ScheduleBand<double> b0 = schedule_band(sc, 0);
+    generic::ScheduleBand<Block> r{C(b0.lo_m), C(b0.hi_m),      C(b0.inc_kt), C(b0.cap_kt),          C(b0.top),
+                                   C(b0.mach), C(b0.h_trans_m), C(b0.c_vmin), C(b0.v_stall_ref_mps), C(b0.m_ref_kg)};
+    for (int i = 1; i < sc.n; ++i) {
+      const generic::ScheduleBand<double> bi = schedule_band(sc, i);
+      const num::mask_t<Block> in = generic::in_band(bi, h);
+      r.lo_m = num::select(in, bi.lo_m, r.lo_m);
+      r.hi_m = num::select(in, bi.hi_m, r.hi_m);
+      r.inc_kt = num::select(in, bi.inc_kt, r.inc_kt);
+      r.cap_kt = num::select(in, bi.cap_kt, r.cap_kt);
+      r.top = num::select(in, bi.top, r.top);
+    }
+    return r;
+  };
   for (Eigen::Index j0 = 0; j0 < n; j0 += num::kBlockSize) {
     const Eigen::Index len = std::min<Eigen::Index>(num::kBlockSize, n - j0);
     const Block h = b.h_m.segment(j0, len), m = b.mass_kg.segment(j0, len);
     // The schedule's speed (4.1 - 4.3): CAS by band, Mach above the crossover.
-    const generic::ScheduleBand<Block> band = detail::schedule_band_of(sc, h);
+    const generic::ScheduleBand<Block> band = band_at(h);
     const num::mask_t<Block> is_mach = generic::schedule_is_mach(band, h);
     const BasicAir<Block> air = generic::atmosphere<Num>(h, k.atm);
     const generic::Speeds<Block> at_cas = generic::speeds_at_cas<Num>(Block(generic::band_cas<Num>(band, m)), air);
@@ -111,5 +108,6 @@ void point_performance_batch(const AircraftModel& ac, const Globals& gl, Phase p
     b.config.segment(j0, len) = config.cast<int>();
   }
 }
+
 
 }  // namespace badatp

@@ -12,20 +12,6 @@ namespace badatp {
 /// Engine type (3.3).
 enum class EngineType { Jet, Turboprop, Piston };
 
-namespace detail {
-/// Call f with the engine type as a compile-time constant (std::integral_constant<EngineType, e>):
-/// the generic model takes the engine type as a template argument.
-template <class F>
-decltype(auto) with_engine(EngineType e, F&& f) {
-  switch (e) {
-    case EngineType::Turboprop: return f(std::integral_constant<EngineType, EngineType::Turboprop>{});
-    case EngineType::Piston: return f(std::integral_constant<EngineType, EngineType::Piston>{});
-    case EngineType::Jet: break;
-  }
-  return f(std::integral_constant<EngineType, EngineType::Jet>{});
-}
-}  // namespace detail
-
 /// Aircraft configuration (3.5): take-off, initial climb, cruise (clean), approach, landing.
 enum class Configuration { TO, IC, CR, AP, LD };
 
@@ -147,5 +133,19 @@ struct Globals {
   // 5.11 reduced power coefficients
   double c_red_turbo = 0.25, c_red_piston = 0.0, c_red_jet = 0.15;
 };
+
+namespace detail {
+/// Call f with the engine type as a compile-time constant (std::integral_constant<EngineType, e>):
+/// the generic model takes the engine type as a template argument.
+template <class F>
+decltype(auto) with_engine(EngineType e, F&& f) {
+  switch (e) {
+    case EngineType::Turboprop: return f(std::integral_constant<EngineType, EngineType::Turboprop>{});
+    case EngineType::Piston: return f(std::integral_constant<EngineType, EngineType::Piston>{});
+    case EngineType::Jet: break;
+  }
+  return f(std::integral_constant<EngineType, EngineType::Jet>{});
+}
+}  // namespace detail
 
 }  // namespace badatp

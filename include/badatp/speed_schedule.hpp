@@ -48,27 +48,19 @@ struct SpeedSchedule {
   int top() const noexcept { return n - 1; }
 };
 
-namespace detail {
-inline double pick(double override_value, double apf_value) noexcept {
-  return override_value > 0.0 ? override_value : apf_value;
-}
-/// One band of a schedule as section 4 prints it: from `lower_ft` (inclusive) up, measured above
-/// the field when `agl` (the stall-speed based bands, whose value is an increment [kt]), else above
-/// sea level (whose value is a CAS [kt]).
-struct Band {
-  double lower_ft;
-  double value_kt;
-  bool agl;
-};
-}  // namespace detail
-
 /// The schedule of `phase` for a model (4.1 – 4.3, with the increments of 5.8): `h_trans_m` is its
 /// crossover altitude (schedule_crossovers()), `h_field_m` the elevation of the departure (climb)
 /// or destination (descent) field; cruise bands are above sea level. Landed counts as descent.
 inline SpeedSchedule speed_schedule(const AircraftModel& ac, const Globals& gl, Phase phase, double h_trans_m,
                                     double h_field_m = 0.0, const SpeedOverride& ov = {}) noexcept {
-  using detail::Band;
-  using detail::pick;
+  // One band of a schedule as section 4 prints it: from `lower_ft` (inclusive) up, measured above
+  // the field when `agl` (the stall-speed based bands, whose value is an increment [kt]), else
+  // above sea level (whose value is a CAS [kt]).
+  struct Band {
+    double lower_ft, value_kt;
+    bool agl;
+  };
+  const auto pick = [](double override_value, double apf_value) { return override_value > 0.0 ? override_value : apf_value; };
   const auto& s = ac.apf.nominal();
   const Opf& o = ac.opf;
   const bool jet = o.engine == EngineType::Jet;
@@ -256,7 +248,7 @@ inline double schedule_crossover_m(const AircraftModel& ac, Phase phase, const E
   const auto& s = ac.apf.nominal();
   const double v2 = phase == Phase::Climb ? s.v_cl2_kt : phase == Phase::Cruise ? s.v_cr2_kt : s.v_des2_kt;
   const double m = phase == Phase::Climb ? s.m_cl : phase == Phase::Cruise ? s.m_cr : s.m_des;
-  return crossover_altitude_m(units::kt_to_mps(detail::pick(ov.v2_kt, v2)), detail::pick(ov.mach, m), env);
+  return crossover_altitude_m(units::kt_to_mps(ov.v2_kt > 0.0 ? ov.v2_kt : v2), ov.mach > 0.0 ? ov.mach : m, env);
 }
 
 inline Crossovers schedule_crossovers(const AircraftModel& ac, const Environment& env, const SpeedOverride& climb = {},
