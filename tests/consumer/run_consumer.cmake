@@ -85,16 +85,17 @@ endif()
 
 run(build "${CMAKE_COMMAND}" --build "${build}" --config "${CONFIG}" --parallel "${JOBS}")
 
-# Single- and multi-config generators place the executable differently.
-set(exe "")
-foreach(candidate "${build}/badatp_consumer" "${build}/${CONFIG}/badatp_consumer"
-                  "${build}/badatp_consumer.exe" "${build}/${CONFIG}/badatp_consumer.exe")
-  if(NOT exe AND EXISTS "${candidate}")
-    set(exe "${candidate}")
+# Single- and multi-config generators place the executables differently.
+foreach(name badatp_consumer badatp_consumer_fleet)
+  set(exe "")
+  foreach(candidate "${build}/${name}" "${build}/${CONFIG}/${name}" "${build}/${name}.exe" "${build}/${CONFIG}/${name}.exe")
+    if(NOT exe AND EXISTS "${candidate}")
+      set(exe "${candidate}")
+    endif()
+  endforeach()
+  if(NOT exe)
+    message(FATAL_ERROR "[${MODE}] ${name} was not built in ${build}")
   endif()
+  run(run "${exe}" "${BADATP_SOURCE_DIR}/data")
 endforeach()
-if(NOT exe)
-  message(FATAL_ERROR "[${MODE}] badatp_consumer was not built in ${build}")
-endif()
-run(run "${exe}" "${BADATP_SOURCE_DIR}/data")
 message(STATUS "[${MODE}] consumer OK")
