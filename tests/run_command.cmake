@@ -30,3 +30,15 @@ function(command_after_script var)
   endif()
   set(${var} "${cmd}" PARENT_SCOPE)
 endfunction()
+
+# run_and_check_status(<cmd-list-var> <expected-rc>): run the command, show its exit status and
+# both streams, and set in the caller `out`, `err` and `problems` (the exit-status mismatch, if any:
+# the caller adds its own checks and fails with the list).
+macro(run_and_check_status cmd_var expected_rc)
+  execute_process(COMMAND ${${cmd_var}} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("exit status: ${rc}\n--- standard output ---\n${out}--- standard error ---\n${err}---")
+  set(problems "")
+  if(NOT rc STREQUAL "${expected_rc}")
+    string(APPEND problems "\n  exit status ${rc}, expected ${expected_rc}")
+  endif()
+endmacro()
