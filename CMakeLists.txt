@@ -67,6 +67,26 @@ if(BADATP_BUILD_LOADER)
   endif()
 endif()
 
+# API reference: `cmake --build <dir> --target docs` runs Doxygen (Debian: doxygen) over include/badatp
+# with docs/Doxyfile.in (every warning is an error) into <dir>/docs/html. The ctest entry
+# api_reference_docs (tests/CMakeLists.txt) runs the same Doxyfile.
+option(BADATP_BUILD_DOCS "Define the docs target (API reference, Doxygen) when Doxygen is found" ${BADATP_TOP_LEVEL})
+if(BADATP_BUILD_DOCS)
+  find_package(Doxygen)
+  if(TARGET Doxygen::doxygen)
+    set(BADATP_DOCS_OUTPUT_DIR "${PROJECT_BINARY_DIR}/docs")
+    set(BADATP_DOXYFILE "${BADATP_DOCS_OUTPUT_DIR}/Doxyfile")
+    configure_file(docs/Doxyfile.in "${BADATP_DOXYFILE}" @ONLY)
+    add_custom_target(docs
+      COMMAND Doxygen::doxygen "${BADATP_DOXYFILE}"
+      WORKING_DIRECTORY "${BADATP_DOCS_OUTPUT_DIR}"
+      COMMENT "API reference (Doxygen ${DOXYGEN_VERSION}): ${BADATP_DOCS_OUTPUT_DIR}/html/index.html"
+      VERBATIM)
+  else()
+    message(STATUS "Doxygen not found (Debian: doxygen): no docs target, no api_reference_docs test")
+  endif()
+endif()
+
 if(BADATP_BUILD_TOOLS AND BADATP_BUILD_LOADER)
   add_subdirectory(tools)
 endif()

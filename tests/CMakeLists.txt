@@ -156,3 +156,14 @@ add_test(NAME equation_citations_once COMMAND Python3::Interpreter ${PROJECT_SOU
          ${PROJECT_SOURCE_DIR}/include)
 add_test(NAME equation_citations_selftest COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-citations.py
          --self-test)
+
+# The API reference builds without a warning: Doxygen over include/badatp with WARN_AS_ERROR =
+# FAIL_ON_WARNINGS (docs/Doxyfile.in), so an undocumented public entity, parameter or return value,
+# or a documentation error, fails this test. It runs the Doxyfile of the docs target directly rather
+# than `cmake --build --target docs`: no second build tool in the build tree while header_check
+# runs one.
+if(TARGET docs)
+  add_test(NAME api_reference_docs COMMAND Doxygen::doxygen "${BADATP_DOXYFILE}"
+           WORKING_DIRECTORY "${BADATP_DOCS_OUTPUT_DIR}")
+  set_tests_properties(api_reference_docs PROPERTIES LABELS "docs" TIMEOUT 300)
+endif()

@@ -1,6 +1,8 @@
-// badatp — the Eigen-array part of the core: the batch point kernel and the fleet, both the
-// generic model (badatp.hpp) evaluated on blocks of conditions or aircraft. Needs Eigen 3.4
-// (CMake target badatp::arrays).
+/// @file
+/// @brief The Eigen-array part of the core: the batch point kernel and the fleet.
+///
+/// Both are the generic model (badatp.hpp) evaluated on blocks of conditions or aircraft. Needs
+/// Eigen 3.4 (CMake target badatp::arrays).
 #pragma once
 
 #include "badatp/badatp.hpp"

@@ -1,7 +1,9 @@
-// Batch point performance over many flight conditions with Eigen arrays (structure of arrays): the
-// generic model of point_performance() (BADA 3.7 sections 3 and 4, 6.6 note j) evaluated on blocks
-// of conditions. With the exact numeric policy (the default) every element is bit for bit the
-// scalar point_performance() of its condition; num::Fast uses vectorised pow/exp/log.
+/// @file
+/// @brief Batch point performance over many flight conditions with Eigen arrays (structure of arrays).
+///
+/// The generic model of point_performance() (BADA 3.7 sections 3 and 4, 6.6 note j) evaluated on
+/// blocks of conditions. With the exact numeric policy (the default) every element is bit for bit the
+/// scalar point_performance() of its condition; num::Fast uses vectorised pow/exp/log.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,13 +17,44 @@ namespace badatp {
 
 /// Inputs and outputs of a batch, one element per flight condition (SI, like PointPerformance).
 struct PointBatch {
-  Eigen::ArrayXd h_m, mass_kg;                    ///< inputs: altitude [m], mass [kg]
-  Eigen::ArrayXd T, p, rho, a;                    ///< atmosphere
-  Eigen::ArrayXd vcas, vtas, mach;                ///< scheduled speed [m/s], Mach [-]
+  /// @var h_m
+  /// Input: altitude [m], one per condition.
+  /// @var mass_kg
+  /// Input: mass [kg], one per condition (the same size as h_m).
+  /// @var T
+  /// Output: temperature [K].
+  /// @var p
+  /// Output: pressure [Pa].
+  /// @var rho
+  /// Output: density [kg/m^3].
+  /// @var a
+  /// Output: speed of sound [m/s].
+  /// @var vcas
+  /// Output: calibrated airspeed of the schedule [m/s].
+  /// @var vtas
+  /// Output: true airspeed [m/s].
+  /// @var mach
+  /// Output: Mach number [-].
+  /// @var thrust_N
+  /// Output: thrust [N].
+  /// @var drag_N
+  /// Output: drag [N].
+  /// @var fuel_kgps
+  /// Output: fuel flow [kg/s].
+  /// @var esf
+  /// Output: energy share factor [-].
+  /// @var cpow_red
+  /// Output: reduced climb power coefficient [-] (1 outside climb).
+  /// @var rocd_mps
+  /// Output: rate of climb (> 0) or descent (< 0) [m/s].
+  Eigen::ArrayXd h_m, mass_kg;                    // inputs: altitude [m], mass [kg]
+  Eigen::ArrayXd T, p, rho, a;                    // atmosphere
+  Eigen::ArrayXd vcas, vtas, mach;                // scheduled speed [m/s], Mach [-]
   Eigen::ArrayXd thrust_N, drag_N, fuel_kgps, esf, cpow_red, rocd_mps;
-  Eigen::ArrayXi config;                          ///< Configuration as int
+  Eigen::ArrayXi config;                          ///< output: Configuration as int (TO 0 … LD 4)
 
   /// Resize the outputs for n conditions (the inputs are set by the caller).
+  /// @param n number of conditions, ≥ 0 (the size of h_m and mass_kg)
   void resize(Eigen::Index n) {
     for (auto* x : {&T, &p, &rho, &a, &vcas, &vtas, &mach, &thrust_N, &drag_N, &fuel_kgps, &esf, &cpow_red, &rocd_mps})
       x->resize(n);
@@ -34,6 +67,12 @@ struct PointBatch {
 /// thrust = drag in cruise, descent thrust by h_des and configuration; field elevation 0). `Num` is
 /// the numeric policy (num::Exact: bit for bit the scalar path; num::Fast: vectorised pow/exp/log).
 /// Evaluated in blocks of num::kBlockSize on the stack; only the outputs are allocated.
+/// @tparam Num the numeric policy, num::Exact (default) or num::Fast
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param phase the phase (Landed counts as descent)
+/// @param b in: h_m [m] and mass_kg [kg] of equal sizes (masses > 0); out: the other arrays, resized
+/// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
 template <class Num = num::Exact>
 void point_performance_batch(const AircraftModel& ac, const Globals& gl, Phase phase, PointBatch& b,
                              const Environment& env = {}) {

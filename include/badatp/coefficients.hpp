@@ -1,7 +1,10 @@
-// The numbers of one flight that the generic model reads: the OPF and GPF coefficients in the units
-// the formulas take, and what the atmosphere and the intent fix for the whole flight (ΔT_ISA's
-// thrust factor, reduced power, expedited descent). C = double for one flight; a fleet gathers one
-// per aircraft into arrays (C = an array) to evaluate a block of different aircraft at once.
+/// @file
+/// @brief The numbers of one flight that the generic model reads.
+///
+/// The OPF and GPF coefficients in the units the formulas take, and what the atmosphere and the
+/// intent fix for the whole flight (ΔT_ISA's thrust factor, reduced power, expedited descent).
+/// C = double for one flight; a fleet gathers one per aircraft into arrays (C = an array) to evaluate
+/// a block of different aircraft at once.
 #pragma once
 
 #include <cmath>
@@ -14,34 +17,80 @@
 
 namespace badatp::generic {
 
+/// The coefficients of one flight (C = double) or of a block of aircraft (C = an array, one per
+/// aircraft), in the units the generic formulas take; made by coefficients().
+/// @tparam C the number type
 template <class C>
 struct Coefficients {
   AtmosphereParams<C> atm;          ///< the atmosphere (3.2)
   // Thrust (3.7)
-  C ctc1, ctc2, ctc3;               ///< C_Tc,1 … C_Tc,3
+  /// @var ctc1
+  /// C_Tc,1: [N] (jet, piston) or [kt·N] (turboprop).
+  /// @var ctc2
+  /// C_Tc,2 [ft].
+  /// @var ctc3
+  /// C_Tc,3: [1/ft^2] (jet), [N] (turboprop) or [kt·N] (piston).
+  C ctc1, ctc2, ctc3;               // C_Tc,1 … C_Tc,3
   C thrust_factor;                  ///< (1 − C_Tc,5 (ΔT_ISA)_eff) of the flight's ΔT_ISA (3.7.1)
   C c_tcr;                          ///< C_Tcr (5.5)
   DescentThrust<C> des;             ///< descent thrust coefficients and h_des (3.7.3)
   // Aerodynamics (3.6.1) and the expedited descent (5.4)
   C s_m2;                           ///< wing area [m^2]
-  C cd0_cr, cd2_cr, cd0_ap, cd2_ap, cd0_ld, cd2_ld;  ///< the polars flown in CR, AP and LD (drag_polar())
+  /// @var cd0_cr
+  /// C_D0 [-] of the clean polar (TO, IC, CR; drag_polar()).
+  /// @var cd2_cr
+  /// C_D2 [-] of the clean polar.
+  /// @var cd0_ap
+  /// C_D0 [-] of the polar flown in AP.
+  /// @var cd2_ap
+  /// C_D2 [-] of the polar flown in AP.
+  /// @var cd0_ld
+  /// C_D0 [-] of the polar flown in LD (with the gear's C_D0,ΔLDG).
+  /// @var cd2_ld
+  /// C_D2 [-] of the polar flown in LD.
+  C cd0_cr, cd2_cr, cd0_ap, cd2_ap, cd0_ld, cd2_ld;  // the polars flown in CR, AP and LD (drag_polar())
   C des_drag_factor;                ///< C_des,exp in an expedited descent, else 1
   // Fuel (3.9)
-  FuelCoefficients<C> fuel;
+  FuelCoefficients<C> fuel;         ///< C_f1 … C_f4, C_fcr in the OPF's units
   // Mass, maximum altitude, reduced power (3.4, 3.5, 3.8)
+  /// @var m_ref_kg
+  /// Reference mass [kg].
+  /// @var m_max_kg
+  /// Maximum mass [kg].
+  /// @var m_min_kg
+  /// Minimum mass [kg].
   C m_ref_kg, m_max_kg, m_min_kg;
   C hmax_base_ft;                   ///< h_max + G_t (ΔT − C_Tc,4)_{≥0} [ft], +inf when h_max = 0
+  /// @var g_w_ft_per_kg
+  /// Weight gradient on the maximum altitude G_w [ft/kg].
+  /// @var h_mo_ft
+  /// Maximum operating altitude h_MO [ft].
   C g_w_ft_per_kg, h_mo_ft;
   C c_red;                          ///< C_red of the engine type (5.11); 0 without reduced power
   // Minimum speeds and configurations (3.5, 5.6, 5.7), acceleration limit (5.2)
-  C vs_cr_mps, vs_ap_mps;           ///< (V_stall)_CR, (V_stall)_AP at m_ref [m/s CAS]
+  /// @var vs_cr_mps
+  /// (V_stall)_CR at m_ref [m/s CAS].
+  /// @var vs_ap_mps
+  /// (V_stall)_AP at m_ref [m/s CAS].
+  C vs_cr_mps, vs_ap_mps;           // (V_stall)_CR, (V_stall)_AP at m_ref [m/s CAS]
   C c_vmin;                         ///< C_Vmin
-  C h_max_to_m, h_max_ic_m, h_max_ap_m, h_max_ld_m;  ///< configuration thresholds [m]
+  /// @var h_max_to_m
+  /// H_max,TO [m] (5.6).
+  /// @var h_max_ic_m
+  /// H_max,IC [m].
+  /// @var h_max_ap_m
+  /// H_max,AP [m].
+  /// @var h_max_ld_m
+  /// H_max,LD [m].
+  C h_max_to_m, h_max_ic_m, h_max_ap_m, h_max_ld_m;  // configuration thresholds [m]
   C a_l_max_mps2;                   ///< longitudinal acceleration limit [m/s^2] (5.2)
 };
 
 /// Visit the coefficients of a and b pairwise (one number at a time): `f(a.x, b.x)` for every x.
 /// A fleet gathers its aircraft's coefficients into arrays with it.
+/// @param a the coefficients visited first (written through f)
+/// @param b the coefficients visited second
+/// @param f called as f(a.x, b.x) for each of the kCoefficientCount numbers
 template <class A, class B, class F>
 void for_each_coefficient(A& a, const B& b, F&& f) {
   f(a.atm.T0_p, b.atm.T0_p), f(a.atm.h_trop, b.atm.h_trop), f(a.atm.dT_T, b.atm.dT_T);
@@ -65,6 +114,12 @@ static_assert(sizeof(Coefficients<double>) == kCoefficientCount * sizeof(double)
 
 /// The coefficients of a flight of `ac` in `env`, with reduced climb power (3.8) and an expedited
 /// descent (5.4) as given.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
+/// @param reduced_power whether reduced climb power applies (else C_red = 0)
+/// @param expedited_descent whether the descent drag is multiplied by C_des,exp
+/// @return the flight's coefficients in SI units (ft where the name says so)
 inline Coefficients<double> coefficients(const AircraftModel& ac, const Globals& gl, const Environment& env,
                                          bool reduced_power = true, bool expedited_descent = false) noexcept {
   const Opf& o = ac.opf;

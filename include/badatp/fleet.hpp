@@ -1,13 +1,14 @@
-// Fleet: N aircraft of mixed types stepped together by one fixed dt, state held as a structure of
-// arrays (Eigen::Array), with the physics of the scalar step() (trajectory.hpp) evaluated on blocks.
-//
-// A step has two paths. Every aircraft first goes to the vectorised kernel (detail/fleet_kernel.hpp),
-// grouped by phase, speed law and engine type, which integrates one RK4 piece under its current
-// mode with the generic model on arrays. The aircraft whose mode changes or whose phase ends inside
-// the step are given to the scalar detail::advance() with its event location instead. With the
-// exact numeric policy (Fleet) both paths make the same floating-point operations, so the fleet and
-// step() agree bit for bit (test_fleet; see there for FMA builds); FastFleet uses vectorised
-// pow/exp/log in the kernel (agreement to about 1e-12 relative over whole flights, test_fleet).
+/// @file
+/// @brief Fleet: N aircraft of mixed types stepped together by one fixed dt, state held as a structure of
+/// arrays (Eigen::Array), with the physics of the scalar step() (trajectory.hpp) evaluated on blocks.
+///
+/// A step has two paths. Every aircraft first goes to the vectorised kernel (detail/fleet_kernel.hpp),
+/// grouped by phase, speed law and engine type, which integrates one RK4 piece under its current
+/// mode with the generic model on arrays. The aircraft whose mode changes or whose phase ends inside
+/// the step are given to the scalar detail::advance() with its event location instead. With the
+/// exact numeric policy (Fleet) both paths make the same floating-point operations, so the fleet and
+/// step() agree bit for bit (test_fleet; see there for FMA builds); FastFleet uses vectorised
+/// pow/exp/log in the kernel (agreement to about 1e-12 relative over whole flights, test_fleet).
 #pragma once
 
 #include <Eigen/Core>
@@ -27,15 +28,23 @@ namespace badatp {
 using FleetId = std::uint32_t;
 
 /// A fleet whose vectorised kernel uses the numeric policy Num (num::Exact or num::Fast).
+/// @tparam Num the numeric policy of the kernel (the scalar path is exact in both)
 template <class Num>
 class BasicFleet {
  public:
   /// Reserve room for `capacity` aircraft (adding beyond it grows the arrays geometrically).
+  /// @param capacity number of aircraft to reserve room for
   explicit BasicFleet(std::size_t capacity = 0) { reserve(capacity); }
 
   /// Add an aircraft in state `s`; the model, globals, intent and environment are referenced, not
   /// copied: they must outlive the aircraft's membership, and may change only together with a
   /// set_state() of that aircraft (which reads them again). Returns its id.
+  /// @param ac the aircraft model (referenced)
+  /// @param gl the global parameters (referenced)
+  /// @param intent the flight's intent (referenced)
+  /// @param env the flight's environment (referenced)
+  /// @param s the initial state (e.g. initial_state()), copied into the arrays
+  /// @return the aircraft's id (ids of removed aircraft are reused)
   FleetId add(const AircraftModel& ac, const Globals& gl, const Intent& intent, const FlightEnvironment& env,
               const State& s) {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
@@ -58,7 +67,9 @@ class BasicFleet {
     return id;
   }
 
-  /// Remove an aircraft (e.g. landed): the last aircraft takes its place; no reallocation.
+  /// Remove an aircraft (a landed one, for instance): the last aircraft takes its place; no reallocation.
+  /// @param id an id of the fleet
+  /// @throws std::out_of_range when id names no aircraft of the fleet
   void remove(FleetId id) {
     const std::size_t i = index(id);
     const std::size_t last = size_ - 1;
@@ -78,6 +89,8 @@ class BasicFleet {
   /// Advance every aircraft by dt [s] (> 0, finite; std::invalid_argument otherwise), exactly as
   /// step() advances each one. Landed aircraft stay where they are. No allocation once the fleet has
   /// been stepped at its size.
+  /// @param dt the time step [s], > 0 and finite
+  /// @throws std::invalid_argument when dt is not positive and finite
   void step(double dt) {
     if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::Fleet::step: dt must be positive and finite");
     const Eigen::Index n = static_cast<Eigen::Index>(size_);
@@ -139,18 +152,26 @@ class BasicFleet {
     std::uint64_t vectorised = 0;  ///< by the vectorised kernel (one RK4 piece, no mode change)
     std::uint64_t scalar = 0;      ///< by the scalar step with event location
   };
+  /// @return the aircraft-steps taken so far by each path
   const Stats& stats() const noexcept { return stats_; }
   /// Memory of the fleet's per-aircraft data beyond the state arrays [bytes]: the flight's
   /// constants (coefficients, schedules), the kernel's lane, the group lists and index maps.
+  /// @return the number of bytes per aircraft
   static constexpr std::size_t bytes_per_aircraft() noexcept {
     return sizeof(detail::Context) + sizeof(std::unique_ptr<detail::Context>) + sizeof(detail::FleetLane) +
            2 * sizeof(std::uint8_t) + sizeof(int) + sizeof(FleetId) + sizeof(std::size_t);
   }
 
   /// The state of an aircraft.
+  /// @param id an id of the fleet
+  /// @return a copy of its state
+  /// @throws std::out_of_range when id names no aircraft of the fleet
   State state(FleetId id) const { return get(static_cast<Eigen::Index>(index(id))); }
   /// Overwrite the state of an aircraft and read its intent and environment again (the fleet keeps
   /// what it derives from them): call it when a controller's new clearance changed the Intent.
+  /// @param id an id of the fleet
+  /// @param s the new state
+  /// @throws std::out_of_range when id names no aircraft of the fleet
   void set_state(FleetId id, const State& s) {
     const std::size_t i = index(id);
     put(static_cast<Eigen::Index>(i), s);
@@ -159,12 +180,17 @@ class BasicFleet {
     lanes_[i].set_flight(*contexts_[i]);
   }
   /// Whether an id names an aircraft of the fleet.
+  /// @param id any id
+  /// @return true while the aircraft of id is in the fleet
   bool contains(FleetId id) const noexcept { return id < index_of_id_.size() && index_of_id_[id] != kNone; }
 
+  /// @return the number of aircraft in the fleet (the live prefix of the arrays)
   std::size_t size() const noexcept { return size_; }
+  /// @return the number of aircraft the arrays hold without growing
   std::size_t capacity() const noexcept { return static_cast<std::size_t>(h_m.size()); }
 
   /// Grow the arrays to hold `n` aircraft (never shrinks).
+  /// @param n number of aircraft
   void reserve(std::size_t n) {
     if (n <= capacity()) return;
     const Eigen::Index c = static_cast<Eigen::Index>(n);
@@ -180,6 +206,28 @@ class BasicFleet {
   // reads by the caller (e.g. all altitudes at once). Element values may be written between steps
   // (the next step notices and re-derives that aircraft's mode; or use set_state); never resize
   // these arrays: reserve() does, consistently.
+  /// @var t_s
+  /// Time since take-off [s] of each aircraft (State::t_s).
+  /// @var dist_m
+  /// Along-track ground distance [m] (State::dist_m).
+  /// @var h_m
+  /// Altitude [m] (State::h_m).
+  /// @var vtas
+  /// True airspeed [m/s] (State::vtas).
+  /// @var mass_kg
+  /// Mass [kg] (State::mass_kg).
+  /// @var fuel_kg
+  /// Fuel used [kg] (State::fuel_kg).
+  /// @var cruise_h_m
+  /// Altitude held in cruise [m] (State::cruise_h_m).
+  /// @var tod_m
+  /// Top-of-descent distance [m] (State::tod_m).
+  /// @var phase
+  /// Phase as int (State::phase: Climb 0, Cruise 1, Descent 2, Landed 3).
+  /// @var config
+  /// Configuration as int (State::config: TO 0 … LD 4).
+  /// @var flags
+  /// Sticky SampleFlag bits (State::flags).
   Eigen::ArrayXd t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m;
   Eigen::ArrayXi phase, config;
   Eigen::Array<std::uint32_t, Eigen::Dynamic, 1> flags;

@@ -1,6 +1,8 @@
-// badatp loader (compiled library badatp::loader): reads BADA 3 files (BADA 3.7 section 6) into the
-// core's plain data. Every failure is a badatp::LoadError naming file, line, columns and field.
-// Umbrella header: the parts live in badatp/loader/*.hpp.
+/// @file
+/// @brief Umbrella header of the BADA file loader (compiled library badatp::loader).
+///
+/// The loader reads BADA 3 files (BADA 3.7 section 6) into the core's plain data. Every failure is a
+/// badatp::LoadError naming file, line, columns and field. The parts live in badatp/loader/\*.hpp.
 #pragma once
 
 #include "badatp/loader/error.hpp"

@@ -1,6 +1,14 @@
-// Point performance: one flight condition, no integration over time (BADA 3.7 6.6 note j), and the
-// control cases of the total-energy model (3.1) that the trajectory predictor flies. Each is a
-// function generic over its number type: one condition (double) or a block of conditions (arrays).
+/// @file
+/// @brief Point performance: one flight condition, no integration over time (BADA 3.7 6.6 note j), and the
+/// control cases of the total-energy model (3.1) that the trajectory predictor flies.
+///
+/// Each is a function generic over its number type: one condition (double) or a block of conditions
+/// (arrays).
+///
+/// The functions of namespace badatp::generic in this header are templates over the number type T
+/// (`double`, or an Eigen column array: a block of conditions or aircraft) and, where they call
+/// sqrt/pow/exp/log, over the numeric policy `Num` (num::Exact, num::Fast); their documentation
+/// gives the units, element by element.
 #pragma once
 
 #include <cmath>
@@ -22,19 +30,33 @@ struct PointOptions {
   double bank_rad = 0.0;        ///< bank angle [rad] in the lift coefficient (3.6.1)
   SpeedOverride speeds{};       ///< APF speed overrides
   /// Use `config` instead of the configuration rule of 3.5 (the trajectory predictor keeps the
-  /// descent configuration from going back, e.g. LD → AP, when the speed sits on a threshold).
+  /// descent configuration from going back, as LD → AP, when the speed sits on a threshold).
   bool force_config = false;
-  Configuration config = Configuration::CR;
+  Configuration config = Configuration::CR;  ///< the configuration flown in descent when force_config
 };
 
 /// Result of a point calculation (SI, except where the name says otherwise).
 struct PointPerformance {
-  Phase phase = Phase::Climb;
+  Phase phase = Phase::Climb;  ///< the phase computed (Landed is computed as descent)
+  /// @var h_m
+  /// Altitude [m].
+  /// @var mass_kg
+  /// Mass [kg].
   double h_m = 0, mass_kg = 0;
-  Air air{};
+  Air air{};  ///< the air at h_m: T [K], p [Pa], ρ [kg/m^3], a [m/s]
+  /// @var vtas
+  /// True airspeed [m/s].
+  /// @var vcas
+  /// Calibrated airspeed [m/s].
+  /// @var mach
+  /// Mach number [-].
   double vtas = 0, vcas = 0, mach = 0;
   bool constant_mach = false;         ///< speed law: constant Mach (else constant CAS)
-  Configuration config = Configuration::CR;
+  Configuration config = Configuration::CR;  ///< the configuration (3.5)
+  /// @var thrust_N
+  /// Thrust [N]: max climb (climb), = drag (cruise) or descent thrust.
+  /// @var drag_N
+  /// Drag [N].
   double thrust_N = 0, drag_N = 0;
   double fuel_kgps = 0;               ///< fuel flow [kg/s]
   double esf = 1;                     ///< energy share factor [-]
@@ -43,20 +65,32 @@ struct PointPerformance {
   bool thrust_limited = false;        ///< cruise: drag exceeds max cruise thrust (3.7-8)
   double max_cruise_thrust_N = 0;     ///< cruise: (T_cruise)_MAX
   /// (T − D)·C_pow,red [N], the PTD's "TDC" column.
+  /// @return (thrust_N − drag_N)·cpow_red [N]
   double tdc_N() const noexcept { return (thrust_N - drag_N) * cpow_red; }
   /// Flight-path angle [rad] = asin(ROCD/TAS) (5.2).
+  /// @return asin(rocd_mps/vtas) [rad] (NaN when |ROCD| > TAS)
   double gamma_rad() const noexcept { return std::asin(rocd_mps / vtas); }
 };
 
 namespace generic {
 
 /// TAS, CAS [m/s] and Mach [-] of one condition or a block.
+/// @tparam T the number type
 template <class T>
 struct Speeds {
+  /// @var vtas
+  /// True airspeed [m/s].
+  /// @var vcas
+  /// Calibrated airspeed [m/s].
+  /// @var mach
+  /// Mach number [-].
   T vtas, vcas, mach;
 };
 
 /// The speeds flown at a CAS [m/s].
+/// @param vcas calibrated airspeed [m/s], subsonic
+/// @param air the air at the condition
+/// @return TAS, CAS [m/s] and Mach [-]
 template <class Num = num::Exact, class T>
 Speeds<T> speeds_at_cas(const T& vcas, const BasicAir<T>& air) {
   const T vtas = cas_to_tas<Num>(vcas, air);
@@ -64,6 +98,9 @@ Speeds<T> speeds_at_cas(const T& vcas, const BasicAir<T>& air) {
 }
 
 /// The speeds flown at a Mach number [-] (a number or one per element).
+/// @param mach Mach number [-]
+/// @param air the air at the condition
+/// @return TAS, CAS [m/s] and Mach [-]
 template <class Num = num::Exact, class T, class M>
 Speeds<T> speeds_at_mach(const M& mach, const BasicAir<T>& air) {
   const T vtas = mach_to_tas(mach, air);
@@ -71,14 +108,21 @@ Speeds<T> speeds_at_mach(const M& mach, const BasicAir<T>& air) {
 }
 
 /// What a control case gives at one condition or a block (SI).
+/// @tparam T the number type
 template <class T>
 struct Forces {
+  /// @var thrust_N
+  /// Thrust [N].
+  /// @var drag_N
+  /// Drag [N].
+  /// @var fuel_kgps
+  /// Fuel flow [kg/s].
   T thrust_N, drag_N, fuel_kgps;
   T esf;              ///< energy share factor [-]
   T cpow_red;         ///< reduced climb power coefficient [-] (1 outside climb)
   T rocd_mps;         ///< rate of climb (> 0) or descent (< 0) [m/s]
   T dv_dt;            ///< TAS rate [m/s^2] (0 at constant speed)
-  T max_cruise_thrust_N;
+  T max_cruise_thrust_N;  ///< cruise: (T_cruise)_MAX [N]; 0 outside cruise
   num::mask_t<T> thrust_limited;  ///< cruise: the drag exceeds the max cruise thrust (capped in flight)
   num::mask_t<T> accel_limited;   ///< the longitudinal acceleration limit of 5.2 bound
   num::mask_t<T> glide_path;      ///< approach/landing flown on the 3° path (control case (c) of 3.1)
@@ -86,6 +130,15 @@ struct Forces {
 
 /// Rate of climb/descent [m/s] from the total-energy model with the reduced climb power C_pow,red
 /// (1 outside climb) and the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
+/// Implements eq. 3.1-4, 3.8-2.
+/// @param thrust_N thrust [N]
+/// @param drag_N drag [N]
+/// @param vtas true airspeed [m/s]
+/// @param m_kg mass [kg]
+/// @param esf energy share factor [-]
+/// @param cpow_red C_pow,red [-]
+/// @param temp_ratio (T − ΔT)/T [-]
+/// @return ROCD [m/s], > 0 climbing
 template <class T, class P>
 T rocd_total_energy(const T& thrust_N, const T& drag_N, const T& vtas, const T& m_kg, const T& esf, const P& cpow_red,
                     const T& temp_ratio) {
@@ -94,6 +147,13 @@ T rocd_total_energy(const T& thrust_N, const T& drag_N, const T& vtas, const T& 
 
 /// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f: control case (c) of 3.1, the
 /// inverse of rocd_total_energy() (C_pow,red = 1).
+/// @param rocd_mps rate of climb [m/s] (< 0 descending)
+/// @param drag_N drag [N]
+/// @param vtas true airspeed [m/s]
+/// @param m_kg mass [kg]
+/// @param esf energy share factor [-]
+/// @param temp_ratio (T − ΔT)/T [-]
+/// @return the thrust [N]
 template <class T>
 T thrust_for_rocd(const T& rocd_mps, const T& drag_N, const T& vtas, const T& m_kg, const T& esf,
                   const T& temp_ratio) {
@@ -101,12 +161,25 @@ T thrust_for_rocd(const T& rocd_mps, const T& drag_N, const T& vtas, const T& m_
 }
 
 /// Rate of climb [m/s] that the power P = (T − D)·V [W] leaves when the TAS changes at dV/dt [m/s^2].
+/// Implements eq. 3.1-1.
+/// @param power_W (T − D)·V·C_pow,red [W]
+/// @param vtas true airspeed [m/s]
+/// @param m_kg mass [kg]
+/// @param dv_dt TAS rate [m/s^2]
+/// @param temp_ratio (T − ΔT)/T [-]
+/// @return ROCD [m/s]
 template <class T>
 T rocd_for_tas_rate(const T& power_W, const T& vtas, const T& m_kg, const T& dv_dt, const T& temp_ratio) {
   return temp_ratio * (power_W - m_kg * vtas * dv_dt) / (m_kg * constants::g0);  // eq. 3.1-1
 }
 
 /// Clean drag [N] at mass m, air and TAS v with the bank angle's cos φ (3.6.1).
+/// @param k the flight's coefficients
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s]
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return the drag of the clean polar [N]
 template <class T, class C, class B>
 T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, const T& vtas, const B& cos_phi) {
   return drag_force(drag_coefficient(k.cd0_cr, k.cd2_cr, lift_coefficient(m_kg, air.rho, vtas, k.s_m2, cos_phi)),
@@ -114,6 +187,13 @@ T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, co
 }
 
 /// Drag [N] in configuration (code) `config`, C_des,exp applied (descent).
+/// @param k the flight's coefficients
+/// @param config configuration code (code())
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s]
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return the drag [N]
 template <class T, class C, class B>
 T descent_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const BasicAir<T>& air, const T& vtas,
                const B& cos_phi) {
@@ -127,6 +207,11 @@ T descent_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const B
 }
 
 /// Max climb thrust [N] of engine type E at altitude h [m] and TAS v [m/s] in the flight's ΔT_ISA.
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param h_m altitude [m]
+/// @param vtas true airspeed [m/s]
+/// @return T_max climb [N]
 template <EngineType E, class T, class C>
 T max_climb_thrust_at(const Coefficients<C>& k, const T& h_m, const T& vtas) {
   return max_climb_thrust(max_climb_thrust_isa<E>(T(h_m / units::ft), T(vtas / units::kt), k.ctc1, k.ctc2, k.ctc3),
@@ -135,6 +220,10 @@ T max_climb_thrust_at(const Coefficients<C>& k, const T& h_m, const T& vtas) {
 
 /// Whether C_red applies at altitude h [m] and mass m [kg]: strictly below 0.8 h_max/act (3.8;
 /// h_max/act at the actual mass).
+/// @param k the flight's coefficients
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @return true where h_m < 0.8 h_max/act
 template <class T, class C>
 num::mask_t<T> below_reduced_power_cutoff(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
   return h_m < 0.8 * max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m_kg, k.h_mo_ft);
@@ -145,11 +234,23 @@ num::mask_t<T> below_reduced_power_cutoff(const Coefficients<C>& k, const T& h_m
 /// altitude and mass (laws_at()); the trajectory integrator from the mode of its step, so that the
 /// right-hand side of a step is one smooth law and every switch is located inside the step instead
 /// of being crossed by a stage.
+/// @tparam M a bool or a mask array
 template <class M>
 struct Laws {
+  /// @var above_trop
+  /// At or above the tropopause (3.2).
+  /// @var reduced
+  /// Below the reduced-power cut-off 0.8 h_max/act (3.8).
+  /// @var high_thrust
+  /// Above h_des: C_Tdes,high in the clean descent (3.7.3).
   M above_trop, reduced, high_thrust;
 };
 
+/// The laws at altitude h [m] and mass m [kg] (the point calculation's choice).
+/// @param k the flight's coefficients
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @return above the tropopause, below the reduced-power cut-off, above h_des
 template <class T, class C>
 Laws<num::mask_t<T>> laws_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
   return {above_tropopause(k.atm, h_m), below_reduced_power_cutoff(k, h_m, m_kg), above_h_des(k.des, h_m)};
@@ -157,6 +258,10 @@ Laws<num::mask_t<T>> laws_at(const Coefficients<C>& k, const T& h_m, const T& m_
 
 /// Reduced climb power coefficient [-] at mass m [kg]: C_red where `reduced` holds (below the
 /// cut-off), 1 elsewhere.
+/// @param k the flight's coefficients
+/// @param reduced a bool or a mask: below the reduced-power cut-off
+/// @param m_kg mass [kg]
+/// @return C_pow,red [-]
 template <class T, class C, class M>
 T reduced_power_at(const Coefficients<C>& k, const M& reduced, const T& m_kg) {
   const T c_red = num::select(reduced, k.c_red, num::constant_like(m_kg, 0.0));
@@ -165,6 +270,16 @@ T reduced_power_at(const Coefficients<C>& k, const M& reduced, const T& m_kg) {
 
 /// Control case (a) of 3.1 in climb: max climb thrust, clean drag (also in TO and IC: the
 /// configuration only sets V_min), reduced power, the given energy share factor.
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param laws the laws of the condition (laws_at() or the step's mode)
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s], > 0
+/// @param esf energy share factor [-]
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return thrust, drag [N], fuel flow [kg/s], C_pow,red, ROCD [m/s]
 template <EngineType E, class T, class C, class M, class B>
 Forces<T> climb_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T& h_m, const T& m_kg,
                          const BasicAir<T>& air, const T& vtas, const T& esf, const B& cos_phi) {
@@ -183,6 +298,14 @@ Forces<T> climb_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T&
 
 /// The cruise of the tables (3.7.2): thrust = drag, cruise fuel flow on it (not capped by the max
 /// cruise thrust: test "ptf_cruise_fuel_is_not_capped_by_max_cruise_thrust").
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s], > 0
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return thrust = drag [N], fuel flow [kg/s], (T_cruise)_MAX [N] and whether the drag exceeds it
 template <EngineType E, class T, class C, class B>
 Forces<T> cruise_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
                           const T& vtas, const B& cos_phi) {
@@ -200,6 +323,17 @@ Forces<T> cruise_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg,
 
 /// Control case (a) of 3.1 in descent: descent thrust of the configuration (code) and altitude,
 /// its drag (C_des,exp applied), descent fuel flow, the given energy share factor.
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param laws the laws of the condition (laws_at() or the step's mode)
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s], > 0
+/// @param esf energy share factor [-]
+/// @param config configuration code (code())
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return thrust, drag [N], fuel flow [kg/s], ROCD [m/s] (< 0 descending)
 template <EngineType E, class T, class C, class M, class B>
 Forces<T> descent_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T& h_m, const T& m_kg,
                            const BasicAir<T>& air, const T& vtas, const T& esf, const T& config, const B& cos_phi) {
@@ -222,6 +356,15 @@ Forces<T> descent_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const 
 /// configuration is AP or LD and the path is shallower than 3°, the thrust is the one that flies
 /// the 3° path at the speed (never below zero or above max climb thrust); `f` is the result of
 /// descent_at_speed() for the same condition.
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s], > 0
+/// @param config configuration code (code())
+/// @param f in: descent_at_speed() of the condition; out: thrust, ROCD and fuel flow of the 3° path
+///          where glide_path is set
 template <EngineType E, class T, class C>
 void glide_path(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air, const T& vtas,
                 const T& config, Forces<T>& f) {
@@ -241,6 +384,15 @@ void glide_path(const Coefficients<C>& k, const T& h_m, const T& m_kg, const Bas
 /// max cruise thrust (the speed is held; thrust_limited says so). Accelerating (`law` +1) at the
 /// smaller of the longitudinal limit of 5.2 and what the max cruise thrust leaves; decelerating
 /// (`law` −1) at the limit, throttled back but never below zero thrust or idle fuel flow.
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param law 0 constant speed, > 0 accelerating, < 0 decelerating
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s], > 0
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return thrust, drag [N], fuel flow [kg/s], TAS rate [m/s^2]; ROCD 0
 template <EngineType E, class T, class C, class B>
 Forces<T> level_flight(const Coefficients<C>& k, int law, const T& h_m, const T& m_kg, const BasicAir<T>& air,
                        const T& vtas, const B& cos_phi) {
@@ -271,6 +423,18 @@ Forces<T> level_flight(const Coefficients<C>& k, int law, const T& h_m, const T&
 /// with reduced power; in descent the descent thrust of the configuration (code), a deceleration at
 /// idle (C_Tdes,low: the approach and landing fractions can equal the drag at low mass and would never
 /// slow down).
+/// @tparam P Phase::Climb or Phase::Descent
+/// @tparam E the engine type
+/// @param k the flight's coefficients
+/// @param laws the laws of the condition (laws_at() or the step's mode)
+/// @param accelerate true to accelerate, false to decelerate
+/// @param h_m altitude [m]
+/// @param m_kg mass [kg]
+/// @param air the air at the condition
+/// @param vtas true airspeed [m/s], > 0
+/// @param config configuration code (code())
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return thrust, drag [N], fuel flow [kg/s], ESF 0.3 or 1.7, TAS rate [m/s^2], ROCD [m/s]
 template <Phase P, EngineType E, class T, class C, class M, class B>
 Forces<T> speed_change(const Coefficients<C>& k, const Laws<M>& laws, bool accelerate, const T& h_m, const T& m_kg,
                        const BasicAir<T>& air, const T& vtas, const T& config, const B& cos_phi) {
@@ -299,18 +463,39 @@ Forces<T> speed_change(const Coefficients<C>& k, const Laws<M>& laws, bool accel
 
 /// Rate of climb/descent [m/s] from the total-energy model (3.1, with C_pow,red of 3.8) including
 /// the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
+/// @param thrust_N thrust [N]
+/// @param drag_N drag [N]
+/// @param vtas true airspeed [m/s], ≥ 0
+/// @param m_kg mass [kg], > 0
+/// @param esf energy share factor [-] (energy_share_factor())
+/// @param cpow_red C_pow,red [-] (reduced_climb_power() in climb, else 1)
+/// @param temp_ratio (T − ΔT)/T [-] (temperature_ratio(); 1 in Bada37)
+/// @return ROCD [m/s]: > 0 climbing, < 0 descending
 inline double rocd_total_energy(double thrust_N, double drag_N, double vtas, double m_kg, double esf,
                                 double cpow_red = 1.0, double temp_ratio = 1.0) noexcept {
   return generic::rocd_total_energy(thrust_N, drag_N, vtas, m_kg, esf, cpow_red, temp_ratio);
 }
 
 /// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f (control case (c) of 3.1).
+/// @param rocd_mps rate of climb [m/s] (< 0 descending)
+/// @param drag_N drag [N]
+/// @param vtas true airspeed [m/s], > 0
+/// @param m_kg mass [kg], > 0
+/// @param esf energy share factor [-], > 0
+/// @param temp_ratio (T − ΔT)/T [-], > 0 (1 in Bada37)
+/// @return the thrust [N] (may be negative: then the path needs more drag)
 inline double thrust_for_rocd(double rocd_mps, double drag_N, double vtas, double m_kg, double esf,
                               double temp_ratio = 1.0) noexcept {
   return generic::thrust_for_rocd(rocd_mps, drag_N, vtas, m_kg, esf, temp_ratio);
 }
 
 /// TAS rate of change [m/s^2] for given thrust, drag and ROCD (control case (b) of 3.1).
+/// @param thrust_N thrust [N]
+/// @param drag_N drag [N]
+/// @param vtas true airspeed [m/s], > 0
+/// @param m_kg mass [kg], > 0
+/// @param rocd_mps rate of climb [m/s] (< 0 descending)
+/// @return dV_TAS/dt [m/s^2]
 inline double tas_rate(double thrust_N, double drag_N, double vtas, double m_kg, double rocd_mps) noexcept {
   // (T − D)V = m g dh/dt + m V dV/dt, solved for dV/dt: the inverse of rocd_for_tas_rate()
   return ((thrust_N - drag_N) * vtas - m_kg * constants::g0 * rocd_mps) / (m_kg * vtas);
@@ -368,6 +553,15 @@ inline PointPerformance point_at_speed(const generic::Coefficients<double>& k, E
 /// Point performance at altitude h [m] and mass m [kg] in `phase`, flying the given speed, with
 /// max climb thrust (climb), thrust = drag (cruise) or descent thrust (descent), as in the PTF/PTD
 /// (6.6 note j). Landed counts as descent.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param phase the phase
+/// @param h_m altitude [m], below about 20 km; NaN in, NaN out
+/// @param m_kg mass [kg], > 0 (normally within [m_min, m_max])
+/// @param speed the speed flown: a CAS [m/s] or a Mach number (e.g. scheduled_speed())
+/// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
+/// @param opt field elevation, reduced power, expedited descent, bank angle, forced configuration
+/// @return the point: air, speeds, configuration, thrust, drag, fuel flow, ESF, ROCD (SI)
 inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& gl, Phase phase, double h_m,
                                        double m_kg, const ScheduledSpeed& speed, const Environment& env,
                                        const PointOptions& opt = {}) noexcept {
@@ -376,6 +570,14 @@ inline PointPerformance point_at_speed(const AircraftModel& ac, const Globals& g
 }
 
 /// Point performance on the airline procedure speed schedule of `phase` (section 4).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param phase the phase (Landed counts as descent)
+/// @param h_m altitude [m], below about 20 km; NaN in, NaN out
+/// @param m_kg mass [kg], > 0 (normally within [m_min, m_max])
+/// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
+/// @param opt field elevation, reduced power, expedited descent, bank angle, speed overrides
+/// @return the point: air, speeds, configuration, thrust, drag, fuel flow, ESF, ROCD (SI)
 inline PointPerformance point_performance(const AircraftModel& ac, const Globals& gl, Phase phase, double h_m,
                                           double m_kg, const Environment& env = {},
                                           const PointOptions& opt = {}) noexcept {

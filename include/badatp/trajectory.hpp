@@ -1,8 +1,10 @@
-// Trajectory predictor: fixed-step integration of the total-energy model (BADA 3.7 section 3.1)
-// along the airline procedures of section 4, from take-off to landing. The scheme (RK4 with every
-// switch of the piecewise right-hand side located inside its step) is described in
-// detail/integrator.hpp; the right-hand side is the generic model (detail/rhs.hpp), the same code
-// that the fleet (fleet.hpp) evaluates for many aircraft at once.
+/// @file
+/// @brief Trajectory predictor: fixed-step integration of the total-energy model (BADA 3.7 section 3.1)
+/// along the airline procedures of section 4, from take-off to landing.
+///
+/// The scheme (RK4 with every switch of the piecewise right-hand side located inside its step) is
+/// described in detail/integrator.hpp; the right-hand side is the generic model (detail/rhs.hpp), the
+/// same code that the fleet (fleet.hpp) evaluates for many aircraft at once.
 #pragma once
 
 #include <cmath>
@@ -16,6 +18,9 @@
 namespace badatp {
 
 /// The take-off mass [kg] of a flight: the intent's, or m_ref of the OPF when it gives none (≤ 0).
+/// @param ac the aircraft model
+/// @param intent the flight's intent (takeoff_mass_kg [kg])
+/// @return the take-off mass [kg]
 inline double takeoff_mass_kg(const AircraftModel& ac, const Intent& intent) noexcept {
   return intent.takeoff_mass_kg > 0 ? intent.takeoff_mass_kg : ac.opf.m_ref_t * units::tonne;
 }
@@ -24,6 +29,11 @@ inline double takeoff_mass_kg(const AircraftModel& ac, const Intent& intent) noe
 /// within [m_min, m_max] of the OPF and not NaN; no NaN altitude; a finite ΔT_ISA; a cruise level
 /// (when given) not below a field; a wind table with equal sizes, finite values and increasing
 /// altitudes. Throws std::invalid_argument naming the input.
+/// @param ac the aircraft model
+/// @param intent the flight's intent
+/// @param env the flight's environment
+/// @param dt the time step [s]
+/// @throws std::invalid_argument when an input is out of its domain (the message names it)
 inline void check_flight(const AircraftModel& ac, const Intent& intent, const FlightEnvironment& env, double dt = 1.0) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("badatp::predict: " + what); };
   if (!(dt > 0.0) || !std::isfinite(dt)) fail("dt must be positive and finite");
@@ -47,6 +57,12 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
 /// The initial state of a flight: at the departure field on the climb schedule, with the take-off
 /// mass of takeoff_mass_kg() and its top of descent at `tod_m` [m] (for stepping with step() or a
 /// Fleet; predict() solves it).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param intent the flight's intent (take-off mass, speed overrides)
+/// @param env the flight's environment (departure field elevation [m], atmosphere)
+/// @param tod_m top-of-descent distance [m]; +inf: never descend
+/// @return the state at the departure field: time and distance 0, TAS of the climb schedule [m/s]
 inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                            const FlightEnvironment& env, double tod_m = HUGE_VAL) {
   State s;
@@ -65,6 +81,13 @@ inline State initial_state(const AircraftModel& ac, const Globals& gl, const Int
 /// inside the step (speed bands, end of an acceleration, configuration, tropopause, h_des,
 /// reduced-power cut-off, top of climb, top of descent at s.tod_m, landing) are located by bisection
 /// and the rest of the step is flown under the new law. A landed state does not move. No allocation.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param s the state, advanced in place (from initial_state() or a previous step)
+/// @param intent the flight's intent
+/// @param env the flight's environment
+/// @param dt the time step [s], > 0 and finite
+/// @throws std::invalid_argument when dt is not positive and finite
 inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
                  const FlightEnvironment& env, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
@@ -73,6 +96,12 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
 }
 
 /// The sample of a state (the quantities the integrator uses at that state).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param s the state
+/// @param intent the flight's intent
+/// @param env the flight's environment
+/// @return speeds [m/s], ROCD [m/s], thrust, drag [N], fuel flow [kg/s], flags of the state
 inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
                         const FlightEnvironment& env) noexcept {
   return detail::sample(detail::Context(ac, gl, intent, env), s);
@@ -83,6 +112,14 @@ inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State&
 /// landing point is within 0.1 NM of intent.distance_m. Throws PredictionError with the reason if no
 /// complete profile exists (e.g. the distance is too short for the climb and the descent, the fuel
 /// runs out, a headwind stops the aircraft) and std::invalid_argument for bad input (check_flight()).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param intent the flight's intent: distance [m] > 0, cruise level, take-off mass, speed overrides
+/// @param env the flight's environment: atmosphere, wind, field elevations [m]
+/// @param dt the time step [s], > 0 and finite (e.g. 1 s)
+/// @return the profile's samples, top of climb and descent, totals per phase
+/// @throws std::invalid_argument for inputs outside their domain (check_flight())
+/// @throws PredictionError when no complete profile exists
 inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                           const FlightEnvironment& env = {}, double dt = 1.0) {
   check_flight(ac, intent, env, dt);

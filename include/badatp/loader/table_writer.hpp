@@ -1,4 +1,5 @@
-// PTF (6.6) and PTD (6.7) text in the layout of EUROCONTROL's files (compiled: badatp::loader).
+/// @file
+/// @brief PTF (6.6) and PTD (6.7) text in the layout of EUROCONTROL's files (compiled: badatp::loader).
 #pragma once
 
 #include <string>
@@ -16,11 +17,21 @@ struct TableHeader {
 /// Round half away from zero to `decimals` after snapping x to 12 significant digits, so a value
 /// that is an exact decimal tie in real arithmetic prints the same whichever side of .5 the binary
 /// result landed (test "ptf_rounding_of_exact_ties").
+/// @param x the value (any unit); non-finite values are returned unchanged
+/// @param decimals number of decimals, ≥ 0
+/// @return x rounded to `decimals` decimals
 double round_for_print(double x, int decimals);
 
 /// The PTF text (6.6) of a table.
+/// @param ac the aircraft model (header: type, files' dates, speeds)
+/// @param t the table (performance_table())
+/// @param h header facts not in the table (creation date)
+/// @return the file's text
 std::string format_ptf(const AircraftModel& ac, const PerformanceTable& t, const TableHeader& h);
 /// The PTD text (6.7) of a table, as in EUROCONTROL's demo PTD files (no header block).
+/// @param ac the aircraft model
+/// @param t the table (performance_table())
+/// @return the file's text
 std::string format_ptd(const AircraftModel& ac, const PerformanceTable& t);
 
 }  // namespace badatp
