@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "badatp/detail/integrator.hpp"
@@ -122,7 +123,7 @@ class FleetKernel {
              Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
     constexpr bool constant = is_constant(L);
     constexpr bool level = P == Phase::Cruise;  // the altitude, and so the air, stay those of the start
-    gather<Cached>(lanes, idx, n, st);
+    gather<P, Cached>(lanes, idx, n, st);
     // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
     // atmosphere, band and laws; the first one from the cache.
     const Mask above = md_.above_trop != 0.0;
@@ -195,17 +196,47 @@ class FleetKernel {
     }
   }
 
-  /// Gather a chunk's coefficients, flight facts, band and mode, state, and (Cached) the cache.
-  template <bool Cached>
+  /// The coefficients (in the order of generic::for_each_coefficient()) that the model of phase P
+  /// reads: bit i for the i-th. The others are not gathered; they hold NaN in the chunk, so that a
+  /// read of one would show in every number it reaches (test_fleet compares them all with step()).
+  template <Phase P>
+  static constexpr std::uint64_t coefficients_read() noexcept {
+    auto bits = [](std::initializer_list<int> l) {
+      std::uint64_t b = 0;
+      for (int i : l) b |= std::uint64_t{1} << i;
+      return b;
+    };
+    // the atmosphere (0-2), max climb thrust (3-6), clean drag (13-15), TSFC (21, 22), 5.2 (40)
+    const std::uint64_t all = bits({0, 1, 2, 3, 4, 5, 6, 13, 14, 15, 21, 22, 40});
+    if constexpr (P == Phase::Climb)  // reduced power and h_max/act (27-32), TO/IC thresholds (36, 37)
+      return all | bits({27, 28, 29, 30, 31, 32, 36, 37});
+    else if constexpr (P == Phase::Cruise)  // C_Tcr (7), idle and cruise fuel (23-25)
+      return all | bits({7, 23, 24, 25});
+    else  // descent thrust (8-12), AP/LD polars and C_des,exp (16-20), idle fuel (23, 24),
+          // minimum speeds (26, 33-35), AP/LD thresholds (38, 39)
+      return all | bits({8, 9, 10, 11, 12, 16, 17, 18, 19, 20, 23, 24, 26, 33, 34, 35, 38, 39});
+  }
+
+  /// Gather a chunk's coefficients (those phase P reads), flight facts, band and mode, state, and
+  /// (Cached) the cache.
+  template <Phase P, bool Cached>
   void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
+    constexpr std::uint64_t read = coefficients_read<P>();
     resize<Cached>(n);
+    int field = 0;
+    generic::for_each_coefficient(k_, generic::Coefficients<double>{}, [&field](Block& d, const double&) {
+      if (!(read >> field++ & 1u)) d.setConstant(std::nan(""));
+    });
     constexpr int kAhead = 4;  // lanes prefetched ahead: a group's lanes are spread over the fleet
     for (int j = 0; j < std::min(n, kAhead); ++j) prefetch(lanes[static_cast<std::size_t>(idx[j])]);
     for (int j = 0; j < n; ++j) {
       if (j + kAhead < n) prefetch(lanes[static_cast<std::size_t>(idx[j + kAhead])]);
       const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
       auto put = [j](Block& d, const double& s) { d[j] = s; };
-      generic::for_each_coefficient(k_, l.k, put);
+      int f = 0;
+      generic::for_each_coefficient(k_, l.k, [j, &f](Block& d, const double& s) {
+        if (read >> f++ & 1u) d[j] = s;
+      });
       for_each_field(f_, l.flight, put);
       for_each_field(b_, l.band, put);
       for_each_field(md_, l.mode_numbers, put);
