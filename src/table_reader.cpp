@@ -88,7 +88,7 @@ void parse_header_line(const std::string& t, TableFileHeader& h) {
     const std::string which = detail::upper(m[1]);
     TableSpeedLine& s = which == "CLIMB" ? h.climb : which == "CRUISE" ? h.cruise : h.descent;
     // The header is informational: a field that is not a number ("." for the Mach, 400 digits)
-    // is left at 0. std::stod threw std::invalid_argument/out_of_range here (issue 7, fuzz_ptf).
+    // is left at 0. (std::stod threw std::invalid_argument/out_of_range on such a field: found by fuzz_ptf.)
     (void)number(m[2], s.v1_kt);
     (void)number(m[3], s.v2_kt);
     (void)number(m[4], s.mach);

@@ -149,8 +149,8 @@ add_test(NAME readme_example
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:readme_example> ${PROJECT_SOURCE_DIR}/data)
 badatp_add_test(test_trajectory_regression DEMO SOURCES test_trajectory_regression.cpp)
 
-# Each equation of sections 3-5 is implemented on one line of the library (issue "one physics for
-# every width"): at most one code-line citation per equation under include/. The self-test checks
+# Each equation of sections 3-5 is implemented on one line of the library (one physics for every
+# width): at most one code-line citation per equation under include/. The self-test checks
 # that the checker reports a duplicate, and counts ranges and lists but not comment-only lines.
 add_test(NAME equation_citations_once COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-citations.py
          ${PROJECT_SOURCE_DIR}/include)

@@ -142,7 +142,7 @@ if(TARGET trajectory-generator)
             ${TRAJGEN} --distance-nm 20 --out ${TOOLS_OUT}/short.csv)
 endif()
 
-# --- Option values (issue 10, part 5): every numeric option finite, --date a calendar date; each ---
+# --- Option values: every numeric option finite, --date a calendar date; each ---
 # --- error exits 2 with a message naming the option (tools::run_tool).                          ---
 badatp_tool_error(tool_ptf_generator_date_feb_31 "--date: .Feb 31 2020. is not a calendar date"
                   ${PTFGEN} --date "Feb 31 2020" --out ${TOOLS_OUT}/tool_ptf_generator_date_feb_31.out)

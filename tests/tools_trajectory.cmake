@@ -5,7 +5,7 @@ run(${PY} ${SRC}/check_csv_json.py csv ${OUT}/a306.csv 500)
 run(${PY} ${SRC}/check_svg.py ${OUT}/a306.svg A306__)
 run(${TRAJGEN} --format json --wind 30 --out ${OUT}/a306.json)
 run(${PY} ${SRC}/check_csv_json.py json ${OUT}/a306.json)
-# One column schema (issue 10, part 5): a ceiling-limited flight as CSV and JSON; the JSON parses,
+# One column schema of CSV and JSON: a ceiling-limited flight as CSV and JSON; the JSON parses,
 # its note is a JSON string, and its samples hold the CSV's columns, in order, with the same values.
 run(${TRAJGEN} --cruise-fl 450 --out ${OUT}/a306_ceiling.csv)
 run(${TRAJGEN} --cruise-fl 450 --format json --out ${OUT}/a306_ceiling.json)

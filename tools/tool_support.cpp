@@ -47,7 +47,7 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   {
     // A device or FIFO (/dev/stdout, /dev/null, /dev/full): write in place. Renaming a temporary
-    // file over it would replace the device node with a regular file (issue 7).
+    // file over it would replace the device node with a regular file (the tools write to /dev/stdout).
     std::error_code sec;
     const fs::file_status st = fs::status(path, sec);
     if (!sec && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st)) {
