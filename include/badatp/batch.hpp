@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "badatp/numeric_eigen.hpp"
 #include "badatp/point.hpp"
@@ -131,19 +132,12 @@ void point_performance_batch(const AircraftModel& ac, const Globals& gl, Phase p
       if (ph == Phase::Cruise) return generic::cruise_at_speed<E>(k, h, m, air, spd.vtas, 1.0);
       return generic::descent_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, config, 1.0);
     });
-    b.T.segment(j0, len) = air.T;
-    b.p.segment(j0, len) = air.p;
-    b.rho.segment(j0, len) = air.rho;
-    b.a.segment(j0, len) = air.a;
-    b.vcas.segment(j0, len) = spd.vcas;
-    b.vtas.segment(j0, len) = spd.vtas;
-    b.mach.segment(j0, len) = spd.mach;
-    b.thrust_N.segment(j0, len) = f.thrust_N;
-    b.drag_N.segment(j0, len) = f.drag_N;
-    b.fuel_kgps.segment(j0, len) = f.fuel_kgps;
-    b.esf.segment(j0, len) = f.esf;
-    b.cpow_red.segment(j0, len) = f.cpow_red;
-    b.rocd_mps.segment(j0, len) = f.rocd_mps;
+    const std::pair<Eigen::ArrayXd*, const Block*> outputs[] = {
+        {&b.T, &air.T},           {&b.p, &air.p},           {&b.rho, &air.rho},           {&b.a, &air.a},
+        {&b.vcas, &spd.vcas},     {&b.vtas, &spd.vtas},     {&b.mach, &spd.mach},         {&b.thrust_N, &f.thrust_N},
+        {&b.drag_N, &f.drag_N},   {&b.fuel_kgps, &f.fuel_kgps}, {&b.esf, &f.esf},         {&b.cpow_red, &f.cpow_red},
+        {&b.rocd_mps, &f.rocd_mps}};
+    for (const auto& [out, block] : outputs) out->segment(j0, len) = *block;
     b.config.segment(j0, len) = config.cast<int>();
   }
 }
