@@ -115,13 +115,11 @@ void point_performance_batch(const AircraftModel& ac, const Globals& gl, Phase p
     // Configuration (3.5), energy share factor (3.1), the point of the phase.
     Block config;
     if (ph == Phase::Climb) {
-      config = generic::climb_configuration(h, k.h_max_to_m, k.h_max_ic_m);
+      config = generic::climb_configuration_of(k, h);
     } else if (ph == Phase::Cruise) {
       config = num::constant_like(h, generic::code(Configuration::CR));
     } else {
-      config = generic::descent_configuration(h, spd.vcas, generic::min_speed_stall<Num>(k.c_vmin, k.vs_cr_mps, m, k.m_ref_kg),
-                                              generic::min_speed_stall<Num>(k.c_vmin, k.vs_ap_mps, m, k.m_ref_kg),
-                                              k.h_max_ap_m, k.h_max_ld_m);
+      config = generic::descent_configuration_of<Num>(k, h, spd.vcas, m);
     }
     const generic::Laws<num::mask_t<Block>> laws = generic::laws_at(k, h, m);
     const Block esf = generic::energy_share_constant_speed<Num>(spd.mach, !is_mach, !laws.above_trop,

@@ -109,10 +109,6 @@ struct Ops<double> {
   /// @param x operand, > 0 (−inf at 0, NaN below)
   /// @return ln x
   static double log(double x) noexcept { return std::log(x); }
-  /// std::cos.
-  /// @param x angle [rad]
-  /// @return cos x
-  static double cos(double x) noexcept { return std::cos(x); }
   /// The Fast policy's sqrt: std::sqrt on a number.
   /// @param x operand, ≥ 0
   /// @return √x
@@ -237,11 +233,6 @@ struct Exact {
   /// @return ln x element by element
   template <class X>
   static value_t<X> log(const X& x) { return Ops<value_t<X>>::log(x); }
-  /// Cosine (std::cos in both policies).
-  /// @param x angle [rad] (number or array)
-  /// @return cos x element by element
-  template <class X>
-  static value_t<X> cos(const X& x) { return Ops<value_t<X>>::cos(x); }
 };
 
 /// The fast policy: vectorised packet math on arrays (Eigen's pow, exp, log, sqrt); Exact on double.
@@ -267,11 +258,6 @@ struct Fast {
   /// @return ln x element by element
   template <class X>
   static value_t<X> log(const X& x) { return Ops<value_t<X>>::fast_log(x); }
-  /// Cosine (std::cos in both policies).
-  /// @param x angle [rad] (number or array)
-  /// @return cos x element by element
-  template <class X>
-  static value_t<X> cos(const X& x) { return Ops<value_t<X>>::cos(x); }
 };
 
 }  // namespace badatp::num

@@ -4,7 +4,7 @@
 /// The batch (batch.hpp) and the fleet (fleet.hpp) evaluate the generic model on these arrays. Needs
 /// Eigen 3.4.
 ///
-/// Exact: sqrt, pow, exp, log and cos are the std:: functions element by element (Eigen's packet
+/// Exact: sqrt, pow, exp and log are the std:: functions element by element (Eigen's packet
 /// versions round differently in the last bit; its sqrt is an approximation under EIGEN_FAST_MATH
 /// with AVX-512). Fast: Eigen's vectorised packet math. select, min and max are exact in both.
 /// The operands of the operations below are numbers or Eigen arrays of one size; the result has
@@ -155,11 +155,6 @@ struct Ops<A, std::enable_if_t<detail::is_eigen_array_v<A> && std::is_same_v<typ
   /// @return ln x
   template <class X>
   static A log(const X& x) { return each(x, [](double v) { return std::log(v); }); }
-  /// std::cos element by element.
-  /// @param x angle array [rad]
-  /// @return cos x
-  template <class X>
-  static A cos(const X& x) { return each(x, [](double v) { return std::cos(v); }); }
 
   /// Eigen's vectorised sqrt.
   /// @param x operand array, ≥ 0

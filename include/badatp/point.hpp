@@ -218,6 +218,15 @@ T max_climb_thrust_at(const Coefficients<C>& k, const T& h_m, const T& vtas) {
                           k.thrust_factor);
 }
 
+/// Maximum altitude h_max/act [m] at mass m [kg] (3.5 (a)) with the flight's coefficients.
+/// @param k the flight's coefficients
+/// @param m_kg mass [kg]
+/// @return h_max/act [m]
+template <class T, class C>
+T max_altitude_of(const Coefficients<C>& k, const T& m_kg) {
+  return max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m_kg, k.h_mo_ft);
+}
+
 /// Whether C_red applies at altitude h [m] and mass m [kg]: strictly below 0.8 h_max/act (3.8;
 /// h_max/act at the actual mass).
 /// @param k the flight's coefficients
@@ -226,7 +235,32 @@ T max_climb_thrust_at(const Coefficients<C>& k, const T& h_m, const T& vtas) {
 /// @return true where h_m < 0.8 h_max/act
 template <class T, class C>
 num::mask_t<T> below_reduced_power_cutoff(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
-  return h_m < 0.8 * max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m_kg, k.h_mo_ft);
+  return h_m < 0.8 * max_altitude_of(k, m_kg);
+}
+
+/// Configuration code in climb (3.5 (b)) at height above the departure field h_agl [m], with the
+/// thresholds H_max,TO and H_max,IC of the flight's coefficients.
+/// @param k the flight's coefficients
+/// @param h_agl_m height above the departure field [m]
+/// @return the configuration code (TO, IC or CR)
+template <class T, class C>
+T climb_configuration_of(const Coefficients<C>& k, const T& h_agl_m) {
+  return climb_configuration(h_agl_m, k.h_max_to_m, k.h_max_ic_m);
+}
+
+/// Configuration code in descent (3.5 (b)) at height above the destination field h_agl [m], CAS v
+/// [m/s] and mass m [kg], with the minimum speeds V_min,CR and V_min,AP at that mass and the
+/// thresholds H_max,AP and H_max,LD of the flight's coefficients.
+/// @param k the flight's coefficients
+/// @param h_agl_m height above the destination field [m]
+/// @param vcas calibrated airspeed [m/s]
+/// @param m_kg mass [kg] (> 0)
+/// @return the configuration code (CR, AP or LD)
+template <class Num = num::Exact, class T, class C>
+T descent_configuration_of(const Coefficients<C>& k, const T& h_agl_m, const T& vcas, const T& m_kg) {
+  return descent_configuration(h_agl_m, vcas, min_speed_stall<Num>(k.c_vmin, k.vs_cr_mps, m_kg, k.m_ref_kg),
+                               min_speed_stall<Num>(k.c_vmin, k.vs_ap_mps, m_kg, k.m_ref_kg), k.h_max_ap_m,
+                               k.h_max_ld_m);
 }
 
 /// The discrete choices of the laws at a condition: whether it is above the tropopause (3.2), below
@@ -517,13 +551,9 @@ inline PointPerformance point_at_speed(const generic::Coefficients<double>& k, E
   const double cos_phi = std::cos(opt.bank_rad);
   double config = code(Configuration::CR);
   if (phase == Phase::Climb) {
-    config = climb_configuration(h_m - opt.h_field_m, k.h_max_to_m, k.h_max_ic_m);
+    config = climb_configuration_of(k, h_m - opt.h_field_m);
   } else if (phase != Phase::Cruise) {
-    config = opt.force_config ? code(opt.config)
-                              : descent_configuration(h_m - opt.h_field_m, r.vcas,
-                                                      min_speed_stall(k.c_vmin, k.vs_cr_mps, m_kg, k.m_ref_kg),
-                                                      min_speed_stall(k.c_vmin, k.vs_ap_mps, m_kg, k.m_ref_kg),
-                                                      k.h_max_ap_m, k.h_max_ld_m);
+    config = opt.force_config ? code(opt.config) : descent_configuration_of(k, h_m - opt.h_field_m, r.vcas, m_kg);
   }
   r.config = static_cast<Configuration>(static_cast<int>(config));
   const Laws<bool> laws = laws_at(k, h_m, m_kg);

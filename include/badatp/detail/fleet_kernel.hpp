@@ -85,8 +85,7 @@ struct FleetLane {
   void set_mode(const Mode& md) {
     mode = md;
     mode_numbers = md.numbers();
-    const SpeedSchedule& s = context->schedule_of(md.phase);
-    band = schedule_band(s, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1));
+    band = band_of_mode(*context, md);
     cache_valid = false;
   }
 };
@@ -174,8 +173,7 @@ class FleetKernel {
         ends = ends || (check && sv.f.rocd_mps < kResidualRocMps);  // 3.5: residual ROC
       }
     }
-    ok_ = in_band(h1);
-    const Mask take = ok_ && !ends && same_mode(md1, md_);
+    const Mask take = in_band(h1) && !ends && same_mode(md1, md_);
     // Scatter the steps taken, with what the next step starts from.
     for (int j = 0; j < n; ++j) {
       const Eigen::Index i = idx[j];
@@ -282,7 +280,7 @@ class FleetKernel {
   /// The stage's configuration code (configuration_of()).
   template <Phase P>
   Block configuration(const Block& h) const {
-    if constexpr (P == Phase::Climb) return generic::climb_configuration(Block(h - f_.h_dep_m), k_.h_max_to_m, k_.h_max_ic_m);
+    if constexpr (P == Phase::Climb) return generic::climb_configuration_of(k_, Block(h - f_.h_dep_m));
     else if constexpr (P == Phase::Cruise) return num::constant_like(h, generic::code(Configuration::CR));
     else return md_.config;
   }
@@ -314,7 +312,6 @@ class FleetKernel {
   BasicAir<Block> c_air_{}, air_{};
   generic::Speeds<Block> c_spd_{};
   Block c_cas_;
-  Mask ok_;
 };
 
 }  // namespace badatp::detail

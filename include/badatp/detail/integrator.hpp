@@ -128,7 +128,7 @@ inline generic::Speeds<double> speeds_flown(const Context& c, const State& s, co
 /// climb, clean in cruise, the mode's in descent.
 inline double configuration_of(const Context& c, const State& s, const Mode& md) noexcept {
   if (md.phase == Phase::Climb)
-    return generic::climb_configuration(s.h_m - c.flight.h_dep_m, c.k.h_max_to_m, c.k.h_max_ic_m);
+    return generic::climb_configuration_of(c.k, s.h_m - c.flight.h_dep_m);
   if (md.phase == Phase::Cruise) return generic::code(Configuration::CR);
   return generic::code(md.config);
 }

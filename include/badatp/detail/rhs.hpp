@@ -72,12 +72,10 @@ ModeNumbers<T> mode_at(const generic::Coefficients<C>& k, const generic::Schedul
   ModeNumbers<T> md{band_code, speed_law(err, is_mach), num::constant_like(h, code(Configuration::CR)),
                     num::flag(above_tropopause(k.atm, h)), num::constant_like(h, 0.0), num::constant_like(h, 0.0)};
   if constexpr (P == Phase::Climb) {
-    md.config = climb_configuration(T(h - f.h_dep_m), k.h_max_to_m, k.h_max_ic_m);
+    md.config = climb_configuration_of(k, T(h - f.h_dep_m));
     md.reduced = num::flag(f.reduced_on != 0.0 && below_reduced_power_cutoff(k, h, m));
   } else if constexpr (P == Phase::Descent) {
-    const T rule = descent_configuration(T(h - f.h_dest_m), cas, min_speed_stall<Num>(k.c_vmin, k.vs_cr_mps, m, k.m_ref_kg),
-                                         min_speed_stall<Num>(k.c_vmin, k.vs_ap_mps, m, k.m_ref_kg), k.h_max_ap_m,
-                                         k.h_max_ld_m);
+    const T rule = descent_configuration_of<Num>(k, T(h - f.h_dest_m), cas, m);
     md.config = sticky_configuration(rule, state_config);
     md.high_thrust = num::flag(above_h_des(k.des, h));
   }
@@ -91,7 +89,7 @@ template <Phase P, class T, class C, class B, class D>
 num::mask_t<T> reaches_phase_end(const generic::Coefficients<C>& k, const FlightFacts<B>& f, const T& h, const T& x,
                                  const T& m, const D& tod_m) {
   if constexpr (P == Phase::Climb) {
-    const T h_max = generic::max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m, k.h_mo_ft);
+    const T h_max = generic::max_altitude_of(k, m);
     const T target = num::select(f.cruise_h_m < 0.0, h_max, num::min(f.cruise_h_m, h_max));
     return h >= target - 1e-6;
   } else if constexpr (P == Phase::Cruise) {
