@@ -47,10 +47,23 @@ class BasicFleet {
   /// @return the aircraft's id (ids of removed aircraft are reused)
   FleetId add(const AircraftModel& ac, const Globals& gl, const Intent& intent, const FlightEnvironment& env,
               const State& s) {
+    return add(ac, gl, intent, env, nullptr, s);
+  }
+  /// Add an aircraft that flies a path (a Route, referenced like the intent: a clearance changes the
+  /// route and is followed by set_state()). Its steps are those of step() with the path, bit for bit.
+  /// @param ac the aircraft model (referenced)
+  /// @param gl the global parameters (referenced)
+  /// @param intent the flight's intent (referenced)
+  /// @param env the flight's environment (referenced)
+  /// @param path the path flown (referenced; nullptr: none)
+  /// @param s the initial state (e.g. initial_state() with the path), copied into the arrays
+  /// @return the aircraft's id (ids of removed aircraft are reused)
+  FleetId add(const AircraftModel& ac, const Globals& gl, const Intent& intent, const FlightEnvironment& env,
+              const Path* path, const State& s) {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
     const Eigen::Index i = static_cast<Eigen::Index>(size_);
     put(i, s);
-    contexts_[size_] = std::make_unique<detail::Context>(ac, gl, intent, env);  // the flight's constants, once
+    contexts_[size_] = std::make_unique<detail::Context>(ac, gl, intent, env, path);  // the flight's constants, once
     lanes_[size_] = detail::FleetLane{};
     lanes_[size_].set_flight(*contexts_[size_]);
     FleetId id;
@@ -114,6 +127,7 @@ class BasicFleet {
         l.set_mode(detail::mode_of(*l.context, get(i)));
         remember(l, i);
       }
+      if (!kernel_takes(l)) continue;  // the scalar step
       group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];
     }
@@ -176,7 +190,7 @@ class BasicFleet {
     const std::size_t i = index(id);
     put(static_cast<Eigen::Index>(i), s);
     const detail::Context& c = *contexts_[i];
-    *contexts_[i] = detail::Context(*c.ac, *c.gl, *c.intent, *c.env);
+    *contexts_[i] = detail::Context(*c.ac, *c.gl, *c.intent, *c.env, c.path);
     lanes_[i].set_flight(*contexts_[i]);
   }
   /// Whether an id names an aircraft of the fleet.
@@ -194,7 +208,9 @@ class BasicFleet {
   void reserve(std::size_t n) {
     if (n <= capacity()) return;
     const Eigen::Index c = static_cast<Eigen::Index>(n);
-    for (auto* a : {&t_s, &dist_m, &h_m, &vtas, &mass_kg, &fuel_kg, &cruise_h_m, &tod_m}) a->conservativeResize(c);
+    for (auto* a : {&t_s, &dist_m, &h_m, &vtas, &mass_kg, &fuel_kg, &cruise_h_m, &tod_m, &lat_deg, &lon_deg, &track_deg,
+                    &heading_deg})
+      a->conservativeResize(c);
     for (auto* a : {&phase, &config}) a->conservativeResize(c);
     flags.conservativeResize(c);
     lanes_.resize(n);
@@ -228,7 +244,15 @@ class BasicFleet {
   /// Configuration as int (State::config: TO 0 … LD 4).
   /// @var flags
   /// Sticky SampleFlag bits (State::flags).
-  Eigen::ArrayXd t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m;
+  /// @var lat_deg
+  /// Latitude [deg] on a route (State::lat_deg; NaN without one).
+  /// @var lon_deg
+  /// Longitude [deg] on a route (State::lon_deg).
+  /// @var track_deg
+  /// True track [deg] on a route (State::track_deg).
+  /// @var heading_deg
+  /// True heading [deg] on a route (State::heading_deg).
+  Eigen::ArrayXd t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m, lat_deg, lon_deg, track_deg, heading_deg;
   Eigen::ArrayXi phase, config;
   Eigen::Array<std::uint32_t, Eigen::Dynamic, 1> flags;
 
@@ -240,6 +264,9 @@ class BasicFleet {
   static std::size_t group_of(Phase p, SpeedLaw l, EngineType e, bool cached) noexcept {
     return 24 * static_cast<std::size_t>(p) + 6 * static_cast<std::size_t>(l) + 2 * static_cast<std::size_t>(e) + cached;
   }
+  /// Whether the vectorised kernel takes a lane's step: not on a route yet (its turns, wind triangle
+  /// and level changes are the scalar step's).
+  static bool kernel_takes(const detail::FleetLane& l) noexcept { return l.context->path == nullptr; }
   /// The lane's mode is that of aircraft i's current state.
   void remember(detail::FleetLane& l, Eigen::Index i) const noexcept {
     l.mode_known = true;
@@ -287,6 +314,10 @@ class BasicFleet {
     s.cruise_h_m = cruise_h_m[i];
     s.tod_m = tod_m[i];
     s.flags = flags[i];
+    s.lat_deg = lat_deg[i];
+    s.lon_deg = lon_deg[i];
+    s.track_deg = track_deg[i];
+    s.heading_deg = heading_deg[i];
     return s;
   }
   void put(Eigen::Index i, const State& s) {
@@ -301,6 +332,10 @@ class BasicFleet {
     cruise_h_m[i] = s.cruise_h_m;
     tod_m[i] = s.tod_m;
     flags[i] = s.flags;
+    lat_deg[i] = s.lat_deg;
+    lon_deg[i] = s.lon_deg;
+    track_deg[i] = s.track_deg;
+    heading_deg[i] = s.heading_deg;
   }
 
   std::size_t size_ = 0;

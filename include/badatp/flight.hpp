@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,62 @@ enum SampleFlag : std::uint32_t {
   kFlagCeiling = 1u << 3,           ///< the climb levelled off below the intended cruise level
   kFlagAccelLimited = 1u << 4,      ///< the longitudinal acceleration limit (5.2-1) bound
   kFlagGlidePath = 1u << 5,         ///< approach/landing flown on the 3° path (thrust from case (c) of 3.1)
+  kFlagTurn = 1u << 6,              ///< in a turn of the route (the lift carries 1/cos φ)
+  kFlagHolding = 1u << 7,           ///< in a holding of the route
+  kFlagConstraint = 1u << 8,        ///< levelled off, or at a speed, by a constraint of the route
+};
+
+/// A wind vector: the velocity of the air over the ground (it blows towards east and north).
+struct WindVector {
+  double east_mps = 0.0;   ///< eastward component [m/s]
+  double north_mps = 0.0;  ///< northward component [m/s]
+  /// The wind that blows from a true direction at a speed.
+  /// @param from_deg direction the wind comes from, true [deg]
+  /// @param speed_mps speed [m/s]
+  /// @return its east and north components [m/s]
+  static WindVector from(double from_deg, double speed_mps) noexcept {
+    const double a = from_deg * units::deg;
+    return WindVector{-speed_mps * std::sin(a), -speed_mps * std::cos(a)};
+  }
+};
+
+/// Wind vectors as a function of altitude: piecewise linear in a table, constant beyond it (the
+/// route's counterpart of WindProfile).
+struct WindVectorProfile {
+  std::vector<double> h_m;        ///< increasing altitudes [m]
+  std::vector<WindVector> wind;   ///< the wind at each altitude
+  /// The wind at altitude h [m]; zero for an empty table.
+  /// @param h altitude [m]
+  /// @return the wind, linear between the table's altitudes, constant beyond them
+  WindVector at(double h) const noexcept {
+    if (h_m.empty()) return {};
+    if (h <= h_m.front()) return wind.front();
+    if (h >= h_m.back()) return wind.back();
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(h_m.begin(), h_m.end(), h) - h_m.begin());
+    const double f = (h - h_m[i - 1]) / (h_m[i] - h_m[i - 1]);
+    return WindVector{wind[i - 1].east_mps + f * (wind[i].east_mps - wind[i - 1].east_mps),
+                      wind[i - 1].north_mps + f * (wind[i].north_mps - wind[i - 1].north_mps)};
+  }
+  /// A wind that is the same at every altitude.
+  /// @param w the wind
+  /// @return a one-point profile
+  static WindVectorProfile constant(WindVector w) { return WindVectorProfile{{0.0}, {w}}; }
+  /// @return whether the table is empty (no wind)
+  bool empty() const noexcept { return h_m.empty(); }
+};
+
+/// A wind that depends on the position, the altitude and the time (a gridded forecast): the
+/// interface a weather field implements to be flown through on a route.
+class WindField {
+ public:
+  virtual ~WindField() = default;
+  /// The wind at a point.
+  /// @param lat_deg geodetic latitude [deg]
+  /// @param lon_deg longitude [deg]
+  /// @param h_m altitude [m]
+  /// @param t_s time since take-off [s]
+  /// @return the wind there
+  virtual WindVector at(double lat_deg, double lon_deg, double h_m, double t_s) const = 0;
 };
 
 /// Along-track wind as a function of altitude: piecewise linear in a table, constant beyond it.
@@ -53,7 +110,9 @@ struct WindProfile {
 /// Everything about the flight that is not the aircraft or the intent.
 struct FlightEnvironment {
   Environment atmosphere{};      ///< ΔT_ISA and atmosphere model
-  WindProfile wind{};            ///< along-track wind
+  WindProfile wind{};            ///< along-track wind (a tailwind added to the ground speed, on a route too)
+  WindVectorProfile wind_vectors{};  ///< wind vectors by altitude (on a route: the wind triangle)
+  const WindField* wind_field = nullptr;  ///< a wind by position and time (on a route), added to wind_vectors; not owned
   double h_departure_m = 0.0;    ///< departure field elevation [m]
   double h_destination_m = 0.0;  ///< destination field elevation [m]
 };
@@ -88,6 +147,16 @@ struct State {
   double cruise_h_m = 0.0; ///< altitude held in cruise [m] (set at top of climb)
   double tod_m = 0.0;      ///< top-of-descent distance [m] used by step()
   std::uint32_t flags = 0; ///< sticky flags (kFlagCeiling once the climb levelled off early)
+  // On a route (else NaN): the position at dist_m along the route's path, set by every step.
+  /// @var lat_deg
+  /// Geodetic latitude [deg] (NaN without a route).
+  /// @var lon_deg
+  /// Longitude [deg] (NaN without a route).
+  /// @var track_deg
+  /// True track over the ground [deg] (NaN without a route).
+  /// @var heading_deg
+  /// True heading [deg]: the track corrected by the drift angle (NaN without a route).
+  double lat_deg = NAN, lon_deg = NAN, track_deg = NAN, heading_deg = NAN;
 };
 
 /// One recorded point of a profile (SI).
@@ -124,6 +193,18 @@ struct Sample {
   /// Energy share factor [-].
   double t_s, dist_m, h_m, vcas, vtas, mach, ground_speed, rocd_mps, gamma_rad, mass_kg;
   double fuel_flow_kgps, fuel_kg, thrust_N, drag_N, esf;
+  /// @var lat_deg
+  /// Geodetic latitude [deg] (NaN without a route).
+  /// @var lon_deg
+  /// Longitude [deg] (NaN without a route).
+  /// @var track_deg
+  /// True track [deg] (NaN without a route).
+  /// @var heading_deg
+  /// True heading [deg] (NaN without a route).
+  /// @var bank_deg
+  /// Bank angle [deg], positive in a right turn (0 on a straight leg).
+  double lat_deg, lon_deg, track_deg, heading_deg, bank_deg;
+  int next_wpt;           ///< index of the next waypoint of the route (its size: the destination; −1 without a route)
   Configuration config;   ///< configuration (3.5)
   Phase phase;            ///< phase
   std::uint32_t flags;    ///< SampleFlag bits
@@ -171,6 +252,53 @@ struct Prediction {
   /// Totals of the descent (top of descent to landing).
   PhaseTotals climb, cruise, descent;
   double landing_error_m = 0;     ///< landing distance − intended distance
+  // On a route (empty without one).
+  double route_distance_m = 0;    ///< length of the flown path (turns and holdings included) [m]
+  /// A waypoint passed: at the turn's closest point for a fly-by, over it for a fly-over.
+  struct Passage {
+    std::string name;  ///< the waypoint's name
+    int index;         ///< its index in the route
+    /// @var t_s
+    /// Time [s].
+    /// @var dist_m
+    /// Distance flown along the path [m].
+    /// @var h_m
+    /// Altitude [m].
+    /// @var vcas
+    /// CAS [m/s].
+    /// @var vtas
+    /// TAS [m/s].
+    /// @var fuel_kg
+    /// Fuel used [kg].
+    /// @var lat_deg
+    /// Latitude [deg].
+    /// @var lon_deg
+    /// Longitude [deg].
+    double t_s, dist_m, h_m, vcas, vtas, fuel_kg, lat_deg, lon_deg;
+  };
+  std::vector<Passage> waypoints;  ///< the waypoints passed, in order
+  /// A holding flown.
+  struct Holding {
+    std::string name;  ///< the fix's name
+    int laps;          ///< laps flown
+    /// @var time_s
+    /// Time in the holding [s].
+    /// @var fuel_kg
+    /// Fuel burnt in the holding [kg].
+    /// @var distance_m
+    /// Distance flown in the holding [m].
+    double time_s, fuel_kg, distance_m;
+  };
+  std::vector<Holding> holdings;   ///< the holdings flown
+  /// A constraint that the profile does not meet.
+  struct ConstraintMiss {
+    std::string name;  ///< the waypoint's name
+    int index;         ///< its index in the route
+    std::string what;  ///< which constraint ("alt_ft_min", "alt_ft_max", "alt_ft", "cas_kt_max", "mach_max")
+    double by;         ///< by how much it is missed [m, m/s or -]
+    std::string why;   ///< the reason
+  };
+  std::vector<ConstraintMiss> misses;  ///< constraints not met (none: all met)
 };
 
 }  // namespace badatp

@@ -54,6 +54,30 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
   if (!ok) fail("wind table needs equal sizes, finite values and increasing altitudes");
 }
 
+/// The initial state of a flight on a path (a Route): as initial_state() above, at the path's start
+/// (distance 0) with its position, track and heading.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param intent the flight's intent (take-off mass, speed overrides)
+/// @param env the flight's environment (departure field elevation [m], atmosphere, wind)
+/// @param path the path flown (nullptr: none, a distance is flown)
+/// @param tod_m top-of-descent distance along the path [m]; +inf: never descend
+/// @return the state at the departure field
+inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
+                           const FlightEnvironment& env, const Path* path, double tod_m = HUGE_VAL) {
+  State s;
+  s.h_m = env.h_departure_m;
+  s.mass_kg = takeoff_mass_kg(ac, intent);
+  s.phase = Phase::Climb;
+  s.tod_m = tod_m;
+  const detail::Context c(ac, gl, intent, env, path);
+  const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);  // the schedule at the field
+  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
+  detail::locate(c, s);
+  return s;
+}
+
 /// The initial state of a flight: at the departure field on the climb schedule, with the take-off
 /// mass of takeoff_mass_kg() and its top of descent at `tod_m` [m] (for stepping with step() or a
 /// Fleet; predict() solves it).
@@ -65,16 +89,7 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
 /// @return the state at the departure field: time and distance 0, TAS of the climb schedule [m/s]
 inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                            const FlightEnvironment& env, double tod_m = HUGE_VAL) {
-  State s;
-  s.h_m = env.h_departure_m;
-  s.mass_kg = takeoff_mass_kg(ac, intent);
-  s.phase = Phase::Climb;
-  s.tod_m = tod_m;
-  const detail::Context c(ac, gl, intent, env);
-  const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);  // the schedule at the field
-  const Air air = generic::atmosphere(s.h_m, c.k.atm);
-  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
-  return s;
+  return initial_state(ac, gl, intent, env, nullptr, tod_m);
 }
 
 /// Advance `s` by one fixed step dt [s] (> 0, finite; std::invalid_argument otherwise). Switches
@@ -95,6 +110,24 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
   detail::advance(c, s, dt, false);
 }
 
+/// Advance `s` by one fixed step dt [s] along a path (a Route): as step() above; the turns, the
+/// path's levels and speed limits are switches of the step too, and the position, track and heading
+/// of the state are set at its end. No allocation.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param s the state, advanced in place
+/// @param intent the flight's intent
+/// @param env the flight's environment (the wind vectors and the wind field act on a path)
+/// @param path the path flown (nullptr: as step() without one)
+/// @param dt the time step [s], > 0 and finite
+/// @throws std::invalid_argument when dt is not positive and finite
+inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
+                 const FlightEnvironment& env, const Path* path, double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
+  const detail::Context c(ac, gl, intent, env, path);
+  detail::advance(c, s, dt, false);
+}
+
 /// The sample of a state (the quantities the integrator uses at that state).
 /// @param ac the aircraft model
 /// @param gl the global parameters
@@ -105,6 +138,19 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
 inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
                         const FlightEnvironment& env) noexcept {
   return detail::sample(detail::Context(ac, gl, intent, env), s);
+}
+
+/// The sample of a state on a path (bank, next waypoint and the route's flags included).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param s the state
+/// @param intent the flight's intent
+/// @param env the flight's environment
+/// @param path the path flown (nullptr: none)
+/// @return the sample of the state
+inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
+                        const FlightEnvironment& env, const Path* path) noexcept {
+  return detail::sample(detail::Context(ac, gl, intent, env, path), s);
 }
 
 /// Predict a whole flight: climb from the departure field, cruise, descent to the destination field,

@@ -31,6 +31,7 @@ namespace badatp::detail {
 template <class A, class B, class F>
 void for_each_field(FlightFacts<A>& a, const FlightFacts<B>& b, F&& f) {
   f(a.h_dep_m, b.h_dep_m), f(a.h_dest_m, b.h_dest_m), f(a.cruise_h_m, b.cruise_h_m), f(a.reduced_on, b.reduced_on);
+  f(a.floor_h_m, b.floor_h_m);
 }
 template <class A, class B, class F>
 void for_each_field(generic::ScheduleBand<A>& a, const generic::ScheduleBand<B>& b, F&& f) {
@@ -43,7 +44,7 @@ void for_each_field(ModeNumbers<A>& a, const ModeNumbers<B>& b, F&& f) {
   f(a.band, b.band), f(a.law, b.law), f(a.config, b.config), f(a.above_trop, b.above_trop);
   f(a.high_thrust, b.high_thrust), f(a.reduced, b.reduced);
 }
-static_assert(sizeof(FlightFacts<double>) == 4 * sizeof(double), "add the new field to for_each_field()");
+static_assert(sizeof(FlightFacts<double>) == 5 * sizeof(double), "add the new field to for_each_field()");
 static_assert(sizeof(generic::ScheduleBand<double>) == 10 * sizeof(double), "add the new field to for_each_field()");
 static_assert(sizeof(ModeNumbers<double>) == 6 * sizeof(double), "add the new field to for_each_field()");
 

@@ -17,20 +17,25 @@
 
 #include "badatp/detail/rhs.hpp"
 #include "badatp/flight.hpp"
+#include "badatp/path.hpp"
 
 namespace badatp::detail {
 
 /// Resolution of the switch location, as a fraction of the step: 1e-6 s at dt = 1 s, a quarter of a
 /// millimetre at 250 m/s (20 bisection probes).
 inline constexpr double kEventTimeTol = 1e-6;
+/// Altitude difference [m] below which a level held is the path's level.
+inline constexpr double kLevelTol = 1.0;
 
 /// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
-/// schedules of its three phases, its fields. Refers to the model, globals, intent and environment.
+/// schedules of its three phases, its fields, and its path when it flies a route. Refers to the
+/// model, globals, intent, environment and path.
 struct Context {
-  Context(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e) noexcept
-      : ac(&a), gl(&g), intent(&i), env(&e), engine(a.opf.engine),
+  Context(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e,
+          const Path* p = nullptr) noexcept
+      : ac(&a), gl(&g), intent(&i), env(&e), path(p && !p->segments().empty() ? p : nullptr), engine(a.opf.engine),
         k(generic::coefficients(a, g, e.atmosphere, i.reduced_power, i.expedited_descent)),
-        flight{e.h_departure_m, e.h_destination_m, i.cruise_h_m, i.reduced_power ? 1.0 : 0.0},
+        flight{e.h_departure_m, e.h_destination_m, i.cruise_h_m, i.reduced_power ? 1.0 : 0.0, e.h_destination_m},
         x(schedule_crossovers(a, e.atmosphere, i.climb_speeds, i.cruise_speeds, i.descent_speeds)),
         schedule{speed_schedule(a, g, Phase::Climb, x.climb_m, e.h_departure_m, i.climb_speeds),
                  speed_schedule(a, g, Phase::Cruise, x.cruise_m, 0.0, i.cruise_speeds),
@@ -39,6 +44,7 @@ struct Context {
   const Globals* gl;
   const Intent* intent;
   const FlightEnvironment* env;
+  const Path* path;                 ///< the route's path (nullptr: a distance is flown)
   EngineType engine;
   generic::Coefficients<double> k;  ///< the coefficients of the flight (constant over it)
   FlightFacts<double> flight;
@@ -49,6 +55,28 @@ struct Context {
   }
 };
 
+/// The flight's facts at a state on its path: the segment's level to climb to (and hold), and the
+/// floor of a step descent (a descent before the top of descent ends at the segment's level).
+inline FlightFacts<double> facts_at(const Context& c, int segment, const State& s) noexcept {
+  FlightFacts<double> f = c.flight;
+  if (!c.path || segment < 0) return f;
+  const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
+  f.cruise_h_m = g.level_h_m;
+  if (s.phase == Phase::Descent && s.dist_m < s.tod_m && g.level_h_m >= 0)
+    f.floor_h_m = std::max(g.level_h_m, c.flight.h_dest_m);
+  return f;
+}
+
+/// A schedule band with the speed limits of a path segment (the CAS bands capped at its CAS limit,
+/// the Mach band at its Mach limit).
+inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, const Context& c, int segment) noexcept {
+  if (!c.path || segment < 0) return b;
+  const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
+  b.cap_kt = std::min(b.cap_kt, g.cap_cas_mps / units::kt);
+  b.mach = std::min(b.mach, g.cap_mach);
+  return b;
+}
+
 /// Discrete mode of the right-hand side (constant over an integration stage).
 struct Mode {
   Phase phase = Phase::Climb;
@@ -56,9 +84,10 @@ struct Mode {
   int band = 0;
   Configuration config = Configuration::CR;
   bool above_trop = false, high_descent_thrust = false, reduced = false;
+  int segment = -1;  ///< the path segment (−1: no route)
   bool operator==(const Mode& o) const noexcept {
     return phase == o.phase && law == o.law && band == o.band && config == o.config && above_trop == o.above_trop &&
-           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced;
+           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced && segment == o.segment;
   }
   bool operator!=(const Mode& o) const noexcept { return !(*this == o); }
   /// The mode's numbers (as a block holds them).
@@ -76,14 +105,16 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
     md.config = s.config;
     return md;
   }
+  if (c.path) md.segment = c.path->segment_of(s.dist_m);
   const SpeedSchedule& sc = c.schedule_of(s.phase);
   const int i = band_of(sc, s.h_m);
-  const generic::ScheduleBand<double> b = schedule_band(sc, i);
+  const generic::ScheduleBand<double> b = capped(schedule_band(sc, i), c, md.segment);
+  const FlightFacts<double> facts = facts_at(c, md.segment, s);
   const int band = generic::schedule_is_mach(b, s.h_m) ? ScheduledSpeed::kMachBand : i;
   const Air air = generic::atmosphere(s.h_m, c.k.atm);
   const double cas = generic::tas_to_cas(s.vtas, air);
   const ModeNumbers<double> n = with_phase(s.phase, [&](auto p) {
-    return mode_at<decltype(p)::value, num::Exact>(c.k, b, c.flight, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
+    return mode_at<decltype(p)::value, num::Exact>(c.k, b, facts, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
                                                    generic::code(s.config), air, cas);
   });
   md.band = band;
@@ -102,12 +133,14 @@ struct Eval {
   double config;    ///< configuration code
   StageValues<double> v;
   double gs = 0.0;  ///< ground speed [m/s] (with the wind)
+  double bank_rad = 0.0;  ///< bank angle [rad] (> 0 in a right turn)
 };
 
 /// The band of a mode's schedule (the top band for Mach).
 inline generic::ScheduleBand<double> band_of_mode(const Context& c, const Mode& md) noexcept {
   const SpeedSchedule& s = c.schedule_of(md.phase);
-  return schedule_band(s, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1));
+  return capped(schedule_band(s, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1)), c,
+                md.segment);
 }
 
 /// The air of a state under a mode: in the mode's layer of the atmosphere.
@@ -133,18 +166,52 @@ inline double configuration_of(const Context& c, const State& s, const Mode& md)
   return generic::code(md.config);
 }
 
-/// The right-hand side at a state under a mode (the mode's laws, band and layer throughout).
+/// The wind vector at a state on a route: the profile's at its altitude, plus the field's at its
+/// position and time.
+inline WindVector wind_at(const Context& c, int segment, const State& s) noexcept {
+  WindVector w = c.env->wind_vectors.at(s.h_m);
+  if (c.env->wind_field) {
+    const PathPoint p = c.path->position(segment, s.dist_m);
+    const WindVector f = c.env->wind_field->at(p.lat_deg, p.lon_deg, s.h_m, s.t_s);
+    w.east_mps += f.east_mps;
+    w.north_mps += f.north_mps;
+  }
+  return w;
+}
+
+/// The bank angle [rad] that flies a turn segment of radius R at the ground speed the wind triangle
+/// gives for TAS V (5.3: tan φ = V_gs²/(g R), the rate of turn of eq. 5.3-1 over the ground).
+inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, const WindVector& w) noexcept {
+  if (g.radius_m <= 0.0) return 0.0;
+  const double gs = wind_triangle(vtas, track_rad, w.east_mps, w.north_mps).ground_speed;
+  return g.turn * std::atan(gs * gs / (constants::g0 * g.radius_m));
+}
+
+/// The right-hand side at a state under a mode (the mode's laws, band and layer throughout). On a
+/// route the lift carries the bank of a turn (1/cos φ) and the ground speed comes from the wind triangle.
 inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
   Eval e;
   e.air = air_of(c, s, md);
   e.speed = speeds_flown(c, s, md, e.air);
   e.config = configuration_of(c, s, md);
   const generic::Laws<bool> laws{md.above_trop, md.reduced, md.high_descent_thrust};
+  double cos_phi = 1.0, track = 0.0;
+  WindVector w{};
+  if (c.path) {
+    const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
+    track = c.path->track_rad(md.segment, s.dist_m);
+    w = wind_at(c, md.segment, s);
+    e.bank_rad = bank_in_turn(g, e.speed.vtas, track, w);
+    cos_phi = std::cos(e.bank_rad);
+  }
   e.v = with_mode(md.phase, md.law, c.engine, [&](auto p, auto l, auto en) {
     return stage_values<decltype(p)::value, decltype(l)::value, decltype(en)::value, num::Exact>(
-        c.k, laws, s.h_m, s.mass_kg, e.air, e.speed, md.law == SpeedLaw::ConstantCas, e.config, 1.0);
+        c.k, laws, s.h_m, s.mass_kg, e.air, e.speed, md.law == SpeedLaw::ConstantCas, e.config, cos_phi);
   });
-  e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
+  if (c.path)
+    e.gs = wind_triangle(e.v.gs_air, track, w.east_mps, w.north_mps).ground_speed + c.env->wind.at(s.h_m);
+  else
+    e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
   return e;
 }
 
@@ -198,6 +265,7 @@ inline State rk4(const Context& c, const State& s0, const Mode& md, double dt, d
     s.dist_m += f * dt * d.dx;
     s.vtas += f * dt * d.dv;
     s.mass_kg += f * dt * d.dm;
+    s.t_s += f * dt;  // the stage's time (a wind field may depend on it)
     return s;  // a constant-speed law takes its TAS from the schedule inside evaluate()
   };
   const Deriv k1 = deriv(c, s0, md);
@@ -258,30 +326,61 @@ struct Classified {
 inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
   Classified r{mode_of(c, s), false};
   if (s.phase == Phase::Landed) return r;
+  const FlightFacts<double> facts = facts_at(c, r.mode.segment, s);
   r.ends_phase = with_phase(s.phase, [&](auto p) {
-    return reaches_phase_end<decltype(p)::value>(c.k, c.flight, s.h_m, s.dist_m, s.mass_kg, s.tod_m);
+    return reaches_phase_end<decltype(p)::value>(c.k, facts, s.h_m, s.dist_m, s.mass_kg, s.tod_m);
   });
+  // On a route a level held in cruise ends where the path's level changes (a step, a constraint).
+  // A flight that levelled off at its ceiling does not try a higher level again.
+  if (c.path && s.phase == Phase::Cruise && !r.ends_phase && facts.cruise_h_m >= 0)
+    r.ends_phase = facts.cruise_h_m < s.cruise_h_m - kLevelTol ||
+                   (facts.cruise_h_m > s.cruise_h_m + kLevelTol && !(s.flags & kFlagCeiling));
   if (s.phase == Phase::Climb && !r.ends_phase && r.mode.law != SpeedLaw::Accelerate &&
       !(rocd_hint > 2.0 * kResidualRocMps))
     r.ends_phase = evaluate(c, s, r.mode).v.f.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
   return r;
 }
 
-/// Apply the phase change of a state that ends its phase.
+/// Apply the phase change of a state that ends its phase. On a route, a cruise may end in a climb or
+/// a descent to the path's next level, and such a descent ends in cruise at that level.
 inline void next_phase(const Context& c, State& s) noexcept {
+  const FlightFacts<double> f = facts_at(c, c.path ? c.path->segment_of(s.dist_m) : -1, s);
   switch (s.phase) {
     case Phase::Climb:
-      if (c.flight.cruise_h_m >= 0 && s.h_m < c.flight.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
+      if (f.cruise_h_m >= 0 && s.h_m < f.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
       s.cruise_h_m = s.h_m;
       s.phase = Phase::Cruise;
       break;
-    case Phase::Cruise: s.phase = Phase::Descent; break;
+    case Phase::Cruise:
+      if (c.path && s.dist_m < s.tod_m && f.cruise_h_m >= 0 && f.cruise_h_m > s.h_m + kLevelTol) s.phase = Phase::Climb;
+      else s.phase = Phase::Descent;
+      break;
     case Phase::Descent:
+      if (f.floor_h_m > c.flight.h_dest_m) {  // a step descent levels off
+        s.h_m = std::max(s.h_m, f.floor_h_m);
+        s.cruise_h_m = s.h_m;
+        s.phase = Phase::Cruise;
+        break;
+      }
       s.h_m = std::max(s.h_m, c.flight.h_dest_m);
       s.phase = Phase::Landed;
       break;
     default: break;
   }
+}
+
+/// Set the position of a state on its route (latitude, longitude, track at its distance; the heading
+/// from the wind triangle with the TAS as the air speed); nothing without a route.
+inline void locate(const Context& c, State& s) noexcept {
+  if (!c.path) return;
+  const int seg = c.path->segment_of(s.dist_m);
+  const PathPoint p = c.path->position(seg, s.dist_m);
+  s.lat_deg = p.lat_deg;
+  s.lon_deg = p.lon_deg;
+  s.track_deg = p.track_deg;
+  const WindVector w = wind_at(c, seg, s);
+  const double drift = s.vtas > 0 ? wind_triangle(s.vtas, p.track_deg * units::deg, w.east_mps, w.north_mps).drift_rad : 0.0;
+  s.heading_deg = std::fmod(p.track_deg - drift / units::deg + 360.0, 360.0);
 }
 
 /// Advance `s` by up to `dt` under the piecewise law, locating every switch inside the interval by
@@ -306,6 +405,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase,
       // mode_of(s) is ce.mode: only the sticky descent configuration reads s.config, and it is
       // idempotent (the configuration it returns gives itself again).
       if (final_mode) *final_mode = ce.mode;
+      locate(c, s);
       return dt;
     }
     // Bisection on the step fraction for the first point where the mode changes or the phase ends,
@@ -336,6 +436,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase,
     }
   }
   if (final_mode) *final_mode = mode_of(c, s);  // the switch was located on the continuous extension
+  locate(c, s);
   return dt - left;
 }
 
@@ -361,9 +462,24 @@ inline Sample sample(const Context& c, const State& s) noexcept {
   r.thrust_N = e.v.f.thrust_N;
   r.drag_N = e.v.f.drag_N;
   r.esf = e.v.f.esf;
+  r.lat_deg = s.lat_deg;
+  r.lon_deg = s.lon_deg;
+  r.track_deg = s.track_deg;
+  r.heading_deg = s.heading_deg;
+  r.bank_deg = e.bank_rad / units::deg;
+  r.next_wpt = -1;
   r.config = static_cast<Configuration>(static_cast<int>(e.config));
   r.phase = s.phase;
   r.flags = limit_flags(e) | envelope_flags(c, q, e) | s.flags;
+  if (c.path) {
+    const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
+    r.next_wpt = g.next_wpt;
+    if (g.radius_m > 0) r.flags |= kFlagTurn;
+    if (g.hold >= 0) r.flags |= kFlagHolding;
+    if ((g.level_constrained && s.phase == Phase::Cruise && std::fabs(s.h_m - g.level_h_m) <= kLevelTol) ||
+        e.speed.vcas >= g.cap_cas_mps * (1 - 1e-9) || e.speed.mach >= g.cap_mach * (1 - 1e-9))
+      r.flags |= kFlagConstraint;
+  }
   return r;
 }
 

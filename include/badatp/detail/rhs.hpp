@@ -24,6 +24,7 @@ struct FlightFacts {
   C h_dep_m, h_dest_m;  ///< departure and destination field elevations [m]
   C cruise_h_m;         ///< intended cruise altitude [m]; < 0: the highest reachable
   C reduced_on;         ///< 1 with reduced climb power (3.8), else 0
+  C floor_h_m;          ///< where a descent ends [m]: the destination field, or the level of a step descent
 };
 
 /// The discrete mode of a state in numbers: band (ScheduledSpeed::kMachBand above the crossover),
@@ -84,7 +85,8 @@ ModeNumbers<T> mode_at(const generic::Coefficients<C>& k, const generic::Schedul
 
 /// Whether a state of phase P ends its phase by its altitude or distance: top of climb at the
 /// cruise level or h_max/act (the residual-ROC test of the ceiling needs an evaluation and is the
-/// caller's), top of descent at `tod_m`, landing at the destination field.
+/// caller's), top of descent at `tod_m`, landing at the destination field (or the level of a step
+/// descent: f.floor_h_m).
 template <Phase P, class T, class C, class B, class D>
 num::mask_t<T> reaches_phase_end(const generic::Coefficients<C>& k, const FlightFacts<B>& f, const T& h, const T& x,
                                  const T& m, const D& tod_m) {
@@ -95,7 +97,7 @@ num::mask_t<T> reaches_phase_end(const generic::Coefficients<C>& k, const Flight
   } else if constexpr (P == Phase::Cruise) {
     return x >= tod_m;
   } else {
-    return h <= f.h_dest_m;
+    return h <= f.floor_h_m;
   }
 }
 
