@@ -65,16 +65,8 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
 /// @return the state at the departure field
 inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                            const FlightEnvironment& env, const Path* path, double tod_m = HUGE_VAL) {
-  State s;
-  s.h_m = env.h_departure_m;
-  s.mass_kg = takeoff_mass_kg(ac, intent);
-  s.phase = Phase::Climb;
+  State s = detail::initial_state_of(detail::Context(ac, gl, intent, env, path));
   s.tod_m = tod_m;
-  const detail::Context c(ac, gl, intent, env, path);
-  const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);  // the schedule at the field
-  const Air air = generic::atmosphere(s.h_m, c.k.atm);
-  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
-  detail::locate(c, s);
   return s;
 }
 
@@ -169,32 +161,7 @@ inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State&
 inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                           const FlightEnvironment& env = {}, double dt = 1.0) {
   check_flight(ac, intent, env, dt);
-  const detail::Context c(ac, gl, intent, env);
-  Prediction pr;
-  // Take-off and climb.
-  State s = initial_state(ac, gl, intent, env);
-  pr.samples.push_back(detail::sample(c, s));
-  detail::check_takeoff(c, s);
-  detail::fly(c, s, dt, Phase::Cruise, &pr.samples);
-  const State toc = s;
-  pr.toc_t_s = toc.t_s;
-  pr.toc_dist_m = toc.dist_m;
-  pr.cruise_h_m = toc.cruise_h_m;
-  pr.ceiling_limited = (toc.flags & kFlagCeiling) != 0;
-  if (pr.ceiling_limited)
-    pr.note = "levelled off at " + detail::fl_text(toc.cruise_h_m) +
-              " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
-  // Cruise (once) and descent (from the solved or given top of descent).
-  const std::vector<State> cruise = detail::cruise_track(c, toc, intent.distance_m, dt);
-  const detail::DescentTrials trials(c, cruise, dt);
-  const double tod = intent.tod_distance_m >= 0 ? intent.tod_distance_m
-                                                : detail::solve_top_of_descent(trials, intent.distance_m, env.h_destination_m);
-  const State fin = trials.land(tod, &pr.samples);
-  detail::add_up(pr, toc, fin, intent.distance_m);
-  if (intent.tod_distance_m < 0 && std::fabs(pr.landing_error_m) > detail::kLandingTol)
-    throw PredictionError("top of descent not found: landing point " + std::to_string(pr.landing_error_m / units::nm) +
-                          " NM from the destination");
-  return pr;
+  return detail::predict_flight(detail::Context(ac, gl, intent, env), dt);
 }
 
 }  // namespace badatp

@@ -67,13 +67,17 @@ inline FlightFacts<double> facts_at(const Context& c, int segment, const State& 
   return f;
 }
 
-/// A schedule band with the speed limits of a path segment (the CAS bands capped at its CAS limit,
-/// the Mach band at its Mach limit).
+/// A schedule band with the speed limits of a path segment: the CAS capped at its CAS limit, the
+/// Mach at its Mach limit, and the crossover moved up to that of the CAS limit and the Mach.
 inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, const Context& c, int segment) noexcept {
   if (!c.path || segment < 0) return b;
   const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
-  b.cap_kt = std::min(b.cap_kt, g.cap_cas_mps / units::kt);
   b.mach = std::min(b.mach, g.cap_mach);
+  if (g.cap_cas_mps < b.cap_kt * units::kt) {
+    b.cap_kt = g.cap_cas_mps / units::kt;
+    // The Mach band flies the CAS limit up to the crossover of the limit and its Mach (3.2 (g)).
+    b.h_trans_m = std::max(b.h_trans_m, crossover_altitude_m(g.cap_cas_mps, b.mach, c.env->atmosphere));
+  }
   return b;
 }
 
@@ -331,6 +335,9 @@ inline Classified classify(const Context& c, const State& s, double rocd_hint = 
     return reaches_phase_end<decltype(p)::value>(c.k, facts, s.h_m, s.dist_m, s.mass_kg, s.tod_m);
   });
   // On a route a level held in cruise ends where the path's level changes (a step, a constraint).
+  // On a route the top of descent ends a step climb too (the landing distance then grows
+  // continuously with the top of descent, and a step after it is not flown).
+  if (c.path && s.phase == Phase::Climb && !r.ends_phase) r.ends_phase = s.dist_m >= s.tod_m;
   // A flight that levelled off at its ceiling does not try a higher level again.
   if (c.path && s.phase == Phase::Cruise && !r.ends_phase && facts.cruise_h_m >= 0)
     r.ends_phase = facts.cruise_h_m < s.cruise_h_m - kLevelTol ||
@@ -347,6 +354,10 @@ inline void next_phase(const Context& c, State& s) noexcept {
   const FlightFacts<double> f = facts_at(c, c.path ? c.path->segment_of(s.dist_m) : -1, s);
   switch (s.phase) {
     case Phase::Climb:
+      if (c.path && s.dist_m >= s.tod_m) {
+        s.phase = Phase::Descent;
+        break;
+      }
       if (f.cruise_h_m >= 0 && s.h_m < f.cruise_h_m - 1.0) s.flags |= kFlagCeiling;
       s.cruise_h_m = s.h_m;
       s.phase = Phase::Cruise;
@@ -385,7 +396,9 @@ inline void locate(const Context& c, State& s) noexcept {
 
 /// Advance `s` by up to `dt` under the piecewise law, locating every switch inside the interval by
 /// bisection. With `stop_on_phase`, return right after a phase change (top of climb, top of descent,
-/// landing). Returns the time advanced. `final_mode`, when given, receives mode_of() of the final state.
+/// landing) and, on a route, after a change of path segment (so that a profile has a sample at each
+/// turn's ends and waypoint). Returns the time advanced. `final_mode`, when given, receives mode_of()
+/// of the final state.
 inline double advance(const Context& c, State& s, double dt, bool stop_on_phase, Mode* final_mode = nullptr) noexcept {
   double left = dt;
   int events = 0;
@@ -424,6 +437,7 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase,
         lo = mid;
       }
     }
+    const int segment = md.segment;
     s = rk4(c, s, md, hi);
     left -= hi;
     ++events;
@@ -433,6 +447,8 @@ inline double advance(const Context& c, State& s, double dt, bool stop_on_phase,
       next_phase(c, s);
       md = mode_of(c, s);
       if (stop_on_phase) break;
+    } else if (stop_on_phase && c.path && md.segment != segment) {
+      break;
     }
   }
   if (final_mode) *final_mode = mode_of(c, s);  // the switch was located on the continuous extension

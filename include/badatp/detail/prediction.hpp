@@ -30,9 +30,11 @@ inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<
   double left = dt;
   while (s.phase != until && s.phase != Phase::Landed) {
     const Phase before = s.phase;
-    left -= advance(c, s, left, true);
+    const double done = advance(c, s, left, true);
+    left -= done;
     if (out) out->push_back(sample(c, s));
-    if (!(left > 1e-9 * dt) || s.phase == before) left = dt;
+    // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
+    if (!(left > 1e-9 * dt) || (s.phase == before && (!c.path || !(done > 0.0)))) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
       throw PredictionError("the profile did not converge: the " + std::string(to_string(before)) + " did not end within " +
                             std::to_string(static_cast<int>(kMaxPhaseTime / 3600)) + " h");
@@ -54,14 +56,26 @@ inline void check_takeoff(const Context& c, const State& s) {
 
 /// The cruise from the top of climb to the destination distance, flown once on the fixed step grid
 /// (one state per step, the top of climb first). It stops early where the mass falls below m_min
-/// (a top of descent beyond that point then fails in fly() with the reason).
-inline std::vector<State> cruise_track(const Context& c, const State& toc, double distance_m, double dt) {
+/// (a top of descent beyond that point then fails in fly() with the reason). On a route, `between`
+/// receives the states inside the steps where a path segment or a phase changes (for the samples).
+inline std::vector<State> cruise_track(const Context& c, const State& toc, double distance_m, double dt,
+                                       std::vector<State>* between = nullptr) {
   std::vector<State> track{toc};
   State q = toc;
   const double t_end = q.t_s + kMaxPhaseTime;
   while (q.dist_m < distance_m) {
     const double d0 = q.dist_m;
-    advance(c, q, dt, false);
+    if (between && c.path) {  // the states at the path's segment changes and phase changes inside the step
+      double left = dt;
+      for (int k = 0; k < 64 && left > 1e-9 * dt; ++k) {
+        const double done = advance(c, q, left, true);
+        left -= done;
+        if (left > 1e-9 * dt) between->push_back(q);
+        if (!(done > 0.0) && q.phase == Phase::Landed) break;
+      }
+    } else {
+      advance(c, q, dt, false);
+    }
     track.push_back(q);
     if (!(q.dist_m > d0))
       throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
@@ -76,7 +90,8 @@ inline std::vector<State> cruise_track(const Context& c, const State& toc, doubl
 /// descent.
 class DescentTrials {
  public:
-  DescentTrials(const Context& c, const std::vector<State>& cruise, double dt) : c_(c), cruise_(cruise), dt_(dt) {}
+  DescentTrials(const Context& c, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
+      : c_(c), cruise_(cruise), between_(between), dt_(dt) {}
 
   /// The landing state for a top of descent at `tod_m`; with `out`, the cruise samples up to it
   /// and the descent's are appended.
@@ -84,8 +99,14 @@ class DescentTrials {
     const std::size_t k = last_before(tod_m);
     State q = cruise_[k];
     q.tod_m = tod_m;
-    if (out)
-      for (std::size_t i = 1; i <= k; ++i) out->push_back(sample(c_, cruise_[i]));
+    if (out) {
+      std::size_t b = 0;
+      for (std::size_t i = 1; i <= k; ++i) {
+        for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
+          out->push_back(sample(c_, (*between_)[b]));
+        out->push_back(sample(c_, cruise_[i]));
+      }
+    }
     if (tod_m <= toc().dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
       q.phase = Phase::Descent;
       if (out) out->push_back(sample(c_, q));
@@ -103,6 +124,7 @@ class DescentTrials {
   }
   const Context& c_;
   const std::vector<State>& cruise_;
+  const std::vector<State>* between_;
   double dt_;
 };
 
@@ -137,12 +159,13 @@ inline double solve_top_of_descent(const DescentTrials& trials, double distance_
 
 /// The phase totals, the top of descent and the notes of a prediction from its samples, the top of
 /// climb and the landing state.
-inline void add_up(Prediction& pr, const State& toc, const State& fin, double distance_m) {
+inline void add_up(Prediction& pr, const State& toc, const State& fin, double distance_m, double tod_m) {
   pr.landing_error_m = fin.dist_m - distance_m;
   pr.climb = PhaseTotals{toc.t_s, toc.dist_m, toc.fuel_kg};
   // The top of descent is a sample of its own (fly() records one at each phase change).
-  const auto tod = std::find_if(pr.samples.begin(), pr.samples.end(), [](const Sample& x) {
-    return x.phase == Phase::Descent || x.phase == Phase::Landed;
+  // (A step descent of a route before it is not the top of descent.)
+  const auto tod = std::find_if(pr.samples.begin(), pr.samples.end(), [&](const Sample& x) {
+    return (x.phase == Phase::Descent || x.phase == Phase::Landed) && x.dist_m >= std::min(tod_m, toc.dist_m) - 1e-6;
   });
   const bool found = tod != pr.samples.end();
   const double fuel_tod = found ? tod->fuel_kg : toc.fuel_kg;
@@ -152,6 +175,50 @@ inline void add_up(Prediction& pr, const State& toc, const State& fin, double di
   pr.descent = PhaseTotals{fin.t_s - pr.tod_t_s, fin.dist_m - pr.tod_dist_m, fin.fuel_kg - fuel_tod};
   if (std::any_of(pr.samples.begin(), pr.samples.end(), [](const Sample& x) { return x.flags & kFlagMaxCruiseThrust; }))
     pr.note += std::string(pr.note.empty() ? "" : "; ") + "cruise drag exceeded the max cruise thrust (3.7-8)";
+}
+
+/// The state at the departure field on the climb schedule (initial_state() of trajectory.hpp).
+inline State initial_state_of(const Context& c) {
+  State s;
+  s.h_m = c.env->h_departure_m;
+  s.mass_kg = c.intent->takeoff_mass_kg > 0 ? c.intent->takeoff_mass_kg : c.ac->opf.m_ref_t * units::tonne;
+  s.phase = Phase::Climb;
+  s.tod_m = HUGE_VAL;
+  const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);
+  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
+  locate(c, s);
+  return s;
+}
+
+/// A whole flight of a context (predict() of trajectory.hpp; the inputs checked by the caller).
+inline Prediction predict_flight(const Context& c, double dt) {
+  Prediction pr;
+  // Take-off and climb.
+  State s = initial_state_of(c);
+  pr.samples.push_back(sample(c, s));
+  check_takeoff(c, s);
+  fly(c, s, dt, Phase::Cruise, &pr.samples);
+  const State toc = s;
+  pr.toc_t_s = toc.t_s;
+  pr.toc_dist_m = toc.dist_m;
+  pr.cruise_h_m = toc.cruise_h_m;
+  pr.ceiling_limited = (toc.flags & kFlagCeiling) != 0;
+  if (pr.ceiling_limited)
+    pr.note = "levelled off at " + fl_text(toc.cruise_h_m) +
+              " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
+  // Cruise (once) and descent (from the solved or given top of descent).
+  std::vector<State> between;
+  const std::vector<State> cruise = cruise_track(c, toc, c.intent->distance_m, dt, &between);
+  const DescentTrials trials(c, cruise, dt, &between);
+  const double tod = c.intent->tod_distance_m >= 0 ? c.intent->tod_distance_m
+                                                : solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m);
+  const State fin = trials.land(tod, &pr.samples);
+  add_up(pr, toc, fin, c.intent->distance_m, tod);
+  if (c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol)
+    throw PredictionError("top of descent not found: landing point " + std::to_string(pr.landing_error_m / units::nm) +
+                          " NM from the destination");
+  return pr;
 }
 
 }  // namespace badatp::detail
