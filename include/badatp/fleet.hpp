@@ -127,6 +127,7 @@ class BasicFleet {
         l.set_mode(detail::mode_of(*l.context, get(i)));
         remember(l, i);
       }
+      if (l.context->path) on_route(l, i);
       if (!kernel_takes(l)) continue;  // the scalar step
       group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];
@@ -144,6 +145,11 @@ class BasicFleet {
       if (taken_[i]) {
         ++stats_.vectorised;
         remember(l, i);
+        if (l.context->path) {  // the position at the new distance, as advance() sets it
+          State s = get(i);
+          detail::locate(*l.context, s);
+          put(i, s);
+        }
         continue;
       }
       if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
@@ -264,9 +270,24 @@ class BasicFleet {
   static std::size_t group_of(Phase p, SpeedLaw l, EngineType e, bool cached) noexcept {
     return 24 * static_cast<std::size_t>(p) + 6 * static_cast<std::size_t>(l) + 2 * static_cast<std::size_t>(e) + cached;
   }
-  /// Whether the vectorised kernel takes a lane's step: not on a route yet (its turns, wind triangle
-  /// and level changes are the scalar step's).
-  static bool kernel_takes(const detail::FleetLane& l) noexcept { return l.context->path == nullptr; }
+  /// Whether the vectorised kernel takes a lane's step: on a route, only on a straight segment in
+  /// still air (turns, the wind triangle, the segment changes are the scalar step's).
+  static bool kernel_takes(const detail::FleetLane& l) noexcept {
+    const detail::Context& c = *l.context;
+    if (!c.path) return true;
+    return c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 && c.env->wind_vectors.empty() &&
+           c.env->wind_field == nullptr;
+  }
+  /// A route lane's facts (the segment's level and floor) and distance limit at aircraft i's state.
+  void on_route(detail::FleetLane& l, Eigen::Index i) const noexcept {
+    const detail::Context& c = *l.context;
+    if (l.mode.segment < 0) return;
+    const State s = get(i);
+    l.flight = detail::facts_at(c, l.mode.segment, s);
+    const PathSegment& g = c.path->segments()[static_cast<std::size_t>(l.mode.segment)];
+    l.limit_m = g.s1_m;
+    if (s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m)) l.limit_m = std::min(l.limit_m, s.tod_m);
+  }
   /// The lane's mode is that of aircraft i's current state.
   void remember(detail::FleetLane& l, Eigen::Index i) const noexcept {
     l.mode_known = true;

@@ -67,6 +67,9 @@ struct FleetLane {
   Air air{};
   generic::Speeds<double> speed{};
   double state_cas = 0;
+  // On a route: the kernel takes a step only while the path's distance stays below limit_m (the
+  // end of the path segment, and the top of descent where it ends a climb or a step descent).
+  double limit_m = HUGE_VAL;
   // The state the mode above belongs to (a direct write to the fleet's arrays is noticed).
   bool mode_known = false;
   double known_h = 0, known_mass = 0, known_vtas = 0;
@@ -174,7 +177,7 @@ class FleetKernel {
         ends = ends || (check && sv.f.rocd_mps < kResidualRocMps);  // 3.5: residual ROC
       }
     }
-    const Mask take = in_band(h1) && !ends && same_mode(md1, md_);
+    const Mask take = in_band(h1) && !ends && same_mode(md1, md_) && x1 < limit_;
     // Scatter the steps taken, with what the next step starts from.
     for (int j = 0; j < n; ++j) {
       const Eigen::Index i = idx[j];
@@ -242,6 +245,7 @@ class FleetKernel {
       const Eigen::Index i = idx[j];
       h0_[j] = st.h_m[i], x0_[j] = st.dist_m[i], v0_[j] = st.vtas[i], m0_[j] = st.mass_kg[i];
       tod_[j] = st.tod_m[i];
+      limit_[j] = l.limit_m;
       config0_[j] = st.config[i];
       if constexpr (Cached) {
         c_air_.T[j] = l.air.T, c_air_.p[j] = l.air.p, c_air_.rho[j] = l.air.rho, c_air_.a[j] = l.air.a;
@@ -299,7 +303,7 @@ class FleetKernel {
     for_each_field(f_, FlightFacts<double>{}, sz);
     for_each_field(b_, generic::ScheduleBand<double>{}, sz);
     for_each_field(md_, ModeNumbers<double>{}, sz);
-    for (Block* b : {&h0_, &x0_, &v0_, &m0_, &tod_, &config0_}) b->resize(n);
+    for (Block* b : {&h0_, &x0_, &v0_, &m0_, &tod_, &limit_, &config0_}) b->resize(n);
     if (Cached)
       for (Block* b : {&c_air_.T, &c_air_.p, &c_air_.rho, &c_air_.a, &c_spd_.vtas, &c_spd_.vcas, &c_spd_.mach, &c_cas_})
         b->resize(n);
@@ -309,7 +313,7 @@ class FleetKernel {
   FlightFacts<Block> f_{};
   generic::ScheduleBand<Block> b_{};
   ModeNumbers<Block> md_{};
-  Block h0_, x0_, v0_, m0_, tod_, config0_;
+  Block h0_, x0_, v0_, m0_, tod_, limit_, config0_;
   BasicAir<Block> c_air_{}, air_{};
   generic::Speeds<Block> c_spd_{};
   Block c_cas_;
