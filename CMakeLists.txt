@@ -48,6 +48,20 @@ elseif(BADATP_BUILD_TOOLS OR BADATP_BUILD_TESTS)
   message(FATAL_ERROR "Eigen 3.4 (Debian: libeigen3-dev) is needed for the tools and the tests")
 endif()
 
+# Routes on WGS84 (route.hpp, route_prediction.hpp): the core plus GeographicLib (Debian
+# libgeographiclib-dev ships a pkg-config file and a find module, no CMake package config).
+find_path(GeographicLib_INCLUDE_DIR GeographicLib/Geodesic.hpp)
+find_library(GeographicLib_LIBRARY NAMES GeographicLib Geographic)
+if(GeographicLib_INCLUDE_DIR AND GeographicLib_LIBRARY)
+  add_library(badatp_route INTERFACE)
+  add_library(badatp::route ALIAS badatp_route)
+  set_target_properties(badatp_route PROPERTIES EXPORT_NAME route)
+  target_include_directories(badatp_route SYSTEM INTERFACE "${GeographicLib_INCLUDE_DIR}")
+  target_link_libraries(badatp_route INTERFACE badatp::badatp "${GeographicLib_LIBRARY}")
+elseif(BADATP_BUILD_TOOLS OR BADATP_BUILD_TESTS)
+  message(FATAL_ERROR "GeographicLib (Debian: libgeographiclib-dev) is needed for the tools and the tests")
+endif()
+
 set(BADATP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(BADATP_WERROR)
   list(APPEND BADATP_WARNINGS -Werror)
@@ -55,12 +69,20 @@ endif()
 
 if(BADATP_BUILD_LOADER)
   find_package(fmt 9 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
   add_library(badatp_loader
     src/fields.cpp src/opf.cpp src/apf.cpp src/table_writer.cpp
-    src/gpf.cpp src/synonym.cpp src/table_reader.cpp src/database.cpp src/writer.cpp)
+    src/gpf.cpp src/synonym.cpp src/table_reader.cpp src/database.cpp src/writer.cpp src/flight_plan.cpp)
   add_library(badatp::loader ALIAS badatp_loader)
   set_target_properties(badatp_loader PROPERTIES EXPORT_NAME loader OUTPUT_NAME badatp_loader)
   target_link_libraries(badatp_loader PUBLIC badatp::badatp PRIVATE fmt::fmt)
+  # nlohmann_json (header-only, src/flight_plan.cpp only) is a build-time dependency: its include
+  # directories and definitions rather than a PRIVATE link, which a static library would export
+  # ($<LINK_ONLY:...>) and so make every consumer of badatp::loader find nlohmann_json too.
+  target_include_directories(badatp_loader SYSTEM PRIVATE
+    $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(badatp_loader PRIVATE
+    $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_COMPILE_DEFINITIONS>)
   target_compile_features(badatp_loader PUBLIC cxx_std_17)
   if(BADATP_TOP_LEVEL)
     target_compile_options(badatp_loader PRIVATE ${BADATP_WARNINGS})
