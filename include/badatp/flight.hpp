@@ -28,7 +28,8 @@ enum SampleFlag : std::uint32_t {
   kFlagGlidePath = 1u << 5,         ///< approach/landing flown on the 3° path (thrust from case (c) of 3.1)
   kFlagTurn = 1u << 6,              ///< in a turn of the route (the lift carries 1/cos φ)
   kFlagHolding = 1u << 7,           ///< in a holding of the route
-  kFlagConstraint = 1u << 8,        ///< levelled off, or at a speed, by a constraint of the route
+  kFlagConstraint = 1u << 8,        ///< levelled off by an altitude constraint of the route
+  kFlagSpeedLimit = 1u << 9,        ///< at a speed limit of the route (a waypoint's, or the holding speed)
 };
 
 /// A wind vector: the velocity of the air over the ground (it blows towards east and north).

@@ -66,8 +66,12 @@ class Path {
   virtual PathPoint position(int seg, double s_m) const noexcept = 0;
 
  protected:
+  /// An empty path (the implementation fills the segments).
   Path() = default;
+  /// A copy of the segments (for the implementation's copy).
   Path(const Path&) = default;
+  /// Copy the segments (for the implementation's assignment).
+  /// @return this path
   Path& operator=(const Path&) = default;
   std::vector<PathSegment> segments_;  ///< the segments (the implementation fills them)
 };

@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "badatp/aerodynamics.hpp"
 #include "badatp/flight.hpp"
 #include "badatp/flight_plan.hpp"
 #include "badatp/path.hpp"
@@ -85,8 +86,7 @@ inline double icao_leg_time_s(double h_m) noexcept { return units::m_to_ft(h_m) 
 /// @param bank_rad bank angle [rad], > 0
 /// @return the radius [m]
 inline double turn_radius_m(double v_mps, double bank_rad) noexcept {
-  const double rate = constants::g0 / v_mps * std::tan(bank_rad);  // eq. 5.3-1
-  return v_mps / rate;
+  return v_mps / generic::rate_of_turn(v_mps, std::tan(bank_rad));
 }
 
 /// A route: the path of a flight plan on WGS84 and its vertical plan (see the file's description).

@@ -38,7 +38,8 @@ struct RouteOptions {
   bool descent_constraints = true;  ///< move the descent earlier for at-or-below constraints of the descent
 };
 
-/// Check a flight plan against an aircraft: finite positions in range, no holding at the
+/// Check a flight plan against an aircraft: finite positions in range, no two equal consecutive
+/// points (departure, waypoints, destination), no holding at the
 /// destination, altitude constraints at most the maximum operating altitude h_MO of the OPF, speed
 /// limits at least the clean minimum speed at the OPF's minimum mass and below the speed of sound.
 /// @param plan the flight plan
@@ -56,9 +57,18 @@ inline void check_flight_plan(const FlightPlan& plan, const AircraftModel& ac, c
   const double h_mo = units::ft_to_m(ac.opf.h_mo_ft);
   const double v_min = min_speed_stall(ac.opf, gl, Configuration::CR, ac.opf.m_min_t * units::tonne);
   const std::string code = ac.opf.actype.empty() ? std::string("the aircraft") : ac.opf.actype;
+  double lat = plan.departure.lat_deg, lon = plan.departure.lon_deg;
+  auto distinct = [&](const std::string& at, double la, double lo) {  // a leg needs a length for its course
+    double s12;
+    GeographicLib::Geodesic::WGS84().Inverse(lat, lon, la, lo, s12);
+    if (!(s12 > 1.0)) throw FlightPlanError(at, "the same point as the one before it: a leg needs a length");
+    lat = la;
+    lon = lo;
+  };
   for (std::size_t i = 0; i < plan.route.size(); ++i) {
     const Waypoint& w = plan.route[i];
     position(where(i, ""), w.lat_deg, w.lon_deg);
+    distinct(where(i, ""), w.lat_deg, w.lon_deg);
     for (const auto& [v, f] : {std::pair{w.alt_m, "alt_ft"}, {w.alt_min_m, "alt_ft_min"}, {w.cruise_h_m, "cruise_fl"}})
       if (v > h_mo)
         throw FlightPlanError(where(i, f), "waypoint " + w.name + ": " + std::to_string(std::lround(units::m_to_ft(v))) +
@@ -73,6 +83,7 @@ inline void check_flight_plan(const FlightPlan& plan, const AircraftModel& ac, c
         std::fabs(w.lon_deg - plan.destination.lon_deg) < 1e-9)
       throw FlightPlanError(where(i, "hold"), "a holding at the destination: hold at a fix before it");
   }
+  distinct("/destination", plan.destination.lat_deg, plan.destination.lon_deg);
 }
 
 /// The intent and environment of a flight plan: its cruise level, mass, fields, ΔT and wind set on
@@ -162,6 +173,19 @@ inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, c
   check_flight(ac, in, env, dt);
   Prediction pr = predict_flight(Context(ac, gl, in, env, &route), dt);
   pr.route_distance_m = route.length();
+  // The top of climb of a route: where the flight first holds a level that no constraint imposes
+  // (a level-off at a climb constraint is not it).
+  const auto toc = std::find_if(pr.samples.begin(), pr.samples.end(), [](const Sample& x) {
+    return x.phase == Phase::Cruise && !(x.flags & kFlagConstraint);
+  });
+  if (toc != pr.samples.end() && toc->dist_m > pr.toc_dist_m && toc->dist_m <= pr.tod_dist_m) {
+    pr.toc_t_s = toc->t_s;
+    pr.toc_dist_m = toc->dist_m;
+    pr.cruise_h_m = toc->h_m;
+    const double fuel_tod = pr.climb.fuel_kg + pr.cruise.fuel_kg;
+    pr.climb = PhaseTotals{toc->t_s, toc->dist_m, toc->fuel_kg};
+    pr.cruise = PhaseTotals{pr.tod_t_s - toc->t_s, pr.tod_dist_m - toc->dist_m, fuel_tod - toc->fuel_kg};
+  }
   const FlightPlan& plan = route.plan();
   for (std::size_t j = 0; j < plan.route.size(); ++j) {
     const double s = route.passage_m(static_cast<int>(j));

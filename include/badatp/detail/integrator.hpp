@@ -492,9 +492,9 @@ inline Sample sample(const Context& c, const State& s) noexcept {
     r.next_wpt = g.next_wpt;
     if (g.radius_m > 0) r.flags |= kFlagTurn;
     if (g.hold >= 0) r.flags |= kFlagHolding;
-    if ((g.level_constrained && s.phase == Phase::Cruise && std::fabs(s.h_m - g.level_h_m) <= kLevelTol) ||
-        e.speed.vcas >= g.cap_cas_mps * (1 - 1e-9) || e.speed.mach >= g.cap_mach * (1 - 1e-9))
+    if (g.level_constrained && s.phase == Phase::Cruise && std::fabs(s.h_m - g.level_h_m) <= kLevelTol)
       r.flags |= kFlagConstraint;
+    if (e.speed.vcas >= g.cap_cas_mps * (1 - 1e-9) || e.speed.mach >= g.cap_mach * (1 - 1e-9)) r.flags |= kFlagSpeedLimit;
   }
   return r;
 }

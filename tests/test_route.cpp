@@ -1,0 +1,587 @@
+// Routes on WGS84 (route.hpp, route_prediction.hpp): the geometry of the legs and turns against
+// GeographicLib's direct and inverse problems, turns, wind triangle, holdings, step climbs and
+// constraints in the profile, the route flight against the distance flight, the fleet on routes
+// against step() bit for bit, and the errors of bad plans. A306 of data/.
+#include <catch2/catch.hpp>
+
+#include <GeographicLib/Geodesic.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "badatp/fleet.hpp"
+#include "badatp/loader.hpp"
+#include "badatp/route_prediction.hpp"
+
+using namespace badatp;
+using GeographicLib::Geodesic;
+
+namespace {
+
+const Database& data_db() {
+  static const Database db = Database::open(BADATP_DATA_DIR);
+  return db;
+}
+const AircraftModel& a306() {
+  static const AircraftModel ac = data_db().load("A306");
+  return ac;
+}
+const Globals& globals() { return data_db().globals(); }
+const Geodesic& wgs84() { return Geodesic::WGS84(); }
+
+double wrap180(double a) {
+  a = std::fmod(a, 360.0);
+  if (a > 180.0) a -= 360.0;
+  if (a <= -180.0) a += 360.0;
+  return a;
+}
+
+struct LatLon {
+  double lat, lon;
+};
+// The point at distance s [m] from (lat, lon) on azimuth azi [deg].
+LatLon direct(double lat, double lon, double azi, double s) {
+  LatLon p{};
+  wgs84().Direct(lat, lon, azi, s, p.lat, p.lon);
+  return p;
+}
+double distance_m(double lat1, double lon1, double lat2, double lon2) {
+  double s12;
+  wgs84().Inverse(lat1, lon1, lat2, lon2, s12);
+  return s12;
+}
+
+Waypoint wpt(const std::string& name, LatLon p) {
+  Waypoint w;
+  w.name = name;
+  w.lat_deg = p.lat;
+  w.lon_deg = p.lon;
+  return w;
+}
+
+FlightPlan plan_of(LatLon dep, LatLon dest, double fl, double mass_kg = 140000.0) {
+  FlightPlan p;
+  p.aircraft = "A306";
+  p.cruise_h_m = units::fl_to_m(fl);
+  p.mass_kg = mass_kg;
+  p.departure = {"DEP", dep.lat, dep.lon, 100.0};
+  p.destination = {"DST", dest.lat, dest.lon, 120.0};
+  return p;
+}
+
+// The nominal turn radius V²/(g tan 35°) of 5.3 in still air.
+double nominal_radius(double v) { return v * v / (constants::g0 * std::tan(35.0 * units::deg)); }
+
+// Points spaced along one geodesic from `start` on azimuth `azi` at the given distances [m].
+std::vector<LatLon> along(LatLon start, double azi, std::initializer_list<double> at_m) {
+  std::vector<LatLon> r;
+  for (double s : at_m) r.push_back(direct(start.lat, start.lon, azi, s));
+  return r;
+}
+
+bool same_bits(double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The field of a FlightPlanError thrown by predict() ("" when none is thrown or another exception).
+std::string error_field(const FlightPlan& p) {
+  try {
+    (void)predict(a306(), globals(), p);
+  } catch (const FlightPlanError& e) {
+    INFO("FlightPlanError " << e.field() << ": " << e.what());
+    return e.field();
+  }
+  return "";
+}
+
+// A route of three waypoints with small course changes (fly-by, fly-over, fly-by), built directly.
+Route small_turns_route() {
+  FlightPlan p = plan_of({48.0, 2.0}, {48.8, 10.0}, 330);
+  p.route = {wpt("W0", {48.30, 4.0}), wpt("W1", {48.50, 6.0}), wpt("W2", {48.60, 8.0})};
+  p.route[1].fly_over = true;
+  const std::vector<TurnPlan> turns(3, TurnPlan{230.0, 10000.0, false, 200.0});
+  return Route(p, globals(), turns);
+}
+
+}  // namespace
+
+TEST_CASE("straight legs of a route are geodesics: length and start azimuth equal the inverse problem", "[route]") {
+  const Route r = small_turns_route();
+  const auto& sg = r.segments();
+  REQUIRE(sg.size() > 4);
+  // The path starts at the departure and ends at the destination, contiguous.
+  const PathPoint first = r.position(0, 0.0), last = r.position(static_cast<int>(sg.size()) - 1, r.length());
+  CHECK(distance_m(first.lat_deg, first.lon_deg, 48.0, 2.0) < 1e-6);
+  CHECK(distance_m(last.lat_deg, last.lon_deg, 48.8, 10.0) < 1e-6);
+  for (std::size_t i = 1; i < sg.size(); ++i) CHECK(sg[i].s0_m == sg[i - 1].s1_m);
+  // The fly-over waypoint is overflown.
+  const double s1 = r.passage_m(1);
+  const PathPoint over = r.position(r.segment_of(s1), s1);
+  CHECK(distance_m(over.lat_deg, over.lon_deg, 48.50, 6.0) < 1e-6);
+  int straight = 0;
+  for (std::size_t i = 0; i < sg.size(); ++i) {
+    if (sg[i].radius_m > 0) continue;
+    ++straight;
+    const int k = static_cast<int>(i);
+    const PathPoint a = r.position(k, sg[i].s0_m), b = r.position(k, sg[i].s1_m);
+    double s12, azi1, azi2;
+    wgs84().Inverse(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg, s12, azi1, azi2);
+    CAPTURE(i, sg[i].s0_m, sg[i].s1_m, s12, azi1, a.track_deg, azi2, b.track_deg);
+    CHECK(std::fabs(s12 - (sg[i].s1_m - sg[i].s0_m)) <= 1e-6);
+    CHECK(std::fabs(wrap180(azi1 - a.track_deg)) <= 1e-9);
+    CHECK(std::fabs(wrap180(azi2 - b.track_deg)) <= 1e-9);
+  }
+  CHECK(straight >= 4);
+}
+
+TEST_CASE("positions along a straight leg equal the direct problem from its start", "[route]") {
+  const Route r = small_turns_route();
+  const auto& sg = r.segments();
+  int straight = 0;
+  for (std::size_t i = 0; i < sg.size(); ++i) {
+    if (sg[i].radius_m > 0) continue;
+    ++straight;
+    const int k = static_cast<int>(i);
+    const PathPoint a = r.position(k, sg[i].s0_m);
+    for (double f : {0.37, 1.0}) {
+      const double s = sg[i].s0_m + f * (sg[i].s1_m - sg[i].s0_m);
+      const PathPoint b = r.position(k, s);
+      double lat, lon, azi;
+      wgs84().Direct(a.lat_deg, a.lon_deg, a.track_deg, s - sg[i].s0_m, lat, lon, azi);
+      CAPTURE(i, f, b.lat_deg, lat, b.lon_deg, lon, b.track_deg, azi);
+      CHECK(std::fabs(b.lat_deg - lat) <= 1e-9);
+      CHECK(std::fabs(wrap180(b.lon_deg - lon)) <= 1e-9);
+      CHECK(std::fabs(wrap180(b.track_deg - azi)) <= 1e-9);
+    }
+  }
+  CHECK(straight >= 4);
+}
+
+namespace {
+// East onto the waypoint, then north from it: a 90° left fly-by turn at W.
+const LatLon kTurnW{47.0, 5.0};
+FlightPlan turn90_plan() {
+  const LatLon dep = direct(kTurnW.lat, kTurnW.lon, 270.0, 500e3);  // the leg from dep arrives at W on 090°
+  const LatLon dest = direct(kTurnW.lat, kTurnW.lon, 0.0, 500e3);   // and leaves it on 000°
+  FlightPlan p = plan_of(dep, dest, 330);
+  p.route = {wpt("TURN", kTurnW)};
+  return p;
+}
+}  // namespace
+
+TEST_CASE("a 90 degree fly-by turn: radius V^2/(g tan 35), closest approach R(1/cos 45 - 1)", "[route]") {
+  const FlightPlan p = turn90_plan();
+  const double v = 236.0;
+  const Route r(p, globals(), {TurnPlan{v, 10058.4, false, 220.0}});
+  const double R = nominal_radius(v);
+  double s0 = HUGE_VAL, s1 = -HUGE_VAL;
+  int arcs = 0;
+  for (const PathSegment& g : r.segments())
+    if (g.radius_m > 0) {
+      ++arcs;
+      CAPTURE(g.radius_m, R);
+      CHECK(std::fabs(g.radius_m / R - 1.0) <= 1e-9);
+      CHECK(g.turn == -1.0);
+      s0 = std::min(s0, g.s0_m);
+      s1 = std::max(s1, g.s1_m);
+    }
+  REQUIRE(arcs == 2);  // split at the passage
+  // The sweep: the arrival (090°) to the departure (000°) course of the geodesics at W.
+  double s12, azi1, azi2, o12, oazi1, oazi2;
+  wgs84().Inverse(p.departure.lat_deg, p.departure.lon_deg, kTurnW.lat, kTurnW.lon, s12, azi1, azi2);
+  wgs84().Inverse(kTurnW.lat, kTurnW.lon, p.destination.lat_deg, p.destination.lon_deg, o12, oazi1, oazi2);
+  const double sweep = std::fabs(wrap180(oazi1 - azi2)) * units::deg;
+  CAPTURE(azi2, oazi1, s1 - s0, R * sweep);
+  CHECK(std::fabs(sweep - kPi / 2) <= 1e-9);
+  CHECK(std::fabs((s1 - s0) - R * sweep) <= 1e-6);
+  CHECK(std::fabs(r.passage_m(0) - 0.5 * (s0 + s1)) <= 1e-6);
+  // Closest approach over dense positions of the arc. The turn is a circle in the tangent plane of
+  // its start (LocalCartesian) and the distance a geodesic on the ellipsoid: over the ~R tan 45° =
+  // 8 km of the turn, the plane departs from the ellipsoid by O(d³/R_earth²) (millimetres) and the
+  // plane's north from true north by R tan(lat)/R_earth (~0.08°, which moves the arc's far end by a
+  // few metres but its middle, where the waypoint is closest, by far less): 0.5 m.
+  double dmin = HUGE_VAL, at = NAN;
+  const int n = 40000;
+  for (int i = 0; i <= n; ++i) {
+    const double s = s0 + (s1 - s0) * i / n;
+    const PathPoint q = r.position(r.segment_of(s), s);
+    const double d = distance_m(q.lat_deg, q.lon_deg, kTurnW.lat, kTurnW.lon);
+    if (d < dmin) {
+      dmin = d;
+      at = s;
+    }
+  }
+  const double expect = R * (1.0 / std::cos(45.0 * units::deg) - 1.0);
+  CAPTURE(R, dmin, expect, at, r.passage_m(0));
+  CHECK(std::fabs(dmin - expect) <= 0.5);
+  CHECK(std::fabs(at - r.passage_m(0)) <= (s1 - s0) / n + 1e-6);
+}
+
+TEST_CASE("a 90 degree fly-by turn predicted in cruise: bank 35 degrees in still air, track through 90 degrees",
+          "[route]") {
+  const FlightPlan p = turn90_plan();
+  const Prediction pr = predict(a306(), globals(), p);
+  Intent in;
+  FlightEnvironment en;
+  apply_flight_plan(p, {}, {}, in, en);
+  const Route r = build_route(a306(), globals(), p, in, en);
+  REQUIRE(pr.waypoints.size() == 1);
+  const double v = pr.waypoints[0].vtas;  // the cruise TAS at the passage: the turn plan's TAS
+  double s0 = HUGE_VAL, s1 = -HUGE_VAL, radius = 0;
+  for (const PathSegment& g : r.segments())
+    if (g.radius_m > 0) {
+      s0 = std::min(s0, g.s0_m);
+      s1 = std::max(s1, g.s1_m);
+      radius = g.radius_m;
+    }
+  CAPTURE(v, radius, nominal_radius(v), pr.toc_dist_m, pr.tod_dist_m, s0, s1);
+  REQUIRE(pr.toc_dist_m < s0);
+  REQUIRE(pr.tod_dist_m > s1);
+  CHECK(std::fabs(radius / nominal_radius(v) - 1.0) <= 1e-9);
+  CHECK(std::fabs((s1 - s0) / radius - kPi / 2) <= 1e-9);  // the track rotates by 90°
+  // The profile has a sample where the turn starts (located to the bisection's precision).
+  const auto first = std::find_if(pr.samples.begin(), pr.samples.end(), [](const Sample& x) { return (x.flags & kFlagTurn) != 0; });
+  REQUIRE(first != pr.samples.end());
+  REQUIRE(first != pr.samples.begin());
+  const double d0 = first->dist_m, track0 = first->track_deg;
+  CAPTURE(d0, track0, (first - 1)->track_deg);
+  CHECK(std::fabs(d0 - s0) <= 1e-3);
+  // Entering the turn, the track is the arriving leg's (the geodesic's 090° at W, 89.92° at R tan 45° before it).
+  CHECK(std::fabs(wrap180(track0 - r.position(r.segment_of(s0) - 1, s0).track_deg)) <= 1e-6);
+  int in_turn = 0;
+  for (auto it = first; it != pr.samples.end(); ++it) {
+    const Sample& x = *it;
+    if (!(x.flags & kFlagTurn)) continue;
+    ++in_turn;
+    CAPTURE(x.dist_m, x.vtas, x.bank_deg, x.track_deg, static_cast<int>(x.phase));
+    CHECK(x.phase == Phase::Cruise);
+    CHECK(x.vtas == Approx(v).epsilon(1e-12));
+    CHECK(std::fabs(x.bank_deg + 35.0) <= 1e-6);  // a left turn: negative bank
+    // The track decreases linearly with the distance along the arc: 90° over R π/2.
+    CHECK(std::fabs(wrap180(x.track_deg - (track0 - (x.dist_m - d0) / radius / units::deg))) <= 1e-9);
+  }
+  CHECK(in_turn >= 10);
+  // The first sample after the turn flies north (the plane's north at the arc's end, within the
+  // meridian convergence over the turn: < 0.1°).
+  const auto after = std::find_if(pr.samples.begin(), pr.samples.end(), [&](const Sample& x) { return x.dist_m > s1; });
+  REQUIRE(after != pr.samples.end());
+  CAPTURE(after->track_deg);
+  CHECK(std::fabs(wrap180(after->track_deg)) < 0.1);
+  CHECK(after->bank_deg == 0.0);
+}
+
+TEST_CASE("a crosswind leg: drift angle and ground speed of the wind triangle in cruise", "[route]") {
+  FlightPlan p = plan_of({52.0, 5.0}, {46.0, 5.5}, 330);  // about 180°
+  p.wind = UniformWind{270.0, units::kt_to_mps(60.0)};     // from the west: from the right
+  const Prediction pr = predict(a306(), globals(), p);
+  const WindVector w = WindVector::from(270.0, units::kt_to_mps(60.0));
+  const double ws = std::hypot(w.east_mps, w.north_mps), to = std::atan2(w.east_mps, w.north_mps);
+  int n = 0;
+  double max_drift = 0;
+  for (const Sample& x : pr.samples) {
+    if (x.phase != Phase::Cruise) continue;
+    ++n;
+    const double t = x.track_deg * units::deg;
+    const double drift = wrap180(x.track_deg - x.heading_deg) * units::deg;
+    const double expect = std::asin(ws * std::sin(to - t) / x.vtas);
+    const double gs = x.vtas * std::cos(expect) + (w.east_mps * std::sin(t) + w.north_mps * std::cos(t));
+    CAPTURE(x.dist_m, x.track_deg, x.heading_deg, x.vtas, drift, expect, x.ground_speed, gs);
+    CHECK(std::fabs(drift - expect) <= 1e-9);
+    CHECK(std::fabs(x.ground_speed - gs) <= 1e-9);
+    max_drift = std::max(max_drift, std::fabs(drift));
+  }
+  INFO("cruise samples " << n << ", largest drift " << max_drift / units::deg << " deg");
+  CHECK(n > 100);
+  CHECK(max_drift > 5.0 * units::deg);  // the wind is across the track: a real drift (left: wind from the right)
+}
+
+TEST_CASE("a racetrack holding in cruise lasts laps x (2 pi R / V + 2 t_leg)", "[route]") {
+  const LatLon dep{50.0, 2.0};
+  const LatLon fix = direct(dep.lat, dep.lon, 80.0, 600e3);
+  const LatLon dest = direct(fix.lat, fix.lon, 100.0, 500e3);
+  double s12, azi1, azi2;
+  wgs84().Inverse(dep.lat, dep.lon, fix.lat, fix.lon, s12, azi1, azi2);
+  // FL350: above FL340 the holding speed is M0.83, faster than the A306's cruise M0.79, so the
+  // holding is flown at the cruise TAS (constant at constant Mach below the tropopause).
+  FlightPlan p = plan_of(dep, dest, 350);
+  p.route = {wpt("HOLD", fix)};
+  p.route[0].hold = HoldingPattern{azi2, true, 2, -1.0};  // inbound on the arriving course: a plain racetrack
+  const Prediction pr = predict(a306(), globals(), p);
+  REQUIRE(pr.holdings.size() == 1);
+  const Prediction::Holding& h = pr.holdings[0];
+  const double s_fix = pr.waypoints.at(0).dist_m;
+  double v = NAN, vmin = HUGE_VAL, vmax = 0, mach_max = 0;
+  int in_hold = 0, flagged = 0;
+  for (const Sample& x : pr.samples) {
+    if (x.dist_m <= s_fix || x.dist_m >= s_fix + h.distance_m) continue;
+    ++in_hold;
+    flagged += (x.flags & kFlagHolding) ? 1 : 0;
+    CHECK(x.phase == Phase::Cruise);
+    v = x.vtas;
+    vmin = std::min(vmin, x.vtas);
+    vmax = std::max(vmax, x.vtas);
+    mach_max = std::max(mach_max, x.mach);
+  }
+  const double R = nominal_radius(v), t_leg = 90.0;
+  const double expect_t = h.laps * (2 * kPi * R / v + 2 * t_leg);
+  const double expect_d = h.laps * (2 * kPi * R + 2 * v * t_leg);
+  CAPTURE(h.laps, h.time_s, expect_t, h.distance_m, expect_d, v, vmin, vmax, mach_max, R, in_hold, flagged);
+  CHECK(h.laps == 2);
+  CHECK(in_hold > 20);
+  CHECK(flagged == in_hold);
+  CHECK(vmax - vmin <= 1e-9 * v);
+  CHECK(mach_max <= globals().m_hold4 + 1e-12);
+  CHECK(std::fabs(h.time_s - expect_t) <= 0.05);
+  CHECK(std::fabs(h.distance_m - expect_d) <= 0.05 * v);
+}
+
+TEST_CASE("a step climb at a waypoint: level at the first cruise level, climb from the passage, level at the new one",
+          "[route]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {300e3, 500e3, 1300e3});
+  FlightPlan p = plan_of(dep, pts[2], 330);
+  p.route = {wpt("A", pts[0]), wpt("STEP", pts[1])};
+  // FL350: within the A306's ceiling at 140 t after the climb (FL370 is not: it levels off at 36,825 ft).
+  p.route[1].cruise_h_m = units::fl_to_m(350);
+  const Prediction pr = predict(a306(), globals(), p);
+  REQUIRE(pr.waypoints.size() == 2);
+  const double s_step = pr.waypoints[1].dist_m, h1 = units::fl_to_m(330), h2 = units::fl_to_m(350);
+  CAPTURE(pr.toc_dist_m, s_step, pr.tod_dist_m);
+  REQUIRE(pr.toc_dist_m < s_step);
+  double climb_from = NAN, level_from = NAN;
+  for (const Sample& x : pr.samples) {
+    if (x.dist_m < pr.toc_dist_m || x.dist_m > pr.tod_dist_m) continue;
+    CAPTURE(x.dist_m, units::m_to_ft(x.h_m), static_cast<int>(x.phase));
+    if (x.dist_m < s_step) {
+      CHECK(std::fabs(x.h_m - h1) <= 1e-6);
+      CHECK(x.phase == Phase::Cruise);
+    } else if (std::isnan(climb_from) && x.phase == Phase::Climb) {
+      climb_from = x.dist_m;
+    }
+    if (std::isnan(level_from) && std::fabs(x.h_m - h2) <= 1e-6) level_from = x.dist_m;
+    if (!std::isnan(level_from)) CHECK(std::fabs(x.h_m - h2) <= 1e-6);
+  }
+  INFO("climb from " << climb_from / units::nm << " NM, level at FL350 from " << level_from / units::nm << " NM");
+  REQUIRE(!std::isnan(climb_from));
+  REQUIRE(!std::isnan(level_from));
+  // The climb starts at the passage (the switch located by bisection, to a millimetre): the last
+  // sample at FL330 is the first of the climb.
+  CHECK(climb_from >= s_step);
+  CHECK(climb_from - s_step <= 1e-3);
+  const auto last_low = std::find_if(pr.samples.rbegin(), pr.samples.rend(),
+                                     [&](const Sample& x) { return x.dist_m <= pr.tod_dist_m && std::fabs(x.h_m - h1) <= 1e-6; });
+  REQUIRE(last_low != pr.samples.rend());
+  CAPTURE(last_low->dist_m);
+  CHECK(std::fabs(last_low->dist_m - s_step) <= 1e-3);
+  CHECK(level_from > s_step);
+  CHECK(level_from < pr.tod_dist_m);
+  CHECK(pr.misses.empty());
+}
+
+TEST_CASE("an at-or-below constraint in the climb levels the climb off until the waypoint", "[route]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {200e3, 500e3, 1000e3});
+  FlightPlan p = plan_of(dep, pts[2], 330);
+  p.route = {wpt("LOW", pts[0]), wpt("B", pts[1])};
+  const double cap = units::fl_to_m(180);
+  p.route[0].alt_max_m = cap;
+  const Prediction pr = predict(a306(), globals(), p);
+  REQUIRE(pr.waypoints.size() == 2);
+  const double s_low = pr.waypoints[0].dist_m;
+  CAPTURE(s_low, units::m_to_ft(pr.waypoints[0].h_m), pr.toc_dist_m);
+  CHECK(pr.waypoints[0].h_m <= cap + 1e-6);
+  // The climb reaches FL180 at 71 km and holds it; the passage altitude is interpolated (Hermite with
+  // the climb's slope of the next sample): within 1e-4 m of the level.
+  CHECK(std::fabs(pr.waypoints[0].h_m - cap) <= 1e-4);
+  int constrained = 0;
+  double first_above = NAN;
+  for (const Sample& x : pr.samples) {
+    CAPTURE(x.dist_m, units::m_to_ft(x.h_m), static_cast<int>(x.phase), x.flags);
+    // The level-off is located by bisection: the level held is within 1e-5 m of FL180 (2.3e-6 m above it).
+    if (x.dist_m < s_low) CHECK(x.h_m <= cap + 1e-5);
+    if (x.flags & kFlagConstraint) {
+      ++constrained;
+      CHECK(std::fabs(x.h_m - cap) <= 1e-5);
+      CHECK(x.dist_m <= s_low + 1e-6);
+    }
+    if (x.dist_m > s_low && std::isnan(first_above) && x.h_m > cap + 1.0) {
+      first_above = x.dist_m;
+      CHECK(x.phase == Phase::Climb);
+    }
+  }
+  INFO("constrained samples " << constrained << ", above FL180 again from " << first_above / units::nm << " NM");
+  CHECK(constrained > 10);
+  REQUIRE(!std::isnan(first_above));
+  CHECK(first_above - s_low < 5e3);  // the climb resumes right after the waypoint
+  const double h_max = std::max_element(pr.samples.begin(), pr.samples.end(), [](const Sample& a, const Sample& b) {
+                         return a.h_m < b.h_m;
+                       })->h_m;
+  CHECK(std::fabs(h_max - units::fl_to_m(330)) <= 1e-6);  // and reaches the cruise level
+  CHECK(pr.misses.empty());
+}
+
+TEST_CASE("an at-or-below constraint in the descent is met or reported as missed", "[route]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {400e3, 850e3, 1000e3});
+  FlightPlan p = plan_of(dep, pts[2], 330);
+  p.route = {wpt("A", pts[0]), wpt("LOW", pts[1])};
+  const double cap = units::fl_to_m(120);
+  p.route[1].alt_max_m = cap;
+  // The idle descent without the constraint passes 150 km before the destination far above FL120.
+  FlightPlan free = p;
+  free.route[1].alt_max_m = NAN;
+  const Prediction pf = predict(a306(), globals(), free);
+  const double h_free = pf.waypoints.at(1).h_m;
+  const Prediction pr = predict(a306(), globals(), p);
+  REQUIRE(pr.waypoints.size() == 2);
+  const double h = pr.waypoints[1].h_m;
+  const bool met = h <= cap + 0.5 * units::ft;
+  const bool reported = std::any_of(pr.misses.begin(), pr.misses.end(), [](const Prediction::ConstraintMiss& m) {
+    return m.name == "LOW" && m.index == 1 && m.what == "alt_ft_max";
+  });
+  INFO("without the constraint: FL" << units::m_to_ft(h_free) / 100 << "; with it: passage at "
+                                    << units::m_to_ft(h) << " ft, " << (met ? "met" : "not met") << ", "
+                                    << (reported ? "reported in misses" : "not in misses") << "; tod "
+                                    << pr.tod_dist_m / units::nm << " NM (free " << pf.tod_dist_m / units::nm << ")");
+  for (const auto& m : pr.misses) INFO("miss " << m.name << " " << m.what << " by " << m.by << ": " << m.why);
+  CHECK(h_free > cap + units::ft_to_m(5000));
+  CHECK((met || reported));
+  CHECK(met != reported);
+  WARN("descent constraint FL120 at LOW: passage " << units::m_to_ft(h) << " ft, "
+                                                   << (met ? "met" : (reported ? "missed (reported)" : "missed, NOT reported")));
+}
+
+TEST_CASE("a plan without waypoints flies the distance flight of its geodesic and lands at the destination",
+          "[route]") {
+  const FlightPlan p = plan_of({50.0333, 8.5706}, {51.4700, -0.4543}, 330);  // EDDF-EGLL, 355 NM
+  const Prediction pr = predict(a306(), globals(), p);
+  Intent in;
+  in.distance_m = distance_m(p.departure.lat_deg, p.departure.lon_deg, p.destination.lat_deg, p.destination.lon_deg);
+  in.cruise_h_m = p.cruise_h_m;
+  in.takeoff_mass_kg = p.mass_kg;
+  FlightEnvironment env;
+  env.h_departure_m = p.departure.elevation_m;
+  env.h_destination_m = p.destination.elevation_m;
+  const Prediction pd = predict(a306(), globals(), in, env);
+  const Sample &a = pr.samples.back(), &b = pd.samples.back();
+  const double miss = distance_m(a.lat_deg, a.lon_deg, p.destination.lat_deg, p.destination.lon_deg);
+  CAPTURE(in.distance_m, pr.route_distance_m, a.t_s, b.t_s, a.fuel_kg, b.fuel_kg, a.dist_m, b.dist_m, miss);
+  CHECK(std::fabs(pr.route_distance_m - in.distance_m) <= 1e-6);
+  CHECK(std::fabs(a.t_s / b.t_s - 1.0) <= 1e-3);
+  CHECK(std::fabs(a.fuel_kg / b.fuel_kg - 1.0) <= 1e-3);
+  CHECK(miss <= 0.1 * units::nm);
+  CHECK(a.phase == Phase::Landed);
+}
+
+TEST_CASE("a fleet on routes steps bit for bit as step() with the route, through a direct-to clearance", "[route][fleet]") {
+  const LatLon dep{50.0, 2.0};
+  const LatLon w0 = direct(dep.lat, dep.lon, 95.0, 120e3);
+  const LatLon w1 = direct(w0.lat, w0.lon, 60.0, 200e3);
+  const LatLon w2 = direct(w1.lat, w1.lon, 120.0, 250e3);
+  const LatLon w3 = direct(w2.lat, w2.lon, 90.0, 200e3);
+  const LatLon dest = direct(w3.lat, w3.lon, 160.0, 300e3);
+  FlightPlan p = plan_of(dep, dest, 330);
+  p.route = {wpt("W0", w0), wpt("W1", w1), wpt("W2", w2), wpt("W3", w3)};
+  p.route[1].fly_over = true;
+  p.route[3].hold = HoldingPattern{90.0, true, 1, -1.0};
+  p.wind = UniformWind{300.0, 25.0};
+  const AircraftModel& ac = a306();
+  const Globals& gl = globals();
+  Intent in;
+  FlightEnvironment en;
+  apply_flight_plan(p, {}, {}, in, en);
+  const Route route = build_route(ac, gl, p, in, en);
+  const double tod = predict(ac, gl, p).tod_dist_m;
+  REQUIRE(route.holds().size() == 1);
+  constexpr int kN = 5;
+  const double masses[kN] = {110e3, 125e3, 140e3, 152e3, 165e3};
+  std::vector<Intent> intents(kN, in);
+  std::vector<Route> routes(kN, route);  // one copy per aircraft, flown by both the fleet and step()
+  std::vector<State> single(kN);
+  std::vector<FleetId> ids(kN);
+  Fleet fleet(kN);
+  for (int i = 0; i < kN; ++i) {
+    intents[static_cast<std::size_t>(i)].takeoff_mass_kg = masses[i];
+    single[static_cast<std::size_t>(i)] = initial_state(ac, gl, intents[static_cast<std::size_t>(i)], en,
+                                                         &routes[static_cast<std::size_t>(i)], tod);
+    ids[static_cast<std::size_t>(i)] = fleet.add(ac, gl, intents[static_cast<std::size_t>(i)], en,
+                                                 &routes[static_cast<std::size_t>(i)], single[static_cast<std::size_t>(i)]);
+  }
+  const double dt = 2.0;
+  long differing = 0;
+  int landed = 0, cleared = 0;
+  for (int k = 1; k <= 4000; ++k) {
+    fleet.step(dt);
+    for (int i = 0; i < kN; ++i) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      step(ac, gl, single[u], intents[u], en, &routes[u], dt);
+      const State f = fleet.state(ids[u]), &s = single[u];
+      const bool same = same_bits(f.t_s, s.t_s) && same_bits(f.dist_m, s.dist_m) && same_bits(f.h_m, s.h_m) &&
+                        same_bits(f.vtas, s.vtas) && same_bits(f.mass_kg, s.mass_kg) && same_bits(f.fuel_kg, s.fuel_kg) &&
+                        f.phase == s.phase && f.config == s.config && same_bits(f.cruise_h_m, s.cruise_h_m) &&
+                        same_bits(f.tod_m, s.tod_m) && f.flags == s.flags && same_bits(f.lat_deg, s.lat_deg) &&
+                        same_bits(f.lon_deg, s.lon_deg) && same_bits(f.track_deg, s.track_deg) &&
+                        same_bits(f.heading_deg, s.heading_deg);
+      if (!same && differing++ < 5) {
+        INFO("step " << k << " aircraft " << i);
+        CAPTURE(f.t_s, s.t_s, f.dist_m, s.dist_m, f.h_m, s.h_m, f.vtas, s.vtas, f.mass_kg, s.mass_kg, f.fuel_kg,
+                s.fuel_kg, static_cast<int>(f.phase), static_cast<int>(s.phase), f.lat_deg, s.lat_deg, f.lon_deg,
+                s.lon_deg, f.track_deg, s.track_deg, f.heading_deg, s.heading_deg, f.flags, s.flags);
+        CHECK(same);
+      }
+      if (k == 500) {  // a clearance: direct to W2 (skipping W1) on this aircraft's route
+        REQUIRE(s.dist_m < routes[u].passage_m(1));
+        routes[u].direct_to(s, 2);
+        fleet.set_state(ids[u], s);
+        ++cleared;
+      }
+      if (k == 4000 && s.phase == Phase::Landed) ++landed;
+    }
+  }
+  INFO("differing aircraft-steps: " << differing << "; landed at the end: " << landed << " of " << kN);
+  CHECK(differing == 0);
+  CHECK(cleared == kN);
+  CHECK(landed == kN);
+  // The clearance changed the path: W1 is no longer passed.
+  CHECK(std::isnan(routes[0].passage_m(1)));
+  CHECK(routes[0].length() < route.length());
+}
+
+TEST_CASE("bad flight plans are FlightPlanErrors naming the field", "[route]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {300e3, 500e3, 900e3});
+  FlightPlan good = plan_of(dep, pts[2], 330);
+  good.route = {wpt("A", pts[0]), wpt("B", pts[1])};
+  REQUIRE_NOTHROW(predict(a306(), globals(), good));
+  SECTION("latitude 91") {
+    FlightPlan p = good;
+    p.route[0].lat_deg = 91.0;
+    CHECK(error_field(p) == "/route/0/lat");
+  }
+  SECTION("a constraint above h_MO") {
+    FlightPlan p = good;
+    p.route[1].alt_min_m = units::ft_to_m(a306().opf.h_mo_ft + 1000.0);
+    CHECK(error_field(p) == "/route/1/alt_ft_min");
+  }
+  SECTION("a holding at the destination") {
+    FlightPlan p = good;
+    Waypoint w = wpt("DST", pts[2]);
+    w.hold = HoldingPattern{90.0, true, 1, -1.0};
+    p.route.push_back(w);
+    CHECK(error_field(p) == "/route/2/hold");
+  }
+}
+
+TEST_CASE("two equal consecutive waypoints are a FlightPlanError naming the second", "[route]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {300e3, 500e3, 900e3});
+  FlightPlan p = plan_of(dep, pts[2], 330);
+  p.route = {wpt("A", pts[0]), wpt("A2", pts[0]), wpt("B", pts[1])};
+  const std::string field = error_field(p);
+  CAPTURE(field);
+  CHECK(!field.empty());
+  CHECK(field.rfind("/route/1", 0) == 0);
+  CHECK_THROWS_AS(check_flight_plan(p, a306(), globals()), FlightPlanError);
+}
