@@ -21,3 +21,59 @@ for r, s in zip(rows, d['samples']):
         assert (r[k] == v) if isinstance(v, str) else (float(r[k]) == v), (k, r[k], v)
 print('CSV and JSON agree:', len(rows), 'samples,', len(rows[0]), 'columns')
 " ${OUT}/a306_ceiling.csv ${OUT}/a306_ceiling.json)
+
+# --- --flight-plan -------------------------------------------------------------------------------
+# (a) data/flight_plans/eddf-lfpg.json (fly-over, speed limit, step climb, holding, wind) as CSV, JSON
+# and GeoJSON, with the plot: tests/check_flight_plan.py route (route columns, ends at the fields,
+# waypoints in order, GeoJSON positions [lon, lat, alt] one per CSV row, the ground-track panel).
+set(PLAN ${SRC}/../data/flight_plans/eddf-lfpg.json)
+run(${TRAJGEN} --flight-plan ${PLAN} --out ${OUT}/fp.csv --plot ${OUT}/fp.svg)
+run(${TRAJGEN} --flight-plan ${PLAN} --format json --out ${OUT}/fp.json)
+run(${TRAJGEN} --flight-plan ${PLAN} --format geojson --out ${OUT}/fp.geojson)
+run(${PY} ${SRC}/check_flight_plan.py route ${PLAN} ${OUT}/fp.csv ${OUT}/fp.json ${OUT}/fp.geojson ${OUT}/fp.svg)
+run(${PY} ${SRC}/check_svg.py ${OUT}/fp.svg A306__)
+# --wind DDD/SS overrides the plan's wind: a different flight, still complete.
+run(${TRAJGEN} --flight-plan ${PLAN} --wind 090/60 --format json --out ${OUT}/fp_east.json)
+run(${PY} -c "
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert b['samples'][-1]['phase'] == 'landed' and abs(b['landing_error_m']) <= 185.2
+assert b['samples'][-1]['t_s'] != a['samples'][-1]['t_s'], 'the --wind override changed nothing'
+print('--wind 090/60:', b['samples'][-1]['t_s'], 's against', a['samples'][-1]['t_s'], 's with the plan wind')
+" ${OUT}/fp.json ${OUT}/fp_east.json)
+
+# (b) A plan without waypoints in still air (tests/data/flight_plans/direct.json, fields at 0 ft) and
+# the distance flight over its geodesic distance (the JSON's route_distance_nm), same aircraft, mass
+# and cruise level: the same time and fuel within 0.1 %.
+run(${TRAJGEN} --flight-plan ${SRC}/data/flight_plans/direct.json --format json --out ${OUT}/fp_direct.json)
+file(READ ${OUT}/fp_direct.json direct_json)
+string(JSON direct_nm GET "${direct_json}" route_distance_nm)
+string(JSON direct_mass GET "${direct_json}" samples 0 mass_kg)
+string(JSON direct_fl GET "${direct_json}" cruise_fl)
+run(${TRAJGEN} --distance-nm ${direct_nm} --mass ${direct_mass} --cruise-fl ${direct_fl} --format json
+    --out ${OUT}/fp_direct_distance.json)
+run(${PY} ${SRC}/check_flight_plan.py direct ${OUT}/fp_direct.json ${OUT}/fp_direct_distance.json)
+
+# (c) Bad flight plans (tests/data/flight_plans_bad) and option errors: exit status 2, nothing on
+# standard output, no output file, and a message naming the file, line and field
+# (expect_failure.cmake).
+function(plan_error regex)
+  run(${CMAKE_COMMAND} -DEXPECT_RC=2 "-DEXPECT_STDERR=${regex}" -DOUTFILE=${OUT}/fp_bad.out
+      -P ${SRC}/expect_failure.cmake ${TRAJGEN} ${ARGN} --out ${OUT}/fp_bad.out)
+endfunction()
+set(BAD ${SRC}/data/flight_plans_bad)
+plan_error("^trajectory-generator: error: [^\n]*missing_lat\\.json:8:[0-9-]+: field '/route/1/lat': [^\n]*missing"
+           --flight-plan ${BAD}/missing_lat.json)
+plan_error("latitude_91\\.json:8:[0-9-]+: field '/route/1/lat': [^\n]*91" --flight-plan ${BAD}/latitude_91.json)
+plan_error("equal_waypoints\\.json:9:[0-9-]+: field '/route/2': [^\n]*zero length"
+           --flight-plan ${BAD}/equal_waypoints.json)
+# Valid JSON, but no A306 can fly it: the FlightPlanError of check_flight_plan(), placed by the reader.
+plan_error("altitude_unreachable\\.json:9:[0-9]+: field '/route/1/alt_ft_min': waypoint KOPAG: 60000 ft is above the maximum operating altitude 41000 ft"
+           --flight-plan ${BAD}/altitude_unreachable.json)
+plan_error("hold_at_destination\\.json:9:[0-9-]+: field '/route/1/hold': [^\n]*destination"
+           --flight-plan ${BAD}/hold_at_destination.json)
+plan_error("syntax_error\\.json:8:[0-9-]+: [^\n]*JSON" --flight-plan ${BAD}/syntax_error.json)
+plan_error("--wind: with --flight-plan give the wind as DDD/SS" --flight-plan ${PLAN} --wind 30)
+plan_error("--wind: '270/40' .DDD/SS, a wind from a direction. needs --flight-plan" --wind 270/40)
+plan_error("--format geojson needs --flight-plan" --format geojson)
+plan_error("--flight-plan excludes --distance-nm" --flight-plan ${PLAN} --distance-nm 300)

@@ -35,7 +35,8 @@ if(BADATP_INSTALL)
 endif()
 
 add_executable(trajectory-generator trajectory_generator.cpp)
-target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader fmt::fmt CLI11::CLI11
+# badatp::route: the flight-plan routes (--flight-plan; GeographicLib).
+target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader badatp::route fmt::fmt CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_options(trajectory-generator PRIVATE ${BADATP_WARNINGS})
 if(BADATP_INSTALL)

@@ -37,10 +37,77 @@ std::string num(double v) {
 }
 }  // namespace
 
-std::string svg_chart(const std::string& title, const std::string& x_label, const std::vector<Panel>& panels) {
-  const double W = 900, left = 80, right = 150, top = 40, panel_h = 260, gap = 50;
+namespace {
+
+/// The ground-track panel in the box (x0, y0, w, h): equirectangular at the mean latitude (x ∝ lon·cos φm,
+/// y ∝ lat, one scale for both so that the shapes are kept), a graticule, the path and the marks.
+std::string map_panel(const GroundTrack& t, double x0, double y0, double w, double h) {
+  double lon0 = HUGE_VAL, lon1 = -HUGE_VAL, lat0 = HUGE_VAL, lat1 = -HUGE_VAL;
+  const auto extend = [&](double lon, double lat) {
+    if (!std::isfinite(lon) || !std::isfinite(lat)) return;
+    lon0 = std::min(lon0, lon);
+    lon1 = std::max(lon1, lon);
+    lat0 = std::min(lat0, lat);
+    lat1 = std::max(lat1, lat);
+  };
+  for (std::size_t i = 0; i < t.lon_deg.size() && i < t.lat_deg.size(); ++i) extend(t.lon_deg[i], t.lat_deg[i]);
+  for (const auto& m : t.marks) extend(m.lon_deg, m.lat_deg);
+  if (!(lon1 >= lon0)) {
+    lon0 = lat0 = 0;
+    lon1 = lat1 = 1;
+  }
+  const double lat_c = 0.5 * (lat0 + lat1), lon_c = 0.5 * (lon0 + lon1);
+  const double k = std::max(std::cos(lat_c * 3.14159265358979323846 / 180.0), 0.05);
+  const double span_x = std::max((lon1 - lon0) * k, 0.05) * 1.16, span_y = std::max(lat1 - lat0, 0.05) * 1.16;
+  const double scale = std::min(w / span_x, h / span_y);  // px per degree of latitude
+  const auto X = [&](double lon) { return x0 + w / 2 + (lon - lon_c) * k * scale; };
+  const auto Y = [&](double lat) { return y0 + h / 2 - (lat - lat_c) * scale; };
+  const double vis_lon0 = lon_c - w / 2 / (k * scale), vis_lon1 = lon_c + w / 2 / (k * scale);
+  const double vis_lat0 = lat_c - h / 2 / scale, vis_lat1 = lat_c + h / 2 / scale;
+  std::string o = "<g class=\"map\" id=\"ground-track\">\n";
+  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", num(x0),
+                   num(y0), num(w), num(h));
+  const double step = nice_step(std::max(vis_lon1 - vis_lon0, vis_lat1 - vis_lat0), 6);
+  for (double lon = std::ceil(vis_lon0 / step) * step; lon <= vis_lon1; lon += step)
+    o += fmt::format("<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#ddd\"/>"
+                     "<text x=\"{0}\" y=\"{3}\" text-anchor=\"middle\">{4}°</text>\n",
+                     num(X(lon)), num(y0), num(y0 + h), num(y0 + h + 16), num(std::round(lon / step) * step));
+  for (double lat = std::ceil(vis_lat0 / step) * step; lat <= vis_lat1; lat += step)
+    o += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" stroke=\"#ddd\"/>"
+                     "<text x=\"{3}\" y=\"{4}\">{5}°</text>\n",
+                     num(x0), num(x0 + w), num(Y(lat)), num(x0 + w + 6), num(Y(lat) + 4), num(std::round(lat / step) * step));
+  o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">longitude [deg] (ground track)</text>\n",
+                   num(x0 + w / 2), num(y0 + h + 34));
+  o += fmt::format("<text transform=\"translate({},{}) rotate(90)\" text-anchor=\"middle\">latitude [deg]</text>\n",
+                   num(x0 + w + 48), num(y0 + h / 2));
+  std::string pts;
+  for (std::size_t i = 0; i < t.lon_deg.size() && i < t.lat_deg.size(); ++i)
+    if (std::isfinite(t.lon_deg[i]) && std::isfinite(t.lat_deg[i]))
+      pts += fmt::format("{:.2f},{:.2f} ", X(t.lon_deg[i]), Y(t.lat_deg[i]));
+  o += fmt::format("<polyline class=\"track\" data-name=\"ground track\" fill=\"none\" stroke=\"#1f77b4\" "
+                   "stroke-width=\"1.6\" points=\"{}\"/>\n",
+                   pts);
+  for (const auto& m : t.marks) {
+    if (!std::isfinite(m.lon_deg) || !std::isfinite(m.lat_deg)) continue;
+    const double x = X(m.lon_deg), y = Y(m.lat_deg);
+    o += m.field ? fmt::format("<rect class=\"field\" x=\"{}\" y=\"{}\" width=\"8\" height=\"8\" fill=\"#d62728\"/>", num(x - 4),
+                               num(y - 4))
+                 : fmt::format("<circle class=\"waypoint\" cx=\"{}\" cy=\"{}\" r=\"3\" fill=\"#222\"/>", num(x), num(y));
+    const bool at_right = x > x0 + w - 60;  // the label to the left of its point, inside the box
+    o += fmt::format("<text class=\"label\" x=\"{}\" y=\"{}\" font-size=\"11\"{}{}>{}</text>\n",
+                     num(at_right ? x - 5 : x + 5), num(y - 5), at_right ? " text-anchor=\"end\"" : "",
+                     m.field ? " font-weight=\"bold\"" : "", xml_escape(m.name));
+  }
+  return o + "</g>\n";
+}
+
+std::string chart(const std::string& title, const std::string& x_label, const std::vector<Panel>& panels,
+                  const GroundTrack* track) {
+  const double chart_w = 900, left = 80, right = 150, top = 40, panel_h = 260, gap = 50;
+  const double map_x = chart_w + 20, map_w = 440;
+  const double W = track ? map_x + map_w + 70 : chart_w;
   const double H = top + static_cast<double>(panels.size()) * (panel_h + gap) + 10;
-  const double pw = W - left - right;
+  const double pw = chart_w - left - right;
   double xmin = HUGE_VAL, xmax = -HUGE_VAL;
   for (const auto& p : panels)
     for (const auto& s : p.series)
@@ -110,8 +177,21 @@ std::string svg_chart(const std::string& title, const std::string& x_label, cons
     }
     o += "</g>\n";
   }
+  if (track)
+    o += map_panel(*track, map_x, top, map_w, static_cast<double>(std::max<std::size_t>(panels.size(), 1)) * (panel_h + gap) - gap);
   o += "</svg>\n";
   return o;
+}
+
+}  // namespace
+
+std::string svg_chart(const std::string& title, const std::string& x_label, const std::vector<Panel>& panels) {
+  return chart(title, x_label, panels, nullptr);
+}
+
+std::string svg_chart(const std::string& title, const std::string& x_label, const std::vector<Panel>& panels,
+                      const GroundTrack& track) {
+  return chart(title, x_label, panels, &track);
 }
 
 }  // namespace badatp::tools

@@ -1,9 +1,12 @@
 // trajectory-generator: a whole predicted flight (climb, cruise, descent) from BADA 3 performance and
-// the airline procedures (BADA 3.7 sections 3-5), as CSV or JSON, with an optional SVG profile plot.
+// the airline procedures (BADA 3.7 sections 3-5), as CSV or JSON, with an optional SVG profile plot;
+// over a ground distance, or along the route of a JSON flight plan (--flight-plan; then also GeoJSON,
+// and the plot gets a ground-track panel).
 //
 // Exit status (tools::run_tool): 0 success, 1 no complete profile (the reason is printed) or a write
 // error, 2 usage errors (unknown option, bad option value such as --cruise-fl nan or a --mass outside
-// the OPF's range, unreadable directory, unknown aircraft code).
+// the OPF's range, unreadable directory, unknown aircraft code) and errors of the flight plan (its
+// syntax, a value out of range, a plan the aircraft cannot fly: "FILE:LINE:COL: field 'POINTER': ...").
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -11,10 +14,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
+#include "badatp/loader/flight_plan.hpp"
+#include "badatp/route_prediction.hpp"
 #include "svg_plot.hpp"
 #include "cli.hpp"
 #include "tool_support.hpp"
@@ -34,12 +40,39 @@ std::string flag_names(std::uint32_t f) {
   add(kFlagCeiling, "ceiling");
   add(kFlagAccelLimited, "accel_limit");
   add(kFlagGlidePath, "glide_path");
+  add(kFlagTurn, "turn");
+  add(kFlagHolding, "holding");
+  add(kFlagConstraint, "constraint");
+  add(kFlagSpeedLimit, "speed_limit");
   return s;
+}
+
+/// A full match of a finite number.
+std::optional<double> number_of(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+/// A uniform wind "DDD/SS": from DDD degrees true at SS kt; nullopt when `arg` is not of that form.
+std::optional<UniformWind> parse_wind_vector(const std::string& arg) {
+  const auto slash = arg.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  const auto from = number_of(arg.substr(0, slash)), speed = number_of(arg.substr(slash + 1));
+  if (!from || !speed) return std::nullopt;
+  if (!(*from >= 0 && *from <= 360))
+    throw tools::UsageError("--wind: '" + arg + "': the direction DDD (from, true) must be within 0 … 360°");
+  if (!(*speed >= 0)) throw tools::UsageError("--wind: '" + arg + "': the speed SS must be >= 0 kt");
+  return UniformWind{*from, units::kt_to_mps(*speed)};
 }
 
 /// Wind: a number (tailwind in kt, negative for headwind) or a file of "altitude_ft tailwind_kt" lines.
 WindProfile parse_wind(const std::string& arg) {
   if (arg.empty()) return {};
+  if (parse_wind_vector(arg))
+    throw tools::UsageError("--wind: '" + arg + "' (DDD/SS, a wind from a direction) needs --flight-plan: a flight "
+                            "over a distance has no track; give it a tailwind in kt (negative: headwind)");
   char* end = nullptr;
   const double v = std::strtod(arg.c_str(), &end);
   if (end && *end == '\0' && std::isfinite(v)) return WindProfile::constant(units::kt_to_mps(v));
@@ -66,12 +99,13 @@ WindProfile parse_wind(const std::string& arg) {
 }
 
 /// A column of the samples, the one schema of both outputs: its CSV header and JSON key (the unit is
-/// in the name), and the value of a number (printed with `decimals` digits) or of a text column.
+/// in the name), and the value of a number (printed with `decimals` digits) or of a text column (which
+/// may need the flight plan: the name of the next waypoint).
 struct Column {
   const char* name;
   int decimals;
   double (*number)(const Sample&);
-  std::string (*text)(const Sample&) = nullptr;
+  std::string (*text)(const Sample&, const FlightPlan*) = nullptr;
 };
 
 const Column kColumns[] = {
@@ -90,33 +124,103 @@ const Column kColumns[] = {
     {"thrust_N", 1, [](const Sample& s) { return s.thrust_N; }},
     {"drag_N", 1, [](const Sample& s) { return s.drag_N; }},
     {"esf", 5, [](const Sample& s) { return s.esf; }},
-    {"config", 0, nullptr, [](const Sample& s) { return std::string(to_string(s.config)); }},
-    {"phase", 0, nullptr, [](const Sample& s) { return std::string(to_string(s.phase)); }},
-    {"flags", 0, nullptr, [](const Sample& s) { return flag_names(s.flags); }},
+    {"config", 0, nullptr, [](const Sample& s, const FlightPlan*) { return std::string(to_string(s.config)); }},
+    {"phase", 0, nullptr, [](const Sample& s, const FlightPlan*) { return std::string(to_string(s.phase)); }},
+    {"flags", 0, nullptr, [](const Sample& s, const FlightPlan*) { return flag_names(s.flags); }},
 };
+
+/// The columns of a flight on a route, after those of kColumns. dist_nm is then the distance flown
+/// along the path (turns and holdings included); next_wpt is the name of the waypoint the flight
+/// flies to (the destination's on the last leg, "" past it).
+const Column kRouteColumns[] = {
+    {"lat_deg", 6, [](const Sample& s) { return s.lat_deg; }},
+    {"lon_deg", 6, [](const Sample& s) { return s.lon_deg; }},
+    {"track_deg", 3, [](const Sample& s) { return s.track_deg; }},
+    {"heading_deg", 3, [](const Sample& s) { return s.heading_deg; }},
+    {"bank_deg", 3, [](const Sample& s) { return s.bank_deg; }},
+    {"next_wpt", 0, nullptr,
+     [](const Sample& s, const FlightPlan* plan) {
+       if (!plan || s.next_wpt < 0) return std::string();
+       const auto i = static_cast<std::size_t>(s.next_wpt);
+       return i < plan->route.size() ? plan->route[i].name : i == plan->route.size() ? plan->destination.name : std::string();
+     }},
+};
+
+/// The columns of the output: kColumns, and kRouteColumns on a route.
+std::vector<const Column*> columns(const FlightPlan* plan) {
+  std::vector<const Column*> c;
+  for (const auto& x : kColumns) c.push_back(&x);
+  if (plan)
+    for (const auto& x : kRouteColumns) c.push_back(&x);
+  return c;
+}
 
 std::string fixed(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
 
 /// The number a CSV cell prints: JSON carries the same values as CSV.
 double rounded(double v, int decimals) { return std::strtod(fixed(v, decimals).c_str(), nullptr); }
 
-std::string csv(const Prediction& p) {
+/// A CSV cell: quoted when it holds a comma, a quote or a line break (a waypoint's name may).
+std::string csv_cell(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string o = "\"";
+  for (char ch : v) o += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return o + "\"";
+}
+
+std::string csv(const Prediction& p, const FlightPlan* plan) {
+  const auto cols = columns(plan);
   std::string o;
-  const auto row = [&o](auto&& cell) {
-    for (const auto& c : kColumns) {
-      if (&c != kColumns) o += ',';
-      o += cell(c);
+  const auto row = [&o, &cols](auto&& cell) {
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      if (k) o += ',';
+      o += cell(*cols[k]);
     }
     o += '\n';
   };
   row([](const Column& c) { return std::string(c.name); });
   for (const auto& s : p.samples)
-    row([&s](const Column& c) { return c.text ? c.text(s) : fixed(c.number(s), c.decimals); });
+    row([&s, plan](const Column& c) { return c.text ? csv_cell(c.text(s, plan)) : fixed(c.number(s), c.decimals); });
   return o;
 }
 
-std::string json(const Prediction& p, const std::string& stem) {
-  using Json = nlohmann::ordered_json;
+using Json = nlohmann::ordered_json;
+
+/// The route's part of the JSON summary: the path's length, the waypoints passed, the holdings and
+/// the constraints missed (by in ft for altitudes, kt for CAS, Mach for Mach; `unit` says which).
+void json_route(Json& doc, const Prediction& p) {
+  doc["route_distance_nm"] = rounded(p.route_distance_m / units::nm, 4);
+  Json wpts = Json::array();
+  for (const auto& w : p.waypoints)
+    wpts.push_back(Json{{"name", w.name},
+                        {"t_s", rounded(w.t_s, 3)},
+                        {"dist_nm", rounded(w.dist_m / units::nm, 4)},
+                        {"h_ft", rounded(units::m_to_ft(w.h_m), 2)},
+                        {"cas_kt", rounded(units::mps_to_kt(w.vcas), 3)},
+                        {"tas_kt", rounded(units::mps_to_kt(w.vtas), 3)},
+                        {"fuel_kg", rounded(w.fuel_kg, 4)},
+                        {"lat_deg", rounded(w.lat_deg, 6)},
+                        {"lon_deg", rounded(w.lon_deg, 6)}});
+  doc["waypoints"] = std::move(wpts);
+  Json holds = Json::array();
+  for (const auto& h : p.holdings)
+    holds.push_back(Json{{"name", h.name},
+                         {"laps", h.laps},
+                         {"time_s", rounded(h.time_s, 3)},
+                         {"fuel_kg", rounded(h.fuel_kg, 4)},
+                         {"distance_nm", rounded(h.distance_m / units::nm, 4)}});
+  doc["holdings"] = std::move(holds);
+  Json misses = Json::array();
+  for (const auto& m : p.misses) {
+    const bool alt = m.what.rfind("alt", 0) == 0, cas = m.what.rfind("cas", 0) == 0;
+    const double by = alt ? rounded(units::m_to_ft(m.by), 1) : cas ? rounded(units::mps_to_kt(m.by), 2) : rounded(m.by, 4);
+    misses.push_back(
+        Json{{"name", m.name}, {"what", m.what}, {"by", by}, {"unit", alt ? "ft" : cas ? "kt" : "-"}, {"why", m.why}});
+  }
+  doc["constraint_misses"] = std::move(misses);
+}
+
+std::string json(const Prediction& p, const std::string& stem, const FlightPlan* plan) {
   const auto totals = [](const PhaseTotals& t) {
     return Json{{"time_s", rounded(t.time_s, 3)}, {"distance_nm", rounded(t.distance_m / units::nm, 4)},
                 {"fuel_kg", rounded(t.fuel_kg, 4)}};
@@ -124,13 +228,15 @@ std::string json(const Prediction& p, const std::string& stem) {
   const auto event = [](double t_s, double dist_m) {
     return Json{{"t_s", rounded(t_s, 3)}, {"dist_nm", rounded(dist_m / units::nm, 4)}};
   };
+  const auto cols = columns(plan);
   Json samples = Json::array();
   for (const auto& s : p.samples) {
     Json row = Json::object();
-    for (const auto& c : kColumns) row[c.name] = c.text ? Json(c.text(s)) : Json(rounded(c.number(s), c.decimals));
+    for (const Column* c : cols)
+      row[c->name] = c->text ? Json(c->text(s, plan)) : Json(rounded(c->number(s), c->decimals));
     samples.push_back(std::move(row));
   }
-  const Json doc = {{"aircraft", stem},
+  Json doc = {{"aircraft", stem},
                     {"cruise_fl", rounded(units::m_to_ft(p.cruise_h_m) / 100.0, 1)},
                     {"ceiling_limited", p.ceiling_limited},
                     {"note", p.note},
@@ -139,19 +245,109 @@ std::string json(const Prediction& p, const std::string& stem) {
                     {"climb", totals(p.climb)},
                     {"cruise", totals(p.cruise)},
                     {"descent", totals(p.descent)},
-                    {"landing_error_m", rounded(p.landing_error_m, 4)},
-                    {"samples", std::move(samples)}};
+                    {"landing_error_m", rounded(p.landing_error_m, 4)}};
+  if (plan) {
+    doc["departure"] = plan->departure.name;
+    doc["destination"] = plan->destination.name;
+    json_route(doc, p);
+  }
+  doc["samples"] = std::move(samples);
   return doc.dump(2) + "\n";
 }
 
-std::string plot(const Prediction& p, const std::string& stem) {
+/// GeoJSON (RFC 7946) of a flight on a route: a FeatureCollection of the flown path (a LineString of
+/// [lon, lat, altitude m], one position per sample, with `times_s` one per position), the departure,
+/// every waypoint of the plan (its passage, if passed, and its constraints) and the destination.
+std::string geojson(const Prediction& p, const std::string& stem, const FlightPlan& plan) {
+  Json coords = Json::array(), times = Json::array();
+  for (const auto& s : p.samples) {
+    coords.push_back(Json::array({rounded(s.lon_deg, 6), rounded(s.lat_deg, 6), rounded(s.h_m, 2)}));
+    times.push_back(rounded(s.t_s, 3));
+  }
+  const Sample& last = p.samples.back();
+  Json features = Json::array();
+  features.push_back(Json{{"type", "Feature"},
+                          {"geometry", {{"type", "LineString"}, {"coordinates", std::move(coords)}}},
+                          {"properties",
+                           {{"kind", "flown path"},
+                            {"aircraft", stem},
+                            {"departure", plan.departure.name},
+                            {"destination", plan.destination.name},
+                            {"cruise_fl", rounded(units::m_to_ft(p.cruise_h_m) / 100.0, 1)},
+                            {"route_distance_nm", rounded(p.route_distance_m / units::nm, 4)},
+                            {"time_s", rounded(last.t_s, 3)},
+                            {"fuel_kg", rounded(last.fuel_kg, 4)},
+                            {"times_s", std::move(times)}}}});
+  const auto point = [](double lon, double lat, Json props) {
+    return Json{{"type", "Feature"},
+                {"geometry", {{"type", "Point"}, {"coordinates", Json::array({rounded(lon, 6), rounded(lat, 6)})}}},
+                {"properties", std::move(props)}};
+  };
+  const auto field = [&](const Airfield& a, const char* kind, const Sample& s) {
+    return point(a.lon_deg, a.lat_deg,
+                 Json{{"kind", kind},
+                      {"name", a.name},
+                      {"elevation_ft", rounded(units::m_to_ft(a.elevation_m), 1)},
+                      {"t_s", rounded(s.t_s, 3)},
+                      {"fuel_kg", rounded(s.fuel_kg, 4)}});
+  };
+  features.push_back(field(plan.departure, "departure", p.samples.front()));
+  for (std::size_t i = 0; i < plan.route.size(); ++i) {
+    const Waypoint& w = plan.route[i];
+    Json props = {{"kind", "waypoint"}, {"name", w.name}, {"index", i}};
+    const auto passage = std::find_if(p.waypoints.begin(), p.waypoints.end(),
+                                      [i](const Prediction::Passage& q) { return q.index == static_cast<int>(i); });
+    if (passage != p.waypoints.end()) {
+      props["t_s"] = rounded(passage->t_s, 3);
+      props["dist_nm"] = rounded(passage->dist_m / units::nm, 4);
+      props["h_ft"] = rounded(units::m_to_ft(passage->h_m), 2);
+      props["cas_kt"] = rounded(units::mps_to_kt(passage->vcas), 3);
+      props["fuel_kg"] = rounded(passage->fuel_kg, 4);
+    } else {
+      props["t_s"] = nullptr;  // not passed
+    }
+    const auto opt = [&props](const char* key, double v, int decimals) {
+      if (!std::isnan(v)) props[key] = rounded(v, decimals);
+    };
+    opt("alt_ft", units::m_to_ft(w.alt_m), 1);
+    opt("alt_ft_min", units::m_to_ft(w.alt_min_m), 1);
+    opt("alt_ft_max", units::m_to_ft(w.alt_max_m), 1);
+    opt("cas_kt_max", units::mps_to_kt(w.cas_max_mps), 2);
+    opt("mach_max", w.mach_max, 4);
+    opt("cruise_fl", units::m_to_ft(w.cruise_h_m) / 100.0, 1);
+    props["fly_over"] = w.fly_over;
+    if (w.hold) {
+      Json hold = {{"inbound_course_deg", w.hold->inbound_course_deg},
+                   {"direction", w.hold->right_turns ? "right" : "left"},
+                   {"laps", w.hold->laps}};
+      if (w.hold->leg_time_s > 0) hold["leg_time_s"] = w.hold->leg_time_s;
+      props["hold"] = std::move(hold);
+    }
+    Json misses = Json::array();
+    for (const auto& m : p.misses)
+      if (m.index == static_cast<int>(i)) misses.push_back(m.what);
+    if (!misses.empty()) props["constraint_misses"] = std::move(misses);
+    features.push_back(point(w.lon_deg, w.lat_deg, std::move(props)));
+  }
+  features.push_back(field(plan.destination, "destination", last));
+  const Json doc = {{"type", "FeatureCollection"}, {"features", std::move(features)}};
+  return doc.dump(1) + "\n";
+}
+
+std::string plot(const Prediction& p, const std::string& stem, const FlightPlan* plan) {
   tools::Series alt{"altitude [ft]", "#1f77b4", {}, {}}, cas{"CAS [kt]", "#d62728", {}, {}},
       tas{"TAS [kt]", "#2ca02c", {}, {}}, gs{"ground speed [kt]", "#9467bd", {}, {}};
+  tools::GroundTrack track;
   // At most ~800 points per line (a 1 s flight has thousands of samples); keep phase changes and the end.
   const std::size_t every = std::max<std::size_t>(1, p.samples.size() / 800);
   for (std::size_t k = 0; k < p.samples.size(); ++k) {
     const auto& s = p.samples[k];
+    const bool turn = k > 0 && (p.samples[k - 1].bank_deg != s.bank_deg || p.samples[k - 1].next_wpt != s.next_wpt);
     const bool keep = k % every == 0 || k + 1 == p.samples.size() || (k > 0 && p.samples[k - 1].phase != s.phase);
+    if (plan && (keep || turn)) {  // the map keeps the turns' ends too
+      track.lon_deg.push_back(s.lon_deg);
+      track.lat_deg.push_back(s.lat_deg);
+    }
     if (!keep) continue;
     const double x = s.dist_m / units::nm;
     alt.x.push_back(x);
@@ -164,39 +360,90 @@ std::string plot(const Prediction& p, const std::string& stem) {
   const std::string title = fmt::format("{}: FL{:.0f}, {:.0f} NM, {:.0f} min, {:.0f} kg fuel (badatp)", stem,
                                         units::m_to_ft(p.cruise_h_m) / 100.0, p.samples.back().dist_m / units::nm,
                                         p.samples.back().t_s / units::minute, p.samples.back().fuel_kg);
-  return tools::svg_chart(title, "distance [NM]", {tools::Panel{"altitude [ft]", {alt}}, tools::Panel{"speed [kt]", {cas, tas, gs}}});
+  const std::vector<tools::Panel> panels{tools::Panel{"altitude [ft]", {alt}}, tools::Panel{"speed [kt]", {cas, tas, gs}}};
+  if (!plan) return tools::svg_chart(title, "distance [NM]", panels);
+  track.marks.push_back({plan->departure.name, plan->departure.lon_deg, plan->departure.lat_deg, true});
+  for (const auto& w : plan->route) track.marks.push_back({w.name, w.lon_deg, w.lat_deg, false});
+  track.marks.push_back({plan->destination.name, plan->destination.lon_deg, plan->destination.lat_deg, true});
+  return tools::svg_chart(title + fmt::format(", {} to {}", plan->departure.name, plan->destination.name),
+                          "distance flown [NM]", panels, track);
+}
+
+/// "FILE:LINE:COL: field 'POINTER'" for a field of a flight plan (the nearest position the reader kept).
+std::string at_field(const LoadedFlightPlan& lp, const std::string& pointer) {
+  const TextPosition at = lp.position_of(pointer);
+  std::string o = lp.file;
+  if (at.line > 0) o += fmt::format(":{}:{}", at.line, at.column);
+  return o + ": field '" + pointer + "'";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"trajectory-generator: a whole BADA 3 flight (climb, cruise, descent), fixed-step RK4.\n"
+  CLI::App app{"trajectory-generator: a whole BADA 3 flight (climb, cruise, descent), fixed-step RK4, over a ground\n"
+               "distance or along the route of a JSON flight plan (--flight-plan).\n"
                "Without --bada-dir it flies the manual's A306 example embedded from data/.",
                "trajectory-generator"};
-  std::string bada_dir, code, wind, format = "csv", plot_file, out;
+  std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file;
   double mass = -1, cruise_fl = 350, distance_nm = 500, dt = 1.0, isa_dev = 0;
   bool expedited = false, no_reduced = false;
   app.add_option("--bada-dir", bada_dir, "BADA 3 directory (OPF, APF, BADA.GPF, synonym files)");
-  app.add_option("--aircraft", code, "aircraft code: ICAO designator (via synonyms) or file stem");
+  app.add_option("--aircraft", code, "aircraft code: ICAO designator (via synonyms) or file stem (default: the "
+                                     "flight plan's \"aircraft\")");
+  auto* plan_opt = app.add_option("--flight-plan", plan_file,
+                                  "JSON flight plan (route, fields, aircraft, mass, cruise level, ISA deviation, wind; "
+                                  "see data/flight_plans); --aircraft, --mass, --cruise-fl, --isa-dev and --wind override it");
   auto* mass_opt = app.add_option("--mass", mass, "take-off mass [kg] within the OPF's [m_min, m_max] (default m_ref)")
                        ->check(tools::positive_number());
-  app.add_option("--cruise-fl", cruise_fl, "cruise flight level (0 or negative: the highest reachable); "
-                                           "above the ceiling the climb levels off there")
-      ->check(tools::finite_number())->capture_default_str();
-  app.add_option("--distance-nm", distance_nm, "ground distance to the destination [NM]")
-      ->check(tools::positive_number())->capture_default_str();
+  auto* cruise_opt = app.add_option("--cruise-fl", cruise_fl, "cruise flight level (0 or negative: the highest reachable); "
+                                                              "above the ceiling the climb levels off there "
+                                                              "(with --flight-plan: the plan's unless given)")
+                         ->check(tools::finite_number())->capture_default_str();
+  app.add_option("--distance-nm", distance_nm, "ground distance to the destination [NM] (not with --flight-plan)")
+      ->check(tools::positive_number())->capture_default_str()->excludes(plan_opt);
   app.add_option("--dt", dt, "integration step [s]")->check(tools::number_in(0.01, 60))->capture_default_str();
-  app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]")->check(tools::number_in(-50, 50));
-  app.add_option("--wind", wind, "tailwind in kt (negative: headwind) or a file of 'altitude_ft tailwind_kt' lines");
-  app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
-  app.add_option("--plot", plot_file, "write an SVG of altitude and speeds against distance");
+  auto* isa_opt = app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]")->check(tools::number_in(-50, 50));
+  app.add_option("--wind", wind, "without --flight-plan: a tailwind in kt (negative: headwind) or a file of "
+                                 "'altitude_ft tailwind_kt' lines; with it: DDD/SS, from DDD deg true at SS kt (e.g. 270/40)");
+  app.add_option("--format", format, "csv, json, or geojson (with --flight-plan)")
+      ->check(CLI::IsMember({"csv", "json", "geojson"}))->capture_default_str();
+  app.add_option("--plot", plot_file, "write an SVG of altitude and speeds against distance (and the ground track "
+                                      "with --flight-plan)");
   app.add_option("--out", out, "output file (default standard output)");
   app.add_flag("--expedited-descent", expedited, "expedited descent: drag x C_des,exp (5.4)");
   app.add_flag("--no-reduced-power", no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
   return tools::run_tool(app, argc, argv, [&] {
+    // The flight plan (a LoadError names file, line and column: an input error, status 2), and what
+    // the command line overrides in it.
+    std::optional<LoadedFlightPlan> loaded;
+    if (plan_opt->count()) loaded = tools::as_usage_error([&] { return read_flight_plan(plan_file); });
+    FlightPlan* plan = loaded ? &loaded->plan : nullptr;
+    if (format == "geojson" && !plan)
+      throw tools::UsageError("--format geojson needs --flight-plan (a flight over a distance has no positions)");
+    if (plan) {
+      if (mass_opt->count()) plan->mass_kg = mass;
+      if (cruise_opt->count()) plan->cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
+      if (isa_opt->count()) plan->isa_dev_K = isa_dev;
+      if (!wind.empty()) {
+        const auto w = parse_wind_vector(wind);
+        if (!w)
+          throw tools::UsageError("--wind: with --flight-plan give the wind as DDD/SS (from DDD deg true at SS kt, "
+                                  "e.g. 270/40), not '" + wind + "'");
+        plan->wind = *w;
+      }
+    }
     Globals gl;
-    const auto models = tools::load_models(bada_dir, code.empty() ? std::vector<std::string>{} : std::vector<std::string>{code}, false, gl);
+    const std::string aircraft = !code.empty() ? code : plan ? plan->aircraft : std::string();
+    std::vector<tools::LoadedModel> models;
+    try {
+      models = tools::load_models(bada_dir, aircraft.empty() ? std::vector<std::string>{} : std::vector<std::string>{aircraft},
+                                  false, gl);
+    } catch (const tools::UsageError& e) {
+      // An unknown code from the plan: say where it is written.
+      if (!plan || !code.empty() || std::string(e.what()).find("unknown aircraft code") == std::string::npos) throw;
+      throw tools::UsageError(at_field(*loaded, "/aircraft") + ": " + e.what() + " (or give --aircraft)");
+    }
     const auto& m = models.front();
     Intent in;
     in.distance_m = distance_nm * units::nm;
@@ -207,29 +454,41 @@ int main(int argc, char** argv) {
     in.cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
     FlightEnvironment env;
     env.atmosphere.dT_isa_K = isa_dev;
-    env.wind = parse_wind(wind);
+    if (!plan) env.wind = parse_wind(wind);  // on a route: the plan's (or --wind's) uniform wind
     Prediction p;
     try {
-      p = predict(m.model, gl, in, env, dt);
+      p = plan ? predict(m.model, gl, *plan, in, env, dt) : predict(m.model, gl, in, env, dt);
+    } catch (const FlightPlanError& e) {
+      throw tools::UsageError(at_field(*loaded, e.field()) + ": " + e.what());
     } catch (const std::invalid_argument& e) {
       // predict() checks the take-off mass against the OPF; the other inputs were checked above.
-      if (mass_opt->count() == 0) throw;
-      throw tools::UsageError(
-          fmt::format("--mass: {} kg is outside the OPF range of {} ({})", mass, m.stem, e.what()));
+      if (mass_opt->count() != 0)
+        throw tools::UsageError(
+            fmt::format("--mass: {} kg is outside the OPF range of {} ({})", mass, m.stem, e.what()));
+      if (plan && plan->mass_kg > 0)
+        throw tools::UsageError(at_field(*loaded, "/mass_kg") +
+                                fmt::format(": {} kg is outside the OPF range of {} ({})", plan->mass_kg, m.stem, e.what()));
+      throw;
     } catch (const PredictionError& e) {
       throw PredictionError(fmt::format("no complete profile for {}: {}", m.stem, e.what()));
     }
-    const std::string text = format == "json" ? json(p, m.stem) : csv(p);
+    const std::string text = format == "json"      ? json(p, m.stem, plan)
+                             : format == "geojson" ? geojson(p, m.stem, *plan)
+                                                   : csv(p, plan);
     if (out.empty()) std::cout << text << std::flush;
     else tools::write_file_atomic(out, text);
-    if (!plot_file.empty()) tools::write_file_atomic(plot_file, plot(p, m.stem));
+    if (!plot_file.empty()) tools::write_file_atomic(plot_file, plot(p, m.stem, plan));
     auto line = [](const char* n, const PhaseTotals& t) {
       return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / units::minute,
                          t.distance_m / units::nm, t.fuel_kg);
     };
     std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}\n", m.stem, p.samples.front().mass_kg,
-                             units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "")
-              << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / units::minute,
+                             units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "");
+    if (plan)
+      std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM\n", plan->departure.name,
+                               plan->destination.name, p.waypoints.size(), plan->route.size(),
+                               p.route_distance_m / units::nm);
+    std::cerr << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / units::minute,
                              p.toc_dist_m / units::nm)
               << fmt::format("  top of descent {:8.1f} min {:9.1f} NM\n", p.tod_t_s / units::minute,
                              p.tod_dist_m / units::nm)
@@ -237,6 +496,17 @@ int main(int argc, char** argv) {
               << fmt::format("  total    {:8.1f} min {:9.1f} NM {:9.1f} kg (landing {:+.1f} m from the destination)\n",
                              p.samples.back().t_s / units::minute, p.samples.back().dist_m / units::nm,
                              p.samples.back().fuel_kg, p.landing_error_m);
+    for (const auto& h : p.holdings)
+      std::cerr << fmt::format("  holding at {}: {} laps, {:.1f} min, {:.1f} NM, {:.1f} kg\n", h.name, h.laps,
+                               h.time_s / units::minute, h.distance_m / units::nm, h.fuel_kg);
+    for (const auto& x : p.misses) {
+      const bool alt = x.what.rfind("alt", 0) == 0, cas = x.what.rfind("cas", 0) == 0;
+      std::cerr << fmt::format("  constraint missed at {}: {} by {}: {}\n", x.name, x.what,
+                               alt   ? fmt::format("{:.0f} ft", units::m_to_ft(x.by))
+                               : cas ? fmt::format("{:.1f} kt", units::mps_to_kt(x.by))
+                                     : fmt::format("M{:.3f}", x.by),
+                               x.why);
+    }
     if (!p.note.empty()) std::cerr << "  note: " << p.note << "\n";
     return 0;
   });
