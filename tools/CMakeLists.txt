@@ -45,7 +45,7 @@ endif()
 
 # The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
 add_executable(badatp-bench benchmark.cpp)
-target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11 Threads::Threads
+target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11 Threads::Threads
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(badatp-bench PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

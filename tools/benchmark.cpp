@@ -22,7 +22,9 @@
 
 #include "badatp/arrays.hpp"
 #include "badatp/loader.hpp"
+#include "badatp/loader/flight_plan.hpp"
 #include "badatp/loader/table_writer.hpp"
+#include "badatp/route_prediction.hpp"
 #include "cli.hpp"
 #include "bench_support.hpp"
 #include "tool_support.hpp"
@@ -213,6 +215,29 @@ int main(int argc, char** argv) {
       };
       rows.push_back({"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission",
                       measure(one_pass, 1, budget, kMinSamplesMission)});
+    }
+    // (4) a flight on a 10-waypoint route (data/flight_plans/a306-route.json, flown by J2M at its
+    // reference mass), dt = 1 s: with the route built (its turn radii from two predictions), on the
+    // built route, and the same flight without a route over the path's length.
+    {
+      FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
+      plan.aircraft = "J2M";
+      plan.mass_kg = -1;
+      Intent in;
+      FlightEnvironment env;
+      apply_flight_plan(plan, Intent{}, FlightEnvironment{}, in, env);
+      const Route route = build_route(j2m, gl, plan, in, env);
+      const auto built = [&] { g_sink = g_sink + predict(j2m, gl, plan).samples.back().fuel_kg; };
+      const auto flown = [&] { g_sink = g_sink + predict(j2m, gl, route, in, env).samples.back().fuel_kg; };
+      Intent straight = in;
+      straight.distance_m = route.length();
+      const auto plain = [&] { g_sink = g_sink + predict(j2m, gl, straight, env).samples.back().fuel_kg; };
+      rows.push_back({"4", fmt::format("J2M on a {}-waypoint route ({:.0f} NM), dt = 1 s: route built and flown", plan.route.size(),
+                                       route.length() / units::nm),
+                      "", measure(built, 1, budget, kMinSamplesMission)});
+      rows.push_back({"4", "the same, on the route already built", "", measure(flown, 1, budget, kMinSamplesMission)});
+      rows.push_back({"4", "the same flight without a route (the path's length as the distance)", "",
+                      measure(plain, 1, budget, kMinSamplesMission)});
     }
     // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step, with each numeric
     // policy (tools::fleet_traffic); (6) rows 2 and 5 compiled with -march=native (badatp-bench-native).

@@ -359,4 +359,23 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Flig
   return pr;
 }
 
+/// Predict a whole flight on a route already built (build_route(), perhaps after clearances): the
+/// profile along its path with the top of descent solved on it, the passages, holdings and
+/// constraints missed. The intent and environment are those of the plan (apply_flight_plan()).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param route the route
+/// @param intent the intent (its distance is the path's length)
+/// @param env the environment
+/// @param dt the time step [s], > 0 and finite
+/// @return the prediction
+/// @throws std::invalid_argument for inputs outside their domain (check_flight())
+/// @throws PredictionError when no complete profile exists
+inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
+                          const FlightEnvironment& env, double dt = 1.0) {
+  Prediction pr = detail::predict_on_route(ac, gl, route, intent, env, dt);
+  detail::check_constraints(route, pr);
+  return pr;
+}
+
 }  // namespace badatp

@@ -203,8 +203,10 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept 
   WindVector w{};
   if (c.path) {
     const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
-    track = c.path->track_rad(md.segment, s.dist_m);
-    w = wind_at(c, md.segment, s);
+    if (!c.env->wind_vectors.empty() || c.env->wind_field) {  // in still air the track does not matter
+      track = c.path->track_rad(md.segment, s.dist_m);
+      w = wind_at(c, md.segment, s);
+    }
     e.bank_rad = bank_in_turn(g, e.speed.vtas, track, w);
     cos_phi = std::cos(e.bank_rad);
   }
