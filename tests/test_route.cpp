@@ -585,3 +585,163 @@ TEST_CASE("two equal consecutive waypoints are a FlightPlanError naming the seco
   CHECK(field.rfind("/route/1", 0) == 0);
   CHECK_THROWS_AS(check_flight_plan(p, a306(), globals()), FlightPlanError);
 }
+
+// ---- Clearances and the wind field ------------------------------------------------------------
+
+namespace {
+
+// A cruise flight east from 50° N (FL330, 900 km), its route, intent, environment and the state
+// in cruise at about 300 km.
+struct Cruising {
+  FlightPlan plan;
+  Intent intent;
+  FlightEnvironment env;
+  Route route;
+  State s;
+};
+Cruising cruising() {
+  Cruising c;
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {350e3, 550e3, 900e3});
+  c.plan = plan_of(dep, pts[2], 330);
+  c.plan.route = {wpt("A", pts[0]), wpt("B", pts[1])};
+  apply_flight_plan(c.plan, Intent{}, FlightEnvironment{}, c.intent, c.env);
+  c.route = build_route(a306(), globals(), c.plan, c.intent, c.env);
+  c.intent.distance_m = c.route.length();
+  c.s = initial_state(a306(), globals(), c.intent, c.env, &c.route, HUGE_VAL);
+  while (c.s.dist_m < 300e3) step(a306(), globals(), c.s, c.intent, c.env, &c.route, 1.0);
+  REQUIRE(c.s.phase == Phase::Cruise);
+  return c;
+}
+void fly(Cruising& c, double seconds) {
+  for (double t = 0; t < seconds; t += 1.0) step(a306(), globals(), c.s, c.intent, c.env, &c.route, 1.0);
+}
+
+// A wind field that is the same everywhere (the interface the weather of GRIB2 files implements).
+struct UniformField : WindField {
+  WindVector w;
+  explicit UniformField(WindVector v) : w(v) {}
+  WindVector at(double, double, double, double) const override { return w; }
+};
+
+}  // namespace
+
+TEST_CASE("a heading clearance turns onto the heading and holds it; resume flies to the next waypoint", "[route][clearance]") {
+  Cruising c = cruising();
+  c.route.fly_heading(c.s, 20.0);
+  fly(c, 240.0);
+  CAPTURE(c.s.track_deg, c.s.heading_deg);
+  // Still air: track = heading; along the open geodesic the azimuth drifts by the meridians'
+  // convergence, 0.12° over the 4 minutes here.
+  CHECK(std::fabs(wrap180(c.s.track_deg - 20.0)) < 0.2);
+  CHECK(c.s.heading_deg == Approx(c.s.track_deg).margin(1e-9));
+  c.route.resume(c.s);
+  double closest = HUGE_VAL;
+  const Waypoint& b = c.plan.route[1];
+  for (int i = 0; i < 3000 && c.s.phase == Phase::Cruise; ++i) {
+    fly(c, 1.0);
+    closest = std::min(closest, distance_m(c.s.lat_deg, c.s.lon_deg, b.lat_deg, b.lon_deg));
+  }
+  CAPTURE(closest);
+  CHECK(closest < 0.6 * 240.0);  // passes B within one step of flight (still air, ~236 m/s)
+}
+
+TEST_CASE("an altitude clearance descends or climbs to the cleared level and holds it", "[route][clearance]") {
+  Cruising c = cruising();
+  c.route.clear_altitude(c.s, units::fl_to_m(250));
+  fly(c, 600.0);
+  CHECK(c.s.phase == Phase::Cruise);
+  CHECK(c.s.h_m == Approx(units::fl_to_m(250)).margin(1e-5));
+  c.route.clear_altitude(c.s, units::fl_to_m(290));
+  fly(c, 10.0);
+  CHECK(c.s.phase == Phase::Climb);
+  fly(c, 600.0);
+  CHECK(c.s.phase == Phase::Cruise);
+  CHECK(c.s.h_m == Approx(units::fl_to_m(290)).margin(1e-5));
+}
+
+TEST_CASE("an assigned speed is flown instead of the schedule (CAS, then Mach)", "[route][clearance]") {
+  Cruising c = cruising();
+  c.route.assign_speed(c.s, false, units::kt_to_mps(250));
+  fly(c, 300.0);
+  Sample x = sample_of(a306(), globals(), c.s, c.intent, c.env, &c.route);
+  CHECK(units::mps_to_kt(x.vcas) == Approx(250.0).margin(1e-6));
+  c.route.assign_speed(c.s, true, 0.74);
+  fly(c, 300.0);
+  x = sample_of(a306(), globals(), c.s, c.intent, c.env, &c.route);
+  CHECK(x.mach == Approx(0.74).margin(1e-9));
+  c.route.assign_speed(c.s, true, NAN);  // back to the schedule (A306 cruise: M0.79 at FL330)
+  fly(c, 400.0);
+  x = sample_of(a306(), globals(), c.s, c.intent, c.env, &c.route);
+  CHECK(x.mach == Approx(0.79).margin(1e-9));
+}
+
+TEST_CASE("a speed limit caps the schedule from the clearance on", "[route][clearance]") {
+  Cruising c = cruising();
+  c.route.limit_speed(c.s, true, 0.70);
+  fly(c, 400.0);
+  const Sample x = sample_of(a306(), globals(), c.s, c.intent, c.env, &c.route);
+  CHECK(x.mach == Approx(0.70).margin(1e-9));
+  CHECK((x.flags & kFlagSpeedLimit) != 0);
+}
+
+TEST_CASE("the fleet follows altitude, speed and heading clearances bit for bit with step()", "[route][clearance][fleet]") {
+  Cruising c = cruising();
+  std::vector<Route> routes(3, c.route);
+  std::vector<State> s(3, c.s);
+  Fleet fleet;
+  std::vector<FleetId> ids;
+  for (int k = 0; k < 3; ++k) ids.push_back(fleet.add(a306(), globals(), c.intent, c.env, &routes[k], s[k]));
+  int differing = 0;
+  for (int n = 0; n < 1500; ++n) {
+    if (n == 100) {
+      routes[0].clear_altitude(s[0], units::fl_to_m(270));
+      routes[1].assign_speed(s[1], false, units::kt_to_mps(260));
+      routes[2].fly_heading(s[2], 120.0);
+    }
+    if (n == 700) routes[2].resume(s[2]);
+    if (n == 100 || n == 700)
+      for (int k = 0; k < 3; ++k) fleet.set_state(ids[k], s[k]);
+    fleet.step(2.0);
+    for (int k = 0; k < 3; ++k) {
+      step(a306(), globals(), s[k], c.intent, c.env, &routes[k], 2.0);
+      const State f = fleet.state(ids[k]);
+      const double a[] = {f.t_s, f.dist_m, f.h_m, f.vtas, f.mass_kg, f.fuel_kg, f.lat_deg, f.lon_deg, f.track_deg, f.heading_deg};
+      const double b[] = {s[k].t_s, s[k].dist_m, s[k].h_m, s[k].vtas, s[k].mass_kg, s[k].fuel_kg,
+                          s[k].lat_deg, s[k].lon_deg, s[k].track_deg, s[k].heading_deg};
+      if (std::memcmp(a, b, sizeof a) != 0 || f.phase != s[k].phase) {
+        if (differing == 0) UNSCOPED_INFO("first difference: aircraft " << k << " at step " << n << ": h " << f.h_m << " "
+                                           << s[k].h_m << ", dist " << f.dist_m << " " << s[k].dist_m);
+        ++differing;
+      }
+    }
+  }
+  CHECK(differing == 0);
+  CHECK(fleet.stats().vectorised > 0);
+}
+
+TEST_CASE("a wind field flies as the same wind given by altitude", "[route][wind]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 60.0, {250e3, 500e3});
+  FlightPlan p = plan_of(dep, pts[1], 330);
+  p.route = {wpt("A", pts[0])};
+  const WindVector w = WindVector::from(300.0, units::kt_to_mps(50));
+  Intent in;
+  FlightEnvironment by_altitude, by_field;
+  apply_flight_plan(p, Intent{}, FlightEnvironment{}, in, by_altitude);
+  by_field = by_altitude;
+  by_altitude.wind_vectors = WindVectorProfile::constant(w);
+  const UniformField field(w);
+  by_field.wind_field = &field;
+  RouteOptions opt;
+  opt.turn_wind_mps = std::hypot(w.east_mps, w.north_mps);
+  const Prediction a = predict(a306(), globals(), p, in, by_altitude, 1.0, opt);
+  const Prediction b = predict(a306(), globals(), p, in, by_field, 1.0, opt);
+  REQUIRE(a.samples.size() == b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(a.samples[i].dist_m == b.samples[i].dist_m);
+    REQUIRE(a.samples[i].heading_deg == b.samples[i].heading_deg);
+  }
+  CHECK(a.samples.back().t_s == b.samples.back().t_s);
+}

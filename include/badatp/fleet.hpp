@@ -275,8 +275,8 @@ class BasicFleet {
   static bool kernel_takes(const detail::FleetLane& l) noexcept {
     const detail::Context& c = *l.context;
     if (!c.path) return true;
-    return c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 && c.env->wind_vectors.empty() &&
-           c.env->wind_field == nullptr;
+    return l.limit_m > 0.0 && c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 &&
+           c.env->wind_vectors.empty() && c.env->wind_field == nullptr;
   }
   /// A route lane's facts (the segment's level and floor) and distance limit at aircraft i's state.
   void on_route(detail::FleetLane& l, Eigen::Index i) const noexcept {
@@ -287,6 +287,9 @@ class BasicFleet {
     const PathSegment& g = c.path->segments()[static_cast<std::size_t>(l.mode.segment)];
     l.limit_m = g.s1_m;
     if (s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m)) l.limit_m = std::min(l.limit_m, s.tod_m);
+    // A cruise whose level is no longer the path's (a clearance, a step) ends at once: classify()'s,
+    // the scalar step's (limit −inf: the kernel does not take it).
+    if (detail::level_changed(l.flight, s)) l.limit_m = -HUGE_VAL;
   }
   /// The lane's mode is that of aircraft i's current state.
   void remember(detail::FleetLane& l, Eigen::Index i) const noexcept {

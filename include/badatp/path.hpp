@@ -25,6 +25,8 @@ struct PathSegment {
   bool level_constrained = false;  ///< level_h_m is an at-or-below constraint ahead, below the cruise level
   double cap_cas_mps = HUGE_VAL;   ///< CAS limit here [m/s] (+inf: none)
   double cap_mach = HUGE_VAL;      ///< Mach limit here [-] (+inf: none)
+  double assigned_cas_mps = NAN;   ///< CAS assigned by a clearance [m/s] (NaN: none): flown instead of the schedule
+  double assigned_mach = NAN;      ///< Mach assigned by a clearance [-] (NaN: none): flown instead of the schedule
   int next_wpt = -1;          ///< index of the waypoint this segment leads to (the route's size: the destination)
   int hold = -1;              ///< index of the waypoint whose holding this segment belongs to (−1: none)
 };

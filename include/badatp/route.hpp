@@ -163,8 +163,9 @@ class Route : public Path {
   /// @return the holdings of the path
   const std::vector<HoldSpan>& holds() const noexcept { return holds_; }
 
-  // Clearances (ATC): each rebuilds the path ahead of the state's distance, keeps the path behind
-  // it, and must be followed by Fleet::set_state() for an aircraft of a fleet.
+  // Clearances (ATC): each rebuilds the path (or its levels or speeds) ahead of the state's distance,
+  // keeps the path behind it, and must be followed by Fleet::set_state() for an aircraft of a
+  // fleet. An altitude or an assigned speed holds until the next clearance of its kind.
 
   /// Direct to waypoint `i`: a turn from the state's track onto the direct course, then the plan
   /// from that waypoint on.
@@ -242,10 +243,25 @@ class Route : public Path {
   /// @param s the state
   /// @param is_mach whether `value` is a Mach number
   /// @param value CAS [m/s] or Mach [-]; +inf lifts the limit
-  void clear_speed(const State& s, bool is_mach, double value) {
+  void limit_speed(const State& s, bool is_mach, double value) {
     for (PathSegment& g : segments_)
       if (g.s1_m > s.dist_m) (is_mach ? g.cap_mach : g.cap_cas_mps) = value;
     speed_cleared_ = true;
+  }
+  /// Fly a speed from the state on, instead of the schedule, at every altitude: a CAS [m/s]
+  /// (is_mach false) or a Mach number (a speed change to it first, with the model's acceleration).
+  /// @param s the state
+  /// @param is_mach whether `value` is a Mach number
+  /// @param value CAS [m/s] or Mach [-]; NaN: back to the schedule
+  void assign_speed(const State& s, bool is_mach, double value) {
+    for (PathSegment& g : segments_)
+      if (g.s1_m > s.dist_m) {
+        g.assigned_cas_mps = is_mach ? NAN : value;
+        g.assigned_mach = is_mach ? value : NAN;
+      }
+    assigned_cas_ = is_mach ? NAN : value;
+    assigned_mach_ = is_mach ? value : NAN;
+    assigned_from_m_ = s.dist_m;
   }
 
  private:
@@ -507,6 +523,11 @@ class Route : public Path {
       g.level_constrained = ceiling < (level < 0 ? HUGE_VAL : level);
       g.level_h_m = g.level_constrained ? ceiling : level;
     }
+    for (PathSegment& g : segments_)
+      if (std::isnan(g.assigned_cas_mps) && std::isnan(g.assigned_mach) && g.s0_m >= assigned_from_m_) {
+        g.assigned_cas_mps = assigned_cas_;
+        g.assigned_mach = assigned_mach_;
+      }
     if (speed_cleared_) return;
     for (PathSegment& g : segments_) {
       g.cap_cas_mps = HUGE_VAL;
@@ -546,6 +567,8 @@ class Route : public Path {
   bool cleared_level_ = false; // an altitude clearance replaced the plan's levels
   bool speed_cleared_ = false; // a speed clearance replaced the plan's limits
   int resume_to_ = -1;         // the waypoint a heading left
+  double assigned_cas_ = NAN, assigned_mach_ = NAN;  // the speed assigned (NaN: the schedule)
+  double assigned_from_m_ = 0.0;                     // where it was assigned
   std::vector<std::pair<double, double>> descents_;  // descend_from(): distance [m], level [m]
 };
 

@@ -36,6 +36,9 @@ namespace badatp {
 struct RouteOptions {
   int iterations = 2;  ///< routes built (≥ 1): the first from a flight over the geodesic distance
   bool descent_constraints = true;  ///< move the descent earlier for at-or-below constraints of the descent
+  /// The wind speed [m/s] the turn radii allow for; < 0: the largest of FlightEnvironment::wind_vectors
+  /// (a WindField's is not known in advance: give it here).
+  double turn_wind_mps = -1.0;
 };
 
 /// Check a flight plan against an aircraft: finite positions in range, no two equal consecutive
@@ -286,7 +289,7 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
   e0.wind_vectors = {};
   e0.wind_field = nullptr;
   std::vector<TurnPlan> turns = detail::turn_plans(c, plan, predict(ac, gl, i0, e0, dt).samples, along);
-  const double wind = detail::largest_wind_mps(env);
+  const double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : detail::largest_wind_mps(env);
   Route r(plan, gl, turns, wind);
   for (int it = 1; it < std::max(opt.iterations, 1); ++it) {
     const Prediction p = detail::predict_on_route(ac, gl, r, intent, env, dt);

@@ -10,7 +10,7 @@ set(BADATP_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=al
 target_compile_options(badatp_loader PRIVATE ${BADATP_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
 foreach(h IN LISTS BADATP_FUZZ_HARNESSES)
   add_executable(fuzz_${h} fuzz_${h}.cpp)
-  target_link_libraries(fuzz_${h} PRIVATE badatp::loader)
+  target_link_libraries(fuzz_${h} PRIVATE badatp::loader badatp::route)
   target_compile_options(fuzz_${h} PRIVATE ${BADATP_WARNINGS} ${BADATP_FUZZ_SANITIZERS} -fsanitize=fuzzer)
   target_link_options(fuzz_${h} PRIVATE ${BADATP_FUZZ_SANITIZERS} -fsanitize=fuzzer)
 endforeach()

@@ -1,5 +1,5 @@
 # The fuzz harnesses (tests/fuzz/fuzz_<name>.cpp) and the committed seeds each one is replayed over.
-set(BADATP_FUZZ_HARNESSES opf apf gpf synonym_new synonym_lst synonym_all ptf ptd database)
+set(BADATP_FUZZ_HARNESSES opf apf gpf synonym_new synonym_lst synonym_all ptf ptd database flight_plan)
 set(_d ${CMAKE_CURRENT_LIST_DIR})
 set(_data ${CMAKE_CURRENT_LIST_DIR}/../../data)
 set(BADATP_FUZZ_SEEDS_opf ${_data}/A306__.OPF)
@@ -11,3 +11,4 @@ set(BADATP_FUZZ_SEEDS_synonym_all ${_d}/seeds/synonym_all)
 set(BADATP_FUZZ_SEEDS_ptf ${_d}/seeds/ptf)
 set(BADATP_FUZZ_SEEDS_ptd ${_d}/seeds/ptd)
 set(BADATP_FUZZ_SEEDS_database @dir:${_data})
+set(BADATP_FUZZ_SEEDS_flight_plan ${_data}/flight_plans/eddf-lfpg.json ${_data}/flight_plans/a306-route.json)

@@ -4,7 +4,7 @@
 include(${CMAKE_CURRENT_LIST_DIR}/harnesses.cmake)
 foreach(h IN LISTS BADATP_FUZZ_HARNESSES)
   add_executable(fuzz_replay_${h} ${CMAKE_CURRENT_LIST_DIR}/fuzz_${h}.cpp ${CMAKE_CURRENT_LIST_DIR}/replay_main.cpp)
-  target_link_libraries(fuzz_replay_${h} PRIVATE badatp::loader)
+  target_link_libraries(fuzz_replay_${h} PRIVATE badatp::loader badatp::route)
   target_compile_options(fuzz_replay_${h} PRIVATE ${BADATP_WARNINGS})
   # Exit status 0 and at least one input replayed (tests/expect_output.cmake: with
   # PASS_REGULAR_EXPRESSION ctest would ignore the exit status).

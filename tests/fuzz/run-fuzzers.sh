@@ -2,7 +2,7 @@
 # Build the libFuzzer harnesses of tests/fuzz (clang, -fsanitize=fuzzer,address,undefined,
 # -fno-sanitize-recover=all; BADATP_FUZZ=ON in a build directory of their own) and run each one.
 #
-#   tests/fuzz/run-fuzzers.sh [HARNESS...]      default: all nine harnesses
+#   tests/fuzz/run-fuzzers.sh [HARNESS...]      default: all ten harnesses
 #
 # Environment:
 #   FUZZ_SECONDS    seconds per harness (default 30)
@@ -23,7 +23,7 @@ root=$(cd "$here/../.." && pwd)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 secs=${FUZZ_SECONDS:-30}
 jobs=${FUZZ_JOBS:-2}
-all=(opf apf gpf synonym_new synonym_lst synonym_all ptf ptd database)
+all=(opf apf gpf synonym_new synonym_lst synonym_all ptf ptd database flight_plan)
 if [ "$#" -gt 0 ]; then harnesses=("$@"); else harnesses=("${all[@]}"); fi
 
 cxx=${FUZZ_CXX:-}
@@ -75,6 +75,7 @@ seeds() {
     synonym_new) cp "$data"/SYNONYM.NEW "$out"/ ;;
     synonym_lst|synonym_all|ptf|ptd) cp "$here/seeds/$h"/* "$out"/ ;;
     database) pack "$data" BADA.GPF SYNONYM.NEW A306__.OPF A306__.APF >"$out/data_a306" ;;
+    flight_plan) cp "$data"/flight_plans/*.json "$out"/ ;;
   esac
   [ -n "$demo" ] || return 0
   case $h in

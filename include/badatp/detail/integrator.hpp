@@ -68,10 +68,23 @@ inline FlightFacts<double> facts_at(const Context& c, int segment, const State& 
 }
 
 /// A schedule band with the speed limits of a path segment: the CAS capped at its CAS limit, the
-/// Mach at its Mach limit, and the crossover moved up to that of the CAS limit and the Mach.
+/// Mach at its Mach limit, and the crossover moved up to that of the CAS limit and the Mach; or the
+/// speed a clearance assigned, at every altitude.
 inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, const Context& c, int segment) noexcept {
   if (!c.path || segment < 0) return b;
   const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
+  if (!std::isnan(g.assigned_mach)) {  // an assigned Mach at every altitude
+    b.mach = g.assigned_mach;
+    b.top = 1.0;
+    b.h_trans_m = -HUGE_VAL;
+    return b;
+  }
+  if (!std::isnan(g.assigned_cas_mps)) {  // an assigned CAS at every altitude
+    b.inc_kt = HUGE_VAL;
+    b.cap_kt = g.assigned_cas_mps / units::kt;
+    b.h_trans_m = HUGE_VAL;
+    return b;
+  }
   b.mach = std::min(b.mach, g.cap_mach);
   if (g.cap_cas_mps < b.cap_kt * units::kt) {
     b.cap_kt = g.cap_cas_mps / units::kt;
@@ -327,6 +340,15 @@ struct Classified {
   bool ends_phase = false;
 };
 
+/// Whether a cruise on a route ends because the path's level is no longer the one held (a step, a
+/// constraint released, a clearance). A flight that levelled off at its ceiling does not try a
+/// higher level again.
+inline bool level_changed(const FlightFacts<double>& facts, const State& s) noexcept {
+  return s.phase == Phase::Cruise && facts.cruise_h_m >= 0 &&
+         (facts.cruise_h_m < s.cruise_h_m - kLevelTol ||
+          (facts.cruise_h_m > s.cruise_h_m + kLevelTol && !(s.flags & kFlagCeiling)));
+}
+
 /// `rocd_hint`: an estimate of the state's rate of climb; when it is well above the residual the
 /// exact evaluation of the ceiling test is skipped.
 inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
@@ -340,10 +362,7 @@ inline Classified classify(const Context& c, const State& s, double rocd_hint = 
   // On a route the top of descent ends a step climb too (the landing distance then grows
   // continuously with the top of descent, and a step after it is not flown).
   if (c.path && s.phase == Phase::Climb && !r.ends_phase) r.ends_phase = s.dist_m >= s.tod_m;
-  // A flight that levelled off at its ceiling does not try a higher level again.
-  if (c.path && s.phase == Phase::Cruise && !r.ends_phase && facts.cruise_h_m >= 0)
-    r.ends_phase = facts.cruise_h_m < s.cruise_h_m - kLevelTol ||
-                   (facts.cruise_h_m > s.cruise_h_m + kLevelTol && !(s.flags & kFlagCeiling));
+  if (c.path && !r.ends_phase) r.ends_phase = level_changed(facts, s);
   if (s.phase == Phase::Climb && !r.ends_phase && r.mode.law != SpeedLaw::Accelerate &&
       !(rocd_hint > 2.0 * kResidualRocMps))
     r.ends_phase = evaluate(c, s, r.mode).v.f.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
