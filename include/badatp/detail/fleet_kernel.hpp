@@ -55,6 +55,8 @@ struct FleetLane {
   generic::Coefficients<double> k{};
   FlightFacts<double> flight{};
   const WindProfile* wind = nullptr;    ///< the flight's wind (nullptr: none)
+  const Path* path = nullptr;           ///< the flight's path (nullptr: none)
+  const WindVectorProfile* vectors = nullptr;  ///< the flight's wind vectors on its path (nullptr: none)
   EngineType engine = EngineType::Jet;
   const Context* context = nullptr;
   Mode mode{};                          ///< the mode of the state the aircraft had after its last step
@@ -82,6 +84,8 @@ struct FleetLane {
     k = c.k;
     flight = c.flight;
     wind = c.env->wind.h_m.empty() ? nullptr : &c.env->wind;
+    path = c.path;
+    vectors = c.path && !c.env->wind_vectors.empty() ? &c.env->wind_vectors : nullptr;
     mode_known = cache_valid = false;
   }
 
@@ -149,7 +153,7 @@ class FleetKernel {
           stage_values<P, L, E, Num>(k_, laws, h, m, air_, spd, L == SpeedLaw::ConstantCas, configuration<P>(h), 1.0);
       dh[s] = sv.f.rocd_mps;
       dx[s] = sv.gs_air;
-      wind(lanes, idx, n, h, dx[s]);
+      wind(lanes, idx, n, h, s == 0 ? x0_ : Block(x0_ + f * dt * dx[s - 1]), dx[s]);
       dv[s] = sv.f.dv_dt;
       dm[s] = -sv.f.fuel_kgps;
     }
@@ -290,10 +294,18 @@ class FleetKernel {
     else return md_.config;
   }
 
-  /// Add the tailwind at altitude h to the ground speed of the aircraft that have a wind profile.
-  static void wind(const std::vector<FleetLane>& lanes, const int* idx, int n, const Block& h, Block& gs) {
-    for (int j = 0; j < n; ++j)
-      if (const WindProfile* w = lanes[static_cast<std::size_t>(idx[j])].wind) gs[j] += w->at(h[j]);
+  /// The ground speed from V cos γ at altitude h and path distance x: the wind triangle for the
+  /// aircraft with wind vectors on a path (at the track of the lane's segment there, as evaluate()),
+  /// plus the tailwind of those with a wind profile.
+  static void wind(const std::vector<FleetLane>& lanes, const int* idx, int n, const Block& h, const Block& x, Block& gs) {
+    for (int j = 0; j < n; ++j) {
+      const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
+      if (l.vectors) {
+        const WindVector w = l.vectors->at(h[j]);
+        gs[j] = wind_triangle(gs[j], l.path->track_rad(l.mode.segment, x[j]), w.east_mps, w.north_mps).ground_speed;
+      }
+      if (const WindProfile* w = l.wind) gs[j] += w->at(h[j]);
+    }
   }
 
   template <bool Cached>
