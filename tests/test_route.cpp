@@ -449,8 +449,16 @@ TEST_CASE("an at-or-below constraint in the descent is met or reported as missed
   CHECK(h_free > cap + units::ft_to_m(5000));
   CHECK((met || reported));
   CHECK(met != reported);
-  WARN("descent constraint FL120 at LOW: passage " << units::m_to_ft(h) << " ft, "
-                                                   << (met ? "met" : (reported ? "missed (reported)" : "missed, NOT reported")));
+  // Met by an earlier descent: level at FL120 from before LOW to the top of descent, which is that of
+  // the landing (after LOW), not the start of the early descent.
+  CHECK(met);
+  CHECK(pr.tod_dist_m > pr.waypoints[1].dist_m);
+  for (const Sample& x : pr.samples)
+    if (x.dist_m >= pr.waypoints[1].dist_m && x.dist_m < pr.tod_dist_m) {
+      CAPTURE(x.dist_m, x.h_m);
+      REQUIRE(x.h_m == Approx(cap).margin(1e-3));
+    }
+  CHECK(pr.descent.distance_m + pr.tod_dist_m == Approx(pr.route_distance_m).margin(0.1 * units::nm));
 }
 
 TEST_CASE("a plan without waypoints flies the distance flight of its geodesic and lands at the destination",
@@ -621,7 +629,7 @@ void fly(Cruising& c, double seconds) {
 struct UniformField : WindField {
   WindVector w;
   explicit UniformField(WindVector v) : w(v) {}
-  WindVector at(double, double, double, double) const override { return w; }
+  WindVector at(double, double, double, double) const noexcept override { return w; }
 };
 
 }  // namespace
@@ -744,4 +752,57 @@ TEST_CASE("a wind field flies as the same wind given by altitude", "[route][wind
     REQUIRE(a.samples[i].heading_deg == b.samples[i].heading_deg);
   }
   CHECK(a.samples.back().t_s == b.samples.back().t_s);
+}
+
+TEST_CASE("a higher altitude cleared during a step descent is climbed to, not jumped to", "[route][clearance]") {
+  Cruising c = cruising();
+  c.route.clear_altitude(c.s, units::fl_to_m(250));
+  fly(c, 60.0);
+  REQUIRE(c.s.phase == Phase::Descent);
+  c.route.clear_altitude(c.s, units::fl_to_m(310));
+  double h = c.s.h_m, largest = 0;
+  for (int i = 0; i < 900; ++i) {
+    fly(c, 1.0);
+    largest = std::max(largest, std::fabs(c.s.h_m - h));
+    h = c.s.h_m;
+  }
+  CAPTURE(largest);
+  CHECK(largest < 30.0);  // at most a rate of climb or descent of 30 m/s (6,000 fpm) in 1 s
+  CHECK(c.s.h_m == Approx(units::fl_to_m(310)).margin(1e-5));
+}
+
+TEST_CASE("resume without a heading clearance leaves the route as it is", "[route][clearance]") {
+  Cruising c = cruising();
+  const std::size_t n = c.route.segments().size();
+  const double len = c.route.length();
+  c.route.resume(c.s);
+  CHECK(c.route.segments().size() == n);
+  CHECK(c.route.length() == len);
+}
+
+TEST_CASE("a speed limit survives a later direct-to", "[route][clearance]") {
+  Cruising c = cruising();
+  c.route.limit_speed(c.s, true, 0.70);
+  c.route.direct_to(c.s, 1);
+  for (const PathSegment& g : c.route.segments())
+    if (g.s1_m > c.s.dist_m) CHECK(g.cap_mach == 0.70);
+  CHECK(std::isnan(c.route.passage_m(0)));  // A (ahead at the clearance) is skipped: not on the path
+  CHECK(c.route.passage_m(1) > c.s.dist_m);   // B is
+}
+
+TEST_CASE("a Mach limit below the schedule's crossover is flown as a Mach (the crossover moved down)", "[route]") {
+  const LatLon dep{50.0, 0.0};
+  const auto pts = along(dep, 90.0, {60e3, 700e3, 900e3});
+  FlightPlan p = plan_of(dep, pts[2], 330);
+  p.route = {wpt("A", pts[0]), wpt("B", pts[1])};
+  p.route[0].mach_max = 0.70;
+  const Prediction pr = predict(a306(), globals(), p);
+  REQUIRE(pr.waypoints.size() == 2);
+  // From the end of the deceleration after A to B: at most M0.70.
+  double worst = 0;
+  for (const Sample& x : pr.samples)
+    if (x.dist_m > pr.waypoints[0].dist_m + 60e3 && x.dist_m < pr.waypoints[1].dist_m) worst = std::max(worst, x.mach);
+  CAPTURE(worst);
+  CHECK(worst <= 0.70 + 1e-9);
+  CHECK(pr.misses.empty());
 }

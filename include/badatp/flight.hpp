@@ -72,7 +72,8 @@ struct WindVectorProfile {
 };
 
 /// A wind that depends on the position, the altitude and the time (a gridded forecast): the
-/// interface a weather field implements to be flown through on a route.
+/// interface a weather field implements to be flown through on a route. at() is called inside the
+/// integrator's right-hand side and must not throw (check the field's coverage before the flight).
 class WindField {
  public:
   virtual ~WindField() = default;
@@ -82,7 +83,7 @@ class WindField {
   /// @param h_m altitude [m]
   /// @param t_s time since take-off [s]
   /// @return the wind there
-  virtual WindVector at(double lat_deg, double lon_deg, double h_m, double t_s) const = 0;
+  virtual WindVector at(double lat_deg, double lon_deg, double h_m, double t_s) const noexcept = 0;
 };
 
 /// Along-track wind as a function of altitude: piecewise linear in a table, constant beyond it.

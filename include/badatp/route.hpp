@@ -14,8 +14,10 @@
 /// direction of the wind; W = 0 in still air) and the nominal bank φ of the GPF: 15° where the
 /// predicted configuration is take-off or landing, 35° otherwise. A fly-by turn starts R tan(Δψ/2)
 /// before the waypoint and ends as far after it (shortened, with a smaller radius, when a leg is too
-/// short for it); the waypoint is passed at the turn's middle, R (1/cos(Δψ/2) − 1) from it. A fly-over
-/// waypoint is overflown; the turn then starts there and ends on the direct course to the next point.
+/// short for it, down to the radius of the GPF's maximum bank; beyond that the waypoint is flown
+/// over); the waypoint is passed at the turn's middle, R (1/cos(Δψ/2) − 1) from it. A fly-over
+/// waypoint is overflown; the turn then starts there and ends on the direct course to the next
+/// point (the next leg is rejoined at that point, not before it).
 ///
 /// Holdings (5.9). Direct entry: over the fix, a turn in the holding's direction onto the outbound
 /// course, the outbound leg, a 180° turn, then the leg back to the fix; each lap repeats it, so laps
@@ -108,6 +110,8 @@ class Route : public Path {
     holds_.clear();
     Cursor c{plan_.departure.lat_deg, plan_.departure.lon_deg, NAN, 0.0};
     build_from(c, 0, plan_.cruise_h_m);
+    half_m_ = 0.5 * length();
+    finish_levels();
   }
 
   /// The true track [rad] at distance s [m] of segment `seg`.
@@ -175,9 +179,7 @@ class Route : public Path {
     if (i < 0 || i >= static_cast<int>(plan_.route.size())) throw std::out_of_range("badatp::Route::direct_to: waypoint index");
     Cursor c = cut_at(s);
     const Waypoint& w = plan_.route[static_cast<std::size_t>(i)];
-    const double r = turn_radius_m(s.vtas + wind_mps_, gl_.phi_nom_civ_others_deg * units::deg);
-    turn_towards(c, w.lat_deg, w.lon_deg, r, i, -1);
-    for (std::size_t j = 0; j < static_cast<std::size_t>(i); ++j) passage_m_[j] = passage_m_[j] <= c.s ? passage_m_[j] : NAN;
+    turn_to_point(c, s, w.lat_deg, w.lon_deg, i);
     build_from(c, i, level_);
     resume_to_ = -1;
   }
@@ -199,16 +201,17 @@ class Route : public Path {
     resume_to_ = ahead;
     finish_levels();
   }
-  /// Resume the route after a heading: direct to the waypoint that was next before it.
+  /// Resume the route after a heading: direct to the waypoint that was next before it (nothing
+  /// without a heading clearance).
   /// @param s the state
   void resume(const State& s) {
-    if (resume_to_ >= 0 && resume_to_ < static_cast<int>(plan_.route.size())) {
+    if (resume_to_ < 0) return;
+    if (resume_to_ < static_cast<int>(plan_.route.size())) {
       direct_to(s, resume_to_);
       return;
     }
     Cursor c = cut_at(s);  // the destination was next: direct to it
-    const double r = turn_radius_m(s.vtas + wind_mps_, gl_.phi_nom_civ_others_deg * units::deg);
-    turn_towards(c, plan_.destination.lat_deg, plan_.destination.lon_deg, r, static_cast<int>(plan_.route.size()), -1);
+    turn_to_point(c, s, plan_.destination.lat_deg, plan_.destination.lon_deg, static_cast<int>(plan_.route.size()));
     build_from(c, static_cast<int>(plan_.route.size()), level_);
     resume_to_ = -1;
   }
@@ -244,9 +247,9 @@ class Route : public Path {
   /// @param is_mach whether `value` is a Mach number
   /// @param value CAS [m/s] or Mach [-]; +inf lifts the limit
   void limit_speed(const State& s, bool is_mach, double value) {
-    for (PathSegment& g : segments_)
-      if (g.s1_m > s.dist_m) (is_mach ? g.cap_mach : g.cap_cas_mps) = value;
-    speed_cleared_ = true;
+    (is_mach ? limit_mach_ : limit_cas_) = value;
+    limit_from_m_ = s.dist_m;
+    finish_levels();
   }
   /// Fly a speed from the state on, instead of the schedule, at every altitude: a CAS [m/s]
   /// (is_mach false) or a Mach number (a speed change to it first, with the model's acceleration).
@@ -386,6 +389,16 @@ class Route : public Path {
     arc(c, r, turn, sweep, next_wpt, hold);
     return true;
   }
+  /// Turn from the cursor (at state s) towards a point: the shorter turn, or the other way when the
+  /// point lies inside that turn's circle; a straight leg when it lies inside both.
+  void turn_to_point(Cursor& c, const State& s, double lat, double lon, int next_wpt) {
+    const double r = turn_radius_m(s.vtas + wind_mps_, gl_.phi_nom_civ_others_deg * units::deg);
+    double s12, azi1, azi2;
+    wgs84().Inverse(c.lat, c.lon, lat, lon, s12, azi1, azi2);
+    const double turn = wrap180(azi1 - c.course_deg) >= 0 ? 1.0 : -1.0;
+    if (!turn_towards(c, lat, lon, r, next_wpt, -1, turn)) turn_towards(c, lat, lon, r, next_wpt, -1, -turn);
+  }
+
   /// Keep the path up to the state's distance (the segment holding it cut there) and return the
   /// cursor at the state.
   Cursor cut_at(const State& s) {
@@ -401,17 +414,24 @@ class Route : public Path {
     }
     holds_.erase(std::remove_if(holds_.begin(), holds_.end(), [&](const HoldSpan& h) { return h.s1_m > s.dist_m; }),
                  holds_.end());
+    for (double& at : passage_m_)  // the waypoints ahead are passed again (or not) on the new path
+      if (at > s.dist_m) at = NAN;
+    descents_.erase(std::remove_if(descents_.begin(), descents_.end(), [&](const auto& d) { return d.first > s.dist_m; }),
+                    descents_.end());
     return Cursor{p.lat_deg, p.lon_deg, p.track_deg, std::max(s.dist_m, segments_.empty() ? 0.0 : segments_.back().s1_m)};
   }
 
+  /// The nominal bank [rad] of 5.3 at waypoint i.
+  double bank_at(std::size_t i) const {
+    return (turns_[i].low_configuration ? gl_.phi_nom_civ_to_ld_deg : gl_.phi_nom_civ_others_deg) * units::deg;
+  }
   /// The turn plan's radius at waypoint i: (V + W)² / (g tan φ) with the nominal bank of 5.3.
   double radius_at(std::size_t i) const {
-    const double bank = turns_[i].low_configuration ? gl_.phi_nom_civ_to_ld_deg : gl_.phi_nom_civ_others_deg;
-    return turn_radius_m(std::max(turns_[i].vtas_mps, 1.0) + wind_mps_, bank * units::deg);
+    return turn_radius_m(std::max(turns_[i].vtas_mps, 1.0) + wind_mps_, bank_at(i));
   }
 
-  /// Build the path from the cursor through waypoints first … and to the destination; the levels
-  /// start from `level` [m].
+  /// Build the path from the cursor through waypoints first … and to the destination; `level` [m]
+  /// is the level an altitude clearance set (used only after clear_altitude()).
   void build_from(Cursor& c, int first, double level) {
     const std::size_t n = plan_.route.size();
     auto point = [&](std::size_t j) -> std::pair<double, double> {
@@ -437,10 +457,13 @@ class Route : public Path {
         const double t = std::tan(0.5 * std::fabs(delta) * units::deg);
         const double d_max = 0.5 * std::min(s12, o12);
         if (r * t > d_max) r = d_max / t;
-        const double d = r * t;
-        straight(c, azi1, s12 - d, wi, -1);
-        arc(c, r, delta >= 0 ? 1.0 : -1.0, std::fabs(delta) * units::deg, static_cast<int>(j + 1), -1, 0.5, wi);
-        continue;
+        // Shortened to fit, the turn's bank stays within the GPF's maximum; beyond, it is flown over.
+        if (r >= radius_at(j) * std::tan(bank_at(j)) / std::tan(gl_.phi_max_civ_others_deg * units::deg)) {
+          const double d = r * t;
+          straight(c, azi1, s12 - d, wi, -1);
+          arc(c, r, delta >= 0 ? 1.0 : -1.0, std::fabs(delta) * units::deg, static_cast<int>(j + 1), -1, 0.5, wi);
+          continue;
+        }
       }
       leg_to(c, w.lat_deg, w.lon_deg, wi, -1);  // over the waypoint
       passage_m_[j] = c.s;
@@ -491,7 +514,7 @@ class Route : public Path {
   /// The levels and speed limits of the segments (see the file's description).
   void finish_levels() {
     const std::size_t n = plan_.route.size();
-    const double half = 0.5 * length();
+    const double half = half_m_ > 0 ? half_m_ : 0.5 * length();
     for (const auto& [d, h] : descents_) {  // split the segment that holds a descent's start
       (void)h;
       const std::size_t i = static_cast<std::size_t>(segment_of(d));
@@ -528,10 +551,10 @@ class Route : public Path {
         g.assigned_cas_mps = assigned_cas_;
         g.assigned_mach = assigned_mach_;
       }
-    if (speed_cleared_) return;
-    for (PathSegment& g : segments_) {
-      g.cap_cas_mps = HUGE_VAL;
-      g.cap_mach = HUGE_VAL;
+    for (PathSegment& g : segments_) {  // a limit cleared replaces the plan's from where it was given
+      const bool cleared = g.s1_m > limit_from_m_ && (std::isfinite(limit_cas_) || std::isfinite(limit_mach_));
+      g.cap_cas_mps = cleared ? limit_cas_ : HUGE_VAL;
+      g.cap_mach = cleared ? limit_mach_ : HUGE_VAL;
     }
     for (std::size_t j = 0; j < n; ++j) {  // speed limits from a waypoint to the next one
       const Waypoint& w = plan_.route[j];
@@ -544,7 +567,7 @@ class Route : public Path {
           break;
         }
       for (PathSegment& g : segments_)
-        if (g.s0_m >= passage_m_[j] && g.s0_m < end) {
+        if (g.s0_m >= passage_m_[j] && g.s0_m < end && !(g.s1_m > limit_from_m_ && (std::isfinite(limit_cas_) || std::isfinite(limit_mach_)))) {
           if (!std::isnan(w.cas_max_mps)) g.cap_cas_mps = std::min(g.cap_cas_mps, w.cas_max_mps);
           if (!std::isnan(w.mach_max)) g.cap_mach = std::min(g.cap_mach, w.mach_max);
         }
@@ -565,7 +588,9 @@ class Route : public Path {
   std::vector<HoldSpan> holds_;
   double level_ = -1.0;        // the level the plan's steps start from
   bool cleared_level_ = false; // an altitude clearance replaced the plan's levels
-  bool speed_cleared_ = false; // a speed clearance replaced the plan's limits
+  double limit_cas_ = HUGE_VAL, limit_mach_ = HUGE_VAL;  // speed limits cleared (limit_speed())
+  double limit_from_m_ = HUGE_VAL;                       // where they were given
+  double half_m_ = 0.0;        // half the plan's path: climb constraints before it, descent after
   int resume_to_ = -1;         // the waypoint a heading left
   double assigned_cas_ = NAN, assigned_mach_ = NAN;  // the speed assigned (NaN: the schedule)
   double assigned_from_m_ = 0.0;                     // where it was assigned

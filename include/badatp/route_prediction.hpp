@@ -17,9 +17,10 @@
 /// late, a descent constraint too close to the top of climb, a speed limit that the deceleration
 /// does not reach before the next waypoint) does not stop the prediction: it is listed in
 /// Prediction::misses with the waypoint, the amount and the reason, and the samples carry the flags.
-/// A plan that cannot be flown at all (a constraint above the aircraft's maximum operating altitude
-/// or below its minimum speed, a holding at the destination, equal consecutive points) is a
-/// FlightPlanError before any integration (check_flight_plan()).
+/// A plan that cannot be flown at all (no cruise level, a constraint above the aircraft's maximum
+/// operating altitude or below a field, a CAS limit below its minimum speed, a holding at the
+/// destination, equal consecutive points) is a FlightPlanError before any integration
+/// (check_flight_plan()).
 #pragma once
 
 #include <algorithm>
@@ -41,10 +42,10 @@ struct RouteOptions {
   double turn_wind_mps = -1.0;
 };
 
-/// Check a flight plan against an aircraft: finite positions in range, no two equal consecutive
-/// points (departure, waypoints, destination), no holding at the
-/// destination, altitude constraints at most the maximum operating altitude h_MO of the OPF, speed
-/// limits at least the clean minimum speed at the OPF's minimum mass and below the speed of sound.
+/// Check a flight plan against an aircraft: a cruise level, finite positions in range, no two equal
+/// consecutive points (departure, waypoints, destination), no holding at the destination, altitude
+/// constraints and steps at most the maximum operating altitude h_MO of the OPF and not below the
+/// lower field, CAS limits at least the clean minimum speed at the OPF's minimum mass.
 /// @param plan the flight plan
 /// @param ac the aircraft model
 /// @param gl the global parameters
@@ -55,7 +56,9 @@ inline void check_flight_plan(const FlightPlan& plan, const AircraftModel& ac, c
     if (!(lat >= -90.0 && lat <= 90.0)) throw FlightPlanError(at + "/lat", "latitude must be within −90 … 90°");
     if (!(lon >= -180.0 && lon <= 360.0)) throw FlightPlanError(at + "/lon", "longitude must be within −180 … 360°");
   };
+  if (!(plan.cruise_h_m > 0)) throw FlightPlanError("/cruise_fl", "a flight plan needs a cruise level");
   position("/departure", plan.departure.lat_deg, plan.departure.lon_deg);
+  const double h_field = std::min(plan.departure.elevation_m, plan.destination.elevation_m);
   position("/destination", plan.destination.lat_deg, plan.destination.lon_deg);
   const double h_mo = units::ft_to_m(ac.opf.h_mo_ft);
   const double v_min = min_speed_stall(ac.opf, gl, Configuration::CR, ac.opf.m_min_t * units::tonne);
@@ -72,6 +75,11 @@ inline void check_flight_plan(const FlightPlan& plan, const AircraftModel& ac, c
     const Waypoint& w = plan.route[i];
     position(where(i, ""), w.lat_deg, w.lon_deg);
     distinct(where(i, ""), w.lat_deg, w.lon_deg);
+    for (const auto& [v, f] : {std::pair{w.alt_m, "alt_ft"}, {w.alt_max_m, "alt_ft_max"}, {w.cruise_h_m, "cruise_fl"}})
+      if (v < h_field)
+        throw FlightPlanError(where(i, f), "waypoint " + w.name + ": " + std::to_string(std::lround(units::m_to_ft(v))) +
+                                               " ft is below the field elevation " +
+                                               std::to_string(std::lround(units::m_to_ft(h_field))) + " ft");
     for (const auto& [v, f] : {std::pair{w.alt_m, "alt_ft"}, {w.alt_min_m, "alt_ft_min"}, {w.cruise_h_m, "cruise_fl"}})
       if (v > h_mo)
         throw FlightPlanError(where(i, f), "waypoint " + w.name + ": " + std::to_string(std::lround(units::m_to_ft(v))) +
@@ -185,6 +193,10 @@ inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, c
     pr.toc_t_s = toc->t_s;
     pr.toc_dist_m = toc->dist_m;
     pr.cruise_h_m = toc->h_m;
+    pr.ceiling_limited = (toc->flags & kFlagCeiling) != 0;
+    if (pr.ceiling_limited && pr.note.empty())
+      pr.note = "levelled off at " + fl_text(toc->h_m) +
+                " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
     const double fuel_tod = pr.climb.fuel_kg + pr.cruise.fuel_kg;
     pr.climb = PhaseTotals{toc->t_s, toc->dist_m, toc->fuel_kg};
     pr.cruise = PhaseTotals{pr.tod_t_s - toc->t_s, pr.tod_dist_m - toc->dist_m, fuel_tod - toc->fuel_kg};
@@ -317,20 +329,21 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
       return HUGE_VAL;
     };
     const double need = reach_m(p, 0.0) - p.tod_dist_m;
-    double x0 = s_j - need, f0 = HUGE_VAL;
+    if (!std::isfinite(need)) continue;  // the profile never reaches the level: a miss, reported
+    // Secant on the start of the early descent x: f(x) = where the level is reached − s_j.
+    double x = std::max(s_j - need, p.toc_dist_m), x_prev = NAN, f_prev = NAN;
     for (int it = 0; it < 6; ++it) {
       Route trial = r;
-      trial.descend_from(std::max(x0, p.toc_dist_m), level);
+      trial.descend_from(x, level);
       const Prediction q = detail::predict_on_route(ac, gl, trial, intent, env, dt);
-      const double f = reach_m(q, std::max(x0, p.toc_dist_m) - 1.0) - s_j;
-      if (std::fabs(f) < 10.0 || x0 <= p.toc_dist_m) {
-        r = trial;
-        break;
-      }
-      const double x1 = std::isfinite(f0) ? x0 - f * (x0 - (x0 + f0)) / (f - f0 + 1e-300) : x0 - f;
-      f0 = f;
-      x0 = std::isfinite(x1) ? x1 : x0 - f;
-      if (it == 5) r = trial;
+      const double f = reach_m(q, x - 1.0) - s_j;
+      if (!std::isfinite(f)) break;  // not reached: the unconstrained route stays, the miss is reported
+      r = trial;
+      if (std::fabs(f) < 10.0 || (x <= p.toc_dist_m && f > 0)) break;
+      const double slope = std::isfinite(f_prev) && std::fabs(f - f_prev) > 1e-6 ? (f - f_prev) / (x - x_prev) : 1.0;
+      x_prev = x;
+      f_prev = f;
+      x = std::max(x - f / (std::fabs(slope) > 0.2 ? slope : 1.0), p.toc_dist_m);
     }
   }
   return r;

@@ -85,7 +85,12 @@ inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, con
     b.h_trans_m = HUGE_VAL;
     return b;
   }
-  b.mach = std::min(b.mach, g.cap_mach);
+  if (g.cap_mach < b.mach) {
+    b.mach = g.cap_mach;
+    // The top band flies the Mach limit from the crossover of its CAS and the limit down (3.2 (g)).
+    if (b.top != 0.0 && std::isfinite(b.cap_kt))
+      b.h_trans_m = std::min(b.h_trans_m, crossover_altitude_m(b.cap_kt * units::kt, b.mach, c.env->atmosphere));
+  }
   if (g.cap_cas_mps < b.cap_kt * units::kt) {
     b.cap_kt = g.cap_cas_mps / units::kt;
     // The Mach band flies the CAS limit up to the crossover of the limit and its Mach (3.2 (g)).
@@ -388,8 +393,7 @@ inline void next_phase(const Context& c, State& s) noexcept {
       else s.phase = Phase::Descent;
       break;
     case Phase::Descent:
-      if (f.floor_h_m > c.flight.h_dest_m) {  // a step descent levels off
-        s.h_m = std::max(s.h_m, f.floor_h_m);
+      if (f.floor_h_m > c.flight.h_dest_m) {  // a step descent levels off (or climbs again from there)
         s.cruise_h_m = s.h_m;
         s.phase = Phase::Cruise;
         break;

@@ -163,9 +163,10 @@ inline void add_up(Prediction& pr, const State& toc, const State& fin, double di
   pr.landing_error_m = fin.dist_m - distance_m;
   pr.climb = PhaseTotals{toc.t_s, toc.dist_m, toc.fuel_kg};
   // The top of descent is a sample of its own (fly() records one at each phase change).
-  // (A step descent of a route before it is not the top of descent.)
+  // (A step descent of a route before it is not the top of descent; the switch is located to far
+  // better than the metre of tolerance, and samples lie a step apart.)
   const auto tod = std::find_if(pr.samples.begin(), pr.samples.end(), [&](const Sample& x) {
-    return (x.phase == Phase::Descent || x.phase == Phase::Landed) && x.dist_m >= std::min(tod_m, toc.dist_m) - 1e-6;
+    return (x.phase == Phase::Descent || x.phase == Phase::Landed) && x.dist_m >= std::max(tod_m, toc.dist_m) - 1.0;
   });
   const bool found = tod != pr.samples.end();
   const double fuel_tod = found ? tod->fuel_kg : toc.fuel_kg;
