@@ -110,8 +110,6 @@ class Route : public Path {
     holds_.clear();
     Cursor c{plan_.departure.lat_deg, plan_.departure.lon_deg, NAN, 0.0};
     build_from(c, 0, plan_.cruise_h_m);
-    half_m_ = 0.5 * length();
-    finish_levels();
   }
 
   /// The true track [rad] at distance s [m] of segment `seg`.
@@ -477,6 +475,7 @@ class Route : public Path {
     leg_to(c, plan_.destination.lat_deg, plan_.destination.lon_deg, static_cast<int>(n), -1);
     if (segments_.empty()) throw FlightPlanError("/destination", "the destination coincides with the departure");
     level_ = level;
+    if (half_m_ == 0.0) half_m_ = 0.5 * length();  // the plan's own path (a clearance keeps it)
     finish_levels();
   }
 
@@ -514,7 +513,7 @@ class Route : public Path {
   /// The levels and speed limits of the segments (see the file's description).
   void finish_levels() {
     const std::size_t n = plan_.route.size();
-    const double half = half_m_ > 0 ? half_m_ : 0.5 * length();
+    const double half = half_m_;
     for (const auto& [d, h] : descents_) {  // split the segment that holds a descent's start
       (void)h;
       const std::size_t i = static_cast<std::size_t>(segment_of(d));
