@@ -112,6 +112,18 @@ inline constexpr int kCoefficientCount = 41;
 static_assert(sizeof(Coefficients<double>) == kCoefficientCount * sizeof(double),
               "a coefficient was added to Coefficients: add it to for_each_coefficient() too");
 
+/// Set the coefficients that depend on the temperature deviation (the atmosphere's constants, the
+/// thrust's temperature factor, the maximum altitude's base) to those of `env`: a flight in a
+/// weather field sets them at every evaluation from the local ΔT_ISA.
+/// @param k the coefficients (the others are kept)
+/// @param o the OPF of the aircraft
+/// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
+inline void set_temperature_deviation(Coefficients<double>& k, const Opf& o, const Environment& env) noexcept {
+  k.atm = atmosphere_params(env);
+  k.thrust_factor = thrust_temperature_factor(o, env.dT_isa_K);
+  k.hmax_base_ft = max_altitude_base_ft(o, env.dT_isa_K);
+}
+
 /// The coefficients of a flight of `ac` in `env`, with reduced climb power (3.8) and an expedited
 /// descent (5.4) as given.
 /// @param ac the aircraft model
@@ -127,11 +139,10 @@ inline Coefficients<double> coefficients(const AircraftModel& ac, const Globals&
   const DragPolar cr = drag_polar(o, Configuration::CR, nc), ap = drag_polar(o, Configuration::AP, nc),
                   ld = drag_polar(o, Configuration::LD, nc);
   Coefficients<double> k{};
-  k.atm = atmosphere_params(env);
+  set_temperature_deviation(k, o, env);
   k.ctc1 = o.ctc[0];
   k.ctc2 = o.ctc[1];
   k.ctc3 = o.ctc[2];
-  k.thrust_factor = thrust_temperature_factor(o, env.dT_isa_K);
   k.c_tcr = gl.c_tcr;
   k.des = {o.ctdes_low, o.ctdes_high, o.ctdes_app, o.ctdes_ld, descent_thrust_altitude_m(o, gl, nc)};
   k.s_m2 = o.s_m2;
@@ -141,7 +152,6 @@ inline Coefficients<double> coefficients(const AircraftModel& ac, const Globals&
   k.m_ref_kg = o.m_ref_t * units::tonne;
   k.m_max_kg = o.m_max_t * units::tonne;
   k.m_min_kg = o.m_min_t * units::tonne;
-  k.hmax_base_ft = max_altitude_base_ft(o, env.dT_isa_K);
   k.g_w_ft_per_kg = o.g_w_ft_per_kg;
   k.h_mo_ft = o.h_mo_ft;
   k.c_red = reduced_power ? reduced_power_coefficient(o, gl) : 0.0;

@@ -271,13 +271,13 @@ class BasicFleet {
     return 24 * static_cast<std::size_t>(p) + 6 * static_cast<std::size_t>(l) + 2 * static_cast<std::size_t>(e) + cached;
   }
   /// Whether the vectorised kernel takes a lane's step: on a route, only on a straight segment and
-  /// without a wind field (turns, winds by position and time, the segment changes are the scalar
-  /// step's).
+  /// without a wind or weather field (turns, winds and temperatures by position and time, the
+  /// segment changes are the scalar step's).
   static bool kernel_takes(const detail::FleetLane& l) noexcept {
     const detail::Context& c = *l.context;
     if (!c.path) return true;
     return l.limit_m > 0.0 && c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 &&
-           c.env->wind_field == nullptr;
+           c.env->wind_field == nullptr && c.weather == nullptr;
   }
   /// A route lane's facts (the segment's level and floor) and distance limit at aircraft i's state.
   void on_route(detail::FleetLane& l, Eigen::Index i) const noexcept {

@@ -30,6 +30,7 @@ enum SampleFlag : std::uint32_t {
   kFlagHolding = 1u << 7,           ///< in a holding of the route
   kFlagConstraint = 1u << 8,        ///< levelled off by an altitude constraint of the route
   kFlagSpeedLimit = 1u << 9,        ///< at a speed limit of the route (a waypoint's, or the holding speed)
+  kFlagOutsideWeather = 1u << 10,   ///< the flight left its weather field's area or time span (sticky; predict() throws)
 };
 
 /// A wind vector: the velocity of the air over the ground (it blows towards east and north).
@@ -109,12 +110,18 @@ struct WindProfile {
   static WindProfile constant(double tailwind_mps) { return WindProfile{{0.0}, {tailwind_mps}}; }
 };
 
+class WeatherField;
+
 /// Everything about the flight that is not the aircraft or the intent.
 struct FlightEnvironment {
   Environment atmosphere{};      ///< ΔT_ISA and atmosphere model
   WindProfile wind{};            ///< along-track wind (a tailwind added to the ground speed, on a route too)
   WindVectorProfile wind_vectors{};  ///< wind vectors by altitude (on a route: the wind triangle)
   const WindField* wind_field = nullptr;  ///< a wind by position and time (on a route), added to wind_vectors; not owned
+  /// Weather by position, altitude and time (on a route; weather.hpp): its wind is added to
+  /// wind_vectors, its ΔT_ISA to atmosphere.dT_isa_K, at every evaluation. Not owned.
+  const WeatherField* weather = nullptr;
+  double departure_time_s = 0.0;  ///< take-off time on the weather field's clock [s since 1970-01-01T00:00Z]
   double h_departure_m = 0.0;    ///< departure field elevation [m]
   double h_destination_m = 0.0;  ///< destination field elevation [m]
 };
@@ -206,6 +213,13 @@ struct Sample {
   /// @var bank_deg
   /// Bank angle [deg], positive in a right turn (0 on a straight leg).
   double lat_deg, lon_deg, track_deg, heading_deg, bank_deg;
+  /// @var isa_dev_K
+  /// ΔT_ISA [K] at the sample: the environment's, plus the weather field's there.
+  /// @var wind_east_mps
+  /// Eastward wind [m/s] of the wind triangle (on a route; 0 without one).
+  /// @var wind_north_mps
+  /// Northward wind [m/s] of the wind triangle (on a route; 0 without one).
+  double isa_dev_K, wind_east_mps, wind_north_mps;
   int next_wpt;           ///< index of the next waypoint of the route (its size: the destination; −1 without a route)
   Configuration config;   ///< configuration (3.5)
   Phase phase;            ///< phase

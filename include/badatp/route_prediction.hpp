@@ -300,6 +300,7 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
   FlightEnvironment e0 = env;
   e0.wind_vectors = {};
   e0.wind_field = nullptr;
+  e0.weather = nullptr;
   std::vector<TurnPlan> turns = detail::turn_plans(c, plan, predict(ac, gl, i0, e0, dt).samples, along);
   const double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : detail::largest_wind_mps(env);
   Route r(plan, gl, turns, wind);

@@ -332,6 +332,19 @@ struct Crossovers {
   double of(Phase p) const noexcept { return p == Phase::Climb ? climb_m : p == Phase::Cruise ? cruise_m : descent_m; }
 };
 
+/// The crossover pressure ratio δ_trans [-] of a phase's schedule (its V2 and M, with the
+/// overrides): independent of the temperature deviation (3.2 (g)).
+/// @param ac the aircraft model (the APF's AV speeds)
+/// @param phase the phase (Landed counts as descent)
+/// @param ov APF speed overrides of the phase
+/// @return δ_trans (crossover_pressure_ratio())
+inline double schedule_crossover_ratio(const AircraftModel& ac, Phase phase, const SpeedOverride& ov = {}) noexcept {
+  const auto& s = ac.apf.nominal();
+  const double v2 = phase == Phase::Climb ? s.v_cl2_kt : phase == Phase::Cruise ? s.v_cr2_kt : s.v_des2_kt;
+  const double m = phase == Phase::Climb ? s.m_cl : phase == Phase::Cruise ? s.m_cr : s.m_des;
+  return crossover_pressure_ratio(units::kt_to_mps(ov.v2_kt > 0.0 ? ov.v2_kt : v2), ov.mach > 0.0 ? ov.mach : m);
+}
+
 /// The crossover altitude [m] of a phase's schedule (its V2 and M, with the overrides).
 /// @param ac the aircraft model (the APF's AV speeds)
 /// @param phase the phase (Landed counts as descent)
@@ -340,10 +353,7 @@ struct Crossovers {
 /// @return the crossover altitude [m] (crossover_altitude_m())
 inline double schedule_crossover_m(const AircraftModel& ac, Phase phase, const Environment& env,
                                    const SpeedOverride& ov = {}) noexcept {
-  const auto& s = ac.apf.nominal();
-  const double v2 = phase == Phase::Climb ? s.v_cl2_kt : phase == Phase::Cruise ? s.v_cr2_kt : s.v_des2_kt;
-  const double m = phase == Phase::Climb ? s.m_cl : phase == Phase::Cruise ? s.m_cr : s.m_des;
-  return crossover_altitude_m(units::kt_to_mps(ov.v2_kt > 0.0 ? ov.v2_kt : v2), ov.mach > 0.0 ? ov.mach : m, env);
+  return altitude_at_pressure(schedule_crossover_ratio(ac, phase, ov) * constants::p0, env);
 }
 
 /// The crossover altitudes of the three schedules (schedule_crossover_m() of each phase).

@@ -28,7 +28,7 @@ inline double takeoff_mass_kg(const AircraftModel& ac, const Intent& intent) noe
 /// Check a flight's inputs: dt > 0 and finite; distance > 0 and finite; a take-off mass (when given)
 /// within [m_min, m_max] of the OPF and not NaN; no NaN altitude; a finite ΔT_ISA; a cruise level
 /// (when given) not below a field; a wind table with equal sizes, finite values and increasing
-/// altitudes. Throws std::invalid_argument naming the input.
+/// altitudes; a finite departure time with a weather field. Throws std::invalid_argument naming the input.
 /// @param ac the aircraft model
 /// @param intent the flight's intent
 /// @param env the flight's environment
@@ -45,6 +45,7 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
   if (std::isnan(intent.cruise_h_m) || std::isnan(env.h_departure_m) || std::isnan(env.h_destination_m))
     fail("NaN altitude");
   if (!std::isfinite(env.atmosphere.dT_isa_K)) fail("temperature deviation must be finite");
+  if (env.weather && !std::isfinite(env.departure_time_s)) fail("a weather field needs a finite departure time");
   if (intent.cruise_h_m >= 0 && intent.cruise_h_m < std::max(env.h_departure_m, env.h_destination_m))
     fail("cruise altitude below a field elevation");
   const auto& w = env.wind;
@@ -156,11 +157,15 @@ inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State&
 /// @param env the flight's environment: atmosphere, wind, field elevations [m]
 /// @param dt the time step [s], > 0 and finite (e.g. 1 s)
 /// @return the profile's samples, top of climb and descent, totals per phase
-/// @throws std::invalid_argument for inputs outside their domain (check_flight())
+/// @throws std::invalid_argument for inputs outside their domain (check_flight()), and for a
+///         weather field (it needs a route: predict() of route_prediction.hpp)
 /// @throws PredictionError when no complete profile exists
 inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                           const FlightEnvironment& env = {}, double dt = 1.0) {
   check_flight(ac, intent, env, dt);
+  if (env.weather)
+    throw std::invalid_argument("badatp::predict: a weather field needs a route (it is read at the flight's position): "
+                                "predict on a flight plan or a Route");
   return detail::predict_flight(detail::Context(ac, gl, intent, env), dt);
 }
 

@@ -93,7 +93,8 @@ struct FleetLane {
   void set_mode(const Mode& md) {
     mode = md;
     mode_numbers = md.numbers();
-    band = band_of_mode(*context, md);
+    const Local none{};  // (the kernel takes no lane in a weather field: Fleet::kernel_takes())
+    band = band_of_mode(*context, md, none);
     cache_valid = false;
   }
 };

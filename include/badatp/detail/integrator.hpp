@@ -18,6 +18,7 @@
 #include "badatp/detail/rhs.hpp"
 #include "badatp/flight.hpp"
 #include "badatp/path.hpp"
+#include "badatp/weather.hpp"
 
 namespace badatp::detail {
 
@@ -29,7 +30,8 @@ inline constexpr double kLevelTol = 1.0;
 
 /// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
 /// schedules of its three phases, its fields, and its path when it flies a route. Refers to the
-/// model, globals, intent, environment and path.
+/// model, globals, intent, environment and path. In a weather field (on a route) the coefficients
+/// that depend on ΔT_ISA and the crossovers are those of the local ΔT_ISA at each evaluation (Local).
 struct Context {
   Context(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e,
           const Path* p = nullptr) noexcept
@@ -39,7 +41,10 @@ struct Context {
         x(schedule_crossovers(a, e.atmosphere, i.climb_speeds, i.cruise_speeds, i.descent_speeds)),
         schedule{speed_schedule(a, g, Phase::Climb, x.climb_m, e.h_departure_m, i.climb_speeds),
                  speed_schedule(a, g, Phase::Cruise, x.cruise_m, 0.0, i.cruise_speeds),
-                 speed_schedule(a, g, Phase::Descent, x.descent_m, e.h_destination_m, i.descent_speeds)} {}
+                 speed_schedule(a, g, Phase::Descent, x.descent_m, e.h_destination_m, i.descent_speeds)},
+        delta_trans{schedule_crossover_ratio(a, Phase::Climb, i.climb_speeds), schedule_crossover_ratio(a, Phase::Cruise, i.cruise_speeds),
+                    schedule_crossover_ratio(a, Phase::Descent, i.descent_speeds)},
+        weather(path ? e.weather : nullptr) {}
   const AircraftModel* ac;
   const Globals* gl;
   const Intent* intent;
@@ -50,10 +55,46 @@ struct Context {
   FlightFacts<double> flight;
   Crossovers x;                     ///< crossover altitudes of the three schedules
   std::array<SpeedSchedule, 3> schedule;  ///< climb, cruise, descent
-  const SpeedSchedule& schedule_of(Phase p) const noexcept {
-    return schedule[p == Phase::Climb ? 0 : p == Phase::Cruise ? 1 : 2];
-  }
+  std::array<double, 3> delta_trans;      ///< crossover pressure ratios of the three schedules (ΔT-independent)
+  const WeatherField* weather;            ///< the weather field (on a route only), or nullptr
+  static std::size_t index_of(Phase p) noexcept { return p == Phase::Climb ? 0 : p == Phase::Cruise ? 1 : 2; }
+  const SpeedSchedule& schedule_of(Phase p) const noexcept { return schedule[index_of(p)]; }
 };
+
+/// What a weather field makes local at a state: the coefficients and the atmosphere of the local
+/// ΔT_ISA (the environment's plus the field's), the field's weather and the point it was read at.
+/// Without a field (`field` false) the flight's own numbers apply and nothing else is set.
+struct Local {
+  bool field = false;
+  generic::Coefficients<double> k;  ///< the coefficients at the local ΔT_ISA (when field)
+  Environment atm;                  ///< the local atmosphere (when field)
+  Weather w;                        ///< the field's weather (when field)
+  PathPoint p;                      ///< the point on the path (when field)
+};
+
+/// Read the weather field at a state on path segment `segment` (the field's clock: the take-off
+/// time plus the state's time; the altitude as pressure altitude).
+inline void localize(const Context& c, int segment, const State& s, Local& l) noexcept {
+  l.field = c.weather != nullptr && segment >= 0;
+  if (!l.field) return;
+  l.p = c.path->position(segment, s.dist_m);
+  l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, s.h_m, c.env->departure_time_s + s.t_s);
+  l.atm = c.env->atmosphere;
+  l.atm.dT_isa_K += l.w.dT_isa_K;
+  l.k = c.k;
+  generic::set_temperature_deviation(l.k, c.ac->opf, l.atm);
+}
+
+/// The coefficients at a state: the flight's, or those of the local ΔT_ISA.
+inline const generic::Coefficients<double>& coefficients_of(const Context& c, const Local& l) noexcept {
+  return l.field ? l.k : c.k;
+}
+/// The atmosphere at a state: the flight's, or that of the local ΔT_ISA.
+inline const Environment& atmosphere_of(const Context& c, const Local& l) noexcept {
+  return l.field ? l.atm : c.env->atmosphere;
+}
+/// The path segment of a state (−1 without a route).
+inline int segment_of(const Context& c, const State& s) noexcept { return c.path ? c.path->segment_of(s.dist_m) : -1; }
 
 /// The flight's facts at a state on its path: the segment's level to climb to (and hold), and the
 /// floor of a step descent (a descent before the top of descent ends at the segment's level).
@@ -70,7 +111,8 @@ inline FlightFacts<double> facts_at(const Context& c, int segment, const State& 
 /// A schedule band with the speed limits of a path segment: the CAS capped at its CAS limit, the
 /// Mach at its Mach limit, and the crossover moved up to that of the CAS limit and the Mach; or the
 /// speed a clearance assigned, at every altitude.
-inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, const Context& c, int segment) noexcept {
+inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, const Context& c, int segment,
+                                            const Local& l) noexcept {
   if (!c.path || segment < 0) return b;
   const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
   if (!std::isnan(g.assigned_mach)) {  // an assigned Mach at every altitude
@@ -89,14 +131,24 @@ inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, con
     b.mach = g.cap_mach;
     // The top band flies the Mach limit from the crossover of its CAS and the limit down (3.2 (g)).
     if (b.top != 0.0 && std::isfinite(b.cap_kt))
-      b.h_trans_m = std::min(b.h_trans_m, crossover_altitude_m(b.cap_kt * units::kt, b.mach, c.env->atmosphere));
+      b.h_trans_m = std::min(b.h_trans_m, crossover_altitude_m(b.cap_kt * units::kt, b.mach, atmosphere_of(c, l)));
   }
   if (g.cap_cas_mps < b.cap_kt * units::kt) {
     b.cap_kt = g.cap_cas_mps / units::kt;
     // The Mach band flies the CAS limit up to the crossover of the limit and its Mach (3.2 (g)).
-    b.h_trans_m = std::max(b.h_trans_m, crossover_altitude_m(g.cap_cas_mps, b.mach, c.env->atmosphere));
+    b.h_trans_m = std::max(b.h_trans_m, crossover_altitude_m(g.cap_cas_mps, b.mach, atmosphere_of(c, l)));
   }
   return b;
+}
+
+/// Band i of the schedule of a phase at a state: with the local ΔT_ISA's crossover in a weather
+/// field (in Bada37 the crossover altitude moves with ΔT_ISA, 3.2 (g); not in PressureAltitude), and
+/// the path segment's speed limits.
+inline generic::ScheduleBand<double> band_at(const Context& c, Phase phase, int i, int segment, const Local& l) noexcept {
+  generic::ScheduleBand<double> b = schedule_band(c.schedule_of(phase), i);
+  if (l.field && b.top != 0.0 && l.atm.model == AtmosphereModel::Bada37)
+    b.h_trans_m = generic::altitude_at_pressure(c.delta_trans[Context::index_of(phase)] * constants::p0, l.k.atm);
+  return capped(b, c, segment, l);
 }
 
 /// Discrete mode of the right-hand side (constant over an integration stage).
@@ -119,24 +171,25 @@ struct Mode {
   }
 };
 
-/// The mode of a state (the schedule's band at its altitude, the law from its speed error, ...).
-inline Mode mode_of(const Context& c, const State& s) noexcept {
+/// The mode of a state (the schedule's band at its altitude, the law from its speed error, ...);
+/// `l` localized at the state on its segment (segment_of()).
+inline Mode mode_of(const Context& c, const State& s, const Local& l) noexcept {
   Mode md;
   md.phase = s.phase;
   if (s.phase == Phase::Landed) {
     md.config = s.config;
     return md;
   }
-  if (c.path) md.segment = c.path->segment_of(s.dist_m);
-  const SpeedSchedule& sc = c.schedule_of(s.phase);
-  const int i = band_of(sc, s.h_m);
-  const generic::ScheduleBand<double> b = capped(schedule_band(sc, i), c, md.segment);
+  md.segment = segment_of(c, s);
+  const generic::Coefficients<double>& k = coefficients_of(c, l);
+  const int i = band_of(c.schedule_of(s.phase), s.h_m);
+  const generic::ScheduleBand<double> b = band_at(c, s.phase, i, md.segment, l);
   const FlightFacts<double> facts = facts_at(c, md.segment, s);
   const int band = generic::schedule_is_mach(b, s.h_m) ? ScheduledSpeed::kMachBand : i;
-  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  const Air air = generic::atmosphere(s.h_m, k.atm);
   const double cas = generic::tas_to_cas(s.vtas, air);
   const ModeNumbers<double> n = with_phase(s.phase, [&](auto p) {
-    return mode_at<decltype(p)::value, num::Exact>(c.k, b, facts, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
+    return mode_at<decltype(p)::value, num::Exact>(k, b, facts, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
                                                    generic::code(s.config), air, cas);
   });
   md.band = band;
@@ -148,6 +201,13 @@ inline Mode mode_of(const Context& c, const State& s) noexcept {
   return md;
 }
 
+/// The mode of a state (the weather read at it).
+inline Mode mode_of(const Context& c, const State& s) noexcept {
+  Local l;
+  localize(c, s.phase == Phase::Landed ? -1 : segment_of(c, s), s, l);
+  return mode_of(c, s, l);
+}
+
 /// The physical quantities at one state under one mode.
 struct Eval {
   Air air;
@@ -156,26 +216,28 @@ struct Eval {
   StageValues<double> v;
   double gs = 0.0;  ///< ground speed [m/s] (with the wind)
   double bank_rad = 0.0;  ///< bank angle [rad] (> 0 in a right turn)
+  double dT_isa_K = 0.0;  ///< the ΔT_ISA evaluated at [K]
+  WindVector wind{};      ///< the wind of the wind triangle (on a route)
 };
 
 /// The band of a mode's schedule (the top band for Mach).
-inline generic::ScheduleBand<double> band_of_mode(const Context& c, const Mode& md) noexcept {
+inline generic::ScheduleBand<double> band_of_mode(const Context& c, const Mode& md, const Local& l) noexcept {
   const SpeedSchedule& s = c.schedule_of(md.phase);
-  return capped(schedule_band(s, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1)), c,
-                md.segment);
+  return band_at(c, md.phase, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1), md.segment, l);
 }
 
 /// The air of a state under a mode: in the mode's layer of the atmosphere.
-inline Air air_of(const Context& c, const State& s, const Mode& md) noexcept {
-  return generic::atmosphere(s.h_m, c.k.atm, md.above_trop);
+inline Air air_of(const Context& c, const State& s, const Mode& md, const Local& l) noexcept {
+  return generic::atmosphere(s.h_m, coefficients_of(c, l).atm, md.above_trop);
 }
 
 /// The speeds flown by a state under a mode: its band's in a constant law, else the state's TAS.
-inline generic::Speeds<double> speeds_flown(const Context& c, const State& s, const Mode& md, const Air& air) noexcept {
+inline generic::Speeds<double> speeds_flown(const Context& c, const State& s, const Mode& md, const Air& air,
+                                            const Local& l) noexcept {
   if (md.law == SpeedLaw::ConstantMach)
-    return scheduled_speeds<SpeedLaw::ConstantMach, num::Exact>(band_of_mode(c, md), air, s.mass_kg);
+    return scheduled_speeds<SpeedLaw::ConstantMach, num::Exact>(band_of_mode(c, md, l), air, s.mass_kg);
   if (md.law == SpeedLaw::ConstantCas)
-    return scheduled_speeds<SpeedLaw::ConstantCas, num::Exact>(band_of_mode(c, md), air, s.mass_kg);
+    return scheduled_speeds<SpeedLaw::ConstantCas, num::Exact>(band_of_mode(c, md, l), air, s.mass_kg);
   return state_speeds<num::Exact>(air, s.vtas);
 }
 
@@ -188,10 +250,14 @@ inline double configuration_of(const Context& c, const State& s, const Mode& md)
   return generic::code(md.config);
 }
 
-/// The wind vector at a state on a route: the profile's at its altitude, plus the field's at its
-/// position and time.
-inline WindVector wind_at(const Context& c, int segment, const State& s) noexcept {
+/// The wind vector at a state on a route: the profile's at its altitude, plus the wind field's and
+/// the weather field's at its position and time.
+inline WindVector wind_at(const Context& c, int segment, const State& s, const Local& l) noexcept {
   WindVector w = c.env->wind_vectors.at(s.h_m);
+  if (l.field) {
+    w.east_mps += l.w.wind.east_mps;
+    w.north_mps += l.w.wind.north_mps;
+  }
   if (c.env->wind_field) {
     const PathPoint p = c.path->position(segment, s.dist_m);
     const WindVector f = c.env->wind_field->at(p.lat_deg, p.lon_deg, s.h_m, s.t_s);
@@ -209,34 +275,48 @@ inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, 
   return g.turn * std::atan(gs * gs / (constants::g0 * g.radius_m));
 }
 
-/// The right-hand side at a state under a mode (the mode's laws, band and layer throughout). On a
-/// route the lift carries the bank of a turn (1/cos φ) and the ground speed comes from the wind triangle.
-inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
+/// The right-hand side at a state under a mode (the mode's laws, band and layer throughout), `l`
+/// localized at the state on the mode's segment. On a route the lift carries the bank of a turn
+/// (1/cos φ) and the ground speed comes from the wind triangle.
+inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Local& l) noexcept {
   Eval e;
-  e.air = air_of(c, s, md);
-  e.speed = speeds_flown(c, s, md, e.air);
+  const generic::Coefficients<double>& k = coefficients_of(c, l);
+  e.air = air_of(c, s, md, l);
+  e.speed = speeds_flown(c, s, md, e.air, l);
   e.config = configuration_of(c, s, md);
+  e.dT_isa_K = atmosphere_of(c, l).dT_isa_K;
   const generic::Laws<bool> laws{md.above_trop, md.reduced, md.high_descent_thrust};
   double cos_phi = 1.0, track = 0.0;
   WindVector w{};
   if (c.path) {
     const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
-    if (!c.env->wind_vectors.empty() || c.env->wind_field) {  // in still air the track does not matter
+    if (l.field) {  // the track of the point the field was read at
+      track = l.p.track_deg * units::deg;
+      w = wind_at(c, md.segment, s, l);
+    } else if (!c.env->wind_vectors.empty() || c.env->wind_field) {  // in still air the track does not matter
       track = c.path->track_rad(md.segment, s.dist_m);
-      w = wind_at(c, md.segment, s);
+      w = wind_at(c, md.segment, s, l);
     }
     e.bank_rad = bank_in_turn(g, e.speed.vtas, track, w);
     cos_phi = std::cos(e.bank_rad);
+    e.wind = w;
   }
-  e.v = with_mode(md.phase, md.law, c.engine, [&](auto p, auto l, auto en) {
-    return stage_values<decltype(p)::value, decltype(l)::value, decltype(en)::value, num::Exact>(
-        c.k, laws, s.h_m, s.mass_kg, e.air, e.speed, md.law == SpeedLaw::ConstantCas, e.config, cos_phi);
+  e.v = with_mode(md.phase, md.law, c.engine, [&](auto p, auto law, auto en) {
+    return stage_values<decltype(p)::value, decltype(law)::value, decltype(en)::value, num::Exact>(
+        k, laws, s.h_m, s.mass_kg, e.air, e.speed, md.law == SpeedLaw::ConstantCas, e.config, cos_phi);
   });
   if (c.path)
     e.gs = wind_triangle(e.v.gs_air, track, w.east_mps, w.north_mps).ground_speed + c.env->wind.at(s.h_m);
   else
     e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
   return e;
+}
+
+/// The right-hand side at a state under a mode (the weather read at it).
+inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
+  Local l;
+  localize(c, md.segment, s, l);
+  return evaluate(c, s, md, l);
 }
 
 /// The sample flags of an evaluation (limits that bound).
@@ -275,7 +355,10 @@ inline Deriv deriv(const Context& c, const State& s, const Mode& md) noexcept {
 
 /// In a constant-speed law the TAS is not a state but follows the mode's schedule at the current h and m.
 inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept {
-  if (is_constant(md.law)) s.vtas = speeds_flown(c, s, md, air_of(c, s, md)).vtas;
+  if (!is_constant(md.law)) return;
+  Local l;
+  localize(c, md.segment, s, l);
+  s.vtas = speeds_flown(c, s, md, air_of(c, s, md, l), l).vtas;
 }
 
 /// One classical RK4 step of length dt under a fixed mode.
@@ -357,11 +440,13 @@ inline bool level_changed(const FlightFacts<double>& facts, const State& s) noex
 /// `rocd_hint`: an estimate of the state's rate of climb; when it is well above the residual the
 /// exact evaluation of the ceiling test is skipped.
 inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
-  Classified r{mode_of(c, s), false};
+  Local l;
+  localize(c, s.phase == Phase::Landed ? -1 : segment_of(c, s), s, l);
+  Classified r{mode_of(c, s, l), false};
   if (s.phase == Phase::Landed) return r;
   const FlightFacts<double> facts = facts_at(c, r.mode.segment, s);
   r.ends_phase = with_phase(s.phase, [&](auto p) {
-    return reaches_phase_end<decltype(p)::value>(c.k, facts, s.h_m, s.dist_m, s.mass_kg, s.tod_m);
+    return reaches_phase_end<decltype(p)::value>(coefficients_of(c, l), facts, s.h_m, s.dist_m, s.mass_kg, s.tod_m);
   });
   // On a route a level held in cruise ends where the path's level changes (a step, a constraint).
   // On a route the top of descent ends a step climb too (the landing distance then grows
@@ -370,7 +455,7 @@ inline Classified classify(const Context& c, const State& s, double rocd_hint = 
   if (c.path && !r.ends_phase) r.ends_phase = level_changed(facts, s);
   if (s.phase == Phase::Climb && !r.ends_phase && r.mode.law != SpeedLaw::Accelerate &&
       !(rocd_hint > 2.0 * kResidualRocMps))
-    r.ends_phase = evaluate(c, s, r.mode).v.f.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
+    r.ends_phase = evaluate(c, s, r.mode, l).v.f.rocd_mps < kResidualRocMps;  // 3.5: residual ROC
   return r;
 }
 
@@ -406,15 +491,19 @@ inline void next_phase(const Context& c, State& s) noexcept {
 }
 
 /// Set the position of a state on its route (latitude, longitude, track at its distance; the heading
-/// from the wind triangle with the TAS as the air speed); nothing without a route.
+/// from the wind triangle with the TAS as the air speed); nothing without a route. A state outside
+/// its weather field's area or time span gets kFlagOutsideWeather.
 inline void locate(const Context& c, State& s) noexcept {
   if (!c.path) return;
   const int seg = c.path->segment_of(s.dist_m);
-  const PathPoint p = c.path->position(seg, s.dist_m);
+  Local l;
+  localize(c, seg, s, l);
+  const PathPoint p = l.field ? l.p : c.path->position(seg, s.dist_m);
+  if (l.field && !l.w.inside) s.flags |= kFlagOutsideWeather;
   s.lat_deg = p.lat_deg;
   s.lon_deg = p.lon_deg;
   s.track_deg = p.track_deg;
-  const WindVector w = wind_at(c, seg, s);
+  const WindVector w = wind_at(c, seg, s, l);
   const double drift = s.vtas > 0 ? wind_triangle(s.vtas, p.track_deg * units::deg, w.east_mps, w.north_mps).drift_rad : 0.0;
   s.heading_deg = std::fmod(p.track_deg - drift / units::deg + 360.0, 360.0);
 }
@@ -508,6 +597,9 @@ inline Sample sample(const Context& c, const State& s) noexcept {
   r.track_deg = s.track_deg;
   r.heading_deg = s.heading_deg;
   r.bank_deg = e.bank_rad / units::deg;
+  r.isa_dev_K = e.dT_isa_K;
+  r.wind_east_mps = e.wind.east_mps;
+  r.wind_north_mps = e.wind.north_mps;
   r.next_wpt = -1;
   r.config = static_cast<Configuration>(static_cast<int>(e.config));
   r.phase = s.phase;

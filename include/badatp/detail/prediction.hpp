@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,18 @@ inline constexpr double kLandingTol = 0.1 * units::nm;
 
 inline std::string fl_text(double h_m) {
   return "FL" + std::to_string(static_cast<int>(std::lround(units::m_to_ft(h_m) / 100.0)));
+}
+
+/// Throw PredictionError when a state has left its weather field (kFlagOutsideWeather): the point
+/// (time, position, altitude) and the field's extent, rather than a flight through held values.
+inline void check_weather(const Context& c, const State& s) {
+  if (!(s.flags & kFlagOutsideWeather) || !c.weather) return;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.4f°%c %.4f°%c", std::fabs(s.lat_deg), s.lat_deg < 0 ? 'S' : 'N', std::fabs(s.lon_deg),
+                s.lon_deg < 0 ? 'W' : 'E');
+  throw PredictionError("the weather field does not cover the flight at t = " + std::to_string(static_cast<long>(s.t_s)) +
+                        " s (" + iso8601_utc(c.env->departure_time_s + s.t_s) + "), " + buf + ", " + fl_text(s.h_m) +
+                        ": the field covers " + c.weather->extent());
 }
 
 /// Fly from `s` on the fixed step grid until its phase becomes `until` (or landed), recording a
@@ -41,6 +54,7 @@ inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<
     if (s.mass_kg < m_min)
       throw PredictionError("fuel exhausted: the mass fell below m_min = " + std::to_string(static_cast<int>(m_min)) +
                             " kg of the OPF in the " + std::string(to_string(before)));
+    check_weather(c, s);
   }
 }
 
@@ -80,6 +94,7 @@ inline std::vector<State> cruise_track(const Context& c, const State& toc, doubl
     if (!(q.dist_m > d0))
       throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
     if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
+    check_weather(c, q);
     if (q.mass_kg < c.k.m_min_kg) break;
   }
   return track;
@@ -186,7 +201,9 @@ inline State initial_state_of(const Context& c) {
   s.phase = Phase::Climb;
   s.tod_m = HUGE_VAL;
   const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);
-  const Air air = generic::atmosphere(s.h_m, c.k.atm);
+  Local l;
+  localize(c, segment_of(c, s), s, l);
+  const Air air = generic::atmosphere(s.h_m, coefficients_of(c, l).atm);
   s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
   locate(c, s);
   return s;
