@@ -89,6 +89,29 @@ if(BADATP_BUILD_LOADER)
   endif()
 endif()
 
+# GRIB weather (badatp/loader/weather.hpp: GFS, ERA5 … on pressure levels into a GriddedWeather): the
+# loader plus ecCodes' C library (Debian libeccodes-dev), found by path like GeographicLib rather than
+# through ecCodes' CMake package config (which may pull in its Fortran targets).
+if(BADATP_BUILD_LOADER)
+  find_path(ECCODES_INCLUDE_DIR eccodes.h)
+  find_library(ECCODES_LIBRARY eccodes)
+  if(ECCODES_INCLUDE_DIR AND ECCODES_LIBRARY)
+    add_library(badatp_weather STATIC src/weather_grib.cpp)
+    add_library(badatp::weather ALIAS badatp_weather)
+    set_target_properties(badatp_weather PROPERTIES EXPORT_NAME weather OUTPUT_NAME badatp_weather)
+    target_include_directories(badatp_weather SYSTEM PRIVATE "${ECCODES_INCLUDE_DIR}")
+    target_link_libraries(badatp_weather PUBLIC badatp::loader "${ECCODES_LIBRARY}" PRIVATE fmt::fmt)
+    target_compile_features(badatp_weather PUBLIC cxx_std_17)
+    if(BADATP_TOP_LEVEL)
+      target_compile_options(badatp_weather PRIVATE ${BADATP_WARNINGS})
+    endif()
+  elseif(BADATP_BUILD_TOOLS OR BADATP_BUILD_TESTS)
+    message(FATAL_ERROR "ecCodes (Debian: libeccodes-dev) is needed for the tools and the tests (GRIB weather)")
+  else()
+    message(STATUS "ecCodes not found (Debian: libeccodes-dev): no badatp::weather")
+  endif()
+endif()
+
 # API reference: `cmake --build <dir> --target docs` runs Doxygen (Debian: doxygen) over include/badatp
 # with docs/Doxyfile.in (every warning is an error) into <dir>/docs/html. The ctest entry
 # api_reference_docs (tests/CMakeLists.txt) runs the same Doxyfile.

@@ -5,6 +5,7 @@
 #   target_link_libraries(app PRIVATE badatp::badatp)   # header-only core (C++17, no dependencies)
 #   target_link_libraries(app PRIVATE badatp::arrays)   # + the batch and the fleet (Eigen 3.4)
 #   target_link_libraries(app PRIVATE badatp::loader)   # compiled BADA file loader (static; needs fmt at link time)
+#   target_link_libraries(app PRIVATE badatp::weather)  # + the GRIB weather reader (static; ecCodes)
 # Components: `find_package(badatp 0.1 REQUIRED COMPONENTS loader arrays)` fails when the loader was
 # not built or Eigen is not found.
 include(CMakePackageConfigHelpers)
@@ -28,6 +29,9 @@ if(TARGET badatp_route)
 endif()
 if(TARGET badatp_loader)
   list(APPEND _badatp_export_targets badatp_loader)
+endif()
+if(TARGET badatp_weather)
+  list(APPEND _badatp_export_targets badatp_weather)
 endif()
 set_target_properties(badatp PROPERTIES EXPORT_NAME badatp)
 

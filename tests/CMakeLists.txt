@@ -170,3 +170,23 @@ endif()
 badatp_add_test(test_flight_plan SOURCES test_flight_plan.cpp)
 badatp_add_test(test_route SOURCES test_route.cpp)
 target_link_libraries(test_route PRIVATE badatp::route)
+badatp_add_test(test_weather SOURCES test_weather.cpp)
+target_link_libraries(test_weather PRIVATE badatp::route)
+# The GRIB weather reader (badatp::weather) over GRIB files that tests/support/grib_writer.hpp writes
+# with ecCodes (into weather-tmp/ of this build directory), and badatp-make-test-grib: the synthetic
+# GRIB files of the tool tests and the README example (uniform, jet stream, linear fields, broken
+# files; built with the tests, not installed).
+badatp_add_test(test_weather_loader SOURCES test_weather_loader.cpp)
+target_link_libraries(test_weather_loader PRIVATE badatp::weather)
+target_include_directories(test_weather_loader SYSTEM PRIVATE "${ECCODES_INCLUDE_DIR}")
+target_compile_definitions(test_weather_loader PRIVATE BADATP_WEATHER_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/weather-tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/weather-tmp)
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(badatp-make-test-grib support/make_test_grib.cpp)
+target_link_libraries(badatp-make-test-grib PRIVATE badatp::badatp CLI11::CLI11 fmt::fmt "${ECCODES_LIBRARY}")
+target_include_directories(badatp-make-test-grib SYSTEM PRIVATE "${ECCODES_INCLUDE_DIR}")
+target_compile_options(badatp-make-test-grib PRIVATE ${BADATP_WARNINGS})
+add_test(NAME weather_make_test_grib
+         COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=uniform, 60 GRIB2 messages, 10 levels, 2 times from 2026-12-16T00:00Z"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:badatp-make-test-grib> uniform
+                 ${CMAKE_CURRENT_BINARY_DIR}/weather-tmp/make-test-grib-uniform.grib2 --wind-from 270 --wind-kt 60)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "badatp/loader/flight_plan.hpp"
 #include "badatp/loader/table_writer.hpp"
 #include "badatp/route_prediction.hpp"
+#include "badatp/weather.hpp"
 #include "cli.hpp"
 #include "bench_support.hpp"
 #include "tool_support.hpp"
@@ -238,6 +240,84 @@ int main(int argc, char** argv) {
       rows.push_back({"4", "the same, on the route already built", "", measure(flown, 1, budget, kMinSamplesMission)});
       rows.push_back({"4", "the same flight without a route (the path's length as the distance)", "",
                       measure(plain, 1, budget, kMinSamplesMission)});
+    }
+    // (7) weather: a GFS-like field over Europe (0.25°, 31 isobaric levels 1000 … 50 hPa, two
+    // times 6 h apart; a jet at 250 hPa and ΔT varying with latitude and altitude), built in memory
+    // (the GRIB reader is not timed here): one lookup per point at points spread over the field, and
+    // the route flight of row group 4 in that field against the same flight in uniform wind and ΔT.
+    {
+      const double t0 = utc_seconds(2026, 12, 16);
+      const std::vector<double> hpa = {1000, 975, 950, 925, 900, 850, 800, 750, 700, 650, 600, 550, 500, 450, 400, 350,
+                                       300, 250, 200, 150, 100, 70, 50, 40, 30, 20, 15, 10, 7, 5, 3};
+      std::vector<double> levels;
+      for (double l : hpa) levels.push_back(l * 100.0);
+      const GriddedWeather::Grid grid{65.0, -0.25, 121, -15.0, 0.25, 161};  // 35 … 65°N, 15°W … 25°E
+      GriddedWeather field(grid, levels, {t0, t0 + 6 * 3600.0});
+      const std::size_t n = static_cast<std::size_t>(grid.n_lat * grid.n_lon);
+      std::vector<double> u(n), v(n), T(n);
+      for (double t : field.times_s())
+        for (double pa : levels) {
+          const double h = isa_pressure_altitude_m(pa);
+          const double T_isa = atmosphere(h, {}).T;
+          for (int j = 0; j < grid.n_lat; ++j)
+            for (int i = 0; i < grid.n_lon; ++i) {
+              const double lat = grid.lat_first_deg + j * grid.lat_step_deg, lon = grid.lon_first_deg + i * grid.lon_step_deg;
+              const std::size_t k = static_cast<std::size_t>(j * grid.n_lon + i);
+              u[k] = 60.0 * std::exp(-std::pow((lat - 47.0) / 5.0, 2) - std::pow(std::log(pa / 25000.0) / 0.6, 2)) * (1 + (t - t0) / 86400.0);
+              v[k] = 10.0 * std::sin(lon * units::deg * 6.0);
+              T[k] = T_isa + 8.0 - 0.3 * (lat - 35.0) + 0.0002 * h;
+            }
+          field.set(t, pa, u.data(), v.data(), T.data());
+        }
+      // Points as a flight reads them (consecutive points 60 m apart along a track, climbing, in
+      // time order: the field's cells stay in cache), and points scattered over the whole field
+      // (a cache miss per corner: the memory's latency).
+      constexpr int kPoints = 100000;
+      std::vector<std::array<double, 4>> along(kPoints), scattered(kPoints);
+      for (int i = 0; i < kPoints; ++i) {
+        along[static_cast<std::size_t>(i)] = {48.0 - 4e-4 * i / 1.0, 11.0 - 6e-4 * i, 100.0 + 0.12 * i, t0 + 0.25 * i};
+        const double f = (i * 0.6180339887498949) - std::floor(i * 0.6180339887498949);
+        const double g = (i * 0.7548776662466927) - std::floor(i * 0.7548776662466927);
+        scattered[static_cast<std::size_t>(i)] = {36.0 + 28.0 * f, -14.0 + 38.0 * g, 12000.0 * std::fmod(i * 0.5698402909980532, 1.0),
+                                                  t0 + 21600.0 * std::fmod(i * 0.3819660112501051, 1.0)};
+      }
+      const auto lookups = [&](const std::vector<std::array<double, 4>>& pts) {
+        return [&field, &pts] {
+          double acc = 0;
+          for (const auto& q : pts) {
+            const Weather w = field.at(q[0], q[1], q[2], q[3]);
+            acc += w.wind.east_mps + w.dT_isa_K;
+          }
+          g_sink = g_sink + acc;
+        };
+      };
+      rows.push_back({"7", fmt::format("weather field lookup, per point along a flight ({:.0f} MB field: 0.25°, 31 levels, 2 times; target ≤ 50 ns)",
+                                       static_cast<double>(field.bytes()) / 1e6),
+                      "", measure(lookups(along), kPoints, budget)});
+      rows.push_back({"7", "the same lookup at points scattered over the field (cache misses)", "",
+                      measure(lookups(scattered), kPoints, budget)});
+      FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
+      plan.aircraft = "J2M";
+      plan.mass_kg = -1;
+      FlightPlan uniform = plan;
+      uniform.isa_dev_K = 5.0;
+      uniform.wind = UniformWind{270.0, 30.0};
+      Intent in;
+      FlightEnvironment env_uniform, env_field, base;
+      base.weather = &field;
+      base.departure_time_s = t0 + 3600.0;
+      apply_flight_plan(uniform, Intent{}, FlightEnvironment{}, in, env_uniform);
+      apply_flight_plan(plan, Intent{}, base, in, env_field);
+      const Route route_uniform = build_route(j2m, gl, uniform, in, env_uniform);
+      const Route route_field = build_route(j2m, gl, plan, in, env_field);
+      const auto in_uniform = [&] { g_sink = g_sink + predict(j2m, gl, route_uniform, in, env_uniform).samples.back().fuel_kg; };
+      const auto in_field = [&] { g_sink = g_sink + predict(j2m, gl, route_field, in, env_field).samples.back().fuel_kg; };
+      const Timing tu = measure(in_uniform, 1, budget, kMinSamplesMission);
+      const Timing tf = measure(in_field, 1, budget, kMinSamplesMission);
+      rows.push_back({"7", "J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5)", "", tu});
+      rows.push_back({"7", fmt::format("the same route in the weather field ({:+.0f} % against uniform; target < +30 %)",
+                                       100.0 * (tf.median_s / tu.median_s - 1.0)),
+                      "", tf});
     }
     // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step, with each numeric
     // policy (tools::fleet_traffic); (6) rows 2 and 5 compiled with -march=native (badatp-bench-native).

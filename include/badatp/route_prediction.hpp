@@ -30,6 +30,7 @@
 
 #include "badatp/route.hpp"
 #include "badatp/trajectory.hpp"
+#include "badatp/weather.hpp"
 
 namespace badatp {
 
@@ -38,7 +39,8 @@ struct RouteOptions {
   int iterations = 2;  ///< routes built (≥ 1): the first from a flight over the geodesic distance
   bool descent_constraints = true;  ///< move the descent earlier for at-or-below constraints of the descent
   /// The wind speed [m/s] the turn radii allow for; < 0: the largest of FlightEnvironment::wind_vectors
-  /// (a WindField's is not known in advance: give it here).
+  /// plus, in a weather field, the field's largest at the waypoints (at the altitude and time a
+  /// first flight in still air passes them). A WindField's is not known in advance: give it here.
   double turn_wind_mps = -1.0;
 };
 
@@ -301,8 +303,18 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
   e0.wind_vectors = {};
   e0.wind_field = nullptr;
   e0.weather = nullptr;
-  std::vector<TurnPlan> turns = detail::turn_plans(c, plan, predict(ac, gl, i0, e0, dt).samples, along);
-  const double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : detail::largest_wind_mps(env);
+  const std::vector<Sample> first = predict(ac, gl, i0, e0, dt).samples;
+  std::vector<TurnPlan> turns = detail::turn_plans(c, plan, first, along);
+  double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : detail::largest_wind_mps(env);
+  if (opt.turn_wind_mps < 0 && env.weather) {  // plus the weather field's largest at the waypoints, when the first flight passes them
+    double w = 0.0;
+    for (std::size_t j = 0; j < plan.route.size(); ++j) {
+      const detail::ProfileAt p = detail::profile_at(first, along[j]);
+      const Weather x = env.weather->at(plan.route[j].lat_deg, plan.route[j].lon_deg, p.h_m, env.departure_time_s + p.t_s);
+      w = std::max(w, std::hypot(x.wind.east_mps, x.wind.north_mps));
+    }
+    wind += w;
+  }
   Route r(plan, gl, turns, wind);
   for (int it = 1; it < std::max(opt.iterations, 1); ++it) {
     const Prediction p = detail::predict_on_route(ac, gl, r, intent, env, dt);

@@ -14,8 +14,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "badatp/atmosphere.hpp"
@@ -71,7 +73,7 @@ inline double isa_log_pressure(double h_m) noexcept {
   using namespace constants;
   static const double ln_p0 = std::log(p0);
   static const double ln_p_trop = ln_p0 + generic::p_exponent * std::log(T_trop / T0);
-  if (h_m < h_trop_isa) return ln_p0 + generic::p_exponent * std::log1p(kappa_T * h_m / T0);  // below the tropopause
+  if (h_m < h_trop_isa) return ln_p0 + generic::p_exponent * std::log((T0 + kappa_T * h_m) / T0);  // below the tropopause
   return ln_p_trop - g0 / (R * T_trop) * (h_m - h_trop_isa);  // above it
 }
 
@@ -160,7 +162,7 @@ class GriddedWeather final : public WeatherField {
     if (std::fabs(g.lat_first_deg) > 90.0 + 1e-9 || std::fabs(lat_last) > 90.0 + 1e-9)
       throw std::invalid_argument("weather grid: latitudes beyond ±90°");
     const double span = std::fabs(g.lon_step_deg) * g.n_lon;
-    if (span > 360.0 + 1e-6 + std::fabs(g.lon_step_deg) * 1e-6)
+    if (span > 360.0 + 1e-3 * std::fabs(g.lon_step_deg))
       throw std::invalid_argument("weather grid: the longitudes span more than 360°");
     grid_ = g;
     n_lat_ = static_cast<std::size_t>(g.n_lat);
@@ -172,7 +174,7 @@ class GriddedWeather final : public WeatherField {
     lon0_ = std::min(g.lon_first_deg, lon_last);
     lon0_ -= 360.0 * std::floor((lon0_ + 180.0) / 360.0);  // in −180 … 180
     dlon_ = std::fabs(g.lon_step_deg);
-    global_ = std::fabs(span - 360.0) <= 1e-6;
+    global_ = std::fabs(span - 360.0) <= 1e-3 * dlon_;  // (increments such as 1/12° are printed rounded)
     if (levels_Pa_.empty()) throw std::invalid_argument("weather field: no pressure level");
     for (double p : levels_Pa_)
       if (!(p > 0.0 && std::isfinite(p))) throw std::invalid_argument("weather field: pressure levels must be positive");
@@ -191,6 +193,10 @@ class GriddedWeather final : public WeatherField {
       level_lnp_.push_back(std::log(p));
       level_T_isa_.push_back(generic::atmosphere(h, generic::atmosphere_params(Environment{})).T);
     }
+    for (std::size_t k = 0; k + 1 < level_lnp_.size(); ++k) level_inv_dlnp_.push_back(1.0 / (level_lnp_[k + 1] - level_lnp_[k]));
+    for (std::size_t i = 0; i + 1 < times_s_.size(); ++i) time_inv_dt_.push_back(1.0 / (times_s_[i + 1] - times_s_[i]));
+    inv_dlat_ = 1.0 / dlat_;
+    inv_dlon_ = 1.0 / dlon_;
     nodes_.assign(times_s_.size() * levels_Pa_.size() * n_lat_ * n_lon_, Node{NAN, NAN, NAN});
     filled_.assign(times_s_.size() * levels_Pa_.size(), 0);
   }
@@ -235,30 +241,33 @@ class GriddedWeather final : public WeatherField {
   Weather at(double lat_deg, double lon_deg, double h_m, double t_s) const noexcept override {
     Weather w;
     // Latitude.
-    double y = (lat_deg - lat0_) / dlat_;
-    if (!(y >= 0.0 && y <= static_cast<double>(n_lat_ - 1))) {
+    const double last_row = static_cast<double>(n_lat_ - 1);
+    double y = (lat_deg - lat0_) * inv_dlat_;
+    if (y > last_row && y < last_row + 1e-9) y = last_row;  // the last row, given in decimal degrees
+    if (!(y >= 0.0 && y <= last_row)) {
       w.inside = false;
-      y = std::isnan(y) ? 0.0 : std::clamp(y, 0.0, static_cast<double>(n_lat_ - 1));
+      y = std::isnan(y) ? 0.0 : std::clamp(y, 0.0, last_row);
     }
-    std::size_t j = std::min(static_cast<std::size_t>(y), n_lat_ - 2);
+    const std::size_t j = std::min(static_cast<std::size_t>(y), n_lat_ - 2);
     const double fy = y - static_cast<double>(j);
     // Longitude, from the grid's western edge.
     double l = lon_deg - lon0_;
-    l -= 360.0 * std::floor(l / 360.0);
+    if (!(l >= 0.0 && l < 360.0)) l -= 360.0 * std::floor(l / 360.0);
     if (std::isnan(l)) {
       l = 0.0;
       w.inside = false;
     }
-    double x = l / dlon_;
+    double x = l * inv_dlon_;
     std::size_t i, i1;
     if (global_) {
       i = std::min(static_cast<std::size_t>(x), n_lon_ - 1);
       i1 = i + 1 == n_lon_ ? 0 : i + 1;
     } else {
       const double last = static_cast<double>(n_lon_ - 1);
+      if (x > last && x < last + 1e-9) x = last;  // the last column, given in decimal degrees
       if (x > last) {  // beyond the eastern edge: the nearer edge
         w.inside = false;
-        x = (x - last) < (static_cast<double>(360.0 / dlon_) - x) ? last : 0.0;
+        x = (x - last) < (360.0 * inv_dlon_ - x) ? last : 0.0;
       }
       i = std::min(static_cast<std::size_t>(x), n_lon_ - 2);
       i1 = i + 1;
@@ -268,15 +277,16 @@ class GriddedWeather final : public WeatherField {
     const std::size_t nk = level_h_m_.size();
     std::size_t k = 0;
     double fk = 0.0;
+    if (std::isnan(h_m)) w.inside = false;
     if (nk > 1) {
-      if (h_m <= level_h_m_.front()) {
+      if (!(h_m > level_h_m_.front())) {
         k = 0;
       } else if (h_m >= level_h_m_.back()) {
         k = nk - 2;
         fk = 1.0;
       } else {
-        while (k + 2 < nk && h_m >= level_h_m_[k + 1]) ++k;
-        fk = (isa_log_pressure(h_m) - level_lnp_[k]) / (level_lnp_[k + 1] - level_lnp_[k]);
+        k = static_cast<std::size_t>(std::upper_bound(level_h_m_.begin(), level_h_m_.end(), h_m) - level_h_m_.begin()) - 1;
+        fk = (isa_log_pressure(h_m) - level_lnp_[k]) * level_inv_dlnp_[k];
       }
     }
     // Time.
@@ -288,28 +298,25 @@ class GriddedWeather final : public WeatherField {
         w.inside = false;
         if (t_s > times_s_.back()) it = nt - 2, ft = 1.0;
       } else {
-        while (it + 2 < nt && t_s >= times_s_[it + 1]) ++it;
-        ft = (t_s - times_s_[it]) / (times_s_[it + 1] - times_s_[it]);
+        it = static_cast<std::size_t>(std::upper_bound(times_s_.begin(), times_s_.end(), t_s) - times_s_.begin()) - 1;
+        it = std::min(it, nt - 2);
+        ft = (t_s - times_s_[it]) * time_inv_dt_[it];
       }
     }
-    // Bilinear on up to two levels and two times.
+    // Up to four planes (two times × two levels), each bilinear over the four corners.
+    const std::size_t plane = n_lat_ * n_lon_, row0 = j * n_lon_, row1 = row0 + n_lon_;
+    const double w00 = (1.0 - fy) * (1.0 - fx), w01 = (1.0 - fy) * fx, w10 = fy * (1.0 - fx), w11 = fy * fx;
     double u = 0.0, v = 0.0, d = 0.0;
-    const double wx[2] = {1.0 - fx, fx}, wy[2] = {1.0 - fy, fy};
-    const std::size_t cols[2] = {i, i1};
-    for (std::size_t a = 0; a < (nt > 1 ? 2u : 1u); ++a) {
-      const double wt = nt > 1 ? (a ? ft : 1.0 - ft) : 1.0;
-      if (wt == 0.0) continue;
-      for (std::size_t b = 0; b < (nk > 1 ? 2u : 1u); ++b) {
-        const double wk = wt * (nk > 1 ? (b ? fk : 1.0 - fk) : 1.0);
-        if (wk == 0.0) continue;
-        for (std::size_t r = 0; r < 2; ++r)
-          for (std::size_t q = 0; q < 2; ++q) {
-            const Node& n = nodes_[node_index(it + a, k + b, j + r, cols[q])];
-            const double f = wk * wy[r] * wx[q];
-            u += f * n.u;
-            v += f * n.v;
-            d += f * n.dT;
-          }
+    const std::size_t na = nt > 1 ? 2 : 1, nb = nk > 1 ? 2 : 1;
+    for (std::size_t a = 0; a < na; ++a) {
+      const double wt = na > 1 ? (a ? ft : 1.0 - ft) : 1.0;
+      for (std::size_t b = 0; b < nb; ++b) {
+        const double wk = wt * (nb > 1 ? (b ? fk : 1.0 - fk) : 1.0);
+        const Node* n = nodes_.data() + ((it + a) * nk + k + b) * plane;
+        const Node &p00 = n[row0 + i], &p01 = n[row0 + i1], &p10 = n[row1 + i], &p11 = n[row1 + i1];
+        u += wk * (w00 * p00.u + w01 * p01.u + w10 * p10.u + w11 * p11.u);
+        v += wk * (w00 * p00.v + w01 * p01.v + w10 * p10.v + w11 * p11.v);
+        d += wk * (w00 * p00.dT + w01 * p01.dT + w10 * p10.dT + w11 * p11.dT);
       }
     }
     w.wind = WindVector{u, v};
@@ -370,9 +377,9 @@ class GriddedWeather final : public WeatherField {
   }
   Grid grid_{};
   std::size_t n_lat_ = 0, n_lon_ = 0;
-  double lat0_ = 0, dlat_ = 1, lon0_ = 0, dlon_ = 1;
+  double lat0_ = 0, dlat_ = 1, lon0_ = 0, dlon_ = 1, inv_dlat_ = 1, inv_dlon_ = 1;
   bool global_ = false;
-  std::vector<double> levels_Pa_, times_s_, level_h_m_, level_lnp_, level_T_isa_;
+  std::vector<double> levels_Pa_, times_s_, time_inv_dt_, level_h_m_, level_lnp_, level_inv_dlnp_, level_T_isa_;
   std::vector<Node> nodes_;
   std::vector<char> filled_;
 };

@@ -28,6 +28,17 @@ inline constexpr double kEventTimeTol = 1e-6;
 /// Altitude difference [m] below which a level held is the path's level.
 inline constexpr double kLevelTol = 1.0;
 
+/// What a weather field makes local at a state: the coefficients and the atmosphere of the local
+/// ΔT_ISA (the environment's plus the field's), the field's weather and the point it was read at.
+/// Without a field (`field` false) the flight's own numbers apply and nothing else is set.
+struct Local {
+  bool field = false;
+  generic::Coefficients<double> k;  ///< the coefficients at the local ΔT_ISA (when field)
+  Environment atm;                  ///< the local atmosphere (when field)
+  Weather w;                        ///< the field's weather (when field)
+  PathPoint p;                      ///< the point the field was read at (when field; weather_point())
+};
+
 /// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
 /// schedules of its three phases, its fields, and its path when it flies a route. Refers to the
 /// model, globals, intent, environment and path. In a weather field (on a route) the coefficients
@@ -44,7 +55,10 @@ struct Context {
                  speed_schedule(a, g, Phase::Descent, x.descent_m, e.h_destination_m, i.descent_speeds)},
         delta_trans{schedule_crossover_ratio(a, Phase::Climb, i.climb_speeds), schedule_crossover_ratio(a, Phase::Cruise, i.cruise_speeds),
                     schedule_crossover_ratio(a, Phase::Descent, i.descent_speeds)},
-        weather(path ? e.weather : nullptr) {}
+        weather(path ? e.weather : nullptr) {
+    for (std::size_t ph = 0; ph < 3; ++ph)  // as generic::altitude_at_pressure() computes θ for δ_trans·p0
+      theta_trans[ph] = std::pow(delta_trans[ph] * constants::p0 / constants::p0, 1.0 / generic::p_exponent);
+  }
   const AircraftModel* ac;
   const Globals* gl;
   const Intent* intent;
@@ -57,32 +71,73 @@ struct Context {
   std::array<SpeedSchedule, 3> schedule;  ///< climb, cruise, descent
   std::array<double, 3> delta_trans;      ///< crossover pressure ratios of the three schedules (ΔT-independent)
   const WeatherField* weather;            ///< the weather field (on a route only), or nullptr
+  std::array<double, 3> theta_trans{};    ///< θ = δ_trans^(1/5.25588) of the crossovers (ΔT-independent)
+  // The last state read in the weather field (an integration step reads its end state several
+  // times: constrained speed, classification, position; and the next step starts there).
+  mutable Local memo{};
+  mutable int memo_segment = -2;
+  mutable double memo_dist = NAN, memo_h = NAN, memo_t = NAN;
+  // The exact point of the path at the last anchor where the field was read (weather_point()).
+  mutable int anchor_segment = -2;
+  mutable double anchor_s = NAN, anchor_north = 0.0, anchor_east = 0.0;
+  mutable PathPoint anchor{};
   static std::size_t index_of(Phase p) noexcept { return p == Phase::Climb ? 0 : p == Phase::Cruise ? 1 : 2; }
   const SpeedSchedule& schedule_of(Phase p) const noexcept { return schedule[index_of(p)]; }
 };
 
-/// What a weather field makes local at a state: the coefficients and the atmosphere of the local
-/// ΔT_ISA (the environment's plus the field's), the field's weather and the point it was read at.
-/// Without a field (`field` false) the flight's own numbers apply and nothing else is set.
-struct Local {
-  bool field = false;
-  generic::Coefficients<double> k;  ///< the coefficients at the local ΔT_ISA (when field)
-  Environment atm;                  ///< the local atmosphere (when field)
-  Weather w;                        ///< the field's weather (when field)
-  PathPoint p;                      ///< the point on the path (when field)
-};
+/// Spacing of the exact points from which weather_point() continues along a straight segment [m].
+inline constexpr double kWeatherAnchor_m = 2000.0;
 
-/// Read the weather field at a state on path segment `segment` (the field's clock: the take-off
-/// time plus the state's time; the altitude as pressure altitude).
-inline void localize(const Context& c, int segment, const State& s, Local& l) noexcept {
-  l.field = c.weather != nullptr && segment >= 0;
-  if (!l.field) return;
-  l.p = c.path->position(segment, s.dist_m);
+/// The point of the path at distance s where a weather field is read: on a straight segment, the
+/// exact point at the last multiple of kWeatherAnchor_m (computed once per anchor) continued along its
+/// track on the WGS84 radii of curvature there (less than half a metre off the geodesic, a
+/// negligible fraction of a weather grid's spacing); on a turn, and near the poles, the exact point.
+/// The value depends only on (segment, s), never on what was read before.
+inline PathPoint weather_point(const Context& c, int segment, double s_m) noexcept {
+  const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
+  if (g.radius_m > 0) return c.path->position(segment, s_m);
+  const double a = std::max(g.s0_m, std::floor(s_m / kWeatherAnchor_m) * kWeatherAnchor_m);
+  if (segment != c.anchor_segment || a != c.anchor_s) {
+    c.anchor = c.path->position(segment, a);
+    c.anchor_segment = segment;
+    c.anchor_s = a;
+    // Degrees per metre north and east at the anchor: the meridian's and the prime vertical's radii.
+    constexpr double ra = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f);
+    const double phi = c.anchor.lat_deg * units::deg, sp = std::sin(phi), w = 1.0 - e2 * sp * sp;
+    const double n = ra / std::sqrt(w), m = n * (1.0 - e2) / w;
+    const double az = c.anchor.track_deg * units::deg;
+    c.anchor_north = std::cos(az) / m / units::deg;
+    c.anchor_east = std::fabs(c.anchor.lat_deg) < 85.0 ? std::sin(az) / (n * std::cos(phi)) / units::deg : NAN;
+  }
+  if (std::isnan(c.anchor_east)) return c.path->position(segment, s_m);
+  const double d = s_m - a;
+  PathPoint p = c.anchor;
+  p.lat_deg += d * c.anchor_north;
+  p.lon_deg += d * c.anchor_east;
+  return p;
+}
+
+/// The weather field read at a state on path segment `segment` (the field's clock: the take-off
+/// time plus the state's time; the altitude as pressure altitude): the Context's memo, valid until
+/// the next call with another state (no caller reads the field again while it holds the result).
+/// Without a field, or off the path, a Local without a field.
+inline const Local& localize(const Context& c, int segment, const State& s) noexcept {
+  static const Local none{};
+  if (c.weather == nullptr || segment < 0) return none;
+  if (segment == c.memo_segment && s.dist_m == c.memo_dist && s.h_m == c.memo_h && s.t_s == c.memo_t) return c.memo;
+  Local& l = c.memo;
+  l.field = true;
+  l.p = weather_point(c, segment, s.dist_m);
   l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, s.h_m, c.env->departure_time_s + s.t_s);
   l.atm = c.env->atmosphere;
   l.atm.dT_isa_K += l.w.dT_isa_K;
   l.k = c.k;
   generic::set_temperature_deviation(l.k, c.ac->opf, l.atm);
+  c.memo_segment = segment;
+  c.memo_dist = s.dist_m;
+  c.memo_h = s.h_m;
+  c.memo_t = s.t_s;
+  return l;
 }
 
 /// The coefficients at a state: the flight's, or those of the local ΔT_ISA.
@@ -146,8 +201,12 @@ inline generic::ScheduleBand<double> capped(generic::ScheduleBand<double> b, con
 /// the path segment's speed limits.
 inline generic::ScheduleBand<double> band_at(const Context& c, Phase phase, int i, int segment, const Local& l) noexcept {
   generic::ScheduleBand<double> b = schedule_band(c.schedule_of(phase), i);
-  if (l.field && b.top != 0.0 && l.atm.model == AtmosphereModel::Bada37)
-    b.h_trans_m = generic::altitude_at_pressure(c.delta_trans[Context::index_of(phase)] * constants::p0, l.k.atm);
+  if (l.field && b.top != 0.0 && l.atm.model == AtmosphereModel::Bada37) {
+    // generic::altitude_at_pressure() of δ_trans·p0 in the local atmosphere, its θ computed once.
+    const std::size_t x = Context::index_of(phase);
+    const double below = l.k.atm.T0_p * (1.0 - c.theta_trans[x]) / -constants::kappa_T;
+    b.h_trans_m = below < l.k.atm.h_trop ? below : generic::altitude_at_pressure(c.delta_trans[x] * constants::p0, l.k.atm);
+  }
   return capped(b, c, segment, l);
 }
 
@@ -203,8 +262,7 @@ inline Mode mode_of(const Context& c, const State& s, const Local& l) noexcept {
 
 /// The mode of a state (the weather read at it).
 inline Mode mode_of(const Context& c, const State& s) noexcept {
-  Local l;
-  localize(c, s.phase == Phase::Landed ? -1 : segment_of(c, s), s, l);
+  const Local& l = localize(c, s.phase == Phase::Landed ? -1 : segment_of(c, s), s);
   return mode_of(c, s, l);
 }
 
@@ -290,10 +348,7 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Loc
   WindVector w{};
   if (c.path) {
     const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
-    if (l.field) {  // the track of the point the field was read at
-      track = l.p.track_deg * units::deg;
-      w = wind_at(c, md.segment, s, l);
-    } else if (!c.env->wind_vectors.empty() || c.env->wind_field) {  // in still air the track does not matter
+    if (l.field || !c.env->wind_vectors.empty() || c.env->wind_field) {  // in still air the track does not matter
       track = c.path->track_rad(md.segment, s.dist_m);
       w = wind_at(c, md.segment, s, l);
     }
@@ -314,8 +369,7 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Loc
 
 /// The right-hand side at a state under a mode (the weather read at it).
 inline Eval evaluate(const Context& c, const State& s, const Mode& md) noexcept {
-  Local l;
-  localize(c, md.segment, s, l);
+  const Local& l = localize(c, md.segment, s);
   return evaluate(c, s, md, l);
 }
 
@@ -356,8 +410,7 @@ inline Deriv deriv(const Context& c, const State& s, const Mode& md) noexcept {
 /// In a constant-speed law the TAS is not a state but follows the mode's schedule at the current h and m.
 inline void constrain_speed(const Context& c, State& s, const Mode& md) noexcept {
   if (!is_constant(md.law)) return;
-  Local l;
-  localize(c, md.segment, s, l);
+  const Local& l = localize(c, md.segment, s);
   s.vtas = speeds_flown(c, s, md, air_of(c, s, md, l), l).vtas;
 }
 
@@ -440,8 +493,7 @@ inline bool level_changed(const FlightFacts<double>& facts, const State& s) noex
 /// `rocd_hint`: an estimate of the state's rate of climb; when it is well above the residual the
 /// exact evaluation of the ceiling test is skipped.
 inline Classified classify(const Context& c, const State& s, double rocd_hint = std::nan("")) noexcept {
-  Local l;
-  localize(c, s.phase == Phase::Landed ? -1 : segment_of(c, s), s, l);
+  const Local& l = localize(c, s.phase == Phase::Landed ? -1 : segment_of(c, s), s);
   Classified r{mode_of(c, s, l), false};
   if (s.phase == Phase::Landed) return r;
   const FlightFacts<double> facts = facts_at(c, r.mode.segment, s);
@@ -496,9 +548,8 @@ inline void next_phase(const Context& c, State& s) noexcept {
 inline void locate(const Context& c, State& s) noexcept {
   if (!c.path) return;
   const int seg = c.path->segment_of(s.dist_m);
-  Local l;
-  localize(c, seg, s, l);
-  const PathPoint p = l.field ? l.p : c.path->position(seg, s.dist_m);
+  const Local& l = localize(c, seg, s);
+  const PathPoint p = c.path->position(seg, s.dist_m);
   if (l.field && !l.w.inside) s.flags |= kFlagOutsideWeather;
   s.lat_deg = p.lat_deg;
   s.lon_deg = p.lon_deg;

@@ -201,8 +201,7 @@ inline State initial_state_of(const Context& c) {
   s.phase = Phase::Climb;
   s.tod_m = HUGE_VAL;
   const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);
-  Local l;
-  localize(c, segment_of(c, s), s, l);
+  const Local& l = localize(c, segment_of(c, s), s);
   const Air air = generic::atmosphere(s.h_m, coefficients_of(c, l).atm);
   s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
   locate(c, s);
