@@ -370,3 +370,33 @@ TEST_CASE("a fleet in a weather field steps bit for bit as step()", "[weather][f
   CHECK(differing == 0);
   CHECK(landed == kN);
 }
+
+TEST_CASE("in Bada37 the field is read at the pressure altitude of the local ΔT, in PressureAltitude at the altitude",
+          "[weather]") {
+  // u grows linearly with ln p, ΔT = +15 K everywhere: the wind read at a state shows which
+  // pressure altitude the field was read at.
+  const GriddedWeather field = make_field(kEurope, {kT0}, [](double, double, double p, double) {
+    return UVT{5.0 * (std::log(100000.0) - std::log(p)), 0.0, t_isa(p) + 15.0};
+  });
+  FlightPlan p = plan_between(48.0, 0.0, 50.0, 12.0, 350);
+  for (const AtmosphereModel model : {AtmosphereModel::Bada37, AtmosphereModel::PressureAltitude}) {
+    FlightEnvironment env;
+    env.atmosphere.model = model;
+    env.weather = &field;
+    env.departure_time_s = kT0;
+    const Prediction pr = predict(a306(), globals(), p, Intent{}, env);
+    int n = 0;
+    for (const Sample& s : pr.samples) {
+      if (s.h_m < 3000.0) continue;
+      const double hp = model == AtmosphereModel::Bada37 ? pressure_altitude_m(s.h_m, Environment{15.0, model}) : s.h_m;
+      const double expect = 5.0 * (std::log(100000.0) - isa_log_pressure(hp));
+      CAPTURE(static_cast<int>(model), s.t_s, s.h_m, hp);
+      REQUIRE(s.wind_east_mps == Approx(expect).margin(1e-9));
+      ++n;
+    }
+    CHECK(n > 1000);
+  }
+  // At FL350 and ISA+15 the Bada37 altitude is about 530 m above its pressure altitude.
+  CHECK(units::fl_to_m(350) - pressure_altitude_m(units::fl_to_m(350), Environment{15.0, AtmosphereModel::Bada37}) ==
+        Approx(units::fl_to_m(350) * (1 - 288.15 / 303.15)).margin(1.0));
+}

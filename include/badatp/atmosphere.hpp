@@ -208,4 +208,15 @@ inline double altitude_at_pressure(double p_Pa, const Environment& env) noexcept
   return generic::altitude_at_pressure(p_Pa, generic::atmosphere_params(env));
 }
 
+/// Pressure altitude [m] of altitude h [m] in an atmosphere: the ISA altitude (ΔT_ISA = 0) whose
+/// pressure is that of h (h itself in PressureAltitude, and in Bada37 at ΔT_ISA = 0). A weather
+/// field on pressure levels is read at it.
+/// @param h_m altitude [m]
+/// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
+/// @return the pressure altitude [m]
+inline double pressure_altitude_m(double h_m, const Environment& env) noexcept {
+  if (env.model == AtmosphereModel::PressureAltitude || env.dT_isa_K == 0.0) return h_m;
+  return altitude_at_pressure(atmosphere(h_m, env).p, Environment{});
+}
+
 }  // namespace badatp

@@ -118,7 +118,7 @@ inline PathPoint weather_point(const Context& c, int segment, double s_m) noexce
 }
 
 /// The weather field read at a state on path segment `segment` (the field's clock: the take-off
-/// time plus the state's time; the altitude as pressure altitude): the Context's memo, valid until
+/// time plus the state's time; at the state's pressure altitude): the Context's memo, valid until
 /// the next call with another state (no caller reads the field again while it holds the result).
 /// Without a field, or off the path, a Local without a field.
 inline const Local& localize(const Context& c, int segment, const State& s) noexcept {
@@ -128,8 +128,17 @@ inline const Local& localize(const Context& c, int segment, const State& s) noex
   Local& l = c.memo;
   l.field = true;
   l.p = weather_point(c, segment, s.dist_m);
-  l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, s.h_m, c.env->departure_time_s + s.t_s);
+  const double t = c.env->departure_time_s + s.t_s;
   l.atm = c.env->atmosphere;
+  // The field is on pressure levels: read at the state's pressure altitude. In Bada37 that depends
+  // on the ΔT_ISA (3.2: p(h) moves with it), so the field is read at the pressure altitude of the
+  // environment's ΔT_ISA, then at that of the ΔT_ISA this gives (the local ΔT_ISA varies slowly
+  // with altitude: one correction leaves a residual far below the levels' spacing).
+  l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, pressure_altitude_m(s.h_m, l.atm), t);
+  if (l.atm.model == AtmosphereModel::Bada37) {
+    const Environment first{l.atm.dT_isa_K + l.w.dT_isa_K, AtmosphereModel::Bada37};
+    l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, pressure_altitude_m(s.h_m, first), t);
+  }
   l.atm.dT_isa_K += l.w.dT_isa_K;
   l.k = c.k;
   generic::set_temperature_deviation(l.k, c.ac->opf, l.atm);
