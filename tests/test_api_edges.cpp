@@ -22,22 +22,17 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
+#include "support/demo.hpp"
 #include "badatp/loader/table_writer.hpp"
 
 using namespace badatp;
+using badatp::test::a306;
+using badatp::test::data_db;
 
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-const Database& data_db() {
-  static const Database db = Database::open(BADATP_DATA_DIR);
-  return db;
-}
-const AircraftModel& a306() {
-  static const AircraftModel ac = data_db().load("A306__");
-  return ac;
-}
 Intent flight(double nm = 300, int fl = 250) {
   Intent in;
   in.distance_m = nm * units::nm;

@@ -15,22 +15,17 @@
 
 #include "badatp/fleet.hpp"
 #include "badatp/loader.hpp"
+#include "support/demo.hpp"
 #include "badatp/route_prediction.hpp"
 
 using namespace badatp;
+using badatp::test::a306;
+using badatp::test::data_db;
 using GeographicLib::Geodesic;
 
 namespace {
 
-const Database& data_db() {
-  static const Database db = Database::open(BADATP_DATA_DIR);
-  return db;
-}
-const AircraftModel& a306() {
-  static const AircraftModel ac = data_db().load("A306");
-  return ac;
-}
-const Globals& globals() { return data_db().globals(); }
+const Globals& globals() { return test::data_globals(); }
 const Geodesic& wgs84() { return Geodesic::WGS84(); }
 
 double wrap180(double a) {

@@ -13,22 +13,17 @@
 
 #include "badatp/fleet.hpp"
 #include "badatp/loader.hpp"
+#include "support/demo.hpp"
 #include "badatp/route_prediction.hpp"
 #include "badatp/weather.hpp"
 
 using namespace badatp;
+using badatp::test::a306;
+using badatp::test::data_db;
 
 namespace {
 
-const Database& data_db() {
-  static const Database db = Database::open(BADATP_DATA_DIR);
-  return db;
-}
-const AircraftModel& a306() {
-  static const AircraftModel ac = data_db().load("A306");
-  return ac;
-}
-const Globals& globals() { return data_db().globals(); }
+const Globals& globals() { return test::data_globals(); }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

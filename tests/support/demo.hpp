@@ -23,6 +23,19 @@ inline const std::vector<std::string>& demo_models() {
 /// Directory of the demo dataset (env BADATP_DEMO_DIR, set by ctest).
 inline std::filesystem::path demo_dir();
 
+/// The database of data/ (the manual's A306), opened once.
+inline const Database& data_db() {
+  static const Database db = Database::open(BADATP_DATA_DIR);
+  return db;
+}
+/// The manual's A306 of data/, loaded once.
+inline const AircraftModel& a306() {
+  static const AircraftModel ac = data_db().load("A306__");
+  return ac;
+}
+/// The BADA.GPF of data/.
+inline const Globals& data_globals() { return data_db().globals(); }
+
 /// A model with its name and the globals of its directory.
 struct Model {
   std::string name;
