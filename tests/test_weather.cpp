@@ -308,7 +308,7 @@ TEST_CASE("a flight that leaves its weather field is a PredictionError naming th
   } catch (const PredictionError& e) {
     const std::string m = e.what();
     INFO(m);
-    CHECK(m.find("(2026-12-16T01:00Z)") != std::string::npos);
+    CHECK(m.find("(2026-12-16T01:00") != std::string::npos);
   }
   // A distance flight cannot read a field.
   Intent in;

@@ -140,6 +140,78 @@ if(TARGET trajectory-generator)
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_STDERR=distance too short: the climb to FL350 and the descent need"
             -DOUTFILE=${TOOLS_OUT}/short.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
             ${TRAJGEN} --distance-nm 20 --out ${TOOLS_OUT}/short.csv)
+
+  # --- --weather: flights on a flight plan through GRIB weather fields: synthetic files of ---
+  # --- badatp-make-test-grib (tests/support), written into the build tree by a fixture.   ---
+  set(WX ${TOOLS_OUT}/weather)
+  set(WXP ${CMAKE_CURRENT_SOURCE_DIR}/data/flight_plans_weather)
+  set(DIRECT ${CMAKE_CURRENT_SOURCE_DIR}/data/flight_plans/direct.json)
+  add_test(NAME tool_trajectory_weather_grib_files
+    COMMAND ${CMAKE_COMMAND} -DMODE=weather-files -DMAKEGRIB=$<TARGET_FILE:badatp-make-test-grib> -DWX=${WX}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tools_trajectory.cmake)
+  set_tests_properties(tool_trajectory_weather_grib_files PROPERTIES FIXTURES_SETUP trajectory_weather)
+  set(_wx_tests "")
+  foreach(mode uniform jetstream)
+    add_test(NAME tool_trajectory_weather_${mode}
+      COMMAND ${CMAKE_COMMAND} -DMODE=weather-${mode} -DTRAJGEN=${TRAJGEN} -DWX=${WX} -DOUT=${TOOLS_OUT}
+              -DPY=${Python3_EXECUTABLE} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools_trajectory.cmake)
+    list(APPEND _wx_tests tool_trajectory_weather_${mode})
+  endforeach()
+  # The summary on standard error names the field (files, extent, messages used and skipped, take-off)
+  # and prints the reader's notes.
+  add_test(NAME tool_trajectory_weather_summary
+    COMMAND ${CMAKE_COMMAND}
+            "-DEXPECT_STDERR=  weather  .*uniform_gh\\.grib2: lat 30 .* 70°, lon -20 .*2026-12-16T06:00Z. 60 messages used, 20 skipped. take-off 2026-12-16T00:00Z.  weather note: gh .geopotential height. ignored"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake
+            ${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform_gh.grib2 --out ${TOOLS_OUT}/wx_summary.csv)
+  list(APPEND _wx_tests tool_trajectory_weather_summary)
+  # Errors, each exit status 2, nothing on standard output, no output file: a GRIB file the reader
+  # rejects (the file and, where there is one, the message named), a flight out of the field, the
+  # options.
+  function(badatp_weather_error name regex)
+    badatp_tool_error(tool_trajectory_weather_${name} "^trajectory-generator: error: ${regex}"
+                      ${TRAJGEN} ${ARGN} --out ${TOOLS_OUT}/tool_trajectory_weather_${name}.out)
+    set_tests_properties(tool_trajectory_weather_${name} PROPERTIES FIXTURES_REQUIRED trajectory_weather)
+  endfunction()
+  set(_plan --flight-plan ${DIRECT})
+  badatp_weather_error(missing_t ".*/missing-t\\.grib2: no temperature 't' on pressure levels"
+                       ${_plan} --weather ${WX}/missing-t.grib2)
+  badatp_weather_error(reduced_gg ".*/reduced-gg\\.grib2: message 3: grid 'reduced_gg' is not a regular latitude/longitude grid"
+                       ${_plan} --weather ${WX}/reduced-gg.grib2)
+  badatp_weather_error(truncated ".*/truncated\\.grib2: message [0-9]+: truncated"
+                       ${_plan} --weather ${WX}/truncated.grib2)
+  badatp_weather_error(bitmap ".*/bitmap\\.grib2: message [0-9]+: t at .*missing values .bitmap."
+                       ${_plan} --weather ${WX}/bitmap.grib2)
+  badatp_weather_error(not_grib ".*/not-grib\\.grib2: message 1: not a GRIB file"
+                       ${_plan} --weather ${WX}/not-grib.grib2)
+  badatp_weather_error(mixed_grid ".*/mixed-grid\\.grib2: message 3: t at .*differs from that of the first u/v/t message"
+                       ${_plan} --weather ${WX}/mixed-grid.grib2)
+  # A broken file after a good one (other times): still named. The same file twice: a duplicate message.
+  badatp_weather_error(second_file_broken ".*/truncated\\.grib2: message [0-9]+: truncated"
+                       ${_plan} --weather ${WX}/uniform_12z.grib2 --weather ${WX}/truncated.grib2)
+  badatp_weather_error(same_file_twice ".*/uniform\\.grib2: message 1: u at [0-9]+ hPa at 2026-12-16T00:00Z is given twice"
+                       ${_plan} --weather ${WX}/uniform.grib2 --weather ${WX}/uniform.grib2)
+  badatp_weather_error(missing_file ".*/nope\\.grib2: cannot open"
+                       ${_plan} --weather ${WX}/nope.grib2)
+  # A plan to 75°N leaves the field (30 … 70°N) on the way: where, when, and what the field covers.
+  badatp_weather_error(leaves_field
+                       ".*north_75\\.json: the weather field does not cover the flight at t = [0-9.]+ s .2026-12-16T[0-9:]+Z., 70\\.[0-9]+°N .*: the field covers lat 30 "
+                       --flight-plan ${WXP}/north_75.json --weather ${WX}/uniform.grib2)
+  # A take-off at 05:30Z in a field that ends at 06:00Z: the flight outlives the field.
+  badatp_weather_error(outlives_field ".*direct\\.json: the weather field does not cover the flight at t = [0-9.]+ s .2026-12-16T06:"
+                       ${_plan} --weather ${WX}/uniform.grib2 --weather-time 2026-12-16T05:30Z)
+  badatp_weather_error(needs_flight_plan "--weather needs --flight-plan: the field is read at the flight's position"
+                       --weather ${WX}/uniform.grib2)
+  badatp_weather_error(bad_time "--weather-time: expected a UTC date and time such as 2026-12-16T06:00Z.*got '16/12/2026 06:00'"
+                       ${_plan} --weather ${WX}/uniform.grib2 --weather-time "16/12/2026 06:00")
+  badatp_weather_error(bad_time_calendar "--weather-time: expected a UTC date and time.*got '2026-02-30T06:00Z'"
+                       ${_plan} --weather ${WX}/uniform.grib2 --weather-time 2026-02-30T06:00Z)
+  badatp_weather_error(time_outside_field
+                       "--weather-time: 2026-12-17T00:00Z is outside the times of the weather field, 2026-12-16T00:00Z … 2026-12-16T06:00Z"
+                       ${_plan} --weather ${WX}/uniform.grib2 --weather-time 2026-12-17T00:00Z)
+  badatp_weather_error(bad_atmosphere "--atmosphere: foo not in" ${_plan} --atmosphere foo)
+  badatp_weather_error(time_needs_weather "--weather-time needs --weather" ${_plan} --weather-time 2026-12-16T06:00Z)
+  set_tests_properties(${_wx_tests} PROPERTIES FIXTURES_REQUIRED trajectory_weather)
 endif()
 
 # --- Option values: every numeric option finite, --date a calendar date; each ---

@@ -1,5 +1,74 @@
 # trajectory-generator output checks (CSV, JSON, SVG) with the Python checkers next to this file.
+# Without MODE: the default flight and --flight-plan. MODE weather-files: the synthetic GRIB files of
+# the --weather tests (MAKEGRIB, badatp-make-test-grib) into WX; weather-uniform and
+# weather-jetstream: flights in them.
 include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
+if(MODE STREQUAL "weather-files")
+  file(MAKE_DIRECTORY ${WX})
+  run(${MAKEGRIB} uniform ${WX}/uniform.grib2 --wind-from 250 --wind-kt 80 --isa-dev 15)
+  run(${MAKEGRIB} uniform ${WX}/uniform_12z.grib2 --wind-from 250 --wind-kt 80 --isa-dev 15 --time 2026-12-16T12:00Z)
+  run(${MAKEGRIB} uniform ${WX}/uniform_gh.grib2 --step 2 --gh)  # with geopotential height: a note
+  run(${MAKEGRIB} jetstream ${WX}/jetstream.grib2)
+  foreach(kind missing-t reduced-gg truncated bitmap not-grib mixed-grid)
+    run(${MAKEGRIB} ${kind} ${WX}/${kind}.grib2)
+  endforeach()
+  return()
+endif()
+if(MODE STREQUAL "weather-uniform")
+  set(PLAN ${SRC}/../data/flight_plans/eddf-lfpg.json)
+  set(DIRECT ${SRC}/data/flight_plans/direct.json)
+  # (a) A uniform field (from 250° at 80 kt, ISA+15) flies as the same conditions given uniformly
+  # (--wind 250/80 --isa-dev 15): the same time and fuel. The plan's own wind (270/40) would be added
+  # to the field's: --wind 0/0 replaces it.
+  run(${TRAJGEN} --flight-plan ${PLAN} --weather ${WX}/uniform.grib2 --wind 0/0 --format json --out ${OUT}/wx_fp.json)
+  run(${TRAJGEN} --flight-plan ${PLAN} --wind 250/80 --isa-dev 15 --format json --out ${OUT}/wx_fp_uniform.json)
+  run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --format json --out ${OUT}/wx_direct.json)
+  run(${TRAJGEN} --flight-plan ${DIRECT} --wind 250/80 --isa-dev 15 --format json --out ${OUT}/wx_direct_uniform.json)
+  set(same ${OUT}/wx_fp.json ${OUT}/wx_fp_uniform.json ${OUT}/wx_direct.json ${OUT}/wx_direct_uniform.json)
+  # (b) --wind and --isa-dev are added to the field's: 070/80 and -15 cancel it, still air at ISA.
+  run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --wind 070/80 --isa-dev -15 --format json
+      --out ${OUT}/wx_direct_cancelled.json)
+  run(${TRAJGEN} --flight-plan ${DIRECT} --format json --out ${OUT}/wx_direct_still.json)
+  list(APPEND same ${OUT}/wx_direct_cancelled.json ${OUT}/wx_direct_still.json)
+  # (c) Two files (00Z and 06Z, 12Z and 18Z) merged into one field; --weather-time in each accepted
+  # form: a take-off at 12Z, the same flight as at 00Z (the field is uniform).
+  set(i 0)
+  foreach(t "2026-12-16T12:00Z" "2026-12-16T12:00:00Z" "2026-12-16T12:00" "2026-12-16 12:00")
+    math(EXPR i "${i} + 1")
+    run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --weather ${WX}/uniform_12z.grib2
+        --weather-time "${t}" --format json --out ${OUT}/wx_direct_12z_${i}.json)
+    list(APPEND same ${OUT}/wx_direct_12z_${i}.json ${OUT}/wx_direct.json)
+  endforeach()
+  # (e) The same in the PressureAltitude atmosphere (--atmosphere pressure-altitude).
+  run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --atmosphere pressure-altitude --format json
+      --out ${OUT}/wx_direct_pa.json)
+  run(${TRAJGEN} --flight-plan ${DIRECT} --wind 250/80 --isa-dev 15 --atmosphere pressure-altitude --format json
+      --out ${OUT}/wx_direct_pa_uniform.json)
+  list(APPEND same ${OUT}/wx_direct_pa.json ${OUT}/wx_direct_pa_uniform.json)
+  run(${PY} -c "
+import json, sys
+for f in sys.argv[1:]:
+    w = json.load(open(f))['weather']
+    assert len(w['files']) == 2 and w['messages_used'] == 120, w
+    assert w['departure_time'] == '2026-12-16T12:00Z' and w['extent'].endswith('2026-12-16T18:00Z'), w
+    print(f, w['departure_time'], 'in', w['extent'])
+" ${OUT}/wx_direct_12z_1.json ${OUT}/wx_direct_12z_2.json ${OUT}/wx_direct_12z_3.json ${OUT}/wx_direct_12z_4.json)
+  run(${PY} ${SRC}/check_csv_json.py same ${same})
+  # (d) The weather columns (CSV and JSON), the JSON's "weather" object and the plot's wind and ΔT panels.
+  run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --out ${OUT}/wx_direct.csv --plot ${OUT}/wx_direct.svg)
+  run(${PY} ${SRC}/check_csv_json.py weather ${OUT}/wx_direct.csv ${OUT}/wx_direct.json ${OUT}/wx_direct.svg 250 80 15)
+  return()
+endif()
+if(MODE STREQUAL "weather-jetstream")
+  # A jet stream from the west (core 150 kt at 50°N, 250 hPa): along 48°N at FL340 the east-bound
+  # flight is faster than in still air, the west-bound one slower.
+  set(WXP ${SRC}/data/flight_plans_weather)
+  run(${TRAJGEN} --flight-plan ${WXP}/east.json --weather ${WX}/jetstream.grib2 --format json --out ${OUT}/wx_jet_east.json)
+  run(${TRAJGEN} --flight-plan ${WXP}/west.json --weather ${WX}/jetstream.grib2 --format json --out ${OUT}/wx_jet_west.json)
+  run(${TRAJGEN} --flight-plan ${WXP}/east.json --format json --out ${OUT}/wx_jet_still.json)
+  run(${PY} ${SRC}/check_csv_json.py faster ${OUT}/wx_jet_east.json ${OUT}/wx_jet_still.json ${OUT}/wx_jet_west.json)
+  return()
+endif()
 run(${TRAJGEN} --out ${OUT}/a306.csv --plot ${OUT}/a306.svg)
 run(${PY} ${SRC}/check_csv_json.py csv ${OUT}/a306.csv 500)
 run(${PY} ${SRC}/check_svg.py ${OUT}/a306.svg A306__)

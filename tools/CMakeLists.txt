@@ -35,8 +35,9 @@ if(BADATP_INSTALL)
 endif()
 
 add_executable(trajectory-generator trajectory_generator.cpp)
-# badatp::route: the flight-plan routes (--flight-plan; GeographicLib).
-target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader badatp::route fmt::fmt CLI11::CLI11
+# badatp::route: the flight-plan routes (--flight-plan; GeographicLib); badatp::weather: the GRIB
+# weather fields (--weather; ecCodes).
+target_link_libraries(trajectory-generator PRIVATE badatp_tool_support badatp::loader badatp::route badatp::weather fmt::fmt CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_options(trajectory-generator PRIVATE ${BADATP_WARNINGS})
 if(BADATP_INSTALL)

@@ -1,26 +1,35 @@
 // trajectory-generator: a whole predicted flight (climb, cruise, descent) from BADA 3 performance and
 // the airline procedures (BADA 3.7 sections 3-5), as CSV or JSON, with an optional SVG profile plot;
 // over a ground distance, or along the route of a JSON flight plan (--flight-plan; then also GeoJSON,
-// and the plot gets a ground-track panel).
+// and the plot gets a ground-track panel); on a route through a GRIB weather field (--weather: u, v
+// and t on pressure levels, read with badatp::weather), whose wind and ΔT_ISA are added to the plan's.
 //
 // Exit status (tools::run_tool): 0 success, 1 no complete profile (the reason is printed) or a write
 // error, 2 usage errors (unknown option, bad option value such as --cruise-fl nan or a --mass outside
 // the OPF's range, unreadable directory, unknown aircraft code) and errors of the flight plan (its
-// syntax, a value out of range, a plan the aircraft cannot fly: "FILE:LINE:COL: field 'POINTER': ...").
+// syntax, a value out of range, a plan the aircraft cannot fly: "FILE:LINE:COL: field 'POINTER': ..."),
+// errors of the weather (a GRIB file the reader rejects: "FILE: message N: ..."; --weather without
+// --flight-plan; a bad --weather-time or one outside the field's times) and a flight the weather field
+// does not cover ("PLAN: the weather field does not cover the flight at t = ...").
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
 #include "badatp/loader/flight_plan.hpp"
+#include "badatp/loader/weather.hpp"
 #include "badatp/route_prediction.hpp"
+#include "badatp/weather.hpp"
 #include "svg_plot.hpp"
 #include "cli.hpp"
 #include "tool_support.hpp"
@@ -53,6 +62,46 @@ std::optional<double> number_of(const std::string& s) {
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+/// A UTC time "YYYY-MM-DDTHH:MM[:SS][Z]" (or a space for the T) as seconds since 1970-01-01T00:00Z;
+/// nullopt when `s` is not of that form or not a calendar date and time.
+std::optional<double> parse_utc_time(const std::string& s) {
+  const auto digits = [&s](std::size_t at, std::size_t n, int& v) {
+    if (at + n > s.size()) return false;
+    v = 0;
+    for (std::size_t i = at; i < at + n; ++i) {
+      if (s[i] < '0' || s[i] > '9') return false;
+      v = 10 * v + (s[i] - '0');
+    }
+    return true;
+  };
+  int y, mo, d, h, mi, sec = 0;
+  if (!(digits(0, 4, y) && s.size() > 4 && s[4] == '-' && digits(5, 2, mo) && s.size() > 7 && s[7] == '-' &&
+        digits(8, 2, d) && s.size() > 10 && (s[10] == 'T' || s[10] == ' ') && digits(11, 2, h) && s.size() > 13 &&
+        s[13] == ':' && digits(14, 2, mi)))
+    return std::nullopt;
+  std::size_t at = 16;
+  if (at < s.size() && s[at] == ':') {
+    if (!digits(at + 1, 2, sec)) return std::nullopt;
+    at += 3;
+  }
+  if (at < s.size() && s[at] == 'Z') ++at;
+  if (at != s.size()) return std::nullopt;
+  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+  if (mo < 1 || mo > 12 || d < 1 || d > kDays[mo - 1] + (mo == 2 && leap) || h > 23 || mi > 59 || sec > 59)
+    return std::nullopt;
+  return utc_seconds(y, mo, d, h, mi, sec);
+}
+
+/// A time on the field's clock as ISO 8601 UTC: to the minute ("2026-12-16T06:00Z"), with the seconds
+/// when it has any ("2026-12-16T06:00:30Z").
+std::string utc_text(double t_s) {
+  const double sec = t_s - 60.0 * std::floor(t_s / 60.0);
+  std::string s = iso8601_utc(t_s - sec);
+  if (sec != 0.0) s.insert(s.size() - 1, fmt::format(":{:02.0f}", std::floor(sec)));
+  return s;
 }
 
 /// A uniform wind "DDD/SS": from DDD degrees true at SS kt; nullopt when `arg` is not of that form.
@@ -146,12 +195,28 @@ const Column kRouteColumns[] = {
      }},
 };
 
-/// The columns of the output: kColumns, and kRouteColumns on a route.
-std::vector<const Column*> columns(const FlightPlan* plan) {
+/// The columns of a flight in a weather field (--weather), after kRouteColumns: the ΔT_ISA and the wind
+/// of the wind triangle at the sample (the field's plus the plan's or --isa-dev's and --wind's).
+const Column kWeatherColumns[] = {
+    {"isa_dev_K", 3, [](const Sample& s) { return s.isa_dev_K; }},
+    {"wind_east_kt", 3, [](const Sample& s) { return units::mps_to_kt(s.wind_east_mps); }},
+    {"wind_north_kt", 3, [](const Sample& s) { return units::mps_to_kt(s.wind_north_mps); }},
+};
+
+/// The weather of a flight (--weather): the field read and the take-off time on its clock.
+struct WeatherRun {
+  LoadedWeather loaded;
+  double departure_time_s;
+};
+
+/// The columns of the output: kColumns, kRouteColumns on a route, kWeatherColumns in a weather field.
+std::vector<const Column*> columns(const FlightPlan* plan, const WeatherRun* wx) {
   std::vector<const Column*> c;
   for (const auto& x : kColumns) c.push_back(&x);
   if (plan)
     for (const auto& x : kRouteColumns) c.push_back(&x);
+  if (wx)
+    for (const auto& x : kWeatherColumns) c.push_back(&x);
   return c;
 }
 
@@ -168,8 +233,8 @@ std::string csv_cell(const std::string& v) {
   return o + "\"";
 }
 
-std::string csv(const Prediction& p, const FlightPlan* plan) {
-  const auto cols = columns(plan);
+std::string csv(const Prediction& p, const FlightPlan* plan, const WeatherRun* wx) {
+  const auto cols = columns(plan, wx);
   std::string o;
   const auto row = [&o, &cols](auto&& cell) {
     for (std::size_t k = 0; k < cols.size(); ++k) {
@@ -220,7 +285,7 @@ void json_route(Json& doc, const Prediction& p) {
   doc["constraint_misses"] = std::move(misses);
 }
 
-std::string json(const Prediction& p, const std::string& stem, const FlightPlan* plan) {
+std::string json(const Prediction& p, const std::string& stem, const FlightPlan* plan, const WeatherRun* wx) {
   const auto totals = [](const PhaseTotals& t) {
     return Json{{"time_s", rounded(t.time_s, 3)}, {"distance_nm", rounded(t.distance_m / units::nm, 4)},
                 {"fuel_kg", rounded(t.fuel_kg, 4)}};
@@ -228,7 +293,7 @@ std::string json(const Prediction& p, const std::string& stem, const FlightPlan*
   const auto event = [](double t_s, double dist_m) {
     return Json{{"t_s", rounded(t_s, 3)}, {"dist_nm", rounded(dist_m / units::nm, 4)}};
   };
-  const auto cols = columns(plan);
+  const auto cols = columns(plan, wx);
   Json samples = Json::array();
   for (const auto& s : p.samples) {
     Json row = Json::object();
@@ -251,6 +316,13 @@ std::string json(const Prediction& p, const std::string& stem, const FlightPlan*
     doc["destination"] = plan->destination.name;
     json_route(doc, p);
   }
+  if (wx)
+    doc["weather"] = Json{{"files", wx->loaded.files},
+                          {"extent", wx->loaded.field.extent()},
+                          {"departure_time", utc_text(wx->departure_time_s)},
+                          {"messages_used", wx->loaded.messages_used},
+                          {"messages_skipped", wx->loaded.messages_skipped},
+                          {"notes", wx->loaded.notes}};
   doc["samples"] = std::move(samples);
   return doc.dump(2) + "\n";
 }
@@ -334,9 +406,12 @@ std::string geojson(const Prediction& p, const std::string& stem, const FlightPl
   return doc.dump(1) + "\n";
 }
 
-std::string plot(const Prediction& p, const std::string& stem, const FlightPlan* plan) {
+std::string plot(const Prediction& p, const std::string& stem, const FlightPlan* plan, const WeatherRun* wx) {
   tools::Series alt{"altitude [ft]", "#1f77b4", {}, {}}, cas{"CAS [kt]", "#d62728", {}, {}},
       tas{"TAS [kt]", "#2ca02c", {}, {}}, gs{"ground speed [kt]", "#9467bd", {}, {}};
+  // In a weather field: the wind along the track and its speed, and ΔT_ISA, at the samples.
+  tools::Series tailwind{"tailwind [kt]", "#ff7f0e", {}, {}}, wind_speed{"wind speed [kt]", "#8c564b", {}, {}},
+      dT{"ISA deviation [K]", "#17becf", {}, {}};
   tools::GroundTrack track;
   // At most ~800 points per line (a 1 s flight has thousands of samples); keep phase changes and the end.
   const std::size_t every = std::max<std::size_t>(1, p.samples.size() / 800);
@@ -356,11 +431,22 @@ std::string plot(const Prediction& p, const std::string& stem, const FlightPlan*
     cas.y.push_back(units::mps_to_kt(s.vcas));
     tas.y.push_back(units::mps_to_kt(s.vtas));
     gs.y.push_back(units::mps_to_kt(s.ground_speed));
+    if (wx) {
+      const double tr = s.track_deg * units::deg;
+      for (auto* ser : {&tailwind, &wind_speed, &dT}) ser->x.push_back(x);
+      tailwind.y.push_back(units::mps_to_kt(s.wind_east_mps * std::sin(tr) + s.wind_north_mps * std::cos(tr)));
+      wind_speed.y.push_back(units::mps_to_kt(std::hypot(s.wind_east_mps, s.wind_north_mps)));
+      dT.y.push_back(s.isa_dev_K);
+    }
   }
   const std::string title = fmt::format("{}: FL{:.0f}, {:.0f} NM, {:.0f} min, {:.0f} kg fuel (badatp)", stem,
                                         units::m_to_ft(p.cruise_h_m) / 100.0, p.samples.back().dist_m / units::nm,
                                         p.samples.back().t_s / units::minute, p.samples.back().fuel_kg);
-  const std::vector<tools::Panel> panels{tools::Panel{"altitude [ft]", {alt}}, tools::Panel{"speed [kt]", {cas, tas, gs}}};
+  std::vector<tools::Panel> panels{tools::Panel{"altitude [ft]", {alt}}, tools::Panel{"speed [kt]", {cas, tas, gs}}};
+  if (wx) {
+    panels.push_back(tools::Panel{"wind [kt]", {tailwind, wind_speed}});
+    panels.push_back(tools::Panel{"ISA deviation [K]", {dT}});
+  }
   if (!plan) return tools::svg_chart(title, "distance [NM]", panels);
   track.marks.push_back({plan->departure.name, plan->departure.lon_deg, plan->departure.lat_deg, true});
   for (const auto& w : plan->route) track.marks.push_back({w.name, w.lon_deg, w.lat_deg, false});
@@ -384,7 +470,8 @@ int main(int argc, char** argv) {
                "distance or along the route of a JSON flight plan (--flight-plan).\n"
                "Without --bada-dir it flies the manual's A306 example embedded from data/.",
                "trajectory-generator"};
-  std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file;
+  std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file, weather_time, atmosphere = "bada37";
+  std::vector<std::string> weather_files;
   double mass = -1, cruise_fl = 350, distance_nm = 500, dt = 1.0, isa_dev = 0;
   bool expedited = false, no_reduced = false;
   app.add_option("--bada-dir", bada_dir, "BADA 3 directory (OPF, APF, BADA.GPF, synonym files)");
@@ -402,9 +489,33 @@ int main(int argc, char** argv) {
   app.add_option("--distance-nm", distance_nm, "ground distance to the destination [NM] (not with --flight-plan)")
       ->check(tools::positive_number())->capture_default_str()->excludes(plan_opt);
   app.add_option("--dt", dt, "integration step [s]")->check(tools::number_in(0.01, 60))->capture_default_str();
-  auto* isa_opt = app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K]")->check(tools::number_in(-50, 50));
+  auto* isa_opt = app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K] (with --weather: added to "
+                                                       "the field's)")->check(tools::number_in(-50, 50));
+  app.add_option("--atmosphere", atmosphere, "atmosphere model: bada37 (manual 3.2: p(h) moves with ΔT) or "
+                                             "pressure-altitude (altitude is pressure altitude, as GRIB data on "
+                                             "pressure levels and flight levels are)")
+      ->check(CLI::IsMember({"bada37", "pressure-altitude"}))->capture_default_str();
   app.add_option("--wind", wind, "without --flight-plan: a tailwind in kt (negative: headwind) or a file of "
-                                 "'altitude_ft tailwind_kt' lines; with it: DDD/SS, from DDD deg true at SS kt (e.g. 270/40)");
+                                 "'altitude_ft tailwind_kt' lines; with it: DDD/SS, from DDD deg true at SS kt (e.g. 270/40; "
+                                 "with --weather: added to the field's wind)");
+  auto* weather_opt = app.add_option(
+      "--weather", weather_files,
+      "GRIB file (GRIB2 or GRIB1: u, v, t on pressure levels of a regular lat/lon grid, e.g. GFS or ERA5); "
+      "repeatable (e.g. one file per forecast step: merged over their times); needs --flight-plan. The field's "
+      "wind and ISA deviation are added to the uniform conditions of the plan (or of --wind and --isa-dev); "
+      "the output gets the columns isa_dev_K, wind_east_kt, wind_north_kt")
+      ->type_name("FILE");
+  auto* weather_time_opt = app.add_option(
+      "--weather-time", weather_time,
+      "take-off time on the field's clock, UTC: 2026-12-16T06:00Z, 2026-12-16T06:00:00Z, 2026-12-16T06:00 or "
+      "\"2026-12-16 06:00\" (default: the field's first time)")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            if (parse_utc_time(s)) return {};
+            return "expected a UTC date and time such as 2026-12-16T06:00Z (YYYY-MM-DDTHH:MM[:SS][Z]), got '" + s + "'";
+          },
+          "", "TIME"))
+      ->type_name("TIME");
   app.add_option("--format", format, "csv, json, or geojson (with --flight-plan)")
       ->check(CLI::IsMember({"csv", "json", "geojson"}))->capture_default_str();
   app.add_option("--plot", plot_file, "write an SVG of altitude and speeds against distance (and the ground track "
@@ -414,6 +525,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-reduced-power", no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
   return tools::run_tool(app, argc, argv, [&] {
+    if (weather_opt->count() && !plan_opt->count())
+      throw tools::UsageError("--weather needs --flight-plan: the field is read at the flight's position");
+    if (weather_time_opt->count() && !weather_opt->count())
+      throw tools::UsageError("--weather-time needs --weather: it is the take-off time on the weather field's clock");
     // The flight plan (a LoadError names file, line and column: an input error, status 2), and what
     // the command line overrides in it.
     std::optional<LoadedFlightPlan> loaded;
@@ -432,6 +547,22 @@ int main(int argc, char** argv) {
                                   "e.g. 270/40), not '" + wind + "'");
         plan->wind = *w;
       }
+    }
+    // The weather field (a GRIB error names the file and message: an input error, status 2) and the
+    // take-off time on its clock.
+    std::optional<WeatherRun> wx;
+    if (weather_opt->count()) {
+      std::vector<std::filesystem::path> files(weather_files.begin(), weather_files.end());
+      LoadedWeather lw = tools::as_usage_error([&] { return read_grib_weather(files); });
+      const std::vector<double>& times = lw.field.times_s();
+      double t0 = times.front();
+      if (weather_time_opt->count()) {
+        t0 = *parse_utc_time(weather_time);
+        if (times.size() > 1 && !(t0 >= times.front() && t0 <= times.back()))
+          throw tools::UsageError(fmt::format("--weather-time: {} is outside the times of the weather field, {} … {}",
+                                              utc_text(t0), utc_text(times.front()), utc_text(times.back())));
+      }
+      wx = WeatherRun{std::move(lw), t0};
     }
     Globals gl;
     const std::string aircraft = !code.empty() ? code : plan ? plan->aircraft : std::string();
@@ -454,7 +585,12 @@ int main(int argc, char** argv) {
     in.cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
     FlightEnvironment env;
     env.atmosphere.dT_isa_K = isa_dev;
+    env.atmosphere.model = atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
     if (!plan) env.wind = parse_wind(wind);  // on a route: the plan's (or --wind's) uniform wind
+    if (wx) {
+      env.weather = &wx->loaded.field;
+      env.departure_time_s = wx->departure_time_s;
+    }
     Prediction p;
     try {
       p = plan ? predict(m.model, gl, *plan, in, env, dt) : predict(m.model, gl, in, env, dt);
@@ -470,14 +606,19 @@ int main(int argc, char** argv) {
                                 fmt::format(": {} kg is outside the OPF range of {} ({})", plan->mass_kg, m.stem, e.what()));
       throw;
     } catch (const PredictionError& e) {
+      // A flight out of the weather field's area or times: an input error (the plan, the field or
+      // --weather-time), status 2.
+      if (wx && std::string(e.what()).find("the weather field does not cover") != std::string::npos)
+        throw tools::UsageError(plan_file + ": " + e.what());
       throw PredictionError(fmt::format("no complete profile for {}: {}", m.stem, e.what()));
     }
-    const std::string text = format == "json"      ? json(p, m.stem, plan)
+    const WeatherRun* w = wx ? &*wx : nullptr;
+    const std::string text = format == "json"      ? json(p, m.stem, plan, w)
                              : format == "geojson" ? geojson(p, m.stem, *plan)
-                                                   : csv(p, plan);
+                                                   : csv(p, plan, w);
     if (out.empty()) std::cout << text << std::flush;
     else tools::write_file_atomic(out, text);
-    if (!plot_file.empty()) tools::write_file_atomic(plot_file, plot(p, m.stem, plan));
+    if (!plot_file.empty()) tools::write_file_atomic(plot_file, plot(p, m.stem, plan, w));
     auto line = [](const char* n, const PhaseTotals& t) {
       return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / units::minute,
                          t.distance_m / units::nm, t.fuel_kg);
@@ -488,6 +629,14 @@ int main(int argc, char** argv) {
       std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM\n", plan->departure.name,
                                plan->destination.name, p.waypoints.size(), plan->route.size(),
                                p.route_distance_m / units::nm);
+    if (w) {
+      std::string names;
+      for (const auto& f : w->loaded.files) names += (names.empty() ? "" : ", ") + f;
+      std::cerr << fmt::format("  weather  {}: {}; {} messages used, {} skipped; take-off {}\n", names,
+                               w->loaded.field.extent(), w->loaded.messages_used, w->loaded.messages_skipped,
+                               utc_text(w->departure_time_s));
+      for (const auto& n : w->loaded.notes) std::cerr << "  weather note: " << n << "\n";
+    }
     std::cerr << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / units::minute,
                              p.toc_dist_m / units::nm)
               << fmt::format("  top of descent {:8.1f} min {:9.1f} NM\n", p.tod_t_s / units::minute,

@@ -78,13 +78,13 @@ inline double isa_log_pressure(double h_m) noexcept {
 }
 
 /// ISO 8601 text of a time on the field's clock (seconds since 1970-01-01T00:00Z), to the minute
-/// ("2026-12-16T06:00Z").
+/// ("2026-12-16T06:00Z"), or to the second when it is not on a minute ("2026-12-16T06:00:12Z").
 /// @param t_s seconds since 1970-01-01T00:00Z
 /// @return the UTC date and time
 inline std::string iso8601_utc(double t_s) {
   if (!std::isfinite(t_s)) return "(no time)";
   // Days from the civil calendar (H. Hinnant's algorithm, proleptic Gregorian).
-  const long long s = static_cast<long long>(std::floor(t_s / 60.0 + 0.5)) * 60;
+  const long long s = static_cast<long long>(std::floor(t_s + 0.5));
   long long z = (s >= 0 ? s : s - 86399) / 86400;
   const long long sod = s - z * 86400;
   z += 719468;
@@ -97,7 +97,10 @@ inline std::string iso8601_utc(double t_s) {
   const long long m = mp < 10 ? mp + 3 : mp - 9;
   const long long y = yoe + era * 400 + (m <= 2);
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%04lld-%02lld-%02lldT%02lld:%02lldZ", y, m, d, sod / 3600, sod / 60 % 60);
+  if (sod % 60 == 0)
+    std::snprintf(buf, sizeof buf, "%04lld-%02lld-%02lldT%02lld:%02lldZ", y, m, d, sod / 3600, sod / 60 % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%04lld-%02lld-%02lldT%02lld:%02lld:%02lldZ", y, m, d, sod / 3600, sod / 60 % 60, sod % 60);
   return buf;
 }
 

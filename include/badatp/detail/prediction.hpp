@@ -28,8 +28,10 @@ inline void check_weather(const Context& c, const State& s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "%.4f°%c %.4f°%c", std::fabs(s.lat_deg), s.lat_deg < 0 ? 'S' : 'N', std::fabs(s.lon_deg),
                 s.lon_deg < 0 ? 'W' : 'E');
-  throw PredictionError("the weather field does not cover the flight at t = " + std::to_string(static_cast<long>(s.t_s)) +
-                        " s (" + iso8601_utc(c.env->departure_time_s + s.t_s) + "), " + buf + ", " + fl_text(s.h_m) +
+  char t[32];
+  std::snprintf(t, sizeof t, "%.1f", s.t_s);
+  throw PredictionError("the weather field does not cover the flight at t = " + std::string(t) + " s (" +
+                        iso8601_utc(c.env->departure_time_s + s.t_s) + "), " + buf + ", " + fl_text(s.h_m) +
                         ": the field covers " + c.weather->extent());
 }
 
