@@ -71,11 +71,11 @@ std::string map_panel(const GroundTrack& t, double x0, double y0, double w, doub
   for (double lon = std::ceil(vis_lon0 / step) * step; lon <= vis_lon1; lon += step)
     o += fmt::format("<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#ddd\"/>"
                      "<text x=\"{0}\" y=\"{3}\" text-anchor=\"middle\">{4}°</text>\n",
-                     num(X(lon)), num(y0), num(y0 + h), num(y0 + h + 16), num(std::round(lon / step) * step));
+                     num(X(lon)), num(y0), num(y0 + h), num(y0 + h + 16), num(std::round(lon / step) * step + 0.0));
   for (double lat = std::ceil(vis_lat0 / step) * step; lat <= vis_lat1; lat += step)
     o += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" stroke=\"#ddd\"/>"
                      "<text x=\"{3}\" y=\"{4}\">{5}°</text>\n",
-                     num(x0), num(x0 + w), num(Y(lat)), num(x0 + w + 6), num(Y(lat) + 4), num(std::round(lat / step) * step));
+                     num(x0), num(x0 + w), num(Y(lat)), num(x0 + w + 6), num(Y(lat) + 4), num(std::round(lat / step) * step + 0.0));
   o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">longitude [deg] (ground track)</text>\n",
                    num(x0 + w / 2), num(y0 + h + 34));
   o += fmt::format("<text transform=\"translate({},{}) rotate(90)\" text-anchor=\"middle\">latitude [deg]</text>\n",

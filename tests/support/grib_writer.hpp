@@ -147,7 +147,7 @@ inline double isa_temperature_at_pressure(double p_Pa) {
 
 /// A synthetic field and how to write it.
 struct SyntheticSpec {
-  std::string kind = "uniform";  ///< uniform, jetstream, lat-linear, logp-linear, two-times
+  std::string kind = "uniform";  ///< uniform, jetstream, front, lat-linear, logp-linear, two-times
   double lat_min = 30.0, lat_max = 70.0, lon_min = -20.0, lon_max = 30.0, step = 1.0;
   bool lon_0_360 = false;       ///< write longitudes in 0 … 360 (GRIB2 always does)
   bool north_to_south = true;   ///< rows from the north (GFS) or from the south
@@ -178,6 +178,13 @@ inline SyntheticValue synthetic_value(const SyntheticSpec& s, double lat, double
   if (s.kind == "jetstream") {
     const double a = (lat - 50.0) / 5.0, b = (std::log(p_Pa) - std::log(25000.0)) / 0.5;
     return {s.max_kt * units::kt * std::exp(-a * a) * std::exp(-b * b), 0.0, 0.0};
+  }
+  if (s.kind == "front") {  // a jet over a polar front: warm air south of it, cold north, moving north with time
+    const double core = 48.0 + 2.0 * (t_s - s.t0_s) / (6 * 3600.0);
+    const double a = (lat - core) / 6.0, b = (std::log(p_Pa) - std::log(25000.0)) / 0.6;
+    const double u = s.max_kt * units::kt * std::exp(-a * a) * std::exp(-b * b);
+    const double v = 25.0 * units::kt * std::sin(lon * units::deg * 9.0) * std::exp(-b * b);
+    return {u, v, -8.0 * std::tanh((lat - core) / 5.0) - 2.0};
   }
   if (s.kind == "lat-linear") return {0.5 * (lat - 50.0) + 10.0, -0.25 * (lat - 50.0) + 3.0, 0.125 * (lat - 50.0)};
   if (s.kind == "logp-linear") {
@@ -270,7 +277,7 @@ inline TestFile make_test_file(const std::string& kind, SyntheticSpec s) {
   const auto encode_all = [&f] {
     for (const auto& m : f.messages) f.bytes += encode_grib(m);
   };
-  if (kind == "uniform" || kind == "jetstream" || kind == "lat-linear" || kind == "logp-linear" || kind == "two-times") {
+  if (kind == "uniform" || kind == "jetstream" || kind == "front" || kind == "lat-linear" || kind == "logp-linear" || kind == "two-times") {
     s.kind = kind;
     f.messages = synthetic_messages(s);
     f.what = kind;

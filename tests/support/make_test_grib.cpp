@@ -3,7 +3,8 @@
 //
 //   badatp-make-test-grib KIND OUT.grib2 [options]
 //
-// KIND: uniform, jetstream, lat-linear, logp-linear, two-times (fields, see tests/support/grib_writer.hpp)
+// KIND: uniform, jetstream, front (a jet over a polar front: ΔT by latitude; the README's example),
+// lat-linear, logp-linear, two-times (fields, see tests/support/grib_writer.hpp)
 // or a broken file: missing-t, reduced-gg, truncated, bitmap, not-grib, mixed-grid.
 #include <algorithm>
 #include <cmath>
@@ -39,7 +40,7 @@ double parse_time(const std::string& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Write a synthetic GRIB file (badatp's tests and examples)", "badatp-make-test-grib"};
-  static const std::vector<std::string> kinds{"uniform",   "jetstream", "lat-linear", "logp-linear", "two-times",
+  static const std::vector<std::string> kinds{"uniform",   "jetstream", "front",  "lat-linear", "logp-linear", "two-times",
                                               "missing-t", "reduced-gg", "truncated", "bitmap",      "not-grib",
                                               "mixed-grid"};
   std::string kind, out, time = "2026-12-16T00:00Z";
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   app.add_option("--wind-from", s.wind_from_deg, "uniform: wind direction, from [deg]")->check(CLI::Range(0.0, 360.0));
   app.add_option("--wind-kt", s.wind_kt, "uniform: wind speed [kt]")->check(CLI::Range(0.0, 500.0));
   app.add_option("--isa-dev", s.isa_dev_K, "uniform: temperature deviation from ISA [K]")->check(CLI::Range(-80.0, 80.0));
-  app.add_option("--max-kt", s.max_kt, "jetstream: the jet's core speed [kt]")->check(CLI::Range(0.0, 500.0));
+  app.add_option("--max-kt", s.max_kt, "jetstream, front: the jet's core speed [kt]")->check(CLI::Range(0.0, 500.0));
   app.add_option("--time", time, "the first time (ISO 8601 UTC); the second is 6 h later");
   app.add_option("--lat-min", s.lat_min, "southern edge [deg]")->check(CLI::Range(-90.0, 90.0));
   app.add_option("--lat-max", s.lat_max, "northern edge [deg]")->check(CLI::Range(-90.0, 90.0));
