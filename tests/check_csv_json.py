@@ -10,7 +10,7 @@
       a flight in a uniform weather field (--weather): the weather columns after the route columns in
       CSV and JSON, the field's wind and ΔT at every sample, JSON's "weather" object, and the plot's
       wind and ΔT panels
-  check_csv_json.py faster JSON_EAST JSON_STILL JSON_WEST
+  check_csv_json.py faster JSON_EAST JSON_STILL [JSON_WEST]
       a jet stream from the west: the east-bound flight is faster than in still air, the west-bound
       slower, and both met the jet (a westerly wind above 100 kt somewhere)
 """
@@ -84,13 +84,14 @@ elif kind == "weather":
         assert len(series.get(name, [])) >= 100, (name, list(series))
     print(f"weather ok: {len(rows)} samples, wind {east:.3f}/{north:.3f} kt (east/north), ISA{isa_dev:+g}, {w['extent']}")
 elif kind == "faster":
-    east, still, west = (json.load(open(f)) for f in sys.argv[2:5])
-    t = [d["samples"][-1]["t_s"] for d in (east, still, west)]
-    assert t[0] < t[1] < t[2], t
+    flights = [json.load(open(f)) for f in sys.argv[2:5]]
+    east, still = flights[0], flights[1]
+    t = [d["samples"][-1]["t_s"] for d in flights]
+    assert all(a < b for a, b in zip(t, t[1:])), t
     assert "isa_dev_K" not in still["samples"][0] and "weather" not in still
-    for d in (east, west):
+    for d in [east] + flights[2:]:
         assert d["samples"][-1]["phase"] == "landed" and abs(d["landing_error_m"]) <= 185.2
         assert max(s["wind_east_kt"] for s in d["samples"]) > 100, "the flight did not meet the jet"
-    print(f"east-bound {t[0]} s < still air {t[1]} s < west-bound {t[2]} s")
+    print("east-bound {} s < still air {} s".format(t[0], t[1]) + (" < west-bound {} s".format(t[2]) if len(t) > 2 else ""))
 else:
     sys.exit(f"check_csv_json.py: unknown kind '{kind}'")

@@ -9,6 +9,7 @@ if(MODE STREQUAL "weather-files")
   run(${MAKEGRIB} uniform ${WX}/uniform_12z.grib2 --wind-from 250 --wind-kt 80 --isa-dev 15 --time 2026-12-16T12:00Z)
   run(${MAKEGRIB} uniform ${WX}/uniform_gh.grib2 --step 2 --gh)  # with geopotential height: a note
   run(${MAKEGRIB} jetstream ${WX}/jetstream.grib2)
+  run(${MAKEGRIB} front ${WX}/front.grib2)
   foreach(kind missing-t reduced-gg truncated bitmap not-grib mixed-grid)
     run(${MAKEGRIB} ${kind} ${WX}/${kind}.grib2)
   endforeach()
@@ -67,6 +68,13 @@ if(MODE STREQUAL "weather-jetstream")
   run(${TRAJGEN} --flight-plan ${WXP}/west.json --weather ${WX}/jetstream.grib2 --format json --out ${OUT}/wx_jet_west.json)
   run(${TRAJGEN} --flight-plan ${WXP}/east.json --format json --out ${OUT}/wx_jet_still.json)
   run(${PY} ${SRC}/check_csv_json.py faster ${OUT}/wx_jet_east.json ${OUT}/wx_jet_still.json ${OUT}/wx_jet_west.json)
+  # README's example: data/flight_plans/lppt-epwa.json north-east through the front (a tailwind
+  # most of the way): faster than in still air.
+  set(EX ${SRC}/../data/flight_plans/lppt-epwa.json)
+  run(${TRAJGEN} --flight-plan ${EX} --weather ${WX}/front.grib2 --weather-time 2026-12-16T01:00Z
+      --atmosphere pressure-altitude --format json --out ${OUT}/wx_readme.json --plot ${OUT}/wx_readme.svg)
+  run(${TRAJGEN} --flight-plan ${EX} --atmosphere pressure-altitude --format json --out ${OUT}/wx_readme_still.json)
+  run(${PY} ${SRC}/check_csv_json.py faster ${OUT}/wx_readme.json ${OUT}/wx_readme_still.json)
   return()
 endif()
 run(${TRAJGEN} --out ${OUT}/a306.csv --plot ${OUT}/a306.svg)
