@@ -7,10 +7,24 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 else()
   set(BADATP_TOP_LEVEL OFF)
 endif()
+# The Python package (pyproject.toml, `pip install .`: scikit-build-core sets SKBUILD) builds the
+# module of python/ only: no tools, tests, docs or C++ install rules, and position-independent code
+# for the static libraries linked into the module.
+if(SKBUILD)
+  set(_badatp_extras OFF)
+  set(_badatp_python ON)
+else()
+  set(_badatp_extras ${BADATP_TOP_LEVEL})
+  set(_badatp_python OFF)
+endif()
+option(BADATP_BUILD_PYTHON "Build the Python module badatp._badatp (python/; needs nanobind)" ${_badatp_python})
+if(BADATP_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 option(BADATP_BUILD_LOADER "Build the compiled BADA file loader (badatp::loader)" ON)
-option(BADATP_BUILD_TOOLS "Build the command-line tools" ${BADATP_TOP_LEVEL})
-option(BADATP_BUILD_TESTS "Build the test suite" ${BADATP_TOP_LEVEL})
-option(BADATP_INSTALL "Generate the install target" ${BADATP_TOP_LEVEL})
+option(BADATP_BUILD_TOOLS "Build the command-line tools" ${_badatp_extras})
+option(BADATP_BUILD_TESTS "Build the test suite" ${_badatp_extras})
+option(BADATP_INSTALL "Generate the install target" ${_badatp_extras})
 option(BADATP_WERROR "Treat compiler warnings as errors (badatp's own targets only)" OFF)
 option(BADATP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; ASan+UBSan; use a separate build dir)" OFF)
 set(BADATP_DEMO_DIR "" CACHE PATH "Existing copy of EUROCONTROL's BADA 3 demo dataset (else fetched from the pybada wheel at test time)")
@@ -115,7 +129,7 @@ endif()
 # API reference: `cmake --build <dir> --target docs` runs Doxygen (Debian: doxygen) over include/badatp
 # with docs/Doxyfile.in (every warning is an error) into <dir>/docs/html. The ctest entry
 # api_reference_docs (tests/CMakeLists.txt) runs the same Doxyfile.
-option(BADATP_BUILD_DOCS "Define the docs target (API reference, Doxygen) when Doxygen is found" ${BADATP_TOP_LEVEL})
+option(BADATP_BUILD_DOCS "Define the docs target (API reference, Doxygen) when Doxygen is found" ${_badatp_extras})
 if(BADATP_BUILD_DOCS)
   find_package(Doxygen)
   if(TARGET Doxygen::doxygen)
@@ -143,6 +157,10 @@ endif()
 
 if(BADATP_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+
+if(BADATP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(BADATP_INSTALL)

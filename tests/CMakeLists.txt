@@ -190,3 +190,9 @@ add_test(NAME weather_make_test_grib
          COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=uniform, 60 GRIB2 messages, 10 levels, 2 times from 2026-12-16T00:00Z"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:badatp-make-test-grib> uniform
                  ${CMAKE_CURRENT_BINARY_DIR}/weather-tmp/make-test-grib-uniform.grib2 --wind-from 270 --wind-kt 60)
+# The Python package built into a venv of this build directory and its pytest suite (python/tests.cmake;
+# BADATP_TEST_PYTHON=OFF leaves them out: the sanitizer preset does, the module is not built with them).
+option(BADATP_TEST_PYTHON "Build the Python package into <build>/python-venv and run its tests (PyPI needed once)" ON)
+if(BADATP_TEST_PYTHON)
+  include(${PROJECT_SOURCE_DIR}/python/tests.cmake)
+endif()

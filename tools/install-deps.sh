@@ -8,7 +8,7 @@
 #                                    only by tests/fuzz/run-fuzzers.sh; combine: --fuzz --check
 set -euo pipefail
 
-PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libfmt-dev libcli11-dev nlohmann-json3-dev libgeographiclib-dev libeccodes-dev python3 python3-pip python3-venv
+PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libfmt-dev libcli11-dev nlohmann-json3-dev libgeographiclib-dev libeccodes-dev python3 python3-pip python3-venv python3-dev
           doxygen)
 # Optional group for the fuzz stage (Debian 12: clang 14; libFuzzer and the sanitizer runtimes).
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)

@@ -1,0 +1,55 @@
+// badatp._badatp: the arguments of a flight (Aircraft.predict, Fleet.add) turned into the core's
+// Intent, FlightEnvironment, flight plan and weather field.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "badatp/flight.hpp"
+#include "badatp/loader/flight_plan.hpp"
+#include "common.hpp"
+
+namespace badatp::py {
+
+/// The Python arguments of a flight, as given (None where not given).
+struct FlightArgs {
+  nb::handle cruise_fl, distance_nm, mass_kg, isa_dev_K, wind, flight_plan, weather, weather_time;
+  std::string model = "bada37";
+  bool reduced_power = true, expedited_descent = false;
+};
+
+/// A flight ready for the core. `env.weather` points into `weather` (keep them together; the setup
+/// itself may be moved, the field does not move).
+struct FlightSetup {
+  Intent intent;
+  FlightEnvironment env;
+  std::optional<LoadedFlightPlan> plan;  ///< with the arguments' overrides applied
+  bool plan_from_file = false;           ///< (the positions name lines of a file, not of a dict)
+  std::shared_ptr<const LoadedWeather> weather;
+};
+
+/// Check and convert the arguments (ValueError, TypeError, LoadError for a bad flight plan or GRIB
+/// file). Needs the GIL.
+FlightSetup flight_setup(const FlightArgs& a);
+
+/// f(), with a badatp::FlightPlanError turned into a PlanError that names where the field is written.
+template <class F>
+decltype(auto) with_plan_errors(const FlightSetup& s, F&& f) {
+  try {
+    return f();
+  } catch (const FlightPlanError& e) {
+    PlanError p{e.what(), e.field(), "", 0, 0};
+    if (s.plan) {
+      p.file = s.plan->file;
+      if (s.plan_from_file) {
+        const TextPosition at = s.plan->position_of(e.field());
+        p.line = at.line;
+        p.column = at.column;
+      }
+    }
+    throw p;
+  }
+}
+
+}  // namespace badatp::py

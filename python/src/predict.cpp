@@ -1,0 +1,288 @@
+// badatp._badatp: whole-flight predictions over a distance (badatp/trajectory.hpp) or on a flight
+// plan's route (badatp/route_prediction.hpp), in still air, a wind or a GRIB weather field.
+#include <nanobind/stl/filesystem.h>
+#include <nanobind/stl/string.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "badatp/loader/flight_plan.hpp"
+#include "badatp/loader/weather.hpp"
+#include "badatp/route_prediction.hpp"
+#include "badatp/trajectory.hpp"
+#include "flight_setup.hpp"
+
+namespace badatp::py {
+
+namespace {
+
+using nb::literals::operator""_a;
+
+std::optional<double> opt_double(nb::handle h, const char* name) {
+  if (!h.is_valid() || h.is_none()) return std::nullopt;
+  double x;
+  if (!nb::try_cast<double>(h, x)) throw nb::type_error((std::string(name) + ": expected a number or None").c_str());
+  return finite(x, name);
+}
+
+double positive_mass(double m) {
+  if (!(m > 0.0)) throw nb::value_error(("mass_kg must be a positive mass [kg], got " + num_text(m)).c_str());
+  return m;
+}
+
+bool path_like(nb::handle h) { return nb::isinstance<nb::str>(h) || nb::hasattr(h, "__fspath__"); }
+
+double item(nb::handle d, const char* key) {
+  double x;
+  if (!nb::try_cast<double>(d[key], x)) throw nb::type_error((std::string("wind['") + key + "']: expected a number").c_str());
+  return finite(x, (std::string("wind['") + key + "']").c_str());
+}
+
+std::vector<double> numbers(nb::handle seq) {
+  std::vector<double> v;
+  nb::object a = nb::module_::import_("numpy").attr("asarray")(seq, "dtype"_a = "float64").attr("ravel")();
+  for (nb::handle x : a) v.push_back(nb::cast<double>(x));
+  return v;
+}
+
+/// A time series of a sample member, one NumPy array.
+template <class T, class F>
+nb::object column(const std::vector<Sample>& s, F&& f) {
+  std::vector<T> v(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) v[i] = static_cast<T>(f(s[i]));
+  return to_numpy(std::move(v), {s.size()});
+}
+
+nb::dict totals(const PhaseTotals& t) {
+  nb::dict d;
+  d["time_s"] = t.time_s;
+  d["distance_m"] = t.distance_m;
+  d["fuel_kg"] = t.fuel_kg;
+  return d;
+}
+
+}  // namespace
+
+/// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
+static nb::dict prediction_dict(const Prediction& p, bool route) {
+  const std::vector<Sample>& s = p.samples;
+  nb::dict c;
+#define BADATP_COLUMN(name) c[#name] = column<double>(s, [](const Sample& x) { return x.name; })
+  BADATP_COLUMN(t_s);
+  BADATP_COLUMN(dist_m);
+  BADATP_COLUMN(h_m);
+  BADATP_COLUMN(vcas);
+  BADATP_COLUMN(vtas);
+  BADATP_COLUMN(mach);
+  BADATP_COLUMN(ground_speed);
+  BADATP_COLUMN(rocd_mps);
+  BADATP_COLUMN(gamma_rad);
+  BADATP_COLUMN(mass_kg);
+  BADATP_COLUMN(fuel_flow_kgps);
+  BADATP_COLUMN(fuel_kg);
+  BADATP_COLUMN(thrust_N);
+  BADATP_COLUMN(drag_N);
+  BADATP_COLUMN(esf);
+  BADATP_COLUMN(isa_dev_K);
+  if (route) {
+    BADATP_COLUMN(lat_deg);
+    BADATP_COLUMN(lon_deg);
+    BADATP_COLUMN(track_deg);
+    BADATP_COLUMN(heading_deg);
+    BADATP_COLUMN(bank_deg);
+    BADATP_COLUMN(wind_east_mps);
+    BADATP_COLUMN(wind_north_mps);
+    c["next_wpt"] = column<std::int32_t>(s, [](const Sample& x) { return x.next_wpt; });
+  }
+#undef BADATP_COLUMN
+  c["phase"] = column<std::int32_t>(s, [](const Sample& x) { return static_cast<int>(x.phase); });
+  c["config"] = column<std::int32_t>(s, [](const Sample& x) { return static_cast<int>(x.config); });
+  c["flags"] = column<std::uint32_t>(s, [](const Sample& x) { return x.flags; });
+
+  nb::dict d;
+  d["samples"] = c;
+  d["toc_t_s"] = p.toc_t_s;
+  d["toc_dist_m"] = p.toc_dist_m;
+  d["tod_t_s"] = p.tod_t_s;
+  d["tod_dist_m"] = p.tod_dist_m;
+  d["cruise_h_m"] = p.cruise_h_m;
+  d["ceiling_limited"] = p.ceiling_limited;
+  d["note"] = p.note;
+  d["climb"] = totals(p.climb);
+  d["cruise"] = totals(p.cruise);
+  d["descent"] = totals(p.descent);
+  d["landing_error_m"] = p.landing_error_m;
+  d["on_route"] = route;
+  d["route_distance_m"] = p.route_distance_m;
+  nb::list wpts, holds, misses;
+  for (const auto& w : p.waypoints) {
+    nb::dict x;
+    x["name"] = w.name;
+    x["index"] = w.index;
+    x["t_s"] = w.t_s;
+    x["dist_m"] = w.dist_m;
+    x["h_m"] = w.h_m;
+    x["vcas"] = w.vcas;
+    x["vtas"] = w.vtas;
+    x["fuel_kg"] = w.fuel_kg;
+    x["lat_deg"] = w.lat_deg;
+    x["lon_deg"] = w.lon_deg;
+    wpts.append(x);
+  }
+  for (const auto& h : p.holdings) {
+    nb::dict x;
+    x["name"] = h.name;
+    x["laps"] = h.laps;
+    x["time_s"] = h.time_s;
+    x["fuel_kg"] = h.fuel_kg;
+    x["distance_m"] = h.distance_m;
+    holds.append(x);
+  }
+  for (const auto& m : p.misses) {
+    nb::dict x;
+    x["name"] = m.name;
+    x["index"] = m.index;
+    x["what"] = m.what;
+    x["by"] = m.by;
+    x["why"] = m.why;
+    misses.append(x);
+  }
+  d["waypoints"] = wpts;
+  d["holdings"] = holds;
+  d["misses"] = misses;
+  return d;
+}
+
+FlightSetup flight_setup(const FlightArgs& a) {
+  FlightSetup s;
+  s.intent.reduced_power = a.reduced_power;
+  s.intent.expedited_descent = a.expedited_descent;
+  s.env.atmosphere.model = parse_model(a.model);
+  const std::optional<double> fl = opt_double(a.cruise_fl, "cruise_fl"), dist = opt_double(a.distance_nm, "distance_nm"),
+                              mass = opt_double(a.mass_kg, "mass_kg"), isa = opt_double(a.isa_dev_K, "isa_dev_K");
+  const bool has_wind = a.wind.is_valid() && !a.wind.is_none();
+  const bool wind_vector = has_wind && nb::isinstance<nb::dict>(a.wind) && nb::borrow<nb::dict>(a.wind).contains("from_deg");
+  if (a.flight_plan.is_valid() && !a.flight_plan.is_none()) {
+    if (path_like(a.flight_plan)) {
+      s.plan = read_flight_plan(nb::cast<std::filesystem::path>(a.flight_plan));
+      s.plan_from_file = true;
+    } else if (nb::isinstance<nb::dict>(a.flight_plan)) {
+      const std::string text = nb::cast<std::string>(nb::module_::import_("json").attr("dumps")(a.flight_plan));
+      s.plan = parse_flight_plan(text, "<flight_plan dict>");
+    } else {
+      throw nb::type_error("flight_plan: expected a path to a JSON flight plan or a dict of its layout");
+    }
+    FlightPlan& p = s.plan->plan;
+    if (dist) throw nb::value_error("distance_nm: not with a flight plan (its route gives the distance)");
+    if (fl) {
+      if (!(*fl > 0)) throw nb::value_error("cruise_fl: a flight plan needs a positive cruise flight level");
+      p.cruise_h_m = units::fl_to_m(*fl);
+    }
+    if (mass) p.mass_kg = positive_mass(*mass);
+    if (isa) p.isa_dev_K = *isa;
+    if (has_wind) {
+      if (!wind_vector)
+        throw nb::value_error("wind: on a flight plan give {'from_deg': direction [deg true], 'speed_mps': speed [m/s]}");
+      const double from = item(a.wind, "from_deg"), speed = item(a.wind, "speed_mps");
+      if (!(from >= 0 && from <= 360)) throw nb::value_error("wind['from_deg'] must be within 0 ... 360 deg");
+      if (!(speed >= 0)) throw nb::value_error("wind['speed_mps'] must be >= 0");
+      p.wind = UniformWind{from, speed};
+    }
+  } else {
+    if (!dist) throw nb::value_error("distance_nm: the ground distance [NM] is needed without a flight plan");
+    if (!(*dist > 0)) throw nb::value_error(("distance_nm must be positive, got " + num_text(*dist)).c_str());
+    s.intent.distance_m = *dist * units::nm;
+    s.intent.cruise_h_m = fl && *fl > 0 ? units::fl_to_m(*fl) : -1.0;
+    if (mass) s.intent.takeoff_mass_kg = positive_mass(*mass);
+    s.env.atmosphere.dT_isa_K = isa.value_or(0.0);
+    if (has_wind) {
+      if (wind_vector)
+        throw nb::value_error("wind: a wind from a direction needs a flight plan (a flight over a distance has no track); "
+                              "give a tailwind [m/s] (negative: headwind)");
+      double tail;
+      if (nb::try_cast<double>(a.wind, tail)) {
+        s.env.wind = WindProfile::constant(finite(tail, "wind"));
+      } else if (nb::isinstance<nb::dict>(a.wind)) {
+        nb::dict d = nb::borrow<nb::dict>(a.wind);
+        if (!d.contains("h_m") || !d.contains("tailwind_mps"))
+          throw nb::value_error("wind: expected {'h_m': altitudes [m], 'tailwind_mps': tailwinds [m/s]}");
+        s.env.wind.h_m = numbers(d["h_m"]);
+        s.env.wind.tailwind_mps = numbers(d["tailwind_mps"]);
+      } else {
+        throw nb::type_error("wind: expected a tailwind [m/s], {'h_m': [...], 'tailwind_mps': [...]} or, on a flight plan, "
+                             "{'from_deg': ..., 'speed_mps': ...}");
+      }
+    }
+  }
+  const bool has_weather = a.weather.is_valid() && !a.weather.is_none();
+  if (has_weather) {
+    if (!s.plan) throw nb::value_error("weather: a weather field needs a flight_plan (it is read at the flight's position)");
+    WeatherHandle w;
+    if (nb::try_cast<WeatherHandle>(a.weather, w)) {
+      s.weather = w.weather;
+    } else {
+      std::vector<std::filesystem::path> files;
+      if (path_like(a.weather)) files.push_back(nb::cast<std::filesystem::path>(a.weather));
+      else
+        for (nb::handle f : a.weather) files.push_back(nb::cast<std::filesystem::path>(f));
+      nb::gil_scoped_release release;
+      s.weather = std::make_shared<const LoadedWeather>(read_grib_weather(files));
+    }
+    s.env.weather = &s.weather->field;
+    s.env.departure_time_s = a.weather_time.is_valid() && !a.weather_time.is_none()
+                                 ? utc_time(a.weather_time, "weather_time")
+                                 : s.weather->field.times_s().front();
+  } else if (a.weather_time.is_valid() && !a.weather_time.is_none()) {
+    throw nb::value_error("weather_time: given without a weather field");
+  }
+  return s;
+}
+
+void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
+  aircraft.def(
+      "predict",
+      [](const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg, double dt,
+         nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
+         const std::string& model, bool reduced_power, bool expedited) {
+        const FlightSetup s = flight_setup(
+            FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
+                           reduced_power, expedited});
+        finite(dt, "dt");
+        Prediction p;
+        {
+          nb::gil_scoped_release release;
+          p = with_plan_errors(s, [&] {
+            return s.plan ? predict(*ac.model, *ac.globals, s.plan->plan, s.intent, s.env, dt)
+                          : predict(*ac.model, *ac.globals, s.intent, s.env, dt);
+          });
+        }
+        return result_type("Prediction")(prediction_dict(p, s.plan.has_value()));
+      },
+      "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(), "dt"_a = 1.0,
+      "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),
+      "weather_time"_a = nb::none(), "model"_a = "bada37", "reduced_power"_a = true, "expedited_descent"_a = false,
+      nb::sig("def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, "
+              "dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, "
+              "flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, "
+              "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
+              "weather_time: str | float | None = None, model: str = 'bada37', reduced_power: bool = True, "
+              "expedited_descent: bool = False) -> Prediction"),
+      "Predict a whole flight (climb, cruise, descent; fixed-step RK4 of step dt [s]) with the top of descent\n"
+      "solved so that it lands at the destination.\n\n"
+      "Over a distance: distance_nm [NM] (required), cruise_fl [FL] (None or <= 0: the highest reachable),\n"
+      "mass_kg take-off mass [kg] (None: m_ref; within [m_min, m_max]), isa_dev_K [K] (None: 0), wind: a tailwind\n"
+      "[m/s] (negative: headwind) or {'h_m': [...], 'tailwind_mps': [...]} (a table by altitude).\n\n"
+      "On a route: flight_plan, a JSON file of the layout of data/flight_plans or a dict of it (its 'aircraft' is\n"
+      "not used: the route is flown by this aircraft); cruise_fl, mass_kg, isa_dev_K (None: the plan's) and wind\n"
+      "{'from_deg': [deg true], 'speed_mps': [m/s]} override the plan's. weather: GRIB file(s) or a Weather\n"
+      "(read_weather()), its wind and temperature read along the route; weather_time: the take-off time, ISO 8601\n"
+      "UTC ('2026-12-16T06:00Z') or seconds since 1970 (None: the field's first time).\n\n"
+      "model: 'bada37' or 'pressure-altitude'; reduced_power: reduced climb power (3.8); expedited_descent:\n"
+      "descent drag x C_des,exp (5.4). Returns a Prediction. Raises ValueError for bad arguments (the core's\n"
+      "checks included), FlightPlanError for a plan the aircraft cannot fly, LoadError for an unreadable plan or\n"
+      "GRIB file, PredictionError when no complete profile exists.");
+}
+
+}  // namespace badatp::py

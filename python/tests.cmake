@@ -1,0 +1,41 @@
+# The Python package (python/, pyproject.toml): built from this tree into <build>/python-venv by the
+# fixture python_package and tested by pytest (python/tests), one ctest entry per test file, against
+# the C++ results of badatp-py-reference and the output of ptf-generator. Included from
+# tests/CMakeLists.txt (needs the tools and Python3_EXECUTABLE).
+set(BADATP_PY_VENV "${CMAKE_BINARY_DIR}/python-venv")
+
+add_executable(badatp-py-reference "${PROJECT_SOURCE_DIR}/python/tests/reference.cpp")
+target_link_libraries(badatp-py-reference PRIVATE badatp::loader badatp::route)
+target_compile_options(badatp-py-reference PRIVATE ${BADATP_WARNINGS})
+
+add_test(NAME python_package
+         COMMAND "${CMAKE_COMMAND}"
+                 "-DPYTHON=${Python3_EXECUTABLE}"
+                 "-DVENV=${BADATP_PY_VENV}"
+                 "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DBUILD_DIR=${CMAKE_BINARY_DIR}/python-build"
+                 "-DPIP_CACHE=${CMAKE_BINARY_DIR}/pip-cache"
+                 "-DREQUIREMENTS=${PROJECT_SOURCE_DIR}/python/tests/requirements.txt"
+                 -P "${PROJECT_SOURCE_DIR}/python/tests/build_package.cmake")
+# PROCESSORS 2: the build takes both cores, nothing else runs beside it.
+set_tests_properties(python_package PROPERTIES FIXTURES_SETUP python_package TIMEOUT 1800 PROCESSORS 2 LABELS "python")
+
+set(_badatp_py_env
+    "BADATP_PY_REFERENCE=$<TARGET_FILE:badatp-py-reference>"
+    "BADATP_DATA_DIR=${PROJECT_SOURCE_DIR}/data"
+    "PYTHONDONTWRITEBYTECODE=1")
+if(TARGET ptf-generator)
+  list(APPEND _badatp_py_env "BADATP_PTF_GENERATOR=$<TARGET_FILE:ptf-generator>")
+endif()
+if(TARGET badatp-make-test-grib)
+  list(APPEND _badatp_py_env "BADATP_MAKE_TEST_GRIB=$<TARGET_FILE:badatp-make-test-grib>")
+endif()
+foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs)
+  add_test(NAME python:${t}
+           COMMAND "${BADATP_PY_VENV}/bin/python" -m pytest -q -p no:cacheprovider
+                   "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"
+           WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+  set_tests_properties(python:${t} PROPERTIES FIXTURES_REQUIRED python_package ENVIRONMENT "${_badatp_py_env}"
+                       LABELS "python" TIMEOUT 600)
+endforeach()
+unset(_badatp_py_env)

@@ -1,0 +1,36 @@
+# ctest fixture python_package (python/tests.cmake): the Python package built from this source tree
+# into a venv of the build directory.
+#   cmake -DPYTHON=python3 -DVENV=<dir> -DSOURCE_DIR=<repo> -DBUILD_DIR=<dir> -DPIP_CACHE=<dir>
+#         -DREQUIREMENTS=<file> -P build_package.cmake
+# 1. the venv, once (python3 -m venv: Debian's python3-venv, or a pyenv/python.org interpreter);
+# 2. the pinned build and test requirements from PyPI, into the venv only (pip cache in the build
+#    directory);
+# 3. pip install --no-build-isolation of the source tree, scikit-build-core's build directory kept in
+#    BUILD_DIR so that a second run rebuilds only what changed.
+foreach(v PYTHON VENV SOURCE_DIR BUILD_DIR PIP_CACHE REQUIREMENTS)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "build_package.cmake: -D${v}=... is required")
+  endif()
+endforeach()
+
+function(run what)
+  string(TIMESTAMP t0 "%s")
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  string(TIMESTAMP t1 "%s")
+  math(EXPR dt "${t1} - ${t0}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "python_package: ${what} failed (${rc}): ${ARGN}")
+  endif()
+  message(STATUS "python_package: ${what}: ${dt} s")
+endfunction()
+
+set(vpy "${VENV}/bin/python")
+if(NOT EXISTS "${vpy}")
+  run("venv ${VENV}" "${PYTHON}" -m venv "${VENV}")
+endif()
+run("requirements" "${vpy}" -m pip install --disable-pip-version-check --cache-dir "${PIP_CACHE}" -r "${REQUIREMENTS}")
+# Two build jobs (the CI machine's cores); ctest runs this test alone (PROCESSORS 2).
+set(ENV{CMAKE_BUILD_PARALLEL_LEVEL} 2)
+run("pip install ${SOURCE_DIR}" "${vpy}" -m pip install --disable-pip-version-check --no-build-isolation --no-deps
+    --cache-dir "${PIP_CACHE}" "--config-settings=build-dir=${BUILD_DIR}" "${SOURCE_DIR}")
+run("import badatp" "${vpy}" -c "import badatp; print('badatp', badatp.__version__, badatp.__file__)")
