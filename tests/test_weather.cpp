@@ -391,6 +391,13 @@ TEST_CASE("in Bada37 the field is read at the pressure altitude of the local ΔT
     }
     CHECK(n > 1000);
   }
+  // The pressure altitude has the pressure of the altitude, in both layers and for either sign of ΔT.
+  for (const double dT : {-20.0, 7.5, 25.0})
+    for (double h = -500.0; h < 16000.0; h += 97.0) {
+      const Environment bada{dT, AtmosphereModel::Bada37};
+      CAPTURE(dT, h);
+      REQUIRE(atmosphere(pressure_altitude_m(h, bada), Environment{}).p == Approx(atmosphere(h, bada).p).epsilon(1e-12));
+    }
   // At FL350 and ISA+15 the Bada37 altitude is about 530 m above its pressure altitude.
   CHECK(units::fl_to_m(350) - pressure_altitude_m(units::fl_to_m(350), Environment{15.0, AtmosphereModel::Bada37}) ==
         Approx(units::fl_to_m(350) * (1 - 288.15 / 303.15)).margin(1.0));

@@ -296,28 +296,58 @@ int main(int argc, char** argv) {
                       "", measure(lookups(along), kPoints, budget)});
       rows.push_back({"7", "the same lookup at points scattered over the field (cache misses)", "",
                       measure(lookups(scattered), kPoints, budget)});
+      // The cost of reading a field: the route flight in uniform wind and ΔT (270/30 m/s, ISA+5)
+      // given uniformly, and the same conditions as a field of this size (the same flight, as
+      // test_weather checks), in each atmosphere model; then the field above (a jet, ΔT varying).
+      GriddedWeather flat(grid, levels, {t0, t0 + 6 * 3600.0});
+      const WindVector w0 = WindVector::from(270.0, 30.0);
+      std::fill(u.begin(), u.end(), w0.east_mps);
+      std::fill(v.begin(), v.end(), w0.north_mps);
+      for (double t : flat.times_s())
+        for (double pa : levels) {
+          std::fill(T.begin(), T.end(), atmosphere(isa_pressure_altitude_m(pa), {}).T + 5.0);
+          flat.set(t, pa, u.data(), v.data(), T.data());
+        }
       FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
       plan.aircraft = "J2M";
       plan.mass_kg = -1;
       FlightPlan uniform = plan;
       uniform.isa_dev_K = 5.0;
       uniform.wind = UniformWind{270.0, 30.0};
-      Intent in;
-      FlightEnvironment env_uniform, env_field, base;
-      base.weather = &field;
-      base.departure_time_s = t0 + 3600.0;
-      apply_flight_plan(uniform, Intent{}, FlightEnvironment{}, in, env_uniform);
-      apply_flight_plan(plan, Intent{}, base, in, env_field);
-      const Route route_uniform = build_route(j2m, gl, uniform, in, env_uniform);
-      const Route route_field = build_route(j2m, gl, plan, in, env_field);
-      const auto in_uniform = [&] { g_sink = g_sink + predict(j2m, gl, route_uniform, in, env_uniform).samples.back().fuel_kg; };
-      const auto in_field = [&] { g_sink = g_sink + predict(j2m, gl, route_field, in, env_field).samples.back().fuel_kg; };
-      const Timing tu = measure(in_uniform, 1, budget, kMinSamplesMission);
-      const Timing tf = measure(in_field, 1, budget, kMinSamplesMission);
-      rows.push_back({"7", "J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5)", "", tu});
-      rows.push_back({"7", fmt::format("the same route in the weather field ({:+.0f} % against uniform; target < +30 %)",
-                                       100.0 * (tf.median_s / tu.median_s - 1.0)),
-                      "", tf});
+      for (const AtmosphereModel model : {AtmosphereModel::Bada37, AtmosphereModel::PressureAltitude}) {
+        const char* mname = model == AtmosphereModel::Bada37 ? "Bada37" : "PressureAltitude";
+        Intent in;
+        FlightEnvironment env_uniform, env_flat, env_field, base;
+        base.atmosphere.model = model;
+        apply_flight_plan(uniform, Intent{}, base, in, env_uniform);
+        base.departure_time_s = t0 + 3600.0;
+        base.weather = &flat;
+        apply_flight_plan(plan, Intent{}, base, in, env_flat);
+        base.weather = &field;
+        apply_flight_plan(plan, Intent{}, base, in, env_field);
+        const Route route_uniform = build_route(j2m, gl, uniform, in, env_uniform);
+        const Route route_flat = build_route(j2m, gl, plan, in, env_flat);
+        const Route route_field = build_route(j2m, gl, plan, in, env_field);
+        std::size_t n_field = 0, n_uniform = 0;
+        const auto fly = [&](const Route& r, const FlightEnvironment& e, std::size_t& count) {
+          return [&] {
+            const Prediction q = predict(j2m, gl, r, in, e);
+            count = q.samples.size();
+            g_sink = g_sink + q.samples.back().fuel_kg;
+          };
+        };
+        std::size_t n_flat = 0;
+        const Timing tu = measure(fly(route_uniform, env_uniform, n_uniform), 1, budget, kMinSamplesMission);
+        const Timing tl = measure(fly(route_flat, env_flat, n_flat), 1, budget, kMinSamplesMission);
+        const Timing tf = measure(fly(route_field, env_field, n_field), 1, budget, kMinSamplesMission);
+        rows.push_back({"7", fmt::format("J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5), {}", mname), "", tu});
+        rows.push_back({"7", fmt::format("the same conditions as a 0.25° field: the same flight, {:+.0f} % (target < +30 %)",
+                                         100.0 * (tl.median_s / tu.median_s - 1.0)), "", tl});
+        rows.push_back({"7", fmt::format("in the jet and ΔT field above ({} samples against {}: {:+.0f} % per sample)", n_field,
+                                         n_uniform, 100.0 * (tf.median_s / static_cast<double>(n_field) /
+                                                             (tu.median_s / static_cast<double>(n_uniform)) - 1.0)),
+                        "", tf});
+      }
     }
     // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step, with each numeric
     // policy (tools::fleet_traffic); (6) rows 2 and 5 compiled with -march=native (badatp-bench-native).

@@ -216,6 +216,12 @@ inline double altitude_at_pressure(double p_Pa, const Environment& env) noexcept
 /// @return the pressure altitude [m]
 inline double pressure_altitude_m(double h_m, const Environment& env) noexcept {
   if (env.model == AtmosphereModel::PressureAltitude || env.dT_isa_K == 0.0) return h_m;
+  // Below both tropopauses the power laws of 3.2 give the same pressure where
+  // (T0 + κ h_p)/T0 = (T0 + ΔT + κ h)/(T0 + ΔT), i.e. h_p = h T0/(T0 + ΔT).
+  if (h_m < generic::tropopause_m(env.dT_isa_K)) {
+    const double hp = h_m * constants::T0 / (constants::T0 + env.dT_isa_K);
+    if (hp < constants::h_trop_isa) return hp;
+  }
   return altitude_at_pressure(atmosphere(h_m, env).p, Environment{});
 }
 

@@ -56,6 +56,7 @@ struct Context {
         delta_trans{schedule_crossover_ratio(a, Phase::Climb, i.climb_speeds), schedule_crossover_ratio(a, Phase::Cruise, i.cruise_speeds),
                     schedule_crossover_ratio(a, Phase::Descent, i.descent_speeds)},
         weather(path ? e.weather : nullptr) {
+    memo.k = k;
     for (std::size_t ph = 0; ph < 3; ++ph)  // as generic::altitude_at_pressure() computes θ for δ_trans·p0
       theta_trans[ph] = std::pow(delta_trans[ph] * constants::p0 / constants::p0, 1.0 / generic::p_exponent);
   }
@@ -140,8 +141,7 @@ inline const Local& localize(const Context& c, int segment, const State& s) noex
     l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, pressure_altitude_m(s.h_m, first), t);
   }
   l.atm.dT_isa_K += l.w.dT_isa_K;
-  l.k = c.k;
-  generic::set_temperature_deviation(l.k, c.ac->opf, l.atm);
+  generic::set_temperature_deviation(l.k, c.ac->opf, l.atm);  // (memo.k is c.k but for these)
   c.memo_segment = segment;
   c.memo_dist = s.dist_m;
   c.memo_h = s.h_m;
