@@ -30,12 +30,20 @@ endif()
 if(TARGET badatp-make-test-grib)
   list(APPEND _badatp_py_env "BADATP_MAKE_TEST_GRIB=$<TARGET_FILE:badatp-make-test-grib>")
 endif()
-foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs)
+# test_bluesky: BlueSky headless with PERF BADATP over three types of the demo dataset (its navdata
+# cache in <build>/bluesky-work).
+list(APPEND _badatp_py_env "BADATP_DEMO_DIR=${BADATP_DEMO_PATH}" "BADATP_BLUESKY_WORKDIR=${CMAKE_BINARY_DIR}/bluesky-work")
+foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_bluesky)
   add_test(NAME python:${t}
            COMMAND "${BADATP_PY_VENV}/bin/python" -m pytest -q -p no:cacheprovider
                    "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"
            WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
-  set_tests_properties(python:${t} PROPERTIES FIXTURES_REQUIRED python_package ENVIRONMENT "${_badatp_py_env}"
+  set(_fixtures python_package)
+  if(t STREQUAL "test_bluesky")
+    list(APPEND _fixtures demo_data)
+  endif()
+  set_tests_properties(python:${t} PROPERTIES FIXTURES_REQUIRED "${_fixtures}" ENVIRONMENT "${_badatp_py_env}"
                        LABELS "python" TIMEOUT 600)
 endforeach()
+unset(_fixtures)
 unset(_badatp_py_env)

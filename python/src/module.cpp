@@ -605,4 +605,5 @@ NB_MODULE(_badatp, m) {
   bind_performance(m, aircraft);
   bind_predict(m, aircraft);
   bind_fleet(m);
+  bind_bluesky(m);
 }
