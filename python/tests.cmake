@@ -33,7 +33,7 @@ endif()
 # test_bluesky: BlueSky headless with PERF BADATP over three types of the demo dataset (its navdata
 # cache in <build>/bluesky-work).
 list(APPEND _badatp_py_env "BADATP_DEMO_DIR=${BADATP_DEMO_PATH}" "BADATP_BLUESKY_WORKDIR=${CMAKE_BINARY_DIR}/bluesky-work")
-foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_bluesky)
+foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky)
   add_test(NAME python:${t}
            COMMAND "${BADATP_PY_VENV}/bin/python" -m pytest -q -p no:cacheprovider
                    "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"
