@@ -247,6 +247,13 @@ LoadedWeather read_grib_weather(const std::vector<std::filesystem::path>& files)
     errno = 0;
     File file(std::fopen(name.c_str(), "rb"));
     if (!file.f) throw LoadError(name, fmt::format("cannot open: {}", std::strerror(errno)));
+    // Multi-field messages (several fields in one GRIB2 message, e.g. u and v together in some NCEP
+    // products) are read field by field; "message N" then counts fields.
+    codes_grib_multi_support_on(nullptr);
+    struct ResetMulti {
+      FILE* f;
+      ~ResetMulti() { codes_grib_multi_support_reset_file(nullptr, f); }
+    } reset_multi{file.f};
     int n = 0;
     while (true) {
       int err = CODES_SUCCESS;

@@ -148,6 +148,22 @@ TEST_CASE("a global grid interpolates across the 0/360 seam; one time is held at
   }
   CHECK(w.at(-90.0, 0.0, 8000.0, kT0).inside);
   CHECK(w.at(90.0, 0.0, 8000.0, kT0).inside);
+  // The same field given 0 … 360° with the seam column repeated, and east to west from 360°:
+  // the same values everywhere, bit for bit.
+  const auto f = [](double lat, double lon, double p, double) { return UVT{std::cos(lon * units::deg), lat / 10.0, t_isa(p)}; };
+  const GriddedWeather w361 = make_field(GriddedWeather::Grid{-90.0, 2.0, 91, 0.0, 2.0, 181}, {kT0}, f, {500, 250});
+  const GriddedWeather west = make_field(GriddedWeather::Grid{90.0, -2.0, 91, 360.0, -2.0, 181}, {kT0}, f, {500, 250});
+  for (double lat = -89.0; lat < 90.0; lat += 7.3)
+    for (double lon = -180.0; lon < 360.0; lon += 11.7) {
+      CAPTURE(lat, lon);
+      const Weather a = w.at(lat, lon, 8000.0, kT0), b = w361.at(lat, lon, 8000.0, kT0), c = west.at(lat, lon, 8000.0, kT0);
+      REQUIRE(b.inside);
+      REQUIRE(a.wind.east_mps == Approx(b.wind.east_mps).margin(1e-15));
+      REQUIRE(a.wind.east_mps == Approx(c.wind.east_mps).margin(1e-15));
+      REQUIRE(a.wind.north_mps == Approx(c.wind.north_mps).margin(1e-15));
+    }
+  // A huge longitude is not undefined behaviour: wrapped, or outside.
+  CHECK(std::isfinite(w.at(10.0, 1e18, 8000.0, kT0).wind.east_mps));
 }
 
 TEST_CASE("GriddedWeather rejects bad grids, levels, times and values", "[weather]") {
@@ -155,7 +171,10 @@ TEST_CASE("GriddedWeather rejects bad grids, levels, times and values", "[weathe
   CHECK_THROWS_AS(GriddedWeather(G{50, 1, 1, 0, 1, 10}, {50000}, {0}), std::invalid_argument);
   CHECK_THROWS_AS(GriddedWeather(G{50, 0, 10, 0, 1, 10}, {50000}, {0}), std::invalid_argument);
   CHECK_THROWS_AS(GriddedWeather(G{85, 1, 10, 0, 1, 10}, {50000}, {0}), std::invalid_argument);
-  CHECK_THROWS_AS(GriddedWeather(G{0, 1, 10, 0, 1, 361}, {50000}, {0}), std::invalid_argument);
+  CHECK_THROWS_AS(GriddedWeather(G{0, 1, 10, 0, 1, 362}, {50000}, {0}), std::invalid_argument);
+  // 0 … 360° (or 180° … −180° east to west): the repeated seam column is dropped, the grid is global.
+  CHECK(GriddedWeather(G{0, 1, 10, 0, 1, 361}, {50000}, {0}).global());
+  CHECK(GriddedWeather(G{0, 1, 10, 180, -1, 361}, {50000}, {0}).global());
   CHECK_THROWS_AS(GriddedWeather(G{0, 1, 10, 0, 1, 10}, {}, {0}), std::invalid_argument);
   CHECK_THROWS_AS(GriddedWeather(G{0, 1, 10, 0, 1, 10}, {50000, 50000}, {0}), std::invalid_argument);
   CHECK_THROWS_AS(GriddedWeather(G{0, 1, 10, 0, 1, 10}, {-5}, {0}), std::invalid_argument);
@@ -401,4 +420,37 @@ TEST_CASE("in Bada37 the field is read at the pressure altitude of the local ΔT
   // At FL350 and ISA+15 the Bada37 altitude is about 530 m above its pressure altitude.
   CHECK(units::fl_to_m(350) - pressure_altitude_m(units::fl_to_m(350), Environment{15.0, AtmosphereModel::Bada37}) ==
         Approx(units::fl_to_m(350) * (1 - 288.15 / 303.15)).margin(1.0));
+}
+
+TEST_CASE("a field cropped at the destination: trial descents beyond it do not fail the flight; a field needs a route",
+          "[weather]") {
+  // The field's eastern edge is the destination's longitude: the top-of-descent search tries
+  // descents that land beyond it, the flight flown does not leave the field.
+  const GriddedWeather::Grid crop{52.0, -1.0, 5, 0.0, 0.5, 25};  // 48 … 52°N, 0 … 12°E
+  const GriddedWeather field = make_field(crop, {kT0}, [](double, double, double p, double) { return UVT{-15.0, 0.0, t_isa(p)}; });
+  FlightEnvironment env;
+  env.weather = &field;
+  env.departure_time_s = kT0;
+  const Prediction p = predict(a306(), globals(), plan_between(50.0, 1.0, 50.0, 12.0, 310), Intent{}, env);
+  CHECK(std::fabs(p.landing_error_m) <= 0.1 * units::nm);
+  // Without a route (step, initial_state, Fleet::add) a field cannot be read: an error, not still air.
+  Intent in;
+  in.distance_m = 300e3;
+  in.cruise_h_m = units::fl_to_m(290);
+  State s = initial_state(a306(), globals(), in, FlightEnvironment{});
+  CHECK_THROWS_AS(step(a306(), globals(), s, in, env, 1.0), std::invalid_argument);
+  CHECK_THROWS_AS(initial_state(a306(), globals(), in, env), std::invalid_argument);
+  Fleet fleet;
+  CHECK_THROWS_AS(fleet.add(a306(), globals(), in, env, s), std::invalid_argument);
+  FlightEnvironment no_time = env;
+  no_time.departure_time_s = NAN;
+  const Route r = build_route(a306(), globals(), plan_between(50.0, 1.0, 50.0, 12.0, 310), in, FlightEnvironment{});
+  CHECK_THROWS_AS(step(a306(), globals(), s, in, no_time, &r, 1.0), std::invalid_argument);
+  // A field not complete yet reads as outside everywhere.
+  GriddedWeather partial(crop, {50000.0, 25000.0}, {kT0});
+  std::vector<double> u(125, 1.0), T(125, 250.0);
+  partial.set(kT0, 50000.0, u.data(), u.data(), T.data());
+  CHECK_FALSE(partial.at(50.0, 5.0, 8000.0, kT0).inside);
+  partial.set(kT0, 25000.0, u.data(), u.data(), T.data());
+  CHECK(partial.at(50.0, 5.0, 8000.0, kT0).inside);
 }

@@ -22,14 +22,15 @@ if(MODE STREQUAL "weather-uniform")
   # (--wind 250/80 --isa-dev 15): the same time and fuel. The plan's own wind (270/40) would be added
   # to the field's: --wind 0/0 replaces it.
   run(${TRAJGEN} --flight-plan ${PLAN} --weather ${WX}/uniform.grib2 --wind 0/0 --format json --out ${OUT}/wx_fp.json)
-  run(${TRAJGEN} --flight-plan ${PLAN} --wind 250/80 --isa-dev 15 --format json --out ${OUT}/wx_fp_uniform.json)
+  # (--weather flies the PressureAltitude atmosphere by default: the uniform flights name it.)
+  run(${TRAJGEN} --flight-plan ${PLAN} --wind 250/80 --isa-dev 15 --atmosphere pressure-altitude --format json --out ${OUT}/wx_fp_uniform.json)
   run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --format json --out ${OUT}/wx_direct.json)
-  run(${TRAJGEN} --flight-plan ${DIRECT} --wind 250/80 --isa-dev 15 --format json --out ${OUT}/wx_direct_uniform.json)
+  run(${TRAJGEN} --flight-plan ${DIRECT} --wind 250/80 --isa-dev 15 --atmosphere pressure-altitude --format json --out ${OUT}/wx_direct_uniform.json)
   set(same ${OUT}/wx_fp.json ${OUT}/wx_fp_uniform.json ${OUT}/wx_direct.json ${OUT}/wx_direct_uniform.json)
   # (b) --wind and --isa-dev are added to the field's: 070/80 and -15 cancel it, still air at ISA.
   run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --wind 070/80 --isa-dev -15 --format json
       --out ${OUT}/wx_direct_cancelled.json)
-  run(${TRAJGEN} --flight-plan ${DIRECT} --format json --out ${OUT}/wx_direct_still.json)
+  run(${TRAJGEN} --flight-plan ${DIRECT} --atmosphere pressure-altitude --format json --out ${OUT}/wx_direct_still.json)
   list(APPEND same ${OUT}/wx_direct_cancelled.json ${OUT}/wx_direct_still.json)
   # (c) Two files (00Z and 06Z, 12Z and 18Z) merged into one field; --weather-time in each accepted
   # form: a take-off at 12Z, the same flight as at 00Z (the field is uniform).
@@ -40,10 +41,10 @@ if(MODE STREQUAL "weather-uniform")
         --weather-time "${t}" --format json --out ${OUT}/wx_direct_12z_${i}.json)
     list(APPEND same ${OUT}/wx_direct_12z_${i}.json ${OUT}/wx_direct.json)
   endforeach()
-  # (e) The same in the PressureAltitude atmosphere (--atmosphere pressure-altitude).
-  run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --atmosphere pressure-altitude --format json
+  # (e) The same in the Bada37 atmosphere (--atmosphere bada37).
+  run(${TRAJGEN} --flight-plan ${DIRECT} --weather ${WX}/uniform.grib2 --atmosphere bada37 --format json
       --out ${OUT}/wx_direct_pa.json)
-  run(${TRAJGEN} --flight-plan ${DIRECT} --wind 250/80 --isa-dev 15 --atmosphere pressure-altitude --format json
+  run(${TRAJGEN} --flight-plan ${DIRECT} --wind 250/80 --isa-dev 15 --atmosphere bada37 --format json
       --out ${OUT}/wx_direct_pa_uniform.json)
   list(APPEND same ${OUT}/wx_direct_pa.json ${OUT}/wx_direct_pa_uniform.json)
   run(${PY} -c "

@@ -470,7 +470,7 @@ int main(int argc, char** argv) {
                "distance or along the route of a JSON flight plan (--flight-plan).\n"
                "Without --bada-dir it flies the manual's A306 example embedded from data/.",
                "trajectory-generator"};
-  std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file, weather_time, atmosphere = "bada37";
+  std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file, weather_time, atmosphere;
   std::vector<std::string> weather_files;
   double mass = -1, cruise_fl = 350, distance_nm = 500, dt = 1.0, isa_dev = 0;
   bool expedited = false, no_reduced = false;
@@ -491,10 +491,11 @@ int main(int argc, char** argv) {
   app.add_option("--dt", dt, "integration step [s]")->check(tools::number_in(0.01, 60))->capture_default_str();
   auto* isa_opt = app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K] (with --weather: added to "
                                                        "the field's)")->check(tools::number_in(-50, 50));
-  app.add_option("--atmosphere", atmosphere, "atmosphere model: bada37 (manual 3.2: p(h) moves with ΔT) or "
-                                             "pressure-altitude (altitude is pressure altitude, as GRIB data on "
-                                             "pressure levels and flight levels are)")
-      ->check(CLI::IsMember({"bada37", "pressure-altitude"}))->capture_default_str();
+  app.add_option("--atmosphere", atmosphere, "atmosphere model: bada37 (manual 3.2: p(h) moves with ΔT, and ΔT does "
+                                             "not reach above the tropopause) or pressure-altitude (altitude is pressure "
+                                             "altitude, as flight levels and GRIB data on pressure levels are; T = T_ISA + "
+                                             "ΔT at every altitude); default: pressure-altitude with --weather, else bada37")
+      ->check(CLI::IsMember({"bada37", "pressure-altitude"}));
   app.add_option("--wind", wind, "without --flight-plan: a tailwind in kt (negative: headwind) or a file of "
                                  "'altitude_ft tailwind_kt' lines; with it: DDD/SS, from DDD deg true at SS kt (e.g. 270/40; "
                                  "with --weather: added to the field's wind)");
@@ -585,6 +586,7 @@ int main(int argc, char** argv) {
     in.cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
     FlightEnvironment env;
     env.atmosphere.dT_isa_K = isa_dev;
+    if (atmosphere.empty()) atmosphere = wx ? "pressure-altitude" : "bada37";
     env.atmosphere.model = atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
     if (!plan) env.wind = parse_wind(wind);  // on a route: the plan's (or --wind's) uniform wind
     if (wx) {

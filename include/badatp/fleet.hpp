@@ -60,6 +60,7 @@ class BasicFleet {
   /// @return the aircraft's id (ids of removed aircraft are reused)
   FleetId add(const AircraftModel& ac, const Globals& gl, const Intent& intent, const FlightEnvironment& env,
               const Path* path, const State& s) {
+    check_weather_inputs(env, path, "badatp::Fleet::add");
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
     const Eigen::Index i = static_cast<Eigen::Index>(size_);
     put(i, s);

@@ -310,7 +310,8 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
     double w = 0.0;
     for (std::size_t j = 0; j < plan.route.size(); ++j) {
       const detail::ProfileAt p = detail::profile_at(first, along[j]);
-      const Weather x = env.weather->at(plan.route[j].lat_deg, plan.route[j].lon_deg, p.h_m, env.departure_time_s + p.t_s);
+      const Weather x = env.weather->at(plan.route[j].lat_deg, plan.route[j].lon_deg,
+                                        pressure_altitude_m(p.h_m, env.atmosphere), env.departure_time_s + p.t_s);
       w = std::max(w, std::hypot(x.wind.east_mps, x.wind.north_mps));
     }
     wind += w;

@@ -55,6 +55,20 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
   if (!ok) fail("wind table needs equal sizes, finite values and increasing altitudes");
 }
 
+/// Throws std::invalid_argument when an environment has a weather field that the flight cannot read:
+/// without a path (a distance flight has no position) or without a finite departure time.
+/// @param env the flight's environment
+/// @param path the path flown (nullptr: none)
+/// @param who the function named in the message
+/// @throws std::invalid_argument as described
+inline void check_weather_inputs(const FlightEnvironment& env, const Path* path, const char* who) {
+  if (!env.weather) return;
+  if (!path || path->segments().empty())
+    throw std::invalid_argument(std::string(who) + ": a weather field needs a route (it is read at the flight's position)");
+  if (!std::isfinite(env.departure_time_s))
+    throw std::invalid_argument(std::string(who) + ": a weather field needs a finite departure time");
+}
+
 /// The initial state of a flight on a path (a Route): as initial_state() above, at the path's start
 /// (distance 0) with its position, track and heading.
 /// @param ac the aircraft model
@@ -66,6 +80,7 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
 /// @return the state at the departure field
 inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                            const FlightEnvironment& env, const Path* path, double tod_m = HUGE_VAL) {
+  check_weather_inputs(env, path, "badatp::initial_state");
   State s = detail::initial_state_of(detail::Context(ac, gl, intent, env, path));
   s.tod_m = tod_m;
   return s;
@@ -99,6 +114,7 @@ inline State initial_state(const AircraftModel& ac, const Globals& gl, const Int
 inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
                  const FlightEnvironment& env, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
+  check_weather_inputs(env, nullptr, "badatp::step");
   const detail::Context c(ac, gl, intent, env);
   detail::advance(c, s, dt, false);
 }
@@ -117,6 +133,7 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
 inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Intent& intent,
                  const FlightEnvironment& env, const Path* path, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
+  check_weather_inputs(env, path, "badatp::step");
   const detail::Context c(ac, gl, intent, env, path);
   detail::advance(c, s, dt, false);
 }

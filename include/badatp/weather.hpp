@@ -137,6 +137,9 @@ inline double utc_seconds(int year, int month, int day, int hour = 0, int minute
 /// inside (Weather::inside), and the values of the nearest point are returned.
 class GriddedWeather final : public WeatherField {
  public:
+  /// Points within this fraction of a grid step outside the grid's first or last row or column are
+  /// on it (1e-4: 2.8 m at 0.25°).
+  static constexpr double kEdge = 1e-4;
   /// The horizontal grid: the first point and the signed increments, as in a GRIB2 grid definition
   /// (latitudes north to south have a negative step).
   struct Grid {
@@ -164,20 +167,22 @@ class GriddedWeather final : public WeatherField {
     const double lat_last = g.lat_first_deg + (g.n_lat - 1) * g.lat_step_deg;
     if (std::fabs(g.lat_first_deg) > 90.0 + 1e-9 || std::fabs(lat_last) > 90.0 + 1e-9)
       throw std::invalid_argument("weather grid: latitudes beyond ±90°");
-    const double span = std::fabs(g.lon_step_deg) * g.n_lon;
-    if (span > 360.0 + 1e-3 * std::fabs(g.lon_step_deg))
-      throw std::invalid_argument("weather grid: the longitudes span more than 360°");
+    // A global grid may repeat its first column at 360° (0 … 360, or −180 … 180): that column is dropped.
+    const double tol = 1e-3 * std::fabs(g.lon_step_deg);
+    seam_repeated_ = std::fabs(std::fabs(g.lon_step_deg) * (g.n_lon - 1) - 360.0) <= tol;
+    const double span = std::fabs(g.lon_step_deg) * (seam_repeated_ ? g.n_lon - 1 : g.n_lon);
+    if (span > 360.0 + tol) throw std::invalid_argument("weather grid: the longitudes span more than 360°");
     grid_ = g;
     n_lat_ = static_cast<std::size_t>(g.n_lat);
-    n_lon_ = static_cast<std::size_t>(g.n_lon);
+    n_lon_ = static_cast<std::size_t>(seam_repeated_ ? g.n_lon - 1 : g.n_lon);
     // Internally rows go south to north and columns west to east.
     lat0_ = std::min(g.lat_first_deg, lat_last);
     dlat_ = std::fabs(g.lat_step_deg);
-    const double lon_last = g.lon_first_deg + (g.n_lon - 1) * g.lon_step_deg;
+    const double lon_last = g.lon_first_deg + (static_cast<double>(n_lon_) - 1) * g.lon_step_deg;
     lon0_ = std::min(g.lon_first_deg, lon_last);
     lon0_ -= 360.0 * std::floor((lon0_ + 180.0) / 360.0);  // in −180 … 180
     dlon_ = std::fabs(g.lon_step_deg);
-    global_ = std::fabs(span - 360.0) <= 1e-3 * dlon_;  // (increments such as 1/12° are printed rounded)
+    global_ = std::fabs(span - 360.0) <= tol;  // (increments such as 1/12° are printed rounded)
     if (levels_Pa_.empty()) throw std::invalid_argument("weather field: no pressure level");
     for (double p : levels_Pa_)
       if (!(p > 0.0 && std::isfinite(p))) throw std::invalid_argument("weather field: pressure levels must be positive");
@@ -205,7 +210,8 @@ class GriddedWeather final : public WeatherField {
   }
 
   /// Give the values of one time and level, in the grid's own order (row by row from the first
-  /// point, each row from its first column: GRIB2's scanning of the Grid as given).
+  /// point, each row from its first column: GRIB2's scanning of the Grid as given). Until every
+  /// (time, level) is given, at() finds every point outside.
   /// @param t_s the time (one of the constructor's)
   /// @param p_Pa the level (one of the constructor's)
   /// @param u_mps eastward wind, n_lat·n_lon values [m/s]
@@ -216,9 +222,11 @@ class GriddedWeather final : public WeatherField {
   void set(double t_s, double p_Pa, const double* u_mps, const double* v_mps, const double* T_K) {
     const std::size_t it = index_of(times_s_, t_s, "time"), k = index_of(levels_Pa_, p_Pa, "pressure level");
     const bool flip_lat = grid_.lat_step_deg < 0, flip_lon = grid_.lon_step_deg < 0;
+    const std::size_t row = static_cast<std::size_t>(grid_.n_lon);  // values per row as given (a repeated seam column too)
     for (std::size_t j = 0; j < n_lat_; ++j)
       for (std::size_t i = 0; i < n_lon_; ++i) {
-        const std::size_t src = j * n_lon_ + i;
+        // With a repeated seam column, the first n_lon − 1 columns are kept (the last repeats the first).
+        const std::size_t src = j * row + i;
         if (!(std::isfinite(u_mps[src]) && std::isfinite(v_mps[src]) && T_K[src] > 0.0 && std::isfinite(T_K[src])))
           throw std::invalid_argument("weather field: value " + std::to_string(src) + " of the level at " +
                                       std::to_string(p_Pa / 100.0) + " hPa is not a finite wind and positive temperature");
@@ -226,6 +234,7 @@ class GriddedWeather final : public WeatherField {
         nodes_[node_index(it, k, jj, ii)] = Node{u_mps[src], v_mps[src], T_K[src] - level_T_isa_[k]};
       }
     filled_[it * levels_Pa_.size() + k] = 1;
+    complete_ = complete();
   }
 
   /// Whether every (time, level) has been given by set().
@@ -245,8 +254,12 @@ class GriddedWeather final : public WeatherField {
     Weather w;
     // Latitude.
     const double last_row = static_cast<double>(n_lat_ - 1);
+    if (!complete_) w.inside = false;
     double y = (lat_deg - lat0_) * inv_dlat_;
-    if (y > last_row && y < last_row + 1e-9) y = last_row;  // the last row, given in decimal degrees
+    // Within kEdge of a step of the first or last row is on it (a step such as 0.1° is not exact in
+    // binary, and the point of a path is continued from an exact one: a path that ends on the edge).
+    if (y > last_row && y < last_row + kEdge) y = last_row;
+    if (y < 0.0 && y > -kEdge) y = 0.0;
     if (!(y >= 0.0 && y <= last_row)) {
       w.inside = false;
       y = std::isnan(y) ? 0.0 : std::clamp(y, 0.0, last_row);
@@ -255,8 +268,12 @@ class GriddedWeather final : public WeatherField {
     const double fy = y - static_cast<double>(j);
     // Longitude, from the grid's western edge.
     double l = lon_deg - lon0_;
-    if (!(l >= 0.0 && l < 360.0)) l -= 360.0 * std::floor(l / 360.0);
-    if (std::isnan(l)) {
+    if (!(l >= 0.0 && l < 360.0)) {
+      l = std::fmod(l, 360.0);
+      if (l < 0.0) l += 360.0;
+      if (l >= 360.0 - kEdge * dlon_) l = 0.0;  // on the western edge
+    }
+    if (!(l >= 0.0 && l < 360.0)) {  // NaN or infinite
       l = 0.0;
       w.inside = false;
     }
@@ -267,7 +284,7 @@ class GriddedWeather final : public WeatherField {
       i1 = i + 1 == n_lon_ ? 0 : i + 1;
     } else {
       const double last = static_cast<double>(n_lon_ - 1);
-      if (x > last && x < last + 1e-9) x = last;  // the last column, given in decimal degrees
+      if (x > last && x < last + kEdge) x = last;  // on the eastern edge
       if (x > last) {  // beyond the eastern edge: the nearer edge
         w.inside = false;
         x = (x - last) < (360.0 * inv_dlon_ - x) ? last : 0.0;
@@ -381,7 +398,7 @@ class GriddedWeather final : public WeatherField {
   Grid grid_{};
   std::size_t n_lat_ = 0, n_lon_ = 0;
   double lat0_ = 0, dlat_ = 1, lon0_ = 0, dlon_ = 1, inv_dlat_ = 1, inv_dlon_ = 1;
-  bool global_ = false;
+  bool global_ = false, seam_repeated_ = false, complete_ = false;
   std::vector<double> levels_Pa_, times_s_, time_inv_dt_, level_h_m_, level_lnp_, level_inv_dlnp_, level_T_isa_;
   std::vector<Node> nodes_;
   std::vector<char> filled_;

@@ -583,7 +583,7 @@ class Aircraft:
         mass_low_kg, mass_nominal_kg, mass_high_kg: the table's masses [kg] (None: 1.2 m_min rounded to kg, m_ref, m_max).
         """
 
-    def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, model: str = 'bada37', reduced_power: bool = True, expedited_descent: bool = False) -> Prediction:
+    def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> Prediction:
         """
         Predict a whole flight (climb, cruise, descent; fixed-step RK4 of step dt [s]) with the top of descent
         solved so that it lands at the destination.
@@ -598,7 +598,8 @@ class Aircraft:
         (read_weather()), its wind and temperature read along the route; weather_time: the take-off time, ISO 8601
         UTC ('2026-12-16T06:00Z') or seconds since 1970 (None: the field's first time).
 
-        model: 'bada37' or 'pressure-altitude'; reduced_power: reduced climb power (3.8); expedited_descent:
+        model: 'bada37' or 'pressure-altitude' (None: 'pressure-altitude' with weather, else 'bada37');
+        reduced_power: reduced climb power (3.8); expedited_descent:
         descent drag x C_des,exp (5.4). Returns a Prediction. Raises ValueError for bad arguments (the core's
         checks included), FlightPlanError for a plan the aircraft cannot fly, LoadError for an unreadable plan or
         GRIB file, PredictionError when no complete profile exists.
@@ -743,7 +744,7 @@ class Fleet:
     def __init__(self, capacity: int = 0) -> None:
         """A fleet with room for `capacity` aircraft."""
 
-    def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, model: str = 'bada37', reduced_power: bool = True, expedited_descent: bool = False) -> int:
+    def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> int:
         """
         Add an aircraft at its departure field, on the climb schedule; returns its id (ids of removed aircraft are
         reused). The flight's arguments are those of Aircraft.predict(). tod_nm: top-of-descent distance [NM]

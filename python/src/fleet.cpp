@@ -210,7 +210,7 @@ void bind_fleet(nb::module_& m) {
           "add",
           [](PyFleet& f, const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg,
              nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
-             nb::handle tod_nm, double dt, const std::string& model, bool reduced_power, bool expedited) {
+             nb::handle tod_nm, double dt, nb::handle model, bool reduced_power, bool expedited) {
             return f.add(ac,
                          FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
                                     reduced_power, expedited},
@@ -218,14 +218,14 @@ void bind_fleet(nb::module_& m) {
           },
           "aircraft"_a, "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(),
           "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),
-          "weather_time"_a = nb::none(), "tod_nm"_a = nb::none(), "dt"_a = 1.0, "model"_a = "bada37",
+          "weather_time"_a = nb::none(), "tod_nm"_a = nb::none(), "dt"_a = 1.0, "model"_a = nb::none(),
           "reduced_power"_a = true, "expedited_descent"_a = false,
           nb::sig("def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, "
                   "mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, "
                   "flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, "
                   "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
                   "weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, "
-                  "model: str = 'bada37', reduced_power: bool = True, expedited_descent: bool = False) -> int"),
+                  "model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> int"),
           "Add an aircraft at its departure field, on the climb schedule; returns its id (ids of removed aircraft are\n"
           "reused). The flight's arguments are those of Aircraft.predict(). tod_nm: top-of-descent distance [NM]\n"
           "(None: solved by a prediction with step dt [s], so that it lands at the destination; inf: never descends).\n"

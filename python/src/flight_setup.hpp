@@ -15,7 +15,7 @@ namespace badatp::py {
 /// The Python arguments of a flight, as given (None where not given).
 struct FlightArgs {
   nb::handle cruise_fl, distance_nm, mass_kg, isa_dev_K, wind, flight_plan, weather, weather_time;
-  std::string model = "bada37";
+  nb::handle model;  ///< 'bada37', 'pressure-altitude', or None: pressure-altitude with weather, else bada37
   bool reduced_power = true, expedited_descent = false;
 };
 

@@ -159,7 +159,12 @@ FlightSetup flight_setup(const FlightArgs& a) {
   FlightSetup s;
   s.intent.reduced_power = a.reduced_power;
   s.intent.expedited_descent = a.expedited_descent;
-  s.env.atmosphere.model = parse_model(a.model);
+  // The atmosphere model: as given; by default pressure altitude in a weather field (the reading of
+  // GRIB data on pressure levels: in Bada37 ΔT does not reach above the tropopause), else Bada37.
+  const bool with_weather = a.weather.is_valid() && !a.weather.is_none();
+  s.env.atmosphere.model = a.model.is_valid() && !a.model.is_none()
+                               ? parse_model(nb::cast<std::string>(a.model))
+                               : (with_weather ? AtmosphereModel::PressureAltitude : AtmosphereModel::Bada37);
   const std::optional<double> fl = opt_double(a.cruise_fl, "cruise_fl"), dist = opt_double(a.distance_nm, "distance_nm"),
                               mass = opt_double(a.mass_kg, "mass_kg"), isa = opt_double(a.isa_dev_K, "isa_dev_K");
   const bool has_wind = a.wind.is_valid() && !a.wind.is_none();
@@ -245,7 +250,7 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       "predict",
       [](const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg, double dt,
          nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
-         const std::string& model, bool reduced_power, bool expedited) {
+         nb::handle model, bool reduced_power, bool expedited) {
         const FlightSetup s = flight_setup(
             FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
                            reduced_power, expedited});
@@ -262,12 +267,12 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       },
       "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(), "dt"_a = 1.0,
       "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),
-      "weather_time"_a = nb::none(), "model"_a = "bada37", "reduced_power"_a = true, "expedited_descent"_a = false,
+      "weather_time"_a = nb::none(), "model"_a = nb::none(), "reduced_power"_a = true, "expedited_descent"_a = false,
       nb::sig("def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, "
               "dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, "
               "flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, "
               "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
-              "weather_time: str | float | None = None, model: str = 'bada37', reduced_power: bool = True, "
+              "weather_time: str | float | None = None, model: str | None = None, reduced_power: bool = True, "
               "expedited_descent: bool = False) -> Prediction"),
       "Predict a whole flight (climb, cruise, descent; fixed-step RK4 of step dt [s]) with the top of descent\n"
       "solved so that it lands at the destination.\n\n"
@@ -279,7 +284,8 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       "{'from_deg': [deg true], 'speed_mps': [m/s]} override the plan's. weather: GRIB file(s) or a Weather\n"
       "(read_weather()), its wind and temperature read along the route; weather_time: the take-off time, ISO 8601\n"
       "UTC ('2026-12-16T06:00Z') or seconds since 1970 (None: the field's first time).\n\n"
-      "model: 'bada37' or 'pressure-altitude'; reduced_power: reduced climb power (3.8); expedited_descent:\n"
+      "model: 'bada37' or 'pressure-altitude' (None: 'pressure-altitude' with weather, else 'bada37');\n"
+      "reduced_power: reduced climb power (3.8); expedited_descent:\n"
       "descent drag x C_des,exp (5.4). Returns a Prediction. Raises ValueError for bad arguments (the core's\n"
       "checks included), FlightPlanError for a plan the aircraft cannot fly, LoadError for an unreadable plan or\n"
       "GRIB file, PredictionError when no complete profile exists.");

@@ -55,7 +55,8 @@ elseif(BADATP_CONSUMER_MODE STREQUAL "subdirectory")
   if(NOT IS_DIRECTORY "${BADATP_SOURCE_DIR}")
     message(FATAL_ERROR "BADATP_SOURCE_DIR='${BADATP_SOURCE_DIR}' is not a directory")
   endif()
-  add_subdirectory("${BADATP_SOURCE_DIR}" badatp)
+  # EXCLUDE_FROM_ALL: only what this project links is built (as a simulator embedding badatp would).
+  add_subdirectory("${BADATP_SOURCE_DIR}" badatp EXCLUDE_FROM_ALL)
   # A nested badatp must not add its tests, tools or install rules to the parent project.
   foreach(opt BADATP_BUILD_TESTS BADATP_BUILD_TOOLS BADATP_INSTALL)
     if(${opt})

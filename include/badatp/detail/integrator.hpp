@@ -128,7 +128,8 @@ inline const Local& localize(const Context& c, int segment, const State& s) noex
   if (segment == c.memo_segment && s.dist_m == c.memo_dist && s.h_m == c.memo_h && s.t_s == c.memo_t) return c.memo;
   Local& l = c.memo;
   l.field = true;
-  l.p = weather_point(c, segment, s.dist_m);
+  // (a trial descent may land beyond the destination: the field is read at most at the path's end)
+  l.p = weather_point(c, segment, std::min(s.dist_m, c.path->length()));
   const double t = c.env->departure_time_s + s.t_s;
   l.atm = c.env->atmosphere;
   // The field is on pressure levels: read at the state's pressure altitude. In Bada37 that depends

@@ -56,7 +56,7 @@ inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<
     if (s.mass_kg < m_min)
       throw PredictionError("fuel exhausted: the mass fell below m_min = " + std::to_string(static_cast<int>(m_min)) +
                             " kg of the OPF in the " + std::string(to_string(before)));
-    check_weather(c, s);
+    if (out) check_weather(c, s);  // (a trial descent, out == nullptr, may leave the field; the flight flown may not)
   }
 }
 
