@@ -1,9 +1,12 @@
 // PTF and PTD writers (BADA 3.7 sections 6.6 and 6.7) in the layout of EUROCONTROL's demo files.
 #include "badatp/loader/table_writer.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -197,6 +200,37 @@ std::string format_ptd(const AircraftModel&, const PerformanceTable& t) {
   for (const auto& r : t.rows) ptd_row(o, r.descent, true);
   o += "\nTDC stands for (Thrust - Drag) * Cred\n";
   return o;
+}
+
+std::string table_date_today() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%b %d %Y", &tm);
+  return buf;
+}
+
+std::string table_date_error(const std::string& d) {
+  static constexpr const char* months[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                           "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+  const auto number = [&](std::size_t at, std::size_t n, int& v) {  // n digits at `at`
+    v = 0;
+    for (std::size_t i = at; i < at + n; ++i) {
+      if (!std::isdigit(static_cast<unsigned char>(d[i]))) return false;
+      v = 10 * v + (d[i] - '0');
+    }
+    return true;
+  };
+  int month = 0, day = 0, year = 0;
+  if (d.size() == 11 && d[3] == ' ' && d[6] == ' ' && number(4, 2, day) && number(7, 4, year))
+    for (int m = 0; m < 12; ++m)
+      if (d.compare(0, 3, months[m]) == 0) month = m + 1;
+  if (month == 0) return "expected \"Mon DD YYYY\" (e.g. \"Nov 17 2020\"), found \"" + d + "\"";
+  static constexpr int days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+  if (day < 1 || day > days[month - 1] + (month == 2 && leap ? 1 : 0)) return "\"" + d + "\" is not a calendar date";
+  return {};
 }
 
 }  // namespace badatp

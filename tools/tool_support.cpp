@@ -1,5 +1,7 @@
 #include "tool_support.hpp"
 
+#include "badatp/loader/table_writer.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cctype>
@@ -82,34 +84,9 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   }
 }
 
-std::string today() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%b %d %Y", &tm);
-  return buf;
-}
+std::string today() { return table_date_today(); }
 
-std::string date_error(const std::string& d) {
-  static constexpr std::string_view months[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
-                                                "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
-  const auto number = [&](std::size_t at, std::size_t n, int& v) {  // n digits at `at`
-    for (std::size_t i = at; i < at + n; ++i)
-      if (!std::isdigit(static_cast<unsigned char>(d[i]))) return false;
-    return std::from_chars(d.data() + at, d.data() + at + n, v).ec == std::errc();
-  };
-  unsigned month = 0;
-  int day = 0, year = 0;
-  if (d.size() == 11 && d[3] == ' ' && d[6] == ' ' && number(4, 2, day) && number(7, 4, year))
-    for (unsigned m = 0; m < 12; ++m)
-      if (d.compare(0, 3, months[m]) == 0) month = m + 1;
-  if (month == 0) return "expected \"Mon DD YYYY\" (e.g. \"Nov 17 2020\"), found \"" + d + "\"";
-  const std::chrono::year_month_day ymd{std::chrono::year{year}, std::chrono::month{month},
-                                        std::chrono::day{static_cast<unsigned>(day)}};
-  if (!ymd.ok()) return "\"" + d + "\" is not a calendar date";
-  return {};
-}
+std::string date_error(const std::string& d) { return table_date_error(d); }
 
 Database open_bada_dir(const std::string& dir) {
   std::error_code ec;

@@ -102,36 +102,6 @@ nb::object point_performance_py(const AircraftHandle& ac, const std::string& pha
   return batch_result(std::move(out), b.shape);
 }
 
-/// Today's date as ptf-generator writes it by default: "%b %d %Y" of the UTC date (tools::today()).
-std::string today() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%b %d %Y", &tm);
-  return buf;
-}
-
-/// Why `d` is not a "Mon DD YYYY" calendar date (ptf-generator's check of --date); empty when it is one.
-std::string date_error(const std::string& d) {
-  static constexpr std::string_view months[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
-                                                "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
-  auto digits = [&](std::size_t at, std::size_t n) {
-    for (std::size_t i = at; i < at + n; ++i)
-      if (!std::isdigit(static_cast<unsigned char>(d[i]))) return false;
-    return true;
-  };
-  unsigned month = 0;
-  if (d.size() == 11 && d[3] == ' ' && d[6] == ' ' && digits(4, 2) && digits(7, 4))
-    for (unsigned k = 0; k < 12; ++k)
-      if (d.compare(0, 3, months[k]) == 0) month = k + 1;
-  if (month == 0) return "expected \"Mon DD YYYY\" (e.g. \"Nov 17 2020\"), found \"" + d + "\"";
-  const std::chrono::year_month_day ymd{std::chrono::year{std::stoi(d.substr(7, 4))}, std::chrono::month{month},
-                                        std::chrono::day{static_cast<unsigned>(std::stoi(d.substr(4, 2)))}};
-  if (!ymd.ok()) return "\"" + d + "\" is not a calendar date";
-  return {};
-}
-
 TableOptions table_options(const AircraftHandle& ac, double isa, const std::string& model, std::optional<double> lo,
                            std::optional<double> nom, std::optional<double> hi) {
   TableOptions o;
@@ -185,8 +155,8 @@ void bind_performance(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       [](const AircraftHandle& ac, double isa, const std::string& model, std::optional<double> lo,
          std::optional<double> nom, std::optional<double> hi, std::optional<std::string> date) {
         const TableOptions o = table_options(ac, isa, model, lo, nom, hi);
-        std::string d = date ? *date : today();
-        if (const std::string e = date_error(d); !e.empty()) throw nb::value_error(("date: " + e).c_str());
+        std::string d = date ? *date : table_date_today();
+        if (const std::string e = table_date_error(d); !e.empty()) throw nb::value_error(("date: " + e).c_str());
         nb::gil_scoped_release release;
         return format_ptf(*ac.model, performance_table(*ac.model, *ac.globals, o), TableHeader{d});
       },

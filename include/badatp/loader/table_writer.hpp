@@ -34,4 +34,13 @@ std::string format_ptf(const AircraftModel& ac, const PerformanceTable& t, const
 /// @return the file's text
 std::string format_ptd(const AircraftModel& ac, const PerformanceTable& t);
 
+/// Today's UTC date as a table header gives it by default: "Mon DD YYYY" (e.g. "Dec 16 2026").
+/// @return the date
+std::string table_date_today();
+
+/// Why a header date is not a "Mon DD YYYY" calendar date.
+/// @param date the date, e.g. "Nov 17 2020"
+/// @return what is wrong; empty when it is a calendar date in that form
+std::string table_date_error(const std::string& date);
+
 }  // namespace badatp
