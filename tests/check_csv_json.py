@@ -50,15 +50,18 @@ elif kind == "json":
 elif kind == "same":
     files = sys.argv[2:]
     assert files and len(files) % 2 == 0, "same: give pairs of JSON files"
-    rel = 1e-6
+    # Equal to the printed digits: at most one unit of the last digit the JSON prints (times 3
+    # decimals, distances and fuel 4; a value on a rounding boundary may print either way).
+    def unit(k):
+        return 1e-3 if k.endswith("time_s") else 1e-4
     for fa, fb in zip(files[::2], files[1::2]):
         a, b = json.load(open(fa)), json.load(open(fb))
         for d in (a, b):
             assert d["samples"][-1]["phase"] == "landed" and abs(d["landing_error_m"]) <= 185.2
         ta, tb = totals(a), totals(b)
         for k in ta:
-            assert abs(ta[k] - tb[k]) <= rel * max(abs(ta[k]), abs(tb[k]), 1.0), (fa, fb, k, ta[k], tb[k])
-        print(f"same flight within {rel:g}: {fa}: {ta['time_s']} s, {ta['fuel_kg']} kg; {fb}: {tb['time_s']} s, {tb['fuel_kg']} kg")
+            assert abs(ta[k] - tb[k]) <= unit(k) * 1.000001, (fa, fb, k, ta[k], tb[k])
+        print(f"same flight to the printed digits: {fa}: {ta['time_s']} s, {ta['fuel_kg']} kg; {fb}: {tb['time_s']} s, {tb['fuel_kg']} kg")
 elif kind == "weather":
     csv_path, json_path, svg_path = sys.argv[2:5]
     from_deg, kt, isa_dev = (float(x) for x in sys.argv[5:8])

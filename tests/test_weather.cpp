@@ -291,7 +291,7 @@ TEST_CASE("a west-east jet: the east-bound and west-bound times change by what t
     INFO((dir > 0 ? "east" : "west") << "-bound: still air " << still.samples.back().t_s << " s, in the jet " << t
          << " s, implied " << expect << " s; cruise wind " << w_cruise << " m/s");
     CHECK(std::fabs(t - still.samples.back().t_s) > 600.0);
-    CHECK(t == Approx(expect).margin(1.0));
+    CHECK(t == Approx(expect).margin(0.5));
     CHECK(windy.climb.time_s == Approx(still.climb.time_s).margin(0.5));
     // In cruise the ground speed is the TAS plus the wind along the equator.
     for (const Sample& s : windy.samples)
