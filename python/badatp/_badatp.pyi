@@ -876,3 +876,8 @@ class Fleet:
         """
         sticky SampleFlag bits (a view, valid until the next add() or remove())
         """
+
+def _predict_batch(aircraft: Sequence[Aircraft], plans: Sequence[tuple[str, str]], columns: Mapping[str, NDArray[Any]], dt: float = 1.0, model: str = 'bada37', reduced_power: bool = True, expedited_descent: bool = False, samples: bool = False) -> dict[str, Any]:
+    """
+    Predict many whole flights in one call (badatp.ensemble's chunks; not a public API): a dict of result arrays, 'error' and 'note' lists and, with samples=True, the concatenated samples.
+    """

@@ -106,5 +106,6 @@ void bind_performance(nb::module_& m, nb::class_<AircraftHandle>& aircraft);
 void bind_predict(nb::module_& m, nb::class_<AircraftHandle>& aircraft);
 void bind_fleet(nb::module_& m);
 void bind_bluesky(nb::module_& m);
+void bind_ensemble(nb::module_& m);
 
 }  // namespace badatp::py

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "badatp/flight.hpp"
 #include "badatp/loader/flight_plan.hpp"
@@ -32,6 +33,10 @@ struct FlightSetup {
 /// Check and convert the arguments (ValueError, TypeError, LoadError for a bad flight plan or GRIB
 /// file). Needs the GIL.
 FlightSetup flight_setup(const FlightArgs& a);
+
+/// The samples of one or more predictions as NumPy columns, concatenated in order (the route's columns
+/// too when `route`). Needs the GIL.
+nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bool route);
 
 /// f(), with a badatp::FlightPlanError turned into a PlanError that names where the field is written.
 template <class F>

@@ -606,4 +606,5 @@ NB_MODULE(_badatp, m) {
   bind_predict(m, aircraft);
   bind_fleet(m);
   bind_bluesky(m);
+  bind_ensemble(m);
 }

@@ -47,12 +47,14 @@ std::vector<double> numbers(nb::handle seq) {
   return v;
 }
 
-/// A time series of a sample member, one NumPy array.
+/// A time series of a sample member over one or more predictions (concatenated), one NumPy array.
 template <class T, class F>
-nb::object column(const std::vector<Sample>& s, F&& f) {
-  std::vector<T> v(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) v[i] = static_cast<T>(f(s[i]));
-  return to_numpy(std::move(v), {s.size()});
+nb::object column(const std::vector<const std::vector<Sample>*>& parts, std::size_t n, F&& f) {
+  std::vector<T> v;
+  v.reserve(n);
+  for (const std::vector<Sample>* s : parts)
+    for (const Sample& x : *s) v.push_back(static_cast<T>(f(x)));
+  return to_numpy(std::move(v), {n});
 }
 
 nb::dict totals(const PhaseTotals& t) {
@@ -65,11 +67,11 @@ nb::dict totals(const PhaseTotals& t) {
 
 }  // namespace
 
-/// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
-static nb::dict prediction_dict(const Prediction& p, bool route) {
-  const std::vector<Sample>& s = p.samples;
+nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bool route) {
+  std::size_t n = 0;
+  for (const std::vector<Sample>* s : parts) n += s->size();
   nb::dict c;
-#define BADATP_COLUMN(name) c[#name] = column<double>(s, [](const Sample& x) { return x.name; })
+#define BADATP_COLUMN(name) c[#name] = column<double>(parts, n, [](const Sample& x) { return x.name; })
   BADATP_COLUMN(t_s);
   BADATP_COLUMN(dist_m);
   BADATP_COLUMN(h_m);
@@ -94,13 +96,18 @@ static nb::dict prediction_dict(const Prediction& p, bool route) {
     BADATP_COLUMN(bank_deg);
     BADATP_COLUMN(wind_east_mps);
     BADATP_COLUMN(wind_north_mps);
-    c["next_wpt"] = column<std::int32_t>(s, [](const Sample& x) { return x.next_wpt; });
+    c["next_wpt"] = column<std::int32_t>(parts, n, [](const Sample& x) { return x.next_wpt; });
   }
 #undef BADATP_COLUMN
-  c["phase"] = column<std::int32_t>(s, [](const Sample& x) { return static_cast<int>(x.phase); });
-  c["config"] = column<std::int32_t>(s, [](const Sample& x) { return static_cast<int>(x.config); });
-  c["flags"] = column<std::uint32_t>(s, [](const Sample& x) { return x.flags; });
+  c["phase"] = column<std::int32_t>(parts, n, [](const Sample& x) { return static_cast<int>(x.phase); });
+  c["config"] = column<std::int32_t>(parts, n, [](const Sample& x) { return static_cast<int>(x.config); });
+  c["flags"] = column<std::uint32_t>(parts, n, [](const Sample& x) { return x.flags; });
+  return c;
+}
 
+/// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
+static nb::dict prediction_dict(const Prediction& p, bool route) {
+  const nb::dict c = sample_columns({&p.samples}, route);
   nb::dict d;
   d["samples"] = c;
   d["toc_t_s"] = p.toc_t_s;
