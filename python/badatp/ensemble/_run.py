@@ -1,0 +1,481 @@
+"""Running an ensemble: chunks of flights, each one call into the C++ predictor, serially or on Dask,
+written atomically as they complete (a rerun resumes), then the summary and the percentiles."""
+
+from __future__ import annotations
+
+import functools
+import json
+import logging
+import os
+import sys
+import time
+import urllib.parse
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from .. import _badatp
+from .._badatp import Database, LoadError
+from ._members import Spread, member_normals, perturbations
+from ._traffic import Traffic, read_traffic
+
+__all__ = ["EnsembleError", "EnsembleResult", "predict_chunk", "run"]
+
+#: The layout of an output directory (run.json's "format").
+FORMAT = 1
+_NM = 1852.0
+
+#: The summary's columns: (name, Arrow type name, meaning). The first four identify the row.
+SUMMARY_COLUMNS: tuple[tuple[str, str, str], ...] = (
+    ("id", "", "the flight's id (the traffic table's type)"),
+    ("member", "int32", "member 0 ... N-1"),
+    ("aircraft", "string", "the aircraft code as given"),
+    ("model", "string", "the BADA model flown (file stem), null when the code is unknown"),
+    ("error", "string", "'' when predicted, else why not"),
+    ("time_s", "float64", "time from take-off to landing [s]"),
+    ("fuel_kg", "float64", "fuel burnt [kg]"),
+    ("toc_s", "float64", "time of the top of climb [s]"),
+    ("toc_dist_nm", "float64", "distance of the top of climb [NM]"),
+    ("tod_s", "float64", "time of the top of descent [s]"),
+    ("tod_dist_nm", "float64", "distance of the top of descent [NM]"),
+    ("distance_nm", "float64", "ground distance flown [NM]"),
+    ("cruise_fl", "float64", "flight level of the cruise [FL] (below the request when ceiling_limited)"),
+    ("ceiling_limited", "bool", "the climb levelled off below the requested level"),
+    ("constraints_missed", "int32", "flight plan constraints not met"),
+    ("holdings", "int32", "holdings flown"),
+    ("landing_error_m", "float64", "landing point minus destination [m]"),
+    ("climb_time_s", "float64", "climb time [s]"),
+    ("climb_fuel_kg", "float64", "climb fuel [kg]"),
+    ("cruise_time_s", "float64", "cruise time [s]"),
+    ("cruise_fuel_kg", "float64", "cruise fuel [kg]"),
+    ("descent_time_s", "float64", "descent time [s]"),
+    ("descent_fuel_kg", "float64", "descent fuel [kg]"),
+    ("mass_kg", "float64", "the member's take-off mass [kg]"),
+    ("isa_dev_K", "float64", "the member's temperature deviation [K]"),
+    ("tailwind_kt", "float64", "the member's tailwind over a distance [kt] (null on a flight plan)"),
+    ("wind_from_deg", "float64", "the member's wind direction on a flight plan [deg] (null over a distance)"),
+    ("wind_speed_kt", "float64", "the member's wind speed on a flight plan [kt] (null over a distance)"),
+    ("cas_offset_kt", "float64", "the member's offset of the schedule's CAS [kt]"),
+    ("mach_offset", "float64", "the member's offset of the schedule's Mach [-]"),
+    ("note", "string", "the predictor's remarks (ceiling, capped thrust)"),
+)
+_M_TO_NM = {"toc_dist_nm": "toc_dist_m", "tod_dist_nm": "tod_dist_m", "distance_nm": "distance_m"}
+
+
+class EnsembleError(RuntimeError):
+    """An ensemble that cannot run or complete (an output directory of another run, a chunk that failed)."""
+
+
+@dataclass
+class EnsembleResult:
+    """What run() returns: the tables (pandas DataFrames) and how the run went."""
+
+    summary: Any
+    """one row per flight and member (SUMMARY_COLUMNS)"""
+    percentiles: Any
+    """one row per flight: members, failed, p5/p50/p95 of time_s and fuel_kg"""
+    report: dict = field(default_factory=dict)
+    """wall time, predictions per second, chunks per worker, chunks resumed"""
+    out: Path | None = None
+
+
+@functools.lru_cache(maxsize=8)
+def _database(bada_dir: str | None) -> Database:
+    return Database(bada_dir) if bada_dir else Database()
+
+
+def _aircraft(db: Database, code: str, cache: dict) -> Any:
+    """The loaded aircraft, or the LoadError's message."""
+    if code not in cache:
+        try:
+            cache[code] = db.load(code)
+        except LoadError as e:
+            cache[code] = f"aircraft '{code}': {e}"
+    return cache[code]
+
+
+_AIRCRAFT_CACHE: dict = {}
+
+
+def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, bada_dir: str | None = None,
+                  dt: float = 1.0, model: str = "bada37", samples: bool = False) -> dict:
+    """Predict every member of every flight of a chunk in one call into the C++ predictor. Returns
+    {'summary': pyarrow.Table (rows in flight, member order), 'samples': {flight key: pyarrow.Table} or
+    None, 'stats': {...}}. The result depends only on the rows and the arguments."""
+    import pyarrow as pa
+
+    t0 = time.perf_counter()
+    db = _database(bada_dir)
+    cache = _AIRCRAFT_CACHE.setdefault(bada_dir, {})
+    n_f = len(chunk)
+    errors = list(chunk.errors)
+    model_names: list[str | None] = [None] * n_f
+    ac_list: list[Any] = []
+    ac_index: dict[str, int] = {}
+    flight_ac = np.full(n_f, -1, dtype=np.int32)
+    for i in range(n_f):
+        if errors[i]:
+            continue
+        a = _aircraft(db, chunk.aircraft[i], cache)
+        if isinstance(a, str):
+            errors[i] = a
+            continue
+        model_names[i] = a.stem
+        if a.stem not in ac_index:
+            ac_index[a.stem] = len(ac_list)
+            ac_list.append(a)
+        flight_ac[i] = ac_index[a.stem]
+    ok = np.array([not e for e in errors], dtype=bool)
+    flights = np.flatnonzero(ok)
+    # The plans of the chunk's flights, once each.
+    plan_texts: list[tuple[str, str]] = []
+    flight_plan = np.full(n_f, -1, dtype=np.int32)
+    for i in flights:
+        if chunk.plans[i] is not None:
+            flight_plan[i] = len(plan_texts)
+            plan_texts.append(chunk.plans[i])
+    # One prediction per (flight, member) of the flights without a row error.
+    rep = np.repeat(flights, members)
+    z = np.concatenate([member_normals(seed, chunk.keys[i], members) for i in flights]) if len(flights) else np.zeros((0, 7))
+    cols: dict[str, np.ndarray] = {
+        "aircraft": np.ascontiguousarray(flight_ac[rep]),
+        "plan": np.ascontiguousarray(flight_plan[rep]),
+    }
+    for k, v in chunk.numeric.items():
+        cols[k] = np.ascontiguousarray(v[rep], dtype=np.float64)
+    for k, v in perturbations(spread, z).items():
+        cols[k] = np.ascontiguousarray(v, dtype=np.float64)
+    r = _badatp._predict_batch(ac_list, plan_texts, cols, dt=dt, model=model, samples=samples) if len(rep) else None
+
+    # The summary: every flight's members, predicted or with the row's error.
+    n = n_f * members
+    pos = (np.repeat(flights * members, members) + np.tile(np.arange(members), len(flights))).astype(np.int64)
+    out_err = np.repeat(np.array(errors, dtype=object), members)
+    notes = np.full(n, "", dtype=object)
+    if r is not None:
+        out_err[pos] = np.array(r["error"], dtype=object)
+        notes[pos] = np.array(r["note"], dtype=object)
+    failed = out_err != ""
+    where = np.repeat(np.array(chunk.where, dtype=object), members)
+    out_err[failed] = where[failed] + ": " + out_err[failed]  # each error names its row
+    arrays: dict[str, Any] = {}
+    ids = [chunk.ids[i] for i in range(n_f) for _ in range(members)]
+    arrays["id"] = pa.array(ids, chunk.id_type or pa.string())
+    arrays["member"] = pa.array(np.tile(np.arange(members, dtype=np.int32), n_f))
+    arrays["aircraft"] = pa.array(np.repeat(np.array(chunk.aircraft, dtype=object), members), pa.string())
+    arrays["model"] = pa.array(np.repeat(np.array(model_names, dtype=object), members), pa.string())
+    arrays["error"] = pa.array(out_err, pa.string())
+    for name, typ, _ in SUMMARY_COLUMNS[5:]:
+        if name == "note":
+            arrays[name] = pa.array(notes, pa.string())
+            continue
+        src = _M_TO_NM.get(name, name)
+        if typ == "float64":
+            v = np.full(n, np.nan)
+            if r is not None:
+                v[pos] = r[src] / _NM if name in _M_TO_NM else r[src]
+            arrays[name] = pa.array(v, pa.float64(), mask=np.isnan(v))
+        else:
+            dtype = bool if typ == "bool" else np.int32
+            v = np.zeros(n, dtype=dtype)
+            if r is not None:
+                v[pos] = r[src].astype(dtype)
+            arrays[name] = pa.array(v, mask=failed)
+    summary = pa.table(arrays)
+    out_samples = None
+    if samples:
+        out_samples = {}
+        if r is not None:
+            s = r["samples"]
+            which = s.pop("prediction")
+            order = np.argsort(which, kind="stable")
+            bounds = np.searchsorted(which[order], np.arange(len(rep) + 1))
+            for j, i in enumerate(flights):
+                lo, hi = bounds[j * members], bounds[(j + 1) * members]
+                idx = order[lo:hi]
+                member = (which[idx] - j * members).astype(np.int32)
+                cols_s = {"member": pa.array(member)}  # the id is the partition's (samples/id=<id>/)
+                for k, v in s.items():
+                    v = v[idx]
+                    cols_s[k] = pa.array(v, mask=np.isnan(v)) if v.dtype.kind == "f" else pa.array(v)
+                out_samples[chunk.keys[i]] = pa.table(cols_s)
+    stats = {"seconds": time.perf_counter() - t0, "flights": n_f, "predictions": int(len(rep)), "pid": os.getpid()}
+    try:
+        from distributed import get_worker
+
+        stats["worker"] = get_worker().address
+    except (ImportError, ValueError):
+        stats["worker"] = "serial"
+    return {"summary": summary, "samples": out_samples, "stats": stats}
+
+
+def _chunk_task(chunk: Traffic, members: int, seed: int, spread: Spread, options: dict) -> dict:
+    return predict_chunk(chunk, members, seed, spread, **options)
+
+
+def _atomic_write(path: Path, write: Callable[[Path], None]) -> None:
+    """write(tmp) then rename onto path: a reader sees the old file or the whole new one."""
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _write_table(table: Any, path: Path) -> None:
+    import pyarrow.parquet as pq
+
+    _atomic_write(path, lambda tmp: pq.write_table(table, tmp))
+
+
+def _chunk_path(out: Path, k: int) -> Path:
+    return out / "chunks" / f"summary-{k:06d}.parquet"
+
+
+def _sample_path(out: Path, key: str) -> Path:
+    return out / "samples" / f"id={urllib.parse.quote(key, safe='')}" / "part-0.parquet"
+
+
+def _record(traffic: Traffic, members: int, seed: int, spread: Spread, chunk: int, options: dict) -> dict:
+    from .. import __version__
+
+    return {
+        "format": FORMAT,
+        "badatp": __version__,
+        "traffic": {"source": traffic.source, "sha256": traffic.sha256, "flights": len(traffic)},
+        "members": members,
+        "seed": seed,
+        "spread": spread.as_dict(),
+        "chunk": chunk,
+        "dt": options["dt"],
+        "model": options["model"],
+        "samples": options["samples"],
+        "bada_dir": options["bada_dir"],
+    }
+
+
+def _differences(a: dict, b: dict) -> list[str]:
+    keys = [k for k in a if k != "badatp"]
+    d = [f"{k}: {b.get(k)!r} there, {a[k]!r} here" for k in keys if a[k] != b.get(k) and k != "traffic"]
+    if a["traffic"]["sha256"] != b.get("traffic", {}).get("sha256"):
+        d.insert(0, f"traffic: {b.get('traffic', {}).get('source')} (sha256 {str(b.get('traffic', {}).get('sha256'))[:12]}) there, "
+                    f"{a['traffic']['source']} (sha256 {a['traffic']['sha256'][:12]}) here")
+    return d
+
+
+def _percentiles(summary: Any, members: int) -> Any:
+    """One row per flight (summary rows are in flight, member order, members rows each)."""
+    import pyarrow as pa
+
+    n_f = summary.num_rows // members
+    ids = summary.column("id").take(pa.array(np.arange(n_f, dtype=np.int64) * members))
+    err = np.array(summary.column("error").to_pylist(), dtype=object).reshape(n_f, members)
+    failed = (err != "").sum(axis=1).astype(np.int32)
+    cols: dict[str, Any] = {
+        "id": ids,
+        "aircraft": summary.column("aircraft").take(pa.array(np.arange(n_f, dtype=np.int64) * members)),
+        "members": pa.array(np.full(n_f, members, dtype=np.int32)),
+        "failed": pa.array(failed),
+    }
+    for name in ("time_s", "fuel_kg"):
+        v = summary.column(name).to_numpy(zero_copy_only=False).astype(np.float64).reshape(n_f, members)
+        good = ~np.isnan(v)
+        for q in (5, 50, 95):
+            p = np.full(n_f, np.nan)
+            rows = good.any(axis=1)
+            if rows.any():
+                # Linear interpolation between order statistics (NumPy's default) over the predicted members.
+                with np.errstate(all="ignore"):
+                    import warnings
+
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore", RuntimeWarning)
+                        p[rows] = np.nanpercentile(v[rows], q, axis=1)
+            cols[f"{name}_p{q}"] = pa.array(p, mask=np.isnan(p))
+        with np.errstate(all="ignore"):
+            m = np.where(good.any(axis=1), np.nansum(np.where(good, v, 0), axis=1) / np.maximum(good.sum(axis=1), 1), np.nan)
+        cols[f"{name}_mean"] = pa.array(m, mask=np.isnan(m))
+    first = [next((e for e in row if e), "") for row in err]
+    cols["error"] = pa.array(first, pa.string())
+    return pa.table(cols)
+
+
+def _progress(total: int, enabled: bool | None):
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="flight", desc="badatp-ensemble", disable=(None if enabled is None else not enabled),
+                file=sys.stderr, smoothing=0.1)
+
+
+def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = None, out: str | os.PathLike | None = None, *,
+        bada_dir: str | os.PathLike | None = None, client: Any = None, scheduler: str | None = None,
+        workers: int | None = None, chunk: int = 25, samples: bool = False, dt: float = 1.0, model: str = "bada37",
+        progress: bool | None = None, log: Callable[[str], None] | None = None) -> EnsembleResult:
+    """Predict every flight of a traffic table `members` times with perturbed inputs.
+
+    traffic: a CSV or Parquet file, a pandas DataFrame or a pyarrow Table (read_traffic()). spread:
+    the perturbations' standard deviations (None: Spread(); Spread.none(): deterministic). out: a
+    directory for summary.parquet, percentiles.parquet, chunks/ (one file per completed chunk: a rerun
+    with the same inputs resumes from them), samples/ (with samples=True) and run.json; None: nothing
+    written. Execution: client (a dask.distributed Client), else scheduler ('tcp://host:8786'), else a
+    LocalCluster of `workers` processes (None: one per core), or workers=0: this process, no Dask.
+    chunk: flights per task (one C++ call). progress: a bar on stderr (None: when stderr is a terminal).
+    """
+    if not (isinstance(members, int) and members >= 1):
+        raise ValueError(f"members must be an integer >= 1, got {members!r}")
+    if not (isinstance(seed, int) and seed >= 0):
+        raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
+    if not (isinstance(chunk, int) and chunk >= 1):
+        raise ValueError(f"chunk must be an integer >= 1, got {chunk!r}")
+    if workers is not None and not (isinstance(workers, int) and workers >= 0):
+        raise ValueError(f"workers must be an integer >= 0, got {workers!r}")
+    if not (dt > 0 and np.isfinite(dt)):
+        raise ValueError(f"dt must be positive and finite, got {dt!r}")
+    if model not in ("bada37", "pressure-altitude"):
+        raise ValueError(f"model must be 'bada37' or 'pressure-altitude', got {model!r}")
+    spread = Spread() if spread is None else spread
+    say = log or (lambda s: None)
+    t_start = time.perf_counter()
+    tr = read_traffic(traffic)
+    if len(tr) == 0:
+        raise EnsembleError(f"{tr.source}: no flights")
+    if tr.ignored_columns:
+        say(f"{tr.source}: ignored columns {', '.join(tr.ignored_columns)}")
+    bada = str(Path(bada_dir).resolve()) if bada_dir is not None else None
+    _database(bada)  # a bad database fails here, once, not in every task
+    options = {"bada_dir": bada, "dt": float(dt), "model": model, "samples": bool(samples)}
+    n_chunks = (len(tr) + chunk - 1) // chunk
+    bounds = [(k * chunk, min(len(tr), (k + 1) * chunk)) for k in range(n_chunks)]
+
+    outdir = Path(out) if out is not None else None
+    done: dict[int, Any] = {}
+    if outdir is not None:
+        rec = _record(tr, members, seed, spread, chunk, options)
+        (outdir / "chunks").mkdir(parents=True, exist_ok=True)
+        rj = outdir / "run.json"
+        if rj.exists():
+            old = json.loads(rj.read_text())
+            diff = _differences(rec, old)
+            if diff:
+                raise EnsembleError(f"{outdir} holds a run of other inputs ({'; '.join(diff)}): choose another output "
+                                    "directory or delete it")
+        else:
+            _atomic_write(rj, lambda tmp: tmp.write_text(json.dumps(rec, indent=2) + "\n"))
+        import pyarrow.parquet as pq
+
+        for k in range(n_chunks):
+            p = _chunk_path(outdir, k)
+            if p.exists():
+                done[k] = pq.read_table(p)
+        if done:
+            say(f"{outdir}: resuming, {len(done)} of {n_chunks} chunks already written")
+
+    per_worker: dict[str, list[float]] = {}
+    predictions = 0
+
+    def take(k: int, res: dict) -> None:
+        nonlocal predictions
+        if outdir is not None:
+            if res["samples"] is not None:
+                for key, t in res["samples"].items():
+                    p = _sample_path(outdir, key)
+                    p.parent.mkdir(parents=True, exist_ok=True)
+                    _write_table(t, p)
+            _write_table(res["summary"], _chunk_path(outdir, k))  # last: the chunk is complete
+        done[k] = res["summary"]
+        st = res["stats"]
+        per_worker.setdefault(st["worker"], []).append(st["seconds"])
+        predictions += st["predictions"]
+
+    todo = [k for k in range(n_chunks) if k not in done]
+    bar = _progress(len(tr), progress)
+    bar.update(sum(bounds[k][1] - bounds[k][0] for k in done))
+    own_cluster = None
+    mode = "serial"
+    try:
+        if todo and (client is not None or scheduler is not None or workers != 0):
+            from distributed import Client, LocalCluster, as_completed
+
+            if client is None:
+                if scheduler is not None:
+                    client = Client(scheduler)
+                    mode = f"scheduler {scheduler}"
+                else:
+                    nw = workers or os.cpu_count() or 1
+                    # One single-threaded process per worker (the C++ call holds a core); the dashboard
+                    # (with bokeh installed) on a free port.
+                    own_cluster = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                               silence_logs=logging.ERROR)
+                    client = Client(own_cluster)
+                    mode = f"LocalCluster of {nw} worker processes"
+                    say(f"{mode}, dashboard {client.dashboard_link}")
+            else:
+                mode = f"client {client.scheduler.address if client.scheduler else ''}".strip()
+            token = uuid.uuid4().hex[:8]
+            futures = {}
+            for k in todo:
+                f = client.submit(_chunk_task, tr.take(*bounds[k]), members, seed, spread, options,
+                                  key=f"badatp-chunk-{token}-{k:06d}", pure=False)
+                futures[f] = k
+            for f in as_completed(list(futures)):
+                k = futures[f]
+                try:
+                    res = f.result()
+                except Exception as e:
+                    for g in futures:
+                        g.cancel()
+                    raise EnsembleError(f"chunk {k} (flights {bounds[k][0] + 1} ... {bounds[k][1]}) failed: "
+                                        f"{type(e).__name__}: {e}; {len(done)} of {n_chunks} chunks are complete"
+                                        + (f" in {outdir} (rerun to resume)" if outdir is not None else "")) from e
+                take(k, res)
+                f.release()
+                bar.update(bounds[k][1] - bounds[k][0])
+        else:
+            for k in todo:
+                take(k, predict_chunk(tr.take(*bounds[k]), members, seed, spread, **options))
+                bar.update(bounds[k][1] - bounds[k][0])
+    finally:
+        bar.close()
+        if own_cluster is not None:
+            client.close()
+            own_cluster.close()
+
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    summary = pa.concat_tables([done[k] for k in range(n_chunks)])
+    pct = _percentiles(summary, members)
+    if outdir is not None:
+        _write_table(summary, outdir / "summary.parquet")
+        _write_table(pct, outdir / "percentiles.parquet")
+    wall = time.perf_counter() - t_start
+    failed = int(pc.sum(pc.not_equal(summary.column("error"), "")).as_py() or 0)
+    report = {
+        "mode": mode,
+        "flights": len(tr),
+        "members": members,
+        "chunks": n_chunks,
+        "chunks_resumed": n_chunks - len(todo),
+        "predictions_run": predictions,
+        "failed_rows": failed,
+        "wall_s": wall,
+        "predictions_per_s": predictions / wall if wall > 0 else 0.0,
+        "workers": {w: {"chunks": len(s), "busy_s": sum(s)} for w, s in sorted(per_worker.items())},
+    }
+    if outdir is not None:
+        _atomic_write(outdir / "report.json", lambda tmp: tmp.write_text(json.dumps(report, indent=2) + "\n"))
+    return EnsembleResult(_frame(summary), _frame(pct), report, outdir)
+
+
+def _frame(table: Any) -> Any:
+    """A pandas DataFrame with nullable integer and boolean columns (a failed row's are <NA>)."""
+    import pandas as pd
+    import pyarrow as pa
+
+    types = {pa.int32(): pd.Int32Dtype(), pa.bool_(): pd.BooleanDtype()}
+    return table.to_pandas(types_mapper=types.get)

@@ -1,0 +1,355 @@
+"""badatp.ensemble: members against Aircraft.predict(), draws that depend on (seed, id, member) only,
+Dask (a real LocalCluster of worker processes) against a serial run bit for bit, a worker killed
+mid-run, an interrupted command resumed, bad rows reported, the command line."""
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import pyarrow.dataset as ds
+import pyarrow.parquet as pq
+import pytest
+
+import badatp
+from badatp.ensemble import EnsembleError, Spread, TrafficError, member_normals, read_traffic, run
+
+KT = 1852.0 / 3600.0
+DEMO = os.environ.get("BADATP_DEMO_DIR")
+PY = sys.executable
+CLI = str(Path(sys.executable).with_name("badatp-ensemble"))
+
+
+@pytest.fixture(scope="module")
+def bada():
+    if not DEMO or not Path(DEMO, "BZJT__.OPF").is_file():
+        pytest.skip("BADATP_DEMO_DIR (the demo dataset) not set: run through ctest")
+    return DEMO
+
+
+@pytest.fixture(scope="module")
+def db(bada):
+    return badatp.Database(bada)
+
+
+PLAN = {"aircraft": "J2M", "cruise_fl": 280, "mass_kg": 60000, "isa_dev_K": 4, "wind": {"from_deg": 250, "speed_kt": 30},
+        "departure": {"name": "EDDF", "lat": 50.0333, "lon": 8.5706, "elevation_ft": 364},
+        "destination": {"name": "LFPG", "lat": 49.0097, "lon": 2.5479, "elevation_ft": 392}, "route": []}
+
+
+def small_table(n=12):
+    """Short flights of five demo types, some with mass, ΔT, tailwind; two on flight plans."""
+    rows = []
+    types = [("J2M", 180, 250, 55000), ("TP2M", 110, 170, 18000), ("GA", 45, 60, 1000), ("BZJT", 200, 330, 6300),
+             ("J2H", 260, 290, 140000)]
+    for i in range(n):
+        c, d, fl, m = types[i % len(types)]
+        rows.append({"id": f"T{i:03d}", "aircraft": c, "cruise_fl": fl, "distance_nm": d + 7 * i,
+                     "mass_kg": m if i % 3 else None, "isa_dev_K": (i % 4) * 3.0 - 4 if i % 2 else None,
+                     "tailwind_kt": (-1) ** i * 15.0 if i % 5 else None})
+    rows.append({"id": "P001", "aircraft": "J2M", "flight_plan": json.dumps(PLAN)})
+    rows.append({"id": "P002", "aircraft": "J2M", "flight_plan": json.dumps(PLAN), "cruise_fl": 300, "mass_kg": 58000,
+                 "wind_from_deg": 200, "wind_speed_kt": 45})
+    return pd.DataFrame(rows, columns=["id", "aircraft", "cruise_fl", "distance_nm", "flight_plan", "mass_kg",
+                                       "isa_dev_K", "tailwind_kt", "wind_from_deg", "wind_speed_kt"])
+
+
+def exact_equal(a, b):
+    """Two summaries equal bit for bit (NaN/<NA> where both are), with the first differing cells."""
+    assert list(a.columns) == list(b.columns)
+    assert len(a) == len(b), (len(a), len(b))
+    for c in a.columns:
+        x, y = a[c].to_numpy(), b[c].to_numpy()
+        if x.dtype.kind == "f":
+            same = (x.view(np.int64) == y.view(np.int64)) | (np.isnan(x) & np.isnan(y))
+        else:
+            same = np.array([(u is pd.NA and v is pd.NA) or (u is not pd.NA and v is not pd.NA and u == v)
+                             for u, v in zip(x, y)])
+        bad = np.flatnonzero(~same)
+        assert len(bad) == 0, f"column {c}: {len(bad)} cells differ, first rows {[(int(i), x[i], y[i]) for i in bad[:5]]}"
+
+
+def nan_none(x):
+    return None if x is None or (isinstance(x, float) and math.isnan(x)) else x
+
+
+def predict_row(db, row, member=None):
+    """Aircraft.predict() of a traffic row with its values, or the member's (mass_kg, isa_dev_K,
+    tailwind_kt or wind_from_deg and wind_speed_kt) where `member` gives them."""
+    m = {} if member is None else member
+    ac = db.load(row["aircraft"])
+    args = dict(cruise_fl=nan_none(row.get("cruise_fl")), mass_kg=nan_none(m.get("mass_kg", row.get("mass_kg"))),
+                isa_dev_K=nan_none(m.get("isa_dev_K", row.get("isa_dev_K"))))
+    if isinstance(row.get("flight_plan"), str):
+        frm = nan_none(m.get("wind_from_deg", row.get("wind_from_deg")))
+        spd = nan_none(m.get("wind_speed_kt", row.get("wind_speed_kt")))
+        wind = None if frm is None else {"from_deg": frm, "speed_mps": spd * KT}
+        return ac.predict(flight_plan=json.loads(row["flight_plan"]), wind=wind, **args)
+    tail = nan_none(m.get("tailwind_kt", row.get("tailwind_kt")))
+    return ac.predict(distance_nm=row["distance_nm"], wind=None if tail is None else tail * KT, **args)
+
+
+def test_deterministic_members_are_the_predictions(db, bada):
+    t = small_table()
+    res = run(t, members=1, seed=0, spread=Spread.none(), bada_dir=bada, workers=0)
+    s = res.summary
+    assert (s["error"] == "").all(), s[s["error"] != ""][["id", "error"]]
+    for i, row in t.iterrows():
+        p = predict_row(db, row.to_dict())
+        r = s.iloc[i]
+        assert r["id"] == row["id"] and r["member"] == 0
+        got = (r["time_s"], r["fuel_kg"], r["toc_s"], r["tod_s"], r["toc_dist_nm"] * 1852, r["tod_dist_nm"] * 1852)
+        want = (p.total.time_s, p.total.fuel_kg, p.toc.t_s, p.tod.t_s, p.toc.dist_m, p.tod.dist_m)
+        assert got[:4] == want[:4], (row["id"], got, want)
+        assert got[4:] == pytest.approx(want[4:], rel=1e-15), row["id"]  # (x / 1852 * 1852)
+        assert r["cruise_fl"] == pytest.approx(p.cruise_h_m / 30.48, rel=1e-15)
+        assert r["ceiling_limited"] == p.ceiling_limited
+
+
+def test_members_fly_their_drawn_inputs(db, bada):
+    """A member's mass, ΔT and wind (as the summary reports them) flown by Aircraft.predict() give its
+    result: exactly over a distance; on a plan to the rounding of the wind speed's kt round trip."""
+    t = small_table()
+    sp = Spread(mass_sd_pct=4, isa_dev_sd_K=3, wind_sd_kt=12, wind_dir_sd_deg=10, cas_sd_kt=0, mach_sd=0)
+    s = run(t, members=3, seed=11, spread=sp, bada_dir=bada, workers=0).summary
+    assert (s["error"] == "").all()
+    for _, r in s.iterrows():
+        row = t[t["id"] == r["id"]].iloc[0].to_dict()
+        if isinstance(row["flight_plan"], str):
+            p = predict_row(db, row, r)
+            assert r["time_s"] == pytest.approx(p.total.time_s, rel=1e-9) and r["fuel_kg"] == pytest.approx(p.total.fuel_kg, rel=1e-9)
+        else:
+            p = predict_row(db, row, {k: r[k] for k in ("mass_kg", "isa_dev_K", "tailwind_kt")})
+            assert (r["time_s"], r["fuel_kg"]) == (p.total.time_s, p.total.fuel_kg), r["id"]
+
+
+def test_spread_statistics_and_mass_clipping(bada):
+    """400 members of one flight: the drawn perturbations have the asked standard deviations (within
+    4 standard errors), the CAS offset shortens the flight, masses stay within the OPF's envelope."""
+    n = 400
+    t = pd.DataFrame([{"id": "S", "aircraft": "TP2M", "cruise_fl": 120, "distance_nm": 130, "mass_kg": 21000}])
+    sp = Spread(mass_sd_kg=600, isa_dev_sd_K=2.5, wind_sd_kt=8, cas_sd_kt=6, mach_sd=0)
+    s = run(t, members=n, seed=5, spread=sp, bada_dir=bada, workers=0, chunk=1).summary
+    assert (s["error"] == "").all()
+    se = 4 / math.sqrt(2 * n)
+    assert np.std(s["isa_dev_K"]) == pytest.approx(2.5, rel=se)
+    assert np.std(s["tailwind_kt"]) == pytest.approx(8, rel=se)
+    assert np.std(s["cas_offset_kt"]) == pytest.approx(6, rel=se)
+    assert abs(np.mean(s["cas_offset_kt"])) < 4 * 6 / math.sqrt(n)
+    assert (s["mach_offset"] == 0).all()
+    m_max = 21500
+    assert s["mass_kg"].max() == m_max and (s["mass_kg"] == m_max).sum() > 0.1 * n  # 21000 + N(0, 600), clipped
+    unclipped = s["mass_kg"][s["mass_kg"] < m_max]
+    assert unclipped.min() > 21000 - 5 * 600
+    # With the other inputs fixed, a faster schedule is a shorter flight.
+    only_cas = run(t, members=40, seed=5, spread=Spread(mass_sd_pct=0, isa_dev_sd_K=0, wind_sd_kt=0, cas_sd_kt=6, mach_sd=0), bada_dir=bada,
+                   workers=0).summary
+    assert np.corrcoef(only_cas["cas_offset_kt"], only_cas["time_s"])[0, 1] < -0.9
+
+
+def test_draws_depend_on_seed_id_member_only():
+    a = member_normals(7, "F1", 6)
+    assert np.array_equal(a[:3], member_normals(7, "F1", 3))  # not on the number of members
+    assert not np.array_equal(a, member_normals(7, "F2", 6))
+    assert not np.array_equal(a, member_normals(8, "F1", 6))
+    assert len({tuple(r) for r in a}) == 6
+
+
+@pytest.fixture(scope="module")
+def cluster2():
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as c, Client(c) as cl:
+        yield cl
+
+
+@pytest.fixture(scope="module")
+def cluster1():
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0") as c, Client(c) as cl:
+        yield cl
+
+
+def test_dask_equals_serial_for_workers_and_chunks(bada, cluster1, cluster2, tmp_path):
+    t = small_table(20)
+    args = dict(members=4, seed=3, bada_dir=bada)
+    serial = run(t, workers=0, chunk=7, out=tmp_path / "serial", **args)
+    for client, chunk in ((cluster2, 1), (cluster2, 3), (cluster1, 5), (cluster2, 50)):
+        d = run(t, client=client, chunk=chunk, out=tmp_path / f"dask-{chunk}", **args)
+        exact_equal(serial.summary, d.summary)
+        exact_equal(serial.percentiles, d.percentiles)
+        assert pq.read_table(tmp_path / "serial" / "summary.parquet").equals(pq.read_table(tmp_path / f"dask-{chunk}" / "summary.parquet"))
+        workers = d.report["workers"]
+        assert sum(w["chunks"] for w in workers.values()) == d.report["chunks"] == math.ceil(len(t) / chunk)
+    assert len(run(t, client=cluster2, chunk=1, **args).report["workers"]) == 2  # both workers took chunks
+
+
+def test_worker_killed_mid_run(bada, cluster2, tmp_path):
+    """SIGKILL one worker process while chunks run: Dask reruns its chunks; the result is complete and
+    identical to a serial run."""
+    t = small_table(60)
+    args = dict(members=3, seed=9, bada_dir=bada)
+    serial = run(t, workers=0, **args).summary
+    cluster2.wait_for_workers(2)
+    pids = cluster2.run(os.getpid)
+    out = tmp_path / "killed"
+    killed = {}
+
+    def killer():
+        chunks = out / "chunks"
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 60:
+            n = len(list(chunks.glob("summary-*.parquet"))) if chunks.is_dir() else 0
+            if n >= 3:
+                addr, pid = sorted(pids.items())[0]
+                os.kill(pid, signal.SIGKILL)
+                killed.update(addr=addr, after=n)
+                return
+            time.sleep(0.005)
+
+    th = threading.Thread(target=killer)
+    th.start()
+    res = run(t, client=cluster2, chunk=1, out=out, **args)
+    th.join()
+    n_chunks = res.report["chunks"]
+    assert killed, "the worker was not killed"
+    assert killed["after"] < n_chunks - 5, f"killed too late to matter: after {killed['after']} of {n_chunks} chunks"
+    assert len(res.summary) == len(t) * 3
+    exact_equal(serial, res.summary)
+    cluster2.wait_for_workers(2, timeout=60)
+    assert set(cluster2.run(os.getpid).values()) != set(pids.values())  # the nanny started a new process
+
+
+def cli(*args, check=True, **kw):
+    p = subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, **kw)
+    if check and p.returncode != 0:
+        raise AssertionError(f"exit {p.returncode}: {p.stderr}")
+    return p
+
+
+def test_interrupted_command_resumes(bada, tmp_path):
+    """The command killed (SIGKILL) after some chunks: rerun, it keeps them and computes the rest; the
+    result equals an uninterrupted run. Another run's options in that directory are refused."""
+    table = tmp_path / "t.csv"
+    small_table(40).to_csv(table, index=False)
+    common = [table, "--members", 3, "--seed", 4, "--bada-dir", bada, "--workers", 0, "--chunk", 2]
+    cli(*common, "--out", tmp_path / "clean")
+    out = tmp_path / "cut"
+    p = subprocess.Popen([CLI, *map(str, common), "--out", out], stderr=subprocess.DEVNULL)
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 120 and len(list((out / "chunks").glob("summary-*.parquet")) if (out / "chunks").is_dir() else []) < 4:
+        time.sleep(0.005)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    written = len(list((out / "chunks").glob("summary-*.parquet")))
+    assert 4 <= written < 20, written
+    assert not (out / "summary.parquet").exists()
+    (out / "chunks" / ".summary-000020.parquet.tmp-1-dead").write_bytes(b"half a file")  # as a kill mid-write leaves
+    cli(*common, "--out", out)
+    rep = json.loads((out / "report.json").read_text())
+    assert rep["chunks_resumed"] == written and rep["chunks"] == 21  # 42 flights
+    exact_equal(pd.read_parquet(tmp_path / "clean" / "summary.parquet"), pd.read_parquet(out / "summary.parquet"))
+    again = cli(*common, "--out", out)  # everything there: nothing recomputed
+    assert json.loads((out / "report.json").read_text())["predictions_run"] == 0, again.stderr
+    bad = cli(table, "--members", 5, "--seed", 4, "--bada-dir", bada, "--workers", 0, "--chunk", 2, "--out", out, check=False)
+    assert bad.returncode == 2 and "holds a run of other inputs" in bad.stderr and "members: 3 there, 5 here" in bad.stderr
+
+
+def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
+    rows = [
+        "id,aircraft,cruise_fl,distance_nm,mass_kg,flight_plan",
+        "ok1,J2M,250,200,,",
+        "u1,XYZ9,250,200,,",
+        "m1,J2M,250,200,500000,",
+        "d1,J2M,250,-40,,",
+        "n1,J2M,abc,200,,",
+        "ok1,TP2M,150,100,,",
+        "x1,J2M,250,,,",
+        "j1,J2M,,,,\"{\"\"cruise_fl\"\": 300, \"\"departure\"\": {}}\"",
+        "f1,J2M,,,,missing-plan.json",
+        "b1,J2M,250,200,,plan.json",
+        "ok2,GA,60,50,,",
+    ]
+    (tmp_path / "plan.json").write_text(json.dumps(PLAN))
+    table = tmp_path / "bad.csv"
+    table.write_text("\n".join(rows) + "\n")
+    p = cli(table, "--members", 2, "--bada-dir", bada, "--workers", 0, "--out", tmp_path / "o")
+    s = pd.read_parquet(tmp_path / "o" / "summary.parquet")
+    assert len(s) == 2 * 11  # every row, every member: none dropped
+    err = s.groupby("id", sort=False)["error"].first()
+    assert err["ok1"] == "" and err["ok2"] == ""
+    assert "aircraft 'XYZ9'" in err["u1"]
+    assert "mass_kg: 500000 kg is outside [34820, 68000] kg" in err["m1"]
+    assert "distance_nm must be positive, got -40" in err["d1"]
+    assert f"{table}:6: column cruise_fl (field 3): expected a finite number, found 'abc'" in err["n1"]
+    assert "distance_nm or flight_plan: one of them is needed" in err["x1"]
+    assert err["j1"].startswith(f"{table}:9: flight_plan (inline):1:")  # the row, then the line and columns in the JSON
+    assert "flight_plan: cannot read" in err["f1"] and "missing-plan.json" in err["f1"]
+    assert "distance_nm: not with a flight_plan" in err["b1"]
+    dup = s[(s["id"] == "ok1") & (s["aircraft"] == "TP2M")]
+    assert (dup["error"].str.contains(f"id 'ok1' repeats the id of {table}:2")).all()
+    good = s[s["error"] == ""]
+    assert set(good["id"]) == {"ok1", "ok2"} and good["time_s"].notna().all()
+    bad = s[s["error"] != ""]
+    assert bad["time_s"].isna().all() and bad["fuel_kg"].isna().all()
+    t = pq.read_table(tmp_path / "o" / "summary.parquet")
+    assert t.column("time_s").null_count == len(bad)  # nulls, not NaN, in the file
+    assert not np.isnan(t.column("time_s").drop_null().to_numpy()).any()
+    pct = pd.read_parquet(tmp_path / "o" / "percentiles.parquet")
+    assert len(pct) == 11 and (pct.loc[pct["id"] == "u1", "failed"] == 2).all()
+    assert pct.loc[pct["id"] == "u1", "time_s_p50"].isna().all() and pct.loc[pct["id"] == "ok2", "time_s_p50"].notna().all()
+    assert "9 flights" in p.stderr
+
+
+def test_table_errors_and_options(bada, tmp_path):
+    nohead = tmp_path / "n.csv"
+    nohead.write_text("name,type\nA,J2M\n")
+    p = cli(nohead, "--out", tmp_path / "o", "--workers", 0, check=False)
+    assert p.returncode == 2 and f"{nohead}:1: the header has no column 'id'" in p.stderr
+    p = cli(tmp_path / "none.csv", "--out", tmp_path / "o", check=False)
+    assert p.returncode == 2 and "no such file" in p.stderr
+    p = cli(nohead, "--out", tmp_path / "o", "--members", 0, check=False)
+    assert p.returncode == 2 and "--members must be >= 1" in p.stderr
+    p = cli(nohead, "--out", tmp_path / "o", "--workers", 2, "--scheduler", "tcp://x:1", check=False)
+    assert p.returncode == 2 and "not allowed with argument" in p.stderr
+    p = cli(nohead, "--out", tmp_path / "o", "--wind-sd-kt", -1, check=False)
+    assert p.returncode == 2 and "wind_sd_kt must be a finite number >= 0" in p.stderr
+    with pytest.raises(TrafficError, match="not a readable Parquet file"):
+        bogus = tmp_path / "b.parquet"
+        bogus.write_bytes(b"PAR1 not really")
+        read_traffic(bogus)
+    with pytest.raises(EnsembleError, match="no flights"):
+        run(pd.DataFrame({"id": pd.Series([], dtype=str), "aircraft": pd.Series([], dtype=str)}), workers=0)
+
+
+def test_csv_and_parquet_give_the_same_summary_and_samples(db, bada, tmp_path):
+    t = small_table(6)
+    t.to_csv(tmp_path / "t.csv", index=False)
+    t.to_parquet(tmp_path / "t.parquet", index=False)
+    a = cli(tmp_path / "t.csv", "--members", 2, "--seed", 1, "--bada-dir", bada, "--workers", 0, "--out", tmp_path / "a")
+    cli(tmp_path / "t.parquet", "--members", 2, "--seed", 1, "--bada-dir", bada, "--workers", 0, "--out", tmp_path / "b")
+    exact_equal(pd.read_parquet(tmp_path / "a" / "summary.parquet"), pd.read_parquet(tmp_path / "b" / "summary.parquet"))
+    assert "wrote" in a.stderr
+    # The samples, a Parquet dataset partitioned by flight: a member's are those of Aircraft.predict() of
+    # its inputs (without the CAS/Mach offsets, which predict() has not).
+    cli(tmp_path / "t.csv", "--members", 2, "--seed", 1, "--bada-dir", bada, "--workers", 0, "--out", tmp_path / "c",
+        "--samples", "--cas-sd-kt", 0, "--mach-sd", 0)
+    row = t[t["id"] == "T001"].iloc[0].to_dict()
+    sc = pd.read_parquet(tmp_path / "c" / "summary.parquet")
+    r = sc[(sc["id"] == "T001") & (sc["member"] == 1)].iloc[0]
+    p = predict_row(db, row, {k: r[k] for k in ("mass_kg", "isa_dev_K", "tailwind_kt")})
+    got = ds.dataset(tmp_path / "c" / "samples", format="parquet", partitioning="hive").to_table(
+        filter=(ds.field("id") == "T001") & (ds.field("member") == 1)).to_pandas()
+    assert len(got) == len(p.samples)
+    for c in ("t_s", "h_m", "vtas", "mass_kg", "fuel_kg", "dist_m"):
+        assert np.array_equal(got[c].to_numpy(), p.samples[c].to_numpy()), c
+    assert got["lat_deg"].isna().all()  # over a distance: no position (null in the file)
