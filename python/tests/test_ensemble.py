@@ -229,6 +229,16 @@ def test_worker_killed_mid_run(bada, cluster2, tmp_path):
     assert set(cluster2.run(os.getpid).values()) != set(pids.values())  # the nanny started a new process
 
 
+def test_a_failing_chunk_stops_the_run_resumably(cluster2, tmp_path):
+    """A chunk that fails on its worker (here: a BADA directory the workers cannot read) stops the run
+    with EnsembleIncomplete naming the chunk and the cause; nothing half-done is left as complete."""
+    from badatp.ensemble import EnsembleIncomplete
+
+    with pytest.raises(EnsembleIncomplete, match=r"chunk \d+ \(flights .*LoadError.*rerun to resume"):
+        run(small_table(4), members=2, client=cluster2, bada_dir=tmp_path / "no-such-dir", out=tmp_path / "o", chunk=2)
+    assert not (tmp_path / "o" / "summary.parquet").exists()
+
+
 def cli(*args, check=True, **kw):
     p = subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, **kw)
     if check and p.returncode != 0:
@@ -353,3 +363,33 @@ def test_csv_and_parquet_give_the_same_summary_and_samples(db, bada, tmp_path):
     for c in ("t_s", "h_m", "vtas", "mass_kg", "fuel_kg", "dist_m"):
         assert np.array_equal(got[c].to_numpy(), p.samples[c].to_numpy()), c
     assert got["lat_deg"].isna().all()  # over a distance: no position (null in the file)
+
+
+def test_command_on_a_scheduler_address(bada, tmp_path):
+    """`dask scheduler` and `dask worker` processes, as on a cluster, and --scheduler tcp://...: the
+    same summary as a serial run."""
+    dask = str(Path(sys.executable).with_name("dask"))
+    sf = tmp_path / "scheduler.json"
+    procs = [subprocess.Popen([dask, "scheduler", "--port", "0", "--no-dashboard", "--scheduler-file", sf],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        t0 = time.monotonic()
+        while not sf.exists() and time.monotonic() - t0 < 60:
+            time.sleep(0.05)
+        addr = json.loads(sf.read_text())["address"]
+        procs.append(subprocess.Popen([dask, "worker", "--scheduler-file", sf, "--nworkers", "2", "--nthreads", "1",
+                                       "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        table = tmp_path / "t.csv"
+        small_table(10).to_csv(table, index=False)
+        common = [table, "--members", 3, "--seed", 2, "--bada-dir", bada, "--chunk", 2]
+        cli(*common, "--workers", 0, "--out", tmp_path / "serial")
+        p = cli(*common, "--scheduler", addr, "--out", tmp_path / "remote", timeout=300)
+        assert f"scheduler {addr}" in p.stderr
+        exact_equal(pd.read_parquet(tmp_path / "serial" / "summary.parquet"), pd.read_parquet(tmp_path / "remote" / "summary.parquet"))
+        workers = json.loads((tmp_path / "remote" / "report.json").read_text())["workers"]
+        assert "serial" not in workers and sum(w["chunks"] for w in workers.values()) == 6
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in procs:
+            p.wait(timeout=60)

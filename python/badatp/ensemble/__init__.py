@@ -16,13 +16,14 @@ Needs pyarrow, tqdm and (unless workers=0) dask.distributed: ``pip install badat
 from __future__ import annotations
 
 from ._members import DRAWS, STREAM_VERSION, Spread, member_normals, perturbations
-from ._run import SUMMARY_COLUMNS, EnsembleError, EnsembleResult, predict_chunk, run
+from ._run import SUMMARY_COLUMNS, EnsembleError, EnsembleIncomplete, EnsembleResult, predict_chunk, run
 from ._traffic import COLUMNS, NUMERIC, Traffic, TrafficError, read_traffic
 
 __all__ = [
     "COLUMNS",
     "DRAWS",
     "EnsembleError",
+    "EnsembleIncomplete",
     "EnsembleResult",
     "NUMERIC",
     "STREAM_VERSION",

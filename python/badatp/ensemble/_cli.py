@@ -85,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
         ap.error(str(e))
     say = (lambda s: None) if a.quiet else (lambda s: print(f"badatp-ensemble: {s}", file=sys.stderr))
     from .._badatp import LoadError
-    from ._run import EnsembleError, run
+    from ._run import EnsembleError, EnsembleIncomplete, run
     from ._traffic import TrafficError
 
     try:
@@ -95,9 +95,12 @@ def main(argv: list[str] | None = None) -> int:
     except (TrafficError, LoadError) as e:
         print(f"badatp-ensemble: {e}", file=sys.stderr)
         return 2
+    except EnsembleIncomplete as e:
+        print(f"badatp-ensemble: {e}", file=sys.stderr)
+        return 1
     except EnsembleError as e:
         print(f"badatp-ensemble: {e}", file=sys.stderr)
-        return 1 if "rerun" in str(e) else 2
+        return 2
     except KeyboardInterrupt:
         print(f"badatp-ensemble: interrupted; the chunks written in {a.out} are kept (rerun to resume)", file=sys.stderr)
         return 1

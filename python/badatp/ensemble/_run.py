@@ -22,7 +22,7 @@ from .._badatp import Database, LoadError
 from ._members import Spread, member_normals, perturbations
 from ._traffic import Traffic, read_traffic
 
-__all__ = ["EnsembleError", "EnsembleResult", "predict_chunk", "run"]
+__all__ = ["EnsembleError", "EnsembleIncomplete", "EnsembleResult", "predict_chunk", "run"]
 
 #: The layout of an output directory (run.json's "format").
 FORMAT = 1
@@ -66,7 +66,12 @@ _M_TO_NM = {"toc_dist_nm": "toc_dist_m", "tod_dist_nm": "tod_dist_m", "distance_
 
 
 class EnsembleError(RuntimeError):
-    """An ensemble that cannot run or complete (an output directory of another run, a chunk that failed)."""
+    """An ensemble that cannot run (an output directory of another run, no flights)."""
+
+
+class EnsembleIncomplete(EnsembleError):
+    """A run that stopped before every chunk was written (a chunk failed on every worker it was given
+    to); the chunks written are kept: the same run again resumes from them."""
 
 
 @dataclass
@@ -347,7 +352,8 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     if tr.ignored_columns:
         say(f"{tr.source}: ignored columns {', '.join(tr.ignored_columns)}")
     bada = str(Path(bada_dir).resolve()) if bada_dir is not None else None
-    _database(bada)  # a bad database fails here, once, not in every task
+    if bada is None or Path(bada).exists() or (client is None and scheduler is None):
+        _database(bada)  # a bad database fails here, once, not in every task (a cluster's may be on its workers only)
     options = {"bada_dir": bada, "dt": float(dt), "model": model, "samples": bool(samples)}
     n_chunks = (len(tr) + chunk - 1) // chunk
     bounds = [(k * chunk, min(len(tr), (k + 1) * chunk)) for k in range(n_chunks)]
@@ -371,7 +377,10 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
         for k in range(n_chunks):
             p = _chunk_path(outdir, k)
             if p.exists():
-                done[k] = pq.read_table(p)
+                try:
+                    done[k] = pq.read_table(p)
+                except Exception as e:  # a damaged file (written whole, then damaged): computed again
+                    say(f"{p}: unreadable ({e}); computing the chunk again")
         if done:
             say(f"{outdir}: resuming, {len(done)} of {n_chunks} chunks already written")
 
@@ -395,7 +404,7 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     todo = [k for k in range(n_chunks) if k not in done]
     bar = _progress(len(tr), progress)
     bar.update(sum(bounds[k][1] - bounds[k][0] for k in done))
-    own_cluster = None
+    own_cluster = own_client = None
     mode = "serial"
     try:
         if todo and (client is not None or scheduler is not None or workers != 0):
@@ -403,7 +412,7 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
 
             if client is None:
                 if scheduler is not None:
-                    client = Client(scheduler)
+                    client = own_client = Client(scheduler)
                     mode = f"scheduler {scheduler}"
                 else:
                     nw = workers or os.cpu_count() or 1
@@ -411,7 +420,7 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
                     # (with bokeh installed) on a free port.
                     own_cluster = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
                                                silence_logs=logging.ERROR)
-                    client = Client(own_cluster)
+                    client = own_client = Client(own_cluster)
                     mode = f"LocalCluster of {nw} worker processes"
                     say(f"{mode}, dashboard {client.dashboard_link}")
             else:
@@ -429,7 +438,7 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
                 except Exception as e:
                     for g in futures:
                         g.cancel()
-                    raise EnsembleError(f"chunk {k} (flights {bounds[k][0] + 1} ... {bounds[k][1]}) failed: "
+                    raise EnsembleIncomplete(f"chunk {k} (flights {bounds[k][0] + 1} ... {bounds[k][1]}) failed: "
                                         f"{type(e).__name__}: {e}; {len(done)} of {n_chunks} chunks are complete"
                                         + (f" in {outdir} (rerun to resume)" if outdir is not None else "")) from e
                 take(k, res)
@@ -441,8 +450,9 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
                 bar.update(bounds[k][1] - bounds[k][0])
     finally:
         bar.close()
+        if own_client is not None:
+            own_client.close()
         if own_cluster is not None:
-            client.close()
             own_cluster.close()
 
     import pyarrow as pa
