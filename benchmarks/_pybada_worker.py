@@ -2,7 +2,10 @@
 
 The scenarios are tools/bench_pybada.py's (imported from the repository's tools/), plus the
 per-point loop over the same 10,000 conditions as badatp's batch call (J2M climb points: pyBADA's
-calls of bench_pybada's full_point at each altitude and mass)."""
+calls of bench_pybada's full_point at each altitude and mass).
+
+    _pybada_worker.py N BUDGET        everything (bench_python.py)
+    _pybada_worker.py mission BUDGET  the mission only, with its totals per phase (bench_ensemble.py)"""
 import json
 import os
 import sys
@@ -13,11 +16,41 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import bench_pybada as B  # noqa: E402
 
 
-def main():
-    n, budget = int(sys.argv[1]), float(sys.argv[2])
+class MISSION:  # bench_pybada's defaults (its --help)
+    cruise_fl, cruise_nm, accel_kind, speed_step, alt_step, cruise_step_nm, mission_min_samples = \
+        350.0, 300.0, "BEFORE", 10.0, 1000.0, 100.0, 3
+
+
+def aircraft():
     pb = B.import_pybada()
     dataset = pb.configuration.getBadaVersionPath(badaFamily="BADA3", badaVersion="DUMMY")
-    AC = pb.Bada3Aircraft(badaVersion="DUMMY", acName="J2M", filePath=dataset)
+    return pb, pb.Bada3Aircraft(badaVersion="DUMMY", acName="J2M", filePath=dataset)
+
+
+def mission_only(budget):
+    """The mission alone: its time and the last timed mission's totals per phase (bench_pybada's)."""
+    pb, AC = aircraft()
+    mission, inputs = B.mission_scenario(pb, AC, MISSION)
+    last = []
+
+    def fn():
+        last[:] = [mission.fn()]
+
+    res = {"mission": B.measure(fn, budget, MISSION.mission_min_samples, 0.0)}
+    totals, _, complete = B.mission_summary(AC, last[0], MISSION.cruise_fl * 100.0)
+    res["mission_totals"] = totals
+    res["mission_complete"] = complete
+    res["mission_inputs"] = inputs
+    res["mission_mass_kg"] = float(AC.mass["reference"])
+    res["pybada"] = B.version_of("pyBADA")
+    print(json.dumps(res))
+
+
+def main():
+    if sys.argv[1] == "mission":
+        return mission_only(float(sys.argv[2]))
+    n, budget = int(sys.argv[1]), float(sys.argv[2])
+    pb, AC = aircraft()
     atm, const = pb.atm, pb.const
     import numpy as np
     h = np.linspace(0.0, 11000.0, n).tolist()
@@ -45,10 +78,7 @@ def main():
         for s in B.table_scenarios(pb, AC, tmp):
             res[s.name] = B.measure(s.fn, budget, 3, 0.0)
 
-    class A:  # bench_pybada's defaults (its --help)
-        cruise_fl, cruise_nm, accel_kind, speed_step, alt_step, cruise_step_nm, mission_min_samples = \
-            350.0, 300.0, "BEFORE", 10.0, 1000.0, 100.0, 3
-    mission, _ = B.mission_scenario(pb, AC, A)
+    mission, _ = B.mission_scenario(pb, AC, MISSION)
     res["mission"] = B.measure(mission.fn, budget, 3, 0.0)
     res["pybada"] = B.version_of("pyBADA")
     print(json.dumps(res))

@@ -13,37 +13,13 @@ Times: median of repeated calls [s]; ratio = pyBADA / badatp.
 import argparse
 import json
 import os
-import platform
-import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
 
+from _bench_support import cpu_note, median_time
+
 HERE = Path(__file__).resolve().parent
-
-
-def median_time(fn, budget, min_samples=5):
-    fn()
-    times, t_end = [], time.perf_counter() + budget
-    while len(times) < min_samples or time.perf_counter() < t_end:
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), min(times)
-
-
-def cpu_note():
-    cpu = "unknown"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    load = os.getloadavg() if hasattr(os, "getloadavg") else ("?",)
-    return f"{cpu}, {os.cpu_count()} CPUs, load {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}, Python {platform.python_version()}"
 
 
 BLUESKY = r"""

@@ -112,6 +112,21 @@ def test_deterministic_members_are_the_predictions(db, bada):
         assert got[4:] == pytest.approx(want[4:], rel=1e-15), row["id"]  # (x / 1852 * 1852)
         assert r["cruise_fl"] == pytest.approx(p.cruise_h_m / 30.48, rel=1e-15)
         assert r["ceiling_limited"] == p.ceiling_limited
+    # The intent's options too: full climb power, expedited descent.
+    full = run(t.head(3), members=1, spread=Spread.none(), bada_dir=bada, workers=0, reduced_power=False,
+               expedited_descent=True).summary
+    for i, row in t.head(3).iterrows():
+        ac = db.load(row["aircraft"])
+        p = ac.predict(cruise_fl=row["cruise_fl"], distance_nm=row["distance_nm"], mass_kg=nan_none(row["mass_kg"]),
+                       isa_dev_K=nan_none(row["isa_dev_K"]),
+                       wind=None if nan_none(row["tailwind_kt"]) is None else row["tailwind_kt"] * KT,
+                       reduced_power=False, expedited_descent=True)
+        assert (full["time_s"][i], full["fuel_kg"][i]) == (p.total.time_s, p.total.fuel_kg)
+        assert full["time_s"][i] != s["time_s"][i]
+    assert run(t.head(1), members=np.int64(2), seed=np.uint8(3), spread=Spread.none(), bada_dir=bada, workers=0,
+               chunk=np.int32(1)).summary["member"].tolist() == [0, 1]
+    with pytest.raises(ValueError, match="members must be an integer >= 1, got True"):
+        run(t.head(1), members=True, workers=0)
 
 
 def test_members_fly_their_drawn_inputs(db, bada):

@@ -44,6 +44,8 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--dt", type=float, default=1.0, metavar="S", help="time step [s] (default 1)")
     ap.add_argument("--atmosphere", choices=("bada37", "pressure-altitude"), default="bada37",
                     help="atmosphere model with a temperature deviation (default bada37)")
+    ap.add_argument("--no-reduced-power", action="store_true", help="full climb power (default: reduced climb power, 3.8)")
+    ap.add_argument("--expedited-descent", action="store_true", help="descent drag x C_des,exp (5.4)")
     sp = ap.add_argument_group("spreads (standard deviations of normal perturbations; 0: none)")
     m = sp.add_mutually_exclusive_group()
     m.add_argument("--mass-sd-pct", type=float, default=d.mass_sd_pct, metavar="P",
@@ -91,6 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         res = run(a.traffic, a.members, a.seed, spread, a.out, bada_dir=a.bada_dir, scheduler=a.scheduler,
                   workers=a.workers, chunk=a.chunk, samples=a.samples, dt=a.dt, model=a.atmosphere,
+                  reduced_power=not a.no_reduced_power, expedited_descent=a.expedited_descent,
                   progress=a.progress, log=say)
     except (TrafficError, LoadError) as e:
         print(f"badatp-ensemble: {e}", file=sys.stderr)

@@ -106,7 +106,8 @@ _AIRCRAFT_CACHE: dict = {}
 
 
 def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, bada_dir: str | None = None,
-                  dt: float = 1.0, model: str = "bada37", samples: bool = False) -> dict:
+                  dt: float = 1.0, model: str = "bada37", samples: bool = False, reduced_power: bool = True,
+                  expedited_descent: bool = False) -> dict:
     """Predict every member of every flight of a chunk in one call into the C++ predictor. Returns
     {'summary': pyarrow.Table (rows in flight, member order), 'samples': {flight key: pyarrow.Table} or
     None, 'stats': {...}}. The result depends only on the rows and the arguments."""
@@ -153,7 +154,8 @@ def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, ba
         cols[k] = np.ascontiguousarray(v[rep], dtype=np.float64)
     for k, v in perturbations(spread, z).items():
         cols[k] = np.ascontiguousarray(v, dtype=np.float64)
-    r = _badatp._predict_batch(ac_list, plan_texts, cols, dt=dt, model=model, samples=samples) if len(rep) else None
+    r = (_badatp._predict_batch(ac_list, plan_texts, cols, dt=dt, model=model, reduced_power=reduced_power,
+                                expedited_descent=expedited_descent, samples=samples) if len(rep) else None)
 
     # The summary: every flight's members, predicted or with the row's error.
     n = n_f * members
@@ -217,6 +219,21 @@ def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, ba
     return {"summary": summary, "samples": out_samples, "stats": stats}
 
 
+def _integer(x: Any, name: str, least: int) -> int:
+    """An integer argument (Python or NumPy; not a bool) of at least `least`."""
+    import operator
+
+    try:
+        if isinstance(x, (bool, np.bool_)):
+            raise TypeError
+        v = operator.index(x)
+    except TypeError:
+        raise ValueError(f"{name} must be an integer >= {least}, got {x!r}") from None
+    if v < least:
+        raise ValueError(f"{name} must be an integer >= {least}, got {x!r}")
+    return v
+
+
 def _chunk_task(chunk: Traffic, members: int, seed: int, spread: Spread, options: dict) -> dict:
     return predict_chunk(chunk, members, seed, spread, **options)
 
@@ -260,6 +277,8 @@ def _record(traffic: Traffic, members: int, seed: int, spread: Spread, chunk: in
         "dt": options["dt"],
         "model": options["model"],
         "samples": options["samples"],
+        "reduced_power": options["reduced_power"],
+        "expedited_descent": options["expedited_descent"],
         "bada_dir": options["bada_dir"],
     }
 
@@ -320,7 +339,8 @@ def _progress(total: int, enabled: bool | None):
 def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = None, out: str | os.PathLike | None = None, *,
         bada_dir: str | os.PathLike | None = None, client: Any = None, scheduler: str | None = None,
         workers: int | None = None, chunk: int = 25, samples: bool = False, dt: float = 1.0, model: str = "bada37",
-        progress: bool | None = None, log: Callable[[str], None] | None = None) -> EnsembleResult:
+        reduced_power: bool = True, expedited_descent: bool = False, progress: bool | None = None,
+        log: Callable[[str], None] | None = None) -> EnsembleResult:
     """Predict every flight of a traffic table `members` times with perturbed inputs.
 
     traffic: a CSV or Parquet file, a pandas DataFrame or a pyarrow Table (read_traffic()). spread:
@@ -329,16 +349,13 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     with the same inputs resumes from them), samples/ (with samples=True) and run.json; None: nothing
     written. Execution: client (a dask.distributed Client), else scheduler ('tcp://host:8786'), else a
     LocalCluster of `workers` processes (None: one per core), or workers=0: this process, no Dask.
-    chunk: flights per task (one C++ call). progress: a bar on stderr (None: when stderr is a terminal).
+    chunk: flights per task (one C++ call). dt, model, reduced_power, expedited_descent: as
+    Aircraft.predict(). progress: a bar on stderr (None: when stderr is a terminal).
     """
-    if not (isinstance(members, int) and members >= 1):
-        raise ValueError(f"members must be an integer >= 1, got {members!r}")
-    if not (isinstance(seed, int) and seed >= 0):
-        raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
-    if not (isinstance(chunk, int) and chunk >= 1):
-        raise ValueError(f"chunk must be an integer >= 1, got {chunk!r}")
-    if workers is not None and not (isinstance(workers, int) and workers >= 0):
-        raise ValueError(f"workers must be an integer >= 0, got {workers!r}")
+    members = _integer(members, "members", 1)
+    seed = _integer(seed, "seed", 0)
+    chunk = _integer(chunk, "chunk", 1)
+    workers = None if workers is None else _integer(workers, "workers", 0)
     if not (dt > 0 and np.isfinite(dt)):
         raise ValueError(f"dt must be positive and finite, got {dt!r}")
     if model not in ("bada37", "pressure-altitude"):
@@ -354,7 +371,8 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     bada = str(Path(bada_dir).resolve()) if bada_dir is not None else None
     if bada is None or Path(bada).exists() or (client is None and scheduler is None):
         _database(bada)  # a bad database fails here, once, not in every task (a cluster's may be on its workers only)
-    options = {"bada_dir": bada, "dt": float(dt), "model": model, "samples": bool(samples)}
+    options = {"bada_dir": bada, "dt": float(dt), "model": model, "samples": bool(samples),
+               "reduced_power": bool(reduced_power), "expedited_descent": bool(expedited_descent)}
     n_chunks = (len(tr) + chunk - 1) // chunk
     bounds = [(k * chunk, min(len(tr), (k + 1) * chunk)) for k in range(n_chunks)]
 
