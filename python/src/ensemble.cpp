@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -177,7 +178,8 @@ void predict_one(const std::vector<AircraftHandle>& acs, const std::vector<Plan>
     if (!(dist > 0)) bad("distance_nm must be positive, got " + num_text(dist));
     if (!std::isnan(from)) bad("wind_from_deg: a wind from a direction needs a flight_plan (give tailwind_kt)");
     in.distance_m = dist * units::nm;
-    in.cruise_h_m = !std::isnan(fl) && fl > 0 ? units::fl_to_m(fl) : -1.0;
+    if (!std::isnan(fl) && !(fl > 0)) bad("cruise_fl must be positive, got " + num_text(fl) + " (not given: the highest reachable)");
+    in.cruise_h_m = std::isnan(fl) ? -1.0 : units::fl_to_m(fl);
     in.takeoff_mass_kg = member_mass(ac, !std::isnan(mass) ? mass : ac.opf.m_ref_t * units::tonne, x.d_mass_kg[i], x.d_mass_rel[i]);
     env.atmosphere.dT_isa_K = (std::isnan(isa) ? 0.0 : isa) + x.d_isa_K[i];
     const double tail_kt = (std::isnan(tail) ? 0.0 : tail) + x.d_wind_u_kt[i];
@@ -190,10 +192,19 @@ void predict_one(const std::vector<AircraftHandle>& acs, const std::vector<Plan>
   fill(p, r, keep_samples);
 }
 
+/// The data of column `key`: a contiguous 1-D array of exactly T (no conversion, so the pointer is
+/// the caller's array; `keep` holds a reference to it while the GIL is released).
 template <class T>
-T* data_of(nb::dict d, const char* key) {
+const T* data_of(nb::dict d, const char* key, std::vector<nb::object>& keep) {
   if (!d.contains(key)) throw nb::key_error(key);
-  return nb::cast<nb::ndarray<T, nb::ndim<1>, nb::c_contig, nb::device::cpu>>(d[key]).data();
+  nb::object a = d[key];
+  nb::ndarray<const T, nb::ndim<1>, nb::c_contig, nb::device::cpu> v;
+  if (!nb::try_cast(a, v, false))
+    throw nb::type_error((std::string("_predict_batch: column ") + key + " must be a contiguous 1-D array of " +
+                          (std::is_same_v<T, double> ? "float64" : "int32"))
+                             .c_str());
+  keep.push_back(a);
+  return v.data();
 }
 
 template <class T, class F>
@@ -217,15 +228,12 @@ void bind_ensemble(nb::module_& m) {
         // Every column is a contiguous 1-D array of n (badatp.ensemble makes them so).
         for (auto [k, v] : columns)
           if (nb::len(v) != n) throw nb::value_error(("_predict_batch: column " + nb::cast<std::string>(k) + " has another length").c_str());
-        const Inputs x{data_of<const std::int32_t>(columns, "aircraft"),  data_of<const std::int32_t>(columns, "plan"),
-                       data_of<const double>(columns, "cruise_fl"),       data_of<const double>(columns, "distance_nm"),
-                       data_of<const double>(columns, "mass_kg"),         data_of<const double>(columns, "isa_dev_K"),
-                       data_of<const double>(columns, "tailwind_kt"),     data_of<const double>(columns, "wind_from_deg"),
-                       data_of<const double>(columns, "wind_speed_kt"),   data_of<const double>(columns, "d_mass_kg"),
-                       data_of<const double>(columns, "d_mass_rel"),      data_of<const double>(columns, "d_isa_K"),
-                       data_of<const double>(columns, "d_wind_u_kt"),
-                       data_of<const double>(columns, "d_wind_v_kt"),     data_of<const double>(columns, "d_wind_rot_deg"),
-                       data_of<const double>(columns, "d_cas_kt"),        data_of<const double>(columns, "d_mach")};
+        std::vector<nb::object> keep;  // the arrays read while the GIL is released
+        const auto f64 = [&](const char* k) { return data_of<double>(columns, k, keep); };
+        const Inputs x{data_of<std::int32_t>(columns, "aircraft", keep), data_of<std::int32_t>(columns, "plan", keep),
+                       f64("cruise_fl"),   f64("distance_nm"), f64("mass_kg"),     f64("isa_dev_K"),   f64("tailwind_kt"),
+                       f64("wind_from_deg"), f64("wind_speed_kt"), f64("d_mass_kg"), f64("d_mass_rel"),  f64("d_isa_K"),
+                       f64("d_wind_u_kt"), f64("d_wind_v_kt"), f64("d_wind_rot_deg"), f64("d_cas_kt"), f64("d_mach")};
         for (std::size_t i = 0; i < n; ++i)
           if (x.aircraft[i] < 0 || static_cast<std::size_t>(x.aircraft[i]) >= aircraft.size() || x.plan[i] < -1 ||
               x.plan[i] >= static_cast<std::int32_t>(plan_texts.size()))

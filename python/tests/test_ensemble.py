@@ -170,6 +170,25 @@ def test_spread_statistics_and_mass_clipping(bada):
     assert np.corrcoef(only_cas["cas_offset_kt"], only_cas["time_s"])[0, 1] < -0.9
 
 
+def test_batch_columns_must_be_exact_arrays(db):
+    """The C++ batch reads the caller's arrays without the GIL: a column of another dtype or layout is
+    a TypeError naming it, not a converted temporary."""
+    from badatp import _badatp
+
+    n = 2
+    cols = {k: np.full(n, np.nan) for k in ("cruise_fl", "distance_nm", "mass_kg", "isa_dev_K", "tailwind_kt",
+                                            "wind_from_deg", "wind_speed_kt")}
+    cols.update({k: np.zeros(n) for k in ("d_mass_kg", "d_mass_rel", "d_isa_K", "d_wind_u_kt", "d_wind_v_kt",
+                                          "d_wind_rot_deg", "d_cas_kt", "d_mach")})
+    cols.update(aircraft=np.zeros(n, np.int32), plan=np.full(n, -1, np.int32), distance_nm=np.array([300.0, 350.0]))
+    r = _badatp._predict_batch([db.load("J2M")], [], cols)
+    assert list(r["error"]) == ["", ""] and (r["time_s"] > 0).all()
+    for key, bad in (("distance_nm", np.array([300.0, 350.0], np.float32)), ("d_mach", np.zeros(2 * n)[::2]),
+                     ("aircraft", np.zeros(n, np.int64))):
+        with pytest.raises(TypeError, match=f"column {key} must be a contiguous 1-D array"):
+            _badatp._predict_batch([db.load("J2M")], [], {**cols, key: bad})
+
+
 def test_draws_depend_on_seed_id_member_only():
     a = member_normals(7, "F1", 6)
     assert np.array_equal(a[:3], member_normals(7, "F1", 3))  # not on the number of members
@@ -226,8 +245,9 @@ def test_worker_killed_mid_run(bada, cluster2, tmp_path):
             n = len(list(chunks.glob("summary-*.parquet"))) if chunks.is_dir() else 0
             if n >= 3:
                 addr, pid = sorted(pids.items())[0]
+                running = cluster2.processing().get(addr, ())
                 os.kill(pid, signal.SIGKILL)
-                killed.update(addr=addr, after=n)
+                killed.update(addr=addr, after=n, running=len(running))
                 return
             time.sleep(0.005)
 
@@ -238,6 +258,7 @@ def test_worker_killed_mid_run(bada, cluster2, tmp_path):
     n_chunks = res.report["chunks"]
     assert killed, "the worker was not killed"
     assert killed["after"] < n_chunks - 5, f"killed too late to matter: after {killed['after']} of {n_chunks} chunks"
+    assert killed["running"] >= 1, "the killed worker had no chunk to lose"
     assert len(res.summary) == len(t) * 3
     exact_equal(serial, res.summary)
     cluster2.wait_for_workers(2, timeout=60)
@@ -285,8 +306,27 @@ def test_interrupted_command_resumes(bada, tmp_path):
     exact_equal(pd.read_parquet(tmp_path / "clean" / "summary.parquet"), pd.read_parquet(out / "summary.parquet"))
     again = cli(*common, "--out", out)  # everything there: nothing recomputed
     assert json.loads((out / "report.json").read_text())["predictions_run"] == 0, again.stderr
+    # A damaged chunk file, and one of other rows, are computed again (3 members x 2 flights each).
+    (out / "chunks" / "summary-000003.parquet").write_bytes(b"PAR1 damaged")
+    os.replace(out / "chunks" / "summary-000005.parquet", out / "chunks" / "summary-000006.parquet")
+    again = cli(*common, "--out", out)
+    assert "summary-000003.parquet: unreadable" in again.stderr and "summary-000006.parquet: not the rows of flights 13 ... 14" in again.stderr
+    assert json.loads((out / "report.json").read_text())["predictions_run"] == 3 * 2 * 3, again.stderr
+    exact_equal(pd.read_parquet(tmp_path / "clean" / "summary.parquet"), pd.read_parquet(out / "summary.parquet"))
     bad = cli(table, "--members", 5, "--seed", 4, "--bada-dir", bada, "--workers", 0, "--chunk", 2, "--out", out, check=False)
     assert bad.returncode == 2 and "holds a run of other inputs" in bad.stderr and "members: 3 there, 5 here" in bad.stderr
+    # A flight plan file changed since: refused (its text is part of the record).
+    plan_table = tmp_path / "p.csv"
+    (tmp_path / "plan.json").write_text(json.dumps(PLAN))
+    plan_table.write_text("id,aircraft,flight_plan\nA,J2M,plan.json\n")
+    cli(plan_table, "--members", 2, "--workers", 0, "--bada-dir", bada, "--out", tmp_path / "pl")
+    (tmp_path / "plan.json").write_text(json.dumps({**PLAN, "cruise_fl": 300}))
+    changed = cli(plan_table, "--members", 2, "--workers", 0, "--bada-dir", bada, "--out", tmp_path / "pl", check=False)
+    assert changed.returncode == 2 and "the flight plans' contents differ" in changed.stderr
+    # Chunks whose inputs are unknown are refused.
+    (out / "run.json").unlink()
+    nojson = cli(*common, "--out", out, check=False)
+    assert nojson.returncode == 2 and "holds chunk files but" in nojson.stderr
 
 
 def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
@@ -303,13 +343,15 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
         "f1,J2M,,,,missing-plan.json",
         "b1,J2M,250,200,,plan.json",
         "ok2,GA,60,50,,",
+        "r1,J2M,0,200,,",
+        ",,,,,",
     ]
     (tmp_path / "plan.json").write_text(json.dumps(PLAN))
     table = tmp_path / "bad.csv"
     table.write_text("\n".join(rows) + "\n")
     p = cli(table, "--members", 2, "--bada-dir", bada, "--workers", 0, "--out", tmp_path / "o")
     s = pd.read_parquet(tmp_path / "o" / "summary.parquet")
-    assert len(s) == 2 * 11  # every row, every member: none dropped
+    assert len(s) == 2 * 13  # every row, every member: none dropped
     err = s.groupby("id", sort=False)["error"].first()
     assert err["ok1"] == "" and err["ok2"] == ""
     assert "aircraft 'XYZ9'" in err["u1"]
@@ -320,6 +362,8 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
     assert err["j1"].startswith(f"{table}:9: flight_plan (inline):1:")  # the row, then the line and columns in the JSON
     assert "flight_plan: cannot read" in err["f1"] and "missing-plan.json" in err["f1"]
     assert "distance_nm: not with a flight_plan" in err["b1"]
+    assert f"{table}:13: column cruise_fl (field 3): expected a number in (0, 1000], found 0" in err["r1"]
+    assert err[""] == f"{table}:14: id: empty; aircraft: empty"
     dup = s[(s["id"] == "ok1") & (s["aircraft"] == "TP2M")]
     assert (dup["error"].str.contains(f"id 'ok1' repeats the id of {table}:2")).all()
     good = s[s["error"] == ""]
@@ -330,9 +374,9 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
     assert t.column("time_s").null_count == len(bad)  # nulls, not NaN, in the file
     assert not np.isnan(t.column("time_s").drop_null().to_numpy()).any()
     pct = pd.read_parquet(tmp_path / "o" / "percentiles.parquet")
-    assert len(pct) == 11 and (pct.loc[pct["id"] == "u1", "failed"] == 2).all()
+    assert len(pct) == 13 and (pct.loc[pct["id"] == "u1", "failed"] == 2).all()
     assert pct.loc[pct["id"] == "u1", "time_s_p50"].isna().all() and pct.loc[pct["id"] == "ok2", "time_s_p50"].notna().all()
-    assert "9 flights" in p.stderr
+    assert "11 flights" in p.stderr
 
 
 def test_table_errors_and_options(bada, tmp_path):
@@ -348,6 +392,18 @@ def test_table_errors_and_options(bada, tmp_path):
     assert p.returncode == 2 and "not allowed with argument" in p.stderr
     p = cli(nohead, "--out", tmp_path / "o", "--wind-sd-kt", -1, check=False)
     assert p.returncode == 2 and "wind_sd_kt must be a finite number >= 0" in p.stderr
+    p = cli(nohead, "--out", tmp_path / "o", "--dt", 0, check=False)
+    assert p.returncode == 2 and "--dt must be positive and finite" in p.stderr
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    ok = tmp_path / "ok.csv"
+    ok.write_text("id,aircraft,distance_nm\nA,J2M,200\n")
+    p = cli(ok, "--out", afile, "--workers", 0, "--bada-dir", bada, check=False)
+    assert p.returncode == 2 and f"{afile}: cannot use as the output directory" in p.stderr
+    (tmp_path / "o2").mkdir()
+    (tmp_path / "o2" / "run.json").write_text("[]")
+    p = cli(ok, "--out", tmp_path / "o2", "--workers", 0, "--bada-dir", bada, check=False)
+    assert p.returncode == 2 and "run.json: not a record of badatp-ensemble" in p.stderr
     with pytest.raises(TrafficError, match="not a readable Parquet file"):
         bogus = tmp_path / "b.parquet"
         bogus.write_bytes(b"PAR1 not really")
@@ -372,7 +428,8 @@ def test_csv_and_parquet_give_the_same_summary_and_samples(db, bada, tmp_path):
     sc = pd.read_parquet(tmp_path / "c" / "summary.parquet")
     r = sc[(sc["id"] == "T001") & (sc["member"] == 1)].iloc[0]
     p = predict_row(db, row, {k: r[k] for k in ("mass_kg", "isa_dev_K", "tailwind_kt")})
-    got = ds.dataset(tmp_path / "c" / "samples", format="parquet", partitioning="hive").to_table(
+    part = ds.partitioning(pa.schema([("id", pa.string())]), flavor="hive")
+    got = ds.dataset(tmp_path / "c" / "samples", format="parquet", partitioning=part).to_table(
         filter=(ds.field("id") == "T001") & (ds.field("member") == 1)).to_pandas()
     assert len(got) == len(p.samples)
     for c in ("t_s", "h_m", "vtas", "mass_kg", "fuel_kg", "dist_m"):
@@ -388,10 +445,13 @@ def test_command_on_a_scheduler_address(bada, tmp_path):
     procs = [subprocess.Popen([dask, "scheduler", "--port", "0", "--no-dashboard", "--scheduler-file", sf],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
     try:
-        t0 = time.monotonic()
-        while not sf.exists() and time.monotonic() - t0 < 60:
-            time.sleep(0.05)
-        addr = json.loads(sf.read_text())["address"]
+        t0, addr = time.monotonic(), None
+        while addr is None and time.monotonic() - t0 < 60:
+            try:
+                addr = json.loads(sf.read_text())["address"]
+            except (OSError, ValueError, KeyError):  # not there or not whole yet
+                time.sleep(0.05)
+        assert addr, "the scheduler did not start"
         procs.append(subprocess.Popen([dask, "worker", "--scheduler-file", sf, "--nworkers", "2", "--nthreads", "1",
                                        "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         table = tmp_path / "t.csv"

@@ -40,7 +40,7 @@ def _parser() -> argparse.ArgumentParser:
     ex.add_argument("--scheduler", metavar="ADDR", help="a running Dask scheduler, e.g. tcp://host:8786")
     ap.add_argument("--chunk", type=int, default=25, metavar="FLIGHTS", help="flights per task, one C++ call each (default 25)")
     ap.add_argument("--samples", action="store_true", help="also write every member's samples, DIR/samples/id=<id>/ "
-                    "(about 1 MB per flight-hour and member)")
+                    "(about 0.35 MB per flight hour and member)")
     ap.add_argument("--dt", type=float, default=1.0, metavar="S", help="time step [s] (default 1)")
     ap.add_argument("--atmosphere", choices=("bada37", "pressure-altitude"), default="bada37",
                     help="atmosphere model with a temperature deviation (default bada37)")
@@ -80,6 +80,8 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--chunk must be >= 1")
     if a.workers is not None and a.workers < 0:
         ap.error("--workers must be >= 0")
+    if not (a.dt > 0 and a.dt < float("inf")):
+        ap.error(f"--dt must be positive and finite, got {a.dt}")
     try:
         spread = Spread.none() if a.no_spread else Spread(a.mass_sd_pct, a.mass_sd_kg, a.isa_dev_sd_K, a.wind_sd_kt,
                                                            a.wind_dir_sd_deg, a.cas_sd_kt, a.mach_sd)
@@ -95,7 +97,7 @@ def main(argv: list[str] | None = None) -> int:
                   workers=a.workers, chunk=a.chunk, samples=a.samples, dt=a.dt, model=a.atmosphere,
                   reduced_power=not a.no_reduced_power, expedited_descent=a.expedited_descent,
                   progress=a.progress, log=say)
-    except (TrafficError, LoadError) as e:
+    except (TrafficError, LoadError, ValueError) as e:
         print(f"badatp-ensemble: {e}", file=sys.stderr)
         return 2
     except EnsembleIncomplete as e:

@@ -70,8 +70,9 @@ class EnsembleError(RuntimeError):
 
 
 class EnsembleIncomplete(EnsembleError):
-    """A run that stopped before every chunk was written (a chunk failed on every worker it was given
-    to); the chunks written are kept: the same run again resumes from them."""
+    """A run that stopped before it was written whole (a chunk's task raised, or died with more workers
+    than Dask's allowed-failures, or a write failed); the chunks written are kept: the same run again
+    resumes from them."""
 
 
 @dataclass
@@ -239,11 +240,22 @@ def _chunk_task(chunk: Traffic, members: int, seed: int, spread: Spread, options
 
 
 def _atomic_write(path: Path, write: Callable[[Path], None]) -> None:
-    """write(tmp) then rename onto path: a reader sees the old file or the whole new one."""
+    """write(tmp), flushed to disk, then renamed onto path (the directory flushed too): a reader sees
+    the old file or the whole new one, after a kill or a power loss."""
     tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}")
     try:
         write(tmp)
+        fd = os.open(tmp, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
         os.replace(tmp, path)
+        fd = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
     finally:
         if tmp.exists():
             tmp.unlink()
@@ -263,13 +275,40 @@ def _sample_path(out: Path, key: str) -> Path:
     return out / "samples" / f"id={urllib.parse.quote(key, safe='')}" / "part-0.parquet"
 
 
-def _record(traffic: Traffic, members: int, seed: int, spread: Spread, chunk: int, options: dict) -> dict:
-    from .. import __version__
+def _digest_dir(d: str | None) -> str:
+    """SHA-256 over the names and contents of a BADA directory's files (None: the packaged data)."""
+    import hashlib
 
+    from .. import DATA_DIR
+
+    h = hashlib.sha256()
+    root = Path(d) if d is not None else DATA_DIR
+    try:
+        for f in sorted(p for p in root.iterdir() if p.is_file()):
+            h.update(f.name.encode() + b"\0")
+            h.update(f.read_bytes())
+    except OSError:
+        return "unreadable here"  # a cluster's directory may exist on its workers only
+    return h.hexdigest()
+
+
+def _record(traffic: Traffic, members: int, seed: int, spread: Spread, chunk: int, options: dict) -> dict:
+    """What a run's results depend on (run.json): a rerun resumes only when all of it is equal."""
+    import hashlib
+
+    from .. import __version__
+    from ._members import STREAM_VERSION
+
+    plans = hashlib.sha256()
+    for p in traffic.plans:
+        plans.update(b"-" if p is None else p[0].encode("utf-8") + b"\0")
     return {
         "format": FORMAT,
         "badatp": __version__,
-        "traffic": {"source": traffic.source, "sha256": traffic.sha256, "flights": len(traffic)},
+        "numpy": np.__version__,  # the draws (NumPy's PCG64 and normal sampler)
+        "stream": STREAM_VERSION,
+        "traffic": {"source": traffic.source, "sha256": traffic.sha256, "flights": len(traffic),
+                    "flight_plans_sha256": plans.hexdigest()},
         "members": members,
         "seed": seed,
         "spread": spread.as_dict(),
@@ -280,16 +319,37 @@ def _record(traffic: Traffic, members: int, seed: int, spread: Spread, chunk: in
         "reduced_power": options["reduced_power"],
         "expedited_descent": options["expedited_descent"],
         "bada_dir": options["bada_dir"],
+        "bada_sha256": _digest_dir(options["bada_dir"]),
     }
 
 
-def _differences(a: dict, b: dict) -> list[str]:
-    keys = [k for k in a if k != "badatp"]
-    d = [f"{k}: {b.get(k)!r} there, {a[k]!r} here" for k in keys if a[k] != b.get(k) and k != "traffic"]
-    if a["traffic"]["sha256"] != b.get("traffic", {}).get("sha256"):
-        d.insert(0, f"traffic: {b.get('traffic', {}).get('source')} (sha256 {str(b.get('traffic', {}).get('sha256'))[:12]}) there, "
-                    f"{a['traffic']['source']} (sha256 {a['traffic']['sha256'][:12]}) here")
+def _differences(a: dict, b: Any) -> list[str]:
+    """What differs between this run's record a and the record b found in the directory."""
+    if not isinstance(b, dict):
+        return ["run.json: not a record of badatp-ensemble"]
+    d = []
+    for k in a:
+        if k == "traffic":
+            continue
+        if a[k] != b.get(k):
+            d.append(f"{k}: {b.get(k)!r} there, {a[k]!r} here")
+    ta, tb = a["traffic"], b.get("traffic") if isinstance(b.get("traffic"), dict) else {}
+    if ta["sha256"] != tb.get("sha256"):
+        d.insert(0, f"traffic: {tb.get('source')} (sha256 {str(tb.get('sha256'))[:12]}) there, "
+                    f"{ta['source']} (sha256 {ta['sha256'][:12]}) here")
+    elif ta["flight_plans_sha256"] != tb.get("flight_plans_sha256"):
+        d.insert(0, "traffic: the flight plans' contents differ")
     return d
+
+
+def _chunk_matches(table: Any, part: Traffic, members: int) -> bool:
+    """A chunk file holds the rows of these flights and members (in order)."""
+    from ._traffic import _key
+
+    if table.num_rows != len(part) * members or "id" not in table.column_names:
+        return False
+    ids = table.column("id").to_pylist()[::members]
+    return [_key(v) for v in ids] == part.keys
 
 
 def _percentiles(summary: Any, members: int) -> Any:
@@ -380,40 +440,67 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     done: dict[int, Any] = {}
     if outdir is not None:
         rec = _record(tr, members, seed, spread, chunk, options)
-        (outdir / "chunks").mkdir(parents=True, exist_ok=True)
+        chunks_dir = outdir / "chunks"
         rj = outdir / "run.json"
-        if rj.exists():
-            old = json.loads(rj.read_text())
-            diff = _differences(rec, old)
-            if diff:
-                raise EnsembleError(f"{outdir} holds a run of other inputs ({'; '.join(diff)}): choose another output "
-                                    "directory or delete it")
-        else:
-            _atomic_write(rj, lambda tmp: tmp.write_text(json.dumps(rec, indent=2) + "\n"))
+        try:
+            chunks_dir.mkdir(parents=True, exist_ok=True)
+            old = None
+            if rj.exists():
+                try:
+                    old = json.loads(rj.read_text())
+                except (ValueError, UnicodeDecodeError) as e:
+                    raise EnsembleError(f"{rj}: not a record of badatp-ensemble ({e}): choose another output directory "
+                                        "or delete it") from None
+            elif any(chunks_dir.glob("summary-*.parquet")):
+                raise EnsembleError(f"{chunks_dir} holds chunk files but {rj} is missing: their inputs are unknown; "
+                                    "choose another output directory or delete it")
+            if old is not None:
+                diff = _differences(rec, old)
+                if diff:
+                    raise EnsembleError(f"{outdir} holds a run of other inputs ({'; '.join(diff)}): choose another output "
+                                        "directory or delete it")
+            else:
+                _atomic_write(rj, lambda tmp: tmp.write_text(json.dumps(rec, indent=2) + "\n"))
+            for stale in chunks_dir.glob(".summary-*.parquet.tmp-*"):  # left by a killed run
+                stale.unlink()
+        except OSError as e:
+            raise EnsembleError(f"{outdir}: cannot use as the output directory: {e.strerror or e}") from None
         import pyarrow.parquet as pq
 
         for k in range(n_chunks):
             p = _chunk_path(outdir, k)
             if p.exists():
                 try:
-                    done[k] = pq.read_table(p)
+                    t = pq.read_table(p)
                 except Exception as e:  # a damaged file (written whole, then damaged): computed again
                     say(f"{p}: unreadable ({e}); computing the chunk again")
+                    continue
+                if _chunk_matches(t, tr.take(*bounds[k]), members):
+                    done[k] = t
+                else:
+                    say(f"{p}: not the rows of flights {bounds[k][0] + 1} ... {bounds[k][1]}; computing the chunk again")
         if done:
             say(f"{outdir}: resuming, {len(done)} of {n_chunks} chunks already written")
 
     per_worker: dict[str, list[float]] = {}
     predictions = 0
 
+    def write(k: int, res: dict) -> None:
+        if res["samples"] is not None:
+            for key, t in res["samples"].items():
+                p = _sample_path(outdir, key)
+                p.parent.mkdir(parents=True, exist_ok=True)
+                _write_table(t, p)
+        _write_table(res["summary"], _chunk_path(outdir, k))  # last: the chunk is complete
+
     def take(k: int, res: dict) -> None:
         nonlocal predictions
         if outdir is not None:
-            if res["samples"] is not None:
-                for key, t in res["samples"].items():
-                    p = _sample_path(outdir, key)
-                    p.parent.mkdir(parents=True, exist_ok=True)
-                    _write_table(t, p)
-            _write_table(res["summary"], _chunk_path(outdir, k))  # last: the chunk is complete
+            try:
+                write(k, res)
+            except OSError as e:
+                raise EnsembleIncomplete(f"chunk {k}: cannot write into {outdir}: {e.strerror or e}; {len(done)} of "
+                                         f"{n_chunks} chunks are complete (rerun to resume)") from None
         done[k] = res["summary"]
         st = res["stats"]
         per_worker.setdefault(st["worker"], []).append(st["seconds"])
@@ -433,7 +520,7 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
                     client = own_client = Client(scheduler)
                     mode = f"scheduler {scheduler}"
                 else:
-                    nw = workers or os.cpu_count() or 1
+                    nw = workers or len(os.sched_getaffinity(0)) or 1  # the cores this process may use
                     # One single-threaded process per worker (the C++ call holds a core); the dashboard
                     # (with bokeh installed) on a free port.
                     own_cluster = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
@@ -459,7 +546,12 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
                     raise EnsembleIncomplete(f"chunk {k} (flights {bounds[k][0] + 1} ... {bounds[k][1]}) failed: "
                                         f"{type(e).__name__}: {e}; {len(done)} of {n_chunks} chunks are complete"
                                         + (f" in {outdir} (rerun to resume)" if outdir is not None else "")) from e
-                take(k, res)
+                try:
+                    take(k, res)
+                except EnsembleIncomplete:
+                    for g in futures:
+                        g.cancel()
+                    raise
                 f.release()
                 bar.update(bounds[k][1] - bounds[k][0])
         else:
@@ -479,8 +571,12 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     summary = pa.concat_tables([done[k] for k in range(n_chunks)])
     pct = _percentiles(summary, members)
     if outdir is not None:
-        _write_table(summary, outdir / "summary.parquet")
-        _write_table(pct, outdir / "percentiles.parquet")
+        try:
+            _write_table(summary, outdir / "summary.parquet")
+            _write_table(pct, outdir / "percentiles.parquet")
+        except OSError as e:
+            raise EnsembleIncomplete(f"{outdir}: cannot write the summary: {e.strerror or e}; all {n_chunks} chunks are "
+                                     "complete (rerun to write it)") from None
     wall = time.perf_counter() - t_start
     failed = int(pc.sum(pc.not_equal(summary.column("error"), "")).as_py() or 0)
     report = {

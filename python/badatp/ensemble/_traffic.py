@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import io
 import math
 import os
 from dataclasses import dataclass, field
@@ -24,8 +25,37 @@ NUMERIC: tuple[str, ...] = (
     "wind_from_deg",  # on a flight plan: the direction the wind blows from [deg true]
     "wind_speed_kt",  # on a flight plan: the wind speed [kt]
 )
+#: The range of each numeric column where the table fixes one (the tools' ranges: ptf-generator's ±50 K,
+#: the flight plan's FL (0, 1000]); distance and mass are checked against the aircraft's model.
+RANGES: dict[str, tuple[float, float, bool]] = {  # (low, high, low inclusive)
+    "cruise_fl": (0.0, 1000.0, False),
+    "isa_dev_K": (-50.0, 50.0, True),
+    "tailwind_kt": (-300.0, 300.0, True),
+    "wind_from_deg": (0.0, 360.0, True),
+    "wind_speed_kt": (0.0, 300.0, True),
+}
 #: Every column a traffic table may have; id and aircraft are required.
 COLUMNS: tuple[str, ...] = ("id", "aircraft", "flight_plan", *NUMERIC)
+
+
+def _out_of_range(k: str, v: float) -> str | None:
+    """Why the value v of column k is outside RANGES (None when inside or unchecked)."""
+    if k not in RANGES:
+        return None
+    lo, hi, lo_in = RANGES[k]
+    if (v >= lo if lo_in else v > lo) and v <= hi:
+        return None
+    return f"expected a number in {'[' if lo_in else '('}{lo:g}, {hi:g}], found {v:g}"
+
+
+def _key(v: Any) -> str:
+    """The text a flight's draws derive from: the id as written (an integral float as an integer, so
+    that 7.0 from Parquet draws as 7 from CSV)."""
+    if v is None:
+        return ""
+    if isinstance(v, float) and v.is_integer():
+        return str(int(v))
+    return str(v).strip()
 
 
 class TrafficError(ValueError):
@@ -123,12 +153,15 @@ def _finish(t: Traffic, base: Path) -> Traffic:
 
 
 def _read_csv(path: Path) -> Traffic:
-    raw = path.read_bytes()
+    try:
+        raw = path.read_bytes()
+    except OSError as e:
+        raise TrafficError(f"{path}: cannot read: {e.strerror or e}") from None
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as e:
         raise TrafficError(f"{path}: not UTF-8 text ({e})") from None
-    rows = csv.reader(text.splitlines(keepends=True))
+    rows = csv.reader(io.StringIO(text, newline=""))
     try:
         header = next(rows)
     except StopIteration:
@@ -153,8 +186,8 @@ def _read_csv(path: Path) -> Traffic:
         except csv.Error as e:
             raise TrafficError(f"{path}:{rows.line_num}: {e}") from None
         start, line = line + 1, rows.line_num
-        if not any(c.strip() for c in rec):
-            continue  # a blank line
+        if not rec:
+            continue  # a blank line (a row of empty fields is a row: reported, not dropped)
         at = f"{path}:{start}"
         why = []
         if len(rec) != len(header):
@@ -178,6 +211,10 @@ def _read_csv(path: Path) -> Traffic:
             except ValueError:
                 why.append(f"column {k} (field {col[k] + 1}): expected a finite number, found '{c}'")
                 v = math.nan
+            bad = None if math.isnan(v) else _out_of_range(k, v)
+            if bad:
+                why.append(f"column {k} (field {col[k] + 1}): {bad}")
+                v = math.nan
             numbers[k].append(v)
         errors.append("; ".join(why))
     t = Traffic(str(path), ids, keys, where, aircraft, {k: np.asarray(v, dtype=np.float64) for k, v in numbers.items()},
@@ -195,9 +232,9 @@ def _from_arrow(table: Any, source: str, base: Path, sha: str) -> Traffic:
             raise TrafficError(f"{source}: no column '{need}' (columns: {', '.join(names)})")
     n = table.num_rows
     ids = table.column("id").to_pylist()
-    keys = ["" if v is None else str(v) for v in ids]
+    keys = [_key(v) for v in ids]
     where = [f"{source} row {i + 1}" for i in range(n)]
-    aircraft = ["" if v is None else str(v) for v in table.column("aircraft").to_pylist()]
+    aircraft = ["" if v is None else str(v).strip() for v in table.column("aircraft").to_pylist()]
     numeric = {}
     for k in NUMERIC:
         if k not in names:
@@ -208,11 +245,17 @@ def _from_arrow(table: Any, source: str, base: Path, sha: str) -> Traffic:
             raise TrafficError(f"{source}: column {k} has type {c.type}: expected numbers")
         v = pc.fill_null(c.cast(pa.float64()), math.nan).to_numpy(zero_copy_only=False).astype(np.float64)
         numeric[k] = v
-    errors = ["" for _ in range(n)]
+    why: list[list[str]] = [[] for _ in range(n)]
     for k, v in numeric.items():
         for i in np.flatnonzero(np.isinf(v)):
-            errors[i] = f"column {k}: expected a finite number, found {v[i]}"
+            why[i].append(f"column {k}: expected a finite number, found {v[i]}")
             v[i] = math.nan
+        for i in np.flatnonzero(~np.isnan(v)):
+            bad = _out_of_range(k, float(v[i]))
+            if bad:
+                why[i].append(f"column {k}: {bad}")
+                v[i] = math.nan
+    errors = ["; ".join(w) for w in why]
     plans: list[tuple[str, str] | None] = [None] * n
     if "flight_plan" in names:
         for i, v in enumerate(table.column("flight_plan").to_pylist()):
@@ -223,6 +266,12 @@ def _from_arrow(table: Any, source: str, base: Path, sha: str) -> Traffic:
     if pa.types.is_null(id_type):
         id_type = pa.string()
     return _finish(Traffic(source, ids, keys, where, aircraft, numeric, plans, errors, sha, ignored, id_type), base)
+
+
+def _buffer(raw: bytes) -> Any:
+    import pyarrow as pa
+
+    return pa.BufferReader(raw)
 
 
 def read_traffic(traffic: Any) -> Traffic:
@@ -241,10 +290,13 @@ def read_traffic(traffic: Any) -> Traffic:
             import pyarrow.parquet as pq
 
             try:
-                table = pq.read_table(path)
-            except Exception as e:  # pyarrow raises ArrowInvalid, OSError, ...
+                raw = path.read_bytes()
+                table = pq.read_table(_buffer(raw))
+            except OSError as e:
+                raise TrafficError(f"{path}: cannot read: {e.strerror or e}") from None
+            except Exception as e:  # pyarrow raises ArrowInvalid, ...
                 raise TrafficError(f"{path}: not a readable Parquet file: {e}") from None
-            return _from_arrow(table, str(path), path.parent, hashlib.sha256(path.read_bytes()).hexdigest())
+            return _from_arrow(table, str(path), path.parent, hashlib.sha256(raw).hexdigest())
         return _read_csv(path)
     import pyarrow as pa
 
