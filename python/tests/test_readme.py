@@ -1,4 +1,5 @@
-"""README's Python example (between the python-example markers) runs as printed."""
+"""README's Python examples (between the python-example and ensemble-python-example markers) run as
+printed."""
 import pathlib
 import re
 
@@ -16,3 +17,17 @@ def test_readme_python_example_runs():
     assert namespace["air"].T_K.shape == (2, 2)
     assert len(namespace["text"].splitlines()) > 40
     assert (namespace["h_m"] > 0).all()
+
+
+def test_readme_ensemble_example_runs():
+    text = README.read_text(encoding="utf-8")
+    m = re.search(r"<!-- ensemble-python-example-begin -->\s*```python\n(.*?)```\s*<!-- ensemble-python-example-end -->",
+                  text, re.S)
+    assert m, "README.md has no ensemble-python-example block"
+    namespace = {}
+    exec(compile(m.group(1), "README.md (ensemble example)", "exec"), namespace)
+    res = namespace["res"]
+    assert len(res.summary) == 30 and (res.summary["error"] == "").all()
+    p = res.percentiles
+    assert list(p["id"]) == ["AF1", "LH2", "BA3"]
+    assert (p["time_s_p5"] < p["time_s_p50"]).all() and (p["time_s_p50"] < p["time_s_p95"]).all()
