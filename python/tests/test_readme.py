@@ -1,5 +1,7 @@
 """README's Python examples (between the python-example and ensemble-python-example markers) run as
 printed."""
+import contextlib
+import io
 import pathlib
 import re
 
@@ -25,7 +27,12 @@ def test_readme_ensemble_example_runs():
                   text, re.S)
     assert m, "README.md has no ensemble-python-example block"
     namespace = {}
-    exec(compile(m.group(1), "README.md (ensemble example)", "exec"), namespace)
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(m.group(1), "README.md (ensemble example)", "exec"), namespace)
+    # The output README shows is the output.
+    shown = re.search(r"<!-- ensemble-python-example-end -->\s*prints\s*```\n(.*?)```", text, re.S)
+    assert shown and shown.group(1) == out.getvalue(), f"README shows\n{shown and shown.group(1)}\nthe example prints\n{out.getvalue()}"
     res = namespace["res"]
     assert len(res.summary) == 30 and (res.summary["error"] == "").all()
     p = res.percentiles
