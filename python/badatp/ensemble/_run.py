@@ -235,6 +235,14 @@ def _integer(x: Any, name: str, least: int) -> int:
     return v
 
 
+def _cores() -> int:
+    """The cores this process may run on (its affinity where the system has one, as in a container)."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except AttributeError:  # macOS, Windows
+        return os.cpu_count() or 1
+
+
 def _chunk_task(chunk: Traffic, members: int, seed: int, spread: Spread, options: dict) -> dict:
     return predict_chunk(chunk, members, seed, spread, **options)
 
@@ -520,7 +528,7 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
                     client = own_client = Client(scheduler)
                     mode = f"scheduler {scheduler}"
                 else:
-                    nw = workers or len(os.sched_getaffinity(0)) or 1  # the cores this process may use
+                    nw = workers or _cores()
                     # One single-threaded process per worker (the C++ call holds a core); the dashboard
                     # (with bokeh installed) on a free port.
                     own_cluster = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
