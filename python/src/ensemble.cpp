@@ -254,9 +254,17 @@ void bind_ensemble(nb::module_& m) {
             try {
               predict_one(aircraft, plans, x, i, atm, dt, reduced_power, expedited, samples, rs[i]);
             } catch (const std::exception& e) {
-              rs[i] = Outcome{};
-              rs[i].cas_offset_kt = x.d_cas_kt[i];
-              rs[i].mach_offset = x.d_mach[i];
+              // The member's inputs stay (those set before the error: a failed member can be flown
+              // again from them); its results go.
+              Outcome failed;
+              failed.mass_kg = rs[i].mass_kg;
+              failed.isa_dev_K = rs[i].isa_dev_K;
+              failed.tailwind_kt = rs[i].tailwind_kt;
+              failed.wind_from_deg = rs[i].wind_from_deg;
+              failed.wind_speed_kt = rs[i].wind_speed_kt;
+              failed.cas_offset_kt = x.d_cas_kt[i];
+              failed.mach_offset = x.d_mach[i];
+              rs[i] = std::move(failed);
               rs[i].error = e.what();
               if (rs[i].error.empty()) rs[i].error = "prediction failed";
             }

@@ -370,6 +370,12 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
     assert set(good["id"]) == {"ok1", "ok2"} and good["time_s"].notna().all()
     bad = s[s["error"] != ""]
     assert bad["time_s"].isna().all() and bad["fuel_kg"].isna().all()
+    # A member that failed in the predictor keeps its inputs (to fly it again); a rejected row has none.
+    assert bad.loc[bad["id"] == "d1", "mass_kg"].isna().all()
+    short = run(pd.DataFrame([{"id": "S", "aircraft": "J2M", "cruise_fl": 370, "distance_nm": 120}]), members=2,
+                bada_dir=bada, workers=0).summary
+    assert short["error"].str.contains("distance too short").all() and short["mass_kg"].notna().all()
+    assert short["time_s"].isna().all()
     t = pq.read_table(tmp_path / "o" / "summary.parquet")
     assert t.column("time_s").null_count == len(bad)  # nulls, not NaN, in the file
     assert not np.isnan(t.column("time_s").drop_null().to_numpy()).any()
