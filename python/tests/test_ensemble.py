@@ -131,7 +131,7 @@ def test_deterministic_members_are_the_predictions(db, bada):
 
 def test_members_fly_their_drawn_inputs(db, bada):
     """A member's mass, ΔT and wind (as the summary reports them) flown by Aircraft.predict() give its
-    result: exactly over a distance; on a plan to the rounding of the wind speed's kt round trip."""
+    result: exactly over a distance; on a plan to 1e-12 (the reported wind speed's kt round trip)."""
     t = small_table()
     sp = Spread(mass_sd_pct=4, isa_dev_sd_K=3, wind_sd_kt=12, wind_dir_sd_deg=10, cas_sd_kt=0, mach_sd=0)
     s = run(t, members=3, seed=11, spread=sp, bada_dir=bada, workers=0).summary
@@ -140,7 +140,8 @@ def test_members_fly_their_drawn_inputs(db, bada):
         row = t[t["id"] == r["id"]].iloc[0].to_dict()
         if isinstance(row["flight_plan"], str):
             p = predict_row(db, row, r)
-            assert r["time_s"] == pytest.approx(p.total.time_s, rel=1e-9) and r["fuel_kg"] == pytest.approx(p.total.fuel_kg, rel=1e-9)
+            # (measured: equal; 1e-12 allows the reported wind speed's kt round trip an ulp)
+            assert r["time_s"] == pytest.approx(p.total.time_s, rel=1e-12) and r["fuel_kg"] == pytest.approx(p.total.fuel_kg, rel=1e-12)
         else:
             p = predict_row(db, row, {k: r[k] for k in ("mass_kg", "isa_dev_K", "tailwind_kt")})
             assert (r["time_s"], r["fuel_kg"]) == (p.total.time_s, p.total.fuel_kg), r["id"]
@@ -382,6 +383,11 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
     pct = pd.read_parquet(tmp_path / "o" / "percentiles.parquet")
     assert len(pct) == 13 and (pct.loc[pct["id"] == "u1", "failed"] == 2).all()
     assert pct.loc[pct["id"] == "u1", "time_s_p50"].isna().all() and pct.loc[pct["id"] == "ok2", "time_s_p50"].notna().all()
+    ok2, row = s[s["id"] == "ok2"], pct[pct["id"] == "ok2"].iloc[0]
+    for c in ("time_s", "fuel_kg"):
+        for q in (5, 50, 95):
+            assert row[f"{c}_p{q}"] == np.percentile(ok2[c].to_numpy(), q)
+        assert row[f"{c}_mean"] == np.mean(ok2[c].to_numpy())
     assert "11 flights" in p.stderr
 
 

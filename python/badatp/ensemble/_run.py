@@ -365,33 +365,23 @@ def _percentiles(summary: Any, members: int) -> Any:
     import pyarrow as pa
 
     n_f = summary.num_rows // members
-    ids = summary.column("id").take(pa.array(np.arange(n_f, dtype=np.int64) * members))
+    firsts = pa.array(np.arange(n_f, dtype=np.int64) * members)
     err = np.array(summary.column("error").to_pylist(), dtype=object).reshape(n_f, members)
-    failed = (err != "").sum(axis=1).astype(np.int32)
     cols: dict[str, Any] = {
-        "id": ids,
-        "aircraft": summary.column("aircraft").take(pa.array(np.arange(n_f, dtype=np.int64) * members)),
+        "id": summary.column("id").take(firsts),
+        "aircraft": summary.column("aircraft").take(firsts),
         "members": pa.array(np.full(n_f, members, dtype=np.int32)),
-        "failed": pa.array(failed),
+        "failed": pa.array((err != "").sum(axis=1).astype(np.int32)),
     }
     for name in ("time_s", "fuel_kg"):
         v = summary.column(name).to_numpy(zero_copy_only=False).astype(np.float64).reshape(n_f, members)
-        good = ~np.isnan(v)
-        for q in (5, 50, 95):
+        rows = ~np.isnan(v).all(axis=1)  # flights with a predicted member (the others: null)
+        # Linear interpolation between order statistics (NumPy's default) over the predicted members.
+        for stat, f in (("p5", lambda x: np.nanpercentile(x, 5, axis=1)), ("p50", lambda x: np.nanpercentile(x, 50, axis=1)),
+                        ("p95", lambda x: np.nanpercentile(x, 95, axis=1)), ("mean", lambda x: np.nanmean(x, axis=1))):
             p = np.full(n_f, np.nan)
-            rows = good.any(axis=1)
-            if rows.any():
-                # Linear interpolation between order statistics (NumPy's default) over the predicted members.
-                with np.errstate(all="ignore"):
-                    import warnings
-
-                    with warnings.catch_warnings():
-                        warnings.simplefilter("ignore", RuntimeWarning)
-                        p[rows] = np.nanpercentile(v[rows], q, axis=1)
-            cols[f"{name}_p{q}"] = pa.array(p, mask=np.isnan(p))
-        with np.errstate(all="ignore"):
-            m = np.where(good.any(axis=1), np.nansum(np.where(good, v, 0), axis=1) / np.maximum(good.sum(axis=1), 1), np.nan)
-        cols[f"{name}_mean"] = pa.array(m, mask=np.isnan(m))
+            p[rows] = f(v[rows])
+            cols[f"{name}_{stat}"] = pa.array(p, mask=~rows)
     first = [next((e for e in row if e), "") for row in err]
     cols["error"] = pa.array(first, pa.string())
     return pa.table(cols)
