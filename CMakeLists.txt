@@ -86,11 +86,11 @@ if(BADATP_BUILD_LOADER)
   find_package(nlohmann_json 3 REQUIRED)
   add_library(badatp_loader
     src/fields.cpp src/opf.cpp src/apf.cpp src/table_writer.cpp
-    src/gpf.cpp src/synonym.cpp src/table_reader.cpp src/database.cpp src/writer.cpp src/flight_plan.cpp)
+    src/gpf.cpp src/synonym.cpp src/table_reader.cpp src/database.cpp src/writer.cpp src/flight_plan_reader.cpp)
   add_library(badatp::loader ALIAS badatp_loader)
   set_target_properties(badatp_loader PROPERTIES EXPORT_NAME loader OUTPUT_NAME badatp_loader)
   target_link_libraries(badatp_loader PUBLIC badatp::badatp PRIVATE fmt::fmt)
-  # nlohmann_json (header-only, src/flight_plan.cpp only) is a build-time dependency: its include
+  # nlohmann_json (header-only, src/flight_plan_reader.cpp only) is a build-time dependency: its include
   # directories and definitions rather than a PRIVATE link, which a static library would export
   # ($<LINK_ONLY:...>) and so make every consumer of badatp::loader find nlohmann_json too.
   target_include_directories(badatp_loader SYSTEM PRIVATE
@@ -103,7 +103,7 @@ if(BADATP_BUILD_LOADER)
   endif()
 endif()
 
-# GRIB weather (badatp/loader/weather.hpp: GFS, ERA5 … on pressure levels into a GriddedWeather): the
+# GRIB weather (badatp/loader/weather_grib.hpp: GFS, ERA5 … on pressure levels into a GriddedWeather): the
 # loader plus ecCodes' C library (Debian libeccodes-dev), found by path like GeographicLib rather than
 # through ecCodes' CMake package config (which may pull in its Fortran targets).
 if(BADATP_BUILD_LOADER)

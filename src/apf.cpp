@@ -1,4 +1,6 @@
 // APF reader (BADA 3.7 section 6.5).
+#include "badatp/loader/apf.hpp"
+
 #include <algorithm>
 #include <cctype>
 

@@ -5,7 +5,8 @@
 #include <map>
 #include <set>
 
-#include "badatp/loader/opf_apf.hpp"
+#include "badatp/loader/apf.hpp"
+#include "badatp/loader/opf.hpp"
 #include "fields.hpp"
 
 namespace badatp {

@@ -1,4 +1,6 @@
 // OPF reader (BADA 3.7 section 6.4): the data lines, field by field in the manual's Fortran formats.
+#include "badatp/loader/opf.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <limits>
 #include <regex>
 
-#include "badatp/loader/tables.hpp"
+#include "badatp/loader/table_reader.hpp"
 #include "fields.hpp"
 
 namespace badatp {

@@ -1,7 +1,7 @@
 // GRIB reader (badatp::weather): u, v and t on pressure levels through the ecCodes C API into a
 // badatp::GriddedWeather. Every ecCodes call's return code is checked; any failure is a LoadError
 // naming the file and the message.
-#include "badatp/loader/weather.hpp"
+#include "badatp/loader/weather_grib.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "badatp/batch.hpp"
+#include "badatp/arrays/batch.hpp"
 #include "badatp/loader.hpp"
 #include "support/demo.hpp"
 

@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "badatp/loader.hpp"
-#include "badatp/model.hpp"
+#include "badatp/model/aircraft.hpp"
 
 namespace oracle {
 

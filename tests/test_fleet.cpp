@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "badatp/fleet.hpp"
+#include "badatp/arrays/fleet.hpp"
 #include "badatp/loader.hpp"
 #include "support/demo.hpp"
 

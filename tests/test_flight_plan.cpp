@@ -1,4 +1,4 @@
-// The JSON flight-plan reader (badatp/loader/flight_plan.hpp): the documented example read into its
+// The JSON flight-plan reader (badatp/loader/flight_plan_reader.hpp): the documented example read into its
 // exact SI values; every rejected input a LoadError at the right line, column and JSON pointer
 // (schema errors, zero-length legs, a holding at the destination, syntax errors, a missing file);
 // the positions of values (position_of); the two sample plans of data/flight_plans.
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "badatp/loader/flight_plan.hpp"
-#include "badatp/units.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
+#include "badatp/model/units.hpp"
 
 using namespace badatp;
 

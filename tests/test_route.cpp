@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "badatp/fleet.hpp"
+#include "badatp/arrays/fleet.hpp"
 #include "badatp/loader.hpp"
 #include "support/demo.hpp"
-#include "badatp/route_prediction.hpp"
+#include "badatp/lateral/route_prediction.hpp"
 
 using namespace badatp;
 using badatp::test::a306;
@@ -620,13 +620,6 @@ void fly(Cruising& c, double seconds) {
   for (double t = 0; t < seconds; t += 1.0) step(a306(), globals(), c.s, c.intent, c.env, &c.route, 1.0);
 }
 
-// A wind field that is the same everywhere (the interface the weather of GRIB2 files implements).
-struct UniformField : WindField {
-  WindVector w;
-  explicit UniformField(WindVector v) : w(v) {}
-  WindVector at(double, double, double, double) const noexcept override { return w; }
-};
-
 }  // namespace
 
 TEST_CASE("a heading clearance turns onto the heading and holds it; resume flies to the next waypoint", "[route][clearance]") {
@@ -721,32 +714,6 @@ TEST_CASE("the fleet follows altitude, speed and heading clearances bit for bit 
   }
   CHECK(differing == 0);
   CHECK(fleet.stats().vectorised > 0);
-}
-
-TEST_CASE("a wind field flies as the same wind given by altitude", "[route][wind]") {
-  const LatLon dep{50.0, 0.0};
-  const auto pts = along(dep, 60.0, {250e3, 500e3});
-  FlightPlan p = plan_of(dep, pts[1], 330);
-  p.route = {wpt("A", pts[0])};
-  const WindVector w = WindVector::from(300.0, units::kt_to_mps(50));
-  Intent in;
-  FlightEnvironment by_altitude, by_field;
-  apply_flight_plan(p, Intent{}, FlightEnvironment{}, in, by_altitude);
-  by_field = by_altitude;
-  by_altitude.wind_vectors = WindVectorProfile::constant(w);
-  const UniformField field(w);
-  by_field.wind_field = &field;
-  RouteOptions opt;
-  opt.turn_wind_mps = std::hypot(w.east_mps, w.north_mps);
-  const Prediction a = predict(a306(), globals(), p, in, by_altitude, 1.0, opt);
-  const Prediction b = predict(a306(), globals(), p, in, by_field, 1.0, opt);
-  REQUIRE(a.samples.size() == b.samples.size());
-  for (std::size_t i = 0; i < a.samples.size(); ++i) {
-    CAPTURE(i);
-    REQUIRE(a.samples[i].dist_m == b.samples[i].dist_m);
-    REQUIRE(a.samples[i].heading_deg == b.samples[i].heading_deg);
-  }
-  CHECK(a.samples.back().t_s == b.samples.back().t_s);
 }
 
 TEST_CASE("a higher altitude cleared during a step descent is climbed to, not jumped to", "[route][clearance]") {

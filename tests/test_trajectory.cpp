@@ -9,7 +9,7 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/trajectory.hpp"
+#include "badatp/flight/trajectory.hpp"
 #include "support/demo.hpp"
 
 using namespace badatp;

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "badatp/fleet.hpp"
+#include "badatp/arrays/fleet.hpp"
 #include "badatp/loader.hpp"
 #include "support/demo.hpp"
-#include "badatp/route_prediction.hpp"
-#include "badatp/weather.hpp"
+#include "badatp/lateral/route_prediction.hpp"
+#include "badatp/air/weather.hpp"
 
 using namespace badatp;
 using badatp::test::a306;

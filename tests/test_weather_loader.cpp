@@ -1,4 +1,4 @@
-// The GRIB weather reader (badatp/loader/weather.hpp) over files written by tests/support/
+// The GRIB weather reader (badatp/loader/weather_grib.hpp) over files written by tests/support/
 // grib_writer.hpp: analytic fields read back exactly (uniform, linear in latitude, in ln p, in time),
 // the same content in every layout (message order, longitudes 0 … 360 or −180 … 180, scanning
 // directions, GRIB1 or GRIB2, one file or one per time) giving the same lookups bit for bit, a global
@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "badatp/loader/weather.hpp"
+#include "badatp/loader/weather_grib.hpp"
 #include "support/grib_writer.hpp"
 
 using namespace badatp;

@@ -23,10 +23,10 @@
 
 #include "badatp/arrays.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/loader/flight_plan.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
 #include "badatp/loader/table_writer.hpp"
-#include "badatp/route_prediction.hpp"
-#include "badatp/weather.hpp"
+#include "badatp/lateral/route_prediction.hpp"
+#include "badatp/air/weather.hpp"
 #include "cli.hpp"
 #include "bench_support.hpp"
 #include "tool_support.hpp"

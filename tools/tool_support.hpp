@@ -10,7 +10,7 @@
 
 #include "badatp/loader/database.hpp"
 #include "badatp/loader/error.hpp"
-#include "badatp/model.hpp"
+#include "badatp/model/aircraft.hpp"
 
 namespace CLI {
 class App;

@@ -6,6 +6,6 @@
 #pragma once
 
 #include "badatp/badatp.hpp"
-#include "badatp/numeric_eigen.hpp"
-#include "badatp/batch.hpp"
-#include "badatp/fleet.hpp"
+#include "badatp/arrays/numeric_eigen.hpp"
+#include "badatp/arrays/batch.hpp"
+#include "badatp/arrays/fleet.hpp"

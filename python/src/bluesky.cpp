@@ -2,7 +2,7 @@
 // badatp.bluesky), and the C++-side timing of the batch kernel (benchmarks/bench_python.py).
 //
 // _state_performance evaluates, element by element, what the core's generic functions of
-// badatp/point.hpp, thrust.hpp, aerodynamics.hpp, fuel.hpp, envelope.hpp and configuration.hpp give
+// badatp/model/point.hpp, thrust.hpp, aerodynamics.hpp, fuel.hpp, envelope.hpp and configuration.hpp give
 // at (model, h, TAS, vertical speed, mass): it composes them, it computes nothing of its own.
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "badatp/batch.hpp"
-#include "badatp/coefficients.hpp"
-#include "badatp/configuration.hpp"
-#include "badatp/envelope.hpp"
-#include "badatp/point.hpp"
+#include "badatp/arrays/batch.hpp"
+#include "badatp/model/coefficients.hpp"
+#include "badatp/model/configuration.hpp"
+#include "badatp/model/envelope.hpp"
+#include "badatp/model/point.hpp"
 #include "common.hpp"
 
 namespace badatp::py {

@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "badatp/atmosphere.hpp"
-#include "badatp/loader/weather.hpp"
-#include "badatp/model.hpp"
-#include "badatp/phase.hpp"
+#include "badatp/model/atmosphere.hpp"
+#include "badatp/loader/weather_grib.hpp"
+#include "badatp/model/aircraft.hpp"
+#include "badatp/model/phase.hpp"
 
 namespace badatp::py {
 

@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "badatp/loader/error.hpp"
-#include "badatp/loader/flight_plan.hpp"
-#include "badatp/route_prediction.hpp"
-#include "badatp/trajectory.hpp"
-#include "badatp/units.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
+#include "badatp/lateral/route_prediction.hpp"
+#include "badatp/flight/trajectory.hpp"
+#include "badatp/model/units.hpp"
 #include "flight_setup.hpp"
 
 namespace badatp::py {

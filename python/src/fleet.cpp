@@ -1,4 +1,4 @@
-// badatp._badatp: badatp::Fleet (badatp/fleet.hpp) for simulators: aircraft of mixed types stepped
+// badatp._badatp: badatp::Fleet (badatp/arrays/fleet.hpp) for simulators: aircraft of mixed types stepped
 // together, the state as NumPy views of the fleet's Eigen arrays.
 #include <nanobind/stl/string.h>
 
@@ -7,8 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "badatp/fleet.hpp"
-#include "badatp/route_prediction.hpp"
+#include "badatp/arrays/fleet.hpp"
+#include "badatp/lateral/route_prediction.hpp"
 #include "flight_setup.hpp"
 
 namespace badatp::py {

@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "badatp/flight.hpp"
-#include "badatp/loader/flight_plan.hpp"
+#include "badatp/flight/inputs.hpp"
+#include "badatp/flight/outputs.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
 #include "common.hpp"
 
 namespace badatp::py {

@@ -10,13 +10,15 @@
 #include <cstdio>
 #include <string>
 
-#include "badatp/airspeed.hpp"
-#include "badatp/flight.hpp"
-#include "badatp/flight_plan.hpp"
+#include "badatp/model/airspeed.hpp"
+#include "badatp/flight/inputs.hpp"
+#include "badatp/flight/outputs.hpp"
+#include "badatp/flight/state.hpp"
+#include "badatp/lateral/flight_plan.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/loader/weather.hpp"
+#include "badatp/loader/weather_grib.hpp"
 #include "badatp/version.hpp"
-#include "badatp/weather.hpp"
+#include "badatp/air/weather.hpp"
 #include "common.hpp"
 
 namespace badatp::py {

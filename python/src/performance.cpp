@@ -1,4 +1,4 @@
-// badatp._badatp: point performance over arrays of conditions (the batch kernel, badatp/batch.hpp)
+// badatp._badatp: point performance over arrays of conditions (the batch kernel, badatp/arrays/batch.hpp)
 // and the PTF/PTD text (badatp/loader/table_writer.hpp), as ptf-generator writes them.
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
@@ -13,9 +13,9 @@
 #include <string>
 #include <string_view>
 
-#include "badatp/batch.hpp"
+#include "badatp/arrays/batch.hpp"
 #include "badatp/loader/table_writer.hpp"
-#include "badatp/performance_table.hpp"
+#include "badatp/model/performance_table.hpp"
 #include "common.hpp"
 
 namespace badatp::py {

@@ -1,5 +1,5 @@
-// badatp._badatp: whole-flight predictions over a distance (badatp/trajectory.hpp) or on a flight
-// plan's route (badatp/route_prediction.hpp), in still air, a wind or a GRIB weather field.
+// badatp._badatp: whole-flight predictions over a distance (badatp/flight/trajectory.hpp) or on a flight
+// plan's route (badatp/lateral/route_prediction.hpp), in still air, a wind or a GRIB weather field.
 #include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/string.h>
 
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "badatp/loader/flight_plan.hpp"
-#include "badatp/loader/weather.hpp"
-#include "badatp/route_prediction.hpp"
-#include "badatp/trajectory.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
+#include "badatp/loader/weather_grib.hpp"
+#include "badatp/lateral/route_prediction.hpp"
+#include "badatp/flight/trajectory.hpp"
 #include "flight_setup.hpp"
 
 namespace badatp::py {

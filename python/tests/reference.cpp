@@ -14,8 +14,8 @@
 
 #include "badatp/badatp.hpp"
 #include "badatp/loader.hpp"
-#include "badatp/loader/flight_plan.hpp"
-#include "badatp/route_prediction.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
+#include "badatp/lateral/route_prediction.hpp"
 
 using namespace badatp;
 

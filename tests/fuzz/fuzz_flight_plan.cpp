@@ -1,8 +1,8 @@
 // libFuzzer harness: the flight-plan JSON reader (parse_flight_plan), then the route's geometry of
 // what it accepted (Route: geodesic legs, turns, holdings; GeographicLib), with every error a
 // LoadError (reader) or a FlightPlanError (geometry) and every accepted route finite and contiguous.
-#include "badatp/loader/flight_plan.hpp"
-#include "badatp/route.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
+#include "badatp/lateral/route.hpp"
 #include "harness.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

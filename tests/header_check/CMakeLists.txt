@@ -8,8 +8,9 @@ file(GLOB_RECURSE _badatp_public_headers CONFIGURE_DEPENDS
 list(SORT _badatp_public_headers)
 
 # The headers that need Eigen (badatp::arrays); every other header must compile without it.
-set(_badatp_eigen_headers badatp/arrays.hpp badatp/batch.hpp badatp/fleet.hpp badatp/numeric_eigen.hpp
-    badatp/detail/fleet_kernel.hpp)
+set(_badatp_eigen_headers badatp/arrays.hpp)
+file(GLOB_RECURSE _badatp_arrays_headers RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/badatp/arrays/*.hpp")
+list(APPEND _badatp_eigen_headers ${_badatp_arrays_headers})
 set(_badatp_header_tus)
 set(_badatp_eigen_tus)
 foreach(header IN LISTS _badatp_public_headers)

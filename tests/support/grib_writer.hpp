@@ -16,8 +16,8 @@
 
 #include <eccodes.h>
 
-#include "badatp/units.hpp"
-#include "badatp/weather.hpp"
+#include "badatp/model/units.hpp"
+#include "badatp/air/weather.hpp"
 
 namespace badatp::test {
 

@@ -10,7 +10,7 @@
 #include "badatp/loader/error.hpp"
 #include "badatp/loader/gpf.hpp"
 #include "badatp/loader/synonym.hpp"
-#include "badatp/model.hpp"
+#include "badatp/model/aircraft.hpp"
 
 namespace badatp {
 

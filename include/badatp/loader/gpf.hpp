@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "badatp/loader/error.hpp"
-#include "badatp/model.hpp"
+#include "badatp/model/aircraft.hpp"
 
 namespace badatp {
 

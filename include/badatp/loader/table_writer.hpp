@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "badatp/model.hpp"
-#include "badatp/performance_table.hpp"
+#include "badatp/model/aircraft.hpp"
+#include "badatp/model/performance_table.hpp"
 
 namespace badatp {
 

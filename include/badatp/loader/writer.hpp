@@ -7,7 +7,7 @@
 #include <string>
 
 #include "badatp/loader/gpf.hpp"
-#include "badatp/model.hpp"
+#include "badatp/model/aircraft.hpp"
 
 namespace badatp {
 

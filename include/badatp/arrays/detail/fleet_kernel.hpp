@@ -1,0 +1,335 @@
+// Internal: the vectorised step of badatp::Fleet (fleet.hpp).
+//
+// What is the kernel's own: grouping (by phase, speed law and engine type: one compiled kernel per
+// group, no per-element branches on any of them), gathering a group's aircraft into blocks of up
+// to num::kBlockSize on the stack, the RK4 of a block, and scattering the steps it could take back.
+// The physics is not: every stage is detail::stage_values() and the mode at the end of the step is
+// detail::mode_at(), the functions that the scalar step() evaluates for one aircraft, here on
+// arrays. With the exact numeric policy the block's numbers are therefore those of step(), bit for
+// bit; with num::Fast the transcendental functions are Eigen's vectorised ones.
+//
+// A block integrates one RK4 piece per aircraft under the mode it had at the start of the step. An
+// aircraft whose mode changes or whose phase ends inside the step (a speed band, the crossover,
+// the tropopause, a configuration, h_des, the reduced-power cut-off, the end of a speed change,
+// top of climb or descent, landing) is not taken: Fleet::step() gives it to the scalar advance()
+// with its event location, from its untouched start state.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <vector>
+
+#include "badatp/flight/detail/integrator.hpp"
+#include "badatp/arrays/numeric_eigen.hpp"
+
+namespace badatp::detail {
+
+/// Visit the fields of two instances of the kernel's per-aircraft structs pairwise.
+template <class A, class B, class F>
+void for_each_field(FlightFacts<A>& a, const FlightFacts<B>& b, F&& f) {
+  f(a.h_dep_m, b.h_dep_m), f(a.h_dest_m, b.h_dest_m), f(a.cruise_h_m, b.cruise_h_m), f(a.reduced_on, b.reduced_on);
+  f(a.floor_h_m, b.floor_h_m);
+}
+template <class A, class B, class F>
+void for_each_field(generic::ScheduleBand<A>& a, const generic::ScheduleBand<B>& b, F&& f) {
+  f(a.lo_m, b.lo_m), f(a.hi_m, b.hi_m), f(a.inc_kt, b.inc_kt), f(a.cap_kt, b.cap_kt), f(a.top, b.top);
+  f(a.mach, b.mach), f(a.h_trans_m, b.h_trans_m), f(a.c_vmin, b.c_vmin), f(a.v_stall_ref_mps, b.v_stall_ref_mps);
+  f(a.m_ref_kg, b.m_ref_kg);
+}
+template <class A, class B, class F>
+void for_each_field(ModeNumbers<A>& a, const ModeNumbers<B>& b, F&& f) {
+  f(a.band, b.band), f(a.law, b.law), f(a.config, b.config), f(a.above_trop, b.above_trop);
+  f(a.high_thrust, b.high_thrust), f(a.reduced, b.reduced);
+}
+static_assert(sizeof(FlightFacts<double>) == 5 * sizeof(double), "add the new field to for_each_field()");
+static_assert(sizeof(generic::ScheduleBand<double>) == 10 * sizeof(double), "add the new field to for_each_field()");
+static_assert(sizeof(ModeNumbers<double>) == 6 * sizeof(double), "add the new field to for_each_field()");
+
+/// What the kernel keeps about one aircraft between steps.
+struct FleetLane {
+  // The flight's numbers, copied from its Context: the lanes of a group are read in the order of the
+  // fleet's arrays, from one contiguous vector (no pointer chasing in the gather).
+  generic::Coefficients<double> k{};
+  FlightFacts<double> flight{};
+  const WindProfile* wind = nullptr;    ///< the flight's wind (nullptr: none)
+  const Path* path = nullptr;           ///< the flight's path (nullptr: none)
+  const WindVectorProfile* vectors = nullptr;  ///< the flight's wind vectors on its path (nullptr: none)
+  EngineType engine = EngineType::Jet;
+  const Context* context = nullptr;
+  Mode mode{};                          ///< the mode of the state the aircraft had after its last step
+  ModeNumbers<double> mode_numbers{};
+  generic::ScheduleBand<double> band{}; ///< the band of the mode's speed (the top band for Mach)
+  // What the end of the kernel's last step computed at the state it left (valid while the state is
+  // that one: `cache_valid`): the air, the speeds the mode flies there (constant laws) and the
+  // state's CAS. The next step starts from them instead of computing them again.
+  bool cache_valid = false;
+  Air air{};
+  generic::Speeds<double> speed{};
+  double state_cas = 0;
+  // On a route: the kernel takes a step only while the path's distance stays below limit_m (the
+  // end of the path segment, and the top of descent where it ends a climb or a step descent).
+  double limit_m = HUGE_VAL;
+  // The state the mode above belongs to (a direct write to the fleet's arrays is noticed).
+  bool mode_known = false;
+  double known_h = 0, known_mass = 0, known_vtas = 0;
+  int known_phase = -1, known_config = -1;
+
+  /// Take the numbers of the flight of `c` (a new aircraft, or a new intent or environment).
+  void set_flight(const Context& c) {
+    context = &c;
+    engine = c.engine;
+    k = c.k;
+    flight = c.flight;
+    wind = c.env->wind.h_m.empty() ? nullptr : &c.env->wind;
+    path = c.path;
+    vectors = c.path && !c.env->wind_vectors.empty() ? &c.env->wind_vectors : nullptr;
+    mode_known = cache_valid = false;
+  }
+
+  /// Take `md` as the mode of the aircraft's state.
+  void set_mode(const Mode& md) {
+    mode = md;
+    mode_numbers = md.numbers();
+    const Local none{};  // (the kernel takes no lane in a weather field: Fleet::kernel_takes())
+    band = band_of_mode(*context, md, none);
+    cache_valid = false;
+  }
+};
+
+/// The kernel: steps a group of aircraft of one phase P, speed law L and engine type E.
+template <class Num>
+class FleetKernel {
+ public:
+  using Block = num::Block;
+  static constexpr int kChunk = num::kBlockSize;
+
+  /// The state arrays of the fleet, indexed by aircraft.
+  struct StateArrays {
+    Eigen::ArrayXd &t_s, &dist_m, &h_m, &vtas, &mass_kg, &fuel_kg;
+    const Eigen::ArrayXd& tod_m;
+    Eigen::ArrayXi& config;
+  };
+
+  /// Step the aircraft idx[0..n) (all of phase P, law L, engine type E; with `Cached`, all with a
+  /// valid cache) by dt; taken[i] = 1 where the step was taken (the state arrays are updated there),
+  /// 0 where the scalar path must take it.
+  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
+  void step(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
+            Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
+    for (int j0 = 0; j0 < n; j0 += kChunk)
+      chunk<P, L, E, Cached>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, taken);
+  }
+
+ private:
+  using Mask = num::mask_t<Block>;
+
+  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
+  void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
+             Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
+    constexpr bool constant = is_constant(L);
+    constexpr bool level = P == Phase::Cruise;  // the altitude, and so the air, stay those of the start
+    gather<P, Cached>(lanes, idx, n, st);
+    // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
+    // atmosphere, band and laws; the first one from the cache.
+    const Mask above = md_.above_trop != 0.0;
+    const generic::Laws<Mask> laws = laws_of(md_);
+    Block dh[4], dx[4], dv[4], dm[4];
+    generic::Speeds<Block> spd;
+    for (int s = 0; s < 4; ++s) {
+      const double f = s == 3 ? 1.0 : 0.5;
+      const Block h = s == 0 ? h0_ : Block(h0_ + f * dt * dh[s - 1]);
+      const Block m = s == 0 ? m0_ : Block(m0_ + f * dt * dm[s - 1]);
+      const Block v = s == 0 ? v0_ : Block(v0_ + f * dt * dv[s - 1]);
+      if (s == 0 && Cached) air_ = c_air_;
+      else if (s == 0 || !level) air_ = generic::atmosphere<Num>(h, k_.atm, above);
+      // A constant law in level flight flies the same speed at every stage (the band's CAS in
+      // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
+      if (s == 0 && Cached && constant) spd = c_spd_;
+      else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
+      else if (s == 0 || !(level && constant)) spd = speeds<L>(m, v);
+      const StageValues<Block> sv =
+          stage_values<P, L, E, Num>(k_, laws, h, m, air_, spd, L == SpeedLaw::ConstantCas, configuration<P>(h), 1.0);
+      dh[s] = sv.f.rocd_mps;
+      dx[s] = sv.gs_air;
+      wind(lanes, idx, n, h, s == 0 ? x0_ : Block(x0_ + f * dt * dx[s - 1]), dx[s]);
+      dv[s] = sv.f.dv_dt;
+      dm[s] = -sv.f.fuel_kgps;
+    }
+    const Block h1 = h0_ + rk4_increment(dt, dh), x1 = x0_ + rk4_increment(dt, dx), dmass = rk4_increment(dt, dm);
+    const Block m1 = m0_ + dmass;
+    Block v1 = v0_ + rk4_increment(dt, dv);
+    // The end state: the mode's speed there (constrain_speed()), then its mode and the phase-end
+    // tests (classify(), with the last stage's rate of climb as the ceiling test's hint). The air is
+    // that of the mode's layer, which is the end state's own wherever the mode stays the same.
+    if constexpr (!level) air_ = generic::atmosphere<Num>(h1, k_.atm, above);
+    if constexpr (constant) {
+      if (!level) spd = speeds<L>(m1, v1);
+      v1 = spd.vtas;
+    }
+    // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
+    const Block cas1 = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(v1, air_));
+    const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, h1, m1, v1, config0_, air_, cas1);
+    Mask ends = reaches_phase_end<P>(k_, f_, h1, x1, m1, tod_);
+    if constexpr (P == Phase::Climb && L != SpeedLaw::Accelerate) {
+      const Mask check = !(dh[3] > 2.0 * kResidualRocMps) && !ends;
+      if (check.any()) {
+        const generic::Speeds<Block> s_end = constant ? spd : speeds<L>(m1, v1);
+        const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, laws, h1, m1, air_, s_end, L == SpeedLaw::ConstantCas,
+                                                                 configuration<P>(h1), 1.0);
+        ends = ends || (check && sv.f.rocd_mps < kResidualRocMps);  // 3.5: residual ROC
+      }
+    }
+    const Mask take = in_band(h1) && !ends && same_mode(md1, md_) && x1 < limit_;
+    // Scatter the steps taken, with what the next step starts from.
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Index i = idx[j];
+      FleetLane& l = lanes[static_cast<std::size_t>(i)];
+      taken[i] = take[j] ? 1 : 0;
+      l.cache_valid = take[j];
+      if (!take[j]) continue;
+      st.h_m[i] = h1[j];
+      st.dist_m[i] = x1[j];
+      st.vtas[i] = v1[j];
+      st.mass_kg[i] = m1[j];
+      st.fuel_kg[i] -= dmass[j];
+      st.t_s[i] += dt;
+      st.config[i] = static_cast<int>(md_.config[j]);  // advance(): the state takes the mode's configuration
+      l.air = Air{air_.T[j], air_.p[j], air_.rho[j], air_.a[j]};
+      if constexpr (constant) l.speed = generic::Speeds<double>{spd.vtas[j], spd.vcas[j], spd.mach[j]};
+      l.state_cas = cas1[j];
+    }
+  }
+
+  /// The coefficients (in the order of generic::for_each_coefficient()) that the model of phase P
+  /// reads: bit i for the i-th. The others are not gathered; they hold NaN in the chunk, so that a
+  /// read of one would show in every number it reaches (test_fleet compares them all with step()).
+  template <Phase P>
+  static constexpr std::uint64_t coefficients_read() noexcept {
+    auto bits = [](std::initializer_list<int> l) {
+      std::uint64_t b = 0;
+      for (int i : l) b |= std::uint64_t{1} << i;
+      return b;
+    };
+    // the atmosphere (0-2), max climb thrust (3-6), clean drag (13-15), TSFC (21, 22), 5.2 (40)
+    const std::uint64_t all = bits({0, 1, 2, 3, 4, 5, 6, 13, 14, 15, 21, 22, 40});
+    if constexpr (P == Phase::Climb)  // reduced power and h_max/act (27-32), TO/IC thresholds (36, 37)
+      return all | bits({27, 28, 29, 30, 31, 32, 36, 37});
+    else if constexpr (P == Phase::Cruise)  // C_Tcr (7), idle and cruise fuel (23-25)
+      return all | bits({7, 23, 24, 25});
+    else  // descent thrust (8-12), AP/LD polars and C_des,exp (16-20), idle fuel (23, 24),
+          // minimum speeds (26, 33-35), AP/LD thresholds (38, 39)
+      return all | bits({8, 9, 10, 11, 12, 16, 17, 18, 19, 20, 23, 24, 26, 33, 34, 35, 38, 39});
+  }
+
+  /// Gather a chunk's coefficients (those phase P reads), flight facts, band and mode, state, and
+  /// (Cached) the cache.
+  template <Phase P, bool Cached>
+  void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
+    constexpr std::uint64_t read = coefficients_read<P>();
+    resize<Cached>(n);
+    int field = 0;
+    generic::for_each_coefficient(k_, generic::Coefficients<double>{}, [&field](Block& d, const double&) {
+      if (!(read >> field++ & 1u)) d.setConstant(std::nan(""));
+    });
+    constexpr int kAhead = 4;  // lanes prefetched ahead: a group's lanes are spread over the fleet
+    for (int j = 0; j < std::min(n, kAhead); ++j) prefetch(lanes[static_cast<std::size_t>(idx[j])]);
+    for (int j = 0; j < n; ++j) {
+      if (j + kAhead < n) prefetch(lanes[static_cast<std::size_t>(idx[j + kAhead])]);
+      const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
+      auto put = [j](Block& d, const double& s) { d[j] = s; };
+      int f = 0;
+      generic::for_each_coefficient(k_, l.k, [j, &f](Block& d, const double& s) {
+        if (read >> f++ & 1u) d[j] = s;
+      });
+      for_each_field(f_, l.flight, put);
+      for_each_field(b_, l.band, put);
+      for_each_field(md_, l.mode_numbers, put);
+      const Eigen::Index i = idx[j];
+      h0_[j] = st.h_m[i], x0_[j] = st.dist_m[i], v0_[j] = st.vtas[i], m0_[j] = st.mass_kg[i];
+      tod_[j] = st.tod_m[i];
+      limit_[j] = l.limit_m;
+      config0_[j] = st.config[i];
+      if constexpr (Cached) {
+        c_air_.T[j] = l.air.T, c_air_.p[j] = l.air.p, c_air_.rho[j] = l.air.rho, c_air_.a[j] = l.air.a;
+        c_spd_.vtas[j] = l.speed.vtas, c_spd_.vcas[j] = l.speed.vcas, c_spd_.mach[j] = l.speed.mach;
+        c_cas_[j] = l.state_cas;
+      }
+    }
+  }
+
+  /// Ask for the cache lines of a lane before they are read.
+  static void prefetch(const FleetLane& l) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    const char* p = reinterpret_cast<const char*>(&l);
+    for (std::size_t o = 0; o < sizeof(FleetLane); o += 64) __builtin_prefetch(p + o);
+#else
+    (void)l;
+#endif
+  }
+
+  /// dt/6 (k1 + 2 k2 + 2 k3 + k4): the RK4 increment, in rk4()'s order of operations.
+  static Block rk4_increment(double dt, const Block (&k)[4]) { return dt / 6.0 * (k[0] + 2 * k[1] + 2 * k[2] + k[3]); }
+
+  /// Whether altitude h lies in the mode's band (and on its side of the crossover): the condition
+  /// under which scheduled_speed() gives the mode's band, as speeds_flown() and constrain_speed() test it.
+  Mask in_band(const Block& h) const {
+    return generic::in_band(b_, h) && (generic::schedule_is_mach(b_, h) == (md_.band == double(ScheduledSpeed::kMachBand)));
+  }
+
+  /// The speeds flown at a stage at the air air_ (speeds_flown()): the mode's band's in a constant
+  /// law, else the state's TAS v through CAS.
+  template <SpeedLaw L>
+  generic::Speeds<Block> speeds(const Block& m, const Block& v) const {
+    if constexpr (is_constant(L)) return scheduled_speeds<L, Num>(b_, air_, m);
+    else return state_speeds<Num>(air_, v);
+  }
+
+  /// The stage's configuration code (configuration_of()).
+  template <Phase P>
+  Block configuration(const Block& h) const {
+    if constexpr (P == Phase::Climb) return generic::climb_configuration_of(k_, Block(h - f_.h_dep_m));
+    else if constexpr (P == Phase::Cruise) return num::constant_like(h, generic::code(Configuration::CR));
+    else return md_.config;
+  }
+
+  /// The ground speed from V cos γ at altitude h and path distance x: the wind triangle for the
+  /// aircraft with wind vectors on a path (at the track of the lane's segment there, as evaluate()),
+  /// plus the tailwind of those with a wind profile.
+  static void wind(const std::vector<FleetLane>& lanes, const int* idx, int n, const Block& h, const Block& x, Block& gs) {
+    for (int j = 0; j < n; ++j) {
+      const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
+      if (l.vectors) {
+        const WindVector w = l.vectors->at(h[j]);
+        gs[j] = wind_triangle(gs[j], l.path->track_rad(l.mode.segment, x[j]), w.east_mps, w.north_mps).ground_speed;
+      }
+      if (const WindProfile* w = l.wind) gs[j] += w->at(h[j]);
+    }
+  }
+
+  template <bool Cached>
+  void resize(int n) {
+    auto sz = [n](Block& b, const double&) { b.resize(n); };
+    generic::for_each_coefficient(k_, generic::Coefficients<double>{}, sz);
+    for_each_field(f_, FlightFacts<double>{}, sz);
+    for_each_field(b_, generic::ScheduleBand<double>{}, sz);
+    for_each_field(md_, ModeNumbers<double>{}, sz);
+    for (Block* b : {&h0_, &x0_, &v0_, &m0_, &tod_, &limit_, &config0_}) b->resize(n);
+    if (Cached)
+      for (Block* b : {&c_air_.T, &c_air_.p, &c_air_.rho, &c_air_.a, &c_spd_.vtas, &c_spd_.vcas, &c_spd_.mach, &c_cas_})
+        b->resize(n);
+  }
+
+  generic::Coefficients<Block> k_{};
+  FlightFacts<Block> f_{};
+  generic::ScheduleBand<Block> b_{};
+  ModeNumbers<Block> md_{};
+  Block h0_, x0_, v0_, m0_, tod_, limit_, config0_;
+  BasicAir<Block> c_air_{}, air_{};
+  generic::Speeds<Block> c_spd_{};
+  Block c_cas_;
+};
+
+}  // namespace badatp::detail

@@ -1,0 +1,243 @@
+// Internal: the steps of predict() (trajectory.hpp): fly the climb, integrate the cruise once,
+// solve the top of descent by trial descents, add up the phases.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "badatp/flight/detail/integrator.hpp"
+
+namespace badatp::detail {
+
+/// Bound on the time a phase may take [s] (a phase that does not end is an error, not a hang).
+inline constexpr double kMaxPhaseTime = 24.0 * 3600.0;
+/// Required distance between the landing point and the destination [m].
+inline constexpr double kLandingTol = 0.1 * units::nm;
+
+inline std::string fl_text(double h_m) {
+  return "FL" + std::to_string(static_cast<int>(std::lround(units::m_to_ft(h_m) / 100.0)));
+}
+
+/// Throw PredictionError when a state has left its weather field (kFlagOutsideWeather): the point
+/// (time, position, altitude) and the field's extent, rather than a flight through held values.
+inline void check_weather(const Context& c, const State& s) {
+  if (!(s.flags & kFlagOutsideWeather) || !c.weather) return;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%.4f°%c %.4f°%c", std::fabs(s.lat_deg), s.lat_deg < 0 ? 'S' : 'N', std::fabs(s.lon_deg),
+                s.lon_deg < 0 ? 'W' : 'E');
+  char t[32];
+  std::snprintf(t, sizeof t, "%.1f", s.t_s);
+  throw PredictionError("the weather field does not cover the flight at t = " + std::string(t) + " s (" +
+                        iso8601_utc(c.env->departure_time_s + s.t_s) + "), " + buf + ", " + fl_text(s.h_m) +
+                        ": the field covers " + c.weather->extent());
+}
+
+/// Fly from `s` on the fixed step grid until its phase becomes `until` (or landed), recording a
+/// sample per step and one exactly at each phase change when `out` is given. Throws PredictionError
+/// when the phase does not end within kMaxPhaseTime, the state stops being finite, or the fuel
+/// burnt takes the mass below the OPF's m_min.
+inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<Sample>* out) {
+  const double t_end = s.t_s + kMaxPhaseTime;
+  const double m_min = c.k.m_min_kg;
+  double left = dt;
+  while (s.phase != until && s.phase != Phase::Landed) {
+    const Phase before = s.phase;
+    const double done = advance(c, s, left, true);
+    left -= done;
+    if (out) out->push_back(sample(c, s));
+    // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
+    if (!(left > 1e-9 * dt) || (s.phase == before && (!c.path || !(done > 0.0)))) left = dt;
+    if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
+      throw PredictionError("the profile did not converge: the " + std::string(to_string(before)) + " did not end within " +
+                            std::to_string(static_cast<int>(kMaxPhaseTime / 3600)) + " h");
+    if (s.mass_kg < m_min)
+      throw PredictionError("fuel exhausted: the mass fell below m_min = " + std::to_string(static_cast<int>(m_min)) +
+                            " kg of the OPF in the " + std::string(to_string(before)));
+    if (out) check_weather(c, s);  // (a trial descent, out == nullptr, may leave the field; the flight flown may not)
+  }
+}
+
+/// The take-off needs a rate of climb at the departure field of at least the residual of 3.5 (the
+/// climb ends where the rate of climb falls below it, so below it there is no climb to fly).
+inline void check_takeoff(const Context& c, const State& s) {
+  const double roc = evaluate(c, s, mode_of(c, s)).v.f.rocd_mps;
+  if (!(roc >= kResidualRocMps))
+    throw PredictionError("cannot take off: rate of climb at the departure field " +
+                          std::to_string(static_cast<int>(std::lround(units::mps_to_fpm(roc)))) +
+                          " fpm, below the residual 300 fpm of 3.5");
+}
+
+/// The cruise from the top of climb to the destination distance, flown once on the fixed step grid
+/// (one state per step, the top of climb first). It stops early where the mass falls below m_min
+/// (a top of descent beyond that point then fails in fly() with the reason). On a route, `between`
+/// receives the states inside the steps where a path segment or a phase changes (for the samples).
+inline std::vector<State> cruise_track(const Context& c, const State& toc, double distance_m, double dt,
+                                       std::vector<State>* between = nullptr) {
+  std::vector<State> track{toc};
+  State q = toc;
+  const double t_end = q.t_s + kMaxPhaseTime;
+  while (q.dist_m < distance_m) {
+    const double d0 = q.dist_m;
+    if (between && c.path) {  // the states at the path's segment changes and phase changes inside the step
+      double left = dt;
+      for (int k = 0; k < 64 && left > 1e-9 * dt; ++k) {
+        const double done = advance(c, q, left, true);
+        left -= done;
+        if (left > 1e-9 * dt) between->push_back(q);
+        if (!(done > 0.0) && q.phase == Phase::Landed) break;
+      }
+    } else {
+      advance(c, q, dt, false);
+    }
+    track.push_back(q);
+    if (!(q.dist_m > d0))
+      throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
+    if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
+    check_weather(c, q);
+    if (q.mass_kg < c.k.m_min_kg) break;
+  }
+  return track;
+}
+
+/// Trial descents from a cruise track: the states before a top of descent are the same whatever
+/// the top of descent, so each trial restarts from the last cruise state before it and costs one
+/// descent.
+class DescentTrials {
+ public:
+  DescentTrials(const Context& c, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
+      : c_(c), cruise_(cruise), between_(between), dt_(dt) {}
+
+  /// The landing state for a top of descent at `tod_m`; with `out`, the cruise samples up to it
+  /// and the descent's are appended.
+  State land(double tod_m, std::vector<Sample>* out) const {
+    const std::size_t k = last_before(tod_m);
+    State q = cruise_[k];
+    q.tod_m = tod_m;
+    if (out) {
+      std::size_t b = 0;
+      for (std::size_t i = 1; i <= k; ++i) {
+        for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
+          out->push_back(sample(c_, (*between_)[b]));
+        out->push_back(sample(c_, cruise_[i]));
+      }
+    }
+    if (tod_m <= toc().dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
+      q.phase = Phase::Descent;
+      if (out) out->push_back(sample(c_, q));
+    }
+    fly(c_, q, dt_, Phase::Landed, out);
+    return q;
+  }
+  const State& toc() const noexcept { return cruise_.front(); }
+
+ private:
+  std::size_t last_before(double tod_m) const {  // last cruise state strictly before the TOD
+    const auto it = std::lower_bound(cruise_.begin(), cruise_.end(), tod_m,
+                                     [](const State& a, double d) { return a.dist_m < d; });
+    return it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
+  }
+  const Context& c_;
+  const std::vector<State>& cruise_;
+  const std::vector<State>* between_;
+  double dt_;
+};
+
+/// The top of descent [m] that lands within kLandingTol/2 of `distance_m`, by a secant iteration
+/// on the landing distance (which grows with the TOD almost one for one; it is smooth up to
+/// metre-level jitter from the located switches): at most 12 trial descents after the first two.
+inline double solve_top_of_descent(const DescentTrials& trials, double distance_m, double h_dest_m) {
+  const State& toc = trials.toc();
+  auto miss = [&](double tod) { return trials.land(tod, nullptr).dist_m - distance_m; };
+  // First guess: 3 NM per 1,000 ft to lose.
+  double t0 = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
+  double f0 = miss(t0);
+  if (t0 <= toc.dist_m && f0 > kLandingTol)
+    throw PredictionError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
+                          std::to_string(static_cast<int>((f0 + distance_m) / units::nm)) + " NM, more than the " +
+                          std::to_string(static_cast<int>(distance_m / units::nm)) + " NM given");
+  double t1 = std::max(toc.dist_m, t0 - f0);
+  double f1 = miss(t1);
+  for (int it = 0; it < 12 && std::fabs(f1) > 0.5 * kLandingTol; ++it) {
+    const double slope = (t1 != t0 && f1 != f0) ? (f1 - f0) / (t1 - t0) : 1.0;
+    const double t2 = std::max(toc.dist_m, t1 - f1 / (std::fabs(slope) > 0.2 ? slope : 1.0));
+    t0 = t1;
+    f0 = f1;
+    t1 = t2;
+    f1 = miss(t1);
+    if (t1 <= toc.dist_m && f1 > kLandingTol)
+      throw PredictionError("distance too short: climb and descent alone need " +
+                            std::to_string(static_cast<int>((f1 + distance_m) / units::nm)) + " NM");
+  }
+  return t1;
+}
+
+/// The phase totals, the top of descent and the notes of a prediction from its samples, the top of
+/// climb and the landing state.
+inline void add_up(Prediction& pr, const State& toc, const State& fin, double distance_m, double tod_m) {
+  pr.landing_error_m = fin.dist_m - distance_m;
+  pr.climb = PhaseTotals{toc.t_s, toc.dist_m, toc.fuel_kg};
+  // The top of descent is a sample of its own (fly() records one at each phase change).
+  // (A step descent of a route before it is not the top of descent; the switch is located to far
+  // better than the metre of tolerance, and samples lie a step apart.)
+  const auto tod = std::find_if(pr.samples.begin(), pr.samples.end(), [&](const Sample& x) {
+    return (x.phase == Phase::Descent || x.phase == Phase::Landed) && x.dist_m >= std::max(tod_m, toc.dist_m) - 1.0;
+  });
+  const bool found = tod != pr.samples.end();
+  const double fuel_tod = found ? tod->fuel_kg : toc.fuel_kg;
+  pr.tod_t_s = found ? tod->t_s : toc.t_s;
+  pr.tod_dist_m = found ? tod->dist_m : toc.dist_m;
+  pr.cruise = PhaseTotals{pr.tod_t_s - pr.toc_t_s, pr.tod_dist_m - pr.toc_dist_m, fuel_tod - toc.fuel_kg};
+  pr.descent = PhaseTotals{fin.t_s - pr.tod_t_s, fin.dist_m - pr.tod_dist_m, fin.fuel_kg - fuel_tod};
+  if (std::any_of(pr.samples.begin(), pr.samples.end(), [](const Sample& x) { return x.flags & kFlagMaxCruiseThrust; }))
+    pr.note += std::string(pr.note.empty() ? "" : "; ") + "cruise drag exceeded the max cruise thrust (3.7-8)";
+}
+
+/// The state at the departure field on the climb schedule (initial_state() of trajectory.hpp).
+inline State initial_state_of(const Context& c) {
+  State s;
+  s.h_m = c.env->h_departure_m;
+  s.mass_kg = c.intent->takeoff_mass_kg > 0 ? c.intent->takeoff_mass_kg : c.ac->opf.m_ref_t * units::tonne;
+  s.phase = Phase::Climb;
+  s.tod_m = HUGE_VAL;
+  const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);
+  const Local& l = localize(c, segment_of(c, s), s);
+  const Air air = generic::atmosphere(s.h_m, coefficients_of(c, l).atm);
+  s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
+  locate(c, s);
+  return s;
+}
+
+/// A whole flight of a context (predict() of trajectory.hpp; the inputs checked by the caller).
+inline Prediction predict_flight(const Context& c, double dt) {
+  Prediction pr;
+  // Take-off and climb.
+  State s = initial_state_of(c);
+  pr.samples.push_back(sample(c, s));
+  check_takeoff(c, s);
+  fly(c, s, dt, Phase::Cruise, &pr.samples);
+  const State toc = s;
+  pr.toc_t_s = toc.t_s;
+  pr.toc_dist_m = toc.dist_m;
+  pr.cruise_h_m = toc.cruise_h_m;
+  pr.ceiling_limited = (toc.flags & kFlagCeiling) != 0;
+  if (pr.ceiling_limited)
+    pr.note = "levelled off at " + fl_text(toc.cruise_h_m) +
+              " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
+  // Cruise (once) and descent (from the solved or given top of descent).
+  std::vector<State> between;
+  const std::vector<State> cruise = cruise_track(c, toc, c.intent->distance_m, dt, &between);
+  const DescentTrials trials(c, cruise, dt, &between);
+  const double tod = c.intent->tod_distance_m >= 0 ? c.intent->tod_distance_m
+                                                : solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m);
+  const State fin = trials.land(tod, &pr.samples);
+  add_up(pr, toc, fin, c.intent->distance_m, tod);
+  if (c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol)
+    throw PredictionError("top of descent not found: landing point " + std::to_string(pr.landing_error_m / units::nm) +
+                          " NM from the destination");
+  return pr;
+}
+
+}  // namespace badatp::detail

@@ -1,0 +1,44 @@
+/// @file
+/// @brief What a flight is given: its intent (what it is asked to do) and its environment (the
+/// atmosphere, winds, weather field and fields it flies in).
+#pragma once
+
+#include "badatp/air/wind.hpp"
+#include "badatp/model/atmosphere.hpp"
+#include "badatp/model/speed_schedule.hpp"
+
+namespace badatp {
+
+class WeatherField;
+
+/// Everything about the flight that is not the aircraft or the intent.
+struct FlightEnvironment {
+  Environment atmosphere{};      ///< ΔT_ISA and atmosphere model
+  WindProfile wind{};            ///< along-track wind (a tailwind added to the ground speed, on a route too)
+  WindVectorProfile wind_vectors{};  ///< wind vectors by altitude (on a route: the wind triangle)
+  /// Weather by position, altitude and time (on a route; weather.hpp): its wind is added to
+  /// wind_vectors, its ΔT_ISA to atmosphere.dT_isa_K, at every evaluation. Not owned.
+  const WeatherField* weather = nullptr;
+  double departure_time_s = 0.0;  ///< take-off time on the weather field's clock [s since 1970-01-01T00:00Z]
+  double h_departure_m = 0.0;    ///< departure field elevation [m]
+  double h_destination_m = 0.0;  ///< destination field elevation [m]
+};
+
+/// What the flight is asked to do.
+struct Intent {
+  double cruise_h_m = -1.0;       ///< cruise altitude [m]; < 0: the highest reachable (h_max/act, 3.5 (a))
+  double distance_m = 0.0;        ///< ground distance from departure to destination [m]
+  double tod_distance_m = -1.0;   ///< explicit top-of-descent distance [m]; < 0: solved so the flight lands at distance_m
+  double takeoff_mass_kg = -1.0;  ///< take-off mass [kg]; < 0: m_ref
+  /// @var climb_speeds
+  /// APF speed overrides of the climb (section 4).
+  /// @var cruise_speeds
+  /// APF speed overrides of the cruise.
+  /// @var descent_speeds
+  /// APF speed overrides of the descent.
+  SpeedOverride climb_speeds{}, cruise_speeds{}, descent_speeds{};  // APF overrides (section 4)
+  bool reduced_power = true;      ///< reduced climb power (3.8)
+  bool expedited_descent = false; ///< drag × C_des,exp in descent (5.4)
+};
+
+}  // namespace badatp

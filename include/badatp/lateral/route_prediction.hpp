@@ -1,0 +1,410 @@
+/// @file
+/// @brief Whole flights on a flight plan's route: the route built (its turn radii from the predicted
+/// speeds), the profile predicted along it with the top of descent solved on the flown path, the
+/// waypoints passed, the holdings flown and the constraints checked.
+///
+/// The turn radii depend on the speed at each turn and the speed on the profile: the route is first
+/// built with the speeds of a flight over the waypoints' geodesic distance, then rebuilt with the
+/// speeds of the flight on it (RouteOptions::iterations routes in all; the radius changes by less
+/// than a metre after the second).
+///
+/// Constraints. At-or-below and at constraints of the first half of the path level the climb off
+/// (route.hpp). In the second half (the descent), an at-or-below or at constraint that the idle
+/// descent from the top of descent would pass too high moves the descent earlier: the flight
+/// descends with the descent law of the model to the constraint's level so as to reach it at the
+/// waypoint (route.hpp: Route::descend_from), holds it, and leaves it at the top of descent solved
+/// for the landing. A constraint that still cannot be met (an at-or-above that the climb reaches too
+/// late, a descent constraint too close to the top of climb, a speed limit that the deceleration
+/// does not reach before the next waypoint) does not stop the prediction: it is listed in
+/// Prediction::misses with the waypoint, the amount and the reason, and the samples carry the flags.
+/// A plan that cannot be flown at all (no cruise level, a constraint above the aircraft's maximum
+/// operating altitude or below a field, a CAS limit below its minimum speed, a holding at the
+/// destination, equal consecutive points) is a FlightPlanError before any integration
+/// (check_flight_plan()).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "badatp/lateral/route.hpp"
+#include "badatp/flight/trajectory.hpp"
+#include "badatp/air/weather.hpp"
+
+namespace badatp {
+
+/// Options of a prediction on a route.
+struct RouteOptions {
+  int iterations = 2;  ///< routes built (≥ 1): the first from a flight over the geodesic distance
+  bool descent_constraints = true;  ///< move the descent earlier for at-or-below constraints of the descent
+  /// The wind speed [m/s] the turn radii allow for; < 0: the largest of FlightEnvironment::wind_vectors
+  /// plus, in a weather field, the field's largest at the waypoints (at the altitude and time a
+  /// first flight in still air passes them).
+  double turn_wind_mps = -1.0;
+};
+
+/// Check a flight plan against an aircraft: a cruise level, finite positions in range, no two equal
+/// consecutive points (departure, waypoints, destination), no holding at the destination, altitude
+/// constraints and steps at most the maximum operating altitude h_MO of the OPF and not below the
+/// lower field, CAS limits at least the clean minimum speed at the OPF's minimum mass.
+/// @param plan the flight plan
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @throws FlightPlanError naming the field (JSON pointer) and what is wrong
+inline void check_flight_plan(const FlightPlan& plan, const AircraftModel& ac, const Globals& gl) {
+  auto where = [](std::size_t i, const char* f) { return "/route/" + std::to_string(i) + (*f ? "/" : "") + f; };
+  auto position = [](const std::string& at, double lat, double lon) {
+    if (!(lat >= -90.0 && lat <= 90.0)) throw FlightPlanError(at + "/lat", "latitude must be within −90 … 90°");
+    if (!(lon >= -180.0 && lon <= 360.0)) throw FlightPlanError(at + "/lon", "longitude must be within −180 … 360°");
+  };
+  if (!(plan.cruise_h_m > 0)) throw FlightPlanError("/cruise_fl", "a flight plan needs a cruise level");
+  position("/departure", plan.departure.lat_deg, plan.departure.lon_deg);
+  const double h_field = std::min(plan.departure.elevation_m, plan.destination.elevation_m);
+  position("/destination", plan.destination.lat_deg, plan.destination.lon_deg);
+  const double h_mo = units::ft_to_m(ac.opf.h_mo_ft);
+  const double v_min = min_speed_stall(ac.opf, gl, Configuration::CR, ac.opf.m_min_t * units::tonne);
+  const std::string code = ac.opf.actype.empty() ? std::string("the aircraft") : ac.opf.actype;
+  double lat = plan.departure.lat_deg, lon = plan.departure.lon_deg;
+  auto distinct = [&](const std::string& at, double la, double lo) {  // a leg needs a length for its course
+    double s12;
+    GeographicLib::Geodesic::WGS84().Inverse(lat, lon, la, lo, s12);
+    if (!(s12 > 1.0)) throw FlightPlanError(at, "the same point as the one before it: a leg needs a length");
+    lat = la;
+    lon = lo;
+  };
+  for (std::size_t i = 0; i < plan.route.size(); ++i) {
+    const Waypoint& w = plan.route[i];
+    position(where(i, ""), w.lat_deg, w.lon_deg);
+    distinct(where(i, ""), w.lat_deg, w.lon_deg);
+    for (const auto& [v, f] : {std::pair{w.alt_m, "alt_ft"}, {w.alt_max_m, "alt_ft_max"}, {w.cruise_h_m, "cruise_fl"}})
+      if (v < h_field)
+        throw FlightPlanError(where(i, f), "waypoint " + w.name + ": " + std::to_string(std::lround(units::m_to_ft(v))) +
+                                               " ft is below the field elevation " +
+                                               std::to_string(std::lround(units::m_to_ft(h_field))) + " ft");
+    for (const auto& [v, f] : {std::pair{w.alt_m, "alt_ft"}, {w.alt_min_m, "alt_ft_min"}, {w.cruise_h_m, "cruise_fl"}})
+      if (v > h_mo)
+        throw FlightPlanError(where(i, f), "waypoint " + w.name + ": " + std::to_string(std::lround(units::m_to_ft(v))) +
+                                               " ft is above the maximum operating altitude " +
+                                               std::to_string(std::lround(ac.opf.h_mo_ft)) + " ft of " + code);
+    if (w.cas_max_mps < v_min)
+      throw FlightPlanError(where(i, "cas_kt_max"), "waypoint " + w.name + ": " +
+                                                        std::to_string(std::lround(units::mps_to_kt(w.cas_max_mps))) +
+                                                        " kt is below the minimum speed " +
+                                                        std::to_string(std::lround(units::mps_to_kt(v_min))) + " kt of " + code);
+    if (w.hold && std::fabs(w.lat_deg - plan.destination.lat_deg) < 1e-9 &&
+        std::fabs(w.lon_deg - plan.destination.lon_deg) < 1e-9)
+      throw FlightPlanError(where(i, "hold"), "a holding at the destination: hold at a fix before it");
+  }
+  distinct("/destination", plan.destination.lat_deg, plan.destination.lon_deg);
+}
+
+/// The intent and environment of a flight plan: its cruise level, mass, fields, ΔT and wind set on
+/// copies of the given ones (which keep the speed overrides, power and atmosphere model).
+/// @param plan the flight plan
+/// @param intent the intent to start from
+/// @param env the environment to start from
+/// @param[out] out_intent the intent of the plan
+/// @param[out] out_env the environment of the plan
+inline void apply_flight_plan(const FlightPlan& plan, const Intent& intent, const FlightEnvironment& env,
+                              Intent& out_intent, FlightEnvironment& out_env) {
+  out_intent = intent;
+  out_env = env;
+  out_intent.cruise_h_m = plan.cruise_h_m;
+  if (plan.mass_kg > 0) out_intent.takeoff_mass_kg = plan.mass_kg;
+  out_env.h_departure_m = plan.departure.elevation_m;
+  out_env.h_destination_m = plan.destination.elevation_m;
+  out_env.atmosphere.dT_isa_K = plan.isa_dev_K;
+  if (plan.wind) out_env.wind_vectors = WindVectorProfile::constant(WindVector::from(plan.wind->from_deg, plan.wind->speed_mps));
+}
+
+namespace detail {
+
+/// The largest wind speed of an environment's vector profile [m/s] (for the turn radii).
+inline double largest_wind_mps(const FlightEnvironment& env) {
+  double w = 0.0;
+  for (const WindVector& v : env.wind_vectors.wind) w = std::max(w, std::hypot(v.east_mps, v.north_mps));
+  return w;
+}
+
+/// Interpolation in a profile at a distance along the path: cubic Hermite in the distance for the
+/// time (dt/ds = 1/V_gs), the altitude (dh/ds = ROCD/V_gs) and the fuel (dm/ds = ff/V_gs); linear
+/// for the speeds. Samples must be in order of distance (the recorded profile is).
+struct ProfileAt {
+  double t_s, h_m, fuel_kg, vcas, vtas;
+  Configuration config;
+  Phase phase;
+};
+inline ProfileAt profile_at(const std::vector<Sample>& sm, double s_m) {
+  const auto it = std::lower_bound(sm.begin(), sm.end(), s_m, [](const Sample& a, double d) { return a.dist_m < d; });
+  if (it == sm.begin() || it == sm.end()) {
+    const Sample& x = it == sm.end() ? sm.back() : sm.front();
+    return {x.t_s, x.h_m, x.fuel_kg, x.vcas, x.vtas, x.config, x.phase};
+  }
+  const Sample& a = *(it - 1);
+  const Sample& b = *it;
+  const double ds = b.dist_m - a.dist_m;
+  if (!(ds > 0)) return {b.t_s, b.h_m, b.fuel_kg, b.vcas, b.vtas, b.config, b.phase};
+  const double u = (s_m - a.dist_m) / ds, u2 = u * u, u3 = u2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+  auto herm = [&](double ya, double yb, double da, double db) { return h00 * ya + h10 * ds * da + h01 * yb + h11 * ds * db; };
+  const double ga = std::max(a.ground_speed, 1e-3), gb = std::max(b.ground_speed, 1e-3);
+  ProfileAt r;
+  r.t_s = herm(a.t_s, b.t_s, 1 / ga, 1 / gb);
+  r.h_m = herm(a.h_m, b.h_m, a.rocd_mps / ga, b.rocd_mps / gb);
+  r.fuel_kg = herm(a.fuel_kg, b.fuel_kg, a.fuel_flow_kgps / ga, b.fuel_flow_kgps / gb);
+  r.vcas = a.vcas + u * (b.vcas - a.vcas);
+  r.vtas = a.vtas + u * (b.vtas - a.vtas);
+  r.config = u < 0.5 ? a.config : b.config;
+  r.phase = u < 0.5 ? a.phase : b.phase;
+  return r;
+}
+
+/// The turn plans of a route from a profile whose distances are those of `passage` (one per waypoint).
+inline std::vector<TurnPlan> turn_plans(const Context& c, const FlightPlan& plan, const std::vector<Sample>& sm,
+                                        const std::vector<double>& passage) {
+  std::vector<TurnPlan> t(plan.route.size());
+  for (std::size_t j = 0; j < t.size(); ++j) {
+    const ProfileAt p = profile_at(sm, passage[j]);
+    t[j].vtas_mps = p.vtas;
+    t[j].h_m = p.h_m;
+    t[j].low_configuration = p.config == Configuration::TO || p.config == Configuration::LD;
+    // Holding TAS: the holding speed of 5.9 where the schedule is not slower.
+    const HoldingSpeed v = holding_speed(*c.gl, p.h_m);
+    const Air air = generic::atmosphere(p.h_m, c.k.atm);
+    const double hold_tas = v.is_mach ? generic::mach_to_tas(v.value, air) : generic::cas_to_tas(v.value, air);
+    t[j].hold_vtas_mps = std::min(hold_tas, p.vtas);
+  }
+  return t;
+}
+
+/// A prediction on a path with the route's passages, holdings and constraint checks.
+inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
+                                   const FlightEnvironment& env, double dt) {
+  Intent in = intent;
+  in.distance_m = route.length();
+  check_flight(ac, in, env, dt);
+  Prediction pr = predict_flight(Context(ac, gl, in, env, &route), dt);
+  pr.route_distance_m = route.length();
+  // The top of climb of a route: where the flight first holds a level that no constraint imposes
+  // (a level-off at a climb constraint is not it).
+  const auto toc = std::find_if(pr.samples.begin(), pr.samples.end(), [](const Sample& x) {
+    return x.phase == Phase::Cruise && !(x.flags & kFlagConstraint);
+  });
+  if (toc != pr.samples.end() && toc->dist_m > pr.toc_dist_m && toc->dist_m <= pr.tod_dist_m) {
+    pr.toc_t_s = toc->t_s;
+    pr.toc_dist_m = toc->dist_m;
+    pr.cruise_h_m = toc->h_m;
+    pr.ceiling_limited = (toc->flags & kFlagCeiling) != 0;
+    if (pr.ceiling_limited && pr.note.empty())
+      pr.note = "levelled off at " + fl_text(toc->h_m) +
+                " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
+    const double fuel_tod = pr.climb.fuel_kg + pr.cruise.fuel_kg;
+    pr.climb = PhaseTotals{toc->t_s, toc->dist_m, toc->fuel_kg};
+    pr.cruise = PhaseTotals{pr.tod_t_s - toc->t_s, pr.tod_dist_m - toc->dist_m, fuel_tod - toc->fuel_kg};
+  }
+  const FlightPlan& plan = route.plan();
+  for (std::size_t j = 0; j < plan.route.size(); ++j) {
+    const double s = route.passage_m(static_cast<int>(j));
+    if (std::isnan(s)) continue;
+    const ProfileAt p = profile_at(pr.samples, s);
+    const PathPoint q = route.position(route.segment_of(s), s);
+    pr.waypoints.push_back({plan.route[j].name, static_cast<int>(j), p.t_s, s, p.h_m, p.vcas, p.vtas, p.fuel_kg,
+                            q.lat_deg, q.lon_deg});
+  }
+  for (const Route::HoldSpan& h : route.holds()) {
+    const ProfileAt a = profile_at(pr.samples, h.s0_m), b = profile_at(pr.samples, h.s1_m);
+    pr.holdings.push_back({plan.route[static_cast<std::size_t>(h.waypoint)].name, h.laps, b.t_s - a.t_s,
+                           b.fuel_kg - a.fuel_kg, h.s1_m - h.s0_m});
+  }
+  return pr;
+}
+
+/// The constraints a prediction on a route misses (altitudes at the passages, speed limits at the
+/// end of their span).
+inline void check_constraints(const Route& route, Prediction& pr) {
+  const FlightPlan& plan = route.plan();
+  pr.misses.clear();
+  constexpr double kTol = 0.5 * units::ft;  // half of the printed foot
+  for (const Prediction::Passage& p : pr.waypoints) {
+    const Waypoint& w = plan.route[static_cast<std::size_t>(p.index)];
+    const ProfileAt at = profile_at(pr.samples, p.dist_m);
+    const bool climbing = at.phase == Phase::Climb || p.dist_m <= pr.toc_dist_m;
+    auto miss = [&](const char* what, double by, const std::string& why) {
+      pr.misses.push_back({w.name, p.index, what, by, why});
+    };
+    const double lo = !std::isnan(w.alt_m) ? w.alt_m : w.alt_min_m;
+    const double hi = !std::isnan(w.alt_m) ? w.alt_m : w.alt_max_m;
+    const char* lo_name = !std::isnan(w.alt_m) ? "alt_ft" : "alt_ft_min";
+    const char* hi_name = !std::isnan(w.alt_m) ? "alt_ft" : "alt_ft_max";
+    if (p.h_m < lo - kTol)
+      miss(lo_name, lo - p.h_m,
+           climbing ? "the climb reaches it only after the waypoint (the rate of climb of the model is not enough)"
+                    : "the descent passes the waypoint below it");
+    if (p.h_m > hi + kTol)
+      miss(hi_name, p.h_m - hi,
+           climbing ? "the climb passes the waypoint above it"
+                    : "the idle descent (the steepest the model allows without speed brakes) passes the waypoint above it");
+    // A speed limit: met where the flight flies at most the limit before the next waypoint.
+    if (!std::isnan(w.cas_max_mps) || !std::isnan(w.mach_max)) {
+      double end = pr.route_distance_m;
+      for (const Prediction::Passage& q : pr.waypoints)
+        if (q.index > p.index) {
+          end = q.dist_m;
+          break;
+        }
+      const auto it = std::lower_bound(pr.samples.begin(), pr.samples.end(), end,
+                                       [](const Sample& a, double d) { return a.dist_m < d; });
+      if (it != pr.samples.begin()) {
+        const Sample& x = *(it - 1);
+        if (x.vcas > w.cas_max_mps + 0.5 * units::kt)
+          miss("cas_kt_max", x.vcas - w.cas_max_mps, "the deceleration does not reach the limit before the next waypoint");
+        else if (x.mach > w.mach_max + 5e-4)
+          miss("mach_max", x.mach - w.mach_max, "the deceleration does not reach the limit before the next waypoint");
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+/// The route of a flight plan for an aircraft, its turn radii from the predicted speeds (see the
+/// file's description), for step() and Fleet::add() with a path, or for clearances.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param plan the flight plan (check_flight_plan() is called)
+/// @param intent the intent of the plan (apply_flight_plan())
+/// @param env the environment of the plan (apply_flight_plan())
+/// @param dt the time step [s] of the predictions that give the speeds
+/// @param opt iterations and the descent constraints
+/// @return the route
+/// @throws FlightPlanError for a plan that cannot be flown
+/// @throws PredictionError when no complete profile exists
+inline Route build_route(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent,
+                         const FlightEnvironment& env, double dt = 1.0, const RouteOptions& opt = {}) {
+  check_flight_plan(plan, ac, gl);
+  const detail::Context c(ac, gl, intent, env);
+  // The first speeds: a flight over the waypoints' geodesic distance, in still air.
+  std::vector<double> along(plan.route.size());
+  double d = 0.0, lat = plan.departure.lat_deg, lon = plan.departure.lon_deg;
+  for (std::size_t j = 0; j < plan.route.size(); ++j) {
+    double s12;
+    GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.route[j].lat_deg, plan.route[j].lon_deg, s12);
+    d += s12;
+    along[j] = d;
+    lat = plan.route[j].lat_deg;
+    lon = plan.route[j].lon_deg;
+  }
+  double s12;
+  GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.destination.lat_deg, plan.destination.lon_deg, s12);
+  Intent i0 = intent;
+  i0.distance_m = d + s12;
+  FlightEnvironment e0 = env;
+  e0.wind_vectors = {};
+  e0.weather = nullptr;
+  const std::vector<Sample> first = predict(ac, gl, i0, e0, dt).samples;
+  std::vector<TurnPlan> turns = detail::turn_plans(c, plan, first, along);
+  double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : detail::largest_wind_mps(env);
+  if (opt.turn_wind_mps < 0 && env.weather) {  // plus the weather field's largest at the waypoints, when the first flight passes them
+    double w = 0.0;
+    for (std::size_t j = 0; j < plan.route.size(); ++j) {
+      const detail::ProfileAt p = detail::profile_at(first, along[j]);
+      const Weather x = env.weather->at(plan.route[j].lat_deg, plan.route[j].lon_deg,
+                                        pressure_altitude_m(p.h_m, env.atmosphere), env.departure_time_s + p.t_s);
+      w = std::max(w, std::hypot(x.wind.east_mps, x.wind.north_mps));
+    }
+    wind += w;
+  }
+  Route r(plan, gl, turns, wind);
+  for (int it = 1; it < std::max(opt.iterations, 1); ++it) {
+    const Prediction p = detail::predict_on_route(ac, gl, r, intent, env, dt);
+    std::vector<double> at(plan.route.size());
+    for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
+    r = Route(plan, gl, detail::turn_plans(c, plan, p.samples, at), wind);
+  }
+  if (!opt.descent_constraints) return r;
+  // Descent constraints: descend to the level early enough to pass the waypoint at it.
+  for (std::size_t j = 0; j < plan.route.size(); ++j) {
+    const Waypoint& w = plan.route[j];
+    const double level = !std::isnan(w.alt_m) ? w.alt_m : w.alt_max_m;
+    const double s_j = r.passage_m(static_cast<int>(j));
+    if (std::isnan(level) || !(s_j >= 0.5 * r.length())) continue;
+    Prediction p = detail::predict_on_route(ac, gl, r, intent, env, dt);
+    if (!(detail::profile_at(p.samples, s_j).h_m > level + 0.5 * units::ft)) continue;
+    // The distance the descent needs from the level it leaves to the constraint's: from the
+    // profile, where it passes the two levels; then corrected by a secant on the level-off point.
+    auto reach_m = [&](const Prediction& q, double from_m) {  // where the profile after from_m reaches `level`
+      for (std::size_t k = 1; k < q.samples.size(); ++k)
+        if (q.samples[k].dist_m > from_m && q.samples[k].h_m <= level + 1e-3 && q.samples[k - 1].h_m > level + 1e-3) {
+          const Sample &a = q.samples[k - 1], &b = q.samples[k];
+          return a.dist_m + (a.h_m - level) / (a.h_m - b.h_m) * (b.dist_m - a.dist_m);
+        }
+      return HUGE_VAL;
+    };
+    const double need = reach_m(p, 0.0) - p.tod_dist_m;
+    if (!std::isfinite(need)) continue;  // the profile never reaches the level: a miss, reported
+    // Secant on the start of the early descent x: f(x) = where the level is reached − s_j.
+    double x = std::max(s_j - need, p.toc_dist_m), x_prev = NAN, f_prev = NAN;
+    for (int it = 0; it < 6; ++it) {
+      Route trial = r;
+      trial.descend_from(x, level);
+      const Prediction q = detail::predict_on_route(ac, gl, trial, intent, env, dt);
+      const double f = reach_m(q, x - 1.0) - s_j;
+      if (!std::isfinite(f)) break;  // not reached: the unconstrained route stays, the miss is reported
+      r = trial;
+      if (std::fabs(f) < 10.0 || (x <= p.toc_dist_m && f > 0)) break;
+      const double slope = std::isfinite(f_prev) && std::fabs(f - f_prev) > 1e-6 ? (f - f_prev) / (x - x_prev) : 1.0;
+      x_prev = x;
+      f_prev = f;
+      x = std::max(x - f / (std::fabs(slope) > 0.2 ? slope : 1.0), p.toc_dist_m);
+    }
+  }
+  return r;
+}
+
+/// Predict a whole flight on a flight plan's route: the route built (build_route()), the profile
+/// from the departure field along the path to the destination field, the top of descent solved on
+/// the flown path so that the landing is within 0.1 NM of the destination, the waypoints passed,
+/// the holdings (time, fuel, distance) and the constraints missed (Prediction::misses).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param plan the flight plan
+/// @param intent speed overrides, power, and what the plan does not give (apply_flight_plan())
+/// @param env atmosphere model and winds (the plan's ΔT, fields and uniform wind are applied on it)
+/// @param dt the time step [s], > 0 and finite
+/// @param opt iterations and the descent constraints
+/// @return the prediction (samples with position, track, heading, bank and next waypoint)
+/// @throws FlightPlanError for a plan that cannot be flown (names the field)
+/// @throws std::invalid_argument for inputs outside their domain (check_flight())
+/// @throws PredictionError when no complete profile exists
+inline Prediction predict(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent = {},
+                          const FlightEnvironment& env = {}, double dt = 1.0, const RouteOptions& opt = {}) {
+  Intent in;
+  FlightEnvironment en;
+  apply_flight_plan(plan, intent, env, in, en);
+  const Route r = build_route(ac, gl, plan, in, en, dt, opt);
+  Prediction pr = detail::predict_on_route(ac, gl, r, in, en, dt);
+  detail::check_constraints(r, pr);
+  return pr;
+}
+
+/// Predict a whole flight on a route already built (build_route(), perhaps after clearances): the
+/// profile along its path with the top of descent solved on it, the passages, holdings and
+/// constraints missed. The intent and environment are those of the plan (apply_flight_plan()).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param route the route
+/// @param intent the intent (its distance is the path's length)
+/// @param env the environment
+/// @param dt the time step [s], > 0 and finite
+/// @return the prediction
+/// @throws std::invalid_argument for inputs outside their domain (check_flight())
+/// @throws PredictionError when no complete profile exists
+inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
+                          const FlightEnvironment& env, double dt = 1.0) {
+  Prediction pr = detail::predict_on_route(ac, gl, route, intent, env, dt);
+  detail::check_constraints(route, pr);
+  return pr;
+}
+
+}  // namespace badatp
