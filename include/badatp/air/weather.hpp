@@ -65,18 +65,6 @@ class WeatherField {
 /// @return the altitude [m]
 inline double isa_pressure_altitude_m(double p_Pa) noexcept { return altitude_at_pressure(p_Pa, Environment{}); }
 
-/// ln of the ISA pressure [Pa] at pressure altitude h [m]: the logarithm of the two laws of 3.2
-/// (power law below the tropopause, exponential above it) at ΔT_ISA = 0.
-/// @param h_m pressure altitude [m]
-/// @return ln(p / 1 Pa)
-inline double isa_log_pressure(double h_m) noexcept {
-  using namespace constants;
-  static const double ln_p0 = std::log(p0);
-  static const double ln_p_trop = ln_p0 + generic::p_exponent * std::log(T_trop / T0);
-  if (h_m < h_trop_isa) return ln_p0 + generic::p_exponent * std::log((T0 + kappa_T * h_m) / T0);  // below the tropopause
-  return ln_p_trop - g0 / (R * T_trop) * (h_m - h_trop_isa);  // above it
-}
-
 /// ISO 8601 text of a time on the field's clock (seconds since 1970-01-01T00:00Z), to the minute
 /// ("2026-12-16T06:00Z"), or to the second when it is not on a minute ("2026-12-16T06:00:12Z").
 /// @param t_s seconds since 1970-01-01T00:00Z

@@ -64,9 +64,9 @@ class BasicFleet {
     if (size_ == capacity()) reserve(capacity() == 0 ? 64 : 2 * capacity());
     const Eigen::Index i = static_cast<Eigen::Index>(size_);
     put(i, s);
-    contexts_[size_] = std::make_unique<detail::Context>(ac, gl, intent, env, path);  // the flight's constants, once
+    flights_[size_] = std::make_unique<detail::Flight>(ac, gl, intent, env, path);  // the flight's constants, once
     lanes_[size_] = detail::FleetLane{};
-    lanes_[size_].set_flight(*contexts_[size_]);
+    lanes_[size_].set_flight(*flights_[size_]);
     FleetId id;
     if (!free_ids_.empty()) {
       id = free_ids_.back();
@@ -90,11 +90,11 @@ class BasicFleet {
     if (i != last) {
       put(static_cast<Eigen::Index>(i), state(id_of_index_[last]));
       lanes_[i] = lanes_[last];
-      std::swap(contexts_[i], contexts_[last]);
+      std::swap(flights_[i], flights_[last]);
       id_of_index_[i] = id_of_index_[last];
       index_of_id_[id_of_index_[i]] = i;
     }
-    contexts_[last].reset();
+    flights_[last].reset();
     index_of_id_[id] = kNone;
     free_ids_.push_back(id);
     --size_;
@@ -125,10 +125,10 @@ class BasicFleet {
       detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
       if (!(l.mode_known && l.known_h == h_m[i] && l.known_mass == mass_kg[i] && l.known_vtas == vtas[i] &&
             l.known_phase == phase[i] && l.known_config == config[i])) {
-        l.set_mode(detail::mode_of(*l.context, get(i)));
+        l.set_mode(detail::mode_of(*l.run, get(i)));
         remember(l, i);
       }
-      if (l.context->path) on_route(l, i);
+      if (l.run->c.path) on_route(l, i);
       if (!kernel_takes(l)) continue;  // the scalar step
       group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];
@@ -146,9 +146,9 @@ class BasicFleet {
       if (taken_[i]) {
         ++stats_.vectorised;
         remember(l, i);
-        if (l.context->path) {  // the position at the new distance, as advance() sets it
+        if (l.run->c.path) {  // the position at the new distance, as advance() sets it
           State s = get(i);
-          detail::locate(*l.context, s);
+          detail::locate(*l.run, s);
           put(i, s);
         }
         continue;
@@ -156,7 +156,7 @@ class BasicFleet {
       if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
       State s = get(i);
       detail::Mode md;
-      detail::advance(*l.context, s, dt, false, &md);
+      detail::advance(*l.run, s, dt, false, &md);
       put(i, s);
       ++stats_.scalar;
       l.mode_known = false;
@@ -179,7 +179,7 @@ class BasicFleet {
   /// constants (coefficients, schedules), the kernel's lane, the group lists and index maps.
   /// @return the number of bytes per aircraft
   static constexpr std::size_t bytes_per_aircraft() noexcept {
-    return sizeof(detail::Context) + sizeof(std::unique_ptr<detail::Context>) + sizeof(detail::FleetLane) +
+    return sizeof(detail::Flight) + sizeof(std::unique_ptr<detail::Flight>) + sizeof(detail::FleetLane) +
            2 * sizeof(std::uint8_t) + sizeof(int) + sizeof(FleetId) + sizeof(std::size_t);
   }
 
@@ -196,9 +196,9 @@ class BasicFleet {
   void set_state(FleetId id, const State& s) {
     const std::size_t i = index(id);
     put(static_cast<Eigen::Index>(i), s);
-    const detail::Context& c = *contexts_[i];
-    *contexts_[i] = detail::Context(*c.ac, *c.gl, *c.intent, *c.env, c.path);
-    lanes_[i].set_flight(*contexts_[i]);
+    const detail::Context& c = flights_[i]->c;
+    flights_[i] = std::make_unique<detail::Flight>(*c.ac, *c.gl, *c.intent, *c.env, c.path);
+    lanes_[i].set_flight(*flights_[i]);
   }
   /// Whether an id names an aircraft of the fleet.
   /// @param id any id
@@ -221,7 +221,7 @@ class BasicFleet {
     for (auto* a : {&phase, &config}) a->conservativeResize(c);
     flags.conservativeResize(c);
     lanes_.resize(n);
-    contexts_.resize(n);
+    flights_.resize(n);
     id_of_index_.resize(n);
   }
 
@@ -275,14 +275,14 @@ class BasicFleet {
   /// without a wind or weather field (turns, winds and temperatures by position and time, the
   /// segment changes are the scalar step's).
   static bool kernel_takes(const detail::FleetLane& l) noexcept {
-    const detail::Context& c = *l.context;
+    const detail::Context& c = l.run->c;
     if (!c.path) return true;
     return l.limit_m > 0.0 && c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 &&
            c.weather == nullptr;
   }
   /// A route lane's facts (the segment's level and floor) and distance limit at aircraft i's state.
   void on_route(detail::FleetLane& l, Eigen::Index i) const noexcept {
-    const detail::Context& c = *l.context;
+    const detail::Context& c = l.run->c;
     if (l.mode.segment < 0) return;
     const State s = get(i);
     l.flight = detail::facts_at(c, l.mode.segment, s);
@@ -368,7 +368,7 @@ class BasicFleet {
   Stats stats_;
   detail::FleetKernel<Num> kernel_;
   std::vector<detail::FleetLane> lanes_;
-  std::vector<std::unique_ptr<detail::Context>> contexts_;
+  std::vector<std::unique_ptr<detail::Flight>> flights_;
   Eigen::Array<std::uint8_t, Eigen::Dynamic, 1> taken_;       ///< whether the kernel took an aircraft's step
   Eigen::Array<std::uint8_t, Eigen::Dynamic, 1> group_;       ///< kernel group of each aircraft (kNoGroup: landed)
   std::vector<int> order_;                                     ///< the aircraft, by group

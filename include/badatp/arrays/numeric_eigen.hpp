@@ -104,6 +104,11 @@ struct Ops<A, std::enable_if_t<detail::is_eigen_array_v<A> && std::is_same_v<typ
   /// @return true when some element is true (false for an empty array)
   template <class M>
   static bool any(const M& m) { return m.any(); }
+  /// Whether every element of the mask holds.
+  /// @param m the mask
+  /// @return m.all()
+  template <class M>
+  static bool all(const M& m) { return m.all(); }
 
   /// x in the shape of `like`: an array is returned as it is, a number is broadcast.
   /// @param x the value (number or array)

@@ -83,7 +83,8 @@ inline void check_weather_inputs(const FlightEnvironment& env, const Path* path,
 inline State initial_state(const AircraftModel& ac, const Globals& gl, const Intent& intent,
                            const FlightEnvironment& env, const Path* path, double tod_m = HUGE_VAL) {
   check_weather_inputs(env, path, "badatp::initial_state");
-  State s = detail::initial_state_of(detail::Context(ac, gl, intent, env, path));
+  detail::Flight f(ac, gl, intent, env, path);
+  State s = detail::initial_state_of(f);
   s.tod_m = tod_m;
   return s;
 }
@@ -117,8 +118,8 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
                  const FlightEnvironment& env, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
   check_weather_inputs(env, nullptr, "badatp::step");
-  const detail::Context c(ac, gl, intent, env);
-  detail::advance(c, s, dt, false);
+  detail::Flight f(ac, gl, intent, env);
+  detail::advance(f, s, dt, false);
 }
 
 /// Advance `s` by one fixed step dt [s] along a path (a Route): as step() above; the turns, the
@@ -136,8 +137,8 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
                  const FlightEnvironment& env, const Path* path, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("badatp::step: dt must be a positive finite time");
   check_weather_inputs(env, path, "badatp::step");
-  const detail::Context c(ac, gl, intent, env, path);
-  detail::advance(c, s, dt, false);
+  detail::Flight f(ac, gl, intent, env, path);
+  detail::advance(f, s, dt, false);
 }
 
 /// The sample of a state (the quantities the integrator uses at that state).
@@ -149,7 +150,8 @@ inline void step(const AircraftModel& ac, const Globals& gl, State& s, const Int
 /// @return speeds [m/s], ROCD [m/s], thrust, drag [N], fuel flow [kg/s], flags of the state
 inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
                         const FlightEnvironment& env) noexcept {
-  return detail::sample(detail::Context(ac, gl, intent, env), s);
+  detail::Flight f(ac, gl, intent, env);
+  return detail::sample(f, s);
 }
 
 /// The sample of a state on a path (bank, next waypoint and the route's flags included).
@@ -162,7 +164,8 @@ inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State&
 /// @return the sample of the state
 inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State& s, const Intent& intent,
                         const FlightEnvironment& env, const Path* path) noexcept {
-  return detail::sample(detail::Context(ac, gl, intent, env, path), s);
+  detail::Flight f(ac, gl, intent, env, path);
+  return detail::sample(f, s);
 }
 
 /// Predict a whole flight: climb from the departure field, cruise, descent to the destination field,
@@ -185,7 +188,8 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
   if (env.weather)
     throw std::invalid_argument("badatp::predict: a weather field needs a route (it is read at the flight's position): "
                                 "predict on a flight plan or a Route");
-  return detail::predict_flight(detail::Context(ac, gl, intent, env), dt);
+  detail::Flight f(ac, gl, intent, env);
+  return detail::predict_flight(f, dt);
 }
 
 }  // namespace badatp

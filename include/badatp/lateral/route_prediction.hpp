@@ -184,7 +184,8 @@ inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, c
   Intent in = intent;
   in.distance_m = route.length();
   check_flight(ac, in, env, dt);
-  Prediction pr = predict_flight(Context(ac, gl, in, env, &route), dt);
+  Flight f(ac, gl, in, env, &route);
+  Prediction pr = predict_flight(f, dt);
   pr.route_distance_m = route.length();
   // The top of climb of a route: where the flight first holds a level that no constraint imposes
   // (a level-off at a climb constraint is not it).

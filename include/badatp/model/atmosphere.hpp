@@ -155,6 +155,25 @@ T temperature_ratio(const BasicAir<T>& air, const AtmosphereParams<C>& a) {
   return (air.T - a.dT_T) / air.T;
 }
 
+/// θ of a pressure ratio δ = p/p0: the ratio T/T0 of the ISA's lower layer at that pressure,
+/// δ^(1/5.25588…) (the exponent computed, as p_exponent).
+/// @param delta pressure ratio p/p0 [-], > 0
+/// @return θ [-]
+template <class Num = num::Exact, class T>
+num::value_t<T> pressure_theta(const T& delta) {
+  return Num::pow(delta, 1.0 / p_exponent);  // eq. 3.2-19
+}
+
+/// Altitude [m] below the tropopause at which the lower layer's temperature ratio is θ (the
+/// inverse of the power law of 3.2 for a θ from pressure_theta()).
+/// @param theta θ [-]
+/// @param a the atmosphere's constants
+/// @return the altitude [m] (meaningful below a.h_trop)
+template <class T, class C>
+num::common_t<T, C> altitude_below_tropopause(const T& theta, const AtmosphereParams<C>& a) {
+  return a.T0_p * (1.0 - theta) / -constants::kappa_T;  // eq. 3.2-18 (in metres)
+}
+
 /// Altitude [m] at which the pressure is p [Pa] (the inverse of `atmosphere`), for p > 0.
 /// @param p_Pa pressure [Pa], > 0 (NaN below 0, +inf at 0)
 /// @param a the atmosphere's constants
@@ -164,8 +183,7 @@ T altitude_at_pressure(const T& p_Pa, const AtmosphereParams<C>& a) {
   using namespace constants;
   const C T_trop_p = a.T0_p + kappa_T * a.h_trop;
   const C p_trop = p0 * Num::pow(T_trop_p / a.T0_p, p_exponent);
-  const T theta = Num::pow(p_Pa / p0, 1.0 / p_exponent);                               // eq. 3.2-19
-  const T h_below = a.T0_p * (1.0 - theta) / -kappa_T;                                 // eq. 3.2-18 (in metres)
+  const T h_below = altitude_below_tropopause(pressure_theta<Num>(T(p_Pa / p0)), a);
   const T h_above = a.h_trop - Num::log(p_Pa / p_trop) * R * T_trop / g0;               // the p(h) law above h_trop, for h
   return num::select(p_Pa > p_trop, h_below, h_above);
 }
@@ -223,6 +241,19 @@ inline double pressure_altitude_m(double h_m, const Environment& env) noexcept {
     if (hp < constants::h_trop_isa) return hp;
   }
   return altitude_at_pressure(atmosphere(h_m, env).p, Environment{});
+}
+
+/// ln of the ISA pressure [Pa] at pressure altitude h [m] (ΔT_ISA = 0): the logarithms of the
+/// power law below the tropopause and of the exponential law above it (those of atmosphere()), for
+/// interpolating in ln p between pressure levels.
+/// @param h_m pressure altitude [m]
+/// @return ln(p / 1 Pa)
+inline double isa_log_pressure(double h_m) noexcept {
+  using namespace constants;
+  static const double ln_p0 = std::log(p0);
+  static const double ln_p_trop = ln_p0 + generic::p_exponent * std::log(T_trop / T0);
+  if (h_m < h_trop_isa) return ln_p0 + generic::p_exponent * std::log((T0 + kappa_T * h_m) / T0);  // below the tropopause
+  return ln_p_trop - g0 / (R * T_trop) * (h_m - h_trop_isa);  // above it
 }
 
 }  // namespace badatp

@@ -26,6 +26,11 @@ enum class SpeedLaw {
   Decelerate,  ///< speed decreases (deceleration)
 };
 
+/// Whether a speed law holds a speed (constant Mach or CAS) rather than changing it.
+/// @param l the law
+/// @return true for ConstantMach and ConstantCas
+constexpr bool constant_speed(SpeedLaw l) noexcept { return l == SpeedLaw::ConstantCas || l == SpeedLaw::ConstantMach; }
+
 namespace generic {
 
 /// Energy share factor [-] of a constant-speed law: constant CAS where `cas` holds, constant Mach

@@ -138,6 +138,10 @@ struct Ops<double> {
   /// @param b the mask
   /// @return b
   static bool any(bool b) noexcept { return b; }
+  /// Whether the mask holds everywhere.
+  /// @param b the mask
+  /// @return b
+  static bool all(bool b) noexcept { return b; }
 };
 
 /// The mask (comparison result) type of a number type: bool for double, an array of bool for an array.
@@ -200,6 +204,13 @@ mask_t<common_t<L>> mask_like(const L& like, bool b) {
 template <class M>
 bool any(const M& m) {
   return Ops<common_t<M>>::any(m);
+}
+/// Whether the mask holds everywhere (for a bool: whether it holds).
+/// @param m a bool or a mask array
+/// @return true when every element is true
+template <class M>
+bool all(const M& m) {
+  return Ops<common_t<M>>::all(m);
 }
 /// 1 where c holds, 0 elsewhere.
 /// @param c a bool or a mask array

@@ -1,24 +1,25 @@
 /// @file
-/// @brief Point performance: one flight condition, no integration over time (BADA 3.7 6.6 note j), and the
-/// control cases of the total-energy model (3.1) that the trajectory predictor flies.
+/// @brief A point of flight: every quantity of one flight condition (or a block of conditions) from
+/// its phase, altitude, mass, atmosphere and speed law, composed once (generic::point_at()), and the
+/// scalar point performance of the tables on it (BADA 3.7 6.6 note j).
 ///
-/// Each is a function generic over its number type: one condition (double) or a block of conditions
-/// (arrays).
+/// The composition is the chain that every consumer of the model follows:
 ///
-/// The functions of namespace badatp::generic in this header are templates over the number type T
-/// (`double`, or an Eigen column array: a block of conditions or aircraft) and, where they call
-/// sqrt/pow/exp/log, over the numeric policy `Num` (num::Exact, num::Fast); their documentation
-/// gives the units, element by element.
+///     air (3.2, the layer of the laws) → speeds flown (3.2 (e)-(g): the law's CAS or Mach, or a TAS)
+///       → configuration (3.5 (b)) → energy share factor (3.1) → engine type → control case (3.1)
+///
+/// written once here over the number type T (`double`: one aircraft or condition; an Eigen column
+/// array: a block of conditions or aircraft, each element with its own altitude, mass, coefficients
+/// and so ΔT_ISA). The scalar point functions below, the batch (arrays/batch.hpp), the right-hand
+/// side of the trajectory integrator (flight/detail/rhs.hpp), the fleet kernel and the BlueSky model
+/// of the Python package all call generic::point_at(). Its control cases are those of the tables
+/// (Control::Table) or of a flown trajectory (Control::Flight); see Control.
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
-#include "badatp/model/coefficients.hpp"
-#include "badatp/model/configuration.hpp"
-#include "badatp/model/energy_share.hpp"
-#include "badatp/model/fuel.hpp"
-#include "badatp/model/speed_schedule.hpp"
-#include "badatp/model/thrust.hpp"
+#include "badatp/model/control.hpp"
 
 namespace badatp {
 
@@ -67,515 +68,242 @@ struct PointPerformance {
   /// (T − D)·C_pow,red [N], the PTD's "TDC" column.
   /// @return (thrust_N − drag_N)·cpow_red [N]
   double tdc_N() const noexcept { return (thrust_N - drag_N) * cpow_red; }
-  /// Flight-path angle [rad] = asin(ROCD/TAS) (5.2).
-  /// @return asin(rocd_mps/vtas) [rad] (NaN when |ROCD| > TAS)
-  double gamma_rad() const noexcept { return std::asin(rocd_mps / vtas); }
+  /// Flight-path angle [rad] = asin(ROCD/TAS) (5.2), the PTD's descent gradient.
+  /// @return asin(rocd_mps/vtas) [rad] (±π/2 where |ROCD| ≥ TAS)
+  double gamma_rad() const noexcept { return std::asin(generic::sin_path_angle(rocd_mps, vtas)); }
 };
 
 namespace generic {
 
-/// TAS, CAS [m/s] and Mach [-] of one condition or a block.
+/// Which control cases of 3.1 a point flies.
+enum class Control {
+  /// The performance tables (6.6 note j): cruise thrust = drag, not capped by the max cruise thrust
+  /// (the cap is only reported: thrust_limited); the descent at descent thrust whatever its path.
+  Table,
+  /// A flown trajectory: level flight at most at the max cruise thrust (3.7-8) and its speed changes
+  /// within the limit of 5.2; approach and landing on at least the 3° path (glide_path()).
+  Flight,
+};
+
+/// What a point is flown at, element by element (T a number or an array; M its mask type; B the
+/// type of cos φ). The phase, the kind of speed law and the engine type are point_at()'s template
+/// arguments; everything else is here.
+/// @tparam T the number type
+/// @tparam M the mask type (bool, or an array of bool)
+/// @tparam B the type of cos φ (a number, or one per element)
+template <class T, class M, class B = double>
+struct PointQuery {
+  T h_m;          ///< altitude [m]
+  T mass_kg;      ///< mass [kg], > 0
+  T h_agl_m;      ///< height above the phase's field [m] (climb: departure, descent: destination; 3.5 (b))
+  Laws<M> laws;   ///< tropopause, reduced power, h_des: laws_at() of the point, or a trajectory step's mode
+  M is_mach;      ///< a constant law flies `mach` where set, `vcas` elsewhere
+  T vcas;         ///< the CAS of a constant law [m/s] (the schedule's band_cas(), an assigned CAS)
+  T mach;         ///< the Mach number of a constant law [-]
+  T vtas;         ///< the TAS [m/s] of a speed change (flown through its CAS, as a point takes a speed)
+  M cas_law;      ///< a constant law's energy share factor is the constant-CAS one (else constant Mach)
+  /// The configuration (code()) flown in descent (the rule of 3.5 where < 0) and whose polar gives
+  /// the drag of level flight (CR where < 0).
+  T config;
+  B cos_phi;      ///< cos φ of the bank angle [-]
+  const BasicAir<T>* air = nullptr;  ///< the air at h_m in the laws' layer when the caller has it (else computed)
+  const Speeds<T>* speed = nullptr;  ///< the speeds flown when the caller has them (else computed)
+};
+
+/// Every quantity of a point, element by element (SI).
 /// @tparam T the number type
 template <class T>
-struct Speeds {
-  /// @var vtas
-  /// True airspeed [m/s].
-  /// @var vcas
-  /// Calibrated airspeed [m/s].
-  /// @var mach
-  /// Mach number [-].
-  T vtas, vcas, mach;
+struct PointValues {
+  BasicAir<T> air;   ///< the air: T [K], p [Pa], ρ [kg/m^3], a [m/s]
+  Speeds<T> speed;   ///< TAS, CAS [m/s], Mach [-]
+  T config;          ///< the configuration flown (code())
+  Forces<T> f;       ///< thrust, drag, fuel flow, ESF, C_pow,red, ROCD, TAS rate, the limits' flags
 };
 
-/// The speeds flown at a CAS [m/s].
-/// @param vcas calibrated airspeed [m/s], subsonic
-/// @param air the air at the condition
+/// The speeds a point flies at the air `air`: a constant law's CAS or Mach (per element, q.is_mach),
+/// or the TAS of a speed change; q.speed when given.
+/// @tparam L the speed law (ConstantCas and ConstantMach alike: q.is_mach decides)
+/// @tparam Num the numeric policy
+/// @param q the point
+/// @param air the air at the point
 /// @return TAS, CAS [m/s] and Mach [-]
-template <class Num = num::Exact, class T>
-Speeds<T> speeds_at_cas(const T& vcas, const BasicAir<T>& air) {
-  const T vtas = cas_to_tas<Num>(vcas, air);
-  return Speeds<T>{vtas, vcas, tas_to_mach(vtas, air)};
-}
-
-/// The speeds flown at a Mach number [-] (a number or one per element).
-/// @param mach Mach number [-]
-/// @param air the air at the condition
-/// @return TAS, CAS [m/s] and Mach [-]
-template <class Num = num::Exact, class T, class M>
-Speeds<T> speeds_at_mach(const M& mach, const BasicAir<T>& air) {
-  const T vtas = mach_to_tas(mach, air);
-  return Speeds<T>{vtas, tas_to_cas<Num>(vtas, air), num::constant_like(air.a, mach)};
-}
-
-/// What a control case gives at one condition or a block (SI).
-/// @tparam T the number type
-template <class T>
-struct Forces {
-  /// @var thrust_N
-  /// Thrust [N].
-  /// @var drag_N
-  /// Drag [N].
-  /// @var fuel_kgps
-  /// Fuel flow [kg/s].
-  T thrust_N, drag_N, fuel_kgps;
-  T esf;              ///< energy share factor [-]
-  T cpow_red;         ///< reduced climb power coefficient [-] (1 outside climb)
-  T rocd_mps;         ///< rate of climb (> 0) or descent (< 0) [m/s]
-  T dv_dt;            ///< TAS rate [m/s^2] (0 at constant speed)
-  T max_cruise_thrust_N;  ///< cruise: (T_cruise)_MAX [N]; 0 outside cruise
-  num::mask_t<T> thrust_limited;  ///< cruise: the drag exceeds the max cruise thrust (capped in flight)
-  num::mask_t<T> accel_limited;   ///< the longitudinal acceleration limit of 5.2 bound
-  num::mask_t<T> glide_path;      ///< approach/landing flown on the 3° path (control case (c) of 3.1)
-};
-
-/// Rate of climb/descent [m/s] from the total-energy model with the reduced climb power C_pow,red
-/// (1 outside climb) and the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
-/// Implements eq. 3.1-4, 3.8-2.
-/// @param thrust_N thrust [N]
-/// @param drag_N drag [N]
-/// @param vtas true airspeed [m/s]
-/// @param m_kg mass [kg]
-/// @param esf energy share factor [-]
-/// @param cpow_red C_pow,red [-]
-/// @param temp_ratio (T − ΔT)/T [-]
-/// @return ROCD [m/s], > 0 climbing
-template <class T, class P>
-T rocd_total_energy(const T& thrust_N, const T& drag_N, const T& vtas, const T& m_kg, const T& esf, const P& cpow_red,
-                    const T& temp_ratio) {
-  return temp_ratio * (thrust_N - drag_N) * vtas * cpow_red / (m_kg * constants::g0) * esf;  // eq. 3.1-4, 3.8-2
-}
-
-/// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f: control case (c) of 3.1, the
-/// inverse of rocd_total_energy() (C_pow,red = 1).
-/// @param rocd_mps rate of climb [m/s] (< 0 descending)
-/// @param drag_N drag [N]
-/// @param vtas true airspeed [m/s]
-/// @param m_kg mass [kg]
-/// @param esf energy share factor [-]
-/// @param temp_ratio (T − ΔT)/T [-]
-/// @return the thrust [N]
-template <class T>
-T thrust_for_rocd(const T& rocd_mps, const T& drag_N, const T& vtas, const T& m_kg, const T& esf,
-                  const T& temp_ratio) {
-  return drag_N + rocd_mps * m_kg * constants::g0 / (vtas * esf * temp_ratio);
-}
-
-/// Rate of climb [m/s] that the power P = (T − D)·V [W] leaves when the TAS changes at dV/dt [m/s^2].
-/// Implements eq. 3.1-1.
-/// @param power_W (T − D)·V·C_pow,red [W]
-/// @param vtas true airspeed [m/s]
-/// @param m_kg mass [kg]
-/// @param dv_dt TAS rate [m/s^2]
-/// @param temp_ratio (T − ΔT)/T [-]
-/// @return ROCD [m/s]
-template <class T>
-T rocd_for_tas_rate(const T& power_W, const T& vtas, const T& m_kg, const T& dv_dt, const T& temp_ratio) {
-  return temp_ratio * (power_W - m_kg * vtas * dv_dt) / (m_kg * constants::g0);  // eq. 3.1-1
-}
-
-/// Clean drag [N] at mass m, air and TAS v with the bank angle's cos φ (3.6.1).
-/// @param k the flight's coefficients
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s]
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return the drag of the clean polar [N]
-template <class T, class C, class B>
-T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, const T& vtas, const B& cos_phi) {
-  return drag_force(drag_coefficient(k.cd0_cr, k.cd2_cr, lift_coefficient(m_kg, air.rho, vtas, k.s_m2, cos_phi)),
-                    air.rho, vtas, k.s_m2);
-}
-
-/// Drag [N] in configuration (code) `config`, C_des,exp applied (descent).
-/// @param k the flight's coefficients
-/// @param config configuration code (code())
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s]
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return the drag [N]
-template <class T, class C, class B>
-T descent_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const BasicAir<T>& air, const T& vtas,
-               const B& cos_phi) {
-  const T cd0 = num::select(config == code(Configuration::LD), k.cd0_ld,
-                            num::select(config == code(Configuration::AP), k.cd0_ap, k.cd0_cr));
-  const T cd2 = num::select(config == code(Configuration::LD), k.cd2_ld,
-                            num::select(config == code(Configuration::AP), k.cd2_ap, k.cd2_cr));
-  const T d = drag_force(drag_coefficient(cd0, cd2, lift_coefficient(m_kg, air.rho, vtas, k.s_m2, cos_phi)), air.rho,
-                         vtas, k.s_m2);
-  return expedited_drag(d, k.des_drag_factor);
-}
-
-/// Max climb thrust [N] of engine type E at altitude h [m] and TAS v [m/s] in the flight's ΔT_ISA.
-/// @tparam E the engine type
-/// @param k the flight's coefficients
-/// @param h_m altitude [m]
-/// @param vtas true airspeed [m/s]
-/// @return T_max climb [N]
-template <EngineType E, class T, class C>
-T max_climb_thrust_at(const Coefficients<C>& k, const T& h_m, const T& vtas) {
-  return max_climb_thrust(max_climb_thrust_isa<E>(T(h_m / units::ft), T(vtas / units::kt), k.ctc1, k.ctc2, k.ctc3),
-                          k.thrust_factor);
-}
-
-/// Maximum altitude h_max/act [m] at mass m [kg] (3.5 (a)) with the flight's coefficients.
-/// @param k the flight's coefficients
-/// @param m_kg mass [kg]
-/// @return h_max/act [m]
-template <class T, class C>
-T max_altitude_of(const Coefficients<C>& k, const T& m_kg) {
-  return max_altitude_m(k.hmax_base_ft, k.g_w_ft_per_kg, k.m_max_kg, m_kg, k.h_mo_ft);
-}
-
-/// Whether C_red applies at altitude h [m] and mass m [kg]: strictly below 0.8 h_max/act (3.8;
-/// h_max/act at the actual mass).
-/// @param k the flight's coefficients
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @return true where h_m < 0.8 h_max/act
-template <class T, class C>
-num::mask_t<T> below_reduced_power_cutoff(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
-  return h_m < 0.8 * max_altitude_of(k, m_kg);
-}
-
-/// Configuration code in climb (3.5 (b)) at height above the departure field h_agl [m], with the
-/// thresholds H_max,TO and H_max,IC of the flight's coefficients.
-/// @param k the flight's coefficients
-/// @param h_agl_m height above the departure field [m]
-/// @return the configuration code (TO, IC or CR)
-template <class T, class C>
-T climb_configuration_of(const Coefficients<C>& k, const T& h_agl_m) {
-  return climb_configuration(h_agl_m, k.h_max_to_m, k.h_max_ic_m);
-}
-
-/// Configuration code in descent (3.5 (b)) at height above the destination field h_agl [m], CAS v
-/// [m/s] and mass m [kg], with the minimum speeds V_min,CR and V_min,AP at that mass and the
-/// thresholds H_max,AP and H_max,LD of the flight's coefficients.
-/// @param k the flight's coefficients
-/// @param h_agl_m height above the destination field [m]
-/// @param vcas calibrated airspeed [m/s]
-/// @param m_kg mass [kg] (> 0)
-/// @return the configuration code (CR, AP or LD)
-template <class Num = num::Exact, class T, class C>
-T descent_configuration_of(const Coefficients<C>& k, const T& h_agl_m, const T& vcas, const T& m_kg) {
-  return descent_configuration(h_agl_m, vcas, min_speed_stall<Num>(k.c_vmin, k.vs_cr_mps, m_kg, k.m_ref_kg),
-                               min_speed_stall<Num>(k.c_vmin, k.vs_ap_mps, m_kg, k.m_ref_kg), k.h_max_ap_m,
-                               k.h_max_ld_m);
-}
-
-/// The discrete choices of the laws at a condition: whether it is above the tropopause (3.2), below
-/// the reduced-power cut-off (3.8) and above h_des (3.7.3). A point calculation takes them from its
-/// altitude and mass (laws_at()); the trajectory integrator from the mode of its step, so that the
-/// right-hand side of a step is one smooth law and every switch is located inside the step instead
-/// of being crossed by a stage.
-/// @tparam M a bool or a mask array
-template <class M>
-struct Laws {
-  /// @var above_trop
-  /// At or above the tropopause (3.2).
-  /// @var reduced
-  /// Below the reduced-power cut-off 0.8 h_max/act (3.8).
-  /// @var high_thrust
-  /// Above h_des: C_Tdes,high in the clean descent (3.7.3).
-  M above_trop, reduced, high_thrust;
-};
-
-/// The laws at altitude h [m] and mass m [kg] (the point calculation's choice).
-/// @param k the flight's coefficients
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @return above the tropopause, below the reduced-power cut-off, above h_des
-template <class T, class C>
-Laws<num::mask_t<T>> laws_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
-  return {above_tropopause(k.atm, h_m), below_reduced_power_cutoff(k, h_m, m_kg), above_h_des(k.des, h_m)};
-}
-
-/// Reduced climb power coefficient [-] at mass m [kg]: C_red where `reduced` holds (below the
-/// cut-off), 1 elsewhere.
-/// @param k the flight's coefficients
-/// @param reduced a bool or a mask: below the reduced-power cut-off
-/// @param m_kg mass [kg]
-/// @return C_pow,red [-]
-template <class T, class C, class M>
-T reduced_power_at(const Coefficients<C>& k, const M& reduced, const T& m_kg) {
-  const T c_red = num::select(reduced, k.c_red, num::constant_like(m_kg, 0.0));
-  return num::select(c_red == 0.0, 1.0, reduced_climb_power(c_red, m_kg, k.m_max_kg, k.m_min_kg));
-}
-
-/// Control case (a) of 3.1 in climb: max climb thrust, clean drag (also in TO and IC: the
-/// configuration only sets V_min), reduced power, the given energy share factor.
-/// @tparam E the engine type
-/// @param k the flight's coefficients
-/// @param laws the laws of the condition (laws_at() or the step's mode)
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s], > 0
-/// @param esf energy share factor [-]
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return thrust, drag [N], fuel flow [kg/s], C_pow,red, ROCD [m/s]
-template <EngineType E, class T, class C, class M, class B>
-Forces<T> climb_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T& h_m, const T& m_kg,
-                         const BasicAir<T>& air, const T& vtas, const T& esf, const B& cos_phi) {
-  Forces<T> f{};
-  f.thrust_N = max_climb_thrust_at<E>(k, h_m, vtas);
-  f.drag_N = clean_drag(k, m_kg, air, vtas, cos_phi);
-  f.fuel_kgps = nominal_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
-  f.cpow_red = reduced_power_at(k, laws.reduced, m_kg);
-  f.esf = esf;
-  f.rocd_mps = rocd_total_energy(f.thrust_N, f.drag_N, vtas, m_kg, esf, f.cpow_red, temperature_ratio(air, k.atm));
-  f.dv_dt = num::constant_like(h_m, 0.0);
-  f.max_cruise_thrust_N = num::constant_like(h_m, 0.0);
-  f.thrust_limited = f.accel_limited = f.glide_path = num::mask_like(h_m, false);
-  return f;
-}
-
-/// The cruise of the tables (3.7.2): thrust = drag, cruise fuel flow on it (not capped by the max
-/// cruise thrust: test "ptf_cruise_fuel_is_not_capped_by_max_cruise_thrust").
-/// @tparam E the engine type
-/// @param k the flight's coefficients
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s], > 0
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return thrust = drag [N], fuel flow [kg/s], (T_cruise)_MAX [N] and whether the drag exceeds it
-template <EngineType E, class T, class C, class B>
-Forces<T> cruise_at_speed(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air,
-                          const T& vtas, const B& cos_phi) {
-  Forces<T> f{};
-  f.drag_N = clean_drag(k, m_kg, air, vtas, cos_phi);
-  f.max_cruise_thrust_N = max_cruise_thrust(max_climb_thrust_at<E>(k, h_m, vtas), k.c_tcr);
-  f.thrust_limited = f.drag_N > f.max_cruise_thrust_N;
-  f.thrust_N = f.drag_N;
-  f.fuel_kgps = cruise_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
-  f.esf = f.cpow_red = num::constant_like(h_m, 1.0);
-  f.rocd_mps = f.dv_dt = num::constant_like(h_m, 0.0);
-  f.accel_limited = f.glide_path = num::mask_like(h_m, false);
-  return f;
-}
-
-/// Control case (a) of 3.1 in descent: descent thrust of the configuration (code) and altitude,
-/// its drag (C_des,exp applied), descent fuel flow, the given energy share factor.
-/// @tparam E the engine type
-/// @param k the flight's coefficients
-/// @param laws the laws of the condition (laws_at() or the step's mode)
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s], > 0
-/// @param esf energy share factor [-]
-/// @param config configuration code (code())
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return thrust, drag [N], fuel flow [kg/s], ROCD [m/s] (< 0 descending)
-template <EngineType E, class T, class C, class M, class B>
-Forces<T> descent_at_speed(const Coefficients<C>& k, const Laws<M>& laws, const T& h_m, const T& m_kg,
-                           const BasicAir<T>& air, const T& vtas, const T& esf, const T& config, const B& cos_phi) {
-  Forces<T> f{};
-  const T t_max = max_climb_thrust_at<E>(k, h_m, vtas);
-  f.drag_N = descent_drag(k, config, m_kg, air, vtas, cos_phi);
-  f.thrust_N = descent_thrust(k.des, laws.high_thrust, config, t_max);
-  f.fuel_kgps = descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), f.thrust_N, T(vtas / units::kt));
-  f.esf = esf;
-  f.cpow_red = num::constant_like(h_m, 1.0);
-  f.rocd_mps = rocd_total_energy(f.thrust_N, f.drag_N, vtas, m_kg, esf, 1.0, temperature_ratio(air, k.atm));
-  f.dv_dt = f.max_cruise_thrust_N = num::constant_like(h_m, 0.0);
-  f.thrust_limited = f.accel_limited = f.glide_path = num::mask_like(h_m, false);
-  return f;
-}
-
-/// Approach and landing on at least a 3° path, control case (c) of 3.1. C_Tdes,app and C_Tdes,ld are
-/// set to give a 3° descent gradient (3.7.3 note); away from the reference mass that fixed thrust
-/// fraction can give a shallower path or even a climb, and the descent would never end. Where the
-/// configuration is AP or LD and the path is shallower than 3°, the thrust is the one that flies
-/// the 3° path at the speed (never below zero or above max climb thrust); `f` is the result of
-/// descent_at_speed() for the same condition.
-/// @tparam E the engine type
-/// @param k the flight's coefficients
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s], > 0
-/// @param config configuration code (code())
-/// @param f in: descent_at_speed() of the condition; out: thrust, ROCD and fuel flow of the 3° path
-///          where glide_path is set
-template <EngineType E, class T, class C>
-void glide_path(const Coefficients<C>& k, const T& h_m, const T& m_kg, const BasicAir<T>& air, const T& vtas,
-                const T& config, Forces<T>& f) {
-  const T rocd_3deg = -vtas * std::sin(3.0 * units::deg);
-  f.glide_path = (config >= code(Configuration::AP)) && (f.rocd_mps > rocd_3deg);
-  if (!num::any(f.glide_path)) return;
-  const T tr = temperature_ratio(air, k.atm);
-  const T t = num::clamp(thrust_for_rocd(rocd_3deg, f.drag_N, vtas, m_kg, f.esf, tr), 0.0,
-                         max_climb_thrust_at<E>(k, h_m, vtas));
-  f.thrust_N = num::select(f.glide_path, t, f.thrust_N);
-  f.rocd_mps = num::select(f.glide_path, rocd_total_energy(t, f.drag_N, vtas, m_kg, f.esf, 1.0, tr), f.rocd_mps);
-  f.fuel_kgps = num::select(
-      f.glide_path, descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), t, T(vtas / units::kt)), f.fuel_kgps);
-}
-
-/// Level flight in cruise (3.7.2, 5.2). At a constant speed (`law` 0): thrust = drag capped at the
-/// max cruise thrust (the speed is held; thrust_limited says so). Accelerating (`law` +1) at the
-/// smaller of the longitudinal limit of 5.2 and what the max cruise thrust leaves; decelerating
-/// (`law` −1) at the limit, throttled back but never below zero thrust or idle fuel flow.
-/// @tparam E the engine type
-/// @param k the flight's coefficients
-/// @param law 0 constant speed, > 0 accelerating, < 0 decelerating
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s], > 0
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return thrust, drag [N], fuel flow [kg/s], TAS rate [m/s^2]; ROCD 0
-template <EngineType E, class T, class C, class B>
-Forces<T> level_flight(const Coefficients<C>& k, int law, const T& h_m, const T& m_kg, const BasicAir<T>& air,
-                       const T& vtas, const B& cos_phi) {
-  Forces<T> f = cruise_at_speed<E>(k, h_m, m_kg, air, vtas, cos_phi);
-  const T t_max = f.max_cruise_thrust_N;
-  if (law == 0) {
-    f.thrust_N = num::min(f.drag_N, t_max);
+template <SpeedLaw L, class Num = num::Exact, class T, class M, class B>
+Speeds<T> point_speeds(const PointQuery<T, M, B>& q, const BasicAir<T>& air) {
+  if (q.speed) return *q.speed;
+  if constexpr (!constant_speed(L)) {
+    return speeds_at_cas<Num>(T(tas_to_cas<Num>(q.vtas, air)), air);
   } else {
-    const T a = law > 0 ? num::min(k.a_l_max_mps2, (t_max - f.drag_N) / m_kg) : T(num::constant_like(h_m, -k.a_l_max_mps2));
-    // accelerating: the limit bound, or the max cruise thrust barely above the drag (the schedule's
-    // speed is then almost out of reach: thrust_limited)
-    f.accel_limited = num::mask_like(h_m, false);
-    f.thrust_limited = num::mask_like(h_m, false);
-    if (law > 0) {
-      f.accel_limited = a == k.a_l_max_mps2;
-      f.thrust_limited = t_max - f.drag_N < 1e-3 * m_kg * k.a_l_max_mps2;
-    }
-    f.thrust_N = num::max(0.0, f.drag_N + m_kg * a);
-    f.dv_dt = (f.thrust_N - f.drag_N) / m_kg;
+    if (!num::any(q.is_mach)) return speeds_at_cas<Num>(q.vcas, air);
+    if (num::all(q.is_mach)) return speeds_at_mach<Num>(q.mach, air);
+    const Speeds<T> c = speeds_at_cas<Num>(q.vcas, air), m = speeds_at_mach<Num>(q.mach, air);
+    return Speeds<T>{num::select(q.is_mach, m.vtas, c.vtas), num::select(q.is_mach, m.vcas, c.vcas),
+                     num::select(q.is_mach, m.mach, c.mach)};
   }
-  f.fuel_kgps = cruise_fuel_flow<E>(k.fuel, f.thrust_N, T(vtas / units::kt));
-  if (law < 0) f.fuel_kgps = num::max(f.fuel_kgps, idle_fuel_flow<E>(k.fuel, T(h_m / units::ft)));
-  return f;
 }
 
-/// A speed change in climb or descent (3.1): the constant energy share factor of the law splits the
-/// power between speed and altitude, within the longitudinal limit of 5.2. In climb max climb thrust
-/// with reduced power; in descent the descent thrust of the configuration (code), a deceleration at
-/// idle (C_Tdes,low: the approach and landing fractions can equal the drag at low mass and would never
-/// slow down).
-/// @tparam P Phase::Climb or Phase::Descent
-/// @tparam E the engine type
+/// The configuration (code()) of a point of phase P at CAS v [m/s] (3.5 (b)): by height above the
+/// departure field in climb; the given one or clean in level flight; the given one or the rule of
+/// 3.5 at the point in descent.
+/// @tparam P Phase::Climb, Phase::Cruise or Phase::Descent
+/// @tparam Num the numeric policy
 /// @param k the flight's coefficients
-/// @param laws the laws of the condition (laws_at() or the step's mode)
-/// @param accelerate true to accelerate, false to decelerate
-/// @param h_m altitude [m]
-/// @param m_kg mass [kg]
-/// @param air the air at the condition
-/// @param vtas true airspeed [m/s], > 0
-/// @param config configuration code (code())
-/// @param cos_phi cos φ [-] of the bank angle
-/// @return thrust, drag [N], fuel flow [kg/s], ESF 0.3 or 1.7, TAS rate [m/s^2], ROCD [m/s]
-template <Phase P, EngineType E, class T, class C, class M, class B>
-Forces<T> speed_change(const Coefficients<C>& k, const Laws<M>& laws, bool accelerate, const T& h_m, const T& m_kg,
-                       const BasicAir<T>& air, const T& vtas, const T& config, const B& cos_phi) {
-  static_assert(P == Phase::Climb || P == Phase::Descent, "speed changes in cruise are level_flight()");
-  const T one = num::constant_like(h_m, 1.0);
-  Forces<T> f = P == Phase::Climb ? climb_at_speed<E>(k, laws, h_m, m_kg, air, vtas, one, cos_phi)
-                                  : descent_at_speed<E>(k, laws, h_m, m_kg, air, vtas, one, config, cos_phi);
-  if (P == Phase::Descent && !accelerate) {
-    const T t_idle = k.des.low * max_climb_thrust_at<E>(k, h_m, vtas);
-    const num::mask_t<T> lower = t_idle < f.thrust_N;
-    f.thrust_N = num::select(lower, t_idle, f.thrust_N);
-    f.fuel_kgps = num::select(
-        lower, descent_fuel_flow<E>(k.fuel, config, T(h_m / units::ft), t_idle, T(vtas / units::kt)), f.fuel_kgps);
+/// @param q the point
+/// @param vcas the CAS flown [m/s]
+/// @return the configuration code
+template <Phase P, class Num = num::Exact, class C, class T, class M, class B>
+T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B>& q, const T& vcas) {
+  const auto by_rule = q.config < 0.0;
+  if constexpr (P == Phase::Climb) {
+    return climb_configuration_of(k, q.h_agl_m);
+  } else if constexpr (P == Phase::Cruise) {
+    return num::select(by_rule, code(Configuration::CR), q.config);
+  } else {
+    if (!num::any(by_rule)) return q.config;
+    return num::select(by_rule, descent_configuration_of<Num>(k, q.h_agl_m, vcas, q.mass_kg), q.config);
   }
-  const double share = energy_share_speed_change(accelerate, P);
-  const T power = (f.thrust_N - f.drag_N) * vtas * f.cpow_red;
-  const T dv = (1.0 - share) * power / (m_kg * vtas);  // the share 1 − f{M} of the power goes to the speed (3.1)
-  f.accel_limited = num::max(dv, -dv) > k.a_l_max_mps2;
-  f.dv_dt = num::clamp(dv, -k.a_l_max_mps2, k.a_l_max_mps2);  // eq. 5.2-1
-  f.esf = num::constant_like(h_m, share);
-  f.rocd_mps = rocd_for_tas_rate(power, vtas, m_kg, f.dv_dt, temperature_ratio(air, k.atm));
-  return f;
+}
+
+/// The control case of a point (3.1) for phase P, speed law L, engine type E and control rules R at
+/// its air, speeds and configuration: climb at max climb thrust, cruise or level flight, descent at
+/// descent thrust (and on the 3° path, Control::Flight), or a speed change; the energy share factor
+/// of a constant law from its Mach number, q.cas_law and the layer.
+/// @param k the flight's coefficients
+/// @param q the point
+/// @param air the air at the point
+/// @param spd the speeds flown
+/// @param config the configuration code
+/// @return thrust, drag, fuel flow, ESF, C_pow,red, ROCD, TAS rate and the limits' flags
+template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
+          class M, class B>
+Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B>& q, const BasicAir<T>& air,
+                       const Speeds<T>& spd, const T& config) {
+  if constexpr (P == Phase::Cruise) {
+    if constexpr (R == Control::Table) {
+      return cruise_at_speed<E>(k, q.h_m, q.mass_kg, air, spd.vtas, config, q.cos_phi);
+    } else {
+      constexpr int law = L == SpeedLaw::Accelerate ? 1 : L == SpeedLaw::Decelerate ? -1 : 0;
+      return level_flight<E>(k, law, q.h_m, q.mass_kg, air, spd.vtas, config, q.cos_phi);
+    }
+  } else if constexpr (!constant_speed(L)) {
+    return speed_change<P, E>(k, q.laws, L == SpeedLaw::Accelerate, q.h_m, q.mass_kg, air, spd.vtas, config, q.cos_phi);
+  } else {
+    const T esf = energy_share_constant_speed<Num>(spd.mach, q.cas_law, !q.laws.above_trop, temperature_ratio(air, k.atm));
+    if constexpr (P == Phase::Climb) {
+      return climb_at_speed<E>(k, q.laws, q.h_m, q.mass_kg, air, spd.vtas, esf, q.cos_phi);
+    } else {
+      Forces<T> f = descent_at_speed<E>(k, q.laws, q.h_m, q.mass_kg, air, spd.vtas, esf, config, q.cos_phi);
+      if constexpr (R == Control::Flight) glide_path<E>(k, q.h_m, q.mass_kg, air, spd.vtas, config, f);
+      return f;
+    }
+  }
+}
+
+/// Every quantity of a point: the air in the layer of q.laws (3.2), the speeds flown, the
+/// configuration (3.5), the energy share factor (3.1) and the control case of phase P, speed law L,
+/// engine type E under the control rules R. Element by element; with num::Exact a block's numbers
+/// are those of the same call on each element alone, bit for bit.
+/// @tparam P Phase::Climb, Phase::Cruise or Phase::Descent
+/// @tparam L the speed law: a constant one (ConstantCas or ConstantMach; q.is_mach decides which
+///         speed, q.cas_law which energy share), Accelerate or Decelerate (q.vtas is flown)
+/// @tparam E the engine type
+/// @tparam Num the numeric policy
+/// @tparam R the control rules (Control::Table or Control::Flight)
+/// @param k the flight's coefficients (C = double, or one per element)
+/// @param q the point
+/// @return air, speeds, configuration and forces
+template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
+          class M, class B>
+PointValues<T> point_at(const Coefficients<C>& k, const PointQuery<T, M, B>& q) {
+  static_assert(P != Phase::Landed, "a landed state is computed as a descent");
+  PointValues<T> r;
+  r.air = q.air ? *q.air : atmosphere<Num>(q.h_m, k.atm, q.laws.above_trop);
+  r.speed = point_speeds<L, Num>(q, r.air);
+  r.config = point_configuration<P, Num>(k, q, r.speed.vcas);
+  r.f = point_forces<P, L, E, Num, R>(k, q, r.air, r.speed, r.config);
+  return r;
 }
 
 }  // namespace generic
 
-/// Rate of climb/descent [m/s] from the total-energy model (3.1, with C_pow,red of 3.8) including
-/// the temperature ratio of the PressureAltitude atmosphere (1 in Bada37).
-/// @param thrust_N thrust [N]
-/// @param drag_N drag [N]
-/// @param vtas true airspeed [m/s], ≥ 0
-/// @param m_kg mass [kg], > 0
-/// @param esf energy share factor [-] (energy_share_factor())
-/// @param cpow_red C_pow,red [-] (reduced_climb_power() in climb, else 1)
-/// @param temp_ratio (T − ΔT)/T [-] (temperature_ratio(); 1 in Bada37)
-/// @return ROCD [m/s]: > 0 climbing, < 0 descending
-inline double rocd_total_energy(double thrust_N, double drag_N, double vtas, double m_kg, double esf,
-                                double cpow_red = 1.0, double temp_ratio = 1.0) noexcept {
-  return generic::rocd_total_energy(thrust_N, drag_N, vtas, m_kg, esf, cpow_red, temp_ratio);
-}
-
-/// Thrust [N] needed to fly ROCD [m/s] at TAS v [m/s] with ESF f (control case (c) of 3.1).
-/// @param rocd_mps rate of climb [m/s] (< 0 descending)
-/// @param drag_N drag [N]
-/// @param vtas true airspeed [m/s], > 0
-/// @param m_kg mass [kg], > 0
-/// @param esf energy share factor [-], > 0
-/// @param temp_ratio (T − ΔT)/T [-], > 0 (1 in Bada37)
-/// @return the thrust [N] (may be negative: then the path needs more drag)
-inline double thrust_for_rocd(double rocd_mps, double drag_N, double vtas, double m_kg, double esf,
-                              double temp_ratio = 1.0) noexcept {
-  return generic::thrust_for_rocd(rocd_mps, drag_N, vtas, m_kg, esf, temp_ratio);
-}
-
-/// TAS rate of change [m/s^2] for given thrust, drag and ROCD (control case (b) of 3.1).
-/// @param thrust_N thrust [N]
-/// @param drag_N drag [N]
-/// @param vtas true airspeed [m/s], > 0
-/// @param m_kg mass [kg], > 0
-/// @param rocd_mps rate of climb [m/s] (< 0 descending)
-/// @return dV_TAS/dt [m/s^2]
-inline double tas_rate(double thrust_N, double drag_N, double vtas, double m_kg, double rocd_mps) noexcept {
-  // (T − D)V = m g dh/dt + m V dV/dt, solved for dV/dt: the inverse of rocd_for_tas_rate()
-  return ((thrust_N - drag_N) * vtas - m_kg * constants::g0 * rocd_mps) / (m_kg * vtas);
-}
-
 namespace detail {
+
+/// Call f with the phase (Climb, Cruise or Descent; Landed counts as Descent) as a compile-time constant.
+/// @param p the phase
+/// @param f called as f(std::integral_constant<Phase, P>{})
+/// @return what f returns
+template <class F>
+decltype(auto) with_phase(Phase p, F&& f) {
+  switch (p) {
+    case Phase::Climb: return f(std::integral_constant<Phase, Phase::Climb>{});
+    case Phase::Cruise: return f(std::integral_constant<Phase, Phase::Cruise>{});
+    case Phase::Descent:
+    case Phase::Landed: break;
+  }
+  return f(std::integral_constant<Phase, Phase::Descent>{});
+}
+
+/// Call f with the speed law as a compile-time constant.
+/// @param l the law
+/// @param f called as f(std::integral_constant<SpeedLaw, L>{})
+/// @return what f returns
+template <class F>
+decltype(auto) with_law(SpeedLaw l, F&& f) {
+  switch (l) {
+    case SpeedLaw::ConstantMach: return f(std::integral_constant<SpeedLaw, SpeedLaw::ConstantMach>{});
+    case SpeedLaw::Accelerate: return f(std::integral_constant<SpeedLaw, SpeedLaw::Accelerate>{});
+    case SpeedLaw::Decelerate: return f(std::integral_constant<SpeedLaw, SpeedLaw::Decelerate>{});
+    case SpeedLaw::ConstantCas: break;
+  }
+  return f(std::integral_constant<SpeedLaw, SpeedLaw::ConstantCas>{});
+}
+
+/// Call f with the phase (Climb, Cruise or Descent), the speed law and the engine type as
+/// compile-time constants.
+/// @param p the phase
+/// @param l the speed law
+/// @param e the engine type
+/// @param f called as f(phase, law, engine) with integral constants
+/// @return what f returns
+template <class F>
+decltype(auto) with_mode(Phase p, SpeedLaw l, EngineType e, F&& f) {
+  return with_phase(p, [&](auto ph) -> decltype(auto) {
+    return with_law(l, [&](auto law) -> decltype(auto) { return with_engine(e, [&](auto en) { return f(ph, law, en); }); });
+  });
+}
+
+/// The query of a table point at altitude h [m] and mass m [kg] flying `speed` (its laws from h and m).
+inline generic::PointQuery<double, bool> table_query(const generic::Coefficients<double>& k, Phase phase, double h_m,
+                                                      double m_kg, const ScheduledSpeed& speed, const PointOptions& opt) {
+  const bool forced = opt.force_config && (phase == Phase::Descent || phase == Phase::Landed);
+  return {h_m,           m_kg,        h_m - opt.h_field_m, generic::laws_at(k, h_m, m_kg),
+          speed.is_mach, speed.vcas,  speed.mach,          0.0,
+          !speed.is_mach, forced ? generic::code(opt.config) : -1.0, std::cos(opt.bank_rad)};
+}
+
 /// Point performance with the coefficients of the flight given (the table engine computes them once).
 inline PointPerformance point_at_speed(const generic::Coefficients<double>& k, EngineType engine, Phase phase, double h_m,
                                        double m_kg, const ScheduledSpeed& speed, const PointOptions& opt) noexcept {
-  using namespace generic;
+  using generic::Control;
+  const generic::PointQuery<double, bool> q = table_query(k, phase, h_m, m_kg, speed, opt);
+  const generic::PointValues<double> v = with_mode(phase, SpeedLaw::ConstantCas, engine, [&](auto p, auto l, auto e) {
+    return generic::point_at<decltype(p)::value, decltype(l)::value, decltype(e)::value, num::Exact, Control::Table>(k, q);
+  });
   PointPerformance r;
   r.phase = phase;
   r.h_m = h_m;
   r.mass_kg = m_kg;
-  r.air = atmosphere(h_m, k.atm);
+  r.air = v.air;
+  r.vtas = v.speed.vtas, r.vcas = v.speed.vcas, r.mach = v.speed.mach;
   r.constant_mach = speed.is_mach;
-  const Speeds<double> v = speed.is_mach ? speeds_at_mach(speed.mach, r.air) : speeds_at_cas(speed.vcas, r.air);
-  r.vtas = v.vtas, r.vcas = v.vcas, r.mach = v.mach;
-  const double cos_phi = std::cos(opt.bank_rad);
-  double config = code(Configuration::CR);
-  if (phase == Phase::Climb) {
-    config = climb_configuration_of(k, h_m - opt.h_field_m);
-  } else if (phase != Phase::Cruise) {
-    config = opt.force_config ? code(opt.config) : descent_configuration_of(k, h_m - opt.h_field_m, r.vcas, m_kg);
-  }
-  r.config = static_cast<Configuration>(static_cast<int>(config));
-  const Laws<bool> laws = laws_at(k, h_m, m_kg);
-  const double esf = phase == Phase::Cruise ? 1.0
-                                            : energy_share_constant_speed(r.mach, !speed.is_mach, !laws.above_trop,
-                                                                          temperature_ratio(r.air, k.atm));
-  const Forces<double> f = badatp::detail::with_engine(engine, [&](auto e) {
-    constexpr EngineType E = decltype(e)::value;
-    switch (phase) {
-      case Phase::Climb: return climb_at_speed<E>(k, laws, h_m, m_kg, r.air, r.vtas, esf, cos_phi);
-      case Phase::Cruise: return cruise_at_speed<E>(k, h_m, m_kg, r.air, r.vtas, cos_phi);
-      default: return descent_at_speed<E>(k, laws, h_m, m_kg, r.air, r.vtas, esf, config, cos_phi);
-    }
-  });
-  r.thrust_N = f.thrust_N;
-  r.drag_N = f.drag_N;
-  r.fuel_kgps = f.fuel_kgps;
-  r.esf = f.esf;
-  r.cpow_red = f.cpow_red;
-  r.rocd_mps = f.rocd_mps;
-  r.thrust_limited = f.thrust_limited;
-  r.max_cruise_thrust_N = f.max_cruise_thrust_N;
+  r.config = static_cast<Configuration>(static_cast<int>(v.config));
+  r.thrust_N = v.f.thrust_N;
+  r.drag_N = v.f.drag_N;
+  r.fuel_kgps = v.f.fuel_kgps;
+  r.esf = v.f.esf;
+  r.cpow_red = v.f.cpow_red;
+  r.rocd_mps = v.f.rocd_mps;
+  r.thrust_limited = v.f.thrust_limited;
+  r.max_cruise_thrust_N = v.f.max_cruise_thrust_N;
   return r;
 }
 }  // namespace detail

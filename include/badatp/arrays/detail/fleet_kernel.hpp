@@ -3,9 +3,10 @@
 // What is the kernel's own: grouping (by phase, speed law and engine type: one compiled kernel per
 // group, no per-element branches on any of them), gathering a group's aircraft into blocks of up
 // to num::kBlockSize on the stack, the RK4 of a block, and scattering the steps it could take back.
-// The physics is not: every stage is detail::stage_values() and the mode at the end of the step is
-// detail::mode_at(), the functions that the scalar step() evaluates for one aircraft, here on
-// arrays. With the exact numeric policy the block's numbers are therefore those of step(), bit for
+// The physics is not: the step is detail::rk4_increments(), every stage is detail::stage_values()
+// (the point composition generic::point_at()), the mode at the end of the step is detail::mode_at()
+// and the end of the phase detail::phase_ends(): the functions that the scalar step() evaluates
+// for one aircraft, here on arrays. With the exact numeric policy the block's numbers are therefore those of step(), bit for
 // bit; with num::Fast the transcendental functions are Eigen's vectorised ones.
 //
 // A block integrates one RK4 piece per aircraft under the mode it had at the start of the step. An
@@ -22,7 +23,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "badatp/flight/detail/integrator.hpp"
+#include "badatp/flight/detail/stepper.hpp"
 #include "badatp/arrays/numeric_eigen.hpp"
 
 namespace badatp::detail {
@@ -58,7 +59,7 @@ struct FleetLane {
   const Path* path = nullptr;           ///< the flight's path (nullptr: none)
   const WindVectorProfile* vectors = nullptr;  ///< the flight's wind vectors on its path (nullptr: none)
   EngineType engine = EngineType::Jet;
-  const Context* context = nullptr;
+  Flight* run = nullptr;  ///< the flight being flown (its context and weather reader)
   Mode mode{};                          ///< the mode of the state the aircraft had after its last step
   ModeNumbers<double> mode_numbers{};
   generic::ScheduleBand<double> band{}; ///< the band of the mode's speed (the top band for Mach)
@@ -77,9 +78,10 @@ struct FleetLane {
   double known_h = 0, known_mass = 0, known_vtas = 0;
   int known_phase = -1, known_config = -1;
 
-  /// Take the numbers of the flight of `c` (a new aircraft, or a new intent or environment).
-  void set_flight(const Context& c) {
-    context = &c;
+  /// Take the numbers of flight `f` (a new aircraft, or a new intent or environment).
+  void set_flight(Flight& f) {
+    run = &f;
+    const Context& c = f.c;
     engine = c.engine;
     k = c.k;
     flight = c.flight;
@@ -94,7 +96,7 @@ struct FleetLane {
     mode = md;
     mode_numbers = md.numbers();
     const Local none{};  // (the kernel takes no lane in a weather field: Fleet::kernel_takes())
-    band = band_of_mode(*context, md, none);
+    band = band_of_mode(run->c, md, none);
     cache_valid = false;
   }
 };
@@ -129,59 +131,55 @@ class FleetKernel {
   template <Phase P, SpeedLaw L, EngineType E, bool Cached>
   void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
              Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
-    constexpr bool constant = is_constant(L);
+    constexpr bool constant = constant_speed(L);
     constexpr bool level = P == Phase::Cruise;  // the altitude, and so the air, stay those of the start
     gather<P, Cached>(lanes, idx, n, st);
     // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
     // atmosphere, band and laws; the first one from the cache.
     const Mask above = md_.above_trop != 0.0;
     const generic::Laws<Mask> laws = laws_of(md_);
-    Block dh[4], dx[4], dv[4], dm[4];
     generic::Speeds<Block> spd;
-    for (int s = 0; s < 4; ++s) {
-      const double f = s == 3 ? 1.0 : 0.5;
-      const Block h = s == 0 ? h0_ : Block(h0_ + f * dt * dh[s - 1]);
-      const Block m = s == 0 ? m0_ : Block(m0_ + f * dt * dm[s - 1]);
-      const Block v = s == 0 ? v0_ : Block(v0_ + f * dt * dv[s - 1]);
+    Rates<Block> k[4];
+    const Vars<Block> y0{h0_, x0_, v0_, m0_};
+    const Vars<Block> d = rk4_increments(y0, dt, [&](int s, const Vars<Block>& y, double) {
       if (s == 0 && Cached) air_ = c_air_;
-      else if (s == 0 || !level) air_ = generic::atmosphere<Num>(h, k_.atm, above);
+      else if (s == 0 || !level) air_ = generic::atmosphere<Num>(y.h, k_.atm, above);
       // A constant law in level flight flies the same speed at every stage (the band's CAS in
       // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
+      const bool same_speed = s > 0 && level && constant;
       if (s == 0 && Cached && constant) spd = c_spd_;
       else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
-      else if (s == 0 || !(level && constant)) spd = speeds<L>(m, v);
-      const StageValues<Block> sv =
-          stage_values<P, L, E, Num>(k_, laws, h, m, air_, spd, L == SpeedLaw::ConstantCas, configuration<P>(h), 1.0);
-      dh[s] = sv.f.rocd_mps;
-      dx[s] = sv.gs_air;
-      wind(lanes, idx, n, h, s == 0 ? x0_ : Block(x0_ + f * dt * dx[s - 1]), dx[s]);
-      dv[s] = sv.f.dv_dt;
-      dm[s] = -sv.f.fuel_kgps;
-    }
-    const Block h1 = h0_ + rk4_increment(dt, dh), x1 = x0_ + rk4_increment(dt, dx), dmass = rk4_increment(dt, dm);
+      const bool given = same_speed || (s == 0 && Cached);
+      generic::PointQuery<Block, Mask> q = stage_query<P, L, Num>(b_, f_, laws, y.h, y.m, y.v, md_.config, 1.0,
+                                                                  given ? &spd : nullptr);
+      if (!given) spd = generic::point_speeds<L, Num>(q, air_);
+      q.air = &air_;
+      q.speed = &spd;
+      const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, q);
+      Rates<Block> r{sv.f.rocd_mps, sv.gs_air, sv.f.dv_dt, Block(-sv.f.fuel_kgps)};
+      wind(lanes, idx, n, y.h, y.x, r.dx);
+      return r;
+    }, k);
+    const Block h1 = h0_ + d.h, x1 = x0_ + d.x, dmass = d.m;
     const Block m1 = m0_ + dmass;
-    Block v1 = v0_ + rk4_increment(dt, dv);
+    Block v1 = v0_ + d.v;
     // The end state: the mode's speed there (constrain_speed()), then its mode and the phase-end
     // tests (classify(), with the last stage's rate of climb as the ceiling test's hint). The air is
     // that of the mode's layer, which is the end state's own wherever the mode stays the same.
     if constexpr (!level) air_ = generic::atmosphere<Num>(h1, k_.atm, above);
     if constexpr (constant) {
-      if (!level) spd = speeds<L>(m1, v1);
+      if (!level) spd = generic::point_speeds<L, Num>(stage_query<P, L, Num>(b_, f_, laws, h1, m1, v1, md_.config, 1.0), air_);
       v1 = spd.vtas;
     }
     // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
     const Block cas1 = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(v1, air_));
     const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, h1, m1, v1, config0_, air_, cas1);
-    Mask ends = reaches_phase_end<P>(k_, f_, h1, x1, m1, tod_);
-    if constexpr (P == Phase::Climb && L != SpeedLaw::Accelerate) {
-      const Mask check = !(dh[3] > 2.0 * kResidualRocMps) && !ends;
-      if (check.any()) {
-        const generic::Speeds<Block> s_end = constant ? spd : speeds<L>(m1, v1);
-        const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, laws, h1, m1, air_, s_end, L == SpeedLaw::ConstantCas,
-                                                                 configuration<P>(h1), 1.0);
-        ends = ends || (check && sv.f.rocd_mps < kResidualRocMps);  // 3.5: residual ROC
-      }
-    }
+    const Mask ends = phase_ends<P>(k_, f_, h1, x1, m1, tod_, L == SpeedLaw::Accelerate, k[3].dh, [&] {
+      generic::PointQuery<Block, Mask> q = stage_query<P, L, Num>(b_, f_, laws, h1, m1, v1, md_.config, 1.0,
+                                                                  constant ? &spd : nullptr);
+      q.air = &air_;
+      return stage_values<P, L, E, Num>(k_, q).f.rocd_mps;
+    });
     const Mask take = in_band(h1) && !ends && same_mode(md1, md_) && x1 < limit_;
     // Scatter the steps taken, with what the next step starts from.
     for (int j = 0; j < n; ++j) {
@@ -270,29 +268,10 @@ class FleetKernel {
 #endif
   }
 
-  /// dt/6 (k1 + 2 k2 + 2 k3 + k4): the RK4 increment, in rk4()'s order of operations.
-  static Block rk4_increment(double dt, const Block (&k)[4]) { return dt / 6.0 * (k[0] + 2 * k[1] + 2 * k[2] + k[3]); }
-
   /// Whether altitude h lies in the mode's band (and on its side of the crossover): the condition
   /// under which scheduled_speed() gives the mode's band, as speeds_flown() and constrain_speed() test it.
   Mask in_band(const Block& h) const {
     return generic::in_band(b_, h) && (generic::schedule_is_mach(b_, h) == (md_.band == double(ScheduledSpeed::kMachBand)));
-  }
-
-  /// The speeds flown at a stage at the air air_ (speeds_flown()): the mode's band's in a constant
-  /// law, else the state's TAS v through CAS.
-  template <SpeedLaw L>
-  generic::Speeds<Block> speeds(const Block& m, const Block& v) const {
-    if constexpr (is_constant(L)) return scheduled_speeds<L, Num>(b_, air_, m);
-    else return state_speeds<Num>(air_, v);
-  }
-
-  /// The stage's configuration code (configuration_of()).
-  template <Phase P>
-  Block configuration(const Block& h) const {
-    if constexpr (P == Phase::Climb) return generic::climb_configuration_of(k_, Block(h - f_.h_dep_m));
-    else if constexpr (P == Phase::Cruise) return num::constant_like(h, generic::code(Configuration::CR));
-    else return md_.config;
   }
 
   /// The ground speed from V cos γ at altitude h and path distance x: the wind triangle for the

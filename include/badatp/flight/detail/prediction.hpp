@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "badatp/flight/detail/integrator.hpp"
+#include "badatp/flight/detail/stepper.hpp"
 
 namespace badatp::detail {
 
@@ -39,15 +39,16 @@ inline void check_weather(const Context& c, const State& s) {
 /// sample per step and one exactly at each phase change when `out` is given. Throws PredictionError
 /// when the phase does not end within kMaxPhaseTime, the state stops being finite, or the fuel
 /// burnt takes the mass below the OPF's m_min.
-inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<Sample>* out) {
+inline void fly(Flight& f, State& s, double dt, Phase until, std::vector<Sample>* out) {
+  const Context& c = f.c;
   const double t_end = s.t_s + kMaxPhaseTime;
   const double m_min = c.k.m_min_kg;
   double left = dt;
   while (s.phase != until && s.phase != Phase::Landed) {
     const Phase before = s.phase;
-    const double done = advance(c, s, left, true);
+    const double done = advance(f, s, left, true);
     left -= done;
-    if (out) out->push_back(sample(c, s));
+    if (out) out->push_back(sample(f, s));
     // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
     if (!(left > 1e-9 * dt) || (s.phase == before && (!c.path || !(done > 0.0)))) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
@@ -62,8 +63,8 @@ inline void fly(const Context& c, State& s, double dt, Phase until, std::vector<
 
 /// The take-off needs a rate of climb at the departure field of at least the residual of 3.5 (the
 /// climb ends where the rate of climb falls below it, so below it there is no climb to fly).
-inline void check_takeoff(const Context& c, const State& s) {
-  const double roc = evaluate(c, s, mode_of(c, s)).v.f.rocd_mps;
+inline void check_takeoff(Flight& f, const State& s) {
+  const double roc = evaluate(f, s, mode_of(f, s)).v.f.rocd_mps;
   if (!(roc >= kResidualRocMps))
     throw PredictionError("cannot take off: rate of climb at the departure field " +
                           std::to_string(static_cast<int>(std::lround(units::mps_to_fpm(roc)))) +
@@ -74,8 +75,9 @@ inline void check_takeoff(const Context& c, const State& s) {
 /// (one state per step, the top of climb first). It stops early where the mass falls below m_min
 /// (a top of descent beyond that point then fails in fly() with the reason). On a route, `between`
 /// receives the states inside the steps where a path segment or a phase changes (for the samples).
-inline std::vector<State> cruise_track(const Context& c, const State& toc, double distance_m, double dt,
+inline std::vector<State> cruise_track(Flight& f, const State& toc, double distance_m, double dt,
                                        std::vector<State>* between = nullptr) {
+  const Context& c = f.c;
   std::vector<State> track{toc};
   State q = toc;
   const double t_end = q.t_s + kMaxPhaseTime;
@@ -84,13 +86,13 @@ inline std::vector<State> cruise_track(const Context& c, const State& toc, doubl
     if (between && c.path) {  // the states at the path's segment changes and phase changes inside the step
       double left = dt;
       for (int k = 0; k < 64 && left > 1e-9 * dt; ++k) {
-        const double done = advance(c, q, left, true);
+        const double done = advance(f, q, left, true);
         left -= done;
         if (left > 1e-9 * dt) between->push_back(q);
         if (!(done > 0.0) && q.phase == Phase::Landed) break;
       }
     } else {
-      advance(c, q, dt, false);
+      advance(f, q, dt, false);
     }
     track.push_back(q);
     if (!(q.dist_m > d0))
@@ -107,12 +109,12 @@ inline std::vector<State> cruise_track(const Context& c, const State& toc, doubl
 /// descent.
 class DescentTrials {
  public:
-  DescentTrials(const Context& c, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
-      : c_(c), cruise_(cruise), between_(between), dt_(dt) {}
+  DescentTrials(Flight& f, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
+      : f_(f), cruise_(cruise), between_(between), dt_(dt) {}
 
   /// The landing state for a top of descent at `tod_m`; with `out`, the cruise samples up to it
   /// and the descent's are appended.
-  State land(double tod_m, std::vector<Sample>* out) const {
+  State land(double tod_m, std::vector<Sample>* out) {
     const std::size_t k = last_before(tod_m);
     State q = cruise_[k];
     q.tod_m = tod_m;
@@ -120,15 +122,15 @@ class DescentTrials {
       std::size_t b = 0;
       for (std::size_t i = 1; i <= k; ++i) {
         for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
-          out->push_back(sample(c_, (*between_)[b]));
-        out->push_back(sample(c_, cruise_[i]));
+          out->push_back(sample(f_, (*between_)[b]));
+        out->push_back(sample(f_, cruise_[i]));
       }
     }
     if (tod_m <= toc().dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
       q.phase = Phase::Descent;
-      if (out) out->push_back(sample(c_, q));
+      if (out) out->push_back(sample(f_, q));
     }
-    fly(c_, q, dt_, Phase::Landed, out);
+    fly(f_, q, dt_, Phase::Landed, out);
     return q;
   }
   const State& toc() const noexcept { return cruise_.front(); }
@@ -139,7 +141,7 @@ class DescentTrials {
                                      [](const State& a, double d) { return a.dist_m < d; });
     return it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
   }
-  const Context& c_;
+  Flight& f_;
   const std::vector<State>& cruise_;
   const std::vector<State>* between_;
   double dt_;
@@ -148,7 +150,7 @@ class DescentTrials {
 /// The top of descent [m] that lands within kLandingTol/2 of `distance_m`, by a secant iteration
 /// on the landing distance (which grows with the TOD almost one for one; it is smooth up to
 /// metre-level jitter from the located switches): at most 12 trial descents after the first two.
-inline double solve_top_of_descent(const DescentTrials& trials, double distance_m, double h_dest_m) {
+inline double solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m) {
   const State& toc = trials.toc();
   auto miss = [&](double tod) { return trials.land(tod, nullptr).dist_m - distance_m; };
   // First guess: 3 NM per 1,000 ft to lose.
@@ -196,28 +198,30 @@ inline void add_up(Prediction& pr, const State& toc, const State& fin, double di
 }
 
 /// The state at the departure field on the climb schedule (initial_state() of trajectory.hpp).
-inline State initial_state_of(const Context& c) {
+inline State initial_state_of(Flight& f) {
+  const Context& c = f.c;
   State s;
   s.h_m = c.env->h_departure_m;
   s.mass_kg = c.intent->takeoff_mass_kg > 0 ? c.intent->takeoff_mass_kg : c.ac->opf.m_ref_t * units::tonne;
   s.phase = Phase::Climb;
   s.tod_m = HUGE_VAL;
   const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);
-  const Local& l = localize(c, segment_of(c, s), s);
+  const Local& l = f.local(segment_of(c, s), s);
   const Air air = generic::atmosphere(s.h_m, coefficients_of(c, l).atm);
   s.vtas = t.is_mach ? generic::mach_to_tas(t.mach, air) : generic::cas_to_tas(t.vcas, air);
-  locate(c, s);
+  locate(f, s);
   return s;
 }
 
 /// A whole flight of a context (predict() of trajectory.hpp; the inputs checked by the caller).
-inline Prediction predict_flight(const Context& c, double dt) {
+inline Prediction predict_flight(Flight& f, double dt) {
+  const Context& c = f.c;
   Prediction pr;
   // Take-off and climb.
-  State s = initial_state_of(c);
-  pr.samples.push_back(sample(c, s));
-  check_takeoff(c, s);
-  fly(c, s, dt, Phase::Cruise, &pr.samples);
+  State s = initial_state_of(f);
+  pr.samples.push_back(sample(f, s));
+  check_takeoff(f, s);
+  fly(f, s, dt, Phase::Cruise, &pr.samples);
   const State toc = s;
   pr.toc_t_s = toc.t_s;
   pr.toc_dist_m = toc.dist_m;
@@ -228,8 +232,8 @@ inline Prediction predict_flight(const Context& c, double dt) {
               " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
   // Cruise (once) and descent (from the solved or given top of descent).
   std::vector<State> between;
-  const std::vector<State> cruise = cruise_track(c, toc, c.intent->distance_m, dt, &between);
-  const DescentTrials trials(c, cruise, dt, &between);
+  const std::vector<State> cruise = cruise_track(f, toc, c.intent->distance_m, dt, &between);
+  DescentTrials trials(f, cruise, dt, &between);
   const double tod = c.intent->tod_distance_m >= 0 ? c.intent->tod_distance_m
                                                 : solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m);
   const State fin = trials.land(tod, &pr.samples);

@@ -1,7 +1,8 @@
-// Internal: the right-hand side of the trajectory integrator and its discrete modes, generic over
-// the number type. One stage of an RK4 step is evaluated by forces_at() for one aircraft
-// (double: step(), predict()) and for a block of aircraft (arrays: Fleet); the mode of a state is
-// derived by mode_at() in both. Both paths therefore make the same floating-point operations.
+// Internal: what the trajectory integrator does at a state, generic over the number type, for one
+// aircraft (double: step(), predict()) and a block of aircraft (arrays: the fleet kernel): the
+// query of a stage and its right-hand side (the point composition, generic::point_at()), the RK4
+// step, the discrete mode of a state (mode_at()) and the end of its phase (phase_ends()). Both paths
+// make the same floating-point operations through these functions.
 #pragma once
 
 #include "badatp/model/point.hpp"
@@ -16,7 +17,6 @@ inline constexpr double kSpeedTol = 1e-6;
 
 /// A speed law as a number (SpeedLaw's value), for the modes of a block.
 constexpr double law_code(SpeedLaw l) noexcept { return static_cast<double>(static_cast<int>(l)); }
-constexpr bool is_constant(SpeedLaw l) noexcept { return l == SpeedLaw::ConstantCas || l == SpeedLaw::ConstantMach; }
 
 /// What the intent and the fields fix for the modes of a flight (C = double, or one per element).
 template <class C>
@@ -101,101 +101,110 @@ num::mask_t<T> reaches_phase_end(const generic::Coefficients<C>& k, const Flight
   }
 }
 
-/// The physical quantities of a stage beyond its air and speeds: the forces and rates, and the
-/// ground speed in still air.
+/// Whether a state of phase P ends its phase (reaches_phase_end()), or, climbing at a constant speed,
+/// has reached its ceiling: a rate of climb below the residual of 3.5 (a). `rocd_hint` estimates the
+/// state's rate of climb (NaN: none); where it is well above the residual the exact test is skipped,
+/// else `rocd_at` (a callable giving the state's rate of climb [m/s]) is asked once.
+template <Phase P, class T, class C, class B, class D, class F>
+num::mask_t<T> phase_ends(const generic::Coefficients<C>& k, const FlightFacts<B>& f, const T& h, const T& x, const T& m,
+                          const D& tod_m, bool accelerating, const T& rocd_hint, F&& rocd_at) {
+  num::mask_t<T> ends = reaches_phase_end<P>(k, f, h, x, m, tod_m);
+  if constexpr (P == Phase::Climb) {
+    if (accelerating) return ends;
+    const num::mask_t<T> check = !(rocd_hint > 2.0 * kResidualRocMps) && !ends;
+    if (num::any(check)) ends = ends || (check && T(rocd_at()) < kResidualRocMps);  // 3.5: residual ROC
+  }
+  return ends;
+}
+
+/// The integrated variables of one aircraft (T = double) or a block: altitude [m], distance [m],
+/// TAS [m/s], mass [kg].
+template <class T>
+struct Vars {
+  T h, x, v, m;
+};
+/// Their time derivatives: ROCD [m/s], ground speed [m/s], TAS rate [m/s^2], −fuel flow [kg/s].
+template <class T>
+struct Rates {
+  T dh, dx, dv, dm;
+};
+
+/// One classical RK4 step of length dt [s] from y0: `rates(s, y, f)` gives the rates of stage s
+/// (0 … 3) at the variables y = y0 + f·dt·k(s−1) (f = 0, ½, ½, 1); `k` receives the four stages'
+/// rates. Returns the step's increments dt/6 (k1 + 2 k2 + 2 k3 + k4).
+template <class T, class F>
+Vars<T> rk4_increments(const Vars<T>& y0, double dt, F&& rates, Rates<T> (&k)[4]) {
+  for (int s = 0; s < 4; ++s) {
+    const double f = s == 0 ? 0.0 : s == 3 ? 1.0 : 0.5;
+    if (s == 0) {
+      k[0] = rates(0, y0, 0.0);
+    } else {
+      const Rates<T>& d = k[s - 1];
+      k[s] = rates(s, Vars<T>{y0.h + f * dt * d.dh, y0.x + f * dt * d.dx, y0.v + f * dt * d.dv, y0.m + f * dt * d.dm}, f);
+    }
+  }
+  auto inc = [&](T Rates<T>::*r) { return T(dt / 6.0 * (k[0].*r + 2 * (k[1].*r) + 2 * (k[2].*r) + k[3].*r)); };
+  return Vars<T>{inc(&Rates<T>::dh), inc(&Rates<T>::dx), inc(&Rates<T>::dv), inc(&Rates<T>::dm)};
+}
+
+/// The query of a stage of mode (P, L) at altitude h [m], mass m [kg] and TAS v [m/s]: the mode's
+/// laws, its band `b` (the CAS at the mass, or the Mach; not read with `given` speeds or for a speed
+/// change), its configuration in descent (the climb's by height above the departure field, clean in
+/// cruise), the flight's facts `f` and the bank's cos φ.
+template <Phase P, SpeedLaw L, class Num, class T, class B, class M, class CP>
+generic::PointQuery<T, M, CP> stage_query(const generic::ScheduleBand<B>& b, const FlightFacts<B>& f,
+                                          const generic::Laws<M>& laws, const T& h, const T& m, const T& v,
+                                          const T& mode_config, const CP& cos_phi,
+                                          const generic::Speeds<T>* given = nullptr) {
+  constexpr bool cas = L == SpeedLaw::ConstantCas, mach = L == SpeedLaw::ConstantMach;
+  generic::PointQuery<T, M, CP> q{h,
+                                  m,
+                                  T(h - f.h_dep_m),
+                                  laws,
+                                  num::mask_like(h, mach),
+                                  T{},
+                                  T{},
+                                  v,
+                                  num::mask_like(h, cas),
+                                  P == Phase::Descent ? mode_config : T(num::constant_like(h, -1.0)),
+                                  cos_phi};
+  q.speed = given;
+  if (!given) {
+    if constexpr (cas) q.vcas = generic::band_cas<Num>(b, m);
+    if constexpr (mach) q.mach = num::constant_like(h, b.mach);
+  }
+  return q;
+}
+
+/// The physical quantities of a stage beyond its air and speeds: the forces and rates, the
+/// configuration flown and the ground speed in still air.
 template <class T>
 struct StageValues {
   generic::Forces<T> f;
+  T config;  ///< the configuration (code())
   T gs_air;  ///< V cos γ [m/s]
 };
 
 /// V cos γ [m/s] with sin γ = ROCD/V; cos(asin x) = sqrt(1 − x²) needs no transcendental call.
 template <class Num, class T>
 T ground_speed_still_air(const T& vtas, const T& rocd_mps) {
-  const T sin_gamma = num::clamp(rocd_mps / vtas, -1.0, 1.0);  // eq. 5.2-3
+  const T sin_gamma = generic::sin_path_angle(rocd_mps, vtas);
   return vtas * Num::sqrt(1.0 - sin_gamma * sin_gamma);
 }
 
-/// The right-hand side at a stage of mode (P, L) for engine type E: the control case of the mode at
-/// the air `air` and the speeds `spd` flown (the mode's schedule, or the state's for a speed change),
-/// with the mode's discrete choices `laws` (tropopause, reduced power, h_des) rather than the
-/// stage's own. `cas_law` says whether a constant law's energy share factor is the CAS one; `config`
-/// is the configuration code (the mode's in descent). P is Climb, Cruise or Descent.
+/// The right-hand side at a stage of mode (P, L) for engine type E: the point composition
+/// (generic::point_at(), the control cases of a flown trajectory) at the query `q` (the mode's laws,
+/// speed and configuration), and the ground speed in still air. P is Climb, Cruise or Descent.
 template <Phase P, SpeedLaw L, EngineType E, class Num, class T, class C, class M, class B>
-StageValues<T> stage_values(const generic::Coefficients<C>& k, const generic::Laws<M>& laws, const T& h, const T& m,
-                            const BasicAir<T>& air, const generic::Speeds<T>& spd, bool cas_law, const T& config,
-                            const B& cos_phi) {
-  using namespace generic;
-  StageValues<T> r{};
-  if constexpr (P == Phase::Cruise) {
-    r.f = level_flight<E>(k, L == SpeedLaw::Accelerate ? 1 : L == SpeedLaw::Decelerate ? -1 : 0, h, m, air, spd.vtas,
-                          cos_phi);
-  } else if constexpr (!is_constant(L)) {
-    r.f = speed_change<P, E>(k, laws, L == SpeedLaw::Accelerate, h, m, air, spd.vtas, config, cos_phi);
-  } else {
-    const T esf = energy_share_constant_speed<Num>(spd.mach, cas_law, !laws.above_trop, temperature_ratio(air, k.atm));
-    if constexpr (P == Phase::Climb) {
-      r.f = climb_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, cos_phi);
-    } else {
-      r.f = descent_at_speed<E>(k, laws, h, m, air, spd.vtas, esf, config, cos_phi);
-      glide_path<E>(k, h, m, air, spd.vtas, config, r.f);
-    }
-  }
-  r.gs_air = ground_speed_still_air<Num>(spd.vtas, r.f.rocd_mps);
-  return r;
+StageValues<T> stage_values(const generic::Coefficients<C>& k, const generic::PointQuery<T, M, B>& q) {
+  const generic::PointValues<T> v = generic::point_at<P, L, E, Num, generic::Control::Flight>(k, q);
+  return StageValues<T>{v.f, v.config, ground_speed_still_air<Num>(v.speed.vtas, v.f.rocd_mps)};
 }
 
 /// The laws of a mode (its numbers) as masks.
 template <class T>
 generic::Laws<num::mask_t<T>> laws_of(const ModeNumbers<T>& md) {
   return {md.above_trop != 0.0, md.reduced != 0.0, md.high_thrust != 0.0};
-}
-
-/// The speeds a mode of constant law L flies at air `air` and mass m [kg] in its band `b`: the
-/// band's CAS (mass-corrected), or its Mach above the crossover. The mode's band holds over its
-/// whole step, also where a stage lies beyond the band's bounds (the switch is located instead).
-template <SpeedLaw L, class Num, class T, class B>
-generic::Speeds<T> scheduled_speeds(const generic::ScheduleBand<B>& b, const BasicAir<T>& air, const T& m) {
-  static_assert(is_constant(L), "a speed change flies the state's speed");
-  if constexpr (L == SpeedLaw::ConstantMach) return generic::speeds_at_mach<Num>(b.mach, air);
-  else return generic::speeds_at_cas<Num>(T(generic::band_cas<Num>(b, m)), air);
-}
-
-/// The speeds of a speed change: the state's TAS v, through CAS (as a point calculation takes a speed).
-template <class Num, class T>
-generic::Speeds<T> state_speeds(const BasicAir<T>& air, const T& vtas) {
-  return generic::speeds_at_cas<Num>(T(generic::tas_to_cas<Num>(vtas, air)), air);
-}
-
-/// Call f with the phase (Climb, Cruise or Descent; Landed counts as Descent) as a compile-time constant.
-template <class F>
-decltype(auto) with_phase(Phase p, F&& f) {
-  switch (p) {
-    case Phase::Climb: return f(std::integral_constant<Phase, Phase::Climb>{});
-    case Phase::Cruise: return f(std::integral_constant<Phase, Phase::Cruise>{});
-    case Phase::Descent:
-    case Phase::Landed: break;
-  }
-  return f(std::integral_constant<Phase, Phase::Descent>{});
-}
-
-/// Call f with the phase (Climb, Cruise or Descent), the speed law and the engine type as
-/// compile-time constants.
-template <class F>
-decltype(auto) with_mode(Phase p, SpeedLaw l, EngineType e, F&& f) {
-  auto law = [&](auto ph) -> decltype(auto) {
-    switch (l) {
-      case SpeedLaw::ConstantMach:
-        return with_engine(e, [&](auto en) { return f(ph, std::integral_constant<SpeedLaw, SpeedLaw::ConstantMach>{}, en); });
-      case SpeedLaw::Accelerate:
-        return with_engine(e, [&](auto en) { return f(ph, std::integral_constant<SpeedLaw, SpeedLaw::Accelerate>{}, en); });
-      case SpeedLaw::Decelerate:
-        return with_engine(e, [&](auto en) { return f(ph, std::integral_constant<SpeedLaw, SpeedLaw::Decelerate>{}, en); });
-      case SpeedLaw::ConstantCas: break;
-    }
-    return with_engine(e, [&](auto en) { return f(ph, std::integral_constant<SpeedLaw, SpeedLaw::ConstantCas>{}, en); });
-  };
-  return with_phase(p, law);
 }
 
 }  // namespace badatp::detail

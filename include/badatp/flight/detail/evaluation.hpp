@@ -1,0 +1,116 @@
+// Internal: the right-hand side at one state under one mode: the stage's query (rhs.hpp), the air,
+// the speeds flown, a route's bank and wind triangle, and the point composition (generic::point_at()
+// with the control cases of a flown trajectory). What the stepper integrates and what a sample shows.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "badatp/flight/detail/modes.hpp"
+#include "badatp/flight/outputs.hpp"
+
+namespace badatp::detail {
+
+/// The physical quantities at one state under one mode.
+struct Eval {
+  Air air;
+  generic::Speeds<double> speed;
+  double config;    ///< configuration code
+  StageValues<double> v;
+  double gs = 0.0;  ///< ground speed [m/s] (with the wind)
+  double bank_rad = 0.0;  ///< bank angle [rad] (> 0 in a right turn)
+  double dT_isa_K = 0.0;  ///< the ΔT_ISA evaluated at [K]
+  WindVector wind{};      ///< the wind of the wind triangle (on a route)
+};
+
+/// The bank angle [rad] that flies a turn segment of radius R at the ground speed the wind triangle
+/// gives for TAS V (5.3: tan φ = V_gs²/(g R), the rate of turn of eq. 5.3-1 over the ground).
+inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, const WindVector& w) noexcept {
+  if (g.radius_m <= 0.0) return 0.0;
+  const double gs = wind_triangle(vtas, track_rad, w.east_mps, w.north_mps).ground_speed;
+  return g.turn * std::atan(gs * gs / (constants::g0 * g.radius_m));
+}
+
+/// The query of a state under a mode of phase P and law L (its band, laws and configuration).
+template <Phase P, SpeedLaw L>
+generic::PointQuery<double, bool> query_of(const Context& c, const State& s, const Mode& md, const Local& l) noexcept {
+  const generic::Laws<bool> laws{md.above_trop, md.reduced, md.high_descent_thrust};
+  const generic::ScheduleBand<double> b =
+      constant_speed(L) ? band_of_mode(c, md, l) : generic::ScheduleBand<double>{};
+  return stage_query<P, L, num::Exact>(b, c.flight, laws, s.h_m, s.mass_kg, s.vtas, generic::code(md.config), 1.0);
+}
+
+/// The right-hand side at a state under a mode of phase P, law L, engine type E (the mode's laws,
+/// band and layer throughout), `l` read at the state on the mode's segment. On a route the lift
+/// carries the bank of a turn (1/cos φ) and the ground speed comes from the wind triangle.
+template <Phase P, SpeedLaw L, EngineType E>
+Eval evaluate(const Context& c, const State& s, const Mode& md, const Local& l) noexcept {
+  Eval e;
+  const generic::Coefficients<double>& k = coefficients_of(c, l);
+  generic::PointQuery<double, bool> q = query_of<P, L>(c, s, md, l);
+  e.air = generic::atmosphere(s.h_m, k.atm, md.above_trop);
+  e.speed = generic::point_speeds<L>(q, e.air);
+  e.dT_isa_K = atmosphere_of(c, l).dT_isa_K;
+  double track = 0.0;
+  if (c.path) {
+    const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
+    if (l.field || !c.env->wind_vectors.empty()) {  // in still air the track does not matter
+      track = c.path->track_rad(md.segment, s.dist_m);
+      e.wind = wind_at(c, s, l);
+    }
+    e.bank_rad = bank_in_turn(g, e.speed.vtas, track, e.wind);
+    q.cos_phi = std::cos(e.bank_rad);
+  }
+  q.air = &e.air;
+  q.speed = &e.speed;
+  e.v = stage_values<P, L, E, num::Exact>(k, q);
+  e.config = e.v.config;
+  if (c.path)
+    e.gs = wind_triangle(e.v.gs_air, track, e.wind.east_mps, e.wind.north_mps).ground_speed + c.env->wind.at(s.h_m);
+  else
+    e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
+  return e;
+}
+
+/// The right-hand side at a state under a mode (its phase, law and the flight's engine type).
+inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Local& l) noexcept {
+  return with_mode(md.phase, md.law, c.engine, [&](auto p, auto law, auto en) {
+    return evaluate<decltype(p)::value, decltype(law)::value, decltype(en)::value>(c, s, md, l);
+  });
+}
+
+/// The right-hand side at a state under a mode (the weather read at it).
+inline Eval evaluate(Flight& f, const State& s, const Mode& md) noexcept {
+  return evaluate(f.c, s, md, f.local(md.segment, s));
+}
+
+/// The sample flags of an evaluation (limits that bound).
+inline std::uint32_t limit_flags(const Eval& e) noexcept {
+  return (e.v.f.thrust_limited ? kFlagMaxCruiseThrust : 0u) | (e.v.f.accel_limited ? kFlagAccelLimited : 0u) |
+         (e.v.f.glide_path ? kFlagGlidePath : 0u);
+}
+
+/// Time derivatives of the integrated state (h, distance, TAS, mass).
+using Deriv = Rates<double>;
+
+/// The rates of a state under a mode.
+inline Deriv deriv(Flight& f, const State& s, const Mode& md) noexcept {
+  const Eval e = evaluate(f, s, md);
+  return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
+}
+
+/// In a constant-speed law the TAS is not a state but follows the mode's schedule at the current h and m.
+inline void constrain_speed(Flight& f, State& s, const Mode& md) noexcept {
+  if (!constant_speed(md.law)) return;
+  const Local& l = f.local(md.segment, s);
+  const generic::Coefficients<double>& k = coefficients_of(f.c, l);
+  const Air air = generic::atmosphere(s.h_m, k.atm, md.above_trop);
+  s.vtas = with_phase(md.phase, [&](auto p) {
+    return with_law(md.law, [&](auto law) {
+      constexpr SpeedLaw L = decltype(law)::value;
+      return generic::point_speeds<L>(query_of<decltype(p)::value, L>(f.c, s, md, l), air).vtas;
+    });
+  });
+}
+
+}  // namespace badatp::detail
