@@ -225,111 +225,140 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return s;
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------------------------
+// Step 1: open the files and scan their messages.
 
-LoadedWeather read_grib_weather(const std::vector<std::filesystem::path>& files) {
-  if (files.empty()) throw LoadError("(no file)", "no GRIB file given");
-  std::vector<std::string> names;
-  for (const auto& f : files) names.push_back(f.string());
-  const std::string all = join(names, ", ");
-
+/// What the scan of the files found: the u, v and t fields by (variable, level, time), the grid of
+/// the first of them, and the count of the messages skipped.
+struct Scan {
   std::map<Key, Entry> entries;
   bool have_grid = false;
   GridInfo grid0;
   Where grid0_where;
   int gh = 0, other = 0;
   std::map<std::string, int> other_kinds;  // "shortName/typeOfLevel" → count
+  int dropped = 0;                         // messages of the levels dropped as incomplete (step 2)
+};
 
-  for (const auto& path : files) {
-    const std::string name = path.string();
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw LoadError(name, "is a directory, not a GRIB file");
-    errno = 0;
-    File file(std::fopen(name.c_str(), "rb"));
-    if (!file.f) throw LoadError(name, fmt::format("cannot open: {}", std::strerror(errno)));
-    // Multi-field messages (several fields in one GRIB2 message, e.g. u and v together in some NCEP
-    // products) are read field by field; "message N" then counts fields.
-    codes_grib_multi_support_on(nullptr);
-    struct ResetMulti {
-      FILE* f;
-      ~ResetMulti() { codes_grib_multi_support_reset_file(nullptr, f); }
-    } reset_multi{file.f};
-    int n = 0;
-    while (true) {
-      int err = CODES_SUCCESS;
-      Handle handle(codes_handle_new_from_file(nullptr, file.f, PRODUCT_GRIB, &err));
-      const Where where{name, n + 1};
-      if (!handle.h) {
-        if (err == CODES_SUCCESS || err == CODES_END_OF_FILE) break;  // end of the file
-        if (err == CODES_PREMATURE_END_OF_FILE)
-          fail(where, fmt::format("truncated: the file ends inside the message ({})", codes_error(err)));
-        if (n == 0) fail(where, fmt::format("not a GRIB file, or a damaged one: {}", codes_error(err)));
-        fail(where, fmt::format("cannot be read: {}", codes_error(err)));
-      }
-      if (err != CODES_SUCCESS) fail(where, fmt::format("cannot be read: {}", codes_error(err)));
-      ++n;
-      const Message m(handle.h, where);
-      const std::string short_name = m.str("shortName");
-      int var = -1;
-      for (int k = 0; k < 3; ++k)
-        if (short_name == kVarName[k]) var = k;
-      if (short_name == "gh") {
-        ++gh;
-        continue;
-      }
-      std::string level_type;
-      if (var >= 0) level_type = m.str("typeOfLevel");
-      if (var < 0 || (level_type != "isobaricInhPa" && level_type != "isobaricInPa")) {
-        ++other;
-        ++other_kinds[var < 0 ? short_name : short_name + " on " + level_type];
-        continue;
-      }
-      const double level = m.dbl("level");
-      const double p_Pa = level_type == "isobaricInhPa" ? level * 100.0 : level;
-      if (!(p_Pa > 0.0 && std::isfinite(p_Pa)))
-        fail(where, fmt::format("{} on pressure level {:g} ({}): not a positive pressure", short_name, level, level_type));
-      const GridInfo g = read_grid(m);
-      const double t_s = validity_time(m);
-      const std::string what = fmt::format("{} at {} at {}", short_name, hpa(p_Pa), iso8601_utc(t_s));
-      if (!have_grid) {
-        grid0 = g;
-        grid0_where = where;
-        have_grid = true;
-      } else if (!g.same_as(grid0)) {
-        fail(where, fmt::format("{}: grid {} differs from that of the first u/v/t message ({} message {}: {})", what,
-                                g.text(), grid0_where.file, grid0_where.message, grid0.text()));
-      }
-      if (m.lng("bitmapPresent") != 0) {
-        const long missing = m.lng("numberOfMissing");
-        if (missing != 0)
-          fail(where, fmt::format("{}: {} missing values (bitmap); the field must be complete", what, missing));
-      }
-      const std::size_t points = static_cast<std::size_t>(g.grid.n_lat) * static_cast<std::size_t>(g.grid.n_lon);
-      std::vector<double> values = m.values(points);
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        if (!std::isfinite(values[i])) fail(where, fmt::format("{}: value {} is not finite", what, i + 1));
-        if (var == kT && !(values[i] > 0.0))
-          fail(where, fmt::format("{}: value {} is {:g} K, not a positive temperature", what, i + 1, values[i]));
-      }
-      const Key key{var, p_Pa, t_s};
-      if (const auto it = entries.find(key); it != entries.end())
-        fail(where, fmt::format("{} is given twice (first in {} message {})", what, it->second.where.file,
+/// Turns off ecCodes' multi-field support for a file when the scan of that file ends.
+struct MultiFieldReset {
+  std::FILE* f;
+  ~MultiFieldReset() { codes_grib_multi_support_reset_file(nullptr, f); }
+};
+
+/// The pressure of a message's isobaric level [Pa], checked positive.
+double pressure_Pa(const Message& m, const std::string& short_name, const std::string& level_type) {
+  const double level = m.dbl("level");
+  const double p_Pa = level_type == "isobaricInhPa" ? level * 100.0 : level;
+  if (!(p_Pa > 0.0 && std::isfinite(p_Pa)))
+    fail(m.where(), fmt::format("{} on pressure level {:g} ({}): not a positive pressure", short_name, level, level_type));
+  return p_Pa;
+}
+
+/// Every u/v/t message is on the grid of the first.
+void check_same_grid(Scan& scan, const GridInfo& g, const Where& where, const std::string& what) {
+  if (!scan.have_grid) {
+    scan.grid0 = g;
+    scan.grid0_where = where;
+    scan.have_grid = true;
+  } else if (!g.same_as(scan.grid0)) {
+    fail(where, fmt::format("{}: grid {} differs from that of the first u/v/t message ({} message {}: {})", what, g.text(),
+                            scan.grid0_where.file, scan.grid0_where.message, scan.grid0.text()));
+  }
+}
+
+/// The values of a u/v/t field: complete (no bitmap of missing values), finite, and a positive temperature.
+std::vector<double> field_values(const Message& m, const GridInfo& g, int var, const std::string& what) {
+  if (m.lng("bitmapPresent") != 0) {
+    const long missing = m.lng("numberOfMissing");
+    if (missing != 0) fail(m.where(), fmt::format("{}: {} missing values (bitmap); the field must be complete", what, missing));
+  }
+  const std::size_t points = static_cast<std::size_t>(g.grid.n_lat) * static_cast<std::size_t>(g.grid.n_lon);
+  std::vector<double> values = m.values(points);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) fail(m.where(), fmt::format("{}: value {} is not finite", what, i + 1));
+    if (var == kT && !(values[i] > 0.0))
+      fail(m.where(), fmt::format("{}: value {} is {:g} K, not a positive temperature", what, i + 1, values[i]));
+  }
+  return values;
+}
+
+/// One message: gh and anything but u, v, t on pressure levels counted as skipped; u, v and t taken
+/// into the scan, each (variable, level, time) once.
+void take_message(const Message& m, Scan& scan) {
+  const std::string short_name = m.str("shortName");
+  int var = -1;
+  for (int k = 0; k < 3; ++k)
+    if (short_name == kVarName[k]) var = k;
+  if (short_name == "gh") {
+    ++scan.gh;
+    return;
+  }
+  std::string level_type;
+  if (var >= 0) level_type = m.str("typeOfLevel");
+  if (var < 0 || (level_type != "isobaricInhPa" && level_type != "isobaricInPa")) {
+    ++scan.other;
+    ++scan.other_kinds[var < 0 ? short_name : short_name + " on " + level_type];
+    return;
+  }
+  const double p_Pa = pressure_Pa(m, short_name, level_type);
+  const GridInfo g = read_grid(m);
+  const double t_s = validity_time(m);
+  const std::string what = fmt::format("{} at {} at {}", short_name, hpa(p_Pa), iso8601_utc(t_s));
+  check_same_grid(scan, g, m.where(), what);
+  std::vector<double> values = field_values(m, g, var, what);
+  const Key key{var, p_Pa, t_s};
+  if (const auto it = scan.entries.find(key); it != scan.entries.end())
+    fail(m.where(), fmt::format("{} is given twice (first in {} message {})", what, it->second.where.file,
                                 it->second.where.message));
-      entries.emplace(key, Entry{std::move(values), where});
-    }
-    if (std::ferror(file.f)) throw LoadError(name, "read error");
-    if (n == 0) throw LoadError(name, "not a GRIB file: no GRIB message found");
-  }
+  scan.entries.emplace(key, Entry{std::move(values), m.where()});
+}
 
-  // Every variable must be there.
-  std::set<double> levels, times;
-  bool has[3] = {false, false, false};
-  for (const auto& [key, e] : entries) {
-    has[std::get<0>(key)] = true;
-    levels.insert(std::get<1>(key));
-    times.insert(std::get<2>(key));
+/// The error of a message that ecCodes cannot open (`first`: the first message of the file).
+[[noreturn]] void unreadable_message(const Where& where, int err, bool first) {
+  if (err == CODES_PREMATURE_END_OF_FILE)
+    fail(where, fmt::format("truncated: the file ends inside the message ({})", codes_error(err)));
+  if (first) fail(where, fmt::format("not a GRIB file, or a damaged one: {}", codes_error(err)));
+  fail(where, fmt::format("cannot be read: {}", codes_error(err)));
+}
+
+/// Every message of one file into the scan.
+void scan_file(const std::filesystem::path& path, Scan& scan) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw LoadError(name, "is a directory, not a GRIB file");
+  errno = 0;
+  File file(std::fopen(name.c_str(), "rb"));
+  if (!file.f) throw LoadError(name, fmt::format("cannot open: {}", std::strerror(errno)));
+  // Multi-field messages (several fields in one GRIB2 message, e.g. u and v together in some NCEP
+  // products) are read field by field; "message N" then counts fields.
+  codes_grib_multi_support_on(nullptr);
+  const MultiFieldReset reset_multi{file.f};
+  int n = 0;
+  while (true) {
+    int err = CODES_SUCCESS;
+    Handle handle(codes_handle_new_from_file(nullptr, file.f, PRODUCT_GRIB, &err));
+    const Where where{name, n + 1};
+    if (!handle.h) {
+      if (err == CODES_SUCCESS || err == CODES_END_OF_FILE) break;  // end of the file
+      unreadable_message(where, err, n == 0);
+    }
+    if (err != CODES_SUCCESS) fail(where, fmt::format("cannot be read: {}", codes_error(err)));
+    ++n;
+    take_message(Message(handle.h, where), scan);
   }
-  const std::string in_files = files.size() == 1 ? "in the file" : fmt::format("in the {} files", files.size());
+  if (std::ferror(file.f)) throw LoadError(name, "read error");
+  if (n == 0) throw LoadError(name, "not a GRIB file: no GRIB message found");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Step 2: the levels and times, and the levels complete at every time.
+
+/// u, v and t are each there at some level and time.
+void check_every_variable(const Scan& scan, std::size_t n_files, const std::string& all) {
+  bool has[3] = {false, false, false};
+  for (const auto& [key, e] : scan.entries) has[std::get<0>(key)] = true;
+  const std::string in_files = n_files == 1 ? "in the file" : fmt::format("in the {} files", n_files);
   for (int k = 0; k < 3; ++k)
     if (!has[k]) {
       std::vector<std::string> found;
@@ -338,30 +367,40 @@ LoadedWeather read_grib_weather(const std::vector<std::filesystem::path>& files)
       throw LoadError(all, fmt::format("no {} on pressure levels {} (found on pressure levels: {})", kVarLong[k], in_files,
                                        found.empty() ? std::string("nothing") : join(found, ", ")));
     }
+}
 
+/// The notes on the messages skipped: gh, and the others by kind.
+std::vector<std::string> skipped_notes(const Scan& scan) {
   std::vector<std::string> notes;
-  if (gh > 0)
+  if (scan.gh > 0)
     notes.push_back(fmt::format("gh (geopotential height) ignored: {} message{}; a level's altitude is the pressure "
-                                    "altitude of its pressure",
-                                    gh, gh == 1 ? "" : "s"));
-  if (other > 0) {
+                                "altitude of its pressure",
+                                scan.gh, scan.gh == 1 ? "" : "s"));
+  if (scan.other > 0) {
     std::vector<std::string> kinds;
-    for (const auto& [k, c] : other_kinds) kinds.push_back(fmt::format("{} ×{}", k, c));
-    notes.push_back(fmt::format("{} other message{} skipped (not u, v or t on pressure levels): {}", other,
-                                    other == 1 ? "" : "s", join(kinds, ", ")));
+    for (const auto& [k, c] : scan.other_kinds) kinds.push_back(fmt::format("{} ×{}", k, c));
+    notes.push_back(fmt::format("{} other message{} skipped (not u, v or t on pressure levels): {}", scan.other,
+                                scan.other == 1 ? "" : "s", join(kinds, ", ")));
   }
+  return notes;
+}
 
-  // Levels complete at every time (highest pressure first).
+/// Why a level cannot be used ("no t at <time>"), or empty when it has u, v and t at every time.
+std::string incomplete_because(const Scan& scan, double level, const std::set<double>& times) {
+  for (double t : times)
+    for (int k = 0; k < 3; ++k)
+      if (!scan.entries.count(Key{k, level, t})) return fmt::format("no {} at {}", kVarName[k], iso8601_utc(t));
+  return {};
+}
+
+/// The levels with u, v and t at every time (highest pressure first); the others are dropped from
+/// the scan with a note each. None complete is an error.
+std::vector<double> complete_levels(Scan& scan, const std::set<double>& levels, const std::set<double>& times,
+                                    std::vector<std::string>& notes, const std::string& all) {
   std::vector<double> complete;
   std::string first_drop;
-  int dropped_messages = 0;
   for (auto lv = levels.rbegin(); lv != levels.rend(); ++lv) {
-    std::string why;
-    for (double t : times) {
-      for (int k = 0; k < 3 && why.empty(); ++k)
-        if (!entries.count(Key{k, *lv, t})) why = fmt::format("no {} at {}", kVarName[k], iso8601_utc(t));
-      if (!why.empty()) break;
-    }
+    const std::string why = incomplete_because(scan, *lv, times);
     if (why.empty()) {
       complete.push_back(*lv);
       continue;
@@ -369,31 +408,37 @@ LoadedWeather read_grib_weather(const std::vector<std::filesystem::path>& files)
     const std::string note = fmt::format("level {} dropped: {}", hpa(*lv), why);
     if (first_drop.empty()) first_drop = note;
     notes.push_back(note);
-    for (auto it = entries.begin(); it != entries.end();)
+    for (auto it = scan.entries.begin(); it != scan.entries.end();)
       if (std::get<1>(it->first) == *lv) {
-        ++dropped_messages;
-        it = entries.erase(it);
+        ++scan.dropped;
+        it = scan.entries.erase(it);
       } else {
         ++it;
       }
   }
   if (complete.empty())
     throw LoadError(all, fmt::format("no pressure level has u, v and t at every time ({})", first_drop));
+  return complete;
+}
 
-  const std::vector<double> time_list(times.begin(), times.end());
-  auto make_field = [&] {
-    try {
-      return GriddedWeather(grid0.grid, complete, time_list);
-    } catch (const std::invalid_argument& e) {
-      fail(grid0_where, fmt::format("grid {}: {}", grid0.text(), e.what()));
-    }
-  };
-  LoadedWeather out{make_field(), names, 0, 0, std::move(notes)};
-  for (double t : time_list)
-    for (double p : complete) {
-      Entry& u = entries.at(Key{kU, p, t});
-      Entry& v = entries.at(Key{kV, p, t});
-      Entry& T = entries.at(Key{kT, p, t});
+// ---------------------------------------------------------------------------------------------
+// Steps 3 and 4: build the grid, fill in the values.
+
+GriddedWeather make_field(const Scan& scan, const std::vector<double>& levels, const std::vector<double>& times) {
+  try {
+    return GriddedWeather(scan.grid0.grid, levels, times);
+  } catch (const std::invalid_argument& e) {
+    fail(scan.grid0_where, fmt::format("grid {}: {}", scan.grid0.text(), e.what()));
+  }
+}
+
+/// u, v and t of every level and time into the field, freeing each message's values once copied.
+void fill_values(Scan& scan, const std::vector<double>& levels, const std::vector<double>& times, LoadedWeather& out) {
+  for (double t : times)
+    for (double p : levels) {
+      Entry& u = scan.entries.at(Key{kU, p, t});
+      Entry& v = scan.entries.at(Key{kV, p, t});
+      Entry& T = scan.entries.at(Key{kT, p, t});
       try {
         out.field.set(t, p, u.values.data(), v.values.data(), T.values.data());
       } catch (const std::invalid_argument& e) {
@@ -402,7 +447,30 @@ LoadedWeather read_grib_weather(const std::vector<std::filesystem::path>& files)
       out.messages_used += 3;
       for (Entry* e : {&u, &v, &T}) std::vector<double>().swap(e->values);  // free as we go
     }
-  out.messages_skipped = gh + other + dropped_messages;
+}
+
+}  // namespace
+
+LoadedWeather read_grib_weather(const std::vector<std::filesystem::path>& files) {
+  if (files.empty()) throw LoadError("(no file)", "no GRIB file given");
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.string());
+  const std::string all = join(names, ", ");
+
+  Scan scan;
+  for (const auto& path : files) scan_file(path, scan);
+  check_every_variable(scan, files.size(), all);
+  std::set<double> levels, times;
+  for (const auto& [key, e] : scan.entries) {
+    levels.insert(std::get<1>(key));
+    times.insert(std::get<2>(key));
+  }
+  std::vector<std::string> notes = skipped_notes(scan);
+  const std::vector<double> complete = complete_levels(scan, levels, times, notes, all);
+  const std::vector<double> time_list(times.begin(), times.end());
+  LoadedWeather out{make_field(scan, complete, time_list), names, 0, 0, std::move(notes)};
+  fill_values(scan, complete, time_list, out);
+  out.messages_skipped = scan.gh + scan.other + scan.dropped;
   return out;
 }
 
