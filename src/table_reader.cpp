@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <regex>
 
 #include "badatp/loader/table_reader.hpp"
@@ -97,6 +98,7 @@ void parse_header_line(const std::string& t, TableFileHeader& h) {
   if (std::regex_search(t, m, maxalt_re)) (void)number(m[1], h.max_alt_ft);
 }
 
+// The three sections of a PTF (6.6) and their columns, in the order of a table line.
 const char* const kCruiseCols[] = {"TAS", "fuel_lo", "fuel_nom", "fuel_hi"};
 const char* const kClimbCols[] = {"TAS", "ROCD_lo", "ROCD_nom", "ROCD_hi", "fuel_nom"};
 const char* const kDescentCols[] = {"TAS", "ROCD_nom", "fuel_nom"};
@@ -120,10 +122,10 @@ const TableSection* TableFile::section(const std::string& n) const {
   return nullptr;
 }
 
-TableFile parse_ptf(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); }))
-    throw LoadError(file, "empty file, expected a PTF (BADA 3.7 section 6.6)");
+namespace {
+
+/// A PTF with its three sections and their columns, and no rows yet.
+TableFile empty_ptf(const std::string& file) {
   TableFile f;
   f.kind = TableFile::Kind::PTF;
   f.file = file;
@@ -134,7 +136,97 @@ TableFile parse_ptf(const std::string& text, const std::string& file) {
   f.sections[1].columns.assign(std::begin(kClimbCols), std::end(kClimbCols));
   f.sections[2].name = "DESCENT";
   f.sections[2].columns.assign(std::begin(kDescentCols), std::end(kDescentCols));
-  const std::size_t widths[3] = {4, 5, 3};
+  return f;
+}
+
+/// One table line of a PTF split into its flight level and the numbers of each section (none for a
+/// blank section: no cruise below FL30).
+struct PtfLine {
+  Token fl;
+  std::vector<std::vector<Token>> groups;  ///< cruise, climb, descent
+};
+
+/// EUROCONTROL layout: "FL | cruise | climb | descent". Nothing for a separator line "    |    |    | ".
+std::optional<PtfLine> split_at_bars(const std::string& file, const Line& l, const TableFile& f) {
+  const std::string& t = l.text;
+  std::vector<std::pair<std::size_t, std::size_t>> parts;
+  std::size_t b = 0;
+  for (std::size_t i = 0; i <= t.size(); ++i)
+    if (i == t.size() || t[i] == '|') {
+      parts.emplace_back(b, i);
+      b = i + 1;
+    }
+  auto part = [&](std::size_t k) { return std::string_view(t).substr(parts[k].first, parts[k].second - parts[k].first); };
+  const auto fl_toks = detail::tokens(part(0), 1);
+  if (fl_toks.empty()) return std::nullopt;
+  if (parts.size() != 4)
+    throw LoadError(file, l.number, 1, static_cast<int>(t.size()), "table line",
+                    "'FL | cruise | climb | descent' (4 parts separated by '|')", detail::printable(t));
+  if (fl_toks.size() != 1)
+    throw LoadError(file, l.number, 1, static_cast<int>(parts[0].second), "FL", "a flight level (I3)",
+                    detail::printable(t.substr(0, parts[0].second)));
+  PtfLine out;
+  out.fl = fl_toks[0];
+  for (std::size_t g = 0; g < 3; ++g) {
+    const auto& p = parts[g + 1];
+    auto toks = detail::tokens(part(g + 1), static_cast<int>(p.first) + 1);
+    const std::size_t width = f.sections[g].columns.size();
+    if (!toks.empty() && toks.size() != width)
+      throw LoadError(file, l.number, static_cast<int>(p.first) + 1, static_cast<int>(p.second), f.sections[g].name,
+                      std::to_string(width) + " numbers or a blank section", detail::printable(trim(part(g + 1))));
+    out.groups.push_back(std::move(toks));
+  }
+  return out;
+}
+
+/// Manual's layout: I3, 4X, I3, 2X, 3(1X, F5.1), 5X, I3, 2X, 3(1X, I5), 3X, F5.1, 5X, I3, 2X, I5, 3X, F4.1
+PtfLine split_at_blanks(const std::string& file, const Line& l, const TableFile& f) {
+  const std::string& t = l.text;
+  const auto toks = detail::tokens(t, 1);
+  if (toks.size() != 13 && toks.size() != 9)
+    throw LoadError(file, l.number, 1, static_cast<int>(t.size()), "table line",
+                    "13 numbers (FL, cruise, climb, descent) or 9 (no cruise below FL30)", detail::printable(t));
+  PtfLine out;
+  out.fl = toks[0];
+  std::size_t k = 1;
+  for (std::size_t g = 0; g < 3; ++g) {
+    std::vector<Token> grp;
+    if (!(g == 0 && toks.size() == 9))
+      for (std::size_t i = 0; i < f.sections[g].columns.size(); ++i) grp.push_back(toks[k++]);
+    out.groups.push_back(std::move(grp));
+  }
+  return out;
+}
+
+/// The row of each section at the line's flight level (each flight level once).
+void add_ptf_rows(const std::string& file, const Line& l, const PtfLine& p, TableFile& f) {
+  if (!integer_text(p.fl.text))
+    throw LoadError(file, l.number, p.fl.b, p.fl.e, "FL", "a flight level (I3)", detail::printable(p.fl.text));
+  const int fl = std::stoi(p.fl.text);
+  for (std::size_t g = 0; g < 3; ++g) {
+    TableSection& s = f.sections[g];
+    if (s.row(fl)) throw LoadError(file, l.number, p.fl.b, p.fl.e, "FL", "each flight level once", std::to_string(fl));
+    TableLine row;
+    row.fl = fl;
+    row.line = l.number;
+    if (p.groups[g].empty()) {
+      row.cells.assign(s.columns.size(), blank_cell());
+    } else {
+      for (std::size_t i = 0; i < s.columns.size(); ++i)
+        row.cells.push_back(cell_from(file, l, p.groups[g][i], s.name + "." + s.columns[i]));
+    }
+    s.rows.push_back(std::move(row));
+  }
+}
+
+}  // namespace
+
+TableFile parse_ptf(const std::string& text, const std::string& file) {
+  const auto lines = detail::split_lines(text);
+  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); }))
+    throw LoadError(file, "empty file, expected a PTF (BADA 3.7 section 6.6)");
+  TableFile f = empty_ptf(file);
+  // Header, rule, column captions, rule, table body, closing rule.
   int rules = 0;
   bool ended = false;
   for (const auto& l : lines) {
@@ -151,67 +243,9 @@ TableFile parse_ptf(const std::string& text, const std::string& file) {
       parse_header_line(t, f.header);
       continue;
     }
-    if (rules == 1) continue;  // column captions
-    // Table body.
-    if (trim(t).empty()) continue;
-    std::vector<std::vector<Token>> groups;
-    Token fl_tok{};
-    if (t.find('|') != std::string::npos) {
-      // EUROCONTROL layout: "FL | cruise | climb | descent".
-      std::vector<std::pair<std::size_t, std::size_t>> parts;
-      std::size_t b = 0;
-      for (std::size_t i = 0; i <= t.size(); ++i)
-        if (i == t.size() || t[i] == '|') {
-          parts.emplace_back(b, i);
-          b = i + 1;
-        }
-      const auto fl_toks = detail::tokens(std::string_view(t).substr(parts[0].first, parts[0].second - parts[0].first), 1);
-      if (fl_toks.empty()) continue;  // separator line "    |        |        | "
-      if (parts.size() != 4)
-        throw LoadError(file, l.number, 1, static_cast<int>(t.size()), "table line",
-                        "'FL | cruise | climb | descent' (4 parts separated by '|')", detail::printable(t));
-      if (fl_toks.size() != 1) throw LoadError(file, l.number, 1, static_cast<int>(parts[0].second), "FL", "a flight level (I3)", detail::printable(t.substr(0, parts[0].second)));
-      fl_tok = fl_toks[0];
-      for (std::size_t g = 0; g < 3; ++g) {
-        const auto& p = parts[g + 1];
-        auto toks = detail::tokens(std::string_view(t).substr(p.first, p.second - p.first), static_cast<int>(p.first) + 1);
-        if (!toks.empty() && toks.size() != widths[g])
-          throw LoadError(file, l.number, static_cast<int>(p.first) + 1, static_cast<int>(p.second), f.sections[g].name,
-                          std::to_string(widths[g]) + " numbers or a blank section",
-                          detail::printable(trim(std::string_view(t).substr(p.first, p.second - p.first))));
-        groups.push_back(std::move(toks));
-      }
-    } else {
-      // Manual's layout: I3, 4X, I3, 2X, 3(1X, F5.1), 5X, I3, 2X, 3(1X, I5), 3X, F5.1, 5X, I3, 2X, I5, 3X, F4.1
-      auto toks = detail::tokens(t, 1);
-      if (toks.size() != 13 && toks.size() != 9)
-        throw LoadError(file, l.number, 1, static_cast<int>(t.size()), "table line",
-                        "13 numbers (FL, cruise, climb, descent) or 9 (no cruise below FL30)", detail::printable(t));
-      fl_tok = toks[0];
-      std::size_t k = 1;
-      for (std::size_t g = 0; g < 3; ++g) {
-        std::vector<Token> grp;
-        if (!(g == 0 && toks.size() == 9))
-          for (std::size_t i = 0; i < widths[g]; ++i) grp.push_back(toks[k++]);
-        groups.push_back(std::move(grp));
-      }
-    }
-    if (!integer_text(fl_tok.text)) throw LoadError(file, l.number, fl_tok.b, fl_tok.e, "FL", "a flight level (I3)", detail::printable(fl_tok.text));
-    const int fl = std::stoi(fl_tok.text);
-    for (std::size_t g = 0; g < 3; ++g) {
-      if (f.sections[g].row(fl))
-        throw LoadError(file, l.number, fl_tok.b, fl_tok.e, "FL", "each flight level once", std::to_string(fl));
-      TableLine row;
-      row.fl = fl;
-      row.line = l.number;
-      if (groups[g].empty()) {
-        row.cells.assign(widths[g], blank_cell());
-      } else {
-        for (std::size_t i = 0; i < widths[g]; ++i)
-          row.cells.push_back(cell_from(file, l, groups[g][i], f.sections[g].name + "." + f.sections[g].columns[i]));
-      }
-      f.sections[g].rows.push_back(std::move(row));
-    }
+    if (rules == 1 || trim(t).empty()) continue;  // column captions, blank lines
+    if (t.find('|') == std::string::npos) add_ptf_rows(file, l, split_at_blanks(file, l, f), f);
+    else if (const auto p = split_at_bars(file, l, f)) add_ptf_rows(file, l, *p, f);
   }
   if (rules < 2)
     throw LoadError(file, lines.back().number, 1, 1, "table", "the header rule lines '=====' of a PTF", "end of file");
@@ -222,6 +256,37 @@ TableFile parse_ptf(const std::string& text, const std::string& file) {
   return f;
 }
 
+namespace {
+
+/// A PTD section's column caption line "FL[-] T[K] ...": the columns after FL, each name once.
+void read_ptd_captions(const std::string& file, const Line& l, const std::vector<Token>& toks, TableSection& s) {
+  const std::string& t = l.text;
+  if (toks.empty() || norm_key(toks[0].text) != "FL")
+    throw LoadError(file, l.number, 1, static_cast<int>(t.size()), s.name, "a column caption line 'FL[-] T[K] ...'",
+                    detail::printable(t));
+  for (std::size_t i = 1; i < toks.size(); ++i) {
+    // Columns are looked up by name (TableSection::column): each name once.
+    if (s.column(toks[i].text) >= 0)
+      throw LoadError(file, l.number, toks[i].b, toks[i].e, s.name, "each column name once", detail::printable(toks[i].text));
+    s.columns.push_back(toks[i].text);
+  }
+}
+
+/// A PTD table line: the flight level and a number per column (each flight level once).
+void read_ptd_row(const std::string& file, const Line& l, const std::vector<Token>& toks, TableSection& s) {
+  if (toks.size() != s.columns.size() + 1)
+    throw LoadError(file, l.number, toks.front().b, toks.back().e, s.name, std::to_string(s.columns.size() + 1) + " numbers",
+                    std::to_string(toks.size()) + " fields");
+  TableLine row;
+  row.fl = std::stoi(toks[0].text);
+  row.line = l.number;
+  if (s.row(row.fl)) throw LoadError(file, l.number, toks[0].b, toks[0].e, "FL", "each flight level once", toks[0].text);
+  for (std::size_t i = 1; i < toks.size(); ++i) row.cells.push_back(cell_from(file, l, toks[i], s.name + "." + s.columns[i - 1]));
+  s.rows.push_back(std::move(row));
+}
+
+}  // namespace
+
 TableFile parse_ptd(const std::string& text, const std::string& file) {
   const auto lines = detail::split_lines(text);
   if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); }))
@@ -230,6 +295,7 @@ TableFile parse_ptd(const std::string& text, const std::string& file) {
   TableFile f;
   f.kind = TableFile::Kind::PTD;
   f.file = file;
+  // Each section: its title line, the column captions, then the table lines up to a footer or the next title.
   TableSection* cur = nullptr;
   bool have_columns = false;
   for (const auto& l : lines) {
@@ -239,8 +305,7 @@ TableFile parse_ptd(const std::string& text, const std::string& file) {
       if (f.section(std::string(trim(t))))
         throw LoadError(file, l.number, 1, static_cast<int>(t.size()), "section", "each section title once",
                         detail::printable(trim(t)));
-      f.sections.emplace_back();
-      cur = &f.sections.back();
+      cur = &f.sections.emplace_back();
       cur->name = std::string(trim(t));
       have_columns = false;
       continue;
@@ -252,32 +317,13 @@ TableFile parse_ptd(const std::string& text, const std::string& file) {
     if (is_rule(t) || trim(t).empty()) continue;
     const auto toks = detail::tokens(t, 1);
     if (!have_columns) {
-      if (toks.empty() || norm_key(toks[0].text) != "FL")
-        throw LoadError(file, l.number, 1, static_cast<int>(t.size()), cur->name, "a column caption line 'FL[-] T[K] ...'",
-                        detail::printable(t));
-      for (std::size_t i = 1; i < toks.size(); ++i) {
-        // Columns are looked up by name (TableSection::column): each name once.
-        if (cur->column(toks[i].text) >= 0)
-          throw LoadError(file, l.number, toks[i].b, toks[i].e, cur->name, "each column name once",
-                          detail::printable(toks[i].text));
-        cur->columns.push_back(toks[i].text);
-      }
+      read_ptd_captions(file, l, toks, *cur);
       have_columns = true;
-      continue;
-    }
-    if (!integer_text(toks[0].text)) {
+    } else if (!integer_text(toks[0].text)) {
       cur = nullptr;  // footer text such as "TDC stands for ..."
-      continue;
+    } else {
+      read_ptd_row(file, l, toks, *cur);
     }
-    if (toks.size() != cur->columns.size() + 1)
-      throw LoadError(file, l.number, toks.front().b, toks.back().e, cur->name,
-                      std::to_string(cur->columns.size() + 1) + " numbers", std::to_string(toks.size()) + " fields");
-    TableLine row;
-    row.fl = std::stoi(toks[0].text);
-    row.line = l.number;
-    if (cur->row(row.fl)) throw LoadError(file, l.number, toks[0].b, toks[0].e, "FL", "each flight level once", toks[0].text);
-    for (std::size_t i = 1; i < toks.size(); ++i) row.cells.push_back(cell_from(file, l, toks[i], cur->name + "." + cur->columns[i - 1]));
-    cur->rows.push_back(std::move(row));
   }
   if (f.sections.empty())
     throw LoadError(file, lines.back().number, 1, 1, "section", "a section title such as 'Low mass CLIMBS'", "none");
@@ -314,76 +360,82 @@ void add_tolerance(Tolerances& t, const std::string& spec) {
   t.by_column[std::string(trim(spec.substr(0, eq)))] = v;
 }
 
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A section of one table that the other has not.
+CellDiff missing_section(CellDiff::Kind kind, const std::string& section) {
+  CellDiff d;
+  d.kind = kind;
+  d.section = section;
+  d.column = "(section)";
+  d.a = d.b = kNaN;
+  return d;
+}
+
+/// A row (flight level) of one table's section that the other's has not.
+CellDiff missing_row(CellDiff::Kind kind, const std::string& section, const TableLine& row) {
+  CellDiff d;
+  d.kind = kind;
+  d.section = section;
+  d.fl = row.fl;
+  d.column = "(row)";
+  d.a = d.b = kNaN;
+  (kind == CellDiff::Kind::OnlyInA ? d.line_a : d.line_b) = row.line;
+  return d;
+}
+
+/// Whether a cell of a differs from the cell of b's same column (`cb`: none when b lacks the column).
+bool cells_differ(const TableCell& ca, const TableCell* cb, const Tolerances& tol, const std::string& section,
+                  const std::string& column) {
+  if (!cb) return !ca.blank;
+  if (ca.blank || cb->blank) return ca.blank != cb->blank;
+  return !(std::fabs(ca.value - cb->value) <= tol.for_column(section, column));
+}
+
+/// The cells of one flight level, column by column of a (b's columns found by name).
+void compare_rows(const TableSection& sa, const TableLine& ra, const TableSection& sb, const TableLine& rb,
+                  const Tolerances& tol, std::vector<CellDiff>& out) {
+  for (std::size_t i = 0; i < sa.columns.size() && i < ra.cells.size(); ++i) {
+    const int j = sb.column(sa.columns[i]);
+    const TableCell* cb = (j >= 0 && static_cast<std::size_t>(j) < rb.cells.size()) ? &rb.cells[static_cast<std::size_t>(j)] : nullptr;
+    const TableCell& ca = ra.cells[i];
+    if (!cells_differ(ca, cb, tol, sa.name, sa.columns[i])) continue;
+    CellDiff d;
+    d.section = sa.name;
+    d.fl = ra.fl;
+    d.column = sa.columns[i];
+    d.a = ca.blank ? kNaN : ca.value;
+    d.b = (!cb || cb->blank) ? kNaN : cb->value;
+    d.text_a = ca.text;
+    d.text_b = cb ? cb->text : "";
+    d.line_a = ra.line;
+    d.line_b = rb.line;
+    out.push_back(d);
+  }
+}
+
+/// One section of both tables: a's rows (missing in b, or cell by cell), then the rows only b has.
+void compare_sections(const TableSection& sa, const TableSection& sb, const Tolerances& tol, std::vector<CellDiff>& out) {
+  for (const auto& ra : sa.rows) {
+    if (const TableLine* rb = sb.row(ra.fl)) compare_rows(sa, ra, sb, *rb, tol, out);
+    else out.push_back(missing_row(CellDiff::Kind::OnlyInA, sa.name, ra));
+  }
+  for (const auto& rb : sb.rows)
+    if (!sa.row(rb.fl)) out.push_back(missing_row(CellDiff::Kind::OnlyInB, sa.name, rb));
+}
+
+}  // namespace
+
 std::vector<CellDiff> compare_tables(const TableFile& a, const TableFile& b, const Tolerances& tol) {
   std::vector<CellDiff> out;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const auto& sa : a.sections) {
-    const TableSection* sb = b.section(sa.name);
-    if (!sb) {
-      CellDiff d;
-      d.kind = CellDiff::Kind::OnlyInA;
-      d.section = sa.name;
-      d.column = "(section)";
-      d.a = d.b = nan;
-      out.push_back(d);
-      continue;
-    }
-    for (const auto& ra : sa.rows) {
-      const TableLine* rb = sb->row(ra.fl);
-      if (!rb) {
-        CellDiff d;
-        d.kind = CellDiff::Kind::OnlyInA;
-        d.section = sa.name;
-        d.fl = ra.fl;
-        d.column = "(row)";
-        d.a = d.b = nan;
-        d.line_a = ra.line;
-        out.push_back(d);
-        continue;
-      }
-      for (std::size_t i = 0; i < sa.columns.size() && i < ra.cells.size(); ++i) {
-        const int j = sb->column(sa.columns[i]);
-        const TableCell* cb = (j >= 0 && static_cast<std::size_t>(j) < rb->cells.size()) ? &rb->cells[static_cast<std::size_t>(j)] : nullptr;
-        const TableCell& ca = ra.cells[i];
-        bool differ;
-        if (!cb) differ = !ca.blank;
-        else if (ca.blank || cb->blank) differ = ca.blank != cb->blank;
-        else differ = !(std::fabs(ca.value - cb->value) <= tol.for_column(sa.name, sa.columns[i]));
-        if (!differ) continue;
-        CellDiff d;
-        d.section = sa.name;
-        d.fl = ra.fl;
-        d.column = sa.columns[i];
-        d.a = ca.blank ? nan : ca.value;
-        d.b = (!cb || cb->blank) ? nan : cb->value;
-        d.text_a = ca.text;
-        d.text_b = cb ? cb->text : "";
-        d.line_a = ra.line;
-        d.line_b = rb->line;
-        out.push_back(d);
-      }
-    }
-    for (const auto& rb : sb->rows)
-      if (!sa.row(rb.fl)) {
-        CellDiff d;
-        d.kind = CellDiff::Kind::OnlyInB;
-        d.section = sa.name;
-        d.fl = rb.fl;
-        d.column = "(row)";
-        d.a = d.b = nan;
-        d.line_b = rb.line;
-        out.push_back(d);
-      }
+    if (const TableSection* sb = b.section(sa.name)) compare_sections(sa, *sb, tol, out);
+    else out.push_back(missing_section(CellDiff::Kind::OnlyInA, sa.name));
   }
   for (const auto& sb : b.sections)
-    if (!a.section(sb.name)) {
-      CellDiff d;
-      d.kind = CellDiff::Kind::OnlyInB;
-      d.section = sb.name;
-      d.column = "(section)";
-      d.a = d.b = nan;
-      out.push_back(d);
-    }
+    if (!a.section(sb.name)) out.push_back(missing_section(CellDiff::Kind::OnlyInB, sb.name));
   return out;
 }
 
