@@ -83,91 +83,137 @@ std::string format_e10_5(double v) {
   }
 }
 
-std::string format_opf(const Opf& o) {
-  constexpr std::size_t W = 70;
-  std::string out = header("AIRCRAFT PERFORMANCE OPERATIONAL FILE", o.actype + ".OPF", o.creation_date, o.modification_date, W,
-                           30, false);
-  out += title("Actype", W, 6);
-  {
-    std::string s = "CD";
-    put(s, 6, o.actype);
-    put(s, 21, std::to_string(o.n_engines) + " engines");
-    put(s, 34, engine_name(o.engine));
-    put(s, 60, std::string(1, o.wake));
-    out += row(s, W);
-    std::string c = "CC  " + o.engine_description;
-    put(c, 59, "wake");
-    out += row(c, W);
-  }
+namespace {
+// The OPF's blocks (6.4.2 - 6.4.8), 70 columns wide, each from its title line on.
+constexpr std::size_t kOpfWidth = 70;
+
+std::string opf_actype_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Actype", W, 6);
+  std::string s = "CD";
+  put(s, 6, o.actype);
+  put(s, 21, std::to_string(o.n_engines) + " engines");
+  put(s, 34, engine_name(o.engine));
+  put(s, 60, std::string(1, o.wake));
+  out += row(s, W);
+  std::string c = "CC  " + o.engine_description;
+  put(c, 59, "wake");
+  out += row(c, W);
   out += row("CC", W);
-  out += title("Mass (t)", W, 6);
+  return out;
+}
+
+std::string opf_mass_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Mass (t)", W, 6);
   out += row("CC    reference      minimum      maximum     max payload  mass grad", W);
   out += row(num_line({o.m_ref_t, o.m_min_t, o.m_max_t, o.m_pyld_t, o.g_w_ft_per_kg}), W);
-  out += title("Flight envelope", W, 6);
+  return out;
+}
+
+std::string opf_flight_envelope_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Flight envelope", W, 6);
   out += row("CC     VMO(KCAS)       MMO        Max.Alt       Hmax       temp grad", W);
   out += row(num_line({o.vmo_kt, o.mmo, o.h_mo_ft, o.h_max_ft, o.g_t_ft_per_K}), W);
-  out += title("Aerodynamics", W, 6);
+  return out;
+}
+
+/// The two lines of a spoiler, gear or brakes setting: the first (RET, UP, OFF) with no numbers, the
+/// second (EXT, DOWN, ON) with its two coefficients (gear: from column 34, plus the unused third number).
+std::string opf_device_lines(const Opf& o, const char* n1, const char* n2, double a, double b, bool gear) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string s1 = "CD 1";
+  put(s1, 11, n1);
+  std::string s2 = "CD 2";
+  put(s2, 11, n2);
+  if (gear) {
+    put(s2, 34, format_e10_5(a));
+    put(s2, 47, format_e10_5(b));
+    put(s2, 60, format_e10_5(o.gear_unused));
+  } else {
+    put(s2, 47, format_e10_5(a));
+    put(s2, 60, format_e10_5(b));
+  }
+  return row(s1, W) + row(s2, W);
+}
+
+std::string opf_aerodynamics_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Aerodynamics", W, 6);
   out += row("CC Wing Area and Buffet coefficients (SIM)", W);
   out += row("CCndrst Surf(m2)     Clbo(M=0)       k          CM16", W);
-  {
-    std::string s = "CD " + std::to_string(o.n_drag_data_sets);
-    put(s, 8, format_e10_5(o.s_m2));
-    put(s, 21, format_e10_5(o.c_lbo));
-    put(s, 34, format_e10_5(o.k_buffet));
-    put(s, 47, format_e10_5(o.cm16));
-    out += row(s, W);
-  }
+  std::string s = "CD " + std::to_string(o.n_drag_data_sets);
+  put(s, 8, format_e10_5(o.s_m2));
+  put(s, 21, format_e10_5(o.c_lbo));
+  put(s, 34, format_e10_5(o.k_buffet));
+  put(s, 47, format_e10_5(o.cm16));
+  out += row(s, W);
   out += row("CC   Configuration characteristics", W);
   out += row("CC n Phase  Name    Vstall(KCAS)    CD0          CD2        unused", W);
   for (int i = 0; i < 5; ++i) {
     const auto& c = o.config[static_cast<std::size_t>(i)];
-    std::string s = "CD " + std::to_string(i + 1) + " " + c.phase;
-    put(s, c.name.size() <= 7 ? 11 : 9, c.name);
-    put(s, 21, format_e10_5(c.vstall_kt));
-    put(s, 34, format_e10_5(c.cd0));
-    put(s, 47, format_e10_5(c.cd2));
-    put(s, 60, format_e10_5(0));
-    out += row(s, W);
+    std::string l = "CD " + std::to_string(i + 1) + " " + c.phase;
+    put(l, c.name.size() <= 7 ? 11 : 9, c.name);
+    put(l, 21, format_e10_5(c.vstall_kt));
+    put(l, 34, format_e10_5(c.cd0));
+    put(l, 47, format_e10_5(c.cd2));
+    put(l, 60, format_e10_5(0));
+    out += row(l, W);
   }
-  auto two = [&](const char* n1, const char* n2, double a, double b, bool gear) {
-    std::string s1 = "CD 1";
-    put(s1, 11, n1);
-    out += row(s1, W);
-    std::string s2 = "CD 2";
-    put(s2, 11, n2);
-    if (gear) {
-      put(s2, 34, format_e10_5(a));
-      put(s2, 47, format_e10_5(b));
-      put(s2, 60, format_e10_5(o.gear_unused));
-    } else {
-      put(s2, 47, format_e10_5(a));
-      put(s2, 60, format_e10_5(b));
-    }
-    out += row(s2, W);
-  };
   out += row("CC   Spoiler", W);
-  two("RET", "EXT", o.cd0_spoiler, o.cd2_spoiler, false);
+  out += opf_device_lines(o, "RET", "EXT", o.cd0_spoiler, o.cd2_spoiler, false);
   out += row("CC   Gear", W);
-  two("UP", "DOWN", o.cd0_gear, o.cd2_gear, true);
+  out += opf_device_lines(o, "UP", "DOWN", o.cd0_gear, o.cd2_gear, true);
   out += row("CC   Brakes", W);
-  two("OFF", "ON", o.cd0_brakes, o.cd2_brakes, false);
-  out += title("Engine Thrust", W, 6);
+  out += opf_device_lines(o, "OFF", "ON", o.cd0_brakes, o.cd2_brakes, false);
+  return out;
+}
+
+std::string opf_engine_thrust_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Engine Thrust", W, 6);
   out += row("CC         Max climb thrust coefficients (SIM)", W);
   out += row(num_line({o.ctc[0], o.ctc[1], o.ctc[2], o.ctc[3], o.ctc[4]}), W);
   out += row("CC     Desc(low)    Desc(high)   Desc level   Desc(app)     Desc(ld)", W);
   out += row(num_line({o.ctdes_low, o.ctdes_high, o.h_des_ft, o.ctdes_app, o.ctdes_ld}), W);
   out += row("CC     Desc CAS     Desc Mach     unused       unused       unused", W);
   out += row(num_line({o.v_des_ref_kt, o.m_des_ref, 0, 0, 0}), W);
-  out += title("Fuel Consumption", W, 6);
+  return out;
+}
+
+std::string opf_fuel_consumption_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Fuel Consumption", W, 6);
   out += row("CC   Thrust Specific Fuel Consumption Coefficients", W);
   out += row(num_line({o.cf1, o.cf2}), W);
   out += row("CC   Descent Fuel Flow Coefficients", W);
   out += row(num_line({o.cf3, o.cf4}), W);
   out += row("CC   Cruise Corr.    unused       unused       unused       unused", W);
   out += row(num_line({o.cfcr, 0, 0, 0, 0}), W);
-  out += title("Ground", W, 6);
+  return out;
+}
+
+std::string opf_ground_block(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = title("Ground", W, 6);
   out += row("CC        TOL          LDL        span         length       unused", W);
   out += row(num_line({o.tol_m, o.ldl_m, o.span_m, o.length_m, 0}), W);
+  return out;
+}
+}  // namespace
+
+std::string format_opf(const Opf& o) {
+  constexpr std::size_t W = kOpfWidth;
+  std::string out = header("AIRCRAFT PERFORMANCE OPERATIONAL FILE", o.actype + ".OPF", o.creation_date, o.modification_date, W,
+                           30, false);
+  out += opf_actype_block(o);
+  out += opf_mass_block(o);
+  out += opf_flight_envelope_block(o);
+  out += opf_aerodynamics_block(o);
+  out += opf_engine_thrust_block(o);
+  out += opf_fuel_consumption_block(o);
+  out += opf_ground_block(o);
   out += "CC" + std::string(W - 2, '=') + "/\n";
   out += row("FI", W);
   return out;
