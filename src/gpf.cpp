@@ -145,6 +145,47 @@ bool is_known_gpf_parameter(const std::string& name) {
   return false;
 }
 
+namespace {
+
+/// A class-list field (flight, engine or phase classes): at least one token, each one `token` knows.
+template <class T>
+void read_class_list(const FieldReader& r, int b, int e, const std::string& text, const std::string& field,
+                     const char* expected, bool (*token)(const std::string&, std::vector<T>&), std::vector<T>& out) {
+  const auto toks = split_list(text);
+  if (toks.empty()) r.fail(b, e, field, expected);
+  for (const auto& x : toks)
+    if (!token(x, out)) r.fail(b, e, field, expected);
+}
+
+/// A parameter line (6.8.3): 'CD', 1X, A15, 1X, A7, 1X, A16, 1X, A29, 1X, E10.5, with the comment line before it.
+GpfEntry read_parameter_line(const std::string& file, const Line& l, const std::string& comment) {
+  FieldReader r(file, l);
+  GpfEntry e;
+  e.line = l.number;
+  e.comment = comment;
+  e.name = r.text(kNameB, kNameE);
+  if (e.name.empty()) r.fail(kNameB, kNameE, "parameter name", "a parameter name (A15)");
+  e.flight_text = r.text(kFlightB, kFlightE);
+  e.engine_text = r.text(kEngB, kEngE);
+  e.phase_text = r.text(kPhB, kPhE);
+  e.value_text = r.text(kValB, kValE);
+  const std::string what = " of parameter " + e.name;
+  read_class_list(r, kFlightB, kFlightE, e.flight_text, "flight class" + what, "'civ', 'mil' or 'civ,mil' (A7)", flight_token,
+                  e.flight);
+  read_class_list(r, kEngB, kEngE, e.engine_text, "engine class" + what, "a list of 'jet', 'turbo', 'piston' (A16)",
+                  engine_token, e.engines);
+  read_class_list(r, kPhB, kPhE, e.phase_text, "phase" + what,
+                  "a list of 'to', 'ic', 'cl', 'cr', 'des', 'hold', 'app', 'lnd', 'gnd' (A29)", phase_token, e.phases);
+  e.value = r.real(kValB, kValE, e.name, "E10.5");
+  // Anything beyond the value field other than the '/' terminator is a misplaced value.
+  const std::string rest(detail::trim(detail::columns(l.text, kValE + 1, 1000)));
+  if (!rest.empty() && rest != "/")
+    r.fail(kValB, static_cast<int>(l.text.size()), e.name, "a number in E10.5 format in columns 75-84");
+  return e;
+}
+
+}  // namespace
+
 Gpf parse_gpf(const std::string& text, const std::string& file) {
   const auto lines = detail::split_lines(text);
   if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return detail::trim(l.text).empty(); }))
@@ -165,43 +206,7 @@ Gpf parse_gpf(const std::string& text, const std::string& file) {
       continue;
     }
     if (t.compare(0, 2, "CD") == 0) {
-      FieldReader r(file, l);
-      GpfEntry e;
-      e.line = l.number;
-      e.comment = last_comment;
-      e.name = r.text(kNameB, kNameE);
-      if (e.name.empty()) r.fail(kNameB, kNameE, "parameter name", "a parameter name (A15)");
-      e.flight_text = r.text(kFlightB, kFlightE);
-      e.engine_text = r.text(kEngB, kEngE);
-      e.phase_text = r.text(kPhB, kPhE);
-      e.value_text = r.text(kValB, kValE);
-      const std::string what = " of parameter " + e.name;
-      {
-        const auto toks = split_list(e.flight_text);
-        if (toks.empty()) r.fail(kFlightB, kFlightE, "flight class" + what, "'civ', 'mil' or 'civ,mil' (A7)");
-        for (const auto& x : toks)
-          if (!flight_token(x, e.flight))
-            r.fail(kFlightB, kFlightE, "flight class" + what, "'civ', 'mil' or 'civ,mil' (A7)");
-      }
-      {
-        const auto toks = split_list(e.engine_text);
-        if (toks.empty()) r.fail(kEngB, kEngE, "engine class" + what, "a list of 'jet', 'turbo', 'piston' (A16)");
-        for (const auto& x : toks)
-          if (!engine_token(x, e.engines))
-            r.fail(kEngB, kEngE, "engine class" + what, "a list of 'jet', 'turbo', 'piston' (A16)");
-      }
-      {
-        const auto toks = split_list(e.phase_text);
-        const char* exp = "a list of 'to', 'ic', 'cl', 'cr', 'des', 'hold', 'app', 'lnd', 'gnd' (A29)";
-        if (toks.empty()) r.fail(kPhB, kPhE, "phase" + what, exp);
-        for (const auto& x : toks)
-          if (!phase_token(x, e.phases)) r.fail(kPhB, kPhE, "phase" + what, exp);
-      }
-      e.value = r.real(kValB, kValE, e.name, "E10.5");
-      // Anything beyond the value field other than the '/' terminator is a misplaced value.
-      const std::string rest(detail::trim(detail::columns(t, kValE + 1, 1000)));
-      if (!rest.empty() && rest != "/") r.fail(kValB, static_cast<int>(t.size()), e.name, "a number in E10.5 format in columns 75-84");
-      g.entries.push_back(std::move(e));
+      g.entries.push_back(read_parameter_line(file, l, last_comment));
       continue;
     }
     if (detail::trim(t).empty()) continue;
@@ -223,93 +228,114 @@ bool only_phases(const GpfEntry& e, std::initializer_list<GpfPhase> ps) {
     if (!e.has(p)) return false;
   return true;
 }
+
+/// The labels of the parameters to_globals has set (for the notes on those absent).
+using Found = std::vector<std::string>;
+
+void set(Found& found, const std::string& label, double& dst, double v) {
+  dst = v;
+  found.push_back(label);
+}
+
+/// The parameters that map onto one Globals member whatever their classes (5.4 - 5.11), in the
+/// order of the notes on those absent; V_cl_n and V_des_n (5.8) are mapped apart.
+struct ScalarParameter {
+  const char* name;  ///< as EUROCONTROL's BADA.GPF spells it (matched case-insensitively)
+  double Globals::*to;
+};
+constexpr ScalarParameter kScalarParameters[] = {
+    {"C_des_exp", &Globals::c_des_exp},       {"C_th_to", &Globals::c_th_to},         {"C_th_cr", &Globals::c_tcr},
+    {"H_max_to", &Globals::h_max_to_ft},      {"H_max_ic", &Globals::h_max_ic_ft},    {"H_max_app", &Globals::h_max_ap_ft},
+    {"H_max_ld", &Globals::h_max_ld_ft},      {"C_v_min", &Globals::c_vmin},          {"C_v_min_to", &Globals::c_vmin_to},
+    {"V_hold_1", &Globals::v_hold1_kt},       {"V_hold_2", &Globals::v_hold2_kt},     {"V_hold_3", &Globals::v_hold3_kt},
+    {"V_hold_4", &Globals::m_hold4},          {"V_backtrack", &Globals::v_backtrack_kt}, {"V_taxi", &Globals::v_taxi_kt},
+    {"V_apron", &Globals::v_apron_kt},        {"V_gate", &Globals::v_gate_kt},        {"C_red_piston", &Globals::c_red_piston},
+    {"C_red_turbo", &Globals::c_red_turbo},   {"C_red_jet", &Globals::c_red_jet}};
+
+/// The labels of the class-dependent parameters (5.2, 5.3), in the order of the notes.
+constexpr const char* kClassLabels[] = {"acc_long_max civ",        "acc_norm_max civ",      "ang_bank_nom civ to,lnd",
+                                        "ang_bank_nom civ others", "ang_bank_nom mil",      "ang_bank_max civ to,lnd",
+                                        "ang_bank_max civ hold",   "ang_bank_max civ others", "ang_bank_max mil"};
+
+/// ang_bank_nom / ang_bank_max (5.3): military, or civil by phase (take-off and landing, holding
+/// (maximum only), the others).
+void map_bank_angle(const GpfEntry& e, bool nom, Globals& g, Found& found) {
+  const bool civ = e.has(FlightClass::Civil), mil = e.has(FlightClass::Military);
+  if (mil && !civ) {
+    set(found, nom ? "ang_bank_nom mil" : "ang_bank_max mil", nom ? g.phi_nom_mil_deg : g.phi_max_mil_deg, e.value);
+  } else if (civ) {
+    if (only_phases(e, {GpfPhase::TO, GpfPhase::LND}))
+      set(found, nom ? "ang_bank_nom civ to,lnd" : "ang_bank_max civ to,lnd",
+          nom ? g.phi_nom_civ_to_ld_deg : g.phi_max_civ_to_ld_deg, e.value);
+    else if (!nom && only_phases(e, {GpfPhase::HOLD}))
+      set(found, "ang_bank_max civ hold", g.phi_max_civ_hold_deg, e.value);
+    else
+      set(found, nom ? "ang_bank_nom civ others" : "ang_bank_max civ others",
+          nom ? g.phi_nom_civ_others_deg : g.phi_max_civ_others_deg, e.value);
+  }
+}
+
+/// One entry onto its Globals member; false when the name maps onto none.
+bool map_entry(const GpfEntry& e, Globals& g, Found& found) {
+  const std::string n = upper(e.name);
+  const bool civ = e.has(FlightClass::Civil);
+  if (n == "ACC_LONG_MAX" && civ) set(found, "acc_long_max civ", g.a_l_max_civ_fps2, e.value);
+  else if (n == "ACC_NORM_MAX" && civ) set(found, "acc_norm_max civ", g.a_n_max_civ_fps2, e.value);
+  else if (n == "ANG_BANK_NOM" || n == "ANG_BANK_MAX") map_bank_angle(e, n == "ANG_BANK_NOM", g, found);
+  else if (n.size() == 6 && n.compare(0, 5, "V_CL_") == 0 && n[5] >= '1' && n[5] <= '8')
+    set(found, e.name, g.v_dcl_kt[static_cast<std::size_t>(n[5] - '1')], e.value);
+  else if (n.size() == 7 && n.compare(0, 6, "V_DES_") == 0 && n[6] >= '1' && n[6] <= '7')
+    set(found, e.name, g.v_ddes_kt[static_cast<std::size_t>(n[6] - '1')], e.value);
+  else {
+    for (const auto& p : kScalarParameters)
+      if (n == upper(p.name)) {
+        set(found, p.name, g.*p.to, e.value);
+        return true;
+      }
+    return false;
+  }
+  return true;
+}
+
+/// A note for each parameter to_globals did not find (its default kept).
+void absent_notes(const Found& found, std::vector<std::string>& notes) {
+  auto has = [&](const std::string& s) {
+    return std::any_of(found.begin(), found.end(), [&](const std::string& f) { return detail::iequals(f, s); });
+  };
+  auto note = [&](const std::string& x) {
+    if (!has(x)) notes.push_back("BADA.GPF: parameter '" + x + "' absent, default kept");
+  };
+  for (const char* x : kClassLabels) note(x);
+  for (const auto& p : kScalarParameters) note(p.name);
+  for (int i = 1; i <= 8; ++i) note("V_cl_" + std::to_string(i));
+  for (int i = 1; i <= 7; ++i) note("V_des_" + std::to_string(i));
+}
 }  // namespace
 
 Globals to_globals(const Gpf& gpf, std::vector<std::string>* notes) {
   Globals g;
-  std::vector<std::string> found;
-  auto set = [&](const std::string& label, double& dst, double v) {
-    dst = v;
-    found.push_back(label);
-  };
-  for (const auto& e : gpf.entries) {
-    const std::string n = upper(e.name);
-    const bool civ = e.has(FlightClass::Civil), mil = e.has(FlightClass::Military);
-    if (n == "ACC_LONG_MAX" && civ) set("acc_long_max civ", g.a_l_max_civ_fps2, e.value);
-    else if (n == "ACC_NORM_MAX" && civ) set("acc_norm_max civ", g.a_n_max_civ_fps2, e.value);
-    else if (n == "ANG_BANK_NOM" || n == "ANG_BANK_MAX") {
-      const bool nom = n == "ANG_BANK_NOM";
-      if (mil && !civ) {
-        set(nom ? "ang_bank_nom mil" : "ang_bank_max mil", nom ? g.phi_nom_mil_deg : g.phi_max_mil_deg, e.value);
-      } else if (civ) {
-        if (only_phases(e, {GpfPhase::TO, GpfPhase::LND}))
-          set(nom ? "ang_bank_nom civ to,lnd" : "ang_bank_max civ to,lnd",
-              nom ? g.phi_nom_civ_to_ld_deg : g.phi_max_civ_to_ld_deg, e.value);
-        else if (!nom && only_phases(e, {GpfPhase::HOLD}))
-          set("ang_bank_max civ hold", g.phi_max_civ_hold_deg, e.value);
-        else
-          set(nom ? "ang_bank_nom civ others" : "ang_bank_max civ others",
-              nom ? g.phi_nom_civ_others_deg : g.phi_max_civ_others_deg, e.value);
-      }
-    } else if (n == "C_DES_EXP") set("C_des_exp", g.c_des_exp, e.value);
-    else if (n == "C_TH_TO") set("C_th_to", g.c_th_to, e.value);
-    else if (n == "C_TH_CR") set("C_th_cr", g.c_tcr, e.value);
-    else if (n == "H_MAX_TO") set("H_max_to", g.h_max_to_ft, e.value);
-    else if (n == "H_MAX_IC") set("H_max_ic", g.h_max_ic_ft, e.value);
-    else if (n == "H_MAX_APP") set("H_max_app", g.h_max_ap_ft, e.value);
-    else if (n == "H_MAX_LD") set("H_max_ld", g.h_max_ld_ft, e.value);
-    else if (n == "C_V_MIN") set("C_v_min", g.c_vmin, e.value);
-    else if (n == "C_V_MIN_TO") set("C_v_min_to", g.c_vmin_to, e.value);
-    else if (n.size() == 6 && n.compare(0, 5, "V_CL_") == 0 && n[5] >= '1' && n[5] <= '8')
-      set(e.name, g.v_dcl_kt[static_cast<std::size_t>(n[5] - '1')], e.value);
-    else if (n.size() == 7 && n.compare(0, 6, "V_DES_") == 0 && n[6] >= '1' && n[6] <= '7')
-      set(e.name, g.v_ddes_kt[static_cast<std::size_t>(n[6] - '1')], e.value);
-    else if (n == "V_HOLD_1") set("V_hold_1", g.v_hold1_kt, e.value);
-    else if (n == "V_HOLD_2") set("V_hold_2", g.v_hold2_kt, e.value);
-    else if (n == "V_HOLD_3") set("V_hold_3", g.v_hold3_kt, e.value);
-    else if (n == "V_HOLD_4") set("V_hold_4", g.m_hold4, e.value);
-    else if (n == "V_BACKTRACK") set("V_backtrack", g.v_backtrack_kt, e.value);
-    else if (n == "V_TAXI") set("V_taxi", g.v_taxi_kt, e.value);
-    else if (n == "V_APRON") set("V_apron", g.v_apron_kt, e.value);
-    else if (n == "V_GATE") set("V_gate", g.v_gate_kt, e.value);
-    else if (n == "C_RED_PISTON") set("C_red_piston", g.c_red_piston, e.value);
-    else if (n == "C_RED_TURBO") set("C_red_turbo", g.c_red_turbo, e.value);
-    else if (n == "C_RED_JET") set("C_red_jet", g.c_red_jet, e.value);
-    else if (notes && !is_known_gpf_parameter(e.name))
+  Found found;
+  for (const auto& e : gpf.entries)
+    if (!map_entry(e, g, found) && notes && !is_known_gpf_parameter(e.name))
       notes->push_back("BADA.GPF:" + std::to_string(e.line) + ": unknown parameter '" + e.name + "' kept, not mapped");
-  }
-  if (notes) {
-    static const char* const expected[] = {
-        "acc_long_max civ", "acc_norm_max civ", "ang_bank_nom civ to,lnd", "ang_bank_nom civ others",
-        "ang_bank_nom mil", "ang_bank_max civ to,lnd", "ang_bank_max civ hold", "ang_bank_max civ others",
-        "ang_bank_max mil", "C_des_exp", "C_th_to", "C_th_cr", "H_max_to", "H_max_ic", "H_max_app", "H_max_ld",
-        "C_v_min", "C_v_min_to", "V_hold_1", "V_hold_2", "V_hold_3", "V_hold_4", "V_backtrack", "V_taxi",
-        "V_apron", "V_gate", "C_red_piston", "C_red_turbo", "C_red_jet"};
-    auto has = [&](const std::string& s) {
-      return std::any_of(found.begin(), found.end(), [&](const std::string& f) { return detail::iequals(f, s); });
-    };
-    for (const char* x : expected)
-      if (!has(x)) notes->push_back(std::string("BADA.GPF: parameter '") + x + "' absent, default kept");
-    for (int i = 1; i <= 8; ++i)
-      if (!has("V_cl_" + std::to_string(i))) notes->push_back("BADA.GPF: parameter 'V_cl_" + std::to_string(i) + "' absent, default kept");
-    for (int i = 1; i <= 7; ++i)
-      if (!has("V_des_" + std::to_string(i))) notes->push_back("BADA.GPF: parameter 'V_des_" + std::to_string(i) + "' absent, default kept");
-  }
+  if (notes) absent_notes(found, *notes);
   return g;
 }
 
-Gpf gpf_from_globals(const Globals& g, const std::string& creation_date, const std::string& modification_date) {
-  using F = FlightClass;
-  using E = EngineType;
-  using P = GpfPhase;
+namespace {
+using F = FlightClass;
+using E = EngineType;
+using P = GpfPhase;
+
+/// Appends the entries of BADA.GPF, in the order and with the classes of EUROCONTROL's file.
+struct GpfEntries {
+  std::vector<GpfEntry>& out;
   const std::vector<F> civ{F::Civil}, mil{F::Military}, milciv{F::Military, F::Civil}, civmil{F::Civil, F::Military};
   const std::vector<E> all{E::Jet, E::Turboprop, E::Piston}, jet{E::Jet}, tp{E::Turboprop, E::Piston},
       jt{E::Jet, E::Turboprop}, pst{E::Piston}, turbo{E::Turboprop};
   const std::vector<P> all_air{P::TO, P::IC, P::CL, P::CR, P::DES, P::HOLD, P::APP, P::LND};
-  Gpf out;
-  out.creation_date = creation_date;
-  out.modification_date = modification_date;
-  auto add = [&](const char* comment, const char* name, std::vector<F> f, std::vector<E> e, std::vector<P> p, double v) {
+
+  void add(const char* comment, const char* name, std::vector<F> f, std::vector<E> e, std::vector<P> p, double v) {
     GpfEntry x;
     x.comment = comment;
     x.name = name;
@@ -317,47 +343,76 @@ Gpf gpf_from_globals(const Globals& g, const std::string& creation_date, const s
     x.engines = std::move(e);
     x.phases = std::move(p);
     x.value = v;
-    out.entries.push_back(std::move(x));
-  };
-  add("max. long. acc.  [fps2]", "acc_long_max", civ, all, all_air, g.a_l_max_civ_fps2);
-  add("max. norm. acc.  [fps2]", "acc_norm_max", civ, all, all_air, g.a_n_max_civ_fps2);
-  add("nom. bank angle  [deg]", "ang_bank_nom", civ, all, {P::TO, P::LND}, g.phi_nom_civ_to_ld_deg);
-  add("nom. bank angle  [deg]", "ang_bank_nom", civ, all, {P::IC, P::CL, P::CR, P::DES, P::HOLD, P::APP}, g.phi_nom_civ_others_deg);
-  add("nom. bank angle  [deg]", "ang_bank_nom", mil, all, all_air, g.phi_nom_mil_deg);
-  add("max. bank angle  [deg]", "ang_bank_max", civ, all, {P::TO, P::LND}, g.phi_max_civ_to_ld_deg);
-  add("max. bank angle  [deg]", "ang_bank_max", civ, all, {P::HOLD}, g.phi_max_civ_hold_deg);
-  add("max. bank angle  [deg]", "ang_bank_max", civ, all, {P::IC, P::CL, P::CR, P::DES, P::APP}, g.phi_max_civ_others_deg);
-  add("max. bank angle  [deg]", "ang_bank_max", mil, all, all_air, g.phi_max_mil_deg);
-  add("exp. desc. fact. [-]", "C_des_exp", civmil, all, {P::DES}, g.c_des_exp);
-  add("to thrust factor [-]", "C_th_to", milciv, all, {P::TO}, g.c_th_to);
-  add("cr thrust factor [-]", "C_th_cr", milciv, all, {P::CR}, g.c_tcr);
-  add("max alt for to  [ft]", "H_max_to", milciv, all, {P::TO}, g.h_max_to_ft);
-  add("max alt for ic  [ft]", "H_max_ic", milciv, all, {P::IC}, g.h_max_ic_ft);
-  add("max alt for app  [ft]", "H_max_app", milciv, all, {P::APP}, g.h_max_ap_ft);
-  add("max alt for ld  [ft]", "H_max_ld", milciv, all, {P::LND}, g.h_max_ld_ft);
-  add("min speed coef.  [-]", "C_v_min", milciv, all, {P::CR, P::IC, P::CL, P::DES, P::HOLD, P::APP, P::LND}, g.c_vmin);
-  add("min speed coef.  [-]", "C_v_min_to", milciv, all, {P::TO}, g.c_vmin_to);
-  static const char* const cl_comments[] = {"spd incr FL < 15 [KCAS]", "spd incr FL < 30 [KCAS]", "spd incr FL < 40 [KCAS]",
-                                            "spd incr FL < 50 [KCAS]", "spd incr FL < 60 [KCAS]", "spd incr FL < 5  [KCAS]",
-                                            "spd incr FL < 10 [KCAS]", "spd incr FL < 15 [KCAS]"};
-  static const char* const cl_names[] = {"V_cl_1", "V_cl_2", "V_cl_3", "V_cl_4", "V_cl_5", "V_cl_6", "V_cl_7", "V_cl_8"};
-  for (std::size_t i = 0; i < 8; ++i) add(cl_comments[i], cl_names[i], milciv, i < 5 ? jet : tp, {P::CL}, g.v_dcl_kt[i]);
-  static const char* const des_comments[] = {"spd incr FL < 10 [KCAS]", "spd incr FL < 15 [KCAS]", "spd incr FL < 20 [KCAS]",
-                                             "spd incr FL < 30 [KCAS]", "spd incr FL < 5  [KCAS]", "spd incr FL < 10 [KCAS]",
-                                             "spd incr FL < 15 [KCAS]"};
-  static const char* const des_names[] = {"V_des_1", "V_des_2", "V_des_3", "V_des_4", "V_des_5", "V_des_6", "V_des_7"};
-  for (std::size_t i = 0; i < 7; ++i) add(des_comments[i], des_names[i], milciv, i < 4 ? jt : pst, {P::DES}, g.v_ddes_kt[i]);
-  add("hold. spd FL < 140 [KCAS]", "V_hold_1", milciv, all, {P::HOLD}, g.v_hold1_kt);
-  add("hold. spd FL < 200 [KCAS]", "V_hold_2", milciv, all, {P::HOLD}, g.v_hold2_kt);
-  add("hold. spd FL < 340 [KCAS]", "V_hold_3", milciv, all, {P::HOLD}, g.v_hold3_kt);
-  add("hold. spd FL > 340 [M]", "V_hold_4", milciv, all, {P::HOLD}, g.m_hold4);
-  add("backtrack spd    [KCAS]", "V_backtrack", milciv, all, {P::GND}, g.v_backtrack_kt);
-  add("taxi spd         [KCAS]", "V_taxi", milciv, all, {P::GND}, g.v_taxi_kt);
-  add("apron spd        [KCAS]", "V_apron", milciv, all, {P::GND}, g.v_apron_kt);
-  add("gate spd         [KCAS]", "V_gate", milciv, all, {P::GND}, g.v_gate_kt);
-  add("Piston pow. red. [-]", "C_red_piston", milciv, pst, {P::IC, P::CL}, g.c_red_piston);
-  add("Turbo pow. red.  [-]", "C_red_turbo", milciv, turbo, {P::IC, P::CL}, g.c_red_turbo);
-  add("Jet power red.   [-]", "C_red_jet", milciv, jet, {P::IC, P::CL}, g.c_red_jet);
+    out.push_back(std::move(x));
+  }
+
+  /// 5.2 maximum accelerations, 5.3 bank angles.
+  void accelerations_and_bank_angles(const Globals& g) {
+    add("max. long. acc.  [fps2]", "acc_long_max", civ, all, all_air, g.a_l_max_civ_fps2);
+    add("max. norm. acc.  [fps2]", "acc_norm_max", civ, all, all_air, g.a_n_max_civ_fps2);
+    add("nom. bank angle  [deg]", "ang_bank_nom", civ, all, {P::TO, P::LND}, g.phi_nom_civ_to_ld_deg);
+    add("nom. bank angle  [deg]", "ang_bank_nom", civ, all, {P::IC, P::CL, P::CR, P::DES, P::HOLD, P::APP}, g.phi_nom_civ_others_deg);
+    add("nom. bank angle  [deg]", "ang_bank_nom", mil, all, all_air, g.phi_nom_mil_deg);
+    add("max. bank angle  [deg]", "ang_bank_max", civ, all, {P::TO, P::LND}, g.phi_max_civ_to_ld_deg);
+    add("max. bank angle  [deg]", "ang_bank_max", civ, all, {P::HOLD}, g.phi_max_civ_hold_deg);
+    add("max. bank angle  [deg]", "ang_bank_max", civ, all, {P::IC, P::CL, P::CR, P::DES, P::APP}, g.phi_max_civ_others_deg);
+    add("max. bank angle  [deg]", "ang_bank_max", mil, all, all_air, g.phi_max_mil_deg);
+  }
+
+  /// 5.4 expedited descent, 5.5 thrust factors, 5.6 configuration altitudes, 5.7 minimum speeds.
+  void thrust_altitudes_and_minimum_speeds(const Globals& g) {
+    add("exp. desc. fact. [-]", "C_des_exp", civmil, all, {P::DES}, g.c_des_exp);
+    add("to thrust factor [-]", "C_th_to", milciv, all, {P::TO}, g.c_th_to);
+    add("cr thrust factor [-]", "C_th_cr", milciv, all, {P::CR}, g.c_tcr);
+    add("max alt for to  [ft]", "H_max_to", milciv, all, {P::TO}, g.h_max_to_ft);
+    add("max alt for ic  [ft]", "H_max_ic", milciv, all, {P::IC}, g.h_max_ic_ft);
+    add("max alt for app  [ft]", "H_max_app", milciv, all, {P::APP}, g.h_max_ap_ft);
+    add("max alt for ld  [ft]", "H_max_ld", milciv, all, {P::LND}, g.h_max_ld_ft);
+    add("min speed coef.  [-]", "C_v_min", milciv, all, {P::CR, P::IC, P::CL, P::DES, P::HOLD, P::APP, P::LND}, g.c_vmin);
+    add("min speed coef.  [-]", "C_v_min_to", milciv, all, {P::TO}, g.c_vmin_to);
+  }
+
+  /// 5.8 speed schedule increments: climb (jets, then turboprops and pistons), descent (jets and
+  /// turboprops, then pistons).
+  void speed_increments(const Globals& g) {
+    static const char* const cl_comments[] = {"spd incr FL < 15 [KCAS]", "spd incr FL < 30 [KCAS]", "spd incr FL < 40 [KCAS]",
+                                              "spd incr FL < 50 [KCAS]", "spd incr FL < 60 [KCAS]", "spd incr FL < 5  [KCAS]",
+                                              "spd incr FL < 10 [KCAS]", "spd incr FL < 15 [KCAS]"};
+    static const char* const cl_names[] = {"V_cl_1", "V_cl_2", "V_cl_3", "V_cl_4", "V_cl_5", "V_cl_6", "V_cl_7", "V_cl_8"};
+    for (std::size_t i = 0; i < 8; ++i) add(cl_comments[i], cl_names[i], milciv, i < 5 ? jet : tp, {P::CL}, g.v_dcl_kt[i]);
+    static const char* const des_comments[] = {"spd incr FL < 10 [KCAS]", "spd incr FL < 15 [KCAS]", "spd incr FL < 20 [KCAS]",
+                                               "spd incr FL < 30 [KCAS]", "spd incr FL < 5  [KCAS]", "spd incr FL < 10 [KCAS]",
+                                               "spd incr FL < 15 [KCAS]"};
+    static const char* const des_names[] = {"V_des_1", "V_des_2", "V_des_3", "V_des_4", "V_des_5", "V_des_6", "V_des_7"};
+    for (std::size_t i = 0; i < 7; ++i) add(des_comments[i], des_names[i], milciv, i < 4 ? jt : pst, {P::DES}, g.v_ddes_kt[i]);
+  }
+
+  /// 5.9 holding speeds, 5.10 ground speeds, 5.11 reduced power coefficients.
+  void holding_ground_and_reduced_power(const Globals& g) {
+    add("hold. spd FL < 140 [KCAS]", "V_hold_1", milciv, all, {P::HOLD}, g.v_hold1_kt);
+    add("hold. spd FL < 200 [KCAS]", "V_hold_2", milciv, all, {P::HOLD}, g.v_hold2_kt);
+    add("hold. spd FL < 340 [KCAS]", "V_hold_3", milciv, all, {P::HOLD}, g.v_hold3_kt);
+    add("hold. spd FL > 340 [M]", "V_hold_4", milciv, all, {P::HOLD}, g.m_hold4);
+    add("backtrack spd    [KCAS]", "V_backtrack", milciv, all, {P::GND}, g.v_backtrack_kt);
+    add("taxi spd         [KCAS]", "V_taxi", milciv, all, {P::GND}, g.v_taxi_kt);
+    add("apron spd        [KCAS]", "V_apron", milciv, all, {P::GND}, g.v_apron_kt);
+    add("gate spd         [KCAS]", "V_gate", milciv, all, {P::GND}, g.v_gate_kt);
+    add("Piston pow. red. [-]", "C_red_piston", milciv, pst, {P::IC, P::CL}, g.c_red_piston);
+    add("Turbo pow. red.  [-]", "C_red_turbo", milciv, turbo, {P::IC, P::CL}, g.c_red_turbo);
+    add("Jet power red.   [-]", "C_red_jet", milciv, jet, {P::IC, P::CL}, g.c_red_jet);
+  }
+};
+}  // namespace
+
+Gpf gpf_from_globals(const Globals& g, const std::string& creation_date, const std::string& modification_date) {
+  Gpf out;
+  out.creation_date = creation_date;
+  out.modification_date = modification_date;
+  GpfEntries entries{out.entries};
+  entries.accelerations_and_bank_angles(g);
+  entries.thrust_altitudes_and_minimum_speeds(g);
+  entries.speed_increments(g);
+  entries.holding_ground_and_reduced_power(g);
   return out;
 }
 
