@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "badatp/loader/apf.hpp"
@@ -19,6 +20,13 @@ std::string strip_underscores(std::string s) {
 }
 
 std::string trim_upper(const std::string& s) { return upper(std::string(detail::trim(s))); }
+
+/// The model whose stem is `u` (upper case), or none.
+const ModelFiles* find_model(const std::vector<ModelFiles>& models, const std::string& u) {
+  for (const auto& m : models)
+    if (upper(m.stem) == u) return &m;
+  return nullptr;
+}
 }  // namespace
 
 const char* to_string(ResolvedBy r) noexcept {
@@ -92,11 +100,7 @@ Database Database::open(const std::filesystem::path& dir) {
   return db;
 }
 
-const ModelFiles* Database::find_stem(const std::string& u) const {
-  for (const auto& m : models_)
-    if (upper(m.stem) == u) return &m;
-  return nullptr;
-}
+const ModelFiles* Database::find_stem(const std::string& u) const { return find_model(models_, u); }
 
 std::vector<std::string> Database::known_codes() const {
   std::set<std::string> s;
@@ -114,55 +118,73 @@ std::vector<std::string> Database::known_codes() const {
   return {s.begin(), s.end()};
 }
 
-Resolution Database::resolve(const std::string& code) const {
+namespace {
+
+/// The code as looked up: trimmed, upper case, without the extension of a file name ("J2M___.OPF").
+std::string lookup_key(const std::string& code) {
   std::string u = trim_upper(code);
-  // Accept a file name: "J2M___.OPF".
   for (const char* ext : {".OPF", ".APF", ".PTF", ".PTD"})
     if (u.size() > 4 && u.compare(u.size() - 4, 4, ext) == 0) u.resize(u.size() - 4);
+  return u;
+}
+
+Resolution resolution(const std::string& query, const ModelFiles& m, ResolvedBy how, std::string via) {
   Resolution r;
-  r.query = code;
-  auto done = [&](const ModelFiles& m, ResolvedBy how, std::string via) {
-    r.stem = m.stem;
-    r.how = how;
-    r.via = std::move(via);
-    r.files = m;
-    return r;
-  };
-  if (u.empty()) throw LoadError(dir_.string(), "aircraft code", "empty aircraft code", {});
-  if (const auto* m = find_stem(u)) return done(*m, ResolvedBy::FileStem, "");
-  // Synonym designators, then stems without underscores, then old codes.
-  auto via_entry = [&](const SynonymFile& f, const SynonymEntry& e, ResolvedBy how) -> Resolution {
-    const std::string via = std::filesystem::path(f.file).filename().string() + ":" + std::to_string(e.line);
-    if (const auto* m = find_stem(upper(e.file))) return done(*m, how, via);
-    throw LoadError(dir_.string(), "aircraft code",
-                    "'" + code + "' maps to model '" + e.file + "' (" + via + ") but " + e.file + ".OPF is not in the directory",
-                    {});
-  };
+  r.query = query;
+  r.stem = m.stem;
+  r.how = how;
+  r.via = std::move(via);
+  r.files = m;
+  return r;
+}
+
+/// A synonym-file entry that names the code, and how it does.
+struct SynonymMatch {
+  const SynonymFile* file;
+  const SynonymEntry* entry;
+  ResolvedBy how;
+};
+
+/// The code as a designator: SYNONYM.NEW, then SYNONYM.LST (its equivalences too), then SYNONYM_ALL.LST.
+std::optional<SynonymMatch> find_designator(const std::vector<SynonymFile>& synonyms, const std::string& u) {
   static const SynonymFormat order[] = {SynonymFormat::New, SynonymFormat::Lst, SynonymFormat::All};
   for (auto fmt : order)
-    for (const auto& f : synonyms_) {
+    for (const auto& f : synonyms) {
       if (f.format != fmt) continue;
+      const ResolvedBy how = fmt == SynonymFormat::New   ? ResolvedBy::SynonymNew
+                             : fmt == SynonymFormat::Lst ? ResolvedBy::SynonymLst
+                                                         : ResolvedBy::SynonymAll;
       for (const auto& e : f.entries) {
-        if (upper(e.code) == u)
-          return via_entry(f, e, fmt == SynonymFormat::New ? ResolvedBy::SynonymNew
-                                 : fmt == SynonymFormat::Lst ? ResolvedBy::SynonymLst
-                                                             : ResolvedBy::SynonymAll);
+        if (upper(e.code) == u) return SynonymMatch{&f, &e, how};
         if (fmt == SynonymFormat::Lst)
           for (const auto& s : e.synonyms)
-            if (s == u) return via_entry(f, e, ResolvedBy::SynonymLst);
+            if (s == u) return SynonymMatch{&f, &e, ResolvedBy::SynonymLst};
       }
     }
-  for (const auto& m : models_)
-    if (strip_underscores(upper(m.stem)) == strip_underscores(u) && !strip_underscores(u).empty())
-      return done(m, ResolvedBy::PaddedStem, "");
-  for (const auto& f : synonyms_)
+  return std::nullopt;
+}
+
+/// The code as an old ICAO code: SYNONYM.NEW's old-code column or a SYNONYM_ALL.LST history column.
+std::optional<SynonymMatch> find_old_code(const std::vector<SynonymFile>& synonyms, const std::string& u) {
+  for (const auto& f : synonyms)
     for (const auto& e : f.entries) {
-      if (!e.old_code.empty() && upper(e.old_code) == u) return via_entry(f, e, ResolvedBy::OldCode);
+      if (!e.old_code.empty() && upper(e.old_code) == u) return SynonymMatch{&f, &e, ResolvedBy::OldCode};
       for (const auto& h : e.history)
-        if (h == u) return via_entry(f, e, ResolvedBy::OldCode);
+        if (h == u) return SynonymMatch{&f, &e, ResolvedBy::OldCode};
     }
-  // Unknown: suggest the closest known codes.
-  const auto known = known_codes();
+  return std::nullopt;
+}
+
+/// The model whose stem without trailing underscores is the code's ("F50" -> "F50___").
+const ModelFiles* find_padded_stem(const std::vector<ModelFiles>& models, const std::string& u) {
+  for (const auto& m : models)
+    if (strip_underscores(upper(m.stem)) == strip_underscores(u) && !strip_underscores(u).empty()) return &m;
+  return nullptr;
+}
+
+/// An unknown code: the error, with the closest known codes (by edit distance) as suggestions.
+[[noreturn]] void unknown_code(const std::string& dir, const std::string& code, const std::string& u,
+                               const std::vector<std::string>& known) {
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const auto& k : known) scored.emplace_back(edit_distance(u, k), k);
   std::sort(scored.begin(), scored.end());
@@ -177,7 +199,29 @@ Resolution Database::resolve(const std::string& code) const {
     msg += "; closest known codes: ";
     for (std::size_t i = 0; i < best.size(); ++i) msg += (i ? ", " : "") + best[i];
   }
-  throw LoadError(dir_.string(), "aircraft code", msg, best);
+  throw LoadError(dir, "aircraft code", msg, best);
+}
+
+}  // namespace
+
+Resolution Database::resolve(const std::string& code) const {
+  const std::string u = lookup_key(code);
+  if (u.empty()) throw LoadError(dir_.string(), "aircraft code", "empty aircraft code", {});
+  if (const auto* m = find_stem(u)) return resolution(code, *m, ResolvedBy::FileStem, "");
+  // An entry of a synonym file resolves to its model, which must be in the directory.
+  auto via_entry = [&](const SynonymMatch& s) -> Resolution {
+    const std::string via = std::filesystem::path(s.file->file).filename().string() + ":" + std::to_string(s.entry->line);
+    if (const auto* m = find_stem(upper(s.entry->file))) return resolution(code, *m, s.how, via);
+    throw LoadError(dir_.string(), "aircraft code",
+                    "'" + code + "' maps to model '" + s.entry->file + "' (" + via + ") but " + s.entry->file +
+                        ".OPF is not in the directory",
+                    {});
+  };
+  // Synonym designators, then stems without underscores, then old codes.
+  if (const auto s = find_designator(synonyms_, u)) return via_entry(*s);
+  if (const auto* m = find_padded_stem(models_, u)) return resolution(code, *m, ResolvedBy::PaddedStem, "");
+  if (const auto s = find_old_code(synonyms_, u)) return via_entry(*s);
+  unknown_code(dir_.string(), code, u, known_codes());
 }
 
 LoadedModel Database::load_checked(const std::string& code) const {
