@@ -149,9 +149,7 @@ Apf parse_apf(const std::string& text, const std::string& file) {
 }
 
 Apf parse_apf(const std::string& text, const std::string& file, std::vector<LoadWarning>& warnings) {
-  const auto lines = detail::split_lines(text);
-  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return detail::trim(l.text).empty(); }))
-    throw LoadError(file, "empty file, expected an APF (BADA 3.7 section 6.5)");
+  const auto lines = detail::split_nonblank_lines(text, file, "an APF (BADA 3.7 section 6.5)");
   Apf a;
   const std::vector<const Line*> cd = data_lines(lines, file, a);
   // The first company block is the one the model uses; the others are kept as they are.

@@ -1,5 +1,6 @@
 #include "fields.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -71,6 +72,13 @@ std::vector<Line> split_lines(std::string_view text) {
     lines.push_back(Line{++n, std::string(l)});
     pos = end + 1;
   }
+  return lines;
+}
+
+std::vector<Line> split_nonblank_lines(std::string_view text, const std::string& file, const std::string& expected) {
+  auto lines = split_lines(text);
+  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); }))
+    throw LoadError(file, "empty file, expected " + expected);
   return lines;
 }
 

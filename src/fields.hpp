@@ -18,6 +18,10 @@ struct Line {
 /// Split text into lines, accepting LF and CRLF.
 std::vector<Line> split_lines(std::string_view text);
 
+/// split_lines for a reader: a text of blank lines only (or none) is LoadError(file, "empty file,
+/// expected <expected>").
+std::vector<Line> split_nonblank_lines(std::string_view text, const std::string& file, const std::string& expected);
+
 /// Columns [b, e] (1-based, inclusive) of a line; shorter lines yield the available part.
 std::string_view columns(const std::string& s, int b, int e);
 

@@ -187,9 +187,7 @@ GpfEntry read_parameter_line(const std::string& file, const Line& l, const std::
 }  // namespace
 
 Gpf parse_gpf(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return detail::trim(l.text).empty(); }))
-    throw LoadError(file, "empty file, expected BADA.GPF (BADA 3.7 section 6.8)");
+  const auto lines = detail::split_nonblank_lines(text, file, "BADA.GPF (BADA 3.7 section 6.8)");
   Gpf g;
   bool fi = false;
   std::string last_comment;

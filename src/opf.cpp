@@ -345,9 +345,7 @@ std::vector<LoadWarning> check_opf(const Opf& o, const std::string& file) {
 }
 
 Opf parse_opf(const std::string& text, const std::string& file, std::vector<LoadWarning>& warnings) {
-  const auto lines = detail::split_lines(text);
-  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return detail::trim(l.text).empty(); }))
-    throw LoadError(file, "empty file, expected an OPF (BADA 3.7 section 6.4)");
+  const auto lines = detail::split_nonblank_lines(text, file, "an OPF (BADA 3.7 section 6.4)");
   Opf o;
   const OpfLines d = sort_lines(lines, file, o);
   check_blocks(d, file);

@@ -14,10 +14,6 @@ using detail::Token;
 using detail::trim;
 using detail::upper;
 
-bool all_blank(const std::vector<Line>& lines) {
-  return std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); });
-}
-
 void header_dates(const std::string& t, SynonymFile& f) {
   if (auto d = detail::date_after(t, "Creation_date:"); !d.empty()) f.creation_date = d;
   if (auto d = detail::date_after(t, "Modification_date:"); !d.empty()) f.modification_date = d;
@@ -208,8 +204,7 @@ SynonymEntry read_all_entry(const std::string& file, const Line& l) {
 }  // namespace
 
 SynonymFile parse_synonym_new(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (all_blank(lines)) throw LoadError(file, "empty file, expected SYNONYM.NEW (BADA 3.7 section 6.3.2)");
+  const auto lines = detail::split_nonblank_lines(text, file, "SYNONYM.NEW (BADA 3.7 section 6.3.2)");
   SynonymFile f;
   f.format = SynonymFormat::New;
   f.file = file;
@@ -232,8 +227,7 @@ SynonymFile parse_synonym_new(const std::string& text, const std::string& file) 
 }
 
 SynonymFile parse_synonym_lst(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (all_blank(lines)) throw LoadError(file, "empty file, expected SYNONYM.LST (BADA 3.7 section 6.3.1)");
+  const auto lines = detail::split_nonblank_lines(text, file, "SYNONYM.LST (BADA 3.7 section 6.3.1)");
   SynonymFile f;
   f.format = SynonymFormat::Lst;
   f.file = file;
@@ -281,8 +275,7 @@ SynonymFile parse_synonym_lst(const std::string& text, const std::string& file) 
 }
 
 SynonymFile parse_synonym_all(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (all_blank(lines)) throw LoadError(file, "empty file, expected SYNONYM_ALL.LST (BADA 3.7 section 6.3.3)");
+  const auto lines = detail::split_nonblank_lines(text, file, "SYNONYM_ALL.LST (BADA 3.7 section 6.3.3)");
   SynonymFile f;
   f.format = SynonymFormat::All;
   f.file = file;

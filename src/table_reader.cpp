@@ -222,9 +222,7 @@ void add_ptf_rows(const std::string& file, const Line& l, const PtfLine& p, Tabl
 }  // namespace
 
 TableFile parse_ptf(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); }))
-    throw LoadError(file, "empty file, expected a PTF (BADA 3.7 section 6.6)");
+  const auto lines = detail::split_nonblank_lines(text, file, "a PTF (BADA 3.7 section 6.6)");
   TableFile f = empty_ptf(file);
   // Header, rule, column captions, rule, table body, closing rule.
   int rules = 0;
@@ -288,9 +286,7 @@ void read_ptd_row(const std::string& file, const Line& l, const std::vector<Toke
 }  // namespace
 
 TableFile parse_ptd(const std::string& text, const std::string& file) {
-  const auto lines = detail::split_lines(text);
-  if (std::all_of(lines.begin(), lines.end(), [](const Line& l) { return trim(l.text).empty(); }))
-    throw LoadError(file, "empty file, expected a PTD (BADA 3.7 section 6.7)");
+  const auto lines = detail::split_nonblank_lines(text, file, "a PTD (BADA 3.7 section 6.7)");
   static const std::regex title_re(R"(^\s*(Low|Medium|Nominal|High)\s+mass\s+(CLIMBS?|DESCENTS?)\s*$)", std::regex::icase);
   TableFile f;
   f.kind = TableFile::Kind::PTD;
