@@ -6,6 +6,7 @@
 #include <cstring>
 #include <cstdlib>
 #include <fstream>
+#include <vector>
 
 #include "fields.hpp"
 
@@ -29,7 +30,7 @@ std::string title(const std::string& name, std::size_t width, std::size_t eq) {
   if (s.size() < width) s.append(width - s.size(), '=');
   return s + "/\n";
 }
-std::string num_line(std::initializer_list<double> v) {
+std::string num_line(const std::vector<double>& v) {
   std::string s = "CD   ";
   for (double x : v) s += "  " + format_e10_5(x) + " ";
   return s;
@@ -103,19 +104,16 @@ std::string opf_actype_block(const Opf& o) {
   return out;
 }
 
-std::string opf_mass_block(const Opf& o) {
-  constexpr std::size_t W = kOpfWidth;
-  std::string out = title("Mass (t)", W, 6);
-  out += row("CC    reference      minimum      maximum     max payload  mass grad", W);
-  out += row(num_line({o.m_ref_t, o.m_min_t, o.m_max_t, o.m_pyld_t, o.g_w_ft_per_kg}), W);
-  return out;
-}
+/// A caption line and the line of numbers under it ('CD', 2X, n(3X, E10.5)).
+struct CaptionedNumbers {
+  const char* caption;
+  std::vector<double> numbers;
+};
 
-std::string opf_flight_envelope_block(const Opf& o) {
-  constexpr std::size_t W = kOpfWidth;
-  std::string out = title("Flight envelope", W, 6);
-  out += row("CC     VMO(KCAS)       MMO        Max.Alt       Hmax       temp grad", W);
-  out += row(num_line({o.vmo_kt, o.mmo, o.h_mo_ft, o.h_max_ft, o.g_t_ft_per_K}), W);
+/// A block of caption and number lines (Mass, Flight envelope, Engine Thrust, Fuel Consumption, Ground).
+std::string opf_numbers_block(const char* name, std::initializer_list<CaptionedNumbers> lines) {
+  std::string out = title(name, kOpfWidth, 6);
+  for (const auto& l : lines) out += row(l.caption, kOpfWidth) + row(num_line(l.numbers), kOpfWidth);
   return out;
 }
 
@@ -170,37 +168,6 @@ std::string opf_aerodynamics_block(const Opf& o) {
   return out;
 }
 
-std::string opf_engine_thrust_block(const Opf& o) {
-  constexpr std::size_t W = kOpfWidth;
-  std::string out = title("Engine Thrust", W, 6);
-  out += row("CC         Max climb thrust coefficients (SIM)", W);
-  out += row(num_line({o.ctc[0], o.ctc[1], o.ctc[2], o.ctc[3], o.ctc[4]}), W);
-  out += row("CC     Desc(low)    Desc(high)   Desc level   Desc(app)     Desc(ld)", W);
-  out += row(num_line({o.ctdes_low, o.ctdes_high, o.h_des_ft, o.ctdes_app, o.ctdes_ld}), W);
-  out += row("CC     Desc CAS     Desc Mach     unused       unused       unused", W);
-  out += row(num_line({o.v_des_ref_kt, o.m_des_ref, 0, 0, 0}), W);
-  return out;
-}
-
-std::string opf_fuel_consumption_block(const Opf& o) {
-  constexpr std::size_t W = kOpfWidth;
-  std::string out = title("Fuel Consumption", W, 6);
-  out += row("CC   Thrust Specific Fuel Consumption Coefficients", W);
-  out += row(num_line({o.cf1, o.cf2}), W);
-  out += row("CC   Descent Fuel Flow Coefficients", W);
-  out += row(num_line({o.cf3, o.cf4}), W);
-  out += row("CC   Cruise Corr.    unused       unused       unused       unused", W);
-  out += row(num_line({o.cfcr, 0, 0, 0, 0}), W);
-  return out;
-}
-
-std::string opf_ground_block(const Opf& o) {
-  constexpr std::size_t W = kOpfWidth;
-  std::string out = title("Ground", W, 6);
-  out += row("CC        TOL          LDL        span         length       unused", W);
-  out += row(num_line({o.tol_m, o.ldl_m, o.span_m, o.length_m, 0}), W);
-  return out;
-}
 }  // namespace
 
 std::string format_opf(const Opf& o) {
@@ -208,12 +175,23 @@ std::string format_opf(const Opf& o) {
   std::string out = header("AIRCRAFT PERFORMANCE OPERATIONAL FILE", o.actype + ".OPF", o.creation_date, o.modification_date, W,
                            30, false);
   out += opf_actype_block(o);
-  out += opf_mass_block(o);
-  out += opf_flight_envelope_block(o);
+  out += opf_numbers_block("Mass (t)", {{"CC    reference      minimum      maximum     max payload  mass grad",
+                                         {o.m_ref_t, o.m_min_t, o.m_max_t, o.m_pyld_t, o.g_w_ft_per_kg}}});
+  out += opf_numbers_block("Flight envelope", {{"CC     VMO(KCAS)       MMO        Max.Alt       Hmax       temp grad",
+                                                {o.vmo_kt, o.mmo, o.h_mo_ft, o.h_max_ft, o.g_t_ft_per_K}}});
   out += opf_aerodynamics_block(o);
-  out += opf_engine_thrust_block(o);
-  out += opf_fuel_consumption_block(o);
-  out += opf_ground_block(o);
+  out += opf_numbers_block(
+      "Engine Thrust",
+      {{"CC         Max climb thrust coefficients (SIM)", {o.ctc[0], o.ctc[1], o.ctc[2], o.ctc[3], o.ctc[4]}},
+       {"CC     Desc(low)    Desc(high)   Desc level   Desc(app)     Desc(ld)",
+        {o.ctdes_low, o.ctdes_high, o.h_des_ft, o.ctdes_app, o.ctdes_ld}},
+       {"CC     Desc CAS     Desc Mach     unused       unused       unused", {o.v_des_ref_kt, o.m_des_ref, 0, 0, 0}}});
+  out += opf_numbers_block("Fuel Consumption", {{"CC   Thrust Specific Fuel Consumption Coefficients", {o.cf1, o.cf2}},
+                                                {"CC   Descent Fuel Flow Coefficients", {o.cf3, o.cf4}},
+                                                {"CC   Cruise Corr.    unused       unused       unused       unused",
+                                                 {o.cfcr, 0, 0, 0, 0}}});
+  out += opf_numbers_block("Ground", {{"CC        TOL          LDL        span         length       unused",
+                                       {o.tol_m, o.ldl_m, o.span_m, o.length_m, 0}}});
   out += "CC" + std::string(W - 2, '=') + "/\n";
   out += row("FI", W);
   return out;
