@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <random>
 #include <thread>
+#include <tuple>
+#include <utility>
 
 #include <sys/wait.h>
 
@@ -97,6 +99,347 @@ struct Row {
   Timing ours;
 };
 
+/// Every model of the demo dataset, in the directory's order.
+std::vector<AircraftModel> demo_models(const Database& db) {
+  std::vector<AircraftModel> models;
+  for (const auto& m : db.models()) models.push_back(db.load(m.stem));
+  return models;
+}
+
+/// data/flight_plans/a306-route.json (10 waypoints), flown by J2M at its reference mass.
+FlightPlan j2m_route_plan() {
+  FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
+  plan.aircraft = "J2M";
+  plan.mass_kg = -1;
+  return plan;
+}
+
+/// (1) scalar point: atmosphere + CAS->TAS, and the full climb point (thrust, drag, ESF, ROCD, fuel).
+std::vector<Row> scalar_point_rows(const AircraftModel& j2m, const Globals& gl, double budget) {
+  constexpr int kCalls = 20000;
+  std::vector<double> hs(kCalls);
+  for (int i = 0; i < kCalls; ++i) hs[static_cast<std::size_t>(i)] = units::ft_to_m(20000.0 + 0.01 * i);
+  const double vcas = units::kt_to_mps(290);
+  const auto air = [&] {
+    double acc = 0;
+    for (double h : hs) {
+      const Air a = atmosphere(h, {});
+      acc += cas_to_tas(vcas, a) + a.T;
+    }
+    g_sink = g_sink + acc;
+  };
+  const auto point = [&] {
+    double acc = 0;
+    for (double h : hs) acc += point_performance(j2m, gl, Phase::Climb, h, 58000.0).rocd_mps;
+    g_sink = g_sink + acc;
+  };
+  // (A braced list is evaluated in order: the rows are measured one after the other, as listed.)
+  return {{"1", "atmosphere + CAS→TAS, scalar", "atmosphere_cas2tas", measure(air, kCalls, budget)},
+          {"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point",
+           measure(point, kCalls, budget)}};
+}
+
+/// (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition, with each
+/// numeric policy.
+std::vector<Row> batch_rows(const AircraftModel& j2m, const Globals& gl, double budget) {
+  return {{"2", "full climb point, batch of 10,000 (per condition), exact policy", "",
+           tools::batch_points<num::Exact>(j2m, gl, budget)},
+          {"2", "full climb point, batch of 10,000 (per condition), fast policy", "",
+           tools::batch_points<num::Fast>(j2m, gl, budget)}};
+}
+
+/// (3) one PTF and one PTD for J2M, and --all over the demo dataset (6 models, PTF + PTD, files written).
+std::vector<Row> table_rows(const Database& db, const AircraftModel& j2m, const Globals& gl, double budget) {
+  const auto ptf = [&] {
+    const auto tab = performance_table(j2m, gl);
+    g_sink = g_sink + static_cast<double>(format_ptf(j2m, tab, TableHeader{"Nov 17 2020"}).size());
+  };
+  const auto ptd = [&] {
+    const auto tab = performance_table(j2m, gl);
+    g_sink = g_sink + static_cast<double>(format_ptd(j2m, tab).size());
+  };
+  const fs::path out = fs::temp_directory_path() / "badatp-bench-all";
+  fs::create_directories(out);
+  const std::vector<AircraftModel> all = demo_models(db);
+  std::vector<std::string> stems;
+  for (const auto& m : db.models()) stems.push_back(m.stem);
+  const auto all_demo = [&] {
+    std::vector<std::thread> th;
+    const unsigned nt = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned w = 0; w < nt; ++w)
+      th.emplace_back([&, w] {
+        for (std::size_t k = w; k < all.size(); k += nt) {
+          const auto tab = performance_table(all[k], gl);
+          tools::write_file_atomic(out / (stems[k] + ".PTF"), format_ptf(all[k], tab, TableHeader{"Nov 17 2020"}));
+          tools::write_file_atomic(out / (stems[k] + ".PTD"), format_ptd(all[k], tab));
+        }
+      });
+    for (auto& x : th) x.join();
+  };
+  std::vector<Row> rows{{"3", "J2M PTF (table + text)", "ptf_create", measure(ptf, 1, budget)},
+                        {"3", "J2M PTD (table + text)", "ptd_create", measure(ptd, 1, budget)},
+                        {"3", "--all over the demo dataset (6 × PTF + PTD, files written)", "",
+                         measure(all_demo, 1, budget)}};
+  fs::remove_all(out);
+  return rows;
+}
+
+/// (4) a complete J2M flight: climb to FL350, 300 NM cruise, descent, dt = 1 s (no reduced power, as
+/// pyBADA's TCL mission), and the same flight in one pass with its top of descent given (the TCL
+/// composes its segments the same way: no search for the top of descent). `mission`: the flight.
+std::vector<Row> mission_rows(const AircraftModel& j2m, const Globals& gl, double budget, Prediction& mission) {
+  // The total distance is set so that the cruise is 300 NM.
+  Intent in;
+  in.cruise_h_m = units::fl_to_m(350);
+  in.reduced_power = false;
+  in.distance_m = 600 * units::nm;
+  Prediction p0 = predict(j2m, gl, in);
+  in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
+  for (int it = 0; it < 3; ++it) {
+    p0 = predict(j2m, gl, in);
+    in.distance_m += 300 * units::nm - p0.cruise.distance_m;
+  }
+  const auto flight = [&] {
+    mission = predict(j2m, gl, in);
+    g_sink = g_sink + mission.samples.back().fuel_kg;
+  };
+  std::vector<Row> rows{{"4", "J2M flight FL350, 300 NM cruise, dt = 1 s, TOD solved (pyBADA: TCL, 1,000 ft steps)",
+                         "mission", measure(flight, 1, budget, kMinSamplesMission)}};
+  Intent one = in;
+  one.tod_distance_m = mission.tod_dist_m;
+  const auto one_pass = [&] {
+    const Prediction q = predict(j2m, gl, one);
+    g_sink = g_sink + q.samples.back().fuel_kg;
+  };
+  rows.push_back({"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission",
+                  measure(one_pass, 1, budget, kMinSamplesMission)});
+  return rows;
+}
+
+/// (4) a flight on a 10-waypoint route (j2m_route_plan()), dt = 1 s: with the route built (its turn
+/// radii from two predictions), on the built route, and the same flight without a route over the
+/// path's length.
+std::vector<Row> route_rows(const AircraftModel& j2m, const Globals& gl, double budget) {
+  const FlightPlan plan = j2m_route_plan();
+  Intent in;
+  FlightEnvironment env;
+  apply_flight_plan(plan, Intent{}, FlightEnvironment{}, in, env);
+  const Route route = build_route(j2m, gl, plan, in, env);
+  const auto built = [&] { g_sink = g_sink + predict(j2m, gl, plan).samples.back().fuel_kg; };
+  const auto flown = [&] { g_sink = g_sink + predict(j2m, gl, route, in, env).samples.back().fuel_kg; };
+  Intent straight = in;
+  straight.distance_m = route.length();
+  const auto plain = [&] { g_sink = g_sink + predict(j2m, gl, straight, env).samples.back().fuel_kg; };
+  return {{"4", fmt::format("J2M on a {}-waypoint route ({:.0f} NM), dt = 1 s: route built and flown",
+                            plan.route.size(), route.length() / units::nm),
+           "", measure(built, 1, budget, kMinSamplesMission)},
+          {"4", "the same, on the route already built", "", measure(flown, 1, budget, kMinSamplesMission)},
+          {"4", "the same flight without a route (the path's length as the distance)", "",
+           measure(plain, 1, budget, kMinSamplesMission)}};
+}
+
+/// The weather of row group 7: a GFS-like grid over Europe (0.25°, 35 … 65°N, 15°W … 25°E), its 31
+/// isobaric levels 1000 … 50 hPa [Pa] and its two times 6 h apart.
+struct WeatherGrid {
+  double t0 = utc_seconds(2026, 12, 16);
+  GriddedWeather::Grid grid{65.0, -0.25, 121, -15.0, 0.25, 161};
+  std::vector<double> levels;
+
+  WeatherGrid() {
+    for (double l : {1000, 975, 950, 925, 900, 850, 800, 750, 700, 650, 600, 550, 500, 450, 400, 350, 300, 250, 200,
+                     150, 100, 70, 50, 40, 30, 20, 15, 10, 7, 5, 3})
+      levels.push_back(l * 100.0);
+  }
+
+  /// A field on this grid whose (u, v, T) at every point of every level and time are
+  /// uvt(t, pa, lat, lon, h, T_isa), h the level's ISA pressure altitude and T_isa its ISA temperature.
+  template <class UVT>
+  GriddedWeather field(UVT&& uvt) const {
+    GriddedWeather f(grid, levels, {t0, t0 + 6 * 3600.0});
+    const std::size_t n = static_cast<std::size_t>(grid.n_lat * grid.n_lon);
+    std::vector<double> u(n), v(n), T(n);
+    for (double t : f.times_s())
+      for (double pa : levels) {
+        const double h = isa_pressure_altitude_m(pa);
+        const double T_isa = atmosphere(h, {}).T;
+        for (int j = 0; j < grid.n_lat; ++j)
+          for (int i = 0; i < grid.n_lon; ++i) {
+            const double lat = grid.lat_first_deg + j * grid.lat_step_deg, lon = grid.lon_first_deg + i * grid.lon_step_deg;
+            const std::size_t k = static_cast<std::size_t>(j * grid.n_lon + i);
+            std::tie(u[k], v[k], T[k]) = uvt(t, pa, lat, lon, h, T_isa);
+          }
+        f.set(t, pa, u.data(), v.data(), T.data());
+      }
+    return f;
+  }
+};
+
+/// A jet at 250 hPa and ΔT varying with latitude and altitude.
+GriddedWeather jet_field(const WeatherGrid& wg) {
+  return wg.field([t0 = wg.t0](double t, double pa, double lat, double lon, double h, double T_isa) {
+    return std::tuple{
+        60.0 * std::exp(-std::pow((lat - 47.0) / 5.0, 2) - std::pow(std::log(pa / 25000.0) / 0.6, 2)) * (1 + (t - t0) / 86400.0),
+        10.0 * std::sin(lon * units::deg * 6.0), T_isa + 8.0 - 0.3 * (lat - 35.0) + 0.0002 * h};
+  });
+}
+
+/// Uniform wind and ΔT (270/30 m/s, ISA+5) as a field.
+GriddedWeather uniform_field(const WeatherGrid& wg) {
+  const WindVector w0 = WindVector::from(270.0, 30.0);
+  return wg.field([w0](double, double, double, double, double, double T_isa) {
+    return std::tuple{w0.east_mps, w0.north_mps, T_isa + 5.0};
+  });
+}
+
+/// (7) one lookup of `field` per point: at points as a flight reads them (consecutive points 60 m
+/// apart along a track, climbing, in time order: the field's cells stay in cache), and at points
+/// scattered over the whole field (a cache miss per corner: the memory's latency).
+std::vector<Row> lookup_rows(const GriddedWeather& field, double t0, double budget) {
+  constexpr int kPoints = 100000;
+  std::vector<std::array<double, 4>> along(kPoints), scattered(kPoints);
+  for (int i = 0; i < kPoints; ++i) {
+    along[static_cast<std::size_t>(i)] = {48.0 - 4e-4 * i / 1.0, 11.0 - 6e-4 * i, 100.0 + 0.12 * i, t0 + 0.25 * i};
+    const double f = (i * 0.6180339887498949) - std::floor(i * 0.6180339887498949);
+    const double g = (i * 0.7548776662466927) - std::floor(i * 0.7548776662466927);
+    scattered[static_cast<std::size_t>(i)] = {36.0 + 28.0 * f, -14.0 + 38.0 * g, 12000.0 * std::fmod(i * 0.5698402909980532, 1.0),
+                                              t0 + 21600.0 * std::fmod(i * 0.3819660112501051, 1.0)};
+  }
+  const auto lookups = [&](const std::vector<std::array<double, 4>>& pts) {
+    return [&field, &pts] {
+      double acc = 0;
+      for (const auto& q : pts) {
+        const Weather w = field.at(q[0], q[1], q[2], q[3]);
+        acc += w.wind.east_mps + w.dT_isa_K;
+      }
+      g_sink = g_sink + acc;
+    };
+  };
+  return {{"7", fmt::format("weather field lookup, per point along a flight ({:.0f} MB field: 0.25°, 31 levels, 2 times; target ≤ 50 ns)",
+                            static_cast<double>(field.bytes()) / 1e6),
+           "", measure(lookups(along), kPoints, budget)},
+          {"7", "the same lookup at points scattered over the field (cache misses)", "",
+           measure(lookups(scattered), kPoints, budget)}};
+}
+
+/// (7) the cost of reading a field, in the atmosphere `model`: the route flight of group 4 in uniform
+/// wind and ΔT (270/30 m/s, ISA+5) given uniformly, and the same conditions as the field `flat` (the
+/// same flight, as test_weather checks); then in the field `jet` (a jet, ΔT varying).
+std::vector<Row> weather_flight_rows(const AircraftModel& j2m, const Globals& gl, const GriddedWeather& flat,
+                                     const GriddedWeather& jet, double t0, AtmosphereModel model, double budget) {
+  const FlightPlan plan = j2m_route_plan();
+  FlightPlan uniform = plan;
+  uniform.isa_dev_K = 5.0;
+  uniform.wind = UniformWind{270.0, 30.0};
+  const char* mname = model == AtmosphereModel::Bada37 ? "Bada37" : "PressureAltitude";
+  Intent in;
+  FlightEnvironment env_uniform, env_flat, env_field, base;
+  base.atmosphere.model = model;
+  apply_flight_plan(uniform, Intent{}, base, in, env_uniform);
+  base.departure_time_s = t0 + 3600.0;
+  base.weather = &flat;
+  apply_flight_plan(plan, Intent{}, base, in, env_flat);
+  base.weather = &jet;
+  apply_flight_plan(plan, Intent{}, base, in, env_field);
+  const Route route_uniform = build_route(j2m, gl, uniform, in, env_uniform);
+  const Route route_flat = build_route(j2m, gl, plan, in, env_flat);
+  const Route route_field = build_route(j2m, gl, plan, in, env_field);
+  std::size_t n_field = 0, n_uniform = 0, n_flat = 0;
+  const auto fly = [&](const Route& r, const FlightEnvironment& e, std::size_t& count) {
+    return [&] {
+      const Prediction q = predict(j2m, gl, r, in, e);
+      count = q.samples.size();
+      g_sink = g_sink + q.samples.back().fuel_kg;
+    };
+  };
+  const Timing tu = measure(fly(route_uniform, env_uniform, n_uniform), 1, budget, kMinSamplesMission);
+  const Timing tl = measure(fly(route_flat, env_flat, n_flat), 1, budget, kMinSamplesMission);
+  const Timing tf = measure(fly(route_field, env_field, n_field), 1, budget, kMinSamplesMission);
+  const double per_sample = tf.median_s / static_cast<double>(n_field) / (tu.median_s / static_cast<double>(n_uniform));
+  return {{"7", fmt::format("J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5), {}", mname), "", tu},
+          {"7", fmt::format("the same conditions as a 0.25° field: the same flight, {:+.0f} % (target < +30 %)",
+                            100.0 * (tl.median_s / tu.median_s - 1.0)), "", tl},
+          {"7", fmt::format("in the jet and ΔT field above ({} samples against {}: {:+.0f} % per sample)", n_field,
+                            n_uniform, 100.0 * (per_sample - 1.0)), "", tf}};
+}
+
+/// (7) weather: a GFS-like field over Europe (WeatherGrid, jet_field()), built in memory (the GRIB
+/// reader is not timed here): lookup_rows(), then weather_flight_rows() in each atmosphere model.
+std::vector<Row> weather_rows(const AircraftModel& j2m, const Globals& gl, double budget) {
+  const WeatherGrid wg;
+  const GriddedWeather jet = jet_field(wg);
+  std::vector<Row> rows = lookup_rows(jet, wg.t0, budget);
+  const GriddedWeather flat = uniform_field(wg);
+  for (const AtmosphereModel model : {AtmosphereModel::Bada37, AtmosphereModel::PressureAltitude})
+    for (Row& r : weather_flight_rows(j2m, gl, flat, jet, wg.t0, model, budget)) rows.push_back(std::move(r));
+  return rows;
+}
+
+/// (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step, with each numeric
+/// policy (tools::fleet_traffic); `exact` and `fast`: their figures.
+std::vector<Row> fleet_rows(const Database& db, const Globals& gl, int fleet_n, double budget,
+                            tools::FleetFigures& exact, tools::FleetFigures& fast) {
+  const std::vector<AircraftModel> models = demo_models(db);
+  exact = tools::fleet_traffic<num::Exact>(models, gl, fleet_n, budget);
+  fast = tools::fleet_traffic<num::Fast>(models, gl, fleet_n, budget);
+  return {{"5", "fleet step, per aircraft-step (N mixed aircraft), exact policy", "", exact.step},
+          {"5", "fleet step, per aircraft-step (N mixed aircraft), fast policy", "", fast.step}};
+}
+
+/// (6) rows 2 and 5 compiled with -march=native: the figures of `native` (badatp-bench-native), none
+/// (and a note on standard error) when it is not built.
+std::vector<Row> native_rows(const fs::path& native, const std::string& dir, double budget, int fleet_n) {
+  if (!fs::exists(native)) {
+    std::fprintf(stderr, "badatp-bench: %s not built (no -march=native rows)\n", native.string().c_str());
+    return {};
+  }
+  const nlohmann::json nat = run_native(native.string(), dir, budget, fleet_n);
+  std::vector<Row> rows;
+  for (const auto& [key, name] : {std::pair{"batch_exact", "full climb point, batch (per condition), exact, -march=native"},
+                                  std::pair{"batch_fast", "full climb point, batch (per condition), fast, -march=native"},
+                                  std::pair{"fleet_exact", "fleet step, per aircraft-step, exact, -march=native"},
+                                  std::pair{"fleet_fast", "fleet step, per aircraft-step, fast, -march=native"}}) {
+    Timing t;
+    t.median_s = nat.at(key).get<double>();
+    rows.push_back({"6", name, "", t});
+  }
+  return rows;
+}
+
+/// The table: badatp's and pyBADA's time per row (pyBADA's from `py`, its report, when it ran) and the
+/// speed-up.
+void print_table(const std::vector<Row>& rows, const nlohmann::json& py, double budget) {
+  std::printf("badatp %s benchmark (median per call over %.3g s per measurement; %u hardware threads)\n\n",
+              version_string, budget, std::thread::hardware_concurrency());
+  std::printf("| # | measurement | badatp | pyBADA 0.1.14 | speed-up |\n|---|---|---|---|---|\n");
+  std::vector<double> peer;  // pyBADA's time per row, 0 for none (looked up before the table is printed)
+  for (const auto& r : rows)
+    peer.push_back(py.is_null() || r.pybada_key.empty() ? 0.0 : pybada_median(py, r.pybada_key));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    const double ours = r.ours.median_s, theirs = peer[i];
+    std::printf("| %s | %s | %s | %s | %s |\n", r.group.c_str(), r.name.c_str(), human(ours).c_str(),
+                theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
+  }
+}
+
+/// The lines under the table: the fleet's figures, the J2M mission's phases, and whether pyBADA ran.
+void print_notes(int fleet_n, const tools::FleetFigures& fleet, const tools::FleetFigures& fast,
+                 const Prediction& mission, bool pybada_ran) {
+  std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% (exact) and %.1f %% (fast) of the "
+              "aircraft-steps by the vectorised kernel; 10,000 aircraft at 1 Hz: %.1f µs = %.4f %% of a core (exact)\n",
+              fleet_n, fleet.bytes, 100 * fleet.vectorised, 100 * fast.vectorised, fleet.step.median_s * 10000 * 1e6,
+              fleet.step.median_s * 10000 * 100);
+  std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
+              mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
+              mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,
+              mission.descent.distance_m / units::nm, mission.descent.fuel_kg, mission.samples.size());
+  if (!pybada_ran) std::printf("pyBADA: not run (make a venv with tools/setup-pybada-venv.sh and pass --pybada)\n");
+}
+
+void append(std::vector<Row>& rows, std::vector<Row> more) {
+  for (Row& r : more) rows.push_back(std::move(r));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,291 +458,26 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   return tools::run_tool(app, argc, argv, [&] {
     if (script.empty()) script = std::string(BADATP_SOURCE_DIR) + "/tools/bench_pybada.py";
-
     const Database db = tools::open_bada_dir(dir);
     const Globals gl = db.globals();
     const AircraftModel j2m = db.load("J2M___");
-    std::vector<Row> rows;
-
-    // (1) scalar point: atmosphere + CAS->TAS, and the full climb point (thrust, drag, ESF, ROCD, fuel).
-    {
-      constexpr int kCalls = 20000;
-      std::vector<double> hs(kCalls);
-      for (int i = 0; i < kCalls; ++i) hs[static_cast<std::size_t>(i)] = units::ft_to_m(20000.0 + 0.01 * i);
-      const double vcas = units::kt_to_mps(290);
-      const auto air = [&] {
-        double acc = 0;
-        for (double h : hs) {
-          const Air a = atmosphere(h, {});
-          acc += cas_to_tas(vcas, a) + a.T;
-        }
-        g_sink = g_sink + acc;
-      };
-      const auto point = [&] {
-        double acc = 0;
-        for (double h : hs) acc += point_performance(j2m, gl, Phase::Climb, h, 58000.0).rocd_mps;
-        g_sink = g_sink + acc;
-      };
-      rows.push_back({"1", "atmosphere + CAS→TAS, scalar", "atmosphere_cas2tas", measure(air, kCalls, budget)});
-      rows.push_back({"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point",
-                      measure(point, kCalls, budget)});
-    }
-    // (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition, with each
-    // numeric policy.
-    rows.push_back({"2", "full climb point, batch of 10,000 (per condition), exact policy", "",
-                    tools::batch_points<num::Exact>(j2m, gl, budget)});
-    rows.push_back({"2", "full climb point, batch of 10,000 (per condition), fast policy", "",
-                    tools::batch_points<num::Fast>(j2m, gl, budget)});
-    // (3) one PTF and one PTD for J2M, and --all over the demo dataset (6 models, PTF + PTD, files written).
-    {
-      const auto ptf = [&] {
-        const auto tab = performance_table(j2m, gl);
-        g_sink = g_sink + static_cast<double>(format_ptf(j2m, tab, TableHeader{"Nov 17 2020"}).size());
-      };
-      const auto ptd = [&] {
-        const auto tab = performance_table(j2m, gl);
-        g_sink = g_sink + static_cast<double>(format_ptd(j2m, tab).size());
-      };
-      rows.push_back({"3", "J2M PTF (table + text)", "ptf_create", measure(ptf, 1, budget)});
-      rows.push_back({"3", "J2M PTD (table + text)", "ptd_create", measure(ptd, 1, budget)});
-      const fs::path out = fs::temp_directory_path() / "badatp-bench-all";
-      fs::create_directories(out);
-      std::vector<AircraftModel> all;
-      std::vector<std::string> stems;
-      for (const auto& m : db.models()) {
-        all.push_back(db.load(m.stem));
-        stems.push_back(m.stem);
-      }
-      const auto all_demo = [&] {
-        std::vector<std::thread> th;
-        const unsigned nt = std::max(1u, std::thread::hardware_concurrency());
-        for (unsigned w = 0; w < nt; ++w)
-          th.emplace_back([&, w] {
-            for (std::size_t k = w; k < all.size(); k += nt) {
-              const auto tab = performance_table(all[k], gl);
-              tools::write_file_atomic(out / (stems[k] + ".PTF"), format_ptf(all[k], tab, TableHeader{"Nov 17 2020"}));
-              tools::write_file_atomic(out / (stems[k] + ".PTD"), format_ptd(all[k], tab));
-            }
-          });
-        for (auto& x : th) x.join();
-      };
-      rows.push_back({"3", "--all over the demo dataset (6 × PTF + PTD, files written)", "",
-                      measure(all_demo, 1, budget)});
-      fs::remove_all(out);
-    }
-    // (4) a complete J2M flight: climb to FL350, 300 NM cruise, descent, dt = 1 s (no reduced power, as
-    // pyBADA's TCL mission). The total distance is set so that the cruise is 300 NM.
     Prediction mission;
-    {
-      Intent in;
-      in.cruise_h_m = units::fl_to_m(350);
-      in.reduced_power = false;
-      in.distance_m = 600 * units::nm;
-      Prediction p0 = predict(j2m, gl, in);
-      in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
-      for (int it = 0; it < 3; ++it) {
-        p0 = predict(j2m, gl, in);
-        in.distance_m += 300 * units::nm - p0.cruise.distance_m;
-      }
-      const auto flight = [&] {
-        mission = predict(j2m, gl, in);
-        g_sink = g_sink + mission.samples.back().fuel_kg;
-      };
-      rows.push_back({"4", "J2M flight FL350, 300 NM cruise, dt = 1 s, TOD solved (pyBADA: TCL, 1,000 ft steps)",
-                      "mission", measure(flight, 1, budget, kMinSamplesMission)});
-      // The same flight in one pass with its top of descent given (the TCL composes its segments the
-      // same way: no search for the top of descent).
-      Intent one = in;
-      one.tod_distance_m = mission.tod_dist_m;
-      const auto one_pass = [&] {
-        const Prediction q = predict(j2m, gl, one);
-        g_sink = g_sink + q.samples.back().fuel_kg;
-      };
-      rows.push_back({"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission",
-                      measure(one_pass, 1, budget, kMinSamplesMission)});
-    }
-    // (4) a flight on a 10-waypoint route (data/flight_plans/a306-route.json, flown by J2M at its
-    // reference mass), dt = 1 s: with the route built (its turn radii from two predictions), on the
-    // built route, and the same flight without a route over the path's length.
-    {
-      FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
-      plan.aircraft = "J2M";
-      plan.mass_kg = -1;
-      Intent in;
-      FlightEnvironment env;
-      apply_flight_plan(plan, Intent{}, FlightEnvironment{}, in, env);
-      const Route route = build_route(j2m, gl, plan, in, env);
-      const auto built = [&] { g_sink = g_sink + predict(j2m, gl, plan).samples.back().fuel_kg; };
-      const auto flown = [&] { g_sink = g_sink + predict(j2m, gl, route, in, env).samples.back().fuel_kg; };
-      Intent straight = in;
-      straight.distance_m = route.length();
-      const auto plain = [&] { g_sink = g_sink + predict(j2m, gl, straight, env).samples.back().fuel_kg; };
-      rows.push_back({"4", fmt::format("J2M on a {}-waypoint route ({:.0f} NM), dt = 1 s: route built and flown", plan.route.size(),
-                                       route.length() / units::nm),
-                      "", measure(built, 1, budget, kMinSamplesMission)});
-      rows.push_back({"4", "the same, on the route already built", "", measure(flown, 1, budget, kMinSamplesMission)});
-      rows.push_back({"4", "the same flight without a route (the path's length as the distance)", "",
-                      measure(plain, 1, budget, kMinSamplesMission)});
-    }
-    // (7) weather: a GFS-like field over Europe (0.25°, 31 isobaric levels 1000 … 50 hPa, two
-    // times 6 h apart; a jet at 250 hPa and ΔT varying with latitude and altitude), built in memory
-    // (the GRIB reader is not timed here): one lookup per point at points spread over the field, and
-    // the route flight of row group 4 in that field against the same flight in uniform wind and ΔT.
-    {
-      const double t0 = utc_seconds(2026, 12, 16);
-      const std::vector<double> hpa = {1000, 975, 950, 925, 900, 850, 800, 750, 700, 650, 600, 550, 500, 450, 400, 350,
-                                       300, 250, 200, 150, 100, 70, 50, 40, 30, 20, 15, 10, 7, 5, 3};
-      std::vector<double> levels;
-      for (double l : hpa) levels.push_back(l * 100.0);
-      const GriddedWeather::Grid grid{65.0, -0.25, 121, -15.0, 0.25, 161};  // 35 … 65°N, 15°W … 25°E
-      GriddedWeather field(grid, levels, {t0, t0 + 6 * 3600.0});
-      const std::size_t n = static_cast<std::size_t>(grid.n_lat * grid.n_lon);
-      std::vector<double> u(n), v(n), T(n);
-      for (double t : field.times_s())
-        for (double pa : levels) {
-          const double h = isa_pressure_altitude_m(pa);
-          const double T_isa = atmosphere(h, {}).T;
-          for (int j = 0; j < grid.n_lat; ++j)
-            for (int i = 0; i < grid.n_lon; ++i) {
-              const double lat = grid.lat_first_deg + j * grid.lat_step_deg, lon = grid.lon_first_deg + i * grid.lon_step_deg;
-              const std::size_t k = static_cast<std::size_t>(j * grid.n_lon + i);
-              u[k] = 60.0 * std::exp(-std::pow((lat - 47.0) / 5.0, 2) - std::pow(std::log(pa / 25000.0) / 0.6, 2)) * (1 + (t - t0) / 86400.0);
-              v[k] = 10.0 * std::sin(lon * units::deg * 6.0);
-              T[k] = T_isa + 8.0 - 0.3 * (lat - 35.0) + 0.0002 * h;
-            }
-          field.set(t, pa, u.data(), v.data(), T.data());
-        }
-      // Points as a flight reads them (consecutive points 60 m apart along a track, climbing, in
-      // time order: the field's cells stay in cache), and points scattered over the whole field
-      // (a cache miss per corner: the memory's latency).
-      constexpr int kPoints = 100000;
-      std::vector<std::array<double, 4>> along(kPoints), scattered(kPoints);
-      for (int i = 0; i < kPoints; ++i) {
-        along[static_cast<std::size_t>(i)] = {48.0 - 4e-4 * i / 1.0, 11.0 - 6e-4 * i, 100.0 + 0.12 * i, t0 + 0.25 * i};
-        const double f = (i * 0.6180339887498949) - std::floor(i * 0.6180339887498949);
-        const double g = (i * 0.7548776662466927) - std::floor(i * 0.7548776662466927);
-        scattered[static_cast<std::size_t>(i)] = {36.0 + 28.0 * f, -14.0 + 38.0 * g, 12000.0 * std::fmod(i * 0.5698402909980532, 1.0),
-                                                  t0 + 21600.0 * std::fmod(i * 0.3819660112501051, 1.0)};
-      }
-      const auto lookups = [&](const std::vector<std::array<double, 4>>& pts) {
-        return [&field, &pts] {
-          double acc = 0;
-          for (const auto& q : pts) {
-            const Weather w = field.at(q[0], q[1], q[2], q[3]);
-            acc += w.wind.east_mps + w.dT_isa_K;
-          }
-          g_sink = g_sink + acc;
-        };
-      };
-      rows.push_back({"7", fmt::format("weather field lookup, per point along a flight ({:.0f} MB field: 0.25°, 31 levels, 2 times; target ≤ 50 ns)",
-                                       static_cast<double>(field.bytes()) / 1e6),
-                      "", measure(lookups(along), kPoints, budget)});
-      rows.push_back({"7", "the same lookup at points scattered over the field (cache misses)", "",
-                      measure(lookups(scattered), kPoints, budget)});
-      // The cost of reading a field: the route flight in uniform wind and ΔT (270/30 m/s, ISA+5)
-      // given uniformly, and the same conditions as a field of this size (the same flight, as
-      // test_weather checks), in each atmosphere model; then the field above (a jet, ΔT varying).
-      GriddedWeather flat(grid, levels, {t0, t0 + 6 * 3600.0});
-      const WindVector w0 = WindVector::from(270.0, 30.0);
-      std::fill(u.begin(), u.end(), w0.east_mps);
-      std::fill(v.begin(), v.end(), w0.north_mps);
-      for (double t : flat.times_s())
-        for (double pa : levels) {
-          std::fill(T.begin(), T.end(), atmosphere(isa_pressure_altitude_m(pa), {}).T + 5.0);
-          flat.set(t, pa, u.data(), v.data(), T.data());
-        }
-      FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
-      plan.aircraft = "J2M";
-      plan.mass_kg = -1;
-      FlightPlan uniform = plan;
-      uniform.isa_dev_K = 5.0;
-      uniform.wind = UniformWind{270.0, 30.0};
-      for (const AtmosphereModel model : {AtmosphereModel::Bada37, AtmosphereModel::PressureAltitude}) {
-        const char* mname = model == AtmosphereModel::Bada37 ? "Bada37" : "PressureAltitude";
-        Intent in;
-        FlightEnvironment env_uniform, env_flat, env_field, base;
-        base.atmosphere.model = model;
-        apply_flight_plan(uniform, Intent{}, base, in, env_uniform);
-        base.departure_time_s = t0 + 3600.0;
-        base.weather = &flat;
-        apply_flight_plan(plan, Intent{}, base, in, env_flat);
-        base.weather = &field;
-        apply_flight_plan(plan, Intent{}, base, in, env_field);
-        const Route route_uniform = build_route(j2m, gl, uniform, in, env_uniform);
-        const Route route_flat = build_route(j2m, gl, plan, in, env_flat);
-        const Route route_field = build_route(j2m, gl, plan, in, env_field);
-        std::size_t n_field = 0, n_uniform = 0;
-        const auto fly = [&](const Route& r, const FlightEnvironment& e, std::size_t& count) {
-          return [&] {
-            const Prediction q = predict(j2m, gl, r, in, e);
-            count = q.samples.size();
-            g_sink = g_sink + q.samples.back().fuel_kg;
-          };
-        };
-        std::size_t n_flat = 0;
-        const Timing tu = measure(fly(route_uniform, env_uniform, n_uniform), 1, budget, kMinSamplesMission);
-        const Timing tl = measure(fly(route_flat, env_flat, n_flat), 1, budget, kMinSamplesMission);
-        const Timing tf = measure(fly(route_field, env_field, n_field), 1, budget, kMinSamplesMission);
-        rows.push_back({"7", fmt::format("J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5), {}", mname), "", tu});
-        rows.push_back({"7", fmt::format("the same conditions as a 0.25° field: the same flight, {:+.0f} % (target < +30 %)",
-                                         100.0 * (tl.median_s / tu.median_s - 1.0)), "", tl});
-        rows.push_back({"7", fmt::format("in the jet and ΔT field above ({} samples against {}: {:+.0f} % per sample)", n_field,
-                                         n_uniform, 100.0 * (tf.median_s / static_cast<double>(n_field) /
-                                                             (tu.median_s / static_cast<double>(n_uniform)) - 1.0)),
-                        "", tf});
-      }
-    }
-    // (5) one fleet step of N mixed aircraft (all demo models), per aircraft-step, with each numeric
-    // policy (tools::fleet_traffic); (6) rows 2 and 5 compiled with -march=native (badatp-bench-native).
-    std::vector<AircraftModel> models;
-    for (const auto& m : db.models()) models.push_back(db.load(m.stem));
-    const tools::FleetFigures fleet = tools::fleet_traffic<num::Exact>(models, gl, fleet_n, budget);
-    const tools::FleetFigures fast = tools::fleet_traffic<num::Fast>(models, gl, fleet_n, budget);
-    rows.push_back({"5", "fleet step, per aircraft-step (N mixed aircraft), exact policy", "", fleet.step});
-    rows.push_back({"5", "fleet step, per aircraft-step (N mixed aircraft), fast policy", "", fast.step});
-    const fs::path native = fs::path(argv[0]).parent_path() / "badatp-bench-native";
-    if (fs::exists(native)) {
-      const nlohmann::json nat = run_native(native.string(), dir, budget, fleet_n);
-      for (const auto& [key, name] : {std::pair{"batch_exact", "full climb point, batch (per condition), exact, -march=native"},
-                                      std::pair{"batch_fast", "full climb point, batch (per condition), fast, -march=native"},
-                                      std::pair{"fleet_exact", "fleet step, per aircraft-step, exact, -march=native"},
-                                      std::pair{"fleet_fast", "fleet step, per aircraft-step, fast, -march=native"}}) {
-        Timing t;
-        t.median_s = nat.at(key).get<double>();
-        rows.push_back({"6", name, "", t});
-      }
-    } else {
-      std::fprintf(stderr, "badatp-bench: %s not built (no -march=native rows)\n", native.string().c_str());
-    }
-
-    // pyBADA, same run.
-    nlohmann::json py;
+    tools::FleetFigures fleet, fast;
+    std::vector<Row> rows = scalar_point_rows(j2m, gl, budget);
+    append(rows, batch_rows(j2m, gl, budget));
+    append(rows, table_rows(db, j2m, gl, budget));
+    append(rows, mission_rows(j2m, gl, budget, mission));
+    append(rows, route_rows(j2m, gl, budget));
+    append(rows, weather_rows(j2m, gl, budget));
+    append(rows, fleet_rows(db, gl, fleet_n, budget, fleet, fast));
+    append(rows, native_rows(fs::path(argv[0]).parent_path() / "badatp-bench-native", dir, budget, fleet_n));
+    nlohmann::json py;  // pyBADA, same run
     if (python != "none" && fs::exists(python)) {
       std::fprintf(stderr, "badatp-bench: running pyBADA 0.1.14 (%s)...\n", python.c_str());
       py = run_pybada(python, script, budget);
     }
-
-    std::printf("badatp %s benchmark (median per call over %.3g s per measurement; %u hardware threads)\n\n",
-                version_string, budget, std::thread::hardware_concurrency());
-    std::printf("| # | measurement | badatp | pyBADA 0.1.14 | speed-up |\n|---|---|---|---|---|\n");
-    std::vector<double> peer;  // pyBADA's time per row, 0 for none (looked up before the table is printed)
-    for (const auto& r : rows)
-      peer.push_back(py.is_null() || r.pybada_key.empty() ? 0.0 : pybada_median(py, r.pybada_key));
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const Row& r = rows[i];
-      const double ours = r.ours.median_s, theirs = peer[i];
-      std::printf("| %s | %s | %s | %s | %s |\n", r.group.c_str(), r.name.c_str(), human(ours).c_str(),
-                  theirs > 0 ? human(theirs).c_str() : "—", theirs > 0 ? fmt::format("{:.0f}×", theirs / ours).c_str() : "—");
-    }
-    std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% (exact) and %.1f %% (fast) of the "
-                "aircraft-steps by the vectorised kernel; 10,000 aircraft at 1 Hz: %.1f µs = %.4f %% of a core (exact)\n",
-                fleet_n, fleet.bytes, 100 * fleet.vectorised, 100 * fast.vectorised, fleet.step.median_s * 10000 * 1e6,
-                fleet.step.median_s * 10000 * 100);
-    std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
-                mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
-                mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,
-                mission.descent.distance_m / units::nm, mission.descent.fuel_kg, mission.samples.size());
-    if (py.is_null()) std::printf("pyBADA: not run (make a venv with tools/setup-pybada-venv.sh and pass --pybada)\n");
+    print_table(rows, py, budget);
+    print_notes(fleet_n, fleet, fast, mission, !py.is_null());
     return 0;
   });
 }
