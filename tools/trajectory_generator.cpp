@@ -327,9 +327,56 @@ std::string json(const Prediction& p, const std::string& stem, const FlightPlan*
   return doc.dump(2) + "\n";
 }
 
+/// A GeoJSON Point feature at (lon, lat) with the properties `props`.
+Json point_feature(double lon, double lat, Json props) {
+  return Json{{"type", "Feature"},
+              {"geometry", {{"type", "Point"}, {"coordinates", Json::array({rounded(lon, 6), rounded(lat, 6)})}}},
+              {"properties", std::move(props)}};
+}
+
+/// The feature of the plan's waypoint `i`: its passage (t_s null when not passed), its constraints,
+/// its holding and the constraints missed at it.
+Json waypoint_feature(const Prediction& p, const FlightPlan& plan, std::size_t i) {
+  const Waypoint& w = plan.route[i];
+  Json props = {{"kind", "waypoint"}, {"name", w.name}, {"index", i}};
+  const auto passage = std::find_if(p.waypoints.begin(), p.waypoints.end(),
+                                    [i](const Prediction::Passage& q) { return q.index == static_cast<int>(i); });
+  if (passage != p.waypoints.end()) {
+    props["t_s"] = rounded(passage->t_s, 3);
+    props["dist_nm"] = rounded(passage->dist_m / units::nm, 4);
+    props["h_ft"] = rounded(units::m_to_ft(passage->h_m), 2);
+    props["cas_kt"] = rounded(units::mps_to_kt(passage->vcas), 3);
+    props["fuel_kg"] = rounded(passage->fuel_kg, 4);
+  } else {
+    props["t_s"] = nullptr;  // not passed
+  }
+  const auto opt = [&props](const char* key, double v, int decimals) {
+    if (!std::isnan(v)) props[key] = rounded(v, decimals);
+  };
+  opt("alt_ft", units::m_to_ft(w.alt_m), 1);
+  opt("alt_ft_min", units::m_to_ft(w.alt_min_m), 1);
+  opt("alt_ft_max", units::m_to_ft(w.alt_max_m), 1);
+  opt("cas_kt_max", units::mps_to_kt(w.cas_max_mps), 2);
+  opt("mach_max", w.mach_max, 4);
+  opt("cruise_fl", units::m_to_ft(w.cruise_h_m) / 100.0, 1);
+  props["fly_over"] = w.fly_over;
+  if (w.hold) {
+    Json hold = {{"inbound_course_deg", w.hold->inbound_course_deg},
+                 {"direction", w.hold->right_turns ? "right" : "left"},
+                 {"laps", w.hold->laps}};
+    if (w.hold->leg_time_s > 0) hold["leg_time_s"] = w.hold->leg_time_s;
+    props["hold"] = std::move(hold);
+  }
+  Json misses = Json::array();
+  for (const auto& m : p.misses)
+    if (m.index == static_cast<int>(i)) misses.push_back(m.what);
+  if (!misses.empty()) props["constraint_misses"] = std::move(misses);
+  return point_feature(w.lon_deg, w.lat_deg, std::move(props));
+}
+
 /// GeoJSON (RFC 7946) of a flight on a route: a FeatureCollection of the flown path (a LineString of
 /// [lon, lat, altitude m], one position per sample, with `times_s` one per position), the departure,
-/// every waypoint of the plan (its passage, if passed, and its constraints) and the destination.
+/// every waypoint of the plan (waypoint_feature()) and the destination.
 std::string geojson(const Prediction& p, const std::string& stem, const FlightPlan& plan) {
   Json coords = Json::array(), times = Json::array();
   for (const auto& s : p.samples) {
@@ -350,57 +397,16 @@ std::string geojson(const Prediction& p, const std::string& stem, const FlightPl
                             {"time_s", rounded(last.t_s, 3)},
                             {"fuel_kg", rounded(last.fuel_kg, 4)},
                             {"times_s", std::move(times)}}}});
-  const auto point = [](double lon, double lat, Json props) {
-    return Json{{"type", "Feature"},
-                {"geometry", {{"type", "Point"}, {"coordinates", Json::array({rounded(lon, 6), rounded(lat, 6)})}}},
-                {"properties", std::move(props)}};
-  };
   const auto field = [&](const Airfield& a, const char* kind, const Sample& s) {
-    return point(a.lon_deg, a.lat_deg,
-                 Json{{"kind", kind},
-                      {"name", a.name},
-                      {"elevation_ft", rounded(units::m_to_ft(a.elevation_m), 1)},
-                      {"t_s", rounded(s.t_s, 3)},
-                      {"fuel_kg", rounded(s.fuel_kg, 4)}});
+    return point_feature(a.lon_deg, a.lat_deg,
+                         Json{{"kind", kind},
+                              {"name", a.name},
+                              {"elevation_ft", rounded(units::m_to_ft(a.elevation_m), 1)},
+                              {"t_s", rounded(s.t_s, 3)},
+                              {"fuel_kg", rounded(s.fuel_kg, 4)}});
   };
   features.push_back(field(plan.departure, "departure", p.samples.front()));
-  for (std::size_t i = 0; i < plan.route.size(); ++i) {
-    const Waypoint& w = plan.route[i];
-    Json props = {{"kind", "waypoint"}, {"name", w.name}, {"index", i}};
-    const auto passage = std::find_if(p.waypoints.begin(), p.waypoints.end(),
-                                      [i](const Prediction::Passage& q) { return q.index == static_cast<int>(i); });
-    if (passage != p.waypoints.end()) {
-      props["t_s"] = rounded(passage->t_s, 3);
-      props["dist_nm"] = rounded(passage->dist_m / units::nm, 4);
-      props["h_ft"] = rounded(units::m_to_ft(passage->h_m), 2);
-      props["cas_kt"] = rounded(units::mps_to_kt(passage->vcas), 3);
-      props["fuel_kg"] = rounded(passage->fuel_kg, 4);
-    } else {
-      props["t_s"] = nullptr;  // not passed
-    }
-    const auto opt = [&props](const char* key, double v, int decimals) {
-      if (!std::isnan(v)) props[key] = rounded(v, decimals);
-    };
-    opt("alt_ft", units::m_to_ft(w.alt_m), 1);
-    opt("alt_ft_min", units::m_to_ft(w.alt_min_m), 1);
-    opt("alt_ft_max", units::m_to_ft(w.alt_max_m), 1);
-    opt("cas_kt_max", units::mps_to_kt(w.cas_max_mps), 2);
-    opt("mach_max", w.mach_max, 4);
-    opt("cruise_fl", units::m_to_ft(w.cruise_h_m) / 100.0, 1);
-    props["fly_over"] = w.fly_over;
-    if (w.hold) {
-      Json hold = {{"inbound_course_deg", w.hold->inbound_course_deg},
-                   {"direction", w.hold->right_turns ? "right" : "left"},
-                   {"laps", w.hold->laps}};
-      if (w.hold->leg_time_s > 0) hold["leg_time_s"] = w.hold->leg_time_s;
-      props["hold"] = std::move(hold);
-    }
-    Json misses = Json::array();
-    for (const auto& m : p.misses)
-      if (m.index == static_cast<int>(i)) misses.push_back(m.what);
-    if (!misses.empty()) props["constraint_misses"] = std::move(misses);
-    features.push_back(point(w.lon_deg, w.lat_deg, std::move(props)));
-  }
+  for (std::size_t i = 0; i < plan.route.size(); ++i) features.push_back(waypoint_feature(p, plan, i));
   features.push_back(field(plan.destination, "destination", last));
   const Json doc = {{"type", "FeatureCollection"}, {"features", std::move(features)}};
   return doc.dump(1) + "\n";
