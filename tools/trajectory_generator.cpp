@@ -469,51 +469,54 @@ std::string at_field(const LoadedFlightPlan& lp, const std::string& pointer) {
   return o + ": field '" + pointer + "'";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"trajectory-generator: a whole BADA 3 flight (climb, cruise, descent), fixed-step RK4, over a ground\n"
-               "distance or along the route of a JSON flight plan (--flight-plan).\n"
-               "Without --bada-dir it flies the manual's A306 example embedded from data/.",
-               "trajectory-generator"};
+/// The command line, as CLI11 fills it (add_options()), and the options whose presence matters
+/// (count()): --mass, --cruise-fl and --isa-dev given override the flight plan's values; --weather
+/// needs --flight-plan, --weather-time needs --weather.
+struct Options {
   std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file, weather_time, atmosphere;
   std::vector<std::string> weather_files;
   double mass = -1, cruise_fl = 350, distance_nm = 500, dt = 1.0, isa_dev = 0;
   bool expedited = false, no_reduced = false;
-  app.add_option("--bada-dir", bada_dir, "BADA 3 directory (OPF, APF, BADA.GPF, synonym files)");
-  app.add_option("--aircraft", code, "aircraft code: ICAO designator (via synonyms) or file stem (default: the "
-                                     "flight plan's \"aircraft\")");
-  auto* plan_opt = app.add_option("--flight-plan", plan_file,
+  const CLI::Option *plan_opt = nullptr, *mass_opt = nullptr, *cruise_opt = nullptr, *isa_opt = nullptr,
+                    *weather_opt = nullptr, *weather_time_opt = nullptr;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--bada-dir", o.bada_dir, "BADA 3 directory (OPF, APF, BADA.GPF, synonym files)");
+  app.add_option("--aircraft", o.code, "aircraft code: ICAO designator (via synonyms) or file stem (default: the "
+                                       "flight plan's \"aircraft\")");
+  auto* plan_opt = app.add_option("--flight-plan", o.plan_file,
                                   "JSON flight plan (route, fields, aircraft, mass, cruise level, ISA deviation, wind; "
                                   "see data/flight_plans); --aircraft, --mass, --cruise-fl, --isa-dev and --wind override it");
-  auto* mass_opt = app.add_option("--mass", mass, "take-off mass [kg] within the OPF's [m_min, m_max] (default m_ref)")
-                       ->check(tools::positive_number());
-  auto* cruise_opt = app.add_option("--cruise-fl", cruise_fl, "cruise flight level (0 or negative: the highest reachable); "
-                                                              "above the ceiling the climb levels off there "
-                                                              "(with --flight-plan: the plan's unless given)")
-                         ->check(tools::finite_number())->capture_default_str();
-  app.add_option("--distance-nm", distance_nm, "ground distance to the destination [NM] (not with --flight-plan)")
+  o.plan_opt = plan_opt;
+  o.mass_opt = app.add_option("--mass", o.mass, "take-off mass [kg] within the OPF's [m_min, m_max] (default m_ref)")
+                   ->check(tools::positive_number());
+  o.cruise_opt = app.add_option("--cruise-fl", o.cruise_fl, "cruise flight level (0 or negative: the highest reachable); "
+                                                            "above the ceiling the climb levels off there "
+                                                            "(with --flight-plan: the plan's unless given)")
+                     ->check(tools::finite_number())->capture_default_str();
+  app.add_option("--distance-nm", o.distance_nm, "ground distance to the destination [NM] (not with --flight-plan)")
       ->check(tools::positive_number())->capture_default_str()->excludes(plan_opt);
-  app.add_option("--dt", dt, "integration step [s]")->check(tools::number_in(0.01, 60))->capture_default_str();
-  auto* isa_opt = app.add_option("--isa-dev", isa_dev, "temperature deviation from ISA [K] (with --weather: added to "
-                                                       "the field's)")->check(tools::number_in(-50, 50));
-  app.add_option("--atmosphere", atmosphere, "atmosphere model: bada37 (manual 3.2: p(h) moves with ΔT, and ΔT does "
-                                             "not reach above the tropopause) or pressure-altitude (altitude is pressure "
-                                             "altitude, as flight levels and GRIB data on pressure levels are; T = T_ISA + "
-                                             "ΔT at every altitude); default: pressure-altitude with --weather, else bada37")
+  app.add_option("--dt", o.dt, "integration step [s]")->check(tools::number_in(0.01, 60))->capture_default_str();
+  o.isa_opt = app.add_option("--isa-dev", o.isa_dev, "temperature deviation from ISA [K] (with --weather: added to "
+                                                     "the field's)")->check(tools::number_in(-50, 50));
+  app.add_option("--atmosphere", o.atmosphere, "atmosphere model: bada37 (manual 3.2: p(h) moves with ΔT, and ΔT does "
+                                               "not reach above the tropopause) or pressure-altitude (altitude is pressure "
+                                               "altitude, as flight levels and GRIB data on pressure levels are; T = T_ISA + "
+                                               "ΔT at every altitude); default: pressure-altitude with --weather, else bada37")
       ->check(CLI::IsMember({"bada37", "pressure-altitude"}));
-  app.add_option("--wind", wind, "without --flight-plan: a tailwind in kt (negative: headwind) or a file of "
-                                 "'altitude_ft tailwind_kt' lines; with it: DDD/SS, from DDD deg true at SS kt (e.g. 270/40; "
-                                 "with --weather: added to the field's wind)");
-  auto* weather_opt = app.add_option(
-      "--weather", weather_files,
+  app.add_option("--wind", o.wind, "without --flight-plan: a tailwind in kt (negative: headwind) or a file of "
+                                   "'altitude_ft tailwind_kt' lines; with it: DDD/SS, from DDD deg true at SS kt (e.g. 270/40; "
+                                   "with --weather: added to the field's wind)");
+  o.weather_opt = app.add_option(
+      "--weather", o.weather_files,
       "GRIB file (GRIB2 or GRIB1: u, v, t on pressure levels of a regular lat/lon grid, e.g. GFS or ERA5); "
       "repeatable (e.g. one file per forecast step: merged over their times); needs --flight-plan. The field's "
       "wind and ISA deviation are added to the uniform conditions of the plan (or of --wind and --isa-dev); "
       "the output gets the columns isa_dev_K, wind_east_kt, wind_north_kt")
       ->type_name("FILE");
-  auto* weather_time_opt = app.add_option(
-      "--weather-time", weather_time,
+  o.weather_time_opt = app.add_option(
+      "--weather-time", o.weather_time,
       "take-off time on the field's clock, UTC: 2026-12-16T06:00Z, 2026-12-16T06:00:00Z, 2026-12-16T06:00 or "
       "\"2026-12-16 06:00\" (default: the field's first time)")
       ->check(CLI::Validator(
@@ -523,148 +526,222 @@ int main(int argc, char** argv) {
           },
           "", "TIME"))
       ->type_name("TIME");
-  app.add_option("--format", format, "csv, json, or geojson (with --flight-plan)")
+  app.add_option("--format", o.format, "csv, json, or geojson (with --flight-plan)")
       ->check(CLI::IsMember({"csv", "json", "geojson"}))->capture_default_str();
-  app.add_option("--plot", plot_file, "write an SVG of altitude and speeds against distance (and the ground track "
-                                      "with --flight-plan)");
-  app.add_option("--out", out, "output file (default standard output)");
-  app.add_flag("--expedited-descent", expedited, "expedited descent: drag x C_des,exp (5.4)");
-  app.add_flag("--no-reduced-power", no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
+  app.add_option("--plot", o.plot_file, "write an SVG of altitude and speeds against distance (and the ground track "
+                                        "with --flight-plan)");
+  app.add_option("--out", o.out, "output file (default standard output)");
+  app.add_flag("--expedited-descent", o.expedited, "expedited descent: drag x C_des,exp (5.4)");
+  app.add_flag("--no-reduced-power", o.no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
+}
+
+/// --weather without --flight-plan, --weather-time without --weather: UsageError.
+void check_weather_options(const Options& o) {
+  if (o.weather_opt->count() && !o.plan_opt->count())
+    throw tools::UsageError("--weather needs --flight-plan: the field is read at the flight's position");
+  if (o.weather_time_opt->count() && !o.weather_opt->count())
+    throw tools::UsageError("--weather-time needs --weather: it is the take-off time on the weather field's clock");
+}
+
+/// The uniform wind of --wind on a route, DDD/SS; UsageError when it is not of that form.
+UniformWind route_wind(const std::string& wind) {
+  const auto w = parse_wind_vector(wind);
+  if (!w)
+    throw tools::UsageError("--wind: with --flight-plan give the wind as DDD/SS (from DDD deg true at SS kt, "
+                            "e.g. 270/40), not '" + wind + "'");
+  return *w;
+}
+
+/// The flight plan of --flight-plan, if given (a LoadError names file, line and column: an input error,
+/// status 2). UsageError for --format geojson without one, and for a --wind that is not DDD/SS with one
+/// (checked here, before the weather and the model are read; flight_inputs() applies it).
+std::optional<LoadedFlightPlan> load_plan(const Options& o) {
+  std::optional<LoadedFlightPlan> loaded;
+  if (o.plan_opt->count()) loaded = tools::as_usage_error([&] { return read_flight_plan(o.plan_file); });
+  if (o.format == "geojson" && !loaded)
+    throw tools::UsageError("--format geojson needs --flight-plan (a flight over a distance has no positions)");
+  if (loaded && !o.wind.empty()) route_wind(o.wind);
+  return loaded;
+}
+
+/// The weather field of --weather, if given (a GRIB error names the file and message: an input error,
+/// status 2), and the take-off time on its clock: --weather-time (UsageError outside the field's
+/// times), else the field's first time.
+std::optional<WeatherRun> load_weather(const Options& o) {
+  if (!o.weather_opt->count()) return std::nullopt;
+  std::vector<std::filesystem::path> files(o.weather_files.begin(), o.weather_files.end());
+  LoadedWeather lw = tools::as_usage_error([&] { return read_grib_weather(files); });
+  const std::vector<double>& times = lw.field.times_s();
+  double t0 = times.front();
+  if (o.weather_time_opt->count()) {
+    t0 = *parse_utc_time(o.weather_time);
+    if (times.size() > 1 && !(t0 >= times.front() && t0 <= times.back()))
+      throw tools::UsageError(fmt::format("--weather-time: {} is outside the times of the weather field, {} … {}",
+                                          utc_text(t0), utc_text(times.front()), utc_text(times.back())));
+  }
+  return WeatherRun{std::move(lw), t0};
+}
+
+/// The aircraft of --aircraft, else of the flight plan, else the default (tools::load_models()), and
+/// the globals into `gl`; an unknown code from the plan is reported at its field.
+tools::LoadedModel load_model(const Options& o, const LoadedFlightPlan* loaded, Globals& gl) {
+  const std::string aircraft = !o.code.empty() ? o.code : loaded ? loaded->plan.aircraft : std::string();
+  try {
+    return std::move(tools::load_models(o.bada_dir, aircraft.empty() ? std::vector<std::string>{} : std::vector<std::string>{aircraft},
+                                        false, gl)
+                         .front());
+  } catch (const tools::UsageError& e) {
+    // An unknown code from the plan: say where it is written.
+    if (!loaded || !o.code.empty() || std::string(e.what()).find("unknown aircraft code") == std::string::npos) throw;
+    throw tools::UsageError(at_field(*loaded, "/aircraft") + ": " + e.what() + " (or give --aircraft)");
+  }
+}
+
+/// What the flight is asked to do and the air it flies in.
+struct FlightInputs {
+  Intent intent;
+  FlightEnvironment env;
+};
+
+/// The flight's inputs from the options `o`, the flight plan (`plan`, null for a flight over a distance)
+/// and the weather field (`wx`, may be null). On a route the options given override the plan's take-off
+/// mass, cruise level, ΔT_ISA and wind (--wind as DDD/SS): `plan` is changed, and predict() takes the
+/// plan's values over the returned ones. Then --distance-nm, --mass (default m_ref), --cruise-fl (0 or
+/// less: the highest reachable), --no-reduced-power, --expedited-descent, --isa-dev, the atmosphere
+/// model (default: pressure-altitude in a weather field, else bada37), without a plan the wind of --wind
+/// (parse_wind()), and the weather field with the take-off time on its clock. UsageError for a bad --wind.
+FlightInputs flight_inputs(const Options& o, FlightPlan* plan, const WeatherRun* wx) {
+  if (plan) {
+    if (o.mass_opt->count()) plan->mass_kg = o.mass;
+    if (o.cruise_opt->count()) plan->cruise_h_m = o.cruise_fl > 0 ? units::fl_to_m(o.cruise_fl) : -1.0;
+    if (o.isa_opt->count()) plan->isa_dev_K = o.isa_dev;
+    if (!o.wind.empty()) plan->wind = route_wind(o.wind);
+  }
+  FlightInputs f;
+  Intent& in = f.intent;
+  in.distance_m = o.distance_nm * units::nm;
+  in.takeoff_mass_kg = o.mass;
+  in.reduced_power = !o.no_reduced;
+  in.expedited_descent = o.expedited;
+  // The default FL350 "or its ceiling": above h_max/act the climb levels off where it can.
+  in.cruise_h_m = o.cruise_fl > 0 ? units::fl_to_m(o.cruise_fl) : -1.0;
+  FlightEnvironment& env = f.env;
+  env.atmosphere.dT_isa_K = o.isa_dev;
+  const std::string atmosphere = !o.atmosphere.empty() ? o.atmosphere : wx ? "pressure-altitude" : "bada37";
+  env.atmosphere.model = atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
+  if (!plan) env.wind = parse_wind(o.wind);  // on a route: the plan's (or --wind's) uniform wind
+  if (wx) {
+    env.weather = &wx->loaded.field;
+    env.departure_time_s = wx->departure_time_s;
+  }
+  return f;
+}
+
+/// The predicted flight, on the route of the plan (`loaded`, may be null) or over the distance. Errors
+/// of the inputs are UsageErrors (status 2): a field of the plan (named by file, line and column), a
+/// take-off mass outside the OPF (--mass or the plan's), a flight the weather field does not cover;
+/// no complete profile is a PredictionError (status 1) that names the aircraft.
+Prediction predict_flight(const tools::LoadedModel& m, const Globals& gl, const FlightInputs& f, const Options& o,
+                          const LoadedFlightPlan* loaded, const WeatherRun* wx) {
+  const FlightPlan* plan = loaded ? &loaded->plan : nullptr;
+  try {
+    return plan ? predict(m.model, gl, *plan, f.intent, f.env, o.dt) : predict(m.model, gl, f.intent, f.env, o.dt);
+  } catch (const FlightPlanError& e) {
+    throw tools::UsageError(at_field(*loaded, e.field()) + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    // predict() checks the take-off mass against the OPF; the other inputs were checked above.
+    if (o.mass_opt->count() != 0)
+      throw tools::UsageError(
+          fmt::format("--mass: {} kg is outside the OPF range of {} ({})", o.mass, m.stem, e.what()));
+    if (plan && plan->mass_kg > 0)
+      throw tools::UsageError(at_field(*loaded, "/mass_kg") +
+                              fmt::format(": {} kg is outside the OPF range of {} ({})", plan->mass_kg, m.stem, e.what()));
+    throw;
+  } catch (const PredictionError& e) {
+    // A flight out of the weather field's area or times: an input error (the plan, the field or
+    // --weather-time), status 2.
+    if (wx && std::string(e.what()).find("the weather field does not cover") != std::string::npos)
+      throw tools::UsageError(o.plan_file + ": " + e.what());
+    throw PredictionError(fmt::format("no complete profile for {}: {}", m.stem, e.what()));
+  }
+}
+
+/// The samples as --format says (to --out, else standard output) and the SVG of --plot.
+void write_outputs(const Options& o, const Prediction& p, const std::string& stem, const FlightPlan* plan,
+                   const WeatherRun* wx) {
+  const std::string text = o.format == "json"      ? json(p, stem, plan, wx)
+                           : o.format == "geojson" ? geojson(p, stem, *plan)
+                                                   : csv(p, plan, wx);
+  if (o.out.empty()) std::cout << text << std::flush;
+  else tools::write_file_atomic(o.out, text);
+  if (!o.plot_file.empty()) tools::write_file_atomic(o.plot_file, plot(p, stem, plan, wx));
+}
+
+/// The summary on standard error: mass and cruise level, the route and the weather, the tops of climb
+/// and descent, the phases' totals, the holdings, the constraints missed and the prediction's note.
+void print_summary(const Prediction& p, const std::string& stem, const FlightPlan* plan, const WeatherRun* w) {
+  auto line = [](const char* n, const PhaseTotals& t) {
+    return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / units::minute,
+                       t.distance_m / units::nm, t.fuel_kg);
+  };
+  std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}\n", stem, p.samples.front().mass_kg,
+                           units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "");
+  if (plan)
+    std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM\n", plan->departure.name,
+                             plan->destination.name, p.waypoints.size(), plan->route.size(),
+                             p.route_distance_m / units::nm);
+  if (w) {
+    std::string names;
+    for (const auto& f : w->loaded.files) names += (names.empty() ? "" : ", ") + f;
+    std::cerr << fmt::format("  weather  {}: {}; {} messages used, {} skipped; take-off {}\n", names,
+                             w->loaded.field.extent(), w->loaded.messages_used, w->loaded.messages_skipped,
+                             utc_text(w->departure_time_s));
+    for (const auto& n : w->loaded.notes) std::cerr << "  weather note: " << n << "\n";
+  }
+  std::cerr << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / units::minute,
+                           p.toc_dist_m / units::nm)
+            << fmt::format("  top of descent {:8.1f} min {:9.1f} NM\n", p.tod_t_s / units::minute,
+                           p.tod_dist_m / units::nm)
+            << line("climb", p.climb) << line("cruise", p.cruise) << line("descent", p.descent)
+            << fmt::format("  total    {:8.1f} min {:9.1f} NM {:9.1f} kg (landing {:+.1f} m from the destination)\n",
+                           p.samples.back().t_s / units::minute, p.samples.back().dist_m / units::nm,
+                           p.samples.back().fuel_kg, p.landing_error_m);
+  for (const auto& h : p.holdings)
+    std::cerr << fmt::format("  holding at {}: {} laps, {:.1f} min, {:.1f} NM, {:.1f} kg\n", h.name, h.laps,
+                             h.time_s / units::minute, h.distance_m / units::nm, h.fuel_kg);
+  for (const auto& x : p.misses) {
+    const bool alt = x.what.rfind("alt", 0) == 0, cas = x.what.rfind("cas", 0) == 0;
+    std::cerr << fmt::format("  constraint missed at {}: {} by {}: {}\n", x.name, x.what,
+                             alt   ? fmt::format("{:.0f} ft", units::m_to_ft(x.by))
+                             : cas ? fmt::format("{:.1f} kt", units::mps_to_kt(x.by))
+                                   : fmt::format("M{:.3f}", x.by),
+                             x.why);
+  }
+  if (!p.note.empty()) std::cerr << "  note: " << p.note << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"trajectory-generator: a whole BADA 3 flight (climb, cruise, descent), fixed-step RK4, over a ground\n"
+               "distance or along the route of a JSON flight plan (--flight-plan).\n"
+               "Without --bada-dir it flies the manual's A306 example embedded from data/.",
+               "trajectory-generator"};
+  Options o;
+  add_options(app, o);
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
   return tools::run_tool(app, argc, argv, [&] {
-    if (weather_opt->count() && !plan_opt->count())
-      throw tools::UsageError("--weather needs --flight-plan: the field is read at the flight's position");
-    if (weather_time_opt->count() && !weather_opt->count())
-      throw tools::UsageError("--weather-time needs --weather: it is the take-off time on the weather field's clock");
-    // The flight plan (a LoadError names file, line and column: an input error, status 2), and what
-    // the command line overrides in it.
-    std::optional<LoadedFlightPlan> loaded;
-    if (plan_opt->count()) loaded = tools::as_usage_error([&] { return read_flight_plan(plan_file); });
+    check_weather_options(o);
+    std::optional<LoadedFlightPlan> loaded = load_plan(o);
     FlightPlan* plan = loaded ? &loaded->plan : nullptr;
-    if (format == "geojson" && !plan)
-      throw tools::UsageError("--format geojson needs --flight-plan (a flight over a distance has no positions)");
-    if (plan) {
-      if (mass_opt->count()) plan->mass_kg = mass;
-      if (cruise_opt->count()) plan->cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
-      if (isa_opt->count()) plan->isa_dev_K = isa_dev;
-      if (!wind.empty()) {
-        const auto w = parse_wind_vector(wind);
-        if (!w)
-          throw tools::UsageError("--wind: with --flight-plan give the wind as DDD/SS (from DDD deg true at SS kt, "
-                                  "e.g. 270/40), not '" + wind + "'");
-        plan->wind = *w;
-      }
-    }
-    // The weather field (a GRIB error names the file and message: an input error, status 2) and the
-    // take-off time on its clock.
-    std::optional<WeatherRun> wx;
-    if (weather_opt->count()) {
-      std::vector<std::filesystem::path> files(weather_files.begin(), weather_files.end());
-      LoadedWeather lw = tools::as_usage_error([&] { return read_grib_weather(files); });
-      const std::vector<double>& times = lw.field.times_s();
-      double t0 = times.front();
-      if (weather_time_opt->count()) {
-        t0 = *parse_utc_time(weather_time);
-        if (times.size() > 1 && !(t0 >= times.front() && t0 <= times.back()))
-          throw tools::UsageError(fmt::format("--weather-time: {} is outside the times of the weather field, {} … {}",
-                                              utc_text(t0), utc_text(times.front()), utc_text(times.back())));
-      }
-      wx = WeatherRun{std::move(lw), t0};
-    }
-    Globals gl;
-    const std::string aircraft = !code.empty() ? code : plan ? plan->aircraft : std::string();
-    std::vector<tools::LoadedModel> models;
-    try {
-      models = tools::load_models(bada_dir, aircraft.empty() ? std::vector<std::string>{} : std::vector<std::string>{aircraft},
-                                  false, gl);
-    } catch (const tools::UsageError& e) {
-      // An unknown code from the plan: say where it is written.
-      if (!plan || !code.empty() || std::string(e.what()).find("unknown aircraft code") == std::string::npos) throw;
-      throw tools::UsageError(at_field(*loaded, "/aircraft") + ": " + e.what() + " (or give --aircraft)");
-    }
-    const auto& m = models.front();
-    Intent in;
-    in.distance_m = distance_nm * units::nm;
-    in.takeoff_mass_kg = mass;
-    in.reduced_power = !no_reduced;
-    in.expedited_descent = expedited;
-    // The default FL350 "or its ceiling": above h_max/act the climb levels off where it can.
-    in.cruise_h_m = cruise_fl > 0 ? units::fl_to_m(cruise_fl) : -1.0;
-    FlightEnvironment env;
-    env.atmosphere.dT_isa_K = isa_dev;
-    if (atmosphere.empty()) atmosphere = wx ? "pressure-altitude" : "bada37";
-    env.atmosphere.model = atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
-    if (!plan) env.wind = parse_wind(wind);  // on a route: the plan's (or --wind's) uniform wind
-    if (wx) {
-      env.weather = &wx->loaded.field;
-      env.departure_time_s = wx->departure_time_s;
-    }
-    Prediction p;
-    try {
-      p = plan ? predict(m.model, gl, *plan, in, env, dt) : predict(m.model, gl, in, env, dt);
-    } catch (const FlightPlanError& e) {
-      throw tools::UsageError(at_field(*loaded, e.field()) + ": " + e.what());
-    } catch (const std::invalid_argument& e) {
-      // predict() checks the take-off mass against the OPF; the other inputs were checked above.
-      if (mass_opt->count() != 0)
-        throw tools::UsageError(
-            fmt::format("--mass: {} kg is outside the OPF range of {} ({})", mass, m.stem, e.what()));
-      if (plan && plan->mass_kg > 0)
-        throw tools::UsageError(at_field(*loaded, "/mass_kg") +
-                                fmt::format(": {} kg is outside the OPF range of {} ({})", plan->mass_kg, m.stem, e.what()));
-      throw;
-    } catch (const PredictionError& e) {
-      // A flight out of the weather field's area or times: an input error (the plan, the field or
-      // --weather-time), status 2.
-      if (wx && std::string(e.what()).find("the weather field does not cover") != std::string::npos)
-        throw tools::UsageError(plan_file + ": " + e.what());
-      throw PredictionError(fmt::format("no complete profile for {}: {}", m.stem, e.what()));
-    }
+    const std::optional<WeatherRun> wx = load_weather(o);
     const WeatherRun* w = wx ? &*wx : nullptr;
-    const std::string text = format == "json"      ? json(p, m.stem, plan, w)
-                             : format == "geojson" ? geojson(p, m.stem, *plan)
-                                                   : csv(p, plan, w);
-    if (out.empty()) std::cout << text << std::flush;
-    else tools::write_file_atomic(out, text);
-    if (!plot_file.empty()) tools::write_file_atomic(plot_file, plot(p, m.stem, plan, w));
-    auto line = [](const char* n, const PhaseTotals& t) {
-      return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / units::minute,
-                         t.distance_m / units::nm, t.fuel_kg);
-    };
-    std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}\n", m.stem, p.samples.front().mass_kg,
-                             units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "");
-    if (plan)
-      std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM\n", plan->departure.name,
-                               plan->destination.name, p.waypoints.size(), plan->route.size(),
-                               p.route_distance_m / units::nm);
-    if (w) {
-      std::string names;
-      for (const auto& f : w->loaded.files) names += (names.empty() ? "" : ", ") + f;
-      std::cerr << fmt::format("  weather  {}: {}; {} messages used, {} skipped; take-off {}\n", names,
-                               w->loaded.field.extent(), w->loaded.messages_used, w->loaded.messages_skipped,
-                               utc_text(w->departure_time_s));
-      for (const auto& n : w->loaded.notes) std::cerr << "  weather note: " << n << "\n";
-    }
-    std::cerr << fmt::format("  top of climb   {:8.1f} min {:9.1f} NM\n", p.toc_t_s / units::minute,
-                             p.toc_dist_m / units::nm)
-              << fmt::format("  top of descent {:8.1f} min {:9.1f} NM\n", p.tod_t_s / units::minute,
-                             p.tod_dist_m / units::nm)
-              << line("climb", p.climb) << line("cruise", p.cruise) << line("descent", p.descent)
-              << fmt::format("  total    {:8.1f} min {:9.1f} NM {:9.1f} kg (landing {:+.1f} m from the destination)\n",
-                             p.samples.back().t_s / units::minute, p.samples.back().dist_m / units::nm,
-                             p.samples.back().fuel_kg, p.landing_error_m);
-    for (const auto& h : p.holdings)
-      std::cerr << fmt::format("  holding at {}: {} laps, {:.1f} min, {:.1f} NM, {:.1f} kg\n", h.name, h.laps,
-                               h.time_s / units::minute, h.distance_m / units::nm, h.fuel_kg);
-    for (const auto& x : p.misses) {
-      const bool alt = x.what.rfind("alt", 0) == 0, cas = x.what.rfind("cas", 0) == 0;
-      std::cerr << fmt::format("  constraint missed at {}: {} by {}: {}\n", x.name, x.what,
-                               alt   ? fmt::format("{:.0f} ft", units::m_to_ft(x.by))
-                               : cas ? fmt::format("{:.1f} kt", units::mps_to_kt(x.by))
-                                     : fmt::format("M{:.3f}", x.by),
-                               x.why);
-    }
-    if (!p.note.empty()) std::cerr << "  note: " << p.note << "\n";
+    Globals gl;
+    const tools::LoadedModel m = load_model(o, loaded ? &*loaded : nullptr, gl);
+    const FlightInputs inputs = flight_inputs(o, plan, w);
+    const Prediction p = predict_flight(m, gl, inputs, o, loaded ? &*loaded : nullptr, w);
+    write_outputs(o, p, m.stem, plan, w);
+    print_summary(p, m.stem, plan, w);
     return 0;
   });
 }
