@@ -48,6 +48,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--date", o.date, "creation date in the header, \"Mon DD YYYY\" (default: today)")
       ->check(tools::calendar_date);
   app.add_option("--out", o.out, "output file (one aircraft) or directory (several, --all); default stdout");
+  app.set_version_flag("--version", std::string("ptf-generator (badatp) ") + version_string);
 }
 
 /// The masses and the atmosphere of the tables.
@@ -135,7 +136,6 @@ int main(int argc, char** argv) {
                "ptf-generator"};
   Options o;
   add_options(app, o);
-  app.set_version_flag("--version", std::string("ptf-generator (badatp) ") + version_string);
   return tools::run_tool(app, argc, argv, [&] {
     if (o.date.empty()) o.date = tools::today();
     const TableOptions topt = table_options(o);

@@ -533,6 +533,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--out", o.out, "output file (default standard output)");
   app.add_flag("--expedited-descent", o.expedited, "expedited descent: drag x C_des,exp (5.4)");
   app.add_flag("--no-reduced-power", o.no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
+  app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
 }
 
 /// --weather without --flight-plan, --weather-time without --weather: UsageError.
@@ -729,7 +730,6 @@ int main(int argc, char** argv) {
                "trajectory-generator"};
   Options o;
   add_options(app, o);
-  app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
   return tools::run_tool(app, argc, argv, [&] {
     check_weather_options(o);
     std::optional<LoadedFlightPlan> loaded = load_plan(o);
