@@ -362,8 +362,8 @@ def _rts(t: np.ndarray, zp: np.ndarray, rp: np.ndarray, zr: np.ndarray | None, r
     for k in range(len(t) - 2, -1, -1):
         dt = t[k + 1] - t[k]
         a, b, c = pf[k]
-        fa, fb = a + dt * b, b + dt * c  # Pf F^T, first row: (a + dt b, b); second: (b + dt c, c)
-        fa2, fb2 = b + dt * c, c
+        fa, fb = a + dt * b, b  # Pf F^T, first row
+        fa2, fb2 = b + dt * c, c  # and second row
         pa, pb, pc = pp[k + 1]
         det = pa * pc - pb * pb
         ia, ib, ic = pc / det, -pb / det, pa / det
