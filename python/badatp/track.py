@@ -563,7 +563,7 @@ def _build(m: pd.DataFrame, t: np.ndarray, hs: dict[str, np.ndarray], vs: dict[s
 def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, gap_s: float = 60.0,
                  hold_s: float = 60.0, min_segment_rows: int = 3, min_airborne_gs_kt: float | None = 50.0,
                  altitude_step_ft: float = 25.0, vr_sd_fpm: float = 150.0, q_h: float = 0.02,
-                 q_v: float = 0.002, gate: float = 6.0, source_sd_mps: dict[str, float] | None = None) -> Track:
+                 q_v: float = 0.0005, gate: float = 6.0, source_sd_mps: dict[str, float] | None = None) -> Track:
     """Clean, smoothed observations of a recorded track (see the module docstring for the method).
 
     data: a DataFrame in traffic's columns and units, or an object whose .data is one (a traffic Flight).
@@ -576,7 +576,7 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     altitude_step_ft [ft]: the quantum of the altitudes (25; 100 for Gillham-coded transponders).
     vr_sd_fpm [ft/min]: sd of the reported vertical rate. q_h [m^2/s^3], q_v [m^2/s^3]: densities of
     the white vertical / longitudinal accelerations (0.02: an sd of the change of the vertical rate
-    of 0.14 m/s over 1 s, 1.4 m/s (280 ft/min) over 100 s; 0.002 for the TAS). gate: innovation sd's
+    of 0.14 m/s over 1 s, 1.4 m/s (280 ft/min) over 100 s; 0.0005 for the TAS: 0.22 m/s over 100 s). gate: innovation sd's
     beyond which a measurement is left out. source_sd_mps: overrides of SOURCE_SD_MPS.
 
     Flags (bool per row): segment_start, merged (from rows of one timestamp), no_altitude (kept for its
