@@ -1,0 +1,365 @@
+"""badatp.track (observations of recorded ADS-B tracks) and badatp.testing.adsb (synthetic ADS-B), on
+synthetic flights with a known truth, and on traffic's sample files when they are on this machine.
+
+numpy and pandas only: the modules are loaded from the source tree when the installed badatp has
+none (they import nothing of badatp), so this file also runs where badatp is not installed (the
+traffic venv: pandas 2.x). The atmosphere of to_tas is a small ISA, here only.
+"""
+
+from __future__ import annotations
+
+import glob
+import importlib
+import importlib.util
+import json
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+
+def _load(name: str, rel: str):
+    """badatp.<name> if the installed package has it, else the source file python/badatp/<rel>."""
+    try:
+        return importlib.import_module(f"badatp.{name}")
+    except ImportError:
+        path = Path(__file__).resolve().parents[1] / "badatp" / rel
+        spec = importlib.util.spec_from_file_location(f"_src_badatp_{name.replace('.', '_')}", path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = mod
+        spec.loader.exec_module(mod)
+        return mod
+
+
+track = _load("track", "track.py")
+adsb = _load("testing.adsb", "testing/adsb.py")
+FT, KT, FPM = track.FT, track.KT, track.FPM
+START = pd.Timestamp("2024-06-01T08:00:00Z")
+ALWAYS = ("t_s", "h_m", "rocd_mps", "tas_mps", "dv_dt", "rocd_sd_mps", "tas_sd_mps", "dv_dt_sd")
+
+# ----------------------------------------------------------------------------------------------
+# A small ISA (troposphere and lower stratosphere) for to_tas, and a synthetic flight.
+
+G0, R_AIR, GAMMA, P0, RHO0, T0 = 9.80665, 287.05287, 1.4, 101325.0, 1.225, 288.15
+
+
+def isa(h_m):
+    """(T [K], p [Pa]) of ISA at pressure altitude h_m [m] (below 20 km)."""
+    h = np.asarray(h_m, dtype=float)
+    t = np.where(h < 11000.0, T0 - 0.0065 * h, 216.65)
+    p11 = P0 * (216.65 / T0) ** (G0 / (0.0065 * R_AIR))
+    p = np.where(h < 11000.0, P0 * (t / T0) ** (G0 / (0.0065 * R_AIR)),
+                 p11 * np.exp(-G0 / (R_AIR * 216.65) * (h - 11000.0)))
+    return t, p
+
+
+def cas_to_tas(vcas, h_m):
+    t, p = isa(h_m)
+    mu = (GAMMA - 1.0) / GAMMA
+    qc = P0 * ((1.0 + mu / 2.0 * RHO0 / P0 * np.square(vcas)) ** (1.0 / mu) - 1.0)
+    return np.sqrt(2.0 / mu * p / (p / (R_AIR * t)) * ((1.0 + qc / p) ** mu - 1.0))
+
+
+def to_tas(kind, value, h_m):
+    """The test's to_tas(kind, value, h_m): ISA, kind "CAS" [m/s] or "Mach"."""
+    if kind == "CAS":
+        return cas_to_tas(np.asarray(value, dtype=float), h_m)
+    assert kind == "Mach", kind
+    return np.asarray(value, dtype=float) * np.sqrt(GAMMA * R_AIR * isa(h_m)[0])
+
+
+def tas_to_cas(vtas, h_m):
+    """Inverse of cas_to_tas, by bisection (test only)."""
+    lo, hi = np.zeros_like(vtas), 1.2 * np.asarray(vtas) + 10.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        up = cas_to_tas(mid, h_m) < vtas
+        lo, hi = np.where(up, mid, lo), np.where(up, hi, mid)
+    return 0.5 * (lo + hi)
+
+
+#: The profile's phases: (name, speed law, its value(s), commanded rocd [ft/min], end condition).
+#: speed law: "cas" [kt], "mach", "ramp" (CAS from, to [kt] at rate [kt/s]); ends at an altitude [ft]
+#: ("alt"), at the crossover with the next Mach ("xover"), or after a time [s] ("time").
+PROFILE = (
+    ("climb250", "cas", 250.0, 2500.0, ("alt", 10000.0)),
+    ("accel", "ramp", (250.0, 300.0, 1.0), 1000.0, ("ramp", None)),
+    ("climb300", "cas", 300.0, 2000.0, ("xover", 0.78)),
+    ("climbM", "mach", 0.78, 1500.0, ("alt", 35000.0)),
+    ("cruise", "mach", 0.78, 0.0, ("time", 1800.0)),
+    ("descM", "mach", 0.78, -2000.0, ("xover_cas", 290.0)),
+    ("desc290", "cas", 290.0, -2500.0, ("alt", 11000.0)),
+    ("decel", "ramp", (290.0, 250.0, -0.5), -1000.0, ("ramp", None)),
+    ("desc250", "cas", 250.0, -1500.0, ("alt", 3000.0)),
+)
+
+
+def _commanded_tas(law, value, h_m, t_in):
+    if law == "cas":
+        return float(cas_to_tas(value * KT, h_m))
+    if law == "mach":
+        return float(to_tas("Mach", value, h_m))
+    v0, v1, rate = value
+    cas = v0 + rate * t_in
+    cas = min(cas, v1) if rate > 0 else max(cas, v1)
+    return float(cas_to_tas(cas * KT, h_m))
+
+
+def _phase_done(end, law, value, h_m, tas, t_in):
+    kind, x = end
+    if kind == "time":
+        return t_in >= x
+    if kind == "ramp":  # the ramp's time and 15 s for the lag
+        return t_in >= abs(value[1] - value[0]) / abs(value[2]) + 15.0
+    if kind == "xover":
+        return float(to_tas("Mach", x, h_m)) <= tas
+    return float(cas_to_tas(x * KT, h_m)) <= tas  # xover_cas (descending at Mach)
+
+
+def synthetic_flight(wind=(0.0, 0.0), track_deg=60.0, h0_ft=1500.0, lag_s=8.0):
+    """1-s samples of PROFILE (columns of a badatp prediction) and the phase of each sample.
+
+    The commanded rocd and TAS (from the phase's speed law) are followed with first-order lags of
+    lag_s and 4 s: rates change smoothly, constant-CAS and constant-Mach phases stay within 0.5 kt /
+    0.002 of their values after a few seconds. ground_speed is |TAS + wind| (track_deg the ground track).
+    """
+    h, rocd, t = h0_ft * FT, 2500.0 * FPM, 0.0
+    tas = float(cas_to_tas(250.0 * KT, h))
+    rows, names = [], []
+    for name, law, value, rocd_cmd, end in PROFILE:
+        t_in = 0.0
+        while True:
+            target = _commanded_tas(law, value, h, t_in)
+            tas += (target - tas) / 4.0
+            rocd += (rocd_cmd * FPM - rocd) / lag_s
+            h += rocd
+            t, t_in = t + 1.0, t_in + 1.0
+            rows.append((t, h, tas, rocd))
+            names.append(name)
+            kind, x = end
+            if (kind == "alt" and ((rocd_cmd > 0 and h >= x * FT) or (rocd_cmd < 0 and h <= x * FT))) or (
+                    kind != "alt" and _phase_done(end, law, value, h, tas, t_in)):
+                break
+    a = np.array(rows)
+    t, h, tas, rocd = a.T
+    trk = np.radians(track_deg)
+    # the air vector along the heading that keeps the ground track (wind triangle)
+    cross = -wind[0] * np.cos(trk) + wind[1] * np.sin(trk)
+    along = wind[0] * np.sin(trk) + wind[1] * np.cos(trk)
+    gs = np.sqrt(np.maximum(tas**2 - cross**2, 0.0)) + along
+    samples = {
+        "t_s": t - t[0], "h_m": h, "vtas": tas, "vcas": tas_to_cas(tas, h),
+        "mach": tas / np.sqrt(GAMMA * R_AIR * isa(h)[0]), "ground_speed": gs, "rocd_mps": rocd,
+        "track_deg": np.full_like(t, track_deg),
+    }
+    return samples, np.array(names)
+
+
+@pytest.fixture(scope="module")
+def flight():
+    return synthetic_flight()
+
+
+def truth_at(samples, trk, name):
+    """The samples' column `name` at the Track's rows (times from the timestamps)."""
+    t = (pd.to_datetime(trk.timestamp, utc=True) - START).total_seconds().to_numpy()
+    if name == "dv_dt":
+        return np.interp(t, samples["t_s"], np.gradient(samples["vtas"], samples["t_s"]))
+    return np.interp(t, samples["t_s"], samples[name])
+
+
+def rms(x):
+    return float(np.sqrt(np.mean(np.square(x))))
+
+
+def check_defined(trk):
+    """The arrays documented as always defined have no NaN; t_s strictly increases from 0."""
+    for name in ALWAYS:
+        a = getattr(trk, name)
+        assert len(a) == len(trk) and np.all(np.isfinite(a)), name
+    assert trk.t_s[0] == 0.0 and np.all(np.diff(trk.t_s) > 0)
+    assert str(pd.Series(trk.timestamp).dtype) == "datetime64[ns, UTC]"
+    assert set(trk.airspeed_source) <= set(track.SOURCES)
+    for k, v in trk.flags.items():
+        assert v.dtype == bool and len(v) == len(trk), k
+
+
+def skipped_of(trk, label):
+    return [s for s in trk.skipped if s.label == label]
+
+
+# ----------------------------------------------------------------------------------------------
+# Dirty data.
+
+
+@pytest.mark.parametrize("case,column,words", [
+    ("ground", "altitude", "on ground (altitude 'ground')"),
+    ("repeat", "timestamp", "repeated timestamp: merged"),
+    ("backward", "timestamp", "backward timestamp"),
+    ("nan", "altitude", "altitude missing"),
+    ("nat", "timestamp", "timestamp missing"),
+])
+def test_dirty_row_is_skipped_with_its_reason(flight, case, column, words):
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(7), dirty=(case,))
+    (label,) = df.attrs["dirty"][case]
+    trk = track.observations(df)
+    check_defined(trk)
+    (s,) = skipped_of(trk, label)
+    assert s.column == column and words in s.reason and s.position == label
+    assert label not in set(trk.row)
+    assert len(trk.skipped) == 1 and len(trk) == len(df) - 1
+
+
+def test_repeated_row_merged_into_its_twin(flight):
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(3), dirty=("repeat",))
+    (label,) = df.attrs["dirty"]["repeat"]
+    trk = track.observations(df)
+    i = np.flatnonzero(trk.row == label - 1)[0]
+    assert trk.flags["merged"][i] and trk.flags["merged"].sum() == 1
+
+
+def test_hole_starts_a_segment_and_nothing_is_smoothed_across(flight):
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(5), mode_s=0.5, dirty=("hole",))
+    t0, t1 = df.attrs["dirty"]["hole"]
+    trk = track.observations(df, to_tas=to_tas)
+    check_defined(trk)
+    assert trk.segment.max() == 1 and trk.flags["segment_start"].sum() == 2
+    assert any("gap of" in n and "new segment" in n for n in trk.notes)
+    first = np.flatnonzero(trk.segment == 1)[0]
+    assert trk.t_s[first] - trk.t_s[first - 1] > 1150.0
+    # the second segment alone gives the same values: no state crossed the hole
+    after = df[df.timestamp > START + pd.Timedelta(seconds=t1)]
+    alone = track.observations(after, to_tas=to_tas)
+    part = trk.segment == 1
+    for name in ("h_m", "rocd_mps", "tas_mps", "dv_dt", "rocd_sd_mps"):
+        np.testing.assert_allclose(getattr(trk, name)[part], getattr(alone, name), rtol=0, atol=1e-9, err_msg=name)
+
+
+def test_all_dirty_cases_at_once(flight):
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(11), mode_s=0.3, dirty=adsb.DIRTY)
+    trk = track.observations(df, to_tas=to_tas)
+    check_defined(trk)
+    for case in ("ground", "repeat", "backward", "nan", "nat"):
+        assert skipped_of(trk, df.attrs["dirty"][case][0]), case
+    assert trk.segment.max() == 1
+    assert len(trk) + len(trk.skipped) == len(df)
+
+
+def test_on_ground_rows_never_kept():
+    """onground / on_ground flags, taxi speeds and 'ground' altitudes: skipped; mass_usable never on them."""
+    t = np.arange(0.0, 400.0, 4.0)
+    ground = t < 100.0
+    df = pd.DataFrame({
+        "timestamp": START + pd.to_timedelta(t, unit="s"),
+        "altitude": np.where(ground, 0.0, 25.0 * np.round((t - 100.0) * 30.0 / 25.0)),
+        "groundspeed": np.where(t < 60.0, 15.0, 160.0), "track": 270.0,
+        "vertical_rate": np.where(ground, 0.0, 1800.0), "on_ground": ground & (t >= 60.0),  # taxiing: not flagged
+    })
+    trk = track.observations(df)
+    check_defined(trk)
+    assert not np.any(df.on_ground.to_numpy()[trk.position]) and np.all(trk.h_obs_m > 0)
+    reasons = {s.label: s.reason for s in trk.skipped}
+    assert set(reasons) == set(np.flatnonzero(ground))
+    assert all(r.startswith("on ground") for r in reasons.values())
+    assert "groundspeed 15 kt < 50 kt" in reasons[0] and reasons[20] == "on ground (on-ground flag)"
+
+
+def test_non_numeric_and_out_of_range_altitudes():
+    t = np.arange(0.0, 200.0, 5.0)
+    alt = (10000.0 + 25.0 * np.round(t * 40.0 / 25.0)).astype(object)
+    alt[3], alt[7], alt[9] = "N/A", "ground", 99999.0
+    df = pd.DataFrame({"timestamp": START + pd.to_timedelta(t, unit="s"), "altitude": alt,
+                       "groundspeed": 280.0, "track": 10.0, "vertical_rate": 2400.0}, index=100 + np.arange(len(t)))
+    trk = track.observations(df)
+    check_defined(trk)
+    reasons = {(s.label, s.column): s.reason for s in trk.skipped}
+    assert reasons == {(103, "altitude"): "altitude not a number: 'N/A'", (107, "altitude"): "on ground (altitude 'ground')",
+                       (109, "altitude"): "altitude out of range: 99999 ft"}
+    assert trk.row[0] == 100 and trk.position[0] == 0
+
+
+def test_timestamps_epoch_seconds_naive_and_strings():
+    t = np.arange(0.0, 300.0, 6.0)
+    base = dict(altitude=20000.0 + 25.0 * np.round(t * 20.0 / 25.0), groundspeed=300.0, track=0.0, vertical_rate=1200.0)
+    ref = track.observations(pd.DataFrame({"timestamp": START + pd.to_timedelta(t, unit="s"), **base}))
+    for ts in (START.timestamp() + t, (START + pd.to_timedelta(t, unit="s")).tz_localize(None),
+               [str(x) for x in START + pd.to_timedelta(t, unit="s")]):
+        trk = track.observations(pd.DataFrame({"timestamp": ts, **base}))
+        np.testing.assert_array_equal(trk.timestamp, ref.timestamp)
+        np.testing.assert_allclose(trk.h_m, ref.h_m, rtol=0, atol=1e-9)
+
+
+def test_isolated_rows_between_gaps_are_skipped():
+    t = np.concatenate([np.arange(0.0, 120.0, 5.0), [400.0, 404.0], np.arange(700.0, 900.0, 5.0)])
+    df = pd.DataFrame({"timestamp": START + pd.to_timedelta(t, unit="s"), "altitude": 30000.0, "groundspeed": 420.0,
+                       "track": 90.0, "vertical_rate": 0.0})
+    trk = track.observations(df)
+    check_defined(trk)
+    assert [s.position for s in trk.skipped] == [24, 25]
+    assert all("segment of 2 rows between gaps > 60 s" in s.reason for s in trk.skipped)
+    assert trk.segment.max() == 1
+
+
+# ----------------------------------------------------------------------------------------------
+# Errors name the column and the row.
+
+
+def _small(n=30, **cols):
+    t = np.arange(n) * 5.0
+    base = {"timestamp": START + pd.to_timedelta(t, unit="s"), "altitude": 10000.0 + 25.0 * np.round(t * 20 / 25.0),
+            "groundspeed": 250.0, "track": 45.0, "vertical_rate": 1200.0}
+    base.update(cols)
+    return pd.DataFrame(base)
+
+
+@pytest.mark.parametrize("column", ["timestamp", "altitude", "groundspeed", "track", "vertical_rate"])
+def test_missing_required_column(column):
+    with pytest.raises(ValueError, match=f"required column '{column}' is missing"):
+        track.observations(_small().drop(columns=[column]))
+
+
+def test_nothing_usable_names_column_and_row():
+    with pytest.raises(ValueError, match=r"column 'altitude', first at position 0 \(label 0\): on ground \(altitude 'ground'\)"):
+        track.observations(_small(altitude="ground"))
+    with pytest.raises(ValueError, match=r"column 'timestamp', first at position 0 .*timestamp missing"):
+        track.observations(_small(timestamp=pd.NaT))
+    with pytest.raises(ValueError, match=r"column 'groundspeed', first at position 0 .*groundspeed missing"):
+        track.observations(_small(groundspeed=np.nan))
+    with pytest.raises(ValueError, match="the data has no row"):
+        track.observations(_small().iloc[:0])
+    with pytest.raises(ValueError, match=r"column 'None', first at position 0 .*segment of 2 rows"):
+        track.observations(_small(n=2))
+
+
+def test_bad_wind_and_bad_input():
+    with pytest.raises(ValueError, match="wind must be"):
+        track.observations(_small(), wind=(1.0, 2.0, 3.0))
+
+    def broken(lat, lon, h, t):
+        raise KeyError("no wind here")
+
+    with pytest.raises(ValueError, match=r"wind\(lat, lon, h_m, t\) failed at position 0 \(label 0\)"):
+        track.observations(_small(), wind=broken)
+    with pytest.raises(TypeError, match="DataFrame"):
+        track.observations([1, 2, 3])
+
+
+def test_aliases_and_flight_like_objects():
+    """fr24's vertical_speed, readsb's lower-case ias/mach, a traffic-Flight-like .data."""
+    df = _small().rename(columns={"vertical_rate": "vertical_speed"}).assign(ias=250.0, mach=0.5, typecode="B738")
+
+    class FlightLike:
+        data = df
+
+    trk = track.observations(FlightLike(), to_tas=to_tas)
+    assert trk.typecode == "B738" and set(trk.airspeed_source) == {"IAS"}
+    np.testing.assert_allclose(trk.cas_mps, 250.0 * KT)
+    np.testing.assert_allclose(trk.mach, 0.5)
+    np.testing.assert_allclose(trk.vertical_rate_mps, 1200.0 * FPM)
