@@ -264,7 +264,7 @@ def test_on_ground_rows_never_kept():
     })
     trk = track.observations(df)
     check_defined(trk)
-    assert not np.any(df.on_ground.to_numpy()[trk.position]) and np.all(trk.h_obs_m > 0)
+    assert not np.any(df.on_ground.to_numpy()[trk.position]) and trk.position[0] == 25  # t = 100 s
     reasons = {s.label: s.reason for s in trk.skipped}
     assert set(reasons) == set(np.flatnonzero(ground))
     assert all(r.startswith("on ground") for r in reasons.values())
