@@ -40,9 +40,13 @@ This is the optimal linear smoother for that model, it takes irregular steps and
 measurements as they come, it uses the data on both sides of each point (no lag, unlike a filter),
 its spectral densities q are physical (vertical and longitudinal accelerations of transport
 aircraft) and give smoothed sd's per row (rocd_sd_mps, dv_dt_sd). It runs per segment: a gap
-longer than `gap_s` starts a new segment, and no state crosses it. Gross errors are gated: a
-measurement more than `gate` innovation sd's away is not used (flagged), unless it is the third in a
-row (then the track has really moved and the filter follows). Measured on synthetic climbs and
+longer than `gap_s` starts a new segment, and no state crosses it. Gross errors are left out: a
+measurement farther from the smoothed curve than `gate` sd's of its noise and than a floor (50 m of
+altitude, 5 m/s of vertical rate or of airspeed: a manoeuvre the smoother follows stays within
+these) is flagged (the worst of each cluster of neighbours at a time) and the smoother run again without
+it (at most 5 times). The residual from the
+smoothed curve, which has the data of both sides, tells an isolated glitch from a level-off, which
+the innovation of a forward filter cannot. Measured on synthetic climbs and
 descents (python/tests/test_track.py): see the tolerances there and the note at `observations`.
 
 Dirty data. Rows are skipped, each with its position, index label, column and reason (Track.skipped):
@@ -318,46 +322,39 @@ def _segments(m: pd.DataFrame, gap_s: float, min_rows: int, labels: pd.Index,
 
 
 def _forward(t: np.ndarray, zp: np.ndarray, rp: np.ndarray, zr: np.ndarray, rr: float, q: float,
-             gate: float, rate_var0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+             rate_var0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Kalman filter on [p, dp/dt] (white acceleration, density q), measurements p (zp, variance rp) and
     dp/dt (zr, variance rr), NaN = none; prior: the first p (its variance, + 1e4 when it is not on the
-    first row), the first dp/dt measured or 0 with variance rate_var0. Returns the filtered states xf (n,2), covariances Pf (n,3:
-    P00, P01, P11), predicted Pp (n,3) and the gated-out masks of p and of dp/dt."""
+    first row), the first dp/dt measured or 0 with variance rate_var0. Returns the filtered states
+    xf (n,2), covariances Pf (n,3: P00, P01, P11) and predicted covariances Pp (n,3)."""
     n = len(t)
     xf, pf, pp = np.zeros((n, 2)), np.zeros((n, 3)), np.zeros((n, 3))
-    out_p, out_r = np.zeros(n, bool), np.zeros(n, bool)
     fin = np.flatnonzero(np.isfinite(zp))
     fin_r = np.flatnonzero(np.isfinite(zr))
     x0, x1 = float(zp[fin[0]]), float(zr[fin_r[0]]) if len(fin_r) else 0.0
     a, b, c = float(rp[fin[0]]) + (1e4 if fin[0] > 0 else 0.0), 0.0, rate_var0
-    runs = [0, 0]
     for k in range(n):
         if k:
             dt = t[k] - t[k - 1]
             x0 += dt * x1
             a, b, c = a + 2 * dt * b + dt * dt * c + q * dt**3 / 3, b + dt * c + q * dt * dt / 2, c + q * dt
         pp[k] = a, b, c
-        for j, (z, r, mask) in enumerate(((zp[k], rp[k], out_p), (zr[k], rr, out_r))):
+        for j, (z, r) in enumerate(((zp[k], rp[k]), (zr[k], rr))):
             if not np.isfinite(z):
                 continue
             hp = (a, b) if j == 0 else (b, c)  # H P for H = [1, 0] or [0, 1]
             s, y = hp[j] + r, z - (x0 if j == 0 else x1)
-            if y * y > gate * gate * s and runs[j] < 2:
-                mask[k], runs[j] = True, runs[j] + 1
-                continue
-            runs[j] = 0
             k0, k1 = hp[0] / s, hp[1] / s
             x0, x1 = x0 + k0 * y, x1 + k1 * y
             a, b, c = a - k0 * hp[0], b - k0 * hp[1], c - k1 * hp[1]
         xf[k], pf[k] = (x0, x1), (a, b, c)
-    return xf, pf, pp, out_p, out_r
+    return xf, pf, pp
 
 
-def _rts(t: np.ndarray, zp: np.ndarray, rp: np.ndarray, zr: np.ndarray | None, rr: float, q: float,
-         gate: float, rate_var0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """RTS smoother of _forward's model: p, dp/dt, sd of p, sd of dp/dt, gated-out masks (p, dp/dt)."""
-    zr = np.full(len(t), np.nan) if zr is None else zr
-    xf, pf, pp, out_p, out_r = _forward(t, zp, rp, zr, rr, q, gate, rate_var0)
+def _rts_once(t: np.ndarray, zp: np.ndarray, rp: np.ndarray, zr: np.ndarray, rr: float, q: float,
+              rate_var0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """RTS smoother of _forward's model: p, dp/dt, sd of p, sd of dp/dt."""
+    xf, pf, pp = _forward(t, zp, rp, zr, rr, q, rate_var0)
     xs, ps = xf.copy(), pf.copy()
     for k in range(len(t) - 2, -1, -1):
         dt = t[k + 1] - t[k]
@@ -373,8 +370,38 @@ def _rts(t: np.ndarray, zp: np.ndarray, rp: np.ndarray, zr: np.ndarray | None, r
         d = np.array([[ps[k + 1, 0] - pa, ps[k + 1, 1] - pb], [ps[k + 1, 1] - pb, ps[k + 1, 2] - pc]])
         m = g @ d @ g.T
         ps[k] = a + m[0, 0], b + m[0, 1], c + m[1, 1]
-    sd_p, sd_r = np.sqrt(np.maximum(ps[:, 0], 0.0)), np.sqrt(np.maximum(ps[:, 2], 0.0))
-    return xs[:, 0], xs[:, 1], sd_p, sd_r, out_p, out_r
+    return xs[:, 0], xs[:, 1], np.sqrt(np.maximum(ps[:, 0], 0.0)), np.sqrt(np.maximum(ps[:, 2], 0.0))
+
+
+def _peaks(x: np.ndarray) -> np.ndarray:
+    """Where x is at least its neighbours (NaN: -inf): a glitch pulls the smoothed curve towards it, so
+    its neighbours' residuals grow too; only the worst of each cluster goes at each pass."""
+    y = np.where(np.isfinite(x), x, -np.inf)
+    prev, nxt = np.concatenate([[-np.inf], y[:-1]]), np.concatenate([y[1:], [-np.inf]])
+    return (y >= prev) & (y >= nxt)
+
+
+def _rts(t: np.ndarray, zp: np.ndarray, rp: np.ndarray, zr: np.ndarray | None, rr: float, q: float, rate_var0: float,
+         gate: float, floors: tuple[float, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The RTS smoother, robust: a measurement whose residual from the smoothed value exceeds both gate
+    sd's of its noise and floors (p, dp/dt), and is the worst of its neighbours, is left out and the
+    smoother run again (at most 5 times).
+    Returns p, dp/dt, their sd's, and the masks of the measurements left out (p, dp/dt)."""
+    zp, zr = zp.copy(), np.full(len(t), np.nan) if zr is None else zr.copy()
+    out_p, out_r = np.zeros(len(t), bool), np.zeros(len(t), bool)
+    res = _rts_once(t, zp, rp, zr, rr, q, rate_var0)
+    for _ in range(5):
+        ep, er = np.abs(zp - res[0]), np.abs(zr - res[1])
+        with np.errstate(invalid="ignore"):
+            new_p = (ep > np.maximum(gate * np.sqrt(rp), floors[0])) & _peaks(ep)
+            new_r = (er > max(gate * np.sqrt(rr), floors[1])) & _peaks(er)
+        if np.count_nonzero(np.isfinite(zp) & ~new_p) < 2 or not (new_p.any() or new_r.any()):
+            break
+        zp[new_p], zr[new_r] = np.nan, np.nan
+        out_p |= new_p
+        out_r |= new_r
+        res = _rts_once(t, zp, rp, zr, rr, q, rate_var0)
+    return (*res, out_p, out_r)
 
 
 def _smooth_h(t: np.ndarray, seg: np.ndarray, alt_ft: np.ndarray, vr_fpm: np.ndarray, step_ft: float,
@@ -388,7 +415,7 @@ def _smooth_h(t: np.ndarray, seg: np.ndarray, alt_ft: np.ndarray, vr_fpm: np.nda
     rp = np.full(n, (step_ft * FT) ** 2 / 12.0 + 0.25)  # + (0.5 m)^2: the altimetry's own noise
     for s in np.unique(seg):
         i = np.flatnonzero(seg == s)
-        res = _rts(t[i], alt_ft[i] * FT, rp[i], zr[i], (vr_sd_fpm * FPM) ** 2, q_h, gate, 20.0**2)
+        res = _rts(t[i], alt_ft[i] * FT, rp[i], zr[i], (vr_sd_fpm * FPM) ** 2, q_h, 20.0**2, gate, (50.0, 5.0))
         for k, v in zip(("h", "rocd", "h_sd", "rocd_sd", "h_out", "vr_out"), res):
             out[k][i] = v
     return out
@@ -481,7 +508,7 @@ def _smooth_v(t: np.ndarray, seg: np.ndarray, air: tuple[np.ndarray, np.ndarray]
     brk = np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1
     for i in np.split(np.arange(n), brk):
         r = np.array([sd[k] ** 2 for k in src[i]])
-        res = _rts(t[i], z[i], r, None, 1.0, q_v, gate, 1.0)
+        res = _rts(t[i], z[i], r, None, 1.0, q_v, 1.0, gate, (5.0, np.inf))
         for k, v in zip(("v", "dv", "v_sd", "dv_sd", "v_out"), res[:5]):
             out[k][i] = v
     return out
@@ -576,15 +603,18 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     altitude_step_ft [ft]: the quantum of the altitudes (25; 100 for Gillham-coded transponders).
     vr_sd_fpm [ft/min]: sd of the reported vertical rate. q_h [m^2/s^3], q_v [m^2/s^3]: densities of
     the white vertical / longitudinal accelerations (0.02: an sd of the change of the vertical rate
-    of 0.14 m/s over 1 s, 1.4 m/s (280 ft/min) over 100 s; 0.0005 for the TAS: 0.22 m/s over 100 s). gate: innovation sd's
-    beyond which a measurement is left out. source_sd_mps: overrides of SOURCE_SD_MPS.
+    of 0.14 m/s over 1 s, 1.4 m/s (280 ft/min) over 100 s; 0.0005 for the TAS: 0.22 m/s over 100 s). gate: measurement-noise sd's
+    (and the floors) beyond which a measurement is left out. source_sd_mps: overrides of SOURCE_SD_MPS.
 
     Flags (bool per row): segment_start, merged (from rows of one timestamp), no_altitude (kept for its
     airspeed), no_vertical_rate, h_outlier / vr_outlier / v_outlier (gated out), airspeed_held (no
     measurement of its own), airspeed_from_groundspeed, mass_usable (no outlier, and TAS from an
     airspeed or from groundspeed and wind: on-ground rows are never kept).
-    Measured accuracy (tests, 25 ft altitudes, vertical rates with sd 100 ft/min, 1-10 s samples):
-    rocd within 100 ft/min RMS of the truth, dTAS/dt within 0.02 m/s^2 RMS from Mode S TAS.
+    Measured accuracy (python/tests/test_track.py: 25 ft altitudes, vertical rates with noise sd
+    100 ft/min in 64 ft/min steps, 1-10 s samples, TAS from Mode S or from the groundspeed): RMS
+    errors of rocd 36-40 ft/min over whole climbs and descents (level-offs, accelerations and
+    crossovers included), 19-20 ft/min 60 s away from changes; of dTAS/dt 0.016-0.031 m/s^2 and
+    0.010-0.011 m/s^2; of h 1.3-1.5 m; of TAS 0.14-0.24 m/s.
     Raises ValueError naming the column (and the row) when a required column is absent or no row is usable.
     """
     df = _frame(data)

@@ -363,3 +363,94 @@ def test_aliases_and_flight_like_objects():
     np.testing.assert_allclose(trk.cas_mps, 250.0 * KT)
     np.testing.assert_allclose(trk.mach, 0.5)
     np.testing.assert_allclose(trk.vertical_rate_mps, 1200.0 * FPM)
+
+
+# ----------------------------------------------------------------------------------------------
+# The smoother's accuracy (truth: the synthetic flight; ADS-B with 25 ft altitudes, vertical rates with
+# noise sd 100 ft/min in 64 ft/min steps, 1-10 s samples).
+
+
+def test_constant_climb_rates_within_tolerance():
+    """A climb at 2,000 ft/min and dTAS/dt = 0.3 m/s^2 (TAS from Mode S), 10 min, 5 seeds: smoothed
+    rates within 25 ft/min and 0.015 m/s^2 RMS, and 75 ft/min / 0.04 m/s^2 at worst 30 s away from
+    the ends (at the ends the smoother has one side only). Measured (means): 20 ft/min and 0.011
+    m/s^2 RMS, 53 ft/min and 0.026 m/s^2 at worst."""
+    t = np.arange(0.0, 600.0)
+    samples = {"t_s": t, "h_m": 2000.0 + 2000.0 * FPM * t, "vtas": 120.0 + 0.3 * t, "rocd_mps": np.full_like(t, 2000.0 * FPM)}
+    got = []
+    for seed in range(5):
+        df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(seed), mode_s=1.0)
+        trk = track.observations(df)
+        inner = (trk.t_s > 30.0) & (trk.t_s < trk.t_s[-1] - 30.0)
+        e_r, e_v = (trk.rocd_mps - 2000.0 * FPM) / FPM, trk.dv_dt - 0.3
+        got.append((rms(e_r), rms(e_v), np.abs(e_r[inner]).max(), np.abs(e_v[inner]).max()))
+        assert got[-1][0] < 25.0 and got[-1][1] < 0.015, got[-1]
+        assert got[-1][2] < 75.0 and got[-1][3] < 0.04, got[-1]
+        assert rms(trk.h_m - truth_at(samples, trk, "h_m")) < 2.5
+    print("rocd, dv RMS; rocd, dv max inside:", np.round(np.mean(got, axis=0), 4))
+
+
+def _errors(samples, names, trk, phases, steady_s=0.0):
+    """RMS errors (rocd [ft/min], dTAS/dt [m/s^2], h [m], TAS [m/s]) over the rows in `phases` farther
+    than steady_s [s] from a change of phase."""
+    t = (pd.to_datetime(trk.timestamp, utc=True) - START).total_seconds().to_numpy()
+    phase = names[np.clip(np.searchsorted(samples["t_s"], t), 0, len(names) - 1)]
+    changes = samples["t_s"][1:][names[1:] != names[:-1]]
+    far = np.min(np.abs(t[:, None] - changes[None, :]), axis=1) > steady_s
+    sel = np.isin(phase, phases) & far
+    e_r = (trk.rocd_mps - truth_at(samples, trk, "rocd_mps"))[sel] / FPM
+    e_v = (trk.dv_dt - truth_at(samples, trk, "dv_dt"))[sel]
+    e_h = (trk.h_m - truth_at(samples, trk, "h_m"))[sel]
+    e_tas = (trk.tas_mps - truth_at(samples, trk, "vtas"))[sel]
+    return rms(e_r), rms(e_v), rms(e_h), rms(e_tas)
+
+
+CLIMB = ("climb250", "accel", "climb300", "climbM")
+DESCENT = ("descM", "desc290", "decel", "desc250")
+#: RMS tolerances (rocd [ft/min], dTAS/dt [m/s^2], h [m], TAS [m/s]): over whole climbs or descents
+#: (level-offs, accelerations and crossovers included) and 60 s away from any change of phase.
+#: Measured (5 seeds, means): see the test's docstring.
+TOL_ALL = (55.0, 0.04, 2.5, 1.0)
+TOL_STEADY = (30.0, 0.015, 2.0, 1.0)
+
+
+@pytest.mark.parametrize("phases", [CLIMB, DESCENT], ids=["climb", "descent"])
+@pytest.mark.parametrize("mode_s", [1.0, 0.0], ids=["modeS", "groundspeed"])
+def test_smoother_accuracy_on_climbs_and_descents(flight, phases, mode_s):
+    """RMS errors over the climb or the descent of the synthetic flight (5 seeds) within TOL_ALL, and
+    within TOL_STEADY 60 s away from changes of phase. Measured (mean of 5 seeds, whole / steady):
+    rocd 36-40 / 19-20 ft/min, dTAS/dt 0.016-0.031 / 0.010-0.011 m/s^2, h 1.3-1.5 m,
+    TAS 0.14-0.24 m/s (from Mode S TAS, or from the groundspeed: no wind here)."""
+    samples, names = flight
+    got = []
+    for seed in range(5):
+        df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(100 + seed), mode_s=mode_s)
+        trk = track.observations(df, to_tas=to_tas)
+        check_defined(trk)
+        whole, steady = _errors(samples, names, trk, phases), _errors(samples, names, trk, phases, 60.0)
+        got.append(whole + steady)
+        assert all(e < tol for e, tol in zip(whole, TOL_ALL)), (seed, whole)
+        assert all(e < tol for e, tol in zip(steady, TOL_STEADY)), (seed, steady)
+    print("whole rocd, dv, h, tas; steady rocd, dv, h, tas:", np.round(np.mean(got, axis=0), 4))
+
+
+def test_smoother_sd_is_honest(flight):
+    """The smoothed sd's describe the errors: about 95% of the rows within 2 sd (rocd, in steady phases)."""
+    samples, names = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(2), mode_s=1.0)
+    trk = track.observations(df, to_tas=to_tas, vr_sd_fpm=100.0)
+    e = np.abs(trk.rocd_mps - truth_at(samples, trk, "rocd_mps")) / trk.rocd_sd_mps
+    assert 0.85 < np.mean(e < 2.0) <= 1.0
+
+
+def test_outliers_gated(flight):
+    """Altitude spikes of 1,000 ft on single rows are left out (flagged) and do not move the rate."""
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(4), mode_s=1.0)
+    clean = track.observations(df, to_tas=to_tas)
+    spikes = np.arange(50, len(df) - 50, 97)
+    df.loc[spikes, "altitude"] = df.loc[spikes, "altitude"] + 1000.0
+    trk = track.observations(df, to_tas=to_tas)
+    assert set(np.flatnonzero(trk.flags["h_outlier"])) == set(spikes)
+    assert not trk.flags["mass_usable"][spikes].any()
+    assert rms(trk.rocd_mps - clean.rocd_mps) / FPM < 5.0
