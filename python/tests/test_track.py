@@ -454,3 +454,168 @@ def test_outliers_gated(flight):
     assert set(np.flatnonzero(trk.flags["h_outlier"])) == set(spikes)
     assert not trk.flags["mass_usable"][spikes].any()
     assert rms(trk.rocd_mps - clean.rocd_mps) / FPM < 5.0
+
+
+# ----------------------------------------------------------------------------------------------
+# Climb and descent windows, constant-speed segments.
+
+
+def _phase_span(samples, names, phase, lo_ft=None, hi_ft=None):
+    """(t0, t1) [s] of a phase of the synthetic flight, optionally within altitudes [ft]."""
+    sel = names == phase
+    if lo_ft is not None:
+        sel &= samples["h_m"] >= lo_ft * FT
+    if hi_ft is not None:
+        sel &= samples["h_m"] <= hi_ft * FT
+    t = samples["t_s"][sel]
+    return t[0], t[-1]
+
+
+def _abs_t(trk, i):
+    return (pd.Timestamp(trk.timestamp[i]).tz_convert("UTC") - START).total_seconds()
+
+
+@pytest.fixture(scope="module")
+def observed(flight):
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(21), mode_s=1.0)
+    return track.observations(df, to_tas=to_tas)
+
+
+def test_climb_and_descent_windows(flight, observed):
+    """One climb window (from 1,000 ft above the first altitude to the level-off at FL350) and one
+    descent window (from the top of descent to 1,000 ft above the last altitude), within 20 s."""
+    samples, names = flight
+    trk = observed
+    (climb,), (descent,) = track.climb_windows(trk), track.descent_windows(trk)
+    truth = samples["t_s"][(samples["rocd_mps"] > 500 * FPM) & (samples["h_m"] > 2500 * FT)]
+    assert abs(_abs_t(trk, climb.start) - truth[0]) < 20 and abs(_abs_t(trk, climb.stop - 1) - truth[-1]) < 20
+    truth = samples["t_s"][(samples["rocd_mps"] < -500 * FPM) & (samples["h_m"] > 4000 * FT)]
+    assert abs(_abs_t(trk, descent.start) - truth[0]) < 20 and abs(_abs_t(trk, descent.stop - 1) - truth[-1]) < 20
+    assert np.all(trk.h_m[climb.start:climb.stop] > 2400 * FT) and np.all(trk.h_m[descent.start:descent.stop] > 3900 * FT)
+    # longer minimum durations or higher rates select less
+    assert track.climb_windows(trk, min_rocd_fpm=3000.0) == []
+    assert track.descent_windows(trk, min_duration_s=4000.0) == []
+
+
+#: The constant-speed phases of PROFILE: (phase, kind, value, altitudes [ft] the window keeps).
+EXPECTED_SEGMENTS = [
+    ("climb250", "CAS", 250.0, "climb", (2500.0, None)),
+    ("climb300", "CAS", 300.0, "climb", (None, None)),
+    ("climbM", "Mach", 0.78, "climb", (None, None)),
+    ("descM", "Mach", 0.78, "descent", (None, None)),
+    ("desc290", "CAS", 290.0, "descent", (None, None)),
+    ("desc250", "CAS", 250.0, "descent", (4000.0, None)),
+]
+
+
+def _check_segments(segs, samples, names, trk, value_tol, time_tol):
+    assert [(s.kind, s.phase) for s in segs] == [(e[1], e[3]) for e in EXPECTED_SEGMENTS], segs
+    for s, (phase, kind, value, _, (lo, hi)) in zip(segs, EXPECTED_SEGMENTS):
+        t0, t1 = _phase_span(samples, names, phase, lo, hi)
+        assert abs(s.value - value) < value_tol[kind], (s, value)
+        assert abs(_abs_t(trk, s.start) - t0) < time_tol and abs(_abs_t(trk, s.stop - 1) - t1) < time_tol, (s, t0, t1)
+        assert s.t0_s == trk.t_s[s.start] and s.t1_s == trk.t_s[s.stop - 1] and s.h0_m == trk.h_m[s.start]
+
+
+def test_speed_segments_from_smoothed_speeds(flight, observed):
+    """The six constant-speed phases of the profile, in order, values within 1 kt / 0.003 and times
+    within 40 s (measured: within 0.5 kt / 0.001 and ~10-30 s: the crossovers are gradual)."""
+    samples, names = flight
+    segs = track.speed_segments(observed)
+    _check_segments(segs, samples, names, observed, {"CAS": 1.0, "Mach": 0.003}, 40.0)
+
+
+def test_speed_segments_from_observed_ias_and_mach(flight):
+    """Without to_tas, the observed (Mode S) IAS and Mach give the same segments (values within 1.5 kt
+    / 0.004, times within 60 s); TAS is then from the TAS field only."""
+    samples, names = flight
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(22), mode_s=1.0)
+    trk = track.observations(df)
+    assert np.isnan(trk.cas_smooth_mps).all() and set(trk.airspeed_source) == {"TAS"}
+    segs = track.speed_segments(trk)
+    _check_segments(segs, samples, names, trk, {"CAS": 1.5, "Mach": 0.004}, 60.0)
+
+
+def test_speed_segments_tolerances(observed):
+    """Tighter tolerances or longer durations: fewer segments, never others."""
+    tight = track.speed_segments(observed, cas_tol_kt=0.2, mach_tol=0.0005)
+    assert len(tight) <= 6 and all(s.stop - s.start <= 1000 for s in tight)
+    assert len(track.speed_segments(observed, min_duration_s=400.0)) == 2  # climb300 (548 s) and desc290 (477 s)
+
+
+# ----------------------------------------------------------------------------------------------
+# Airspeed sources and wind.
+
+
+WIND = (-20.0, -15.0)  # east, north [m/s]: 25 m/s from the north-east, a headwind on the track of 60 deg
+
+
+@pytest.fixture(scope="module")
+def windy():
+    samples, names = synthetic_flight(wind=WIND)
+    return samples, names, adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(31))
+
+
+def test_groundspeed_and_wind_give_tas(windy):
+    samples, _, df = windy
+    trk = track.observations(df, wind=WIND)
+    check_defined(trk)
+    assert set(trk.airspeed_source) == {"groundspeed+wind"} and trk.flags["mass_usable"].all()
+    assert rms(trk.tas_mps - truth_at(samples, trk, "vtas")) < 1.0
+    np.testing.assert_array_equal(trk.wind_east_mps, WIND[0])
+    seen = []
+
+    def field(lat, lon, h_m, t):
+        seen.append((lat, lon, h_m, t))
+        return WIND
+
+    same = track.observations(df, wind=field)
+    np.testing.assert_allclose(same.tas_mps, trk.tas_mps, rtol=0, atol=1e-12)
+    lat, lon, h, t = seen[0]
+    assert isinstance(t, pd.Timestamp) and str(t.tz) == "UTC" and abs(lat - 43.63) < 0.01 and h > 0
+
+
+def test_without_wind_tas_is_groundspeed_and_says_so(windy):
+    samples, _, df = windy
+    trk = track.observations(df)
+    assert set(trk.airspeed_source) == {"groundspeed"} and not trk.flags["mass_usable"].any()
+    assert "TAS = groundspeed" in trk.airspeed_note
+    assert rms(trk.tas_mps - truth_at(samples, trk, "ground_speed")) < 1.0
+    assert rms(trk.tas_mps - truth_at(samples, trk, "vtas")) > 10.0  # the wind, as documented
+
+
+def test_airspeed_runs_do_not_smooth_the_wind_into_dv_dt(windy):
+    """Mode S on the first half only, no wind given: the TAS run then the groundspeed run are smoothed
+    apart, so the 20+ m/s jump between them is not an acceleration."""
+    samples, names, _ = windy
+    df = adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(32), mode_s=1.0)
+    half = len(df) // 2
+    df.loc[half:, ["TAS", "IAS", "Mach"]] = np.nan
+    trk = track.observations(df, to_tas=to_tas)
+    src = trk.airspeed_source
+    assert set(src[: half - 20]) == {"TAS"} and set(src[half + 20:]) == {"groundspeed"}
+    jump = np.flatnonzero(src[1:] != src[:-1])
+    assert len(jump) == 1
+    assert np.abs(trk.dv_dt - truth_at(samples, trk, "dv_dt")).max() < 0.25  # the accelerations' transients
+
+
+def test_airspeed_priority_and_conversion():
+    """TAS, then CAS, then IAS, then Mach; CAS/IAS/Mach need to_tas; rows between measurements are held."""
+    t = np.arange(0.0, 300.0, 5.0)
+    n = len(t)
+    h_ft = 30000.0
+    tas_kt = float(to_tas("Mach", 0.7, h_ft * FT)) / KT
+    cas_kt = float(tas_to_cas(np.array(tas_kt * KT), h_ft * FT)) / KT
+    cols = {"TAS": np.full(n, np.nan), "CAS": np.full(n, np.nan), "IAS": np.full(n, np.nan), "Mach": np.full(n, np.nan)}
+    cols["TAS"][0:15], cols["CAS"][10:30], cols["IAS"][25:45], cols["Mach"][40:55] = tas_kt, cas_kt, cas_kt, 0.7
+    df = _small(n=n, altitude=h_ft, vertical_rate=0.0, groundspeed=380.0, **cols)
+    trk = track.observations(df, to_tas=to_tas)
+    assert list(trk.airspeed_source[[0, 14, 15, 29, 30, 44, 45, 54, 58]]) == [
+        "TAS", "TAS", "CAS", "CAS", "IAS", "IAS", "Mach", "Mach", "Mach"]
+    assert trk.flags["airspeed_held"][55:].all() and not trk.flags["airspeed_held"][:55].any()
+    np.testing.assert_allclose(trk.tas_mps, tas_kt * KT, rtol=0, atol=0.01)
+    np.testing.assert_allclose(trk.cas_smooth_mps, cas_kt * KT, rtol=0, atol=0.01)
+    np.testing.assert_allclose(trk.mach_smooth, 0.7, rtol=0, atol=1e-4)
+    plain = track.observations(df)  # no to_tas: TAS where observed, groundspeed far from it
+    assert set(plain.airspeed_source[:15]) == {"TAS"} and "not converted (no to_tas)" in plain.airspeed_note
