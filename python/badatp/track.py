@@ -115,7 +115,7 @@ class Track:
     pressure altitude, m], rocd_mps [smoothed dh/dt, m/s], tas_mps [smoothed true airspeed, m/s],
     dv_dt [smoothed dTAS/dt, m/s^2], their sd's rocd_sd_mps, tas_sd_mps, dv_dt_sd, segment [int].
     NaN where not observed: cas_mps, mach (observed CAS/IAS and Mach), cas_smooth_mps, mach_smooth
-    (of the smoothed TAS at the smoothed altitude; need to_tas), groundspeed_mps, track_deg, lat, lon,
+    (of the smoothed TAS at the smoothed altitude; need to_tas; NaN where TAS = groundspeed), groundspeed_mps, track_deg, lat, lon,
     h_obs_m, vertical_rate_mps (as reported), selected_h_m, wind_east_mps, wind_north_mps.
     airspeed_source: per row, one of SOURCES. flags: name -> bool array (see observations).
     row / position: the index label / input position of each kept row.
@@ -571,6 +571,7 @@ def _build(m: pd.DataFrame, t: np.ndarray, hs: dict[str, np.ndarray], vs: dict[s
     if to_tas is not None:
         cas_s = _invert(to_tas, "CAS", tas, h, 1.2 * tas + 10.0)
         mach_s = _invert(to_tas, "Mach", tas, h, tas / 200.0 + 0.01)
+        cas_s[vs["source"] == "groundspeed"] = mach_s[vs["source"] == "groundspeed"] = np.nan  # not airspeeds
     cas_obs = np.where(np.isfinite(m["CAS"]), m["CAS"], m["IAS"]) * KT
     pos = m["pos"].to_numpy()
     return Track(
@@ -762,11 +763,12 @@ def speed_segments(track: Track, *, cas_tol_kt: float = 3.0, mach_tol: float = 0
     """The constant-CAS and constant-Mach segments of the climb and descent windows (window_args go to
     climb_windows / descent_windows): CAS within +-cas_tol_kt [kt] below the crossover, Mach within
     +-mach_tol above it, each for at least min_duration_s [s]. CAS and Mach are those of the smoothed TAS
-    (Track.cas_smooth_mps, mach_smooth: observations given to_tas), else the observed ones. Each row
+    (Track.cas_smooth_mps, mach_smooth: observations given to_tas; not where TAS = groundspeed), else
+    the observed ones (Mode S IAS/CAS and Mach). Each row
     of a window belongs to the speed that changes least there (its local slope over +-slope_half_s [s]
     relative to its tolerance): the crossover is where that switches. Segments in time order."""
-    cas = track.cas_smooth_mps if np.isfinite(track.cas_smooth_mps).any() else track.cas_mps
-    mach = track.mach_smooth if np.isfinite(track.mach_smooth).any() else track.mach
+    cas = np.where(np.isfinite(track.cas_smooth_mps), track.cas_smooth_mps, track.cas_mps)
+    mach = np.where(np.isfinite(track.mach_smooth), track.mach_smooth, track.mach)
     phases = [("climb", w) for w in climb_windows(track, **window_args)]
     phases += [("descent", w) for w in descent_windows(track, **window_args)]
     out = []

@@ -619,3 +619,112 @@ def test_airspeed_priority_and_conversion():
     np.testing.assert_allclose(trk.mach_smooth, 0.7, rtol=0, atol=1e-4)
     plain = track.observations(df)  # no to_tas: TAS where observed, groundspeed far from it
     assert set(plain.airspeed_source[:15]) == {"TAS"} and "not converted (no to_tas)" in plain.airspeed_note
+
+
+# ----------------------------------------------------------------------------------------------
+# traffic's sample files (FlightRadar24 with EMS/Mode S fields, readsb with "ground" altitudes), read
+# with json and pandas here: skipped where traffic's samples are not on this machine.
+
+
+def _samples_dir():
+    """traffic/data/samples of an installed traffic (this interpreter's, or the venv /tmp/trf), or None."""
+    spec = importlib.util.find_spec("traffic") if "traffic" not in sys.modules else sys.modules["traffic"].__spec__
+    roots = [Path(spec.origin).parent] if spec is not None and spec.origin else []
+    roots += [Path(p) for p in glob.glob("/tmp/trf/lib/python3*/site-packages/traffic")]
+    if os.environ.get("BADATP_TRAFFIC_SAMPLES"):
+        return Path(os.environ["BADATP_TRAFFIC_SAMPLES"])
+    return next((r / "data" / "samples" for r in roots if (r / "data" / "samples" / "fr24").is_dir()), None)
+
+
+SAMPLES = _samples_dir()
+needs_samples = pytest.mark.skipif(SAMPLES is None, reason="traffic's sample files not found (no traffic installed)")
+
+
+def read_fr24(path):
+    """A FlightRadar24 flight JSON as a traffic-style DataFrame: the position records and the EMS
+    records (their own times; IAS, TAS [kt], Mach, the selected altitudes), in time order."""
+    fl = json.loads(Path(path).read_text())["result"]["response"]["data"]["flight"]
+    pts = fl["track"]
+    pos = pd.DataFrame({
+        "timestamp": [p["timestamp"] for p in pts], "latitude": [p["latitude"] for p in pts],
+        "longitude": [p["longitude"] for p in pts], "altitude": [p["altitude"]["feet"] for p in pts],
+        "groundspeed": [p["speed"]["kts"] for p in pts], "vertical_speed": [p["verticalSpeed"]["fpm"] for p in pts],
+        "track": [p["heading"] for p in pts]})
+    ems = [p["ems"] for p in pts if p.get("ems")]
+    ems = pd.DataFrame({
+        "timestamp": [e["ts"] for e in ems], "IAS": [e["ias"] for e in ems], "TAS": [e["tas"] for e in ems],
+        "Mach": [np.nan if e["mach"] is None else e["mach"] / 1000.0 for e in ems],
+        "selected_mcp": [e["mcp"] for e in ems], "selected_fms": [e["fms"] for e in ems]}).astype(float)
+    df = pd.concat([pos, ems], ignore_index=True).sort_values("timestamp", kind="stable")
+    return df.assign(timestamp=pd.to_datetime(df["timestamp"], unit="s", utc=True), typecode=fl["aircraft"]["model"]["code"])
+
+
+def read_readsb(path):
+    """A readsb trace JSON as a traffic-style DataFrame (altitude "ground" kept as the string)."""
+    d = json.loads(Path(path).read_text())
+    rows = d["trace"]
+    det = [r[8] or {} for r in rows]
+    return pd.DataFrame({
+        "timestamp": pd.to_datetime([d["timestamp"] + r[0] for r in rows], unit="s", utc=True),
+        "latitude": [r[1] for r in rows], "longitude": [r[2] for r in rows], "altitude": [r[3] for r in rows],
+        "groundspeed": [r[4] for r in rows], "track": [r[5] for r in rows], "vertical_rate": [r[7] for r in rows],
+        "ias": [r[12] if len(r) > 12 else None for r in rows], "TAS": [x.get("tas") for x in det],
+        "Mach": [x.get("mach") for x in det], "selected_mcp": [x.get("nav_altitude_mcp") for x in det], "typecode": d.get("t")})
+
+
+def _reasons(trk):
+    return pd.Series([s.reason.split(":")[0].split(" (")[0] for s in trk.skipped]).value_counts().to_dict()
+
+
+@needs_samples
+def test_fr24_thy9bp_full_flight_with_mode_s():
+    """THY9BP (B738, LTFM-ENGM): taxi rows out, EMS records merged with the positions of the same
+    second, TAS mostly from Mode S, one climb to FL367 and one descent, 250 and ~300 kt CAS climbs."""
+    df = read_fr24(SAMPLES / "fr24" / "372355e5.json")
+    trk = track.observations(df, to_tas=to_tas)
+    check_defined(trk)
+    assert trk.typecode == "B738"
+    reasons = _reasons(trk)
+    assert reasons["repeated timestamp"] > 300 and reasons["on ground"] > 50
+    assert np.all(trk.groundspeed_mps[np.isfinite(trk.groundspeed_mps)] >= 50 * KT)
+    assert np.mean(np.isin(trk.airspeed_source, ["TAS", "IAS", "Mach"])) > 0.9
+    (climb,), (descent,) = track.climb_windows(trk), track.descent_windows(trk)
+    assert trk.h_m[climb.start] < 3000 * FT and trk.h_m[climb.stop - 1] > 35000 * FT
+    assert trk.h_m[descent.start] > 35000 * FT and trk.h_m[descent.stop - 1] < 3000 * FT
+    # smoothed CAS / Mach (from the smoothed TAS) against the reported IAS / Mach: a few glitches apart
+    obs, obs_m = np.isfinite(trk.cas_mps), np.isfinite(trk.mach)
+    assert np.median(np.abs(trk.cas_smooth_mps - trk.cas_mps)[obs]) / KT < 3.0
+    assert np.median(np.abs(trk.mach_smooth - trk.mach)[obs_m]) < 0.005
+    assert rms((trk.rocd_mps - trk.vertical_rate_mps)[np.isfinite(trk.vertical_rate_mps)]) / FPM < 150.0
+    segs = [s for s in track.speed_segments(trk) if s.phase == "climb" and s.kind == "CAS"]
+    assert any(abs(s.value - 250.0) < 5.0 and s.h1_m < 11000 * FT for s in segs), segs
+    assert any(abs(s.value - 302.0) < 5.0 and s.h0_m > 10000 * FT for s in segs), segs
+
+
+@needs_samples
+def test_fr24_spar19_sparse_positions():
+    """SPAR19 (B737): positions thinned to ~60-70 s in cruise: with the default 60 s gap, many segments and
+    isolated rows skipped; with gap_s=120, a few segments; both clean."""
+    df = read_fr24(SAMPLES / "fr24" / "2ce4f83f.json")
+    many = track.observations(df, to_tas=to_tas)
+    few = track.observations(df, to_tas=to_tas, gap_s=120.0)
+    check_defined(many)
+    check_defined(few)
+    assert many.segment.max() > 20 and few.segment.max() < 6
+    assert any(r.startswith("segment of 1 rows") for r in _reasons(many))
+    assert len(track.climb_windows(few)) >= 1 and len(track.descent_windows(few)) >= 1
+
+
+@needs_samples
+def test_readsb_ground_strings_and_legs():
+    """readsb trace of N899DN (B739), several legs: the 394 "ground" altitudes are skipped as on ground,
+    the legs are segments, TAS = groundspeed (Mode S on a few rows only) and says so."""
+    df = read_readsb(SAMPLES / "readsb" / "trace_full_ac671b.json")
+    ground = df.index[df["altitude"].astype(str) == "ground"]
+    trk = track.observations(df, to_tas=to_tas)
+    check_defined(trk)
+    skipped = {s.label: s for s in trk.skipped}
+    assert len(ground) == 394 and all(skipped[i].reason == "on ground (altitude 'ground')" for i in ground)
+    assert trk.segment.max() >= 3 and "TAS = groundspeed" in trk.airspeed_note
+    assert len(track.climb_windows(trk)) >= 3 and len(track.descent_windows(trk)) >= 3
+    assert np.isnan(trk.cas_smooth_mps[trk.airspeed_source == "groundspeed"]).all()
