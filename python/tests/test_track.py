@@ -192,6 +192,32 @@ def skipped_of(trk, label):
 
 
 # ----------------------------------------------------------------------------------------------
+# The synthetic ADS-B itself.
+
+
+def test_noisy_adsb_noise_model(flight):
+    samples, _ = flight
+    df = adsb.noisy_adsb(samples, start="2024-06-01 08:00", rng=np.random.default_rng(0), mode_s=0.5, typecode="A320")
+    assert list(df.columns) == ["timestamp", "latitude", "longitude", "altitude", "groundspeed", "track",
+                                "vertical_rate", "onground", "IAS", "Mach", "TAS", "typecode"]
+    assert str(df.timestamp.dtype) == "datetime64[ns, UTC]" and df.timestamp.iloc[0] == START
+    dt = df.timestamp.diff().dt.total_seconds().to_numpy()[1:]
+    assert dt.min() >= 0.999 and dt.max() <= 10.001 and 4.0 < dt.mean() < 7.0
+    assert np.all(df.altitude % 25 == 0) and np.all(df.vertical_rate % 64 == 0)
+    assert np.all(df.TAS.dropna() % 2 == 0) and np.all(df.IAS.dropna() % 1 == 0)
+    assert 0.4 < df.IAS.notna().mean() < 0.6 and not df.onground.any()
+    t = (df.timestamp - START).dt.total_seconds().to_numpy()
+    vr_err = df.vertical_rate.to_numpy() - np.interp(t, samples["t_s"], samples["rocd_mps"]) / FPM
+    assert 90.0 < np.std(vr_err) < 115.0  # 100 ft/min and the 64 ft/min steps (18 ft/min)
+    alt_err = df.altitude.to_numpy() * FT - np.interp(t, samples["t_s"], samples["h_m"])
+    assert np.abs(alt_err).max() <= 12.5 * FT + 0.01  # half a step (+ the 1 ms rounding of the times)
+    with pytest.raises(ValueError, match="unknown dirty cases"):
+        adsb.noisy_adsb(samples, start=START, rng=np.random.default_rng(0), dirty=("mud",))
+    with pytest.raises(ValueError, match="no column 'h_m'"):
+        adsb.noisy_adsb({"t_s": [0.0, 1.0], "vtas": [100.0, 100.0]}, start=START, rng=np.random.default_rng(0))
+
+
+# ----------------------------------------------------------------------------------------------
 # Dirty data.
 
 
@@ -728,3 +754,43 @@ def test_readsb_ground_strings_and_legs():
     assert trk.segment.max() >= 3 and "TAS = groundspeed" in trk.airspeed_note
     assert len(track.climb_windows(trk)) >= 3 and len(track.descent_windows(trk)) >= 3
     assert np.isnan(trk.cas_smooth_mps[trk.airspeed_source == "groundspeed"]).all()
+
+
+# ----------------------------------------------------------------------------------------------
+# Round trip through a badatp prediction (the compiled module: skipped without it).
+
+
+def _badatp_core():
+    try:
+        import badatp
+    except ImportError:
+        return None
+    return badatp if hasattr(badatp, "Database") and hasattr(badatp, "cas_to_tas") else None
+
+
+@pytest.mark.skipif(_badatp_core() is None, reason="badatp's compiled module is not installed")
+def test_round_trip_through_a_badatp_prediction():
+    """A306, FL350, 800 NM, as noisy ADS-B with all the dirty cases and Mode S on 30% of the rows, then
+    observations with badatp's atmosphere: the dirty rows skipped, rates and TAS close to the
+    prediction's, and its 300 kt / M0.79 climb and 280 kt descent found."""
+    badatp = _badatp_core()
+    pred = badatp.Database().load("A306").predict(cruise_fl=350, distance_nm=800)
+    s = pred.samples
+    df = adsb.noisy_adsb(s, start=START, rng=np.random.default_rng(3), mode_s=0.3, dirty=adsb.DIRTY, typecode="A306")
+
+    def core_tas(kind, value, h_m):
+        return badatp.cas_to_tas(value, h_m) if kind == "CAS" else badatp.mach_to_tas(value, h_m)
+
+    trk = track.observations(df, to_tas=core_tas)
+    check_defined(trk)
+    for case in ("ground", "repeat", "backward", "nan", "nat"):
+        assert skipped_of(trk, df.attrs["dirty"][case][0]), case
+    assert skipped_of(trk, 0)[0].reason == "on ground (on-ground flag)"  # the take-off point
+    assert trk.typecode == "A306" and trk.segment.max() == 1
+    e_r = (trk.rocd_mps - truth_at(s, trk, "rocd_mps")) / FPM
+    assert rms(e_r) < 120.0  # BADA's steps of rate (acceleration legs, flaps) are sharp
+    assert np.median(np.abs(trk.tas_mps - truth_at(s, trk, "vtas"))) < 0.5
+    segs = [(g.phase, g.kind, round(g.value, 2)) for g in track.speed_segments(trk) if g.t1_s - g.t0_s > 150]
+    assert ("climb", "CAS", 300.0) in [(p, k, round(v)) for p, k, v in segs if k == "CAS"], segs
+    assert any(p == "climb" and k == "Mach" and abs(v - 0.79) < 0.003 for p, k, v in segs), segs
+    assert any(p == "descent" and k == "CAS" and abs(v - 280.0) < 1.0 for p, k, v in segs), segs
