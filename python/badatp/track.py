@@ -62,7 +62,7 @@ groundspeed, track, vertical_rate), or no usable row, raises ValueError naming t
 
 from __future__ import annotations
 
-from collections.abc import Callable, Hashable, Sequence
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -93,7 +93,6 @@ _ALIASES: dict[str, tuple[str, ...]] = {
 _AIRSPEEDS = ("TAS", "CAS", "IAS", "Mach")
 
 ToTas = Callable[[str, np.ndarray, np.ndarray], np.ndarray]
-Wind = "tuple[float, float] | Callable[[float, float, float, pd.Timestamp], tuple[float, float]] | None"
 
 
 @dataclass(frozen=True)
@@ -111,6 +110,7 @@ class Skipped:
 class Track:
     """Aligned arrays of the kept rows (one per row, time order), SI units.
 
+    timestamp: a pandas DatetimeIndex, dtype datetime64[ns, UTC] (numpy has no time zones).
     Always defined (never NaN): t_s [s since the first kept row, strictly increasing], h_m [smoothed
     pressure altitude, m], rocd_mps [smoothed dh/dt, m/s], tas_mps [smoothed true airspeed, m/s],
     dv_dt [smoothed dTAS/dt, m/s^2], their sd's rocd_sd_mps, tas_sd_mps, dv_dt_sd, segment [int].
@@ -122,7 +122,7 @@ class Track:
     """
 
     t_s: np.ndarray
-    timestamp: np.ndarray
+    timestamp: pd.DatetimeIndex
     segment: np.ndarray
     h_m: np.ndarray
     rocd_mps: np.ndarray
@@ -575,7 +575,7 @@ def _build(m: pd.DataFrame, t: np.ndarray, hs: dict[str, np.ndarray], vs: dict[s
     cas_obs = np.where(np.isfinite(m["CAS"]), m["CAS"], m["IAS"]) * KT
     pos = m["pos"].to_numpy()
     return Track(
-        t_s=t, timestamp=pd.to_datetime(m["ts"].to_numpy(), utc=True).astype("datetime64[ns, UTC]").to_numpy(),
+        t_s=t, timestamp=pd.DatetimeIndex(pd.to_datetime(m["ts"].to_numpy(), utc=True)).as_unit("ns"),
         segment=m["segment"].to_numpy(dtype=int), h_m=h, rocd_mps=hs["rocd"], rocd_sd_mps=hs["rocd_sd"],
         tas_mps=tas, tas_sd_mps=vs["v_sd"], dv_dt=vs["dv"], dv_dt_sd=vs["dv_sd"],
         airspeed_source=vs["source"].astype(str), cas_mps=cas_obs, mach=m["Mach"].to_numpy(dtype=float),

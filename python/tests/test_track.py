@@ -181,7 +181,7 @@ def check_defined(trk):
         a = getattr(trk, name)
         assert len(a) == len(trk) and np.all(np.isfinite(a)), name
     assert trk.t_s[0] == 0.0 and np.all(np.diff(trk.t_s) > 0)
-    assert str(pd.Series(trk.timestamp).dtype) == "datetime64[ns, UTC]"
+    assert isinstance(trk.timestamp, pd.DatetimeIndex) and str(trk.timestamp.dtype) == "datetime64[ns, UTC]"
     assert set(trk.airspeed_source) <= set(track.SOURCES)
     for k, v in trk.flags.items():
         assert v.dtype == bool and len(v) == len(trk), k
