@@ -56,8 +56,9 @@ out-of-range altitude, unless the row carries an airspeed (it then measures only
 a timestamp not after the last kept row (backward, or repeated not next to its twin); rows next to one
 another with the same timestamp are merged first (the first non-missing value of each column, as
 FlightRadar24's position and EMS records of one second; the merged rows are listed as skipped);
-segments of fewer than `min_segment_rows` rows. A missing required column (timestamp, altitude,
-groundspeed, track, vertical_rate), or no usable row, raises ValueError naming the column and the row.
+segments of fewer than `min_segment_rows` rows or with fewer than 2 altitudes. A missing required column (timestamp, altitude,
+groundspeed, track, vertical_rate), or no usable row, raises ValueError naming the column and the row
+(the most frequent column at fault, and its first row).
 """
 
 from __future__ import annotations
@@ -273,11 +274,14 @@ def _row_reason(r: Any, has_air: bool, min_gs_kt: float | None, alt_ft: float) -
     return None
 
 
-def _check_rows(m: pd.DataFrame, labels: pd.Index, min_gs_kt: float | None, skipped: list[Skipped]) -> pd.DataFrame:
-    """The merged rows that are usable and later than every earlier kept row, with `alt_ft`."""
+def _check_rows(m: pd.DataFrame, labels: pd.Index, min_gs_kt: float | None, convert: bool,
+                skipped: list[Skipped]) -> pd.DataFrame:
+    """The merged rows that are usable and later than every earlier kept row, with `alt_ft`; an airspeed
+    counts if positive, and for CAS/IAS/Mach only if they can be converted (`convert`: a to_tas)."""
     alt = pd.to_numeric(pd.Series(m["alt_raw"], dtype=object), errors="coerce").to_numpy(dtype=float, copy=True)
     alt[~((alt >= -2000.0) & (alt <= 65000.0))] = np.nan
-    has_air = m[list(_AIRSPEEDS)].notna().any(axis=1).to_numpy()
+    kinds = list(_AIRSPEEDS) if convert else ["TAS"]
+    has_air = (m[kinds].to_numpy(dtype=float) > 0).any(axis=1)
     keep = np.zeros(len(m), dtype=bool)
     last = np.iinfo(np.int64).min
     for i, r in enumerate(m.itertuples(index=False)):
@@ -495,17 +499,23 @@ def _air_class(t: np.ndarray, seg: np.ndarray, has_air: np.ndarray, hold_s: floa
 
 
 def _smooth_v(t: np.ndarray, seg: np.ndarray, air: tuple[np.ndarray, np.ndarray], ground: tuple[np.ndarray, np.ndarray],
-              hold_s: float, sd: dict[str, float], q_v: float, gate: float) -> dict[str, np.ndarray]:
+              hold_s: float, sd: dict[str, float], q_v: float, gate: float, pos: np.ndarray) -> dict[str, np.ndarray]:
     """TAS [m/s], dTAS/dt [m/s^2] and sd's, smoothed per run of one class (airspeed / groundspeed) within a
-    segment; the source and the held (no own measurement) and gated rows."""
+    segment; the source and the held (no own measurement) and gated rows. pos: input positions (errors)."""
     z_air, k_air = air
     is_air, near = _air_class(t, seg, np.isfinite(z_air), hold_s)
     z = np.where(is_air, z_air, ground[0])
     src = np.where(is_air, k_air[np.maximum(near, 0)], ground[1]).astype(object)
     n = len(t)
+    brk = np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1
+    for i in np.split(np.arange(n), brk):  # a run without any measurement (cannot be, checked rows) ...
+        if not np.isfinite(z[i]).any():  # ... falls back on the groundspeed
+            z[i], src[i] = ground[0][i], ground[1][i]
+        if not np.isfinite(z[i]).any():  # to_tas gave NaN and no groundspeed: nothing to smooth
+            raise ValueError(f"observations: no airspeed (to_tas gave NaN) and column 'groundspeed' missing from "
+                             f"position {pos[i[0]]} to {pos[i[-1]]}")
     out = {k: np.zeros(n) for k in ("v", "dv", "v_sd", "dv_sd")}
     out.update(v_out=np.zeros(n, bool), held=~np.isfinite(z), source=src)
-    brk = np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1
     for i in np.split(np.arange(n), brk):
         r = np.array([sd[k] ** 2 for k in src[i]])
         res = _rts(t[i], z[i], r, None, 1.0, q_v, 1.0, gate, (5.0, np.inf))
@@ -625,7 +635,7 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     notes: list[str] = []
     std, names = _standard(df)
     m = _merge_repeats(std, labels, skipped)
-    m = _check_rows(m, labels, min_airborne_gs_kt, skipped)
+    m = _check_rows(m, labels, min_airborne_gs_kt, to_tas is not None, skipped)
     m = _segments(m, gap_s, min_segment_rows, labels, skipped, notes) if len(m) else m
     if not len(m):
         raise _nothing_left(skipped, len(df))
@@ -634,7 +644,8 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     seg = m["segment"].to_numpy()
     hs = _smooth_h(t, seg, m["alt_ft"].to_numpy(), m["vertical_rate"].to_numpy(), altitude_step_ft, vr_sd_fpm, q_h, gate)
     w = _wind(m, wind, hs["h"], labels)
-    vs = _smooth_v(t, seg, _air_meas(m, to_tas, hs["h"]), _ground_meas(m, *w), hold_s, sd, q_v, gate)
+    vs = _smooth_v(t, seg, _air_meas(m, to_tas, hs["h"]), _ground_meas(m, *w), hold_s, sd, q_v, gate,
+                   m["pos"].to_numpy())
     trk = _build(m, t, hs, vs, w, to_tas, labels)
     trk.skipped = sorted(skipped, key=lambda s: s.position)
     trk.notes = notes

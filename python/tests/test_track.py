@@ -794,3 +794,25 @@ def test_round_trip_through_a_badatp_prediction():
     assert ("climb", "CAS", 300.0) in [(p, k, round(v)) for p, k, v in segs if k == "CAS"], segs
     assert any(p == "climb" and k == "Mach" and abs(v - 0.79) < 0.003 for p, k, v in segs), segs
     assert any(p == "descent" and k == "CAS" and abs(v - 280.0) < 1.0 for p, k, v in segs), segs
+
+
+def test_unconvertible_airspeeds():
+    """CAS/Mach without to_tas do not count as a speed; a to_tas giving NaN falls back on the
+    groundspeed; with no groundspeed either, a ValueError names the column and the rows."""
+    df = _small(CAS=250.0, Mach=0.5)
+    df.loc[5:8, "groundspeed"] = np.nan
+    trk = track.observations(df)
+    assert [s.position for s in trk.skipped] == [5, 6, 7, 8] and all("no speed" in s.reason for s in trk.skipped)
+    nan_tas = track.observations(df.assign(groundspeed=250.0), to_tas=lambda kind, v, h: np.full_like(v, np.nan))
+    assert set(nan_tas.airspeed_source) == {"groundspeed"}
+    check_defined(nan_tas)
+    with pytest.raises(ValueError, match=r"column 'groundspeed' missing from position 0 to 29"):
+        track.observations(df.assign(groundspeed=np.nan), to_tas=lambda kind, v, h: np.full_like(v, np.nan))
+
+
+def test_no_vertical_rate_values():
+    """A vertical_rate column with no value: the altitude alone gives the rate (flagged)."""
+    trk = track.observations(_small(n=60, vertical_rate=np.nan))
+    check_defined(trk)
+    assert trk.flags["no_vertical_rate"].all()
+    assert rms(trk.rocd_mps[10:-10] / FPM - 1200.0) < 60.0
