@@ -816,3 +816,19 @@ def test_no_vertical_rate_values():
     check_defined(trk)
     assert trk.flags["no_vertical_rate"].all()
     assert rms(trk.rocd_mps[10:-10] / FPM - 1200.0) < 60.0
+
+
+def test_traffic_flights_directly():
+    """traffic's own Flight objects (where traffic is importable): the same observations as from the files."""
+    pytest.importorskip("traffic")
+    from traffic.data.samples import fr24, landing_denver
+
+    flight = fr24.flight("372355e5")
+    trk = track.observations(flight, to_tas=to_tas)
+    check_defined(trk)
+    mine = track.observations(read_fr24(SAMPLES / "fr24" / "372355e5.json"), to_tas=to_tas)
+    np.testing.assert_array_equal(trk.timestamp, mine.timestamp)
+    np.testing.assert_allclose(trk.tas_mps, mine.tas_mps, rtol=0, atol=1e-9)
+    denver = track.observations(landing_denver, to_tas=to_tas)
+    check_defined(denver)
+    assert sum(s.reason == "on ground (altitude 'ground')" for s in denver.skipped) == 394
