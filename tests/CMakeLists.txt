@@ -150,10 +150,14 @@ add_test(NAME readme_example
 badatp_add_test(test_trajectory_regression DEMO SOURCES test_trajectory_regression.cpp)
 
 # Each equation of sections 3-5 is implemented on one line of the library (one physics for every
-# width): at most one code-line citation per equation under include/. The self-test checks
-# that the checker reports a duplicate, and counts ranges and lists but not comment-only lines.
+# width): at most one code-line citation per equation under include/, and the equations' physical
+# constants (badatp::constants, generic::p_exponent) used only in their home headers of model/ (the
+# ones whose equations contain them), except the uses that tools/citations-allow.txt lists, each with
+# its reason, until they are fixed (an entry that no longer matches fails the test). The self-test
+# checks that the checker reports a duplicate, and counts ranges and lists but not comment-only
+# lines, and that it reports planted uses of constants outside their homes but not the home's own.
 add_test(NAME equation_citations_once COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-citations.py
-         ${PROJECT_SOURCE_DIR}/include)
+         --allow ${PROJECT_SOURCE_DIR}/tools/citations-allow.txt ${PROJECT_SOURCE_DIR}/include)
 add_test(NAME equation_citations_selftest COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-citations.py
          --self-test)
 
