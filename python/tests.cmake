@@ -50,3 +50,13 @@ endforeach()
 set_tests_properties(python:test_ensemble PROPERTIES PROCESSORS 2)
 unset(_fixtures)
 unset(_badatp_py_env)
+
+# No function over 60 lines in the library, the tools and the Python package: lizard (pinned in
+# python/tests/requirements.txt, installed into the venv by python_package) with -w prints one
+# warning per function over the limit (cyclomatic complexity left unchecked: -C 1000); any output
+# fails the test.
+add_test(NAME function_length
+         COMMAND "${BADATP_PY_VENV}/bin/lizard" -L 60 -C 1000 -w include src tools python/src python/badatp
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(function_length PROPERTIES FIXTURES_REQUIRED python_package FAIL_REGULAR_EXPRESSION "[^ \t\r\n]"
+                     LABELS "lint" TIMEOUT 300)
