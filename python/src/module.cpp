@@ -136,69 +136,92 @@ void require_finite(const View& v, std::size_t n, const char* name) {
     }
 }
 
-Broadcast broadcast(std::initializer_list<std::pair<const char*, nb::handle>> args) {
-  nb::object np = numpy();
-  Broadcast r;
-  std::vector<nb::object> arrays;
-  std::vector<std::vector<std::size_t>> shapes;
-  for (const auto& [name, x] : args) {
-    nb::object a;
-    try {
-      a = np.attr("asarray")(x, "dtype"_a = "float64");
-    } catch (nb::python_error& e) {
-      throw nb::type_error((std::string(name) + ": expected a number or an array of numbers (" + e.what() + ")").c_str());
-    }
-    std::vector<std::size_t> s;
-    for (nb::handle d : nb::tuple(a.attr("shape"))) s.push_back(nb::cast<std::size_t>(d));
-    arrays.push_back(a);
-    shapes.push_back(s);
+namespace {
+
+/// A shape as text: "(3,)", "(2,3)".
+std::string shape_text(const std::vector<std::size_t>& v) {
+  std::string t = "(";
+  for (std::size_t i = 0; i < v.size(); ++i) t += std::to_string(v[i]) + (v.size() == 1 || i + 1 < v.size() ? "," : "");
+  return t + ")";
+}
+
+/// An argument as a float64 array (numpy.asarray; TypeError naming the argument otherwise) and its shape.
+std::pair<nb::object, std::vector<std::size_t>> as_float_array(const nb::object& np, const char* name, nb::handle x) {
+  nb::object a;
+  try {
+    a = np.attr("asarray")(x, "dtype"_a = "float64");
+  } catch (nb::python_error& e) {
+    throw nb::type_error((std::string(name) + ": expected a number or an array of numbers (" + e.what() + ")").c_str());
   }
+  std::vector<std::size_t> s;
+  for (nb::handle d : nb::tuple(a.attr("shape"))) s.push_back(nb::cast<std::size_t>(d));
+  return {a, s};
+}
+
+/// The shape the arguments' shapes broadcast to (NumPy rules); ValueError naming two that do not.
+std::vector<std::size_t> common_shape(const std::vector<const char*>& names,
+                                      const std::vector<std::vector<std::size_t>>& shapes) {
   std::size_t nd = 0;
   for (const auto& s : shapes) nd = std::max(nd, s.size());
-  r.shape.assign(nd, 1);
+  std::vector<std::size_t> shape(nd, 1);
   std::vector<std::size_t> set_by(nd, 0);  // the argument that gave each axis its length
-  auto text = [](const std::vector<std::size_t>& v) {
-    std::string t = "(";
-    for (std::size_t i = 0; i < v.size(); ++i) t += std::to_string(v[i]) + (v.size() == 1 || i + 1 < v.size() ? "," : "");
-    return t + ")";
-  };
-  std::vector<const char*> names;
-  for (const auto& a : args) names.push_back(a.first);
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     const auto& s = shapes[k];
     for (std::size_t j = 0; j < s.size(); ++j) {
       const std::size_t axis = nd - s.size() + j;
-      std::size_t& d = r.shape[axis];
+      std::size_t& d = shape[axis];
       if (s[j] == 1) continue;
       if (d == 1) {
         d = s[j];
         set_by[axis] = k;
       } else if (d != s[j]) {
-        throw nb::value_error((std::string("arguments do not broadcast: ") + names[k] + " has shape " + text(s) + " and " +
-                               names[set_by[axis]] + " has shape " + text(shapes[set_by[axis]]))
+        throw nb::value_error((std::string("arguments do not broadcast: ") + names[k] + " has shape " + shape_text(s) +
+                               " and " + names[set_by[axis]] + " has shape " + shape_text(shapes[set_by[axis]]))
                                   .c_str());
       }
     }
   }
+  return shape;
+}
+
+/// The view of an argument `a` of shape `s` in a broadcast of shape `shape`: scalars and 1-D arrays
+/// in place, other layouts through one contiguous copy; the array read is appended to `keep`.
+View view_of(const nb::object& np, nb::object a, const std::vector<std::size_t>& s,
+             const std::vector<std::size_t>& shape, std::vector<nb::object>& keep) {
+  std::size_t size = 1;
+  for (std::size_t d : s) size *= d;
+  View v;
+  if (size == 1) {
+    v.stride = 0;
+  } else if (!(s.size() == 1 && shape.size() == 1) &&
+             !(s == shape && nb::cast<bool>(a.attr("flags").attr("c_contiguous")))) {
+    a = np.attr("ascontiguousarray")(np.attr("broadcast_to")(a, nb::tuple(nb::cast(shape))));
+  }
+  const auto t = nb::cast<nb::ndarray<const double, nb::device::cpu>>(a);
+  v.p = t.data();
+  if (size != 1) v.stride = t.ndim() == 1 ? static_cast<std::ptrdiff_t>(t.stride(0)) : 1;
+  keep.push_back(a);
+  return v;
+}
+
+}  // namespace
+
+Broadcast broadcast(std::initializer_list<std::pair<const char*, nb::handle>> args) {
+  nb::object np = numpy();
+  std::vector<nb::object> arrays;
+  std::vector<std::vector<std::size_t>> shapes;
+  std::vector<const char*> names;
+  for (const auto& [name, x] : args) {
+    auto [a, s] = as_float_array(np, name, x);
+    arrays.push_back(a);
+    shapes.push_back(s);
+    names.push_back(name);
+  }
+  Broadcast r;
+  r.shape = common_shape(names, shapes);
   r.n = 1;
   for (std::size_t d : r.shape) r.n *= d;
-  for (std::size_t i = 0; i < arrays.size(); ++i) {
-    nb::object a = arrays[i];
-    std::size_t size = 1;
-    for (std::size_t d : shapes[i]) size *= d;
-    View v;
-    if (size == 1) {
-      v.stride = 0;
-    } else if (!(shapes[i].size() == 1 && nd == 1) &&
-               !(shapes[i] == r.shape && nb::cast<bool>(a.attr("flags").attr("c_contiguous")))) {
-      a = np.attr("ascontiguousarray")(np.attr("broadcast_to")(a, nb::tuple(nb::cast(r.shape))));
-    }
-    const auto t = nb::cast<nb::ndarray<const double, nb::device::cpu>>(a);
-    v.p = t.data();
-    if (size != 1) v.stride = t.ndim() == 1 ? static_cast<std::ptrdiff_t>(t.stride(0)) : 1;
-    r.views.push_back(v);
-    r.keep.push_back(a);
-  }
+  for (std::size_t i = 0; i < arrays.size(); ++i) r.views.push_back(view_of(np, arrays[i], shapes[i], r.shape, r.keep));
   return r;
 }
 
@@ -236,16 +259,11 @@ double utc_time(nb::handle t, const char* name) {
   return utc_seconds(y, mo, d, h, mi, sec);
 }
 
-}  // namespace badatp::py
+// --- The module's parts: one function per class or topic, called by NB_MODULE in this order (the
+// order in which the classes are registered). -----------------------------------------------------
+namespace {
 
-using namespace badatp;
-using namespace badatp::py;
-using nb::literals::operator""_a;
-
-NB_MODULE(_badatp, m) {
-  m.doc() = "badatp's C++ core (BADA 3.7 models, tables, trajectories, fleets); use the package badatp.";
-  m.attr("__version__") = version_string;
-
+void bind_exceptions(nb::module_& m) {
   g_load_error = PyErr_NewExceptionWithDoc(
       "badatp.LoadError",
       "A BADA file, a flight plan or a GRIB file that cannot be read, or an unknown aircraft code.\n\n"
@@ -267,8 +285,9 @@ NB_MODULE(_badatp, m) {
   m.attr("PredictionError") = nb::handle(g_prediction_error);
   m.attr("FlightPlanError") = nb::handle(g_flight_plan_error);
   nb::register_exception_translator(translate);
+}
 
-  // --- BADA data ------------------------------------------------------------------------------
+void bind_aero_config(nb::module_& m) {
   nb::class_<AeroConfig>(m, "AeroConfig", "One aerodynamic configuration line of the OPF (6.4.5), read-only.")
       .def_ro("phase", &AeroConfig::phase, "'CR', 'IC', 'TO', 'AP' or 'LD'")
       .def_ro("name", &AeroConfig::name, "flap setting name, e.g. 'Clean'")
@@ -278,11 +297,11 @@ NB_MODULE(_badatp, m) {
       .def("__repr__", [](const AeroConfig& a) {
         return "AeroConfig(" + a.phase + " '" + a.name + "', vstall_kt=" + num_text(a.vstall_kt) + ")";
       });
+}
 
-  nb::class_<Opf>(m, "OPF",
-                  "The Operations Performance File of a model (BADA 3.7 section 6.4) in the file's units (t, kt, ft, "
-                  "m^2), read-only.")
-      .def_ro("actype", &Opf::actype, "model code, e.g. 'A306__'")
+/// The OPF's identification, masses and flight envelope.
+void bind_opf_envelope(nb::class_<Opf>& c) {
+  c.def_ro("actype", &Opf::actype, "model code, e.g. 'A306__'")
       .def_ro("engine_description", &Opf::engine_description, "comment line after the Actype line")
       .def_ro("n_engines", &Opf::n_engines, "number of engines")
       .def_prop_ro("engine", [](const Opf& o) { return engine_name(o.engine); }, "'jet', 'turboprop' or 'piston'")
@@ -296,8 +315,12 @@ NB_MODULE(_badatp, m) {
       .def_ro("mmo", &Opf::mmo, "maximum operating Mach number M_MO [-]")
       .def_ro("h_mo_ft", &Opf::h_mo_ft, "maximum operating altitude h_MO [ft]")
       .def_ro("h_max_ft", &Opf::h_max_ft, "maximum altitude at MTOW and ISA h_max [ft] (0: h_MO)")
-      .def_ro("g_t_ft_per_K", &Opf::g_t_ft_per_K, "temperature gradient on the maximum altitude G_t [ft/K]")
-      .def_ro("n_drag_data_sets", &Opf::n_drag_data_sets, "'ndrst'")
+      .def_ro("g_t_ft_per_K", &Opf::g_t_ft_per_K, "temperature gradient on the maximum altitude G_t [ft/K]");
+}
+
+/// The OPF's aerodynamics.
+void bind_opf_aerodynamics(nb::class_<Opf>& c) {
+  c.def_ro("n_drag_data_sets", &Opf::n_drag_data_sets, "'ndrst'")
       .def_ro("s_m2", &Opf::s_m2, "reference wing surface area S [m^2]")
       .def_ro("c_lbo", &Opf::c_lbo, "buffet onset lift coefficient C_Lbo(M=0) [-] (jets)")
       .def_ro("k_buffet", &Opf::k_buffet, "buffeting gradient k [-] (jets)")
@@ -314,9 +337,13 @@ NB_MODULE(_badatp, m) {
       .def_ro("cd0_spoiler", &Opf::cd0_spoiler, "C_D0 of the spoiler line [-] (unused)")
       .def_ro("cd2_spoiler", &Opf::cd2_spoiler, "C_D2 of the spoiler line [-] (unused)")
       .def_ro("cd0_brakes", &Opf::cd0_brakes, "C_D0 of the brakes line [-] (unused)")
-      .def_ro("cd2_brakes", &Opf::cd2_brakes, "C_D2 of the brakes line [-] (unused)")
-      .def_prop_ro("ctc", [](const Opf& o) { return as_tuple(o.ctc); },
-                   "max climb thrust coefficients (C_Tc,1 .. C_Tc,5): [N] or [kt N], [ft], [1/ft^2] or [N] or [kt N], [K], [1/K]")
+      .def_ro("cd2_brakes", &Opf::cd2_brakes, "C_D2 of the brakes line [-] (unused)");
+}
+
+/// The OPF's thrust, fuel and ground lines.
+void bind_opf_engine_and_ground(nb::class_<Opf>& c) {
+  c.def_prop_ro("ctc", [](const Opf& o) { return as_tuple(o.ctc); },
+                "max climb thrust coefficients (C_Tc,1 .. C_Tc,5): [N] or [kt N], [ft], [1/ft^2] or [N] or [kt N], [K], [1/K]")
       .def_ro("ctdes_low", &Opf::ctdes_low, "low altitude descent thrust coefficient C_Tdes,low [-]")
       .def_ro("ctdes_high", &Opf::ctdes_high, "high altitude descent thrust coefficient C_Tdes,high [-]")
       .def_ro("h_des_ft", &Opf::h_des_ft, "transition altitude of the descent thrust h_des [ft]")
@@ -336,7 +363,18 @@ NB_MODULE(_badatp, m) {
       .def_ro("creation_date", &Opf::creation_date, "creation date as printed")
       .def_ro("modification_date", &Opf::modification_date, "modification date as printed")
       .def("__repr__", [](const Opf& o) { return "OPF(" + o.actype + ", " + engine_name(o.engine) + ")"; });
+}
 
+void bind_opf(nb::module_& m) {
+  auto c = nb::class_<Opf>(m, "OPF",
+                           "The Operations Performance File of a model (BADA 3.7 section 6.4) in the file's units (t, kt, "
+                           "ft, m^2), read-only.");
+  bind_opf_envelope(c);
+  bind_opf_aerodynamics(c);
+  bind_opf_engine_and_ground(c);
+}
+
+void bind_apf(nb::module_& m) {
   nb::class_<ApfSpeeds>(m, "ApfSpeeds", "One mass class line of the APF (6.5.2): CAS [kt], Mach [-]; read-only.")
       .def_ro("version", &ApfSpeeds::version, "version field, e.g. '100'")
       .def_ro("engine", &ApfSpeeds::engine, "engine field (may be blank)")
@@ -370,7 +408,9 @@ NB_MODULE(_badatp, m) {
       .def_ro("creation_date", &Apf::creation_date, "creation date as printed")
       .def_ro("modification_date", &Apf::modification_date, "modification date as printed")
       .def("__repr__", [](const Apf& a) { return "APF(" + a.company + ")"; });
+}
 
+void bind_globals(nb::module_& m) {
   nb::class_<Globals>(m, "Globals",
                       "The global aircraft parameters of BADA.GPF (section 5) in the file's units (ft/s^2, deg, ft, kt), "
                       "read-only.")
@@ -406,7 +446,9 @@ NB_MODULE(_badatp, m) {
       .def_ro("c_red_piston", &Globals::c_red_piston, "reduced climb power coefficient, pistons [-]")
       .def_ro("c_red_jet", &Globals::c_red_jet, "reduced climb power coefficient, jets [-]")
       .def("__repr__", [](const Globals&) { return std::string("Globals(BADA.GPF)"); });
+}
 
+nb::class_<AircraftHandle> bind_aircraft(nb::module_& m) {
   auto aircraft = nb::class_<AircraftHandle>(
       m, "Aircraft",
       "An aircraft model (OPF and APF) with the global parameters of its database; made by Database.load().\n"
@@ -427,24 +469,41 @@ NB_MODULE(_badatp, m) {
       .def("__repr__", [](const AircraftHandle& a) {
         return "Aircraft(" + a.stem + ", " + engine_name(a.model->opf.engine) + ", m_ref " + num_text(a.model->opf.m_ref_t) + " t)";
       });
+  return aircraft;
+}
 
+/// Database(path): the directory opened (None: the package's data, badatp.DATA_DIR).
+void open_database(DatabaseHandle* self, nb::handle path) {
+  std::filesystem::path dir;
+  if (path.is_none()) dir = nb::cast<std::filesystem::path>(nb::module_::import_("badatp").attr("DATA_DIR"));
+  else dir = nb::cast<std::filesystem::path>(path);
+  new (self) DatabaseHandle{};
+  auto db = std::make_shared<const Database>(Database::open(dir));
+  self->globals = std::make_shared<const Globals>(db->globals());
+  self->db = std::move(db);
+}
+
+/// Database.load(code): the model with the database's globals.
+AircraftHandle load_aircraft(const DatabaseHandle& d, const std::string& code) {
+  LoadedModel lm = d.db->load_checked(code);
+  AircraftHandle a;
+  a.model = std::make_shared<const AircraftModel>(std::move(lm.model));
+  a.globals = d.globals;
+  a.code = code;
+  a.stem = lm.resolution.stem;
+  a.resolved_by = to_string(lm.resolution.how);
+  a.via = lm.resolution.via;
+  for (const auto& w : lm.warnings) a.warnings.push_back(w.to_string());
+  return a;
+}
+
+void bind_database(nb::module_& m) {
   nb::class_<DatabaseHandle>(m, "Database",
                              "A BADA 3 release directory: BADA.GPF, the synonym files and the OPF/APF files of its models.")
-      .def(
-          "__init__",
-          [](DatabaseHandle* self, nb::handle path) {
-            std::filesystem::path dir;
-            if (path.is_none()) dir = nb::cast<std::filesystem::path>(nb::module_::import_("badatp").attr("DATA_DIR"));
-            else dir = nb::cast<std::filesystem::path>(path);
-            new (self) DatabaseHandle{};
-            auto db = std::make_shared<const Database>(Database::open(dir));
-            self->globals = std::make_shared<const Globals>(db->globals());
-            self->db = std::move(db);
-          },
-          "path"_a = nb::none(),
-          nb::sig("def __init__(self, path: str | os.PathLike[str] | None = None) -> None"),
-          "Open a BADA 3 directory (None: the manual's A306 example carried by the package, badatp.DATA_DIR).\n\n"
-          "Raises LoadError when the directory cannot be read, has no BADA.GPF, or a synonym file is malformed.")
+      .def("__init__", [](DatabaseHandle* self, nb::handle path) { open_database(self, path); }, "path"_a = nb::none(),
+           nb::sig("def __init__(self, path: str | os.PathLike[str] | None = None) -> None"),
+           "Open a BADA 3 directory (None: the manual's A306 example carried by the package, badatp.DATA_DIR).\n\n"
+           "Raises LoadError when the directory cannot be read, has no BADA.GPF, or a synonym file is malformed.")
       .def_prop_ro("path", [](const DatabaseHandle& d) { return d.db->dir().string(); }, "the directory")
       .def("codes", [](const DatabaseHandle& d) { return d.db->known_codes(); },
            "Every code the database knows (file stems, ICAO designators of the synonym files, old codes), "
@@ -454,24 +513,10 @@ NB_MODULE(_badatp, m) {
         for (const auto& f : d.db->models()) s.push_back(f.stem);
         return s;
       }, "The file stems of the models with an OPF, sorted.")
-      .def(
-          "load",
-          [](const DatabaseHandle& d, const std::string& code) {
-            LoadedModel lm = d.db->load_checked(code);
-            AircraftHandle a;
-            a.model = std::make_shared<const AircraftModel>(std::move(lm.model));
-            a.globals = d.globals;
-            a.code = code;
-            a.stem = lm.resolution.stem;
-            a.resolved_by = to_string(lm.resolution.how);
-            a.via = lm.resolution.via;
-            for (const auto& w : lm.warnings) a.warnings.push_back(w.to_string());
-            return a;
-          },
-          "code"_a,
-          "Load a model: an ICAO designator (through the synonym files), a file stem ('A306__') or an old code,\n"
-          "case-insensitive. Raises LoadError for an unknown code (its suggestions are the closest known codes)\n"
-          "or a malformed file (file, line, columns and field named).")
+      .def("load", &load_aircraft, "code"_a,
+           "Load a model: an ICAO designator (through the synonym files), a file stem ('A306__') or an old code,\n"
+           "case-insensitive. Raises LoadError for an unknown code (its suggestions are the closest known codes)\n"
+           "or a malformed file (file, line, columns and field named).")
       .def_prop_ro("globals", [](const DatabaseHandle& d) -> const Globals& { return *d.globals; },
                    nb::rv_policy::reference_internal, "the global parameters of BADA.GPF (Globals)")
       .def_prop_ro("globals_notes", [](const DatabaseHandle& d) { return d.db->globals_notes(); },
@@ -487,8 +532,9 @@ NB_MODULE(_badatp, m) {
       .def("__repr__", [](const DatabaseHandle& d) {
         return "Database('" + d.db->dir().string() + "', " + std::to_string(d.db->models().size()) + " models)";
       });
+}
 
-  // --- Weather --------------------------------------------------------------------------------
+void bind_weather(nb::module_& m) {
   nb::class_<WeatherHandle>(m, "Weather",
                             "A GRIB weather field (u, v, t on pressure levels) read by read_weather(); give it to "
                             "Aircraft.predict(weather=...) or Fleet.add(weather=...).")
@@ -520,8 +566,9 @@ NB_MODULE(_badatp, m) {
       "files"_a, nb::sig("def read_weather(files: str | os.PathLike[str] | Sequence[str | os.PathLike[str]]) -> Weather"),
       "Read u, v and t on pressure levels from GRIB2/GRIB1 files (ecCodes) into one weather field.\n"
       "Raises LoadError naming the file and message for an unreadable or unsupported file.");
+}
 
-  // --- Atmosphere and airspeeds ---------------------------------------------------------------
+void bind_atmosphere(nb::module_& m) {
   m.def(
       "atmosphere",
       [](nb::handle h, nb::handle isa, const std::string& model) {
@@ -545,13 +592,23 @@ NB_MODULE(_badatp, m) {
       "model: 'bada37' (the manual as printed: the pressure profile moves with the temperature deviation) or\n"
       "'pressure-altitude' (h_m is pressure altitude; T = T_ISA(h) + isa_dev_K). Arguments broadcast (NumPy\n"
       "rules); NaN altitudes give NaN. Returns Air(T_K [K], p_Pa [Pa], rho_kgm3 [kg/m^3], a_mps [m/s]).");
+}
+
+/// f(x, air) element by element over the broadcast of (x, h_m, isa_dev_K), the argument x named
+/// x_name: the airspeed conversions.
+template <class F>
+nb::object at_altitude(const char* x_name, nb::handle x, nb::handle h, nb::handle isa, const std::string& model, F f) {
+  const AtmosphereModel md = parse_model(model);
+  const Broadcast b = broadcast({{x_name, x}, {"h_m", h}, {"isa_dev_K", isa}});
+  require_finite(b.views[2], b.n, "isa_dev_K");
+  return elementwise(b, [&](std::size_t i) { return f(b.views[0][i], air_at(b, 1, 2, i, md)); });
+}
+
+void bind_airspeeds(nb::module_& m) {
   m.def(
       "cas_to_tas",
       [](nb::handle v, nb::handle h, nb::handle isa, const std::string& model) {
-        const AtmosphereModel md = parse_model(model);
-        const Broadcast b = broadcast({{"vcas_mps", v}, {"h_m", h}, {"isa_dev_K", isa}});
-        require_finite(b.views[2], b.n, "isa_dev_K");
-        return elementwise(b, [&](std::size_t i) { return cas_to_tas(b.views[0][i], air_at(b, 1, 2, i, md)); });
+        return at_altitude("vcas_mps", v, h, isa, model, [](double x, const Air& air) { return cas_to_tas(x, air); });
       },
       "vcas_mps"_a, "h_m"_a, "isa_dev_K"_a = 0.0, "model"_a = "bada37",
       nb::sig("def cas_to_tas(vcas_mps: ArrayLike, h_m: ArrayLike, isa_dev_K: ArrayLike = 0.0, model: str = 'bada37') -> NDArray[numpy.float64]"),
@@ -559,10 +616,7 @@ NB_MODULE(_badatp, m) {
   m.def(
       "tas_to_cas",
       [](nb::handle v, nb::handle h, nb::handle isa, const std::string& model) {
-        const AtmosphereModel md = parse_model(model);
-        const Broadcast b = broadcast({{"vtas_mps", v}, {"h_m", h}, {"isa_dev_K", isa}});
-        require_finite(b.views[2], b.n, "isa_dev_K");
-        return elementwise(b, [&](std::size_t i) { return tas_to_cas(b.views[0][i], air_at(b, 1, 2, i, md)); });
+        return at_altitude("vtas_mps", v, h, isa, model, [](double x, const Air& air) { return tas_to_cas(x, air); });
       },
       "vtas_mps"_a, "h_m"_a, "isa_dev_K"_a = 0.0, "model"_a = "bada37",
       nb::sig("def tas_to_cas(vtas_mps: ArrayLike, h_m: ArrayLike, isa_dev_K: ArrayLike = 0.0, model: str = 'bada37') -> NDArray[numpy.float64]"),
@@ -570,10 +624,7 @@ NB_MODULE(_badatp, m) {
   m.def(
       "mach_to_tas",
       [](nb::handle mach, nb::handle h, nb::handle isa, const std::string& model) {
-        const AtmosphereModel md = parse_model(model);
-        const Broadcast b = broadcast({{"mach", mach}, {"h_m", h}, {"isa_dev_K", isa}});
-        require_finite(b.views[2], b.n, "isa_dev_K");
-        return elementwise(b, [&](std::size_t i) { return mach_to_tas(b.views[0][i], air_at(b, 1, 2, i, md)); });
+        return at_altitude("mach", mach, h, isa, model, [](double x, const Air& air) { return mach_to_tas(x, air); });
       },
       "mach"_a, "h_m"_a, "isa_dev_K"_a = 0.0, "model"_a = "bada37",
       nb::sig("def mach_to_tas(mach: ArrayLike, h_m: ArrayLike, isa_dev_K: ArrayLike = 0.0, model: str = 'bada37') -> NDArray[numpy.float64]"),
@@ -581,10 +632,7 @@ NB_MODULE(_badatp, m) {
   m.def(
       "tas_to_mach",
       [](nb::handle v, nb::handle h, nb::handle isa, const std::string& model) {
-        const AtmosphereModel md = parse_model(model);
-        const Broadcast b = broadcast({{"vtas_mps", v}, {"h_m", h}, {"isa_dev_K", isa}});
-        require_finite(b.views[2], b.n, "isa_dev_K");
-        return elementwise(b, [&](std::size_t i) { return tas_to_mach(b.views[0][i], air_at(b, 1, 2, i, md)); });
+        return at_altitude("vtas_mps", v, h, isa, model, [](double x, const Air& air) { return tas_to_mach(x, air); });
       },
       "vtas_mps"_a, "h_m"_a, "isa_dev_K"_a = 0.0, "model"_a = "bada37",
       nb::sig("def tas_to_mach(vtas_mps: ArrayLike, h_m: ArrayLike, isa_dev_K: ArrayLike = 0.0, model: str = 'bada37') -> NDArray[numpy.float64]"),
@@ -603,7 +651,28 @@ NB_MODULE(_badatp, m) {
       nb::sig("def crossover_altitude(vcas_mps: ArrayLike, mach: ArrayLike, isa_dev_K: ArrayLike = 0.0, model: str = 'bada37') -> NDArray[numpy.float64]"),
       "Crossover (CAS/Mach transition) altitude [m] of calibrated airspeed vcas_mps [m/s] (> 0) and Mach [-] (> 0)\n"
       "(section 3.2 (g)).");
+}
 
+}  // namespace
+
+}  // namespace badatp::py
+
+using namespace badatp;
+using namespace badatp::py;
+
+NB_MODULE(_badatp, m) {
+  m.doc() = "badatp's C++ core (BADA 3.7 models, tables, trajectories, fleets); use the package badatp.";
+  m.attr("__version__") = version_string;
+  bind_exceptions(m);
+  bind_aero_config(m);
+  bind_opf(m);
+  bind_apf(m);
+  bind_globals(m);
+  auto aircraft = bind_aircraft(m);
+  bind_database(m);
+  bind_weather(m);
+  bind_atmosphere(m);
+  bind_airspeeds(m);
   bind_performance(m, aircraft);
   bind_predict(m, aircraft);
   bind_fleet(m);
