@@ -194,17 +194,10 @@ nb::ndarray<nb::numpy, T, nb::ndim<1>> view(PyFleet& f, A& a) {
 
 }  // namespace
 
-void bind_fleet(nb::module_& m) {
-  auto cls = nb::class_<PyFleet>(
-      m, "Fleet",
-      "Aircraft of any mix of types stepped together by one fixed step (badatp::Fleet: a vectorised kernel with\n"
-      "the scalar step's physics, bit for bit the C++ step()).\n\n"
-      "The state arrays (t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m, lat_deg, lon_deg,\n"
-      "track_deg, heading_deg: float64; phase, config: int32; flags: uint32) are NumPy views of the fleet's\n"
-      "own arrays, without a copy, in the order of `ids`; step() updates them in place. A view is valid\n"
-      "until the next add() or remove() (which may move or reorder the arrays; Fleet(capacity) reserves\n"
-      "room so that adding does not move them): take the views again after either. Elements may be written\n"
-      "between steps (the next step re-derives that aircraft's mode).");
+namespace {
+
+/// The Fleet's methods and properties other than the state arrays.
+void bind_fleet_methods(nb::class_<PyFleet>& cls) {
   cls.def(nb::init<std::size_t>(), "capacity"_a = 0, "A fleet with room for `capacity` aircraft.")
       .def(
           "add",
@@ -251,6 +244,10 @@ void bind_fleet(nb::module_& m) {
       }, "aircraft-steps taken by the vectorised kernel and by the scalar step")
       .def("__len__", [](PyFleet& f) { return f.fleet_.size(); })
       .def("__contains__", [](PyFleet& f, FleetId id) { return f.fleet_.contains(id); });
+}
+
+/// The state arrays: views of the fleet's own arrays.
+void bind_fleet_views(nb::class_<PyFleet>& cls) {
 #define BADATP_VIEW(T, name, doc)                                                                        \
   cls.def_prop_ro(                                                                                      \
       #name, [](PyFleet& f) { return view<T>(f, f.fleet_.name); }, nb::rv_policy::reference_internal, \
@@ -271,6 +268,23 @@ void bind_fleet(nb::module_& m) {
   BADATP_VIEW(int, config, "configuration: TO 0, IC 1, CR 2, AP 3, LD 4");
   BADATP_VIEW(std::uint32_t, flags, "sticky SampleFlag bits");
 #undef BADATP_VIEW
+}
+
+}  // namespace
+
+void bind_fleet(nb::module_& m) {
+  auto cls = nb::class_<PyFleet>(
+      m, "Fleet",
+      "Aircraft of any mix of types stepped together by one fixed step (badatp::Fleet: a vectorised kernel with\n"
+      "the scalar step's physics, bit for bit the C++ step()).\n\n"
+      "The state arrays (t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, cruise_h_m, tod_m, lat_deg, lon_deg,\n"
+      "track_deg, heading_deg: float64; phase, config: int32; flags: uint32) are NumPy views of the fleet's\n"
+      "own arrays, without a copy, in the order of `ids`; step() updates them in place. A view is valid\n"
+      "until the next add() or remove() (which may move or reorder the arrays; Fleet(capacity) reserves\n"
+      "room so that adding does not move them): take the views again after either. Elements may be written\n"
+      "between steps (the next step re-derives that aircraft's mode).");
+  bind_fleet_methods(cls);
+  bind_fleet_views(cls);
 }
 
 }  // namespace badatp::py
