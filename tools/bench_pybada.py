@@ -140,16 +140,8 @@ def aircraft_loader(pb, dataset, name):
     return lambda: pb.Bada3Aircraft(badaVersion="DUMMY", acName=name, filePath=dataset)
 
 
-def point_scenarios(pb, AC):
-    """The atmosphere, + CAS->TAS, and the full climb point of J2M at FL200, CAS 290 kt, m_ref, ISA.
-
-    Returns the scenarios and the report's "point" entry (inputs and the values computed)."""
-    atm, const = pb.atm, pb.const
-    Hp_ft, cas_kt, dT, config = 20000.0, 290.0, 0.0, "CR"
-    mass = float(AC.mass["reference"])
-    h = Hp_ft * FT2M
-    cas = cas_kt * KT2MS
-
+def _atmosphere_fn(atm, const, h, dT):
+    """The atmosphere at (h, dT) as the scenario 'atmosphere' computes it."""
     def atmosphere_point():
         theta, delta, sigma = atm.atmosphereProperties(h, dT)
         T = theta * const.temp_0
@@ -158,6 +150,11 @@ def point_scenarios(pb, AC):
         a = atm.aSound(theta)
         return T, p, rho, a
 
+    return atmosphere_point
+
+
+def _cas2tas_fn(atm, const, h, dT, cas):
+    """The atmosphere and the TAS of `cas` at (h, dT): the scenario 'atmosphere_cas2tas'."""
     def atmosphere_cas2tas_point():
         theta, delta, sigma = atm.atmosphereProperties(h, dT)
         T = theta * const.temp_0
@@ -167,6 +164,11 @@ def point_scenarios(pb, AC):
         tas = atm.cas2Tas(cas, delta, sigma)
         return T, p, rho, a, tas
 
+    return atmosphere_cas2tas_point
+
+
+def _full_point_fn(atm, const, AC, h, dT, cas, mass, config):
+    """One climb point of AC at (h, dT, cas, mass): the scenario 'full_point'."""
     def full_point():
         theta, delta, sigma = atm.atmosphereProperties(h, dT)
         T = theta * const.temp_0
@@ -184,26 +186,44 @@ def point_scenarios(pb, AC):
         ff = AC.ff(h=h, v=tas, T=thr, config=config, flightPhase="Climb")
         return T, p, rho, a, tas, M, CL, CD, D, thr, esf, rocd, ff
 
+    return full_point
+
+
+def _point_report(full_values, Hp_ft, cas_kt, mass, dT, config):
+    """The report's "point" entry: the inputs and the values of one full point."""
     names = ["T_K", "p_Pa", "rho_kgm3", "a_ms", "TAS_ms", "M", "CL", "CD", "drag_N",
              "thrust_N", "ESF", "ROCD_ms", "fuel_flow_kgs"]
-    values = {k: float(v) for k, v in zip(names, full_point())}
+    values = {k: float(v) for k, v in zip(names, full_values)}
     values["TAS_kt"] = values["TAS_ms"] / KT2MS
     values["ROCD_fpm"] = values["ROCD_ms"] / FT2M * 60.0
     values["fuel_flow_kgmin"] = values["fuel_flow_kgs"] * 60.0
-    point = {
+    return {
         "inputs": {"Hp_ft": Hp_ft, "CAS_kt": cas_kt, "mass_kg": mass, "deltaTemp_K": dT,
                    "config": config, "rating": "MCMB", "flightEvolution": "constCAS",
                    "flightPhase": "Climb"},
         "values": values,
     }
+
+
+def point_scenarios(pb, AC):
+    """The atmosphere, + CAS->TAS, and the full climb point of J2M at FL200, CAS 290 kt, m_ref, ISA.
+
+    Returns the scenarios and the report's "point" entry (inputs and the values computed)."""
+    atm, const = pb.atm, pb.const
+    Hp_ft, cas_kt, dT, config = 20000.0, 290.0, 0.0, "CR"
+    mass = float(AC.mass["reference"])
+    h = Hp_ft * FT2M
+    cas = cas_kt * KT2MS
+    full_point = _full_point_fn(atm, const, AC, h, dT, cas, mass, config)
+    point = _point_report(full_point(), Hp_ft, cas_kt, mass, dT, config)
     scenarios = [
         Scenario("atmosphere",
                  "atmosphereProperties(h, dT) -> theta, delta, sigma; T=theta*T0, p=delta*p0,"
                  " rho=sigma*rho0; aSound(theta). Scalar Python floats, h = FL200 in m, ISA.",
-                 atmosphere_point),
+                 _atmosphere_fn(atm, const, h, dT)),
         Scenario("atmosphere_cas2tas",
                  "atmosphere (as above) + cas2Tas(cas, delta, sigma); CAS 290 kt at FL200, ISA.",
-                 atmosphere_cas2tas_point),
+                 _cas2tas_fn(atm, const, h, dT, cas)),
         Scenario("full_point",
                  "atmosphere + cas2Tas + tas2Mach + AC.CL + AC.CD('CR') + AC.D + AC.Thrust('MCMB')"
                  " + AC.esf(constCAS) + AC.ROCD + AC.ff(flightPhase='Climb'); J2M, FL200, CAS 290 kt,"
@@ -232,19 +252,9 @@ def table_scenarios(pb, AC, out_dir):
     ]
 
 
-def mission_scenario(pb, AC, args):
-    """TCL climb to the cruise level, cruise at constant Mach, descent to 0 ft (BADA schedules).
-
-    Returns the scenario (its callable returns the phases as (name, FlightTrajectory)) and the
-    report's description of its inputs."""
-    TCL, myTypes = pb.TCL, pb.myTypes
-    mass = float(AC.mass["reference"])
-    cruise_hp = args.cruise_fl * 100.0
-    accel_kind = myTypes.AccelerationLevelKind[args.accel_kind]
-    meteo = myTypes.Meteo(wS=0.0, deltaTemp=0.0)
-    Mcr = float(AC.flightEnvelope.getSpeedSchedule(phase="Cruise")[2])
-    inputs = {
-        "initial_mass_kg": mass,
+def _mission_inputs(args, cruise_hp, Mcr):
+    """The report's description of the mission's three phases."""
+    return {
         "climb": f"TCL.apcClimbCalculation(CASMACH, BADA speed schedule, 0 -> {cruise_hp:.0f} ft,"
         f" step {args.alt_step:.0f} ft, accelerationLevelKind={args.accel_kind},"
         f" stepSpeed={args.speed_step:g} kt, BADA take-off procedure, no reduced power)",
@@ -255,6 +265,9 @@ def mission_scenario(pb, AC, args):
         f" stepSpeed={args.speed_step:g} kt)",
     }
 
+
+def _mission_fn(TCL, myTypes, AC, args, mass, cruise_hp, accel_kind, meteo, Mcr):
+    """The mission: its callable returns the phases as (name, FlightTrajectory)."""
     def altitudes(initial, final):
         return myTypes.PressureAltitude(initPressureAltitude=initial, finalPressureAltitude=final,
                                         stepPressureAltitude=args.alt_step)
@@ -298,6 +311,22 @@ def mission_scenario(pb, AC, args):
         phases.append(("descent", descent))
         return phases
 
+    return mission
+
+
+def mission_scenario(pb, AC, args):
+    """TCL climb to the cruise level, cruise at constant Mach, descent to 0 ft (BADA schedules).
+
+    Returns the scenario (its callable returns the phases as (name, FlightTrajectory)) and the
+    report's description of its inputs."""
+    TCL, myTypes = pb.TCL, pb.myTypes
+    mass = float(AC.mass["reference"])
+    cruise_hp = args.cruise_fl * 100.0
+    accel_kind = myTypes.AccelerationLevelKind[args.accel_kind]
+    meteo = myTypes.Meteo(wS=0.0, deltaTemp=0.0)
+    Mcr = float(AC.flightEnvelope.getSpeedSchedule(phase="Cruise")[2])
+    inputs = {"initial_mass_kg": mass, **_mission_inputs(args, cruise_hp, Mcr)}
+    mission = _mission_fn(TCL, myTypes, AC, args, mass, cruise_hp, accel_kind, meteo, Mcr)
     covers = ("one complete mission: " + "; ".join(inputs[k] for k in ("climb", "cruise", "descent"))
               + "; FlightTrajectory results (pandas DataFrames) included, no file output.")
     return Scenario("mission", covers, mission, args.mission_min_samples), inputs
