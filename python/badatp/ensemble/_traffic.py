@@ -9,7 +9,7 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -152,7 +152,9 @@ def _finish(t: Traffic, base: Path) -> Traffic:
     return t
 
 
-def _read_csv(path: Path) -> Traffic:
+def _csv_header(path: Path) -> tuple[bytes, Any, list[str]]:
+    """A CSV file's bytes, its reader past the header line, and the header's columns (checked: id and
+    aircraft present, none repeated); TrafficError otherwise."""
     try:
         raw = path.read_bytes()
     except OSError as e:
@@ -173,49 +175,62 @@ def _read_csv(path: Path) -> Traffic:
     dup = sorted({h for h in header if header.count(h) > 1})
     if dup:
         raise TrafficError(f"{path}:1: the header repeats the column(s) {', '.join(dup)}")
-    col = {h: j for j, h in enumerate(header)}
-    ignored = [h for h in header if h not in COLUMNS]
-    ids, keys, where, aircraft, plans, errors = [], [], [], [], [], []
-    numbers: dict[str, list[float]] = {k: [] for k in NUMERIC}
+    return raw, rows, header
+
+
+def _csv_records(path: Path, rows: Any) -> Iterator[tuple[int, list[str]]]:
+    """(first line, fields) of each record after the header; blank lines skipped (a row of empty
+    fields is a row: reported, not dropped); TrafficError for malformed CSV."""
     line = 1
     while True:
         try:
             rec = next(rows)
         except StopIteration:
-            break
+            return
         except csv.Error as e:
             raise TrafficError(f"{path}:{rows.line_num}: {e}") from None
         start, line = line + 1, rows.line_num
-        if not rec:
-            continue  # a blank line (a row of empty fields is a row: reported, not dropped)
-        at = f"{path}:{start}"
+        if rec:
+            yield start, rec
+
+
+def _csv_number(k: str, c: str, field_no: int, why: list[str]) -> float:
+    """The number of cell c of column k (NaN: empty, or not a number in range: why it is not appended)."""
+    if c == "":
+        return math.nan
+    try:
+        v = float(c)
+        if not math.isfinite(v):
+            raise ValueError
+    except ValueError:
+        why.append(f"column {k} (field {field_no}): expected a finite number, found '{c}'")
+        v = math.nan
+    bad = None if math.isnan(v) else _out_of_range(k, v)
+    if bad:
+        why.append(f"column {k} (field {field_no}): {bad}")
+        v = math.nan
+    return v
+
+
+def _read_csv(path: Path) -> Traffic:
+    raw, rows, header = _csv_header(path)
+    col = {h: j for j, h in enumerate(header)}
+    ignored = [h for h in header if h not in COLUMNS]
+    ids, keys, where, aircraft, plans, errors = [], [], [], [], [], []
+    numbers: dict[str, list[float]] = {k: [] for k in NUMERIC}
+    for start, rec in _csv_records(path, rows):
         why = []
         if len(rec) != len(header):
             why.append(f"{len(rec)} fields, the header has {len(header)}")
         cell = lambda name: rec[col[name]].strip() if name in col and col[name] < len(rec) else ""  # noqa: E731
         ids.append(cell("id"))
         keys.append(cell("id"))
-        where.append(at)
+        where.append(f"{path}:{start}")
         aircraft.append(cell("aircraft"))
         fp = cell("flight_plan")
         plans.append((fp, "") if fp else None)
         for k in NUMERIC:
-            c = cell(k)
-            if c == "":
-                numbers[k].append(math.nan)
-                continue
-            try:
-                v = float(c)
-                if not math.isfinite(v):
-                    raise ValueError
-            except ValueError:
-                why.append(f"column {k} (field {col[k] + 1}): expected a finite number, found '{c}'")
-                v = math.nan
-            bad = None if math.isnan(v) else _out_of_range(k, v)
-            if bad:
-                why.append(f"column {k} (field {col[k] + 1}): {bad}")
-                v = math.nan
-            numbers[k].append(v)
+            numbers[k].append(_csv_number(k, cell(k), col[k] + 1 if k in col else 0, why))
         errors.append("; ".join(why))
     t = Traffic(str(path), ids, keys, where, aircraft, {k: np.asarray(v, dtype=np.float64) for k, v in numbers.items()},
                 plans, errors, hashlib.sha256(raw).hexdigest(), ignored)
