@@ -106,15 +106,10 @@ def _aircraft(db: Database, code: str, cache: dict) -> Any:
 _AIRCRAFT_CACHE: dict = {}
 
 
-def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, bada_dir: str | None = None,
-                  dt: float = 1.0, model: str = "bada37", samples: bool = False, reduced_power: bool = True,
-                  expedited_descent: bool = False) -> dict:
-    """Predict every member of every flight of a chunk in one call into the C++ predictor. Returns
-    {'summary': pyarrow.Table (rows in flight, member order), 'samples': {flight key: pyarrow.Table} or
-    None, 'stats': {...}}. The result depends only on the rows and the arguments."""
-    import pyarrow as pa
-
-    t0 = time.perf_counter()
+def _chunk_aircraft(chunk: Traffic, bada_dir: str | None) -> tuple[list[str], list[str | None], list[Any], np.ndarray]:
+    """The aircraft of a chunk's flights: the rows' errors with those of unknown codes added, each
+    flight's model (file stem), the models loaded (once each) and each flight's index into them (-1:
+    none)."""
     db = _database(bada_dir)
     cache = _AIRCRAFT_CACHE.setdefault(bada_dir, {})
     n_f = len(chunk)
@@ -135,16 +130,24 @@ def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, ba
             ac_index[a.stem] = len(ac_list)
             ac_list.append(a)
         flight_ac[i] = ac_index[a.stem]
-    ok = np.array([not e for e in errors], dtype=bool)
-    flights = np.flatnonzero(ok)
-    # The plans of the chunk's flights, once each.
+    return errors, model_names, ac_list, flight_ac
+
+
+def _chunk_plans(chunk: Traffic, flights: np.ndarray) -> tuple[list[tuple[str, str]], np.ndarray]:
+    """The plans of the chunk's flights, once each, and each flight's index into them (-1: none)."""
     plan_texts: list[tuple[str, str]] = []
-    flight_plan = np.full(n_f, -1, dtype=np.int32)
+    flight_plan = np.full(len(chunk), -1, dtype=np.int32)
     for i in flights:
         if chunk.plans[i] is not None:
             flight_plan[i] = len(plan_texts)
             plan_texts.append(chunk.plans[i])
-    # One prediction per (flight, member) of the flights without a row error.
+    return plan_texts, flight_plan
+
+
+def _prediction_columns(chunk: Traffic, members: int, seed: int, spread: Spread, flights: np.ndarray,
+                        flight_ac: np.ndarray, flight_plan: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """One prediction per (flight, member) of the flights without a row error: the flight of each
+    and the columns of _predict_batch (the member's perturbed inputs)."""
     rep = np.repeat(flights, members)
     z = np.concatenate([member_normals(seed, chunk.keys[i], members) for i in flights]) if len(flights) else np.zeros((0, 7))
     cols: dict[str, np.ndarray] = {
@@ -155,10 +158,35 @@ def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, ba
         cols[k] = np.ascontiguousarray(v[rep], dtype=np.float64)
     for k, v in perturbations(spread, z).items():
         cols[k] = np.ascontiguousarray(v, dtype=np.float64)
-    r = (_badatp._predict_batch(ac_list, plan_texts, cols, dt=dt, model=model, reduced_power=reduced_power,
-                                expedited_descent=expedited_descent, samples=samples) if len(rep) else None)
+    return rep, cols
 
-    # The summary: every flight's members, predicted or with the row's error.
+
+def _summary_column(name: str, typ: str, n: int, pos: np.ndarray, r: dict | None, notes: np.ndarray,
+                    failed: np.ndarray) -> Any:
+    """A result column of the summary (SUMMARY_COLUMNS[5:]): the predictions at pos, null elsewhere."""
+    import pyarrow as pa
+
+    if name == "note":
+        return pa.array(notes, pa.string())
+    src = _M_TO_NM.get(name, name)
+    if typ == "float64":
+        v = np.full(n, np.nan)
+        if r is not None:
+            v[pos] = r[src] / _NM if name in _M_TO_NM else r[src]
+        return pa.array(v, pa.float64(), mask=np.isnan(v))
+    dtype = bool if typ == "bool" else np.int32
+    v = np.zeros(n, dtype=dtype)
+    if r is not None:
+        v[pos] = r[src].astype(dtype)
+    return pa.array(v, mask=failed)
+
+
+def _chunk_summary(chunk: Traffic, members: int, flights: np.ndarray, errors: list[str],
+                   model_names: list[str | None], r: dict | None) -> Any:
+    """The summary: every flight's members, predicted or with the row's error."""
+    import pyarrow as pa
+
+    n_f = len(chunk)
     n = n_f * members
     pos = (np.repeat(flights * members, members) + np.tile(np.arange(members), len(flights))).astype(np.int64)
     out_err = np.repeat(np.array(errors, dtype=object), members)
@@ -177,47 +205,63 @@ def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, ba
     arrays["model"] = pa.array(np.repeat(np.array(model_names, dtype=object), members), pa.string())
     arrays["error"] = pa.array(out_err, pa.string())
     for name, typ, _ in SUMMARY_COLUMNS[5:]:
-        if name == "note":
-            arrays[name] = pa.array(notes, pa.string())
-            continue
-        src = _M_TO_NM.get(name, name)
-        if typ == "float64":
-            v = np.full(n, np.nan)
-            if r is not None:
-                v[pos] = r[src] / _NM if name in _M_TO_NM else r[src]
-            arrays[name] = pa.array(v, pa.float64(), mask=np.isnan(v))
-        else:
-            dtype = bool if typ == "bool" else np.int32
-            v = np.zeros(n, dtype=dtype)
-            if r is not None:
-                v[pos] = r[src].astype(dtype)
-            arrays[name] = pa.array(v, mask=failed)
-    summary = pa.table(arrays)
-    out_samples = None
-    if samples:
-        out_samples = {}
-        if r is not None:
-            s = r["samples"]
-            which = s.pop("prediction")
-            order = np.argsort(which, kind="stable")
-            bounds = np.searchsorted(which[order], np.arange(len(rep) + 1))
-            for j, i in enumerate(flights):
-                lo, hi = bounds[j * members], bounds[(j + 1) * members]
-                idx = order[lo:hi]
-                member = (which[idx] - j * members).astype(np.int32)
-                cols_s = {"member": pa.array(member)}  # the id is the partition's (samples/id=<id>/)
-                for k, v in s.items():
-                    v = v[idx]
-                    cols_s[k] = pa.array(v, mask=np.isnan(v)) if v.dtype.kind == "f" else pa.array(v)
-                out_samples[chunk.keys[i]] = pa.table(cols_s)
-    stats = {"seconds": time.perf_counter() - t0, "flights": n_f, "predictions": int(len(rep)), "pid": os.getpid()}
+        arrays[name] = _summary_column(name, typ, n, pos, r, notes, failed)
+    return pa.table(arrays)
+
+
+def _chunk_samples(chunk: Traffic, members: int, flights: np.ndarray, r: dict | None, predictions: int) -> dict:
+    """{flight key: pyarrow.Table of its members' samples} ({} when nothing was predicted)."""
+    import pyarrow as pa
+
+    out_samples: dict = {}
+    if r is None:
+        return out_samples
+    s = r["samples"]
+    which = s.pop("prediction")
+    order = np.argsort(which, kind="stable")
+    bounds = np.searchsorted(which[order], np.arange(predictions + 1))
+    for j, i in enumerate(flights):
+        lo, hi = bounds[j * members], bounds[(j + 1) * members]
+        idx = order[lo:hi]
+        member = (which[idx] - j * members).astype(np.int32)
+        cols_s = {"member": pa.array(member)}  # the id is the partition's (samples/id=<id>/)
+        for k, v in s.items():
+            v = v[idx]
+            cols_s[k] = pa.array(v, mask=np.isnan(v)) if v.dtype.kind == "f" else pa.array(v)
+        out_samples[chunk.keys[i]] = pa.table(cols_s)
+    return out_samples
+
+
+def _chunk_stats(t0: float, flights: int, predictions: int) -> dict:
+    """The time a chunk took, its size, and where it ran (the Dask worker, or 'serial')."""
+    stats = {"seconds": time.perf_counter() - t0, "flights": flights, "predictions": predictions, "pid": os.getpid()}
     try:
         from distributed import get_worker
 
         stats["worker"] = get_worker().address
     except (ImportError, ValueError):
         stats["worker"] = "serial"
-    return {"summary": summary, "samples": out_samples, "stats": stats}
+    return stats
+
+
+def predict_chunk(chunk: Traffic, members: int, seed: int, spread: Spread, *, bada_dir: str | None = None,
+                  dt: float = 1.0, model: str = "bada37", samples: bool = False, reduced_power: bool = True,
+                  expedited_descent: bool = False) -> dict:
+    """Predict every member of every flight of a chunk in one call into the C++ predictor. Returns
+    {'summary': pyarrow.Table (rows in flight, member order), 'samples': {flight key: pyarrow.Table} or
+    None, 'stats': {...}}. The result depends only on the rows and the arguments."""
+    import pyarrow  # noqa: F401  (the tables: fails here, before the predictions, without it)
+
+    t0 = time.perf_counter()
+    errors, model_names, ac_list, flight_ac = _chunk_aircraft(chunk, bada_dir)
+    flights = np.flatnonzero(np.array([not e for e in errors], dtype=bool))
+    plan_texts, flight_plan = _chunk_plans(chunk, flights)
+    rep, cols = _prediction_columns(chunk, members, seed, spread, flights, flight_ac, flight_plan)
+    r = (_badatp._predict_batch(ac_list, plan_texts, cols, dt=dt, model=model, reduced_power=reduced_power,
+                                expedited_descent=expedited_descent, samples=samples) if len(rep) else None)
+    summary = _chunk_summary(chunk, members, flights, errors, model_names, r)
+    out_samples = _chunk_samples(chunk, members, flights, r, len(rep)) if samples else None
+    return {"summary": summary, "samples": out_samples, "stats": _chunk_stats(t0, len(chunk), int(len(rep)))}
 
 
 def _integer(x: Any, name: str, least: int) -> int:
@@ -394,6 +438,274 @@ def _progress(total: int, enabled: bool | None):
                 file=sys.stderr, smoothing=0.1)
 
 
+def _check_arguments(members: Any, seed: Any, chunk: Any, workers: Any, dt: float,
+                     model: str) -> tuple[int, int, int, int | None]:
+    """run()'s numbers checked (ValueError naming the argument): members, seed, chunk, workers."""
+    members = _integer(members, "members", 1)
+    seed = _integer(seed, "seed", 0)
+    chunk = _integer(chunk, "chunk", 1)
+    workers = None if workers is None else _integer(workers, "workers", 0)
+    if not (dt > 0 and np.isfinite(dt)):
+        raise ValueError(f"dt must be positive and finite, got {dt!r}")
+    if model not in ("bada37", "pressure-altitude"):
+        raise ValueError(f"model must be 'bada37' or 'pressure-altitude', got {model!r}")
+    return members, seed, chunk, workers
+
+
+def _open_traffic(traffic: Any, say: Callable[[str], None]) -> Traffic:
+    """The traffic table read; EnsembleError when it has no flights."""
+    tr = read_traffic(traffic)
+    if len(tr) == 0:
+        raise EnsembleError(f"{tr.source}: no flights")
+    if tr.ignored_columns:
+        say(f"{tr.source}: ignored columns {', '.join(tr.ignored_columns)}")
+    return tr
+
+
+def _options(bada_dir: str | os.PathLike | None, remote: bool, dt: float, model: str, samples: bool,
+             reduced_power: bool, expedited_descent: bool) -> dict:
+    """The keyword arguments of predict_chunk, the database opened once here: a bad one fails here, not
+    in every task (unless remote, a client or a scheduler given, and the directory is not here: it may
+    exist on the cluster's workers only)."""
+    bada = str(Path(bada_dir).resolve()) if bada_dir is not None else None
+    if bada is None or Path(bada).exists() or not remote:
+        _database(bada)
+    return {"bada_dir": bada, "dt": float(dt), "model": model, "samples": bool(samples),
+            "reduced_power": bool(reduced_power), "expedited_descent": bool(expedited_descent)}
+
+
+@dataclass
+class _Run:
+    """A run's inputs, its chunks (flights [start, stop) each) and what it has so far: the chunks'
+    summaries by index (resumed or computed), the seconds of each worker's chunks, the predictions run."""
+
+    traffic: Traffic
+    members: int
+    seed: int
+    spread: Spread
+    options: dict
+    bounds: list[tuple[int, int]]
+    outdir: Path | None
+    say: Callable[[str], None]
+    done: dict[int, Any] = field(default_factory=dict)
+    per_worker: dict[str, list[float]] = field(default_factory=dict)
+    predictions: int = 0
+
+    @property
+    def n_chunks(self) -> int:
+        return len(self.bounds)
+
+    def part(self, k: int) -> Traffic:
+        return self.traffic.take(*self.bounds[k])
+
+    def flights(self, k: int) -> int:
+        return self.bounds[k][1] - self.bounds[k][0]
+
+    def take(self, k: int, res: dict) -> None:
+        """A chunk's result: written (with an output directory), then counted."""
+        if self.outdir is not None:
+            try:
+                _write_chunk(self.outdir, k, res)
+            except OSError as e:
+                raise EnsembleIncomplete(f"chunk {k}: cannot write into {self.outdir}: {e.strerror or e}; "
+                                         f"{len(self.done)} of {self.n_chunks} chunks are complete (rerun to resume)"
+                                         ) from None
+        self.done[k] = res["summary"]
+        st = res["stats"]
+        self.per_worker.setdefault(st["worker"], []).append(st["seconds"])
+        self.predictions += st["predictions"]
+
+
+def _plan_chunks(n: int, chunk: int) -> list[tuple[int, int]]:
+    """The flights [start, stop) of each chunk of `chunk` flights."""
+    n_chunks = (n + chunk - 1) // chunk
+    return [(k * chunk, min(n, (k + 1) * chunk)) for k in range(n_chunks)]
+
+
+def _write_chunk(out: Path, k: int, res: dict) -> None:
+    """A chunk's samples, then its summary (last: the chunk is complete)."""
+    if res["samples"] is not None:
+        for key, t in res["samples"].items():
+            p = _sample_path(out, key)
+            p.parent.mkdir(parents=True, exist_ok=True)
+            _write_table(t, p)
+    _write_table(res["summary"], _chunk_path(out, k))
+
+
+def _read_record(rj: Path, chunks_dir: Path) -> Any:
+    """The record run.json of an output directory (None: none yet); EnsembleError for a damaged one,
+    or chunk files without one."""
+    if rj.exists():
+        try:
+            return json.loads(rj.read_text())
+        except (ValueError, UnicodeDecodeError) as e:
+            raise EnsembleError(f"{rj}: not a record of badatp-ensemble ({e}): choose another output directory "
+                                "or delete it") from None
+    if any(chunks_dir.glob("summary-*.parquet")):
+        raise EnsembleError(f"{chunks_dir} holds chunk files but {rj} is missing: their inputs are unknown; "
+                            "choose another output directory or delete it")
+    return None
+
+
+def _open_record(r: _Run, chunk: int) -> None:
+    """The output directory made ready: its run.json written, or checked to be this run's; the files of
+    killed runs removed. EnsembleError when the directory cannot be used."""
+    outdir = r.outdir
+    rec = _record(r.traffic, r.members, r.seed, r.spread, chunk, r.options)
+    chunks_dir = outdir / "chunks"
+    rj = outdir / "run.json"
+    try:
+        chunks_dir.mkdir(parents=True, exist_ok=True)
+        old = _read_record(rj, chunks_dir)
+        if old is not None:
+            diff = _differences(rec, old)
+            if diff:
+                raise EnsembleError(f"{outdir} holds a run of other inputs ({'; '.join(diff)}): choose another output "
+                                    "directory or delete it")
+        else:
+            _atomic_write(rj, lambda tmp: tmp.write_text(json.dumps(rec, indent=2) + "\n"))
+        for stale in chunks_dir.glob(".summary-*.parquet.tmp-*"):  # left by a killed run
+            stale.unlink()
+    except OSError as e:
+        raise EnsembleError(f"{outdir}: cannot use as the output directory: {e.strerror or e}") from None
+
+
+def _resume(r: _Run) -> None:
+    """The chunk files of an earlier run of the same inputs taken as done (a damaged one, or one of
+    other rows, is computed again)."""
+    import pyarrow.parquet as pq
+
+    for k in range(r.n_chunks):
+        p = _chunk_path(r.outdir, k)
+        if p.exists():
+            try:
+                t = pq.read_table(p)
+            except Exception as e:  # a damaged file (written whole, then damaged): computed again
+                r.say(f"{p}: unreadable ({e}); computing the chunk again")
+                continue
+            if _chunk_matches(t, r.part(k), r.members):
+                r.done[k] = t
+            else:
+                r.say(f"{p}: not the rows of flights {r.bounds[k][0] + 1} ... {r.bounds[k][1]}; computing the chunk again")
+    if r.done:
+        r.say(f"{r.outdir}: resuming, {len(r.done)} of {r.n_chunks} chunks already written")
+
+
+def _connect(client: Any, scheduler: str | None, workers: int | None, say: Callable[[str], None],
+             own: dict) -> tuple[Any, str]:
+    """The Dask client to run on and the run's mode: `client`, else one of `scheduler`, else one of a
+    LocalCluster of `workers` processes; what it opens goes into own ('client', 'cluster') as it is
+    opened, for the caller to close."""
+    from distributed import Client, LocalCluster
+
+    if client is not None:
+        return client, f"client {client.scheduler.address if client.scheduler else ''}".strip()
+    if scheduler is not None:
+        own["client"] = Client(scheduler)
+        return own["client"], f"scheduler {scheduler}"
+    nw = workers or _cores()
+    # One single-threaded process per worker (the C++ call holds a core); the dashboard (with bokeh
+    # installed) on a free port.
+    own["cluster"] = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                  silence_logs=logging.ERROR)
+    own["client"] = client = Client(own["cluster"])
+    mode = f"LocalCluster of {nw} worker processes"
+    say(f"{mode}, dashboard {client.dashboard_link}")
+    return client, mode
+
+
+def _on_dask(r: _Run, todo: list[int], bar: Any, client: Any) -> None:
+    """The chunks `todo` as Dask tasks, taken as they complete; EnsembleIncomplete (the other tasks
+    cancelled) when one fails or cannot be written."""
+    from distributed import as_completed
+
+    token = uuid.uuid4().hex[:8]
+    futures = {}
+    for k in todo:
+        f = client.submit(_chunk_task, r.part(k), r.members, r.seed, r.spread, r.options,
+                          key=f"badatp-chunk-{token}-{k:06d}", pure=False)
+        futures[f] = k
+    for f in as_completed(list(futures)):
+        k = futures[f]
+        try:
+            res = f.result()
+        except Exception as e:
+            for g in futures:
+                g.cancel()
+            raise EnsembleIncomplete(f"chunk {k} (flights {r.bounds[k][0] + 1} ... {r.bounds[k][1]}) failed: "
+                                     f"{type(e).__name__}: {e}; {len(r.done)} of {r.n_chunks} chunks are complete"
+                                     + (f" in {r.outdir} (rerun to resume)" if r.outdir is not None else "")) from e
+        try:
+            r.take(k, res)
+        except EnsembleIncomplete:
+            for g in futures:
+                g.cancel()
+            raise
+        f.release()
+        bar.update(r.flights(k))
+
+
+def _execute(r: _Run, todo: list[int], bar: Any, client: Any, scheduler: str | None, workers: int | None) -> str:
+    """The chunks `todo` computed, on Dask or (workers=0, or nothing to do) in this process; the bar
+    and what was opened closed. Returns the mode for the report."""
+    own: dict = {}
+    mode = "serial"
+    try:
+        if todo and (client is not None or scheduler is not None or workers != 0):
+            client, mode = _connect(client, scheduler, workers, r.say, own)
+            _on_dask(r, todo, bar, client)
+        else:
+            for k in todo:
+                r.take(k, predict_chunk(r.part(k), r.members, r.seed, r.spread, **r.options))
+                bar.update(r.flights(k))
+    finally:
+        bar.close()
+        if own.get("client") is not None:
+            own["client"].close()
+        if own.get("cluster") is not None:
+            own["cluster"].close()
+    return mode
+
+
+def _write_outputs(r: _Run) -> tuple[Any, Any]:
+    """The summary and the percentiles, written into the output directory."""
+    import pyarrow as pa
+
+    summary = pa.concat_tables([r.done[k] for k in range(r.n_chunks)])
+    pct = _percentiles(summary, r.members)
+    if r.outdir is not None:
+        try:
+            _write_table(summary, r.outdir / "summary.parquet")
+            _write_table(pct, r.outdir / "percentiles.parquet")
+        except OSError as e:
+            raise EnsembleIncomplete(f"{r.outdir}: cannot write the summary: {e.strerror or e}; all {r.n_chunks} "
+                                     "chunks are complete (rerun to write it)") from None
+    return summary, pct
+
+
+def _report(r: _Run, summary: Any, mode: str, computed: int, t_start: float) -> dict:
+    """How the run went (EnsembleResult.report), written as report.json into the output directory."""
+    import pyarrow.compute as pc
+
+    wall = time.perf_counter() - t_start
+    failed = int(pc.sum(pc.not_equal(summary.column("error"), "")).as_py() or 0)
+    report = {
+        "mode": mode,
+        "flights": len(r.traffic),
+        "members": r.members,
+        "chunks": r.n_chunks,
+        "chunks_resumed": r.n_chunks - computed,
+        "predictions_run": r.predictions,
+        "failed_rows": failed,
+        "wall_s": wall,
+        "predictions_per_s": r.predictions / wall if wall > 0 else 0.0,
+        "workers": {w: {"chunks": len(s), "busy_s": sum(s)} for w, s in sorted(r.per_worker.items())},
+    }
+    if r.outdir is not None:
+        _atomic_write(r.outdir / "report.json", lambda tmp: tmp.write_text(json.dumps(report, indent=2) + "\n"))
+    return report
+
+
 def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = None, out: str | os.PathLike | None = None, *,
         bada_dir: str | os.PathLike | None = None, client: Any = None, scheduler: str | None = None,
         workers: int | None = None, chunk: int = 25, samples: bool = False, dt: float = 1.0, model: str = "bada37",
@@ -410,188 +722,25 @@ def run(traffic: Any, members: int = 1, seed: int = 0, spread: Spread | None = N
     chunk: flights per task (one C++ call). dt, model, reduced_power, expedited_descent: as
     Aircraft.predict(). progress: a bar on stderr (None: when stderr is a terminal).
     """
-    members = _integer(members, "members", 1)
-    seed = _integer(seed, "seed", 0)
-    chunk = _integer(chunk, "chunk", 1)
-    workers = None if workers is None else _integer(workers, "workers", 0)
-    if not (dt > 0 and np.isfinite(dt)):
-        raise ValueError(f"dt must be positive and finite, got {dt!r}")
-    if model not in ("bada37", "pressure-altitude"):
-        raise ValueError(f"model must be 'bada37' or 'pressure-altitude', got {model!r}")
+    members, seed, chunk, workers = _check_arguments(members, seed, chunk, workers, dt, model)
     spread = Spread() if spread is None else spread
     say = log or (lambda s: None)
     t_start = time.perf_counter()
-    tr = read_traffic(traffic)
-    if len(tr) == 0:
-        raise EnsembleError(f"{tr.source}: no flights")
-    if tr.ignored_columns:
-        say(f"{tr.source}: ignored columns {', '.join(tr.ignored_columns)}")
-    bada = str(Path(bada_dir).resolve()) if bada_dir is not None else None
-    if bada is None or Path(bada).exists() or (client is None and scheduler is None):
-        _database(bada)  # a bad database fails here, once, not in every task (a cluster's may be on its workers only)
-    options = {"bada_dir": bada, "dt": float(dt), "model": model, "samples": bool(samples),
-               "reduced_power": bool(reduced_power), "expedited_descent": bool(expedited_descent)}
-    n_chunks = (len(tr) + chunk - 1) // chunk
-    bounds = [(k * chunk, min(len(tr), (k + 1) * chunk)) for k in range(n_chunks)]
-
-    outdir = Path(out) if out is not None else None
-    done: dict[int, Any] = {}
-    if outdir is not None:
-        rec = _record(tr, members, seed, spread, chunk, options)
-        chunks_dir = outdir / "chunks"
-        rj = outdir / "run.json"
-        try:
-            chunks_dir.mkdir(parents=True, exist_ok=True)
-            old = None
-            if rj.exists():
-                try:
-                    old = json.loads(rj.read_text())
-                except (ValueError, UnicodeDecodeError) as e:
-                    raise EnsembleError(f"{rj}: not a record of badatp-ensemble ({e}): choose another output directory "
-                                        "or delete it") from None
-            elif any(chunks_dir.glob("summary-*.parquet")):
-                raise EnsembleError(f"{chunks_dir} holds chunk files but {rj} is missing: their inputs are unknown; "
-                                    "choose another output directory or delete it")
-            if old is not None:
-                diff = _differences(rec, old)
-                if diff:
-                    raise EnsembleError(f"{outdir} holds a run of other inputs ({'; '.join(diff)}): choose another output "
-                                        "directory or delete it")
-            else:
-                _atomic_write(rj, lambda tmp: tmp.write_text(json.dumps(rec, indent=2) + "\n"))
-            for stale in chunks_dir.glob(".summary-*.parquet.tmp-*"):  # left by a killed run
-                stale.unlink()
-        except OSError as e:
-            raise EnsembleError(f"{outdir}: cannot use as the output directory: {e.strerror or e}") from None
-        import pyarrow.parquet as pq
-
-        for k in range(n_chunks):
-            p = _chunk_path(outdir, k)
-            if p.exists():
-                try:
-                    t = pq.read_table(p)
-                except Exception as e:  # a damaged file (written whole, then damaged): computed again
-                    say(f"{p}: unreadable ({e}); computing the chunk again")
-                    continue
-                if _chunk_matches(t, tr.take(*bounds[k]), members):
-                    done[k] = t
-                else:
-                    say(f"{p}: not the rows of flights {bounds[k][0] + 1} ... {bounds[k][1]}; computing the chunk again")
-        if done:
-            say(f"{outdir}: resuming, {len(done)} of {n_chunks} chunks already written")
-
-    per_worker: dict[str, list[float]] = {}
-    predictions = 0
-
-    def write(k: int, res: dict) -> None:
-        if res["samples"] is not None:
-            for key, t in res["samples"].items():
-                p = _sample_path(outdir, key)
-                p.parent.mkdir(parents=True, exist_ok=True)
-                _write_table(t, p)
-        _write_table(res["summary"], _chunk_path(outdir, k))  # last: the chunk is complete
-
-    def take(k: int, res: dict) -> None:
-        nonlocal predictions
-        if outdir is not None:
-            try:
-                write(k, res)
-            except OSError as e:
-                raise EnsembleIncomplete(f"chunk {k}: cannot write into {outdir}: {e.strerror or e}; {len(done)} of "
-                                         f"{n_chunks} chunks are complete (rerun to resume)") from None
-        done[k] = res["summary"]
-        st = res["stats"]
-        per_worker.setdefault(st["worker"], []).append(st["seconds"])
-        predictions += st["predictions"]
-
-    todo = [k for k in range(n_chunks) if k not in done]
+    tr = _open_traffic(traffic, say)
+    options = _options(bada_dir, client is not None or scheduler is not None, dt, model, samples, reduced_power,
+                       expedited_descent)
+    r = _Run(tr, members, seed, spread, options, _plan_chunks(len(tr), chunk), Path(out) if out is not None else None,
+             say)
+    if r.outdir is not None:
+        _open_record(r, chunk)
+        _resume(r)
+    todo = [k for k in range(r.n_chunks) if k not in r.done]
     bar = _progress(len(tr), progress)
-    bar.update(sum(bounds[k][1] - bounds[k][0] for k in done))
-    own_cluster = own_client = None
-    mode = "serial"
-    try:
-        if todo and (client is not None or scheduler is not None or workers != 0):
-            from distributed import Client, LocalCluster, as_completed
-
-            if client is None:
-                if scheduler is not None:
-                    client = own_client = Client(scheduler)
-                    mode = f"scheduler {scheduler}"
-                else:
-                    nw = workers or _cores()
-                    # One single-threaded process per worker (the C++ call holds a core); the dashboard
-                    # (with bokeh installed) on a free port.
-                    own_cluster = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
-                                               silence_logs=logging.ERROR)
-                    client = own_client = Client(own_cluster)
-                    mode = f"LocalCluster of {nw} worker processes"
-                    say(f"{mode}, dashboard {client.dashboard_link}")
-            else:
-                mode = f"client {client.scheduler.address if client.scheduler else ''}".strip()
-            token = uuid.uuid4().hex[:8]
-            futures = {}
-            for k in todo:
-                f = client.submit(_chunk_task, tr.take(*bounds[k]), members, seed, spread, options,
-                                  key=f"badatp-chunk-{token}-{k:06d}", pure=False)
-                futures[f] = k
-            for f in as_completed(list(futures)):
-                k = futures[f]
-                try:
-                    res = f.result()
-                except Exception as e:
-                    for g in futures:
-                        g.cancel()
-                    raise EnsembleIncomplete(f"chunk {k} (flights {bounds[k][0] + 1} ... {bounds[k][1]}) failed: "
-                                        f"{type(e).__name__}: {e}; {len(done)} of {n_chunks} chunks are complete"
-                                        + (f" in {outdir} (rerun to resume)" if outdir is not None else "")) from e
-                try:
-                    take(k, res)
-                except EnsembleIncomplete:
-                    for g in futures:
-                        g.cancel()
-                    raise
-                f.release()
-                bar.update(bounds[k][1] - bounds[k][0])
-        else:
-            for k in todo:
-                take(k, predict_chunk(tr.take(*bounds[k]), members, seed, spread, **options))
-                bar.update(bounds[k][1] - bounds[k][0])
-    finally:
-        bar.close()
-        if own_client is not None:
-            own_client.close()
-        if own_cluster is not None:
-            own_cluster.close()
-
-    import pyarrow as pa
-    import pyarrow.compute as pc
-
-    summary = pa.concat_tables([done[k] for k in range(n_chunks)])
-    pct = _percentiles(summary, members)
-    if outdir is not None:
-        try:
-            _write_table(summary, outdir / "summary.parquet")
-            _write_table(pct, outdir / "percentiles.parquet")
-        except OSError as e:
-            raise EnsembleIncomplete(f"{outdir}: cannot write the summary: {e.strerror or e}; all {n_chunks} chunks are "
-                                     "complete (rerun to write it)") from None
-    wall = time.perf_counter() - t_start
-    failed = int(pc.sum(pc.not_equal(summary.column("error"), "")).as_py() or 0)
-    report = {
-        "mode": mode,
-        "flights": len(tr),
-        "members": members,
-        "chunks": n_chunks,
-        "chunks_resumed": n_chunks - len(todo),
-        "predictions_run": predictions,
-        "failed_rows": failed,
-        "wall_s": wall,
-        "predictions_per_s": predictions / wall if wall > 0 else 0.0,
-        "workers": {w: {"chunks": len(s), "busy_s": sum(s)} for w, s in sorted(per_worker.items())},
-    }
-    if outdir is not None:
-        _atomic_write(outdir / "report.json", lambda tmp: tmp.write_text(json.dumps(report, indent=2) + "\n"))
-    return EnsembleResult(_frame(summary), _frame(pct), report, outdir)
+    bar.update(sum(r.flights(k) for k in r.done))
+    mode = _execute(r, todo, bar, client, scheduler, workers)
+    summary, pct = _write_outputs(r)
+    report = _report(r, summary, mode, len(todo), t_start)
+    return EnsembleResult(_frame(summary), _frame(pct), report, r.outdir)
 
 
 def _frame(table: Any) -> Any:
