@@ -80,7 +80,7 @@ DEFINED_IN = {"constants": MODEL + "units.hpp", "generic": MODEL + "atmosphere.h
 #: implement those equations: its homes besides the header that defines it).
 HOMES = {
     "g0": ("constants", "3.1-1, 3.1-4, 3.1-5 ... 3.1-8, the pressure laws of 3.2, 3.6-1, 3.6-6 (W = m g0), "
-           "3.8-2, 5.3-1", ("atmosphere", "point", "energy_share", "aerodynamics", "envelope")),
+           "3.8-2, 5.3-1", ("atmosphere", "control", "energy_share", "aerodynamics", "envelope")),
     "R": ("constants", "3.1-5 ... 3.1-8, the pressure laws of 3.2, 3.2-6/7/9, 3.2-10/11, 3.2-17 and 3.2-20 "
           "(a = sqrt(gamma R T))", ("atmosphere", "energy_share", "airspeed")),
     "gamma": ("constants", "3.1-5 ... 3.1-8, 3.2-10/11, 3.2-14, 3.2-17, 3.2-20",

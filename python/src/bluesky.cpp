@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "badatp/arrays/batch.hpp"
+#include "badatp/arrays/numeric_eigen.hpp"
 #include "badatp/model/coefficients.hpp"
 #include "badatp/model/configuration.hpp"
 #include "badatp/model/envelope.hpp"
@@ -43,64 +44,112 @@ struct StateOut {
 
 constexpr std::int8_t kClimb = 0, kLevel = 1, kDescent = 2;  // badatp.PHASES: climb, cruise, descent
 
-/// One aircraft's performance at its state (see the docstring of _state_performance).
+using num::Block;
+using Mask = num::mask_t<Block>;
+
+/// The inputs of a block of aircraft of one engine type (SI), and where their outputs go.
+struct StateBlock {
+  generic::Coefficients<Block> k;  ///< each aircraft's coefficients (its model's at the ΔT_ISA)
+  Block h, vtas, vs, m, h_field;
+  Mask mach_hold, hold_given;      ///< constant Mach in the ESF where given (else by the tropopause)
+  const std::size_t* index;        ///< the aircraft's positions in the outputs
+};
+
+/// The performance of a block of aircraft of engine type E at their states (see the docstring of
+/// _state_performance): the point composition generic::point_at() on the block, three times:
+/// climb at max climb thrust and descent at descent thrust (control case (a) of 3.1, the tables'
+/// rules) for vsmax/vsmin, and level flight (thrust = drag of the configuration's polar, capped at
+/// the max cruise thrust: the trajectory's rules), each at the aircraft's TAS; the phase by the
+/// vertical speed selects which gives thrust, drag and fuel flow.
 template <EngineType E>
-void evaluate(const generic::Coefficients<double>& k, const AircraftModel& ac, const Globals& gl, const Environment& env,
-              double h, double vtas, double vs, double m, double h_field, int mach_hold, double level_vs,
-              StateOut& o, std::size_t i) {
+void evaluate_block(const StateBlock& b, double level_vs, StateOut& o) {
   using namespace generic;
-  const Opf& opf = ac.opf;
-  const Air air = atmosphere<num::Exact>(h, k.atm);
-  const Laws<bool> laws = laws_at(k, h, m);
-  const std::int8_t phase = vs > level_vs ? kClimb : vs < -level_vs ? kDescent : kLevel;
-  const double h_agl = h - h_field;
-  // Configuration (3.5 (b), 5.6, 5.7): the climb rule climbing, the descent rule level and descending.
-  const double vmin_cr = min_speed_stall(opf, gl, Configuration::CR, m);
-  const double vmin_ap = min_speed_stall(opf, gl, Configuration::AP, m);
-  const double vcas = vtas > 0.0 ? tas_to_cas(vtas, air) : 0.0;
-  const double cfg_des = descent_configuration(h_agl, vcas, vmin_cr, vmin_ap, k.h_max_ap_m, k.h_max_ld_m);
-  const double cfg = phase == kClimb ? climb_configuration_of(k, h_agl) : cfg_des;
-  const Configuration c = static_cast<Configuration>(static_cast<int>(cfg));
-  o.phase[i] = phase;
-  o.config[i] = static_cast<std::int8_t>(cfg);
-  o.vmin_cas[i] = badatp::min_speed_stall(opf, gl, c, m);  // C_Vmin V_stall of the configuration (3.5)
-  o.vmax_cas[i] = max_speed(opf, h, env);                   // min(V_MO, M_MO) (3.5 (a))
-  o.hmax_m[i] = max_altitude_m(opf, m, env.dT_isa_K);       // h_max/act (3.5 (a))
-  o.axmax[i] = k.a_l_max_mps2;                              // 5.2
-  o.vcas[i] = vcas;
-  if (!(vtas > 0.0)) {  // at rest: no aerodynamic forces; idle fuel flow, no vertical speed
-    o.mach[i] = 0.0;
-    o.esf[i] = 1.0;
-    o.thrust_N[i] = o.drag_N[i] = 0.0;
-    o.fuel_kgps[i] = idle_fuel_flow<E>(k.fuel, h / units::ft);
-    o.vsmin[i] = o.vsmax[i] = 0.0;
-    return;
+  const Laws<Mask> laws = laws_at(b.k, b.h, b.m);
+  const BasicAir<Block> air = atmosphere<num::Exact>(b.h, b.k.atm, laws.above_trop);
+  const Mask moving = b.vtas > 0.0;
+  const Speeds<Block> spd{b.vtas, num::select(moving, Block(tas_to_cas(b.vtas, air)), 0.0),
+                          Block(tas_to_mach(b.vtas, air))};
+  const Mask cas_law = (b.hold_given && !b.mach_hold) || (!b.hold_given && !laws.above_trop);
+  PointQuery<Block, Mask> q{b.h, b.m, Block(b.h - b.h_field), laws, !cas_law, spd.vcas, spd.mach, b.vtas,
+                            cas_law, num::constant_like(b.h, -1.0), 1.0, &air, &spd};
+  const PointValues<Block> cl = point_at<Phase::Climb, SpeedLaw::ConstantCas, E, num::Exact, Control::Table>(b.k, q);
+  const PointValues<Block> de = point_at<Phase::Descent, SpeedLaw::ConstantCas, E, num::Exact, Control::Table>(b.k, q);
+  q.config = de.config;  // level flight at the descent rule's configuration (3.5 (b))
+  const PointValues<Block> lv = point_at<Phase::Cruise, SpeedLaw::ConstantCas, E, num::Exact, Control::Flight>(b.k, q);
+  const Block idle = idle_fuel_flow<E>(b.k.fuel, Block(b.h / units::ft));
+  for (Eigen::Index j = 0; j < b.h.size(); ++j) {
+    const std::size_t i = b.index[j];
+    const std::int8_t phase = b.vs[j] > level_vs ? kClimb : b.vs[j] < -level_vs ? kDescent : kLevel;
+    const PointValues<Block>& p = phase == kClimb ? cl : phase == kDescent ? de : lv;
+    o.phase[i] = phase;
+    o.config[i] = static_cast<std::int8_t>(phase == kClimb ? cl.config[j] : de.config[j]);
+    o.vcas[i] = spd.vcas[j];
+    const bool at_rest = !moving[j];  // no aerodynamic forces; idle fuel flow, no vertical speed
+    o.mach[i] = at_rest ? 0.0 : spd.mach[j];
+    o.esf[i] = at_rest ? 1.0 : cl.f.esf[j];
+    o.thrust_N[i] = at_rest ? 0.0 : p.f.thrust_N[j];
+    o.drag_N[i] = at_rest ? 0.0 : p.f.drag_N[j];
+    o.fuel_kgps[i] = at_rest ? idle[j] : p.f.fuel_kgps[j];
+    o.vsmax[i] = at_rest ? 0.0 : cl.f.rocd_mps[j];
+    o.vsmin[i] = at_rest ? 0.0 : de.f.rocd_mps[j];
   }
-  const double mach = tas_to_mach(vtas, air);
-  const bool cas_law = mach_hold < 0 ? !laws.above_trop : mach_hold == 0;
-  const double esf = energy_share_constant_speed(mach, cas_law, !laws.above_trop, temperature_ratio(air, k.atm));
-  o.mach[i] = mach;
-  o.esf[i] = esf;
-  // Control case (a) of 3.1: max climb thrust (vsmax) and the descent thrust of the configuration (vsmin).
-  const Forces<double> cl = climb_at_speed<E>(k, laws, h, m, air, vtas, esf, 1.0);
-  const Forces<double> de = descent_at_speed<E>(k, laws, h, m, air, vtas, esf, cfg_des, 1.0);
-  o.vsmax[i] = cl.rocd_mps;
-  o.vsmin[i] = de.rocd_mps;
-  if (phase == kClimb) {
-    o.thrust_N[i] = cl.thrust_N, o.drag_N[i] = cl.drag_N, o.fuel_kgps[i] = cl.fuel_kgps;
-  } else if (phase == kDescent) {
-    o.thrust_N[i] = de.thrust_N, o.drag_N[i] = de.drag_N, o.fuel_kgps[i] = de.fuel_kgps;
-  } else {  // level flight (3.7.2): T = D of the configuration's polar, capped at (T_cruise)_MAX; cruise fuel flow
-    const double d = descent_drag(k, cfg, m, air, vtas, 1.0);
-    const double t = std::min(d, max_cruise_thrust(max_climb_thrust_at<E>(k, h, vtas), k.c_tcr));
-    o.thrust_N[i] = t, o.drag_N[i] = d, o.fuel_kgps[i] = cruise_fuel_flow<E>(k.fuel, t, vtas / units::kt);
-  }
+}
+
+/// The envelope of aircraft i (3.5, 5.2): V_min = C_Vmin V_stall of its configuration, V_max = min(VMO,
+/// MMO) as CAS, h_max/act at its mass and ΔT_ISA, the longitudinal acceleration limit.
+void envelope(const AircraftModel& ac, const Globals& gl, const Environment& env, double h, double m, std::size_t i,
+              StateOut& o) {
+  const Configuration c = static_cast<Configuration>(o.config[i]);
+  o.vmin_cas[i] = badatp::min_speed_stall(ac.opf, gl, c, m);  // C_Vmin V_stall of the configuration (3.5)
+  o.vmax_cas[i] = max_speed(ac.opf, h, env);                   // min(V_MO, M_MO) (3.5 (a))
+  o.hmax_m[i] = max_altitude_m(ac.opf, m, env.dT_isa_K);       // h_max/act (3.5 (a))
+  o.axmax[i] = gl.a_l_max_civ_fps2 * units::ft;                // 5.2
 }
 
 template <class T>
 nb::object np1(std::vector<T>&& v) {
   const std::vector<std::size_t> shape{v.size()};
   return to_numpy(std::move(v), shape);
+}
+
+/// The outputs of all aircraft: those of each engine type in blocks of num::kBlockSize (each
+/// aircraft's coefficients gathered into the block), then each one's envelope.
+void compute(const std::vector<const AircraftHandle*>& models, const std::int32_t* idx, std::ptrdiff_t istride,
+             const Broadcast& b, const std::vector<std::int8_t>& hold, const Environment& env, double level_vs,
+             StateOut& out) {
+  const std::size_t n = b.n;
+  std::vector<generic::Coefficients<double>> ks;
+  ks.reserve(models.size());
+  for (const AircraftHandle* a : models) ks.push_back(generic::coefficients(*a->model, *a->globals, env));
+  auto model_of = [&](std::size_t i) { return static_cast<std::size_t>(idx[static_cast<std::ptrdiff_t>(i) * istride]); };
+  out.resize(n);
+  for (const EngineType e : {EngineType::Jet, EngineType::Turboprop, EngineType::Piston}) {
+    std::vector<std::size_t> group;
+    for (std::size_t i = 0; i < n; ++i)
+      if (models[model_of(i)]->model->opf.engine == e) group.push_back(i);
+    for (std::size_t j0 = 0; j0 < group.size(); j0 += num::kBlockSize) {
+      const Eigen::Index len = static_cast<Eigen::Index>(std::min<std::size_t>(num::kBlockSize, group.size() - j0));
+      StateBlock s;
+      s.index = group.data() + j0;
+      generic::for_each_coefficient(s.k, ks.front(), [len](Block& d, const double&) { d.resize(len); });
+      for (Block* x : {&s.h, &s.vtas, &s.vs, &s.m, &s.h_field}) x->resize(len);
+      s.mach_hold.resize(len);
+      s.hold_given.resize(len);
+      for (Eigen::Index j = 0; j < len; ++j) {
+        const std::size_t i = s.index[j];
+        generic::for_each_coefficient(s.k, ks[model_of(i)], [j](Block& d, const double& v) { d[j] = v; });
+        s.h[j] = b.views[0][i], s.vtas[j] = b.views[1][i], s.vs[j] = b.views[2][i], s.m[j] = b.views[3][i];
+        s.h_field[j] = b.views[4][i];
+        s.hold_given[j] = !hold.empty();
+        s.mach_hold[j] = !hold.empty() && hold[i] != 0;
+      }
+      detail::with_engine(e, [&](auto en) { evaluate_block<decltype(en)::value>(s, level_vs, out); });
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const AircraftHandle& a = *models[model_of(i)];
+    envelope(*a.model, *a.globals, env, b.views[0][i], b.views[3][i], i, out);
+  }
 }
 
 nb::dict state_performance(const std::vector<const AircraftHandle*>& models,
@@ -142,19 +191,7 @@ nb::dict state_performance(const std::vector<const AircraftHandle*>& models,
   StateOut out;
   {
     nb::gil_scoped_release release;
-    std::vector<generic::Coefficients<double>> ks;
-    ks.reserve(models.size());
-    for (const AircraftHandle* a : models) ks.push_back(generic::coefficients(*a->model, *a->globals, env));
-    out.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t mi = static_cast<std::size_t>(idx[static_cast<std::ptrdiff_t>(i) * istride]);
-      const AircraftHandle& a = *models[mi];
-      detail::with_engine(a.model->opf.engine, [&](auto e) {
-        evaluate<decltype(e)::value>(ks[mi], *a.model, *a.globals, env, b.views[0][i], b.views[1][i], b.views[2][i],
-                                     b.views[3][i], b.views[4][i], hold.empty() ? -1 : (hold[i] != 0 ? 1 : 0), level_vs,
-                                     out, i);
-      });
-    }
+    compute(models, idx, istride, b, hold, env, level_vs, out);
   }
   nb::dict d;
   d["phase"] = np1(std::move(out.phase));

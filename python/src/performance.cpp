@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -62,42 +61,12 @@ nb::object point_performance_py(const AircraftHandle& ac, const std::string& pha
       out->h_m[i] = vh[static_cast<std::size_t>(i)];
       out->mass_kg[i] = vm[static_cast<std::size_t>(i)];
     }
-    if (vi.scalar() || n == 0) {
-      point_performance_batch(*ac.model, *ac.globals, ph, *out, Environment{n == 0 ? 0.0 : vi[0], md});
-    } else {
-      // One batch per temperature deviation (the kernel takes one environment): every element is
-      // the scalar point_performance() of its condition whichever batch computes it.
-      out->resize(n);
-      std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
-      std::iota(order.begin(), order.end(), Eigen::Index{0});
-      std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index c) {
-        return vi[static_cast<std::size_t>(a)] < vi[static_cast<std::size_t>(c)];
-      });
-      PointBatch g;
-      for (std::size_t lo = 0; lo < order.size();) {
-        const double dT = vi[static_cast<std::size_t>(order[lo])];
-        std::size_t hi = lo;
-        while (hi < order.size() && vi[static_cast<std::size_t>(order[hi])] == dT) ++hi;
-        const Eigen::Index k = static_cast<Eigen::Index>(hi - lo);
-        g.h_m.resize(k);
-        g.mass_kg.resize(k);
-        for (Eigen::Index j = 0; j < k; ++j) {
-          g.h_m[j] = out->h_m[order[lo + static_cast<std::size_t>(j)]];
-          g.mass_kg[j] = out->mass_kg[order[lo + static_cast<std::size_t>(j)]];
-        }
-        point_performance_batch(*ac.model, *ac.globals, ph, g, Environment{dT, md});
-        for (Eigen::Index j = 0; j < k; ++j) {
-          const Eigen::Index i = order[lo + static_cast<std::size_t>(j)];
-          for (auto [dst, src] : {std::pair{&out->T, &g.T}, {&out->p, &g.p}, {&out->rho, &g.rho}, {&out->a, &g.a},
-                                  {&out->vcas, &g.vcas}, {&out->vtas, &g.vtas}, {&out->mach, &g.mach},
-                                  {&out->thrust_N, &g.thrust_N}, {&out->drag_N, &g.drag_N}, {&out->fuel_kgps, &g.fuel_kgps},
-                                  {&out->esf, &g.esf}, {&out->cpow_red, &g.cpow_red}, {&out->rocd_mps, &g.rocd_mps}})
-            (*dst)[i] = (*src)[j];
-          out->config[i] = g.config[j];
-        }
-        lo = hi;
-      }
+    // One ΔT_ISA per condition where they differ (the batch takes them per element).
+    if (!vi.scalar() && n > 0) {
+      out->isa_dev_K.resize(n);
+      for (Eigen::Index i = 0; i < n; ++i) out->isa_dev_K[i] = vi[static_cast<std::size_t>(i)];
     }
+    point_performance_batch(*ac.model, *ac.globals, ph, *out, Environment{n == 0 ? 0.0 : vi[0], md});
   }
   return batch_result(std::move(out), b.shape);
 }

@@ -107,7 +107,7 @@ inline generic::Coefficients<num::Block> block_coefficients(const generic::Coeff
     kb.atm.T0_p[j] = ki.atm.T0_p, kb.atm.h_trop[j] = ki.atm.h_trop, kb.atm.dT_T[j] = ki.atm.dT_T;
     kb.thrust_factor[j] = ki.thrust_factor;
     kb.hmax_base_ft[j] = ki.hmax_base_ft;
-    h_trans[j] = altitude_at_pressure(delta_trans * constants::p0, env);  // schedule_crossover_m() of the element
+    h_trans[j] = generic::crossover_altitude_of_ratio(delta_trans, ki.atm);  // schedule_crossover_m() of the element
   }
   return kb;
 }

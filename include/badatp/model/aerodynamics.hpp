@@ -113,6 +113,16 @@ T rate_of_turn(const T& vtas, const T& tan_phi) {
   return constants::g0 / vtas * tan_phi;  // eq. 5.3-1
 }
 
+/// The bank angle [rad] of a coordinated turn of radius R [m] flown at speed V [m/s] over the ground:
+/// eq. 5.3-1 with the rate of turn V/R, tan φ = V²/(g R) (signed by `turn`: +1 right, −1 left).
+/// @param v_mps speed along the turn [m/s]
+/// @param radius_m turn radius [m], > 0
+/// @param turn +1 for a right turn, −1 for a left turn
+/// @return φ [rad]
+inline double bank_for_turn_radius(double v_mps, double radius_m, double turn) noexcept {
+  return turn * std::atan(v_mps * v_mps / (constants::g0 * radius_m));
+}
+
 }  // namespace generic
 
 /// Lift coefficient [-] for mass m [kg], density rho [kg/m^3], TAS v [m/s] (> 0), wing area S [m^2]

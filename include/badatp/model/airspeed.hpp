@@ -66,6 +66,13 @@ T tas_to_mach(const T& vtas, const BasicAir<T>& air) {
   return vtas / air.a;
 }
 
+/// The ISA sea-level speed of sound a0 = √(γ R T0) [m/s] (340.294 m/s; 3.2-10 at T0).
+/// @return a0 [m/s]
+template <class Num = num::Exact>
+double sea_level_speed_of_sound() {
+  return speed_of_sound<Num>(constants::T0);
+}
+
 /// Pressure ratio δ_trans [-] at which CAS [m/s] and Mach give the same TAS. Implements eq. 3.2-20.
 /// (a0)ISA is sqrt(γ R T0) = 340.294 m/s (the manual prints 340.29).
 /// @param vcas calibrated airspeed [m/s], > 0
@@ -74,11 +81,30 @@ T tas_to_mach(const T& vtas, const BasicAir<T>& air) {
 template <class Num = num::Exact, class T>
 T crossover_pressure_ratio(const T& vcas, const T& mach) {
   using namespace constants;
-  const double a0 = speed_of_sound<Num>(T0);
+  const double a0 = sea_level_speed_of_sound<Num>();
   const double e = gamma / (gamma - 1.0);
   const T num = Num::pow(1.0 + (gamma - 1.0) / 2.0 * (vcas / a0) * (vcas / a0), e) - 1.0;
   const T den = Num::pow(1.0 + (gamma - 1.0) / 2.0 * mach * mach, e) - 1.0;
   return num / den;  // eq. 3.2-20
+}
+
+/// The crossover altitude [m] of a crossover pressure ratio δ_trans (crossover_pressure_ratio()):
+/// the altitude whose pressure is δ_trans·p0 in the atmosphere `a` (3.2 (g)).
+/// @param delta_trans crossover pressure ratio [-]
+/// @param a the atmosphere's constants
+/// @return the crossover altitude [m]
+template <class Num = num::Exact, class T, class C>
+T crossover_altitude_of_ratio(const T& delta_trans, const AtmosphereParams<C>& a) {
+  return altitude_at_pressure<Num>(T(delta_trans * constants::p0), a);
+}
+
+/// θ of a crossover pressure ratio δ_trans, as altitude_at_pressure() takes it for δ_trans·p0
+/// (independent of ΔT_ISA: the crossover below the tropopause is altitude_below_tropopause() of it).
+/// @param delta_trans crossover pressure ratio [-]
+/// @return θ [-]
+template <class Num = num::Exact>
+double crossover_theta(double delta_trans) {
+  return pressure_theta<Num>(delta_trans * constants::p0 / constants::p0);
 }
 
 }  // namespace generic
@@ -123,7 +149,7 @@ inline double crossover_pressure_ratio(double vcas, double mach) noexcept {
 /// @param env temperature deviation ΔT_ISA [K] and atmosphere model
 /// @return the crossover altitude [m] (negative when the pair crosses over below sea level)
 inline double crossover_altitude_m(double vcas, double mach, const Environment& env) noexcept {
-  return altitude_at_pressure(crossover_pressure_ratio(vcas, mach) * constants::p0, env);
+  return generic::crossover_altitude_of_ratio(crossover_pressure_ratio(vcas, mach), generic::atmosphere_params(env));
 }
 
 }  // namespace badatp

@@ -353,7 +353,7 @@ inline double schedule_crossover_ratio(const AircraftModel& ac, Phase phase, con
 /// @return the crossover altitude [m] (crossover_altitude_m())
 inline double schedule_crossover_m(const AircraftModel& ac, Phase phase, const Environment& env,
                                    const SpeedOverride& ov = {}) noexcept {
-  return altitude_at_pressure(schedule_crossover_ratio(ac, phase, ov) * constants::p0, env);
+  return generic::crossover_altitude_of_ratio(schedule_crossover_ratio(ac, phase, ov), generic::atmosphere_params(env));
 }
 
 /// The crossover altitudes of the three schedules (schedule_crossover_m() of each phase).

@@ -33,8 +33,7 @@ struct Context {
                     schedule_crossover_ratio(a, Phase::Cruise, i.cruise_speeds),
                     schedule_crossover_ratio(a, Phase::Descent, i.descent_speeds)},
         weather(path ? e.weather : nullptr) {
-    for (std::size_t ph = 0; ph < 3; ++ph)  // as generic::altitude_at_pressure() takes δ_trans·p0
-      theta_trans[ph] = generic::pressure_theta(delta_trans[ph] * constants::p0 / constants::p0);
+    for (std::size_t ph = 0; ph < 3; ++ph) theta_trans[ph] = generic::crossover_theta(delta_trans[ph]);
   }
   const AircraftModel* ac;
   const Globals* gl;

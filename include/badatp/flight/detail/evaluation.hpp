@@ -28,7 +28,7 @@ struct Eval {
 inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, const WindVector& w) noexcept {
   if (g.radius_m <= 0.0) return 0.0;
   const double gs = wind_triangle(vtas, track_rad, w.east_mps, w.north_mps).ground_speed;
-  return g.turn * std::atan(gs * gs / (constants::g0 * g.radius_m));
+  return generic::bank_for_turn_radius(gs, g.radius_m, g.turn);
 }
 
 /// The query of a state under a mode of phase P and law L (its band, laws and configuration).

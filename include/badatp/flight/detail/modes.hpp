@@ -70,7 +70,7 @@ inline generic::ScheduleBand<double> band_at(const Context& c, Phase phase, int 
     // generic::altitude_at_pressure() of δ_trans·p0 in the local atmosphere, its θ computed once.
     const std::size_t x = Context::index_of(phase);
     const double below = generic::altitude_below_tropopause(c.theta_trans[x], l.k.atm);
-    b.h_trans_m = below < l.k.atm.h_trop ? below : generic::altitude_at_pressure(c.delta_trans[x] * constants::p0, l.k.atm);
+    b.h_trans_m = below < l.k.atm.h_trop ? below : generic::crossover_altitude_of_ratio(c.delta_trans[x], l.k.atm);
   }
   return capped(b, c, segment, l);
 }

@@ -5,6 +5,7 @@
 // make the same floating-point operations through these functions.
 #pragma once
 
+#include "badatp/model/airspeed.hpp"
 #include "badatp/model/point.hpp"
 
 namespace badatp::detail {
@@ -68,7 +69,7 @@ ModeNumbers<T> mode_at(const generic::Coefficients<C>& k, const generic::Schedul
                        const BasicAir<T>& air, const T& cas) {
   using namespace generic;
   const num::mask_t<T> is_mach = schedule_is_mach(b, h);
-  const T err = num::select(is_mach, (tas_to_mach(vtas, air) - b.mach) * speed_of_sound(constants::T0),
+  const T err = num::select(is_mach, (tas_to_mach(vtas, air) - b.mach) * sea_level_speed_of_sound(),
                             cas - band_cas<Num>(b, m));
   ModeNumbers<T> md{band_code, speed_law(err, is_mach), num::constant_like(h, code(Configuration::CR)),
                     num::flag(above_tropopause(k.atm, h)), num::constant_like(h, 0.0), num::constant_like(h, 0.0)};
