@@ -131,7 +131,7 @@ if(TARGET trajectory-generator)
     COMMAND ${CMAKE_COMMAND}
             "-DEXPECT_STDERR=top of climb.*top of descent.*climb.*cruise.*descent.*total +[0-9.]+ min +500\\.0 NM"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake ${TRAJGEN} --out ${TOOLS_OUT}/summary.csv)
-  badatp_tool_error(tool_trajectory_mass_out_of_range "--mass: 1000 kg is outside the OPF range"
+  badatp_tool_error(tool_trajectory_mass_out_of_range "--mass: 1000 kg is outside \\[[0-9]+, [0-9]+\\] kg .m_min, m_max of A306__'s OPF."
                     ${TRAJGEN} --mass 1000 --out ${TOOLS_OUT}/tool_trajectory_mass_out_of_range.out)
   badatp_tool_error(tool_trajectory_bad_wind "--wind: '/nonexistent/wind' is neither a number"
                     ${TRAJGEN} --wind /nonexistent/wind)

@@ -598,66 +598,61 @@ tools::LoadedModel load_model(const Options& o, const LoadedFlightPlan* loaded, 
   }
 }
 
-/// What the flight is asked to do and the air it flies in.
-struct FlightInputs {
-  Intent intent;
-  FlightEnvironment env;
-};
-
-/// The flight's inputs from the options `o`, the flight plan (`plan`, null for a flight over a distance)
-/// and the weather field (`wx`, may be null). On a route the options given override the plan's take-off
-/// mass, cruise level, ΔT_ISA and wind (--wind as DDD/SS): `plan` is changed, and predict() takes the
-/// plan's values over the returned ones. Then --distance-nm, --mass (default m_ref), --cruise-fl (0 or
-/// less: the highest reachable), --no-reduced-power, --expedited-descent, --isa-dev, the atmosphere
-/// model (default: pressure-altitude in a weather field, else bada37), without a plan the wind of --wind
-/// (parse_wind()), and the weather field with the take-off time on its clock. UsageError for a bad --wind.
-FlightInputs flight_inputs(const Options& o, FlightPlan* plan, const WeatherRun* wx) {
-  if (plan) {
-    if (o.mass_opt->count()) plan->mass_kg = o.mass;
-    if (o.cruise_opt->count()) plan->cruise_h_m = o.cruise_fl > 0 ? units::fl_to_m(o.cruise_fl) : -1.0;
-    if (o.isa_opt->count()) plan->isa_dev_K = o.isa_dev;
-    if (!o.wind.empty()) plan->wind = route_wind(o.wind);
-  }
-  FlightInputs f;
-  Intent& in = f.intent;
-  in.distance_m = o.distance_nm * units::nm;
-  in.takeoff_mass_kg = o.mass;
-  in.reduced_power = !o.no_reduced;
-  in.expedited_descent = o.expedited;
-  // The default FL350 "or its ceiling": above h_max/act the climb levels off where it can.
-  in.cruise_h_m = o.cruise_fl > 0 ? units::fl_to_m(o.cruise_fl) : -1.0;
-  FlightEnvironment& env = f.env;
-  env.atmosphere.dT_isa_K = o.isa_dev;
-  const std::string atmosphere = !o.atmosphere.empty() ? o.atmosphere : wx ? "pressure-altitude" : "bada37";
-  env.atmosphere.model = atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
-  if (!plan) env.wind = parse_wind(o.wind);  // on a route: the plan's (or --wind's) uniform wind
-  if (wx) {
-    env.weather = &wx->loaded.field;
-    env.departure_time_s = wx->departure_time_s;
-  }
-  return f;
+/// The option of trajectory-generator that gives a FlightRequest's field (for its messages).
+std::string option_of(const std::string& field, const LoadedFlightPlan* loaded) {
+  if (field == "mass_kg") return "--mass";
+  if (field == "cruise_fl") return "--cruise-fl";
+  if (field == "isa_dev_K") return "--isa-dev";
+  if (field == "distance_nm") return "--distance-nm";
+  if (field == "wind" || field == "tailwind") return "--wind";
+  if (field == "weather" || field == "departure_time_s") return "--weather";
+  return loaded ? loaded->file : field;
 }
 
-/// The predicted flight, on the route of the plan (`loaded`, may be null) or over the distance. Errors
-/// of the inputs are UsageErrors (status 2): a field of the plan (named by file, line and column), a
-/// take-off mass outside the OPF (--mass or the plan's), a flight the weather field does not cover;
-/// no complete profile is a PredictionError (status 1) that names the aircraft.
-Prediction predict_flight(const tools::LoadedModel& m, const Globals& gl, const FlightInputs& f, const Options& o,
-                          const LoadedFlightPlan* loaded, const WeatherRun* wx) {
-  const FlightPlan* plan = loaded ? &loaded->plan : nullptr;
+/// The flight set up by the core (setup_flight()) from the options `o`, the flight plan (`loaded`,
+/// null for a flight over a distance) and the weather field (`wx`, may be null). On a route the
+/// options given override the plan's take-off mass, cruise level, ΔT_ISA and wind (--wind as DDD/SS);
+/// without one --distance-nm, --cruise-fl (0 or less: the highest reachable), --isa-dev and --wind
+/// (parse_wind()). --mass default: the plan's, else m_ref. The atmosphere model: default
+/// pressure-altitude in a weather field, else bada37. A request the core refuses is a UsageError
+/// naming the option (or the plan's field, for its mass).
+FlightSetup flight_inputs(const Options& o, const tools::LoadedModel& m, const LoadedFlightPlan* loaded,
+                          const WeatherRun* wx) {
+  FlightRequest r;
+  r.plan = loaded ? &loaded->plan : nullptr;
+  if (!loaded) r.distance_nm = o.distance_nm;
+  if (!loaded || o.cruise_opt->count()) r.cruise_fl = o.cruise_fl;
+  if (o.mass_opt->count()) r.mass_kg = o.mass;
+  if (!loaded || o.isa_opt->count()) r.isa_dev_K = o.isa_dev;
+  if (loaded && !o.wind.empty()) r.wind = route_wind(o.wind);
+  if (!loaded) r.tailwind = parse_wind(o.wind);
+  if (!o.atmosphere.empty())
+    r.model = o.atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
+  r.reduced_power = !o.no_reduced;
+  r.expedited_descent = o.expedited;
+  if (wx) {
+    r.weather = &wx->loaded.field;
+    r.departure_time_s = wx->departure_time_s;
+  }
   try {
-    return plan ? predict(m.model, gl, *plan, f.intent, f.env, o.dt) : predict(m.model, gl, f.intent, f.env, o.dt);
+    return setup_flight(m.model, r);
+  } catch (const FlightSetupError& e) {
+    const std::string what = e.what();
+    if (e.field() == "mass_kg" && loaded && !o.mass_opt->count())  // the plan's mass
+      throw tools::UsageError(at_field(*loaded, "/mass_kg") + what.substr(what.find(':')));
+    throw tools::UsageError(option_of(e.field(), loaded) + what.substr(e.field().size()));
+  }
+}
+
+/// The predicted flight (the core's predict() of the set-up flight). Errors of the inputs are
+/// UsageErrors (status 2): a field of the plan (named by file, line and column), a flight the weather
+/// field does not cover; no complete profile is a PredictionError (status 1) that names the aircraft.
+Prediction predict_flight(const tools::LoadedModel& m, const Globals& gl, const FlightSetup& f, const Options& o,
+                          const LoadedFlightPlan* loaded, const WeatherRun* wx) {
+  try {
+    return predict(m.model, gl, f, o.dt);
   } catch (const FlightPlanError& e) {
     throw tools::UsageError(at_field(*loaded, e.field()) + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    // predict() checks the take-off mass against the OPF; the other inputs were checked above.
-    if (o.mass_opt->count() != 0)
-      throw tools::UsageError(
-          fmt::format("--mass: {} kg is outside the OPF range of {} ({})", o.mass, m.stem, e.what()));
-    if (plan && plan->mass_kg > 0)
-      throw tools::UsageError(at_field(*loaded, "/mass_kg") +
-                              fmt::format(": {} kg is outside the OPF range of {} ({})", plan->mass_kg, m.stem, e.what()));
-    throw;
   } catch (const PredictionError& e) {
     // A flight out of the weather field's area or times: an input error (the plan, the field or
     // --weather-time), status 2.
@@ -732,14 +727,14 @@ int main(int argc, char** argv) {
   add_options(app, o);
   return tools::run_tool(app, argc, argv, [&] {
     check_weather_options(o);
-    std::optional<LoadedFlightPlan> loaded = load_plan(o);
-    FlightPlan* plan = loaded ? &loaded->plan : nullptr;
+    const std::optional<LoadedFlightPlan> loaded = load_plan(o);
     const std::optional<WeatherRun> wx = load_weather(o);
     const WeatherRun* w = wx ? &*wx : nullptr;
     Globals gl;
     const tools::LoadedModel m = load_model(o, loaded ? &*loaded : nullptr, gl);
-    const FlightInputs inputs = flight_inputs(o, plan, w);
-    const Prediction p = predict_flight(m, gl, inputs, o, loaded ? &*loaded : nullptr, w);
+    const FlightSetup f = flight_inputs(o, m, loaded ? &*loaded : nullptr, w);
+    const FlightPlan* plan = f.plan ? &*f.plan : nullptr;
+    const Prediction p = predict_flight(m, gl, f, o, loaded ? &*loaded : nullptr, w);
     write_outputs(o, p, m.stem, plan, w);
     print_summary(p, m.stem, plan, w);
     return 0;

@@ -47,4 +47,5 @@
 #include "badatp/flight/inputs.hpp"
 #include "badatp/flight/state.hpp"
 #include "badatp/flight/outputs.hpp"
+#include "badatp/flight/setup.hpp"
 #include "badatp/flight/trajectory.hpp"

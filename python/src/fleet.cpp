@@ -41,7 +41,7 @@ class PyFleet {
   }
 
   FleetId add(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm) {
-    const FlightSetup s = flight_setup(args);
+    const PyFlight s = flight_setup(*ac.model, args);
     finite(dt, "dt");
     std::optional<double> tod_m;
     if (!tod_nm.is_none()) {
@@ -53,23 +53,22 @@ class PyFleet {
     e->model = ac.model;
     e->globals = ac.globals;
     e->weather = s.weather;
+    e->intent = s.core.intent;
+    e->env = s.core.env;
     State st;
     {
       nb::gil_scoped_release release;
       with_plan_errors(s, [&] {
         const AircraftModel& m = *e->model;
         const Globals& gl = *e->globals;
-        if (s.plan) {
-          apply_flight_plan(s.plan->plan, s.intent, s.env, e->intent, e->env);
-          e->route = std::make_unique<Route>(build_route(m, gl, s.plan->plan, e->intent, e->env, dt));
+        if (s.core.plan) {
+          e->route = std::make_unique<Route>(build_route(m, gl, *s.core.plan, e->intent, e->env, dt));
           Intent in = e->intent;
           in.distance_m = e->route->length();
           check_flight(m, in, e->env, dt);
           const double tod = tod_m ? *tod_m : predict(m, gl, *e->route, e->intent, e->env, dt).tod_dist_m;
           st = initial_state(m, gl, e->intent, e->env, e->route.get(), tod);
         } else {
-          e->intent = s.intent;
-          e->env = s.env;
           check_flight(m, e->intent, e->env, dt);
           const double tod = tod_m ? *tod_m : predict(m, gl, e->intent, e->env, dt).tod_dist_m;
           st = initial_state(m, gl, e->intent, e->env, tod);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "badatp/flight/inputs.hpp"
+#include "badatp/flight/setup.hpp"
 #include "badatp/flight/outputs.hpp"
 #include "badatp/loader/flight_plan_reader.hpp"
 #include "common.hpp"
@@ -21,19 +22,19 @@ struct FlightArgs {
   bool reduced_power = true, expedited_descent = false;
 };
 
-/// A flight ready for the core. `env.weather` points into `weather` (keep them together; the setup
-/// itself may be moved, the field does not move).
-struct FlightSetup {
-  Intent intent;
-  FlightEnvironment env;
-  std::optional<LoadedFlightPlan> plan;  ///< with the arguments' overrides applied
+/// A flight ready for the core: the core's set-up (setup_flight()) and what it refers to. The
+/// set-up's env.weather points into `weather` (keep them together; the field does not move).
+struct PyFlight {
+  FlightSetup core;                      ///< the intent, environment and plan the core flies
+  std::optional<LoadedFlightPlan> plan;  ///< the plan as read (its positions name the fields' places)
   bool plan_from_file = false;           ///< (the positions name lines of a file, not of a dict)
   std::shared_ptr<const LoadedWeather> weather;
 };
 
-/// Check and convert the arguments (ValueError, TypeError, LoadError for a bad flight plan or GRIB
-/// file). Needs the GIL.
-FlightSetup flight_setup(const FlightArgs& a);
+/// Convert the arguments into a FlightRequest and set the flight up with the core's setup_flight()
+/// (ValueError with its message, TypeError for arguments of the wrong type, LoadError for a bad
+/// flight plan or GRIB file). Needs the GIL.
+PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a);
 
 /// The samples of one or more predictions as NumPy columns, concatenated in order (the route's columns
 /// too when `route`). Needs the GIL.
@@ -41,7 +42,7 @@ nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bo
 
 /// f(), with a badatp::FlightPlanError turned into a PlanError that names where the field is written.
 template <class F>
-decltype(auto) with_plan_errors(const FlightSetup& s, F&& f) {
+decltype(auto) with_plan_errors(const PyFlight& s, F&& f) {
   try {
     return f();
   } catch (const FlightPlanError& e) {

@@ -27,12 +27,9 @@ std::optional<double> opt_double(nb::handle h, const char* name) {
   return finite(x, name);
 }
 
-double positive_mass(double m) {
-  if (!(m > 0.0)) throw nb::value_error(("mass_kg must be a positive mass [kg], got " + num_text(m)).c_str());
-  return m;
-}
-
 bool path_like(nb::handle h) { return nb::isinstance<nb::str>(h) || nb::hasattr(h, "__fspath__"); }
+
+bool given(nb::handle h) { return h.is_valid() && !h.is_none(); }
 
 double item(nb::handle d, const char* key) {
   double x;
@@ -162,92 +159,91 @@ static nb::dict prediction_dict(const Prediction& p, bool route) {
   return d;
 }
 
-FlightSetup flight_setup(const FlightArgs& a) {
-  FlightSetup s;
-  s.intent.reduced_power = a.reduced_power;
-  s.intent.expedited_descent = a.expedited_descent;
-  // The atmosphere model: as given; by default pressure altitude in a weather field (the reading of
-  // GRIB data on pressure levels: in Bada37 ΔT does not reach above the tropopause), else Bada37.
-  const bool with_weather = a.weather.is_valid() && !a.weather.is_none();
-  s.env.atmosphere.model = a.model.is_valid() && !a.model.is_none()
-                               ? parse_model(nb::cast<std::string>(a.model))
-                               : (with_weather ? AtmosphereModel::PressureAltitude : AtmosphereModel::Bada37);
-  const std::optional<double> fl = opt_double(a.cruise_fl, "cruise_fl"), dist = opt_double(a.distance_nm, "distance_nm"),
-                              mass = opt_double(a.mass_kg, "mass_kg"), isa = opt_double(a.isa_dev_K, "isa_dev_K");
-  const bool has_wind = a.wind.is_valid() && !a.wind.is_none();
-  const bool wind_vector = has_wind && nb::isinstance<nb::dict>(a.wind) && nb::borrow<nb::dict>(a.wind).contains("from_deg");
-  if (a.flight_plan.is_valid() && !a.flight_plan.is_none()) {
-    if (path_like(a.flight_plan)) {
-      s.plan = read_flight_plan(nb::cast<std::filesystem::path>(a.flight_plan));
-      s.plan_from_file = true;
-    } else if (nb::isinstance<nb::dict>(a.flight_plan)) {
-      const std::string text = nb::cast<std::string>(nb::module_::import_("json").attr("dumps")(a.flight_plan));
-      s.plan = parse_flight_plan(text, "<flight_plan dict>");
-    } else {
-      throw nb::type_error("flight_plan: expected a path to a JSON flight plan or a dict of its layout");
-    }
-    FlightPlan& p = s.plan->plan;
-    if (dist) throw nb::value_error("distance_nm: not with a flight plan (its route gives the distance)");
-    if (fl) {
-      if (!(*fl > 0)) throw nb::value_error("cruise_fl: a flight plan needs a positive cruise flight level");
-      p.cruise_h_m = units::fl_to_m(*fl);
-    }
-    if (mass) p.mass_kg = positive_mass(*mass);
-    if (isa) p.isa_dev_K = *isa;
-    if (has_wind) {
-      if (!wind_vector)
-        throw nb::value_error("wind: on a flight plan give {'from_deg': direction [deg true], 'speed_mps': speed [m/s]}");
-      const double from = item(a.wind, "from_deg"), speed = item(a.wind, "speed_mps");
-      if (!(from >= 0 && from <= 360)) throw nb::value_error("wind['from_deg'] must be within 0 ... 360 deg");
-      if (!(speed >= 0)) throw nb::value_error("wind['speed_mps'] must be >= 0");
-      p.wind = UniformWind{from, speed};
-    }
+namespace {
+
+/// The flight plan argument: a path to a JSON file or a dict of its layout.
+void read_plan(nb::handle h, PyFlight& s) {
+  if (path_like(h)) {
+    s.plan = read_flight_plan(nb::cast<std::filesystem::path>(h));
+    s.plan_from_file = true;
+  } else if (nb::isinstance<nb::dict>(h)) {
+    const std::string text = nb::cast<std::string>(nb::module_::import_("json").attr("dumps")(h));
+    s.plan = parse_flight_plan(text, "<flight_plan dict>");
   } else {
-    if (!dist) throw nb::value_error("distance_nm: the ground distance [NM] is needed without a flight plan");
-    if (!(*dist > 0)) throw nb::value_error(("distance_nm must be positive, got " + num_text(*dist)).c_str());
-    s.intent.distance_m = *dist * units::nm;
-    s.intent.cruise_h_m = fl && *fl > 0 ? units::fl_to_m(*fl) : -1.0;
-    if (mass) s.intent.takeoff_mass_kg = positive_mass(*mass);
-    s.env.atmosphere.dT_isa_K = isa.value_or(0.0);
-    if (has_wind) {
-      if (wind_vector)
-        throw nb::value_error("wind: a wind from a direction needs a flight plan (a flight over a distance has no track); "
-                              "give a tailwind [m/s] (negative: headwind)");
-      double tail;
-      if (nb::try_cast<double>(a.wind, tail)) {
-        s.env.wind = WindProfile::constant(finite(tail, "wind"));
-      } else if (nb::isinstance<nb::dict>(a.wind)) {
-        nb::dict d = nb::borrow<nb::dict>(a.wind);
-        if (!d.contains("h_m") || !d.contains("tailwind_mps"))
-          throw nb::value_error("wind: expected {'h_m': altitudes [m], 'tailwind_mps': tailwinds [m/s]}");
-        s.env.wind.h_m = numbers(d["h_m"]);
-        s.env.wind.tailwind_mps = numbers(d["tailwind_mps"]);
-      } else {
-        throw nb::type_error("wind: expected a tailwind [m/s], {'h_m': [...], 'tailwind_mps': [...]} or, on a flight plan, "
-                             "{'from_deg': ..., 'speed_mps': ...}");
-      }
-    }
+    throw nb::type_error("flight_plan: expected a path to a JSON flight plan or a dict of its layout");
   }
-  const bool has_weather = a.weather.is_valid() && !a.weather.is_none();
-  if (has_weather) {
-    if (!s.plan) throw nb::value_error("weather: a weather field needs a flight_plan (it is read at the flight's position)");
-    WeatherHandle w;
-    if (nb::try_cast<WeatherHandle>(a.weather, w)) {
-      s.weather = w.weather;
-    } else {
-      std::vector<std::filesystem::path> files;
-      if (path_like(a.weather)) files.push_back(nb::cast<std::filesystem::path>(a.weather));
-      else
-        for (nb::handle f : a.weather) files.push_back(nb::cast<std::filesystem::path>(f));
-      nb::gil_scoped_release release;
-      s.weather = std::make_shared<const LoadedWeather>(read_grib_weather(files));
-    }
-    s.env.weather = &s.weather->field;
-    s.env.departure_time_s = a.weather_time.is_valid() && !a.weather_time.is_none()
-                                 ? utc_time(a.weather_time, "weather_time")
-                                 : s.weather->field.times_s().front();
-  } else if (a.weather_time.is_valid() && !a.weather_time.is_none()) {
-    throw nb::value_error("weather_time: given without a weather field");
+}
+
+/// The wind argument: {'from_deg', 'speed_mps'} on a plan; a tailwind [m/s] or a table by altitude
+/// without one (a wind from a direction there is the core's error).
+void read_wind(nb::handle w, bool on_plan, FlightRequest& r) {
+  const bool vector = nb::isinstance<nb::dict>(w) && nb::borrow<nb::dict>(w).contains("from_deg");
+  if (vector || on_plan) {
+    if (!vector) throw nb::value_error("wind: on a flight plan give {'from_deg': direction [deg true], 'speed_mps': speed [m/s]}");
+    r.wind = UniformWind{item(w, "from_deg"), item(w, "speed_mps")};
+    return;
+  }
+  double tail;
+  if (nb::try_cast<double>(w, tail)) {
+    r.tailwind = WindProfile::constant(finite(tail, "wind"));
+  } else if (nb::isinstance<nb::dict>(w)) {
+    nb::dict d = nb::borrow<nb::dict>(w);
+    if (!d.contains("h_m") || !d.contains("tailwind_mps"))
+      throw nb::value_error("wind: expected {'h_m': altitudes [m], 'tailwind_mps': tailwinds [m/s]}");
+    r.tailwind.h_m = numbers(d["h_m"]);
+    r.tailwind.tailwind_mps = numbers(d["tailwind_mps"]);
+  } else {
+    throw nb::type_error("wind: expected a tailwind [m/s], {'h_m': [...], 'tailwind_mps': [...]} or, on a flight plan, "
+                         "{'from_deg': ..., 'speed_mps': ...}");
+  }
+}
+
+/// The weather argument (GRIB file(s) or a Weather) and the take-off time on its clock.
+void read_weather(const FlightArgs& a, PyFlight& s, FlightRequest& r) {
+  const bool has_weather = given(a.weather);
+  if (!has_weather) {
+    if (given(a.weather_time)) throw nb::value_error("weather_time: given without a weather field");
+    return;
+  }
+  // (the core's check of a weather field without a plan, made before a GRIB file is read)
+  if (!r.plan) throw nb::value_error("weather: a weather field needs a flight plan (it is read at the flight's position)");
+  WeatherHandle w;
+  if (nb::try_cast<WeatherHandle>(a.weather, w)) {
+    s.weather = w.weather;
+  } else {
+    std::vector<std::filesystem::path> files;
+    if (path_like(a.weather)) files.push_back(nb::cast<std::filesystem::path>(a.weather));
+    else
+      for (nb::handle f : a.weather) files.push_back(nb::cast<std::filesystem::path>(f));
+    nb::gil_scoped_release release;
+    s.weather = std::make_shared<const LoadedWeather>(read_grib_weather(files));
+  }
+  r.weather = &s.weather->field;
+  r.departure_time_s = given(a.weather_time) ? utc_time(a.weather_time, "weather_time") : s.weather->field.times_s().front();
+}
+
+}  // namespace
+
+PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a) {
+  PyFlight s;
+  FlightRequest r;
+  r.reduced_power = a.reduced_power;
+  r.expedited_descent = a.expedited_descent;
+  if (given(a.model)) r.model = parse_model(nb::cast<std::string>(a.model));
+  r.cruise_fl = opt_double(a.cruise_fl, "cruise_fl").value_or(NAN);
+  r.distance_nm = opt_double(a.distance_nm, "distance_nm").value_or(NAN);
+  r.mass_kg = opt_double(a.mass_kg, "mass_kg").value_or(NAN);
+  r.isa_dev_K = opt_double(a.isa_dev_K, "isa_dev_K").value_or(NAN);
+  if (given(a.flight_plan)) {
+    read_plan(a.flight_plan, s);
+    r.plan = &s.plan->plan;
+  }
+  if (given(a.wind)) read_wind(a.wind, r.plan != nullptr, r);
+  read_weather(a, s, r);
+  try {
+    s.core = setup_flight(ac, r);
+  } catch (const FlightSetupError& e) {
+    throw nb::value_error(e.what());
   }
   return s;
 }
@@ -258,19 +254,16 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       [](const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg, double dt,
          nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
          nb::handle model, bool reduced_power, bool expedited) {
-        const FlightSetup s = flight_setup(
-            FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
-                           reduced_power, expedited});
+        const PyFlight s = flight_setup(
+            *ac.model, FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
+                                  reduced_power, expedited});
         finite(dt, "dt");
         Prediction p;
         {
           nb::gil_scoped_release release;
-          p = with_plan_errors(s, [&] {
-            return s.plan ? predict(*ac.model, *ac.globals, s.plan->plan, s.intent, s.env, dt)
-                          : predict(*ac.model, *ac.globals, s.intent, s.env, dt);
-          });
+          p = with_plan_errors(s, [&] { return predict(*ac.model, *ac.globals, s.core, dt); });
         }
-        return result_type("Prediction")(prediction_dict(p, s.plan.has_value()));
+        return result_type("Prediction")(prediction_dict(p, s.core.plan.has_value()));
       },
       "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(), "dt"_a = 1.0,
       "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),

@@ -357,12 +357,12 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
     assert err["ok1"] == "" and err["ok2"] == ""
     assert "aircraft 'XYZ9'" in err["u1"]
     assert "mass_kg: 500000 kg is outside [34820, 68000] kg" in err["m1"]
-    assert "distance_nm must be positive, got -40" in err["d1"]
+    assert "distance_nm must be positive and finite, got -40" in err["d1"]
     assert f"{table}:6: column cruise_fl (field 3): expected a finite number, found 'abc'" in err["n1"]
-    assert "distance_nm or flight_plan: one of them is needed" in err["x1"]
+    assert "distance_nm: the ground distance [NM] is needed without a flight plan" in err["x1"]
     assert err["j1"].startswith(f"{table}:9: flight_plan (inline):1:")  # the row, then the line and columns in the JSON
     assert "flight_plan: cannot read" in err["f1"] and "missing-plan.json" in err["f1"]
-    assert "distance_nm: not with a flight_plan" in err["b1"]
+    assert "distance_nm: not with a flight plan" in err["b1"]
     assert f"{table}:13: column cruise_fl (field 3): expected a number in (0, 1000], found 0" in err["r1"]
     assert err[""] == f"{table}:14: id: empty; aircraft: empty"
     dup = s[(s["id"] == "ok1") & (s["aircraft"] == "TP2M")]

@@ -92,7 +92,7 @@ def test_empty_fleet_and_bad_arguments(ac):
         fleet.step(0.0)
     with pytest.raises(ValueError, match="dt must be finite"):
         fleet.step(float("nan"))
-    with pytest.raises(ValueError, match="take-off mass outside"):
+    with pytest.raises(ValueError, match=r"mass_kg: [0-9.]+ kg is outside \[\d+, \d+\] kg \(m_min, m_max of "):
         fleet.add(ac, distance_nm=300, mass_kg=10.0)
     with pytest.raises(ValueError, match="tod_nm"):
         fleet.add(ac, distance_nm=300, tod_nm=float("nan"))

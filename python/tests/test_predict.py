@@ -92,11 +92,11 @@ def test_options_change_the_flight(ac):
 def test_bad_arguments(ac):
     with pytest.raises(ValueError, match="distance_nm: the ground distance"):
         ac.predict(cruise_fl=350)
-    with pytest.raises(ValueError, match="mass_kg must be a positive mass"):
+    with pytest.raises(ValueError, match=r"mass_kg: -1 kg is outside \[\d+, \d+\] kg"):
         ac.predict(cruise_fl=350, distance_nm=500, mass_kg=-1.0)
     with pytest.raises(ValueError, match="mass_kg must be finite"):
         ac.predict(cruise_fl=350, distance_nm=500, mass_kg=float("nan"))
-    with pytest.raises(ValueError, match="take-off mass outside"):
+    with pytest.raises(ValueError, match=r"mass_kg: 250000 kg is outside \[87000, 171700\] kg \(m_min, m_max of A306__'s OPF\)"):
         ac.predict(cruise_fl=350, distance_nm=500, mass_kg=250000.0)
     with pytest.raises(ValueError, match="dt must be"):
         ac.predict(cruise_fl=350, distance_nm=500, dt=0.0)
@@ -110,7 +110,7 @@ def test_bad_arguments(ac):
         ac.predict(flight_plan=PLAN, wind=10.0)
     with pytest.raises(ValueError, match="unknown atmosphere model"):
         ac.predict(distance_nm=100, model="x")
-    with pytest.raises(ValueError, match="weather: a weather field needs a flight_plan"):
+    with pytest.raises(ValueError, match="weather: a weather field needs a flight plan"):
         ac.predict(distance_nm=100, weather="x.grib2")
     with pytest.raises(badatp.PredictionError, match="distance too short"):
         ac.predict(cruise_fl=350, distance_nm=20)

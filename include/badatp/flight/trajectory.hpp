@@ -24,7 +24,7 @@ namespace badatp {
 /// @param intent the flight's intent (takeoff_mass_kg [kg])
 /// @return the take-off mass [kg]
 inline double takeoff_mass_kg(const AircraftModel& ac, const Intent& intent) noexcept {
-  return intent.takeoff_mass_kg > 0 ? intent.takeoff_mass_kg : ac.opf.m_ref_t * units::tonne;
+  return intent.takeoff_mass_kg > 0 ? intent.takeoff_mass_kg : reference_mass_kg(ac);
 }
 
 /// Check a flight's inputs: dt > 0 and finite; distance > 0 and finite; a take-off mass (when given)
@@ -41,9 +41,8 @@ inline void check_flight(const AircraftModel& ac, const Intent& intent, const Fl
   if (!(dt > 0.0) || !std::isfinite(dt)) fail("dt must be positive and finite");
   if (!(intent.distance_m > 0.0) || !std::isfinite(intent.distance_m)) fail("distance must be positive and finite");
   if (std::isnan(intent.takeoff_mass_kg)) fail("NaN take-off mass");  // NaN fails "> 0": it would fly m_ref
-  if (intent.takeoff_mass_kg > 0 && (intent.takeoff_mass_kg > ac.opf.m_max_t * units::tonne * (1 + 1e-12) ||
-                                     intent.takeoff_mass_kg < ac.opf.m_min_t * units::tonne))
-    fail("take-off mass outside [m_min, m_max] of the OPF");
+  if (intent.takeoff_mass_kg > 0)
+    if (const std::string e = mass_range_error(ac, intent.takeoff_mass_kg); !e.empty()) fail("take-off mass " + e);
   if (std::isnan(intent.cruise_h_m) || std::isnan(env.h_departure_m) || std::isnan(env.h_destination_m))
     fail("NaN altitude");
   if (!std::isfinite(env.atmosphere.dT_isa_K)) fail("temperature deviation must be finite");

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "badatp/lateral/route.hpp"
+#include "badatp/flight/setup.hpp"
 #include "badatp/flight/trajectory.hpp"
 #include "badatp/air/weather.hpp"
 
@@ -406,6 +407,23 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Rout
   Prediction pr = detail::predict_on_route(ac, gl, route, intent, env, dt);
   detail::check_constraints(route, pr);
   return pr;
+}
+
+/// Predict a flight set up by setup_flight(): on its plan's route (predict() on a flight plan) or
+/// over its distance (predict() of trajectory.hpp).
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param setup the flight (setup_flight())
+/// @param dt the time step [s], > 0 and finite
+/// @param opt on a route: iterations and the descent constraints
+/// @return the prediction
+/// @throws FlightPlanError for a plan that cannot be flown (names the field)
+/// @throws std::invalid_argument for inputs outside their domain (check_flight())
+/// @throws PredictionError when no complete profile exists
+inline Prediction predict(const AircraftModel& ac, const Globals& gl, const FlightSetup& setup, double dt = 1.0,
+                          const RouteOptions& opt = {}) {
+  if (setup.plan) return predict(ac, gl, *setup.plan, setup.intent, setup.env, dt, opt);
+  return predict(ac, gl, setup.intent, setup.env, dt);
 }
 
 }  // namespace badatp

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "badatp/model/airspeed.hpp"
 #include "badatp/model/aircraft.hpp"
@@ -178,6 +180,33 @@ inline double min_speed(const Opf& opf, const Globals& gl, Configuration c, doub
 inline double max_speed(const Opf& opf, double h_m, const Environment& env) noexcept {
   const Air air = atmosphere(h_m, env);
   return std::min(units::kt_to_mps(opf.vmo_kt), tas_to_cas(mach_to_tas(opf.mmo, air), air));
+}
+
+/// The reference mass m_ref [kg] of the OPF: the take-off mass of a flight that gives none.
+/// @param ac the aircraft model
+/// @return m_ref [kg]
+inline double reference_mass_kg(const AircraftModel& ac) noexcept { return ac.opf.m_ref_t * units::tonne; }
+
+/// A number as text for a message: up to 15 significant digits, no trailing zeros ("-40", "0.79").
+/// @param x the number
+/// @return its text ("nan", "inf" for those)
+inline std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", x);
+  return buf;
+}
+
+/// Why a mass is not one the model flies: "" when it lies in [m_min, m_max] of the OPF, else the
+/// value and the range.
+/// @param ac the aircraft model
+/// @param m_kg the mass [kg]
+/// @return "" or e.g. "250000 kg is outside [87000, 171700] kg (m_min, m_max of A306__'s OPF)"
+inline std::string mass_range_error(const AircraftModel& ac, double m_kg) {
+  const double lo = ac.opf.m_min_t * units::tonne, hi = ac.opf.m_max_t * units::tonne;
+  if (m_kg >= lo && m_kg <= hi * (1 + 1e-12)) return {};
+  const std::string code = ac.opf.actype.empty() ? std::string("the OPF") : ac.opf.actype + "'s OPF";
+  return number_text(m_kg) + " kg is outside [" + number_text(lo) + ", " + number_text(hi) + "] kg (m_min, m_max of " +
+         code + ")";
 }
 
 }  // namespace badatp

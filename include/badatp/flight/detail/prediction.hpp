@@ -202,7 +202,7 @@ inline State initial_state_of(Flight& f) {
   const Context& c = f.c;
   State s;
   s.h_m = c.env->h_departure_m;
-  s.mass_kg = c.intent->takeoff_mass_kg > 0 ? c.intent->takeoff_mass_kg : c.ac->opf.m_ref_t * units::tonne;
+  s.mass_kg = c.intent->takeoff_mass_kg > 0 ? c.intent->takeoff_mass_kg : reference_mass_kg(*c.ac);  // the one default
   s.phase = Phase::Climb;
   s.tod_m = HUGE_VAL;
   const ScheduledSpeed t = scheduled_speed(c.schedule_of(Phase::Climb), s.h_m, s.mass_kg);
