@@ -114,58 +114,13 @@ class BasicFleet {
       group_.resize(c);
       order_.resize(static_cast<std::size_t>(c));
     }
-    // 1. The mode of every aircraft (kept from its last step while its state is unchanged, otherwise
-    //    derived again as advance() does at its start) and its kernel group; the aircraft ordered by
-    //    group (a counting sort into order_).
-    std::fill(group_begin_.begin(), group_begin_.end(), 0);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      taken_[i] = 0;
-      group_[i] = kNoGroup;
-      if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
-      detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
-      if (!(l.mode_known && l.known_h == h_m[i] && l.known_mass == mass_kg[i] && l.known_vtas == vtas[i] &&
-            l.known_phase == phase[i] && l.known_config == config[i])) {
-        l.set_mode(detail::mode_of(*l.run, get(i)));
-        remember(l, i);
-      }
-      if (l.run->c.path) on_route(l, i);
-      if (!kernel_takes(l)) continue;  // the scalar step
-      group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
-      ++group_begin_[group_[i] + 1u];
-    }
-    for (std::size_t g = 0; g < kGroups; ++g) group_begin_[g + 1] += group_begin_[g];
-    std::array<int, kGroups + 1> next = group_begin_;
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (group_[i] != kNoGroup) order_[static_cast<std::size_t>(next[group_[i]]++)] = static_cast<int>(i);
-    // 2. The vectorised step, group by group; 3. the scalar step (with its event location) for the
-    //    aircraft it did not take.
+    // 1. The mode of every aircraft and its kernel group, the aircraft ordered by group; 2. the
+    //    vectorised step, group by group; 3. the scalar step (with its event location) for the
+    //    aircraft the kernel did not take.
+    group_aircraft(n);
     const typename detail::FleetKernel<Num>::StateArrays st{t_s, dist_m, h_m, vtas, mass_kg, fuel_kg, tod_m, config};
     run_all(dt, st);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
-      if (taken_[i]) {
-        ++stats_.vectorised;
-        remember(l, i);
-        if (l.run->c.path) {  // the position at the new distance, as advance() sets it
-          State s = get(i);
-          detail::locate(*l.run, s);
-          put(i, s);
-        }
-        continue;
-      }
-      if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
-      State s = get(i);
-      detail::Mode md;
-      detail::advance(*l.run, s, dt, false, &md);
-      put(i, s);
-      ++stats_.scalar;
-      l.mode_known = false;
-      // advance() knows the mode of the state it leaves: the next step need not derive it again.
-      if (s.phase != Phase::Landed) {
-        l.set_mode(md);
-        remember(l, i);
-      }
-    }
+    for (Eigen::Index i = 0; i < n; ++i) finish(i, dt);
   }
 
   /// Aircraft-steps taken so far by each path (landed aircraft are not counted).
@@ -301,6 +256,59 @@ class BasicFleet {
     l.known_vtas = vtas[i];
     l.known_phase = phase[i];
     l.known_config = config[i];
+  }
+
+  /// The mode of every aircraft (kept from its last step while its state is unchanged, otherwise
+  /// derived again as advance() does at its start) and its kernel group; the aircraft ordered by
+  /// group (a counting sort into order_).
+  void group_aircraft(Eigen::Index n) {
+    std::fill(group_begin_.begin(), group_begin_.end(), 0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      taken_[i] = 0;
+      group_[i] = kNoGroup;
+      if (static_cast<Phase>(phase[i]) == Phase::Landed) continue;
+      detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
+      if (!(l.mode_known && l.known_h == h_m[i] && l.known_mass == mass_kg[i] && l.known_vtas == vtas[i] &&
+            l.known_phase == phase[i] && l.known_config == config[i])) {
+        l.set_mode(detail::mode_of(*l.run, get(i)));
+        remember(l, i);
+      }
+      if (l.run->c.path) on_route(l, i);
+      if (!kernel_takes(l)) continue;  // the scalar step
+      group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
+      ++group_begin_[group_[i] + 1u];
+    }
+    for (std::size_t g = 0; g < kGroups; ++g) group_begin_[g + 1] += group_begin_[g];
+    std::array<int, kGroups + 1> next = group_begin_;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (group_[i] != kNoGroup) order_[static_cast<std::size_t>(next[group_[i]]++)] = static_cast<int>(i);
+  }
+
+  /// After the kernel: aircraft i's position on its route where the kernel took its step, else the
+  /// scalar step (advance(), which also gives the mode of the state it leaves).
+  void finish(Eigen::Index i, double dt) {
+    detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
+    if (taken_[i]) {
+      ++stats_.vectorised;
+      remember(l, i);
+      if (l.run->c.path) {  // the position at the new distance, as advance() sets it
+        State s = get(i);
+        detail::locate(*l.run, s);
+        put(i, s);
+      }
+      return;
+    }
+    if (static_cast<Phase>(phase[i]) == Phase::Landed) return;
+    State s = get(i);
+    detail::Mode md;
+    detail::advance(*l.run, s, dt, false, &md);
+    put(i, s);
+    ++stats_.scalar;
+    l.mode_known = false;
+    if (s.phase != Phase::Landed) {
+      l.set_mode(md);
+      remember(l, i);
+    }
   }
 
   void run_all(double dt, const typename detail::FleetKernel<Num>::StateArrays& st) {

@@ -136,68 +136,87 @@ class FleetKernel {
     gather<P, Cached>(lanes, idx, n, st);
     // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
     // atmosphere, band and laws; the first one from the cache.
-    const Mask above = md_.above_trop != 0.0;
     const generic::Laws<Mask> laws = laws_of(md_);
     generic::Speeds<Block> spd;
     Rates<Block> k[4];
-    const Vars<Block> y0{h0_, x0_, v0_, m0_};
-    const Vars<Block> d = rk4_increments(y0, dt, [&](int s, const Vars<Block>& y, double) {
-      if (s == 0 && Cached) air_ = c_air_;
-      else if (s == 0 || !level) air_ = generic::atmosphere<Num>(y.h, k_.atm, above);
-      // A constant law in level flight flies the same speed at every stage (the band's CAS in
-      // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
-      const bool same_speed = s > 0 && level && constant;
-      if (s == 0 && Cached && constant) spd = c_spd_;
-      else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
-      const bool given = same_speed || (s == 0 && Cached);
-      generic::PointQuery<Block, Mask> q = stage_query<P, L, Num>(b_, f_, laws, y.h, y.m, y.v, md_.config, 1.0,
-                                                                  given ? &spd : nullptr);
-      if (!given) spd = generic::point_speeds<L, Num>(q, air_);
-      q.air = &air_;
-      q.speed = &spd;
-      const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, q);
-      Rates<Block> r{sv.f.rocd_mps, sv.gs_air, sv.f.dv_dt, Block(-sv.f.fuel_kgps)};
-      wind(lanes, idx, n, y.h, y.x, r.dx);
-      return r;
+    const Vars<Block> d = rk4_increments(Vars<Block>{h0_, x0_, v0_, m0_}, dt, [&](int s, const Vars<Block>& y, double) {
+      return stage<P, L, E, Cached>(lanes, idx, n, s, y, laws, spd);
     }, k);
-    const Block h1 = h0_ + d.h, x1 = x0_ + d.x, dmass = d.m;
-    const Block m1 = m0_ + dmass;
-    Block v1 = v0_ + d.v;
+    End e{Block(h0_ + d.h), Block(x0_ + d.x), Block(v0_ + d.v), Block(m0_ + d.m), d.m, Block()};
     // The end state: the mode's speed there (constrain_speed()), then its mode and the phase-end
     // tests (classify(), with the last stage's rate of climb as the ceiling test's hint). The air is
     // that of the mode's layer, which is the end state's own wherever the mode stays the same.
-    if constexpr (!level) air_ = generic::atmosphere<Num>(h1, k_.atm, above);
+    if constexpr (!level) air_ = generic::atmosphere<Num>(e.h, k_.atm, Mask(md_.above_trop != 0.0));
     if constexpr (constant) {
-      if (!level) spd = generic::point_speeds<L, Num>(stage_query<P, L, Num>(b_, f_, laws, h1, m1, v1, md_.config, 1.0), air_);
-      v1 = spd.vtas;
+      if (!level) spd = generic::point_speeds<L, Num>(stage_query<P, L, Num>(b_, f_, laws, e.h, e.m, e.v, md_.config, 1.0), air_);
+      e.v = spd.vtas;
     }
     // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
-    const Block cas1 = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(v1, air_));
-    const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, h1, m1, v1, config0_, air_, cas1);
-    const Mask ends = phase_ends<P>(k_, f_, h1, x1, m1, tod_, L == SpeedLaw::Accelerate, k[3].dh, [&] {
-      generic::PointQuery<Block, Mask> q = stage_query<P, L, Num>(b_, f_, laws, h1, m1, v1, md_.config, 1.0,
+    e.cas = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(e.v, air_));
+    const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, e.h, e.m, e.v, config0_, air_, e.cas);
+    const Mask ends = phase_ends<P>(k_, f_, e.h, e.x, e.m, tod_, L == SpeedLaw::Accelerate, k[3].dh, [&] {
+      generic::PointQuery<Block, Mask> q = stage_query<P, L, Num>(b_, f_, laws, e.h, e.m, e.v, md_.config, 1.0,
                                                                   constant ? &spd : nullptr);
       q.air = &air_;
       return stage_values<P, L, E, Num>(k_, q).f.rocd_mps;
     });
-    const Mask take = in_band(h1) && !ends && same_mode(md1, md_) && x1 < limit_;
-    // Scatter the steps taken, with what the next step starts from.
+    const Mask take = in_band(e.h) && !ends && same_mode(md1, md_) && e.x < limit_;
+    scatter<constant>(lanes, idx, n, dt, st, taken, take, e, spd);
+  }
+
+  /// The end of a block's step: altitude, distance, TAS, mass, the mass's increment, the CAS.
+  struct End {
+    Block h, x, v, m, dm, cas;
+  };
+
+  /// The rates of stage s (0 … 3) of a block at the variables y: the air of the mode's layer (the
+  /// cache's at stage 0; in level flight the start's throughout), the speeds flown (the cache's, or
+  /// in level flight at a constant law the first stage's), the point composition, the wind.
+  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
+  Rates<Block> stage(const std::vector<FleetLane>& lanes, const int* idx, int n, int s, const Vars<Block>& y,
+                     const generic::Laws<Mask>& laws, generic::Speeds<Block>& spd) {
+    constexpr bool constant = constant_speed(L);
+    constexpr bool level = P == Phase::Cruise;
+    if (s == 0 && Cached) air_ = c_air_;
+    else if (s == 0 || !level) air_ = generic::atmosphere<Num>(y.h, k_.atm, laws.above_trop);
+    // A constant law in level flight flies the same speed at every stage (the band's CAS in
+    // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
+    if (s == 0 && Cached && constant) spd = c_spd_;
+    else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
+    const bool given = (s > 0 && level && constant) || (s == 0 && Cached);
+    generic::PointQuery<Block, Mask> q =
+        stage_query<P, L, Num>(b_, f_, laws, y.h, y.m, y.v, md_.config, 1.0, given ? &spd : nullptr);
+    if (!given) spd = generic::point_speeds<L, Num>(q, air_);
+    q.air = &air_;
+    q.speed = &spd;
+    const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, q);
+    Rates<Block> r{sv.f.rocd_mps, sv.gs_air, sv.f.dv_dt, Block(-sv.f.fuel_kgps)};
+    wind(lanes, idx, n, y.h, y.x, r.dx);
+    return r;
+  }
+
+  /// Scatter the steps taken into the state arrays, with what the next step starts from (the air, the
+  /// constant law's speeds and the state's CAS at the end).
+  template <bool Constant>
+  void scatter(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays& st,
+               Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken, const Mask& take, const End& e,
+               const generic::Speeds<Block>& spd) const {
     for (int j = 0; j < n; ++j) {
       const Eigen::Index i = idx[j];
       FleetLane& l = lanes[static_cast<std::size_t>(i)];
       taken[i] = take[j] ? 1 : 0;
       l.cache_valid = take[j];
       if (!take[j]) continue;
-      st.h_m[i] = h1[j];
-      st.dist_m[i] = x1[j];
-      st.vtas[i] = v1[j];
-      st.mass_kg[i] = m1[j];
-      st.fuel_kg[i] -= dmass[j];
+      st.h_m[i] = e.h[j];
+      st.dist_m[i] = e.x[j];
+      st.vtas[i] = e.v[j];
+      st.mass_kg[i] = e.m[j];
+      st.fuel_kg[i] -= e.dm[j];
       st.t_s[i] += dt;
       st.config[i] = static_cast<int>(md_.config[j]);  // advance(): the state takes the mode's configuration
       l.air = Air{air_.T[j], air_.p[j], air_.rho[j], air_.a[j]};
-      if constexpr (constant) l.speed = generic::Speeds<double>{spd.vtas[j], spd.vcas[j], spd.mach[j]};
-      l.state_cas = cas1[j];
+      if constexpr (Constant) l.speed = generic::Speeds<double>{spd.vtas[j], spd.vcas[j], spd.mach[j]};
+      l.state_cas = e.cas[j];
     }
   }
 
