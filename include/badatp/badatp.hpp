@@ -49,3 +49,4 @@
 #include "badatp/flight/outputs.hpp"
 #include "badatp/flight/setup.hpp"
 #include "badatp/flight/trajectory.hpp"
+#include "badatp/flight/from_state.hpp"

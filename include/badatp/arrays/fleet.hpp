@@ -274,6 +274,7 @@ class BasicFleet {
         remember(l, i);
       }
       if (l.run->c.path) on_route(l, i);
+      else l.flight.floor_h_m = detail::descent_floor_m(l.run->c, static_cast<Phase>(phase[i]), dist_m[i], tod_m[i]);
       if (!kernel_takes(l)) continue;  // the scalar step
       group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];

@@ -35,18 +35,19 @@ inline void check_weather(const Context& c, const State& s) {
                         ": the field covers " + c.weather->extent());
 }
 
-/// Fly from `s` on the fixed step grid until its phase becomes `until` (or landed), recording a
-/// sample per step and one exactly at each phase change when `out` is given. Throws PredictionError
-/// when the phase does not end within kMaxPhaseTime, the state stops being finite, or the fuel
-/// burnt takes the mass below the OPF's m_min.
-inline void fly(Flight& f, State& s, double dt, Phase until, std::vector<Sample>* out) {
+/// Fly from `s` on the fixed step grid until its phase becomes `until` (or landed), or its time
+/// reaches `t_stop` (the horizon of a prediction: the last step is cut there), recording a sample per
+/// step and one exactly at each phase change when `out` is given. Throws PredictionError when the
+/// phase does not end within kMaxPhaseTime, the state stops being finite, or the fuel burnt takes the
+/// mass below the OPF's m_min.
+inline void fly(Flight& f, State& s, double dt, Phase until, std::vector<Sample>* out, double t_stop = HUGE_VAL) {
   const Context& c = f.c;
   const double t_end = s.t_s + kMaxPhaseTime;
   const double m_min = c.k.m_min_kg;
   double left = dt;
-  while (s.phase != until && s.phase != Phase::Landed) {
+  while (s.phase != until && s.phase != Phase::Landed && s.t_s < t_stop - 1e-9 * dt) {
     const Phase before = s.phase;
-    const double done = advance(f, s, left, true);
+    const double done = advance(f, s, std::min(left, t_stop - s.t_s), true);
     left -= done;
     if (out) out->push_back(sample(f, s));
     // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
@@ -76,12 +77,12 @@ inline void check_takeoff(Flight& f, const State& s) {
 /// (a top of descent beyond that point then fails in fly() with the reason). On a route, `between`
 /// receives the states inside the steps where a path segment or a phase changes (for the samples).
 inline std::vector<State> cruise_track(Flight& f, const State& toc, double distance_m, double dt,
-                                       std::vector<State>* between = nullptr) {
+                                       std::vector<State>* between = nullptr, double t_stop = HUGE_VAL) {
   const Context& c = f.c;
   std::vector<State> track{toc};
   State q = toc;
   const double t_end = q.t_s + kMaxPhaseTime;
-  while (q.dist_m < distance_m) {
+  while (q.dist_m < distance_m && q.t_s < t_stop) {
     const double d0 = q.dist_m;
     if (between && c.path) {  // the states at the path's segment changes and phase changes inside the step
       double left = dt;
@@ -112,10 +113,12 @@ class DescentTrials {
   DescentTrials(Flight& f, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
       : f_(f), cruise_(cruise), between_(between), dt_(dt) {}
 
-  /// The landing state for a top of descent at `tod_m`; with `out`, the cruise samples up to it
-  /// and the descent's are appended.
-  State land(double tod_m, std::vector<Sample>* out) {
-    const std::size_t k = last_before(tod_m);
+  /// The landing state for a top of descent at `tod_m` (or the state at `t_stop`, a prediction's
+  /// horizon, when it comes first); with `out`, the cruise samples up to it and the descent's are
+  /// appended.
+  State land(double tod_m, std::vector<Sample>* out, double t_stop = HUGE_VAL) {
+    std::size_t k = last_before(tod_m);
+    while (k > 0 && cruise_[k].t_s > t_stop) --k;  // the horizon inside the cruise: flown again from before it
     State q = cruise_[k];
     q.tod_m = tod_m;
     if (out) {
@@ -130,7 +133,7 @@ class DescentTrials {
       q.phase = Phase::Descent;
       if (out) out->push_back(sample(f_, q));
     }
-    fly(f_, q, dt_, Phase::Landed, out);
+    fly(f_, q, dt_, Phase::Landed, out, t_stop);
     return q;
   }
   const State& toc() const noexcept { return cruise_.front(); }
@@ -176,11 +179,12 @@ inline double solve_top_of_descent(DescentTrials& trials, double distance_m, dou
   return t1;
 }
 
-/// The phase totals, the top of descent and the notes of a prediction from its samples, the top of
-/// climb and the landing state.
-inline void add_up(Prediction& pr, const State& toc, const State& fin, double distance_m, double tod_m) {
+/// The phase totals, the top of descent and the notes of a prediction from its samples, its start
+/// (the take-off, or an observed state), the top of climb and the landing state.
+inline void add_up(Prediction& pr, const State& start, const State& toc, const State& fin, double distance_m,
+                   double tod_m) {
   pr.landing_error_m = fin.dist_m - distance_m;
-  pr.climb = PhaseTotals{toc.t_s, toc.dist_m, toc.fuel_kg};
+  pr.climb = PhaseTotals{toc.t_s - start.t_s, toc.dist_m - start.dist_m, toc.fuel_kg - start.fuel_kg};
   // The top of descent is a sample of its own (fly() records one at each phase change).
   // (A step descent of a route before it is not the top of descent; the switch is located to far
   // better than the metre of tolerance, and samples lie a step apart.)
@@ -213,35 +217,54 @@ inline State initial_state_of(Flight& f) {
   return s;
 }
 
-/// A whole flight of a context (predict() of trajectory.hpp; the inputs checked by the caller).
-inline Prediction predict_flight(Flight& f, double dt) {
+/// The flight of a context from state `s` (at the departure field, or airborne: climbing, cruising,
+/// or descending to a level or to the destination) to the landing, or to `t_stop` (a horizon) when
+/// that comes first: the climb, the cruise flown once, the top of descent solved (unless the intent
+/// gives it, or the state descends already) and the descent. The inputs checked by the caller.
+inline Prediction continue_flight(Flight& f, State s, double dt, double t_stop = HUGE_VAL) {
   const Context& c = f.c;
   Prediction pr;
-  // Take-off and climb.
-  State s = initial_state_of(f);
+  const State start = s;
   pr.samples.push_back(sample(f, s));
-  check_takeoff(f, s);
-  fly(f, s, dt, Phase::Cruise, &pr.samples);
+  // To the level: the climb to the top of climb, or a descent to a level (which then levels off).
+  if (s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m))
+    fly(f, s, dt, Phase::Cruise, &pr.samples, t_stop);
   const State toc = s;
   pr.toc_t_s = toc.t_s;
   pr.toc_dist_m = toc.dist_m;
-  pr.cruise_h_m = toc.cruise_h_m;
+  pr.cruise_h_m = toc.phase == Phase::Cruise ? toc.cruise_h_m : toc.h_m;
   pr.ceiling_limited = (toc.flags & kFlagCeiling) != 0;
   if (pr.ceiling_limited)
     pr.note = "levelled off at " + fl_text(toc.cruise_h_m) +
               " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
-  // Cruise (once) and descent (from the solved or given top of descent).
-  std::vector<State> between;
-  const std::vector<State> cruise = cruise_track(f, toc, c.intent->distance_m, dt, &between);
-  DescentTrials trials(f, cruise, dt, &between);
-  const double tod = c.intent->tod_distance_m >= 0 ? c.intent->tod_distance_m
-                                                : solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m);
-  const State fin = trials.land(tod, &pr.samples);
-  add_up(pr, toc, fin, c.intent->distance_m, tod);
-  if (c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol)
+  State fin = s;
+  double tod = s.tod_m;
+  if (s.phase == Phase::Cruise) {
+    // Cruise (once) and descent (from the solved or given top of descent).
+    std::vector<State> between;
+    const bool solve = c.intent->tod_distance_m < 0;
+    const std::vector<State> cruise =
+        cruise_track(f, toc, c.intent->distance_m, dt, &between, solve ? HUGE_VAL : t_stop);
+    DescentTrials trials(f, cruise, dt, &between);
+    tod = !solve ? c.intent->tod_distance_m : solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m);
+    fin = trials.land(tod, &pr.samples, t_stop);
+  } else if (s.phase == Phase::Descent) {
+    fly(f, fin, dt, Phase::Landed, &pr.samples, t_stop);  // descending to the destination already
+    tod = toc.dist_m;
+  }
+  add_up(pr, start, toc, fin, c.intent->distance_m, tod);
+  if (fin.phase == Phase::Landed && c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol &&
+      toc.phase == Phase::Cruise)
     throw PredictionError("top of descent not found: landing point " + std::to_string(pr.landing_error_m / units::nm) +
                           " NM from the destination");
   return pr;
+}
+
+/// A whole flight of a context (predict() of trajectory.hpp; the inputs checked by the caller).
+inline Prediction predict_flight(Flight& f, double dt) {
+  State s = initial_state_of(f);
+  check_takeoff(f, s);
+  return continue_flight(f, s, dt);
 }
 
 }  // namespace badatp::detail
