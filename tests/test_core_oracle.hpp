@@ -5,6 +5,7 @@
 // few fields of a J2M-like jet) used by several test files.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,6 +13,7 @@
 
 #include "badatp/loader.hpp"
 #include "badatp/model/aircraft.hpp"
+#include "badatp/model/phase.hpp"
 
 namespace oracle {
 
@@ -91,6 +93,199 @@ inline double crossover_ft(double vcas_kt, double mach, double dT = 0.0) {
                        (std::pow(1.0 + (gam - 1.0) / 2.0 * mach * mach, e) - 1.0);  // 3.2-20
   const double theta = std::pow(delta, -kT * R / g);                                // 3.2-19
   return 1000.0 / (0.3048 * 6.5) * ((T0 + dT) * (1.0 - theta));                     // 3.2-18
+}
+
+// ---------------------------------------------------------------------------------------------
+// The forces of one flight condition, sections 3.4-3.9 and 5 (OPF values in the file's units,
+// converted here next to the equation). Where the demo tables settle a point the manual leaves
+// open, the comment says so ("demo tables"); the choice is the tables', not badatp's.
+
+// Section 5 values as printed (the defaults of BADA.GPF).
+inline constexpr double C_Tcr = 0.95;                                   // 5.5
+inline constexpr double C_des_exp = 1.6;                                // 5.4
+inline constexpr double H_max_TO_ft = 400, H_max_IC_ft = 2000;          // 5.6
+inline constexpr double H_max_AP_ft = 8000, H_max_LD_ft = 3000;         // 5.6
+inline constexpr double C_vmin = 1.3, C_vmin_TO = 1.2;                  // 5.7
+/// 5.11: C_red by engine type.
+inline double C_red(badatp::EngineType e) {
+  return e == badatp::EngineType::Jet ? 0.15 : e == badatp::EngineType::Turboprop ? 0.25 : 0.0;
+}
+
+/// (T_max climb)_ISA [N], 3.7-1 (jet), 3.7-2 (turboprop), 3.7-3 (piston): h in ft, V_TAS in kt.
+inline double t_max_climb_isa(const badatp::Opf& o, double h_m, double vtas_mps) {
+  const double h = h_m / FT, v = vtas_mps / KT;
+  const auto& c = o.ctc;
+  switch (o.engine) {
+    case badatp::EngineType::Jet: return c[0] * (1.0 - h / c[1] + c[2] * h * h);
+    case badatp::EngineType::Turboprop: return c[0] * (1.0 - h / c[1]) / v + c[2];
+    case badatp::EngineType::Piston: return c[0] * (1.0 - h / c[1]) + c[2] / v;
+  }
+  return NAN;
+}
+/// T_max climb [N] at ΔT_ISA dT [K], 3.7-4 with 3.7-5 … 3.7-7.
+inline double t_max_climb(const badatp::Opf& o, double h_m, double vtas_mps, double dT) {
+  const double c5 = std::max(0.0, o.ctc[4]);                        // 3.7-7
+  const double x = std::min(0.4, std::max(0.0, (dT - o.ctc[3]) * c5));  // 3.7-5, 3.7-6
+  return t_max_climb_isa(o, h_m, vtas_mps) * (1.0 - x);             // 3.7-4
+}
+/// h_max/act [m] at mass m [kg], 3.5-1 (h_MO when the OPF's h_max is 0).
+inline double h_max_act_m(const badatp::Opf& o, double m_kg, double dT) {
+  if (o.h_max_ft == 0.0) return o.h_mo_ft * FT;
+  const double dT_eff = std::max(0.0, dT - o.ctc[3]);
+  return std::min(o.h_mo_ft, o.h_max_ft + o.g_t_ft_per_K * dT_eff + o.g_w_ft_per_kg * (o.m_max_t * 1000.0 - m_kg)) * FT;
+}
+/// C_pow,red [-], 3.8-1: C_red (5.11) strictly below 0.8 h_max/act (3.5-1 at the actual mass), else 0.
+inline double c_pow_red(const badatp::Opf& o, double h_m, double m_kg, double dT) {
+  const double c_red = h_m < 0.8 * h_max_act_m(o, m_kg, dT) ? C_red(o.engine) : 0.0;
+  return 1.0 - c_red * (o.m_max_t - m_kg / 1000.0) / (o.m_max_t - o.m_min_t);
+}
+/// Whether the OPF has "non-clean" drag data (3.6.1, last paragraph).
+inline bool non_clean(const badatp::Opf& o) {
+  return o.config[3].cd0 != 0 || o.config[3].cd2 != 0 || o.config[4].cd0 != 0 || o.config[4].cd2 != 0 ||
+         o.cd0_gear != 0;
+}
+/// Drag [N] in configuration c (wings level): C_L 3.6-1, C_D 3.6-2 (clean: also TO/IC, and every
+/// configuration without non-clean data), 3.6-3 (AP), 3.6-4 (LD, with the gear), D 3.6-5.
+inline double drag(const badatp::Opf& o, badatp::Configuration c, double m_kg, double rho, double vtas) {
+  const double cl = 2.0 * m_kg * g / (rho * vtas * vtas * o.s_m2);   // 3.6-1, cos φ = 1
+  const auto& cr = o.config[0];
+  double cd = cr.cd0 + cr.cd2 * cl * cl;                             // 3.6-2
+  if (non_clean(o) && c == badatp::Configuration::AP) cd = o.config[3].cd0 + o.config[3].cd2 * cl * cl;  // 3.6-3
+  if (non_clean(o) && c == badatp::Configuration::LD)
+    cd = o.config[4].cd0 + o.cd0_gear + o.config[4].cd2 * cl * cl;   // 3.6-4
+  return cd * rho * vtas * vtas * o.s_m2 / 2.0;                      // 3.6-5
+}
+/// Thrust specific fuel consumption η [kg/(min kN)], 3.9-1 (jet), 3.9-2 (turboprop); V_TAS in kt.
+inline double eta(const badatp::Opf& o, double vtas_mps) {
+  const double v = vtas_mps / KT;
+  return o.engine == badatp::EngineType::Jet ? o.cf1 * (1.0 + v / o.cf2) : o.cf1 * (1.0 - v / o.cf2) * (v / 1000.0);
+}
+/// Nominal fuel flow [kg/s] on thrust T [N], 3.9-3 (jet/turboprop), 3.9-6 (piston).
+inline double f_nom(const badatp::Opf& o, double thrust_N, double vtas_mps) {
+  if (o.engine == badatp::EngineType::Piston) return o.cf1 / 60.0;
+  return eta(o, vtas_mps) * thrust_N / 1000.0 / 60.0;
+}
+/// Minimum (idle) fuel flow [kg/s], 3.9-4 (h in ft), 3.9-7 (piston).
+inline double f_min(const badatp::Opf& o, double h_m) {
+  if (o.engine == badatp::EngineType::Piston) return o.cf3 / 60.0;
+  return o.cf3 * (1.0 - h_m / FT / o.cf4) / 60.0;
+}
+/// Cruise fuel flow [kg/s], 3.9-5, 3.9-8.
+inline double f_cr(const badatp::Opf& o, double thrust_N, double vtas_mps) {
+  if (o.engine == badatp::EngineType::Piston) return o.cf1 * o.cfcr / 60.0;
+  return eta(o, vtas_mps) * thrust_N / 1000.0 * o.cfcr / 60.0;
+}
+/// Descent fuel flow [kg/s]: idle (3.9-4) in CR; in AP/LD the nominal flow on the descent thrust
+/// (3.9 note), not below idle (demo tables: max(f_min, f_nom)); pistons f_min throughout (3.9-7).
+inline double f_descent(const badatp::Opf& o, badatp::Configuration c, double h_m, double thrust_N, double vtas_mps) {
+  if (o.engine == badatp::EngineType::Piston || c == badatp::Configuration::CR) return f_min(o, h_m);
+  return std::max(f_min(o, h_m), f_nom(o, thrust_N, vtas_mps));
+}
+/// Energy share factor at constant speed, 3.1-5 … 3.1-8. `temp_ratio` (T − ΔT)/T multiplies the
+/// k_T term in the pressure-altitude reading of later BADA 3 revisions (1 for the 3.7 atmosphere).
+inline double esf(double M, bool constant_mach, bool above_trop, double temp_ratio = 1.0) {
+  const double kt_term = above_trop ? 0.0 : gam * R * kT / (2.0 * g) * M * M * temp_ratio;
+  if (constant_mach) return 1.0 / (1.0 + kt_term);                           // 3.1-5, 3.1-6
+  const double b = 1.0 + (gam - 1.0) / 2.0 * M * M;
+  const double cas_term = std::pow(b, -1.0 / (gam - 1.0)) * (std::pow(b, gam / (gam - 1.0)) - 1.0);
+  return 1.0 / (1.0 + kt_term + cas_term);                                   // 3.1-7, 3.1-8
+}
+/// V_min,stall [m/s CAS] of configuration c at mass m: 3.5-2/3.5-3 on (V_stall)_c corrected by 3.4-1.
+inline double v_min_stall(const badatp::Opf& o, badatp::Configuration c, double m_kg) {
+  const int i[] = {2, 1, 0, 3, 4};  // OPF line of TO, IC, CR, AP, LD
+  const double cv = c == badatp::Configuration::TO ? C_vmin_TO : C_vmin;
+  return cv * o.config[i[static_cast<int>(c)]].vstall_kt * KT * std::sqrt(m_kg / (o.m_ref_t * 1000.0));
+}
+/// Climb configuration (3.5 (b), 5.6) at height h_agl [m] above the departure field.
+inline badatp::Configuration climb_config(double h_agl_m) {
+  const double h = h_agl_m / FT;
+  return h < H_max_TO_ft ? badatp::Configuration::TO : h < H_max_IC_ft ? badatp::Configuration::IC
+                                                                        : badatp::Configuration::CR;
+}
+/// Descent configuration (3.5 (b), 5.6) at height h_agl [m], CAS [m/s] and mass [kg].
+inline badatp::Configuration descent_config(const badatp::Opf& o, double h_agl_m, double vcas, double m_kg) {
+  using badatp::Configuration;
+  const double h = h_agl_m / FT;
+  const bool slow_cr = vcas < v_min_stall(o, Configuration::CR, m_kg) + 10.0 * KT;
+  const bool slow_ap = vcas < v_min_stall(o, Configuration::AP, m_kg) + 10.0 * KT;
+  if (h < H_max_LD_ft) return slow_ap ? Configuration::LD : slow_cr ? Configuration::AP : Configuration::CR;
+  if (h < H_max_AP_ft) return slow_cr ? Configuration::AP : Configuration::CR;
+  return Configuration::CR;
+}
+/// Whether the CAS sits on a speed threshold of descent_config() (within 1e-9 m/s: the rounding of
+/// an exact tie, such as the piston schedule's 1.3 (V_stall)_LD + 10 kt against V_min,AP + 10 kt when
+/// (V_stall)_AP = (V_stall)_LD) at a height where that threshold decides. The manual's rule then
+/// gives the higher configuration (V is not below the threshold); a computed CAS one ulp either side
+/// can give either.
+inline bool descent_speed_tie(const badatp::Opf& o, double h_agl_m, double vcas, double m_kg) {
+  using badatp::Configuration;
+  const double h = h_agl_m / FT;
+  const auto near = [&](Configuration c) {
+    return std::fabs(vcas - (v_min_stall(o, c, m_kg) + 10.0 * KT)) <= 1e-9;
+  };
+  return (h < H_max_AP_ft && near(Configuration::CR)) || (h < H_max_LD_ft && near(Configuration::AP));
+}
+/// h_des [m] of 3.7.3: the OPF's, not below H_max,AP where non-clean data exist (3.7.3 note).
+inline double h_des_m(const badatp::Opf& o) {
+  return (non_clean(o) ? std::max(o.h_des_ft, H_max_AP_ft) : o.h_des_ft) * FT;
+}
+/// Descent thrust [N] from the max climb thrust [N], as 3.7.3 is printed: C_Tdes,high above h_des
+/// (3.7-9), at or below it the coefficient of the configuration (3.7-10 … 3.7-12).
+inline double descent_thrust(const badatp::Opf& o, double h_m, badatp::Configuration c, double t_max_climb_N) {
+  if (h_m > h_des_m(o)) return o.ctdes_high * t_max_climb_N;                               // 3.7-9
+  if (c == badatp::Configuration::LD) return o.ctdes_ld * t_max_climb_N;                  // 3.7-12
+  if (c == badatp::Configuration::AP) return o.ctdes_app * t_max_climb_N;                 // 3.7-11
+  return o.ctdes_low * t_max_climb_N;                                                     // 3.7-10
+}
+
+/// A flight condition as the point calculation sees it: phase, altitude, mass, the air (bada37() or
+/// pressure_altitude()), the speed flown and its law, the configuration and ΔT.
+struct Condition {
+  badatp::Phase phase;
+  double h_m, m_kg;
+  Atm air;
+  double vtas, mach;
+  bool constant_mach;
+  badatp::Configuration config;
+  double dT = 0.0;
+  bool pressure_altitude = false;  ///< air is pressure_altitude(): (T − ΔT)/T in the ESF and ROCD
+  bool expedited = false;          ///< descent drag × C_des,exp (5.4-1)
+  bool reduced_power = true;       ///< C_pow,red in climb (3.8)
+};
+
+/// What the manual gives at a condition (control case (a) of 3.1, cruise T = D).
+struct Forces {
+  double thrust_N, drag_N, fuel_kgps, esf, cpow_red, rocd_mps, t_cruise_max_N;
+};
+
+inline Forces forces(const badatp::Opf& o, const Condition& c) {
+  using badatp::Phase;
+  Forces f{};
+  const double t_max = t_max_climb(o, c.h_m, c.vtas, c.dT);
+  const double h_trop = c.pressure_altitude ? 11000.0 : 11000.0 + 1000.0 * c.dT / 6.5;  // 3.2-1
+  const double temp_ratio = c.pressure_altitude ? (c.air.T - c.dT) / c.air.T : 1.0;
+  f.cpow_red = 1.0;
+  f.t_cruise_max_N = 0.0;
+  if (c.phase == Phase::Climb) {
+    f.thrust_N = t_max;
+    f.drag_N = drag(o, badatp::Configuration::CR, c.m_kg, c.air.rho, c.vtas);  // demo tables: climb drag clean
+    f.fuel_kgps = f_nom(o, f.thrust_N, c.vtas);
+    if (c.reduced_power) f.cpow_red = c_pow_red(o, c.h_m, c.m_kg, c.dT);
+  } else if (c.phase == Phase::Cruise) {
+    f.drag_N = drag(o, badatp::Configuration::CR, c.m_kg, c.air.rho, c.vtas);
+    f.thrust_N = f.drag_N;                                                      // 3.7.2
+    f.t_cruise_max_N = C_Tcr * t_max;                                            // 3.7-8
+    f.fuel_kgps = f_cr(o, f.thrust_N, c.vtas);
+  } else {
+    f.drag_N = drag(o, c.config, c.m_kg, c.air.rho, c.vtas) * (c.expedited ? C_des_exp : 1.0);  // 5.4-1
+    f.thrust_N = descent_thrust(o, c.h_m, c.config, t_max);
+    f.fuel_kgps = f_descent(o, c.config, c.h_m, f.thrust_N, c.vtas);
+  }
+  f.esf = c.phase == Phase::Cruise ? 1.0 : esf(c.mach, c.constant_mach, c.h_m >= h_trop, temp_ratio);
+  f.rocd_mps = c.phase == Phase::Cruise
+                   ? 0.0
+                   : temp_ratio * (f.thrust_N - f.drag_N) * c.vtas * f.cpow_red / (c.m_kg * g) * f.esf;  // 3.1-4, 3.8-2
+  return f;
 }
 
 /// x rounded to `decimals` and written as a Fortran F (or, with 0 decimals, I) field prints it, without
