@@ -13,6 +13,7 @@
 #include "badatp/loader.hpp"
 #include "badatp/loader/table_writer.hpp"
 #include "support/demo.hpp"
+#include "support/demo_tables.hpp"
 #include "test_core_oracle.hpp"
 
 using namespace badatp;
@@ -283,6 +284,37 @@ TEST_CASE("descent_configuration_applies_without_non_clean_data", "[core][conven
   CHECK_REL(p.drag_N, (0.016 + 0.042 * cl * cl) * o.rho * p.vtas * p.vtas * 16.0 / 2.0, kRound);
 }
 
+// Known disagreement with 3.5, reported and not hidden ([!mayfail] prints the failure and keeps the
+// suite green; remove the tag once fixed): at m_max (1,106 kg; also e.g. 735.6 kg) the computed CAS
+// lands one or two ulps below V_min,AP + 10 kt and the point flies LD, with C_Tdes,ld (a quarter of
+// the AP thrust) and a shallower descent.
+// Fails when: (today) the CAS lands below the threshold at m_max; the rule takes V ≤ V_min,AP + 10 kt for LD.
+TEST_CASE("descent_configuration_on_the_ap_ld_speed_tie_is_ap", "[core][convention][configuration][demo][!mayfail]") {
+  // Demo GA (piston, (V_stall)_AP = (V_stall)_LD = 43 kt, no non-clean data): from 500 to 999 ft the
+  // descent CAS is C_Vmin (V_stall)_LD √(m/m_ref) + 10 kt (4.3-6), exactly V_min,AP + 10 kt. V is
+  // not below V_min,AP + 10 kt, so the configuration is AP (3.5: LD only when V < V_min,AP + 10 kt),
+  // whatever the mass. The demo PTD agrees at m_ref: FL5 prints the AP thrust.
+  const auto d = badatp::test::demo_dir();
+  const AircraftModel ga{load_opf(d / "GA____.OPF"), load_apf(d / "GA____.APF")};
+  const auto sections = badatp::test::read_demo_ptd("GA____");
+  const auto& fl5 = sections.back().rows.at(1);
+  REQUIRE(fl5[0] == "5");
+  namespace ptd = badatp::test::ptd;
+  const double t_ap = ga.opf.ctdes_app * oracle::t_max_climb(ga.opf, 500.0 * FT, std::stod(fl5[ptd::TAS]) * KT, 0.0);
+  const double t_ld = ga.opf.ctdes_ld * oracle::t_max_climb(ga.opf, 500.0 * FT, std::stod(fl5[ptd::TAS]) * KT, 0.0);
+  INFO("PTD GA FL5 descent thrust " << fl5[ptd::THRUST] << " N; C_Tdes,app T_max " << t_ap << ", C_Tdes,ld T_max " << t_ld);
+  CHECK(std::abs(std::stod(fl5[ptd::THRUST]) - t_ap) < 1.0);  // AP (the TAS is printed to 0.01 kt)
+  std::string ld_at;
+  for (const double m : {613.0, 736.0, 900.0, 1055.0, 1106.0})
+    for (const double h_ft : {500.0, 700.0, 999.0}) {
+      const auto p = point_performance(ga, gl, Phase::Descent, h_ft * FT, m, isa);
+      CHECK_REL(p.vcas, oracle::v_min_stall(ga.opf, Configuration::AP, m) + 10.0 * KT, 1e-14);  // the tie
+      if (p.config != Configuration::AP) ld_at += fmt::format(" {} kg {} ft ({});", m, h_ft, to_string(p.config));
+    }
+  INFO("configuration other than AP at:" << ld_at);
+  CHECK(ld_at.empty());
+}
+
 TEST_CASE("esf_uses_mach_law_above_crossover", "[core][convention][esf]") {
   // ESF per 3.1-6/3.1-7 with the constant-Mach law above the crossover (358 demo cells if constant
   // CAS everywhere). The manual's A306 PTD: FL290 0.78 (constant CAS), FL310 1.09 (constant Mach).
@@ -299,10 +331,29 @@ TEST_CASE("esf_uses_mach_law_above_crossover", "[core][convention][esf]") {
   CHECK(point_performance(ac, gl, Phase::Climb, 37000.0 * FT, 104400.0, isa).esf == 1.0);
 }
 
-TEST_CASE("ptd_descent_gradient_is_asin", "[core][convention]") {
-  // The PTD's last descent column is asin(ROD/TAS) (5.2-3), not atan (86 demo cells).
-  const auto ac = oracle::a306();
-  const auto p = point_performance(ac, gl, Phase::Descent, 15000.0 * FT, 140000.0, isa);
-  CHECK_REL(p.gamma_rad(), std::asin(p.rocd_mps / p.vtas), 1e-15);
-  CHECK(std::abs(p.gamma_rad() - std::atan(p.rocd_mps / p.vtas)) > 1e-6);
+// Fails when: gamma_rad() takes atan instead of asin: 86 gradient cells differ.
+TEST_CASE("ptd_descent_gradient_is_asin", "[core][convention][demo]") {
+  // The PTD's last descent column (gammaTAS [deg]) is asin(ROD/TAS) (5.2-3), not atan (86 demo
+  // cells). Every descent row of the six demo PTDs: point_performance()'s gamma_rad() prints as the
+  // table's gradient; the table's own column is the reference.
+  badatp::test::CellCheck check;
+  int atan_prints_otherwise = 0;
+  for (const auto& stem : badatp::test::demo_models()) {
+    const auto d = badatp::test::demo_dir();
+    const AircraftModel ac{load_opf(d / (stem + ".OPF")), load_apf(d / (stem + ".APF"))};
+    const auto sections = badatp::test::read_demo_ptd(stem);
+    REQUIRE_FALSE(sections.back().climb);
+    for (const auto& row : sections.back().rows) {
+      namespace ptd = badatp::test::ptd;
+      const auto p = point_performance(ac, gl, Phase::Descent, std::stod(row[ptd::FL]) * 100.0 * FT,
+                                       std::stod(row[ptd::MASS]), isa);
+      constexpr double deg = 180.0 / 3.14159265358979323846;
+      check(fmt::format("{} descent FL{}", stem, row[ptd::FL]), "gammaTAS[deg]", p.gamma_rad() * deg, row[ptd::LAST]);
+      if (!badatp::test::prints_as(std::atan(p.rocd_mps / p.vtas) * deg, row[ptd::LAST])) ++atan_prints_otherwise;
+    }
+  }
+  check.report("descent gradient vs the demo PTDs");
+  CHECK(check.compared == 135);  // the descent rows of the six PTDs
+  // the column tells the readings apart: atan of the same ratio prints otherwise in this many cells
+  CHECK(atan_prints_otherwise == 86);
 }
