@@ -206,7 +206,8 @@ double largest_oracle_difference(double tolerance) {
                      {"C_pow,red", b.cpow_red[i], f.cpow_red, f.cpow_red},
                      {"ROCD", b.rocd_mps[i], f.rocd_mps, std::max(std::fabs(f.rocd_mps), std::fabs(rocd_scale))}};
             for (const auto& x : v) {
-              const double err = x.scale == 0.0 ? std::fabs(x.batch - x.ref) : std::fabs(x.batch - x.ref) / std::fabs(x.scale);
+              const double diff = std::fabs(x.batch - x.ref);
+              const double err = x.scale == 0.0 ? diff : diff / std::fabs(x.scale);
               if (!(err <= tolerance))
                 FAIL(fmt::format("{}: {} batch {:.17g}, manual (oracle) {:.17g}, relative difference {:.3g}", where,
                                  x.name, x.batch, x.ref, err));

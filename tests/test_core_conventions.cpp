@@ -302,7 +302,8 @@ TEST_CASE("descent_configuration_on_the_ap_ld_speed_tie_is_ap", "[core][conventi
   namespace ptd = badatp::test::ptd;
   const double t_ap = ga.opf.ctdes_app * oracle::t_max_climb(ga.opf, 500.0 * FT, std::stod(fl5[ptd::TAS]) * KT, 0.0);
   const double t_ld = ga.opf.ctdes_ld * oracle::t_max_climb(ga.opf, 500.0 * FT, std::stod(fl5[ptd::TAS]) * KT, 0.0);
-  INFO("PTD GA FL5 descent thrust " << fl5[ptd::THRUST] << " N; C_Tdes,app T_max " << t_ap << ", C_Tdes,ld T_max " << t_ld);
+  INFO("PTD GA FL5 descent thrust " << fl5[ptd::THRUST] << " N; C_Tdes,app T_max " << t_ap << ", C_Tdes,ld T_max "
+                                    << t_ld);
   CHECK(std::abs(std::stod(fl5[ptd::THRUST]) - t_ap) < 1.0);  // AP (the TAS is printed to 0.01 kt)
   std::string ld_at;
   for (const double m : {613.0, 736.0, 900.0, 1055.0, 1106.0})

@@ -73,7 +73,8 @@ void check_point(const AircraftModel& ac, const PointPerformance& p, const Envir
     config = p.config;
   }
   if (p.config != config)
-    FAIL_CHECK(fmt::format("{}: configuration {}, the manual's (3.5) {}", where, to_string(p.config), to_string(config)));
+    FAIL_CHECK(
+        fmt::format("{}: configuration {}, the manual's (3.5) {}", where, to_string(p.config), to_string(config)));
   oracle::Condition c{p.phase, h, m, air, p.vtas, p.mach, p.constant_mach, config, dT, pa};
   c.expedited = expedited;
   const oracle::Forces f = oracle::forces(o, c);
@@ -200,7 +201,8 @@ void rocd_falls_with_mass(const AircraftModel& ac) {
         for (int i = 0; i <= 8; ++i) {
           const double m = m_min + (m_max - m_min) * i / 8.0;
           const auto p = point_at_speed(ac, gl, Phase::Climb, h, m, s, env, full);
-          const oracle::Atm air = model == AtmosphereModel::Bada37 ? oracle::bada37(h, dT) : oracle::pressure_altitude(h, dT);
+          const oracle::Atm air =
+              model == AtmosphereModel::Bada37 ? oracle::bada37(h, dT) : oracle::pressure_altitude(h, dT);
           const double d0 = o.config[0].cd0 * air.rho * p.vtas * p.vtas * o.s_m2 / 2.0;  // 3.6-5 at C_L = 0
           if (!(p.thrust_N > d0)) counted = false;
           if ((p.rocd_mps > 0) != (p.thrust_N > p.drag_N) || !(p.rocd_mps < prev)) ok = false;
