@@ -284,12 +284,11 @@ TEST_CASE("descent_configuration_applies_without_non_clean_data", "[core][conven
   CHECK_REL(p.drag_N, (0.016 + 0.042 * cl * cl) * o.rho * p.vtas * p.vtas * 16.0 / 2.0, kRound);
 }
 
-// Known disagreement with 3.5, reported and not hidden ([!mayfail] prints the failure and keeps the
-// suite green; remove the tag once fixed): at m_max (1,106 kg; also e.g. 735.6 kg) the computed CAS
-// lands one or two ulps below V_min,AP + 10 kt and the point flies LD, with C_Tdes,ld (a quarter of
-// the AP thrust) and a shallower descent.
-// Fails when: (today) the CAS lands below the threshold at m_max; the rule takes V ≤ V_min,AP + 10 kt for LD.
-TEST_CASE("descent_configuration_on_the_ap_ld_speed_tie_is_ap", "[core][convention][configuration][demo][!mayfail]") {
+// The tie of 3.5 (b): at m_max (1,106 kg; also e.g. 735.6 kg) the computed CAS landed one or two ulps
+// below V_min,AP + 10 kt and the point flew LD, with C_Tdes,ld (a quarter of the AP thrust) and a
+// shallower descent; the rule now takes a speed within generic::kSpeedTieTol of a threshold as on it.
+// Fails when: the tolerance is removed (LD at 735.6 and 1,106 kg); the rule takes V ≤ V_min,AP + 10 kt for LD.
+TEST_CASE("descent_configuration_on_the_ap_ld_speed_tie_is_ap", "[core][convention][configuration][demo]") {
   // Demo GA (piston, (V_stall)_AP = (V_stall)_LD = 43 kt, no non-clean data): from 500 to 999 ft the
   // descent CAS is C_Vmin (V_stall)_LD √(m/m_ref) + 10 kt (4.3-6), exactly V_min,AP + 10 kt. V is
   // not below V_min,AP + 10 kt, so the configuration is AP (3.5: LD only when V < V_min,AP + 10 kt),

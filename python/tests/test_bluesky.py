@@ -206,13 +206,11 @@ def test_state_performance_at_the_ptd_conditions_prints_the_ptd(sim):
     cells.check("evaluate() vs the demo PTD/PTF", at_least=3600)
 
 
-# Known disagreement with the PTD (reported, not hidden): GA FL5 descent at m_ref, where the schedule's
-# CAS 1.3 (V_stall)_LD + 10 kt is exactly V_min,AP + 10 kt ((V_stall)_AP = (V_stall)_LD): 3.5 and the PTD
-# say AP (thrust 197 N, ROD 242 fpm); evaluate() recomputes the CAS from the TAS, lands below the
-# threshold and flies LD (48 N, 338 fpm). Remove the xfail once fixed.
-# Fails when: (today) the state's CAS lands one ulp below the AP/LD threshold.
-@pytest.mark.xfail(reason="GA FL5 descent on the exact V_min,AP + 10 kt tie flies LD; 3.5 and the PTD: AP",
-                   strict=False)
+# GA FL5 descent at m_ref, where the schedule's CAS 1.3 (V_stall)_LD + 10 kt is exactly V_min,AP + 10 kt
+# ((V_stall)_AP = (V_stall)_LD): 3.5 and the PTD say AP (thrust 197 N, ROD 242 fpm); evaluate()
+# recomputes the CAS from the TAS, which lands one ulp below the threshold, and flew LD (48 N, 338 fpm)
+# until the rule took a speed within a relative 1e-9 of the threshold as on it.
+# Fails when: the tie tolerance of descent_configuration() is removed.
 def test_descent_configuration_on_the_speed_tie_is_the_ptds(sim):
     bb, _, _ = sim
     models = _demo_models()

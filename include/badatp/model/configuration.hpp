@@ -12,6 +12,11 @@
 namespace badatp {
 namespace generic {
 
+/// Relative difference within which a speed is on a configuration's speed threshold (3.5 (b)) rather
+/// than below it: far above the rounding of two ways of computing the same speed (a few 1e-16), far
+/// below anything physical (1e-7 m/s at 100 m/s).
+inline constexpr double kSpeedTieTol = 1e-9;
+
 /// The code of a configuration in a number type (TO 0, IC 1, CR 2, AP 3, LD 4): configurations of
 /// a block are arrays of these codes.
 /// @param c the configuration
@@ -46,8 +51,12 @@ template <class T, class C>
 T descent_configuration(const T& h_agl_m, const T& vcas, const T& vmin_cr, const T& vmin_ap, const C& h_max_ap_m,
                         const C& h_max_ld_m) {
   const double dv = units::kt_to_mps(10.0);
-  const T below_cr = num::select(vcas < vmin_cr + dv, code(Configuration::AP), code(Configuration::CR));
-  const T below_ld = num::select(vcas < vmin_ap + dv, code(Configuration::LD), below_cr);
+  // "Below" a threshold by more than rounding: a schedule whose CAS is the threshold itself (GA's
+  // descent below 1,000 ft: 1.3 (V_stall)_LD + 10 kt with (V_stall)_AP = (V_stall)_LD) is on it
+  // whichever way its last bits fall (test "descent_configuration_on_the_ap_ld_speed_tie_is_ap").
+  constexpr double below = 1.0 - kSpeedTieTol;
+  const T below_cr = num::select(vcas < (vmin_cr + dv) * below, code(Configuration::AP), code(Configuration::CR));
+  const T below_ld = num::select(vcas < (vmin_ap + dv) * below, code(Configuration::LD), below_cr);
   return num::select(h_agl_m < h_max_ld_m, below_ld,
                      num::select(h_agl_m < h_max_ap_m, below_cr, code(Configuration::CR)));
 }
