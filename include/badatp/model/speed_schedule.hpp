@@ -63,6 +63,98 @@ struct SpeedSchedule {
   int top() const noexcept { return n - 1; }
 };
 
+namespace detail {
+
+/// One band of a schedule as section 4 prints it: from `lower_ft` (inclusive) up, measured above
+/// the field when `agl` (the stall-speed based bands, whose value is an increment [kt]), else above
+/// sea level (whose value is a CAS [kt]).
+struct PrintedBand {
+  double lower_ft, value_kt;
+  bool agl;
+};
+
+/// The bands of one schedule as section 4 prints them, lowest first.
+struct PrintedBands {
+  int n = 0;
+  PrintedBand band[SpeedSchedule::kMaxBands]{};
+  PrintedBands() = default;
+  PrintedBands(std::initializer_list<PrintedBand> bands) noexcept : n(static_cast<int>(bands.size())) {
+    std::copy(bands.begin(), bands.end(), band);
+  }
+};
+
+/// The climb bands of 4.1: V1 and V2 [kt] with the overrides.
+inline PrintedBands climb_bands(const Globals& gl, bool jet, double v1, double v2) noexcept {
+  if (jet)
+    return {{0, gl.v_dcl_kt[0], true},                                       // eq. 4.1-1
+            {1500, gl.v_dcl_kt[1], true},                                    // eq. 4.1-2
+            {3000, gl.v_dcl_kt[2], true},                                    // eq. 4.1-3
+            {4000, gl.v_dcl_kt[3], true},                                    // eq. 4.1-4
+            {5000, gl.v_dcl_kt[4], true},                                    // eq. 4.1-5
+            {6000, std::min(v1, 250.0), false},
+            {10000, v2, false}};
+  return {{0, gl.v_dcl_kt[5], true},                                         // eq. 4.1-6
+          {500, gl.v_dcl_kt[6], true},                                       // eq. 4.1-7
+          {1000, gl.v_dcl_kt[7], true},                                      // eq. 4.1-8
+          {1500, std::min(v1, 250.0), false},
+          {10000, v2, false}};
+}
+
+/// The cruise bands of 4.2 (pistons follow the turboprop schedule): V1 and V2 [kt] with the overrides.
+inline PrintedBands cruise_bands(bool jet, double v1, double v2) noexcept {
+  return {{0, jet ? 170.0 : 150.0, false},
+          {3000, std::min(v1, jet ? 220.0 : 180.0), false},
+          {6000, std::min(v1, 250.0), false},
+          {jet ? 14000.0 : 10000.0, v2, false}};
+}
+
+/// The descent bands of 4.3 (jets and turboprops, or pistons): V1 and V2 [kt] with the overrides.
+inline PrintedBands descent_bands(const Globals& gl, bool piston, double v1, double v2) noexcept {
+  if (!piston)
+    return {{0, gl.v_ddes_kt[0], true},                                      // eq. 4.3-1
+            {1000, gl.v_ddes_kt[1], true},                                   // eq. 4.3-2
+            {1500, gl.v_ddes_kt[2], true},                                   // eq. 4.3-3
+            {2000, gl.v_ddes_kt[3], true},                                   // eq. 4.3-4
+            {3000, std::min(v1, 220.0), false},
+            {6000, std::min(v1, 250.0), false},
+            {10000, v2, false}};
+  return {{0, gl.v_ddes_kt[4], true},                                        // eq. 4.3-5
+          {500, gl.v_ddes_kt[5], true},                                      // eq. 4.3-6
+          {1000, gl.v_ddes_kt[6], true},                                     // eq. 4.3-7
+          {1500, v1, false},
+          {10000, v2, false}};
+}
+
+/// The lower bounds of the schedule in one reference (altitude): the stall-based bands above the
+/// field at `h_field_m`, the others above sea level; made non-decreasing so that at a high field
+/// every band is still flown in order (at 6,000 ft the take-off bands come before the V1 band
+/// instead of being skipped). Sets r.n and r.lower_m.
+inline void set_lower_bounds(SpeedSchedule& r, const PrintedBands& b, double h_field_m) noexcept {
+  r.n = b.n;
+  double prev = -HUGE_VAL;
+  for (int i = 0; i < SpeedSchedule::kMaxBands; ++i) {
+    if (i < r.n) prev = std::max(prev, (b.band[i].agl ? h_field_m : 0.0) + units::ft_to_m(b.band[i].lower_ft));
+    r.lower_m[i] = i < r.n ? prev : HUGE_VAL;
+  }
+  r.lower_m[SpeedSchedule::kMaxBands] = HUGE_VAL;
+}
+
+/// The speeds of the bands, r.inc_kt and r.cap_kt. With the top-down ceiling rule of 4.1 and 4.3
+/// (`ceiling_rule`), band i is the minimum over the bands from i up; without it (cruise) band i
+/// alone. The stall-based bands are base + increment with one base, so their minimum is
+/// base + min(increment) (rounding is monotonic).
+inline void set_band_speeds(SpeedSchedule& r, const PrintedBands& b, bool ceiling_rule) noexcept {
+  double inc = HUGE_VAL, cap = HUGE_VAL;
+  for (int i = SpeedSchedule::kMaxBands - 1; i >= 0; --i) {
+    if (!ceiling_rule) inc = cap = HUGE_VAL;
+    if (i < r.n) (b.band[i].agl ? inc : cap) = std::min(b.band[i].agl ? inc : cap, b.band[i].value_kt);
+    r.inc_kt[i] = i < r.n ? inc : HUGE_VAL;
+    r.cap_kt[i] = i < r.n ? cap : HUGE_VAL;
+  }
+}
+
+}  // namespace detail
+
 /// The schedule of `phase` for a model (4.1 – 4.3, with the increments of 5.8): `h_trans_m` is its
 /// crossover altitude (schedule_crossovers()), `h_field_m` the elevation of the departure (climb)
 /// or destination (descent) field; cruise bands are above sea level. Landed counts as descent.
@@ -75,94 +167,29 @@ struct SpeedSchedule {
 /// @return the schedule's band table
 inline SpeedSchedule speed_schedule(const AircraftModel& ac, const Globals& gl, Phase phase, double h_trans_m,
                                     double h_field_m = 0.0, const SpeedOverride& ov = {}) noexcept {
-  // One band of a schedule as section 4 prints it: from `lower_ft` (inclusive) up, measured above
-  // the field when `agl` (the stall-speed based bands, whose value is an increment [kt]), else
-  // above sea level (whose value is a CAS [kt]).
-  struct Band {
-    double lower_ft, value_kt;
-    bool agl;
-  };
   const auto pick = [](double override_value, double apf_value) { return override_value > 0.0 ? override_value : apf_value; };
   const auto& s = ac.apf.nominal();
   const Opf& o = ac.opf;
-  const bool jet = o.engine == EngineType::Jet;
   SpeedSchedule r;
-  Band b[SpeedSchedule::kMaxBands]{};
-  bool monotonic = true;
-  double field = h_field_m;
-  auto take = [&](std::initializer_list<Band> bands) {
-    r.n = static_cast<int>(bands.size());
-    std::copy(bands.begin(), bands.end(), b);
-  };
+  const bool jet = o.engine == EngineType::Jet, cruise = phase == Phase::Cruise;
+  detail::PrintedBands b;
   if (phase == Phase::Climb) {
-    const double v1 = pick(ov.v1_kt, s.v_cl1_kt), v2 = pick(ov.v2_kt, s.v_cl2_kt);
     r.mach = pick(ov.mach, s.m_cl);
     r.v_stall_ref_mps = units::kt_to_mps(o.aero(AeroConfigIndex::TO).vstall_kt);
-    if (jet)
-      take({{0, gl.v_dcl_kt[0], true},                                       // eq. 4.1-1
-            {1500, gl.v_dcl_kt[1], true},                                    // eq. 4.1-2
-            {3000, gl.v_dcl_kt[2], true},                                    // eq. 4.1-3
-            {4000, gl.v_dcl_kt[3], true},                                    // eq. 4.1-4
-            {5000, gl.v_dcl_kt[4], true},                                    // eq. 4.1-5
-            {6000, std::min(v1, 250.0), false},
-            {10000, v2, false}});
-    else
-      take({{0, gl.v_dcl_kt[5], true},                                       // eq. 4.1-6
-            {500, gl.v_dcl_kt[6], true},                                     // eq. 4.1-7
-            {1000, gl.v_dcl_kt[7], true},                                    // eq. 4.1-8
-            {1500, std::min(v1, 250.0), false},
-            {10000, v2, false}});
-  } else if (phase == Phase::Cruise) {
-    const double v1 = pick(ov.v1_kt, s.v_cr1_kt), v2 = pick(ov.v2_kt, s.v_cr2_kt);
+    b = detail::climb_bands(gl, jet, pick(ov.v1_kt, s.v_cl1_kt), pick(ov.v2_kt, s.v_cl2_kt));
+  } else if (cruise) {
     r.mach = pick(ov.mach, s.m_cr);
-    monotonic = false;
-    field = 0.0;
-    // 4.2: pistons follow the turboprop schedule
-    take({{0, jet ? 170.0 : 150.0, false},
-          {3000, std::min(v1, jet ? 220.0 : 180.0), false},
-          {6000, std::min(v1, 250.0), false},
-          {jet ? 14000.0 : 10000.0, v2, false}});
+    b = detail::cruise_bands(jet, pick(ov.v1_kt, s.v_cr1_kt), pick(ov.v2_kt, s.v_cr2_kt));
   } else {
-    const double v1 = pick(ov.v1_kt, s.v_des1_kt), v2 = pick(ov.v2_kt, s.v_des2_kt);
     r.mach = pick(ov.mach, s.m_des);
     r.v_stall_ref_mps = units::kt_to_mps(o.aero(AeroConfigIndex::LD).vstall_kt);
-    if (o.engine != EngineType::Piston)
-      take({{0, gl.v_ddes_kt[0], true},                                      // eq. 4.3-1
-            {1000, gl.v_ddes_kt[1], true},                                   // eq. 4.3-2
-            {1500, gl.v_ddes_kt[2], true},                                   // eq. 4.3-3
-            {2000, gl.v_ddes_kt[3], true},                                   // eq. 4.3-4
-            {3000, std::min(v1, 220.0), false},
-            {6000, std::min(v1, 250.0), false},
-            {10000, v2, false}});
-    else
-      take({{0, gl.v_ddes_kt[4], true},                                      // eq. 4.3-5
-            {500, gl.v_ddes_kt[5], true},                                    // eq. 4.3-6
-            {1000, gl.v_ddes_kt[6], true},                                   // eq. 4.3-7
-            {1500, v1, false},
-            {10000, v2, false}});
+    b = detail::descent_bands(gl, o.engine == EngineType::Piston, pick(ov.v1_kt, s.v_des1_kt), pick(ov.v2_kt, s.v_des2_kt));
   }
   r.c_vmin = gl.c_vmin;
   r.m_ref_kg = o.m_ref_t * units::tonne;
   r.h_trans_m = h_trans_m;
-  // Lower bounds in one reference (altitude): the stall-based bands above the field, the others above
-  // sea level; made non-decreasing so that at a high field every band is still flown in order (at
-  // 6,000 ft the take-off bands come before the V1 band instead of being skipped).
-  double prev = -HUGE_VAL;
-  for (int i = 0; i < SpeedSchedule::kMaxBands; ++i) {
-    if (i < r.n) prev = std::max(prev, (b[i].agl ? field : 0.0) + units::ft_to_m(b[i].lower_ft));
-    r.lower_m[i] = i < r.n ? prev : HUGE_VAL;
-  }
-  r.lower_m[SpeedSchedule::kMaxBands] = HUGE_VAL;
-  // Band i: the minimum over the bands from i up (the ceiling rule; cruise: band i alone). The
-  // stall-based bands are base + increment with one base, so their minimum is base + min(increment)
-  // (rounding is monotonic).
-  double inc = HUGE_VAL, cap = HUGE_VAL;
-  for (int i = SpeedSchedule::kMaxBands - 1; i >= 0; --i) {
-    if (!monotonic) inc = cap = HUGE_VAL;
-    if (i < r.n) (b[i].agl ? inc : cap) = std::min(b[i].agl ? inc : cap, b[i].value_kt);
-    r.inc_kt[i] = i < r.n ? inc : HUGE_VAL;
-    r.cap_kt[i] = i < r.n ? cap : HUGE_VAL;
-  }
+  detail::set_lower_bounds(r, b, cruise ? 0.0 : h_field_m);  // 4.2: the cruise bands above sea level
+  detail::set_band_speeds(r, b, !cruise);
   return r;
 }
 
