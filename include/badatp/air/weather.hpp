@@ -240,95 +240,12 @@ class GriddedWeather final : public WeatherField {
 
   Weather at(double lat_deg, double lon_deg, double h_m, double t_s) const noexcept override {
     Weather w;
-    // Latitude.
-    const double last_row = static_cast<double>(n_lat_ - 1);
     if (!complete_) w.inside = false;
-    double y = (lat_deg - lat0_) * inv_dlat_;
-    // Within kEdge of a step of the first or last row is on it (a step such as 0.1° is not exact in
-    // binary, and the point of a path is continued from an exact one: a path that ends on the edge).
-    if (y > last_row && y < last_row + kEdge) y = last_row;
-    if (y < 0.0 && y > -kEdge) y = 0.0;
-    if (!(y >= 0.0 && y <= last_row)) {
-      w.inside = false;
-      y = std::isnan(y) ? 0.0 : std::clamp(y, 0.0, last_row);
-    }
-    const std::size_t j = std::min(static_cast<std::size_t>(y), n_lat_ - 2);
-    const double fy = y - static_cast<double>(j);
-    // Longitude, from the grid's western edge.
-    double l = lon_deg - lon0_;
-    if (!(l >= 0.0 && l < 360.0)) {
-      l = std::fmod(l, 360.0);
-      if (l < 0.0) l += 360.0;
-      if (l >= 360.0 - kEdge * dlon_) l = 0.0;  // on the western edge
-    }
-    if (!(l >= 0.0 && l < 360.0)) {  // NaN or infinite
-      l = 0.0;
-      w.inside = false;
-    }
-    double x = l * inv_dlon_;
-    std::size_t i, i1;
-    if (global_) {
-      i = std::min(static_cast<std::size_t>(x), n_lon_ - 1);
-      i1 = i + 1 == n_lon_ ? 0 : i + 1;
-    } else {
-      const double last = static_cast<double>(n_lon_ - 1);
-      if (x > last && x < last + kEdge) x = last;  // on the eastern edge
-      if (x > last) {  // beyond the eastern edge: the nearer edge
-        w.inside = false;
-        x = (x - last) < (360.0 * inv_dlon_ - x) ? last : 0.0;
-      }
-      i = std::min(static_cast<std::size_t>(x), n_lon_ - 2);
-      i1 = i + 1;
-    }
-    const double fx = x - static_cast<double>(i);
-    // Level: the pair around h in altitude, the weight linear in ln p.
-    const std::size_t nk = level_h_m_.size();
-    std::size_t k = 0;
-    double fk = 0.0;
-    if (std::isnan(h_m)) w.inside = false;
-    if (nk > 1) {
-      if (!(h_m > level_h_m_.front())) {
-        k = 0;
-      } else if (h_m >= level_h_m_.back()) {
-        k = nk - 2;
-        fk = 1.0;
-      } else {
-        k = static_cast<std::size_t>(std::upper_bound(level_h_m_.begin(), level_h_m_.end(), h_m) - level_h_m_.begin()) - 1;
-        fk = (isa_log_pressure(h_m) - level_lnp_[k]) * level_inv_dlnp_[k];
-      }
-    }
-    // Time.
-    const std::size_t nt = times_s_.size();
-    std::size_t it = 0;
-    double ft = 0.0;
-    if (nt > 1) {
-      if (!(t_s >= times_s_.front() && t_s <= times_s_.back())) {
-        w.inside = false;
-        if (t_s > times_s_.back()) it = nt - 2, ft = 1.0;
-      } else {
-        it = static_cast<std::size_t>(std::upper_bound(times_s_.begin(), times_s_.end(), t_s) - times_s_.begin()) - 1;
-        it = std::min(it, nt - 2);
-        ft = (t_s - times_s_[it]) * time_inv_dt_[it];
-      }
-    }
-    // Up to four planes (two times × two levels), each bilinear over the four corners.
-    const std::size_t plane = n_lat_ * n_lon_, row0 = j * n_lon_, row1 = row0 + n_lon_;
-    const double w00 = (1.0 - fy) * (1.0 - fx), w01 = (1.0 - fy) * fx, w10 = fy * (1.0 - fx), w11 = fy * fx;
-    double u = 0.0, v = 0.0, d = 0.0;
-    const std::size_t na = nt > 1 ? 2 : 1, nb = nk > 1 ? 2 : 1;
-    for (std::size_t a = 0; a < na; ++a) {
-      const double wt = na > 1 ? (a ? ft : 1.0 - ft) : 1.0;
-      for (std::size_t b = 0; b < nb; ++b) {
-        const double wk = wt * (nb > 1 ? (b ? fk : 1.0 - fk) : 1.0);
-        const Node* n = nodes_.data() + ((it + a) * nk + k + b) * plane;
-        const Node &p00 = n[row0 + i], &p01 = n[row0 + i1], &p10 = n[row1 + i], &p11 = n[row1 + i1];
-        u += wk * (w00 * p00.u + w01 * p01.u + w10 * p10.u + w11 * p11.u);
-        v += wk * (w00 * p00.v + w01 * p01.v + w10 * p10.v + w11 * p11.v);
-        d += wk * (w00 * p00.dT + w01 * p01.dT + w10 * p10.dT + w11 * p11.dT);
-      }
-    }
-    w.wind = WindVector{u, v};
-    w.dT_isa_K = d;
+    const Bracket row = locate_latitude(lat_deg, w.inside);
+    const Bracket col = locate_longitude(lon_deg, w.inside);
+    const Bracket level = locate_level(h_m, w.inside);
+    const Bracket time = locate_time(t_s, w.inside);
+    interpolate(row, col, level, time, w);
     return w;
   }
 
@@ -377,6 +294,119 @@ class GriddedWeather final : public WeatherField {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g hPa", p_Pa / 100.0);
     return buf;
+  }
+  /// Where a point lies on one axis of the field: between index i and next (next = i + 1, but for
+  /// the seam of a global grid's longitudes), at weight f of next.
+  struct Bracket {
+    std::size_t i = 0, next = 1;
+    double f = 0.0;
+  };
+  /// The rows around a latitude; outside the grid's latitudes, its nearest row (inside = false).
+  Bracket locate_latitude(double lat_deg, bool& inside) const noexcept {
+    const double last_row = static_cast<double>(n_lat_ - 1);
+    double y = (lat_deg - lat0_) * inv_dlat_;
+    // Within kEdge of a step of the first or last row is on it (a step such as 0.1° is not exact in
+    // binary, and the point of a path is continued from an exact one: a path that ends on the edge).
+    if (y > last_row && y < last_row + kEdge) y = last_row;
+    if (y < 0.0 && y > -kEdge) y = 0.0;
+    if (!(y >= 0.0 && y <= last_row)) {
+      inside = false;
+      y = std::isnan(y) ? 0.0 : std::clamp(y, 0.0, last_row);
+    }
+    const std::size_t j = std::min(static_cast<std::size_t>(y), n_lat_ - 2);
+    return Bracket{j, j + 1, y - static_cast<double>(j)};
+  }
+  /// The columns around a longitude, from the grid's western edge: across the seam of a global
+  /// grid; beyond the edges of a regional one, its nearer edge (inside = false).
+  Bracket locate_longitude(double lon_deg, bool& inside) const noexcept {
+    double l = lon_deg - lon0_;
+    if (!(l >= 0.0 && l < 360.0)) {
+      l = std::fmod(l, 360.0);
+      if (l < 0.0) l += 360.0;
+      if (l >= 360.0 - kEdge * dlon_) l = 0.0;  // on the western edge
+    }
+    if (!(l >= 0.0 && l < 360.0)) {  // NaN or infinite
+      l = 0.0;
+      inside = false;
+    }
+    double x = l * inv_dlon_;
+    std::size_t i, i1;
+    if (global_) {
+      i = std::min(static_cast<std::size_t>(x), n_lon_ - 1);
+      i1 = i + 1 == n_lon_ ? 0 : i + 1;
+    } else {
+      const double last = static_cast<double>(n_lon_ - 1);
+      if (x > last && x < last + kEdge) x = last;  // on the eastern edge
+      if (x > last) {  // beyond the eastern edge: the nearer edge
+        inside = false;
+        x = (x - last) < (360.0 * inv_dlon_ - x) ? last : 0.0;
+      }
+      i = std::min(static_cast<std::size_t>(x), n_lon_ - 2);
+      i1 = i + 1;
+    }
+    return Bracket{i, i1, x - static_cast<double>(i)};
+  }
+  /// The levels around altitude h, the weight linear in ln p; below the lowest level and above the
+  /// highest, the nearest level (NaN: not inside).
+  Bracket locate_level(double h_m, bool& inside) const noexcept {
+    const std::size_t nk = level_h_m_.size();
+    std::size_t k = 0;
+    double fk = 0.0;
+    if (std::isnan(h_m)) inside = false;
+    if (nk > 1) {
+      if (!(h_m > level_h_m_.front())) {
+        k = 0;
+      } else if (h_m >= level_h_m_.back()) {
+        k = nk - 2;
+        fk = 1.0;
+      } else {
+        k = static_cast<std::size_t>(std::upper_bound(level_h_m_.begin(), level_h_m_.end(), h_m) - level_h_m_.begin()) - 1;
+        fk = (isa_log_pressure(h_m) - level_lnp_[k]) * level_inv_dlnp_[k];
+      }
+    }
+    return Bracket{k, k + 1, fk};
+  }
+  /// The times around t, linear; outside the field's times, the nearest (inside = false).
+  Bracket locate_time(double t_s, bool& inside) const noexcept {
+    const std::size_t nt = times_s_.size();
+    std::size_t it = 0;
+    double ft = 0.0;
+    if (nt > 1) {
+      if (!(t_s >= times_s_.front() && t_s <= times_s_.back())) {
+        inside = false;
+        if (t_s > times_s_.back()) it = nt - 2, ft = 1.0;
+      } else {
+        it = static_cast<std::size_t>(std::upper_bound(times_s_.begin(), times_s_.end(), t_s) - times_s_.begin()) - 1;
+        it = std::min(it, nt - 2);
+        ft = (t_s - times_s_[it]) * time_inv_dt_[it];
+      }
+    }
+    return Bracket{it, it + 1, ft};
+  }
+  /// The wind and ΔT of w at a located point: up to four planes (two times × two levels; one of a
+  /// field with one time or one level), each bilinear over the four corners.
+  void interpolate(const Bracket& row, const Bracket& col, const Bracket& level, const Bracket& time,
+                   Weather& w) const noexcept {
+    const std::size_t nk = level_h_m_.size(), nt = times_s_.size();
+    const std::size_t plane = n_lat_ * n_lon_, row0 = row.i * n_lon_, row1 = row0 + n_lon_;
+    const std::size_t i = col.i, i1 = col.next;
+    const double fy = row.f, fx = col.f;
+    const double w00 = (1.0 - fy) * (1.0 - fx), w01 = (1.0 - fy) * fx, w10 = fy * (1.0 - fx), w11 = fy * fx;
+    double u = 0.0, v = 0.0, d = 0.0;
+    const std::size_t na = nt > 1 ? 2 : 1, nb = nk > 1 ? 2 : 1;
+    for (std::size_t a = 0; a < na; ++a) {
+      const double wt = na > 1 ? (a ? time.f : 1.0 - time.f) : 1.0;
+      for (std::size_t b = 0; b < nb; ++b) {
+        const double wk = wt * (nb > 1 ? (b ? level.f : 1.0 - level.f) : 1.0);
+        const Node* n = nodes_.data() + ((time.i + a) * nk + level.i + b) * plane;
+        const Node &p00 = n[row0 + i], &p01 = n[row0 + i1], &p10 = n[row1 + i], &p11 = n[row1 + i1];
+        u += wk * (w00 * p00.u + w01 * p01.u + w10 * p10.u + w11 * p11.u);
+        v += wk * (w00 * p00.v + w01 * p01.v + w10 * p10.v + w11 * p11.v);
+        d += wk * (w00 * p00.dT + w01 * p01.dT + w10 * p10.dT + w11 * p11.dT);
+      }
+    }
+    w.wind = WindVector{u, v};
+    w.dT_isa_K = d;
   }
   static std::size_t index_of(const std::vector<double>& v, double x, const char* what) {
     const auto it = std::find(v.begin(), v.end(), x);
