@@ -513,9 +513,25 @@ class Route : public Path {
 
   /// The levels and speed limits of the segments (see the file's description).
   void finish_levels() {
-    const std::size_t n = plan_.route.size();
-    const double half = half_m_;
-    for (const auto& [d, h] : descents_) {  // split the segment that holds a descent's start
+    split_at_descents();
+    for (PathSegment& g : segments_) set_level(g);
+    for (PathSegment& g : segments_)
+      if (std::isnan(g.assigned_cas_mps) && std::isnan(g.assigned_mach) && g.s0_m >= assigned_from_m_) {
+        g.assigned_cas_mps = assigned_cas_;
+        g.assigned_mach = assigned_mach_;
+      }
+    for (PathSegment& g : segments_) {  // a limit cleared replaces the plan's from where it was given
+      const bool cleared = limit_cleared(g);
+      g.cap_cas_mps = cleared ? limit_cas_ : HUGE_VAL;
+      g.cap_mach = cleared ? limit_mach_ : HUGE_VAL;
+    }
+    cap_at_waypoint_limits();
+    cap_at_holding_speeds();
+  }
+
+  /// Split the segment that holds a descent's start (descend_from()) there.
+  void split_at_descents() {
+    for (const auto& [d, h] : descents_) {
       (void)h;
       const std::size_t i = static_cast<std::size_t>(segment_of(d));
       if (d > segments_[i].s0_m + 1e-3 && d < segments_[i].s1_m - 1e-3) {
@@ -526,37 +542,43 @@ class Route : public Path {
         geo_.insert(geo_.begin() + static_cast<long>(i) + 1, geo_[i]);
       }
     }
-    for (PathSegment& g : segments_) {
-      if (cleared_level_) {
-        g.level_h_m = level_;
-        continue;
-      }
-      double level = plan_.cruise_h_m;
-      for (std::size_t j = 0; j < n; ++j)  // steps passed
-        if (!std::isnan(plan_.route[j].cruise_h_m) && passage_m_[j] <= g.s0_m) level = plan_.route[j].cruise_h_m;
-      double ceiling = HUGE_VAL;
-      for (std::size_t j = 0; j < n; ++j) {  // climb constraints ahead
-        const Waypoint& w = plan_.route[j];
-        if (!(passage_m_[j] < half) || !(passage_m_[j] >= g.s1_m)) continue;
-        if (!std::isnan(w.alt_max_m)) ceiling = std::min(ceiling, w.alt_max_m);
-        if (!std::isnan(w.alt_m)) ceiling = std::min(ceiling, w.alt_m);
-      }
-      for (const auto& [d, h] : descents_)
-        if (g.s0_m >= d - 1e-3) ceiling = std::min(ceiling, h);
-      g.level_constrained = ceiling < (level < 0 ? HUGE_VAL : level);
-      g.level_h_m = g.level_constrained ? ceiling : level;
+  }
+
+  /// The level of a segment: the level cleared, else the plan's (its steps passed), capped by the
+  /// climb constraints ahead in the first half of the path and by the descents started.
+  void set_level(PathSegment& g) const {
+    if (cleared_level_) {
+      g.level_h_m = level_;
+      return;
     }
-    for (PathSegment& g : segments_)
-      if (std::isnan(g.assigned_cas_mps) && std::isnan(g.assigned_mach) && g.s0_m >= assigned_from_m_) {
-        g.assigned_cas_mps = assigned_cas_;
-        g.assigned_mach = assigned_mach_;
-      }
-    for (PathSegment& g : segments_) {  // a limit cleared replaces the plan's from where it was given
-      const bool cleared = g.s1_m > limit_from_m_ && (std::isfinite(limit_cas_) || std::isfinite(limit_mach_));
-      g.cap_cas_mps = cleared ? limit_cas_ : HUGE_VAL;
-      g.cap_mach = cleared ? limit_mach_ : HUGE_VAL;
+    const std::size_t n = plan_.route.size();
+    double level = plan_.cruise_h_m;
+    for (std::size_t j = 0; j < n; ++j)  // steps passed
+      if (!std::isnan(plan_.route[j].cruise_h_m) && passage_m_[j] <= g.s0_m) level = plan_.route[j].cruise_h_m;
+    double ceiling = HUGE_VAL;
+    for (std::size_t j = 0; j < n; ++j) {  // climb constraints ahead
+      const Waypoint& w = plan_.route[j];
+      if (!(passage_m_[j] < half_m_) || !(passage_m_[j] >= g.s1_m)) continue;
+      if (!std::isnan(w.alt_max_m)) ceiling = std::min(ceiling, w.alt_max_m);
+      if (!std::isnan(w.alt_m)) ceiling = std::min(ceiling, w.alt_m);
     }
-    for (std::size_t j = 0; j < n; ++j) {  // speed limits from a waypoint to the next one
+    for (const auto& [d, h] : descents_)
+      if (g.s0_m >= d - 1e-3) ceiling = std::min(ceiling, h);
+    g.level_constrained = ceiling < (level < 0 ? HUGE_VAL : level);
+    g.level_h_m = g.level_constrained ? ceiling : level;
+  }
+
+  /// Whether a speed limit cleared (limit_speed()) applies to a segment: one was given, before the
+  /// segment's end.
+  bool limit_cleared(const PathSegment& g) const {
+    return g.s1_m > limit_from_m_ && (std::isfinite(limit_cas_) || std::isfinite(limit_mach_));
+  }
+
+  /// The plan's speed limits, each from its waypoint to the next one passed (where no limit cleared
+  /// replaces them).
+  void cap_at_waypoint_limits() {
+    const std::size_t n = plan_.route.size();
+    for (std::size_t j = 0; j < n; ++j) {
       const Waypoint& w = plan_.route[j];
       if (std::isnan(w.cas_max_mps) && std::isnan(w.mach_max)) continue;
       if (std::isnan(passage_m_[j])) continue;
@@ -567,12 +589,16 @@ class Route : public Path {
           break;
         }
       for (PathSegment& g : segments_)
-        if (g.s0_m >= passage_m_[j] && g.s0_m < end && !(g.s1_m > limit_from_m_ && (std::isfinite(limit_cas_) || std::isfinite(limit_mach_)))) {
+        if (g.s0_m >= passage_m_[j] && g.s0_m < end && !limit_cleared(g)) {
           if (!std::isnan(w.cas_max_mps)) g.cap_cas_mps = std::min(g.cap_cas_mps, w.cas_max_mps);
           if (!std::isnan(w.mach_max)) g.cap_mach = std::min(g.cap_mach, w.mach_max);
         }
     }
-    for (const HoldSpan& h : holds_) {  // the holding speed of 5.9
+  }
+
+  /// The holding speed of 5.9 on the segments of each holding.
+  void cap_at_holding_speeds() {
+    for (const HoldSpan& h : holds_) {
       const HoldingSpeed v = holding_speed(gl_, turns_[static_cast<std::size_t>(h.waypoint)].h_m);
       for (PathSegment& g : segments_)
         if (g.hold == h.waypoint) (v.is_mach ? g.cap_mach : g.cap_cas_mps) = std::min(v.is_mach ? g.cap_mach : g.cap_cas_mps, v.value);
