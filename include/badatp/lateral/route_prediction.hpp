@@ -268,6 +268,132 @@ inline void check_constraints(const Route& route, Prediction& pr) {
   }
 }
 
+/// The flight build_route() predicts on its routes: the aircraft, its intent and environment, the
+/// time step, and their context (for the turn plans).
+struct RouteFlight {
+  RouteFlight(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, double step)
+      : ac(a), gl(g), intent(i), env(e), dt(step), c(a, g, i, e) {}
+  const AircraftModel& ac;
+  const Globals& gl;
+  const Intent& intent;
+  const FlightEnvironment& env;
+  double dt;
+  Context c;
+  /// The prediction on a route (predict_on_route()).
+  Prediction on(const Route& r) const { return predict_on_route(ac, gl, r, intent, env, dt); }
+};
+
+/// The first flight of a route: over the waypoints' geodesic distance, in still air.
+struct GeodesicFlight {
+  std::vector<double> along;    ///< the geodesic distance of each waypoint from the departure [m]
+  std::vector<Sample> samples;  ///< the profile of the flight
+};
+
+/// The flight over the geodesic distance of a plan (its first speeds).
+inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& plan) {
+  GeodesicFlight g;
+  g.along.resize(plan.route.size());
+  double d = 0.0, lat = plan.departure.lat_deg, lon = plan.departure.lon_deg;
+  for (std::size_t j = 0; j < plan.route.size(); ++j) {
+    double s12;
+    GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.route[j].lat_deg, plan.route[j].lon_deg, s12);
+    d += s12;
+    g.along[j] = d;
+    lat = plan.route[j].lat_deg;
+    lon = plan.route[j].lon_deg;
+  }
+  double s12;
+  GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.destination.lat_deg, plan.destination.lon_deg, s12);
+  Intent i0 = f.intent;
+  i0.distance_m = d + s12;
+  FlightEnvironment e0 = f.env;
+  e0.wind_vectors = {};
+  e0.weather = nullptr;
+  g.samples = badatp::predict(f.ac, f.gl, i0, e0, f.dt).samples;
+  return g;
+}
+
+/// The wind speed [m/s] the turn radii allow for (RouteOptions::turn_wind_mps): the option's, or
+/// the largest of the vector profile plus, in a weather field, the field's largest at the waypoints
+/// when the first flight passes them.
+inline double turn_wind_mps(const RouteOptions& opt, const FlightEnvironment& env, const FlightPlan& plan,
+                            const GeodesicFlight& first) {
+  double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : largest_wind_mps(env);
+  if (opt.turn_wind_mps < 0 && env.weather) {
+    double w = 0.0;
+    for (std::size_t j = 0; j < plan.route.size(); ++j) {
+      const ProfileAt p = profile_at(first.samples, first.along[j]);
+      const Weather x = env.weather->at(plan.route[j].lat_deg, plan.route[j].lon_deg,
+                                        pressure_altitude_m(p.h_m, env.atmosphere), env.departure_time_s + p.t_s);
+      w = std::max(w, std::hypot(x.wind.east_mps, x.wind.north_mps));
+    }
+    wind += w;
+  }
+  return wind;
+}
+
+/// The route rebuilt until `iterations` routes are built in all, each with the turn plans of the
+/// flight on the one before.
+inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, int iterations, double wind) {
+  for (int it = 1; it < std::max(iterations, 1); ++it) {
+    const Prediction p = f.on(r);
+    std::vector<double> at(plan.route.size());
+    for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
+    r = Route(plan, f.gl, turn_plans(f.c, plan, p.samples, at), wind);
+  }
+  return r;
+}
+
+/// Where a profile, after distance from_m [m], first comes down to `level` [m] (linear between
+/// its samples); +inf: never.
+inline double distance_reaching(const Prediction& q, double from_m, double level) {
+  for (std::size_t k = 1; k < q.samples.size(); ++k)
+    if (q.samples[k].dist_m > from_m && q.samples[k].h_m <= level + 1e-3 && q.samples[k - 1].h_m > level + 1e-3) {
+      const Sample &a = q.samples[k - 1], &b = q.samples[k];
+      return a.dist_m + (a.h_m - level) / (a.h_m - b.h_m) * (b.dist_m - a.dist_m);
+    }
+  return HUGE_VAL;
+}
+
+/// One descent constraint: the flight on r passes s_j [m] above `level` [m]: descend to the level
+/// early enough to pass the waypoint at it (Route::descend_from()). The distance the descent needs
+/// from the level it leaves to the constraint's comes from the profile, where it passes the two
+/// levels; then corrected by a secant on the level-off point. A level the flight does not reach
+/// leaves r as it is (a miss, reported).
+inline void descend_for_constraint(const RouteFlight& f, Route& r, double s_j, double level) {
+  const Prediction p = f.on(r);
+  if (!(profile_at(p.samples, s_j).h_m > level + 0.5 * units::ft)) return;
+  const double need = distance_reaching(p, 0.0, level) - p.tod_dist_m;
+  if (!std::isfinite(need)) return;  // the profile never reaches the level: a miss, reported
+  // Secant on the start of the early descent x: g(x) = where the level is reached − s_j.
+  double x = std::max(s_j - need, p.toc_dist_m), x_prev = NAN, g_prev = NAN;
+  for (int it = 0; it < 6; ++it) {
+    Route trial = r;
+    trial.descend_from(x, level);
+    const Prediction q = f.on(trial);
+    const double g = distance_reaching(q, x - 1.0, level) - s_j;
+    if (!std::isfinite(g)) break;  // not reached: the unconstrained route stays, the miss is reported
+    r = trial;
+    if (std::fabs(g) < 10.0 || (x <= p.toc_dist_m && g > 0)) break;
+    const double slope = std::isfinite(g_prev) && std::fabs(g - g_prev) > 1e-6 ? (g - g_prev) / (x - x_prev) : 1.0;
+    x_prev = x;
+    g_prev = g;
+    x = std::max(x - g / (std::fabs(slope) > 0.2 ? slope : 1.0), p.toc_dist_m);
+  }
+}
+
+/// The descent constraints of a plan (at-or-below and at, in the second half of the path), in
+/// order of the waypoints, each on the route of the ones before.
+inline void apply_descent_constraints(const RouteFlight& f, const FlightPlan& plan, Route& r) {
+  for (std::size_t j = 0; j < plan.route.size(); ++j) {
+    const Waypoint& w = plan.route[j];
+    const double level = !std::isnan(w.alt_m) ? w.alt_m : w.alt_max_m;
+    const double s_j = r.passage_m(static_cast<int>(j));
+    if (std::isnan(level) || !(s_j >= 0.5 * r.length())) continue;
+    descend_for_constraint(f, r, s_j, level);
+  }
+}
+
 }  // namespace detail
 
 /// The route of a flight plan for an aircraft, its turn radii from the predicted speeds (see the
@@ -285,82 +411,12 @@ inline void check_constraints(const Route& route, Prediction& pr) {
 inline Route build_route(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent,
                          const FlightEnvironment& env, double dt = 1.0, const RouteOptions& opt = {}) {
   check_flight_plan(plan, ac, gl);
-  const detail::Context c(ac, gl, intent, env);
-  // The first speeds: a flight over the waypoints' geodesic distance, in still air.
-  std::vector<double> along(plan.route.size());
-  double d = 0.0, lat = plan.departure.lat_deg, lon = plan.departure.lon_deg;
-  for (std::size_t j = 0; j < plan.route.size(); ++j) {
-    double s12;
-    GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.route[j].lat_deg, plan.route[j].lon_deg, s12);
-    d += s12;
-    along[j] = d;
-    lat = plan.route[j].lat_deg;
-    lon = plan.route[j].lon_deg;
-  }
-  double s12;
-  GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.destination.lat_deg, plan.destination.lon_deg, s12);
-  Intent i0 = intent;
-  i0.distance_m = d + s12;
-  FlightEnvironment e0 = env;
-  e0.wind_vectors = {};
-  e0.weather = nullptr;
-  const std::vector<Sample> first = predict(ac, gl, i0, e0, dt).samples;
-  std::vector<TurnPlan> turns = detail::turn_plans(c, plan, first, along);
-  double wind = opt.turn_wind_mps >= 0 ? opt.turn_wind_mps : detail::largest_wind_mps(env);
-  if (opt.turn_wind_mps < 0 && env.weather) {  // plus the weather field's largest at the waypoints, when the first flight passes them
-    double w = 0.0;
-    for (std::size_t j = 0; j < plan.route.size(); ++j) {
-      const detail::ProfileAt p = detail::profile_at(first, along[j]);
-      const Weather x = env.weather->at(plan.route[j].lat_deg, plan.route[j].lon_deg,
-                                        pressure_altitude_m(p.h_m, env.atmosphere), env.departure_time_s + p.t_s);
-      w = std::max(w, std::hypot(x.wind.east_mps, x.wind.north_mps));
-    }
-    wind += w;
-  }
-  Route r(plan, gl, turns, wind);
-  for (int it = 1; it < std::max(opt.iterations, 1); ++it) {
-    const Prediction p = detail::predict_on_route(ac, gl, r, intent, env, dt);
-    std::vector<double> at(plan.route.size());
-    for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
-    r = Route(plan, gl, detail::turn_plans(c, plan, p.samples, at), wind);
-  }
-  if (!opt.descent_constraints) return r;
-  // Descent constraints: descend to the level early enough to pass the waypoint at it.
-  for (std::size_t j = 0; j < plan.route.size(); ++j) {
-    const Waypoint& w = plan.route[j];
-    const double level = !std::isnan(w.alt_m) ? w.alt_m : w.alt_max_m;
-    const double s_j = r.passage_m(static_cast<int>(j));
-    if (std::isnan(level) || !(s_j >= 0.5 * r.length())) continue;
-    Prediction p = detail::predict_on_route(ac, gl, r, intent, env, dt);
-    if (!(detail::profile_at(p.samples, s_j).h_m > level + 0.5 * units::ft)) continue;
-    // The distance the descent needs from the level it leaves to the constraint's: from the
-    // profile, where it passes the two levels; then corrected by a secant on the level-off point.
-    auto reach_m = [&](const Prediction& q, double from_m) {  // where the profile after from_m reaches `level`
-      for (std::size_t k = 1; k < q.samples.size(); ++k)
-        if (q.samples[k].dist_m > from_m && q.samples[k].h_m <= level + 1e-3 && q.samples[k - 1].h_m > level + 1e-3) {
-          const Sample &a = q.samples[k - 1], &b = q.samples[k];
-          return a.dist_m + (a.h_m - level) / (a.h_m - b.h_m) * (b.dist_m - a.dist_m);
-        }
-      return HUGE_VAL;
-    };
-    const double need = reach_m(p, 0.0) - p.tod_dist_m;
-    if (!std::isfinite(need)) continue;  // the profile never reaches the level: a miss, reported
-    // Secant on the start of the early descent x: f(x) = where the level is reached − s_j.
-    double x = std::max(s_j - need, p.toc_dist_m), x_prev = NAN, f_prev = NAN;
-    for (int it = 0; it < 6; ++it) {
-      Route trial = r;
-      trial.descend_from(x, level);
-      const Prediction q = detail::predict_on_route(ac, gl, trial, intent, env, dt);
-      const double f = reach_m(q, x - 1.0) - s_j;
-      if (!std::isfinite(f)) break;  // not reached: the unconstrained route stays, the miss is reported
-      r = trial;
-      if (std::fabs(f) < 10.0 || (x <= p.toc_dist_m && f > 0)) break;
-      const double slope = std::isfinite(f_prev) && std::fabs(f - f_prev) > 1e-6 ? (f - f_prev) / (x - x_prev) : 1.0;
-      x_prev = x;
-      f_prev = f;
-      x = std::max(x - f / (std::fabs(slope) > 0.2 ? slope : 1.0), p.toc_dist_m);
-    }
-  }
+  const detail::RouteFlight f(ac, gl, intent, env, dt);
+  const detail::GeodesicFlight first = detail::geodesic_flight(f, plan);
+  std::vector<TurnPlan> turns = detail::turn_plans(f.c, plan, first.samples, first.along);
+  const double wind = detail::turn_wind_mps(opt, env, plan, first);
+  Route r = detail::iterate_route(f, plan, Route(plan, gl, turns, wind), opt.iterations, wind);
+  if (opt.descent_constraints) detail::apply_descent_constraints(f, plan, r);
   return r;
 }
 
