@@ -183,7 +183,8 @@ inline SpeedSchedule speed_schedule(const AircraftModel& ac, const Globals& gl, 
   } else {
     r.mach = pick(ov.mach, s.m_des);
     r.v_stall_ref_mps = units::kt_to_mps(o.aero(AeroConfigIndex::LD).vstall_kt);
-    b = detail::descent_bands(gl, o.engine == EngineType::Piston, pick(ov.v1_kt, s.v_des1_kt), pick(ov.v2_kt, s.v_des2_kt));
+    const bool piston = o.engine == EngineType::Piston;
+    b = detail::descent_bands(gl, piston, pick(ov.v1_kt, s.v_des1_kt), pick(ov.v2_kt, s.v_des2_kt));
   }
   r.c_vmin = gl.c_vmin;
   r.m_ref_kg = o.m_ref_t * units::tonne;
