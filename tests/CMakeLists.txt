@@ -174,6 +174,8 @@ endif()
 badatp_add_test(test_flight_plan SOURCES test_flight_plan.cpp)
 badatp_add_test(test_route SOURCES test_route.cpp)
 target_link_libraries(test_route PRIVATE badatp::route)
+badatp_add_test(test_from_state DEMO SOURCES test_from_state.cpp)
+target_link_libraries(test_from_state PRIVATE badatp::route)
 badatp_add_test(test_weather SOURCES test_weather.cpp)
 target_link_libraries(test_weather PRIVATE badatp::route)
 # The GRIB weather reader (badatp::weather) over GRIB files that tests/support/grib_writer.hpp writes

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "badatp/lateral/route.hpp"
+#include "badatp/flight/from_state.hpp"
 #include "badatp/flight/setup.hpp"
 #include "badatp/flight/trajectory.hpp"
 #include "badatp/air/weather.hpp"
@@ -43,6 +44,9 @@ struct RouteOptions {
   /// plus, in a weather field, the field's largest at the waypoints (at the altitude and time a
   /// first flight in still air passes them).
   double turn_wind_mps = -1.0;
+  /// An airborne state the route's flights start from (prediction from an observed state; its
+  /// distance 0 is the path's start), instead of the departure field; not owned (nullptr: none).
+  const State* start = nullptr;
 };
 
 /// Check a flight plan against an aircraft: a cruise level, finite positions in range, no two equal
@@ -181,12 +185,20 @@ inline std::vector<TurnPlan> turn_plans(const Context& c, const FlightPlan& plan
 
 /// A prediction on a path with the route's passages, holdings and constraint checks.
 inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
-                                   const FlightEnvironment& env, double dt) {
+                                   const FlightEnvironment& env, double dt, const State* start = nullptr,
+                                   double t_stop = HUGE_VAL) {
   Intent in = intent;
   in.distance_m = route.length();
   check_flight(ac, in, env, dt);
   Flight f(ac, gl, in, env, &route);
-  Prediction pr = predict_flight(f, dt);
+  Prediction pr;
+  if (start) {
+    State s = *start;
+    locate(f, s);  // the path's start (the observed position) with its track and heading
+    pr = continue_flight(f, s, dt, t_stop);
+  } else {
+    pr = predict_flight(f, dt);
+  }
   pr.route_distance_m = route.length();
   // The top of climb of a route: where the flight first holds a level that no constraint imposes
   // (a level-off at a climb constraint is not it).
@@ -206,15 +218,17 @@ inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, c
     pr.cruise = PhaseTotals{pr.tod_t_s - toc->t_s, pr.tod_dist_m - toc->dist_m, fuel_tod - toc->fuel_kg};
   }
   const FlightPlan& plan = route.plan();
+  const double flown = pr.samples.back().dist_m;  // (less than the path at a horizon)
   for (std::size_t j = 0; j < plan.route.size(); ++j) {
     const double s = route.passage_m(static_cast<int>(j));
-    if (std::isnan(s)) continue;
+    if (std::isnan(s) || s > flown) continue;
     const ProfileAt p = profile_at(pr.samples, s);
     const PathPoint q = route.position(route.segment_of(s), s);
     pr.waypoints.push_back({plan.route[j].name, static_cast<int>(j), p.t_s, s, p.h_m, p.vcas, p.vtas, p.fuel_kg,
                             q.lat_deg, q.lon_deg});
   }
   for (const Route::HoldSpan& h : route.holds()) {
+    if (h.s1_m > flown) continue;
     const ProfileAt a = profile_at(pr.samples, h.s0_m), b = profile_at(pr.samples, h.s1_m);
     pr.holdings.push_back({plan.route[static_cast<std::size_t>(h.waypoint)].name, h.laps, b.t_s - a.t_s,
                            b.fuel_kg - a.fuel_kg, h.s1_m - h.s0_m});
@@ -271,16 +285,18 @@ inline void check_constraints(const Route& route, Prediction& pr) {
 /// The flight build_route() predicts on its routes: the aircraft, its intent and environment, the
 /// time step, and their context (for the turn plans).
 struct RouteFlight {
-  RouteFlight(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, double step)
-      : ac(a), gl(g), intent(i), env(e), dt(step), c(a, g, i, e) {}
+  RouteFlight(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, double step,
+              const State* from = nullptr)
+      : ac(a), gl(g), intent(i), env(e), dt(step), start(from), c(a, g, i, e) {}
   const AircraftModel& ac;
   const Globals& gl;
   const Intent& intent;
   const FlightEnvironment& env;
   double dt;
+  const State* start;  ///< the airborne state the flights start from (nullptr: the departure field)
   Context c;
   /// The prediction on a route (predict_on_route()).
-  Prediction on(const Route& r) const { return predict_on_route(ac, gl, r, intent, env, dt); }
+  Prediction on(const Route& r) const { return predict_on_route(ac, gl, r, intent, env, dt, start); }
 };
 
 /// The first flight of a route: over the waypoints' geodesic distance, in still air.
@@ -309,7 +325,13 @@ inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& pl
   FlightEnvironment e0 = f.env;
   e0.wind_vectors = {};
   e0.weather = nullptr;
-  g.samples = badatp::predict(f.ac, f.gl, i0, e0, f.dt).samples;
+  if (f.start) {  // from an airborne state: its flight over the geodesic distance
+    check_flight(f.ac, i0, e0, f.dt);
+    Flight fl(f.ac, f.gl, i0, e0);
+    g.samples = continue_flight(fl, *f.start, f.dt).samples;
+  } else {
+    g.samples = badatp::predict(f.ac, f.gl, i0, e0, f.dt).samples;
+  }
   return g;
 }
 
@@ -411,7 +433,7 @@ inline void apply_descent_constraints(const RouteFlight& f, const FlightPlan& pl
 inline Route build_route(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent,
                          const FlightEnvironment& env, double dt = 1.0, const RouteOptions& opt = {}) {
   check_flight_plan(plan, ac, gl);
-  const detail::RouteFlight f(ac, gl, intent, env, dt);
+  const detail::RouteFlight f(ac, gl, intent, env, dt, opt.start);
   const detail::GeodesicFlight first = detail::geodesic_flight(f, plan);
   std::vector<TurnPlan> turns = detail::turn_plans(f.c, plan, first.samples, first.along);
   const double wind = detail::turn_wind_mps(opt, env, plan, first);
@@ -480,6 +502,84 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Flig
                           const RouteOptions& opt = {}) {
   if (setup.plan) return predict(ac, gl, *setup.plan, setup.intent, setup.env, dt, opt);
   return predict(ac, gl, setup.intent, setup.env, dt);
+}
+
+/// The index of the waypoint an aircraft at a position flies to next on a plan's route: the end of
+/// the leg (departure → first waypoint, …, last waypoint → destination) whose detour through the
+/// position is the shortest (on WGS84 geodesics); the route's size means the destination.
+/// @param plan the flight plan
+/// @param lat_deg latitude of the position [deg]
+/// @param lon_deg longitude of the position [deg]
+/// @return the index of the next waypoint, plan.route.size() for the destination
+inline std::size_t next_waypoint(const FlightPlan& plan, double lat_deg, double lon_deg) {
+  const GeographicLib::Geodesic& g = GeographicLib::Geodesic::WGS84();
+  auto dist = [&](double la1, double lo1, double la2, double lo2) {
+    double s12;
+    g.Inverse(la1, lo1, la2, lo2, s12);
+    return s12;
+  };
+  std::size_t best = plan.route.size();
+  double best_detour = HUGE_VAL, la = plan.departure.lat_deg, lo = plan.departure.lon_deg;
+  for (std::size_t k = 0; k <= plan.route.size(); ++k) {
+    const bool last = k == plan.route.size();
+    const double la2 = last ? plan.destination.lat_deg : plan.route[k].lat_deg;
+    const double lo2 = last ? plan.destination.lon_deg : plan.route[k].lon_deg;
+    const double detour = dist(la, lo, lat_deg, lon_deg) + dist(lat_deg, lon_deg, la2, lo2) - dist(la, lo, la2, lo2);
+    if (detour < best_detour) best_detour = detour, best = k;
+    la = la2, lo = lo2;
+  }
+  return best;
+}
+
+/// What remains of a flight plan from a position: the position as the departure (at the plan's
+/// departure elevation, which the climb's configuration thresholds read), the waypoints from the
+/// next one on (next_waypoint()), the destination; the plan's aircraft, mass, level, ΔT and wind.
+/// @param plan the flight plan
+/// @param lat_deg latitude of the position [deg]
+/// @param lon_deg longitude of the position [deg]
+/// @return the remaining plan
+inline FlightPlan remaining_plan(const FlightPlan& plan, double lat_deg, double lon_deg) {
+  FlightPlan r = plan;
+  const std::size_t next = next_waypoint(plan, lat_deg, lon_deg);
+  r.route.assign(plan.route.begin() + static_cast<std::ptrdiff_t>(next), plan.route.end());
+  r.departure = Airfield{"(position)", lat_deg, lon_deg, plan.departure.elevation_m};
+  return r;
+}
+
+/// Predict a flight from an observed airborne state (from_state.hpp) on what remains of a flight
+/// plan's route: the plan joined at its next waypoint from the observed position (remaining_plan()),
+/// the route built with the speeds of flights from the state, the profile from the state along it
+/// to the rules' horizon or to the landing (the top of descent solved on the path), the waypoints
+/// passed, holdings and constraints missed up to there. Without a plan: predict_from_state().
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param x the observation (its latitude and longitude are needed with a plan)
+/// @param rq what remains of the intent (the plan, its level or the cleared level as cruise_fl, …)
+/// @param dt the time step [s], > 0 and finite
+/// @param r the phase rules and the horizon
+/// @param opt the route's options (its start is the observed state)
+/// @return the prediction from the state
+/// @throws FlightSetupError for a request or a state that cannot be flown (names the field)
+/// @throws FlightPlanError for a plan the aircraft cannot fly
+/// @throws PredictionError when no profile exists
+inline Prediction predict_from_state_on_route(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
+                                              const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {},
+                                              RouteOptions opt = {}) {
+  if (!rq.plan) return predict_from_state(ac, gl, x, rq, dt, r);
+  if (!(std::fabs(x.lat_deg) <= 90.0) || !std::isfinite(x.lon_deg))
+    throw FlightSetupError("lat_deg", "lat_deg, lon_deg: a flight plan is joined from the observed position: give it");
+  const FlightPlan rest = remaining_plan(*rq.plan, x.lat_deg, x.lon_deg);
+  FlightRequest q = rq;
+  q.plan = &rest;
+  bool destination = true;
+  const FlightSetup s = detail::observed_setup(ac, x, q, r, destination);
+  check_observed_state(ac, gl, x, s, r);
+  const State start = airborne_state(ac, gl, x, s, true, r);
+  opt.start = &start;
+  const Route route = build_route(ac, gl, *s.plan, s.intent, s.env, dt, opt);
+  Prediction pr = detail::predict_on_route(ac, gl, route, s.intent, s.env, dt, &start, x.t_s + r.horizon_s);
+  detail::check_constraints(route, pr);
+  return pr;
 }
 
 }  // namespace badatp
