@@ -109,6 +109,20 @@ T thrust_for_rocd(const T& rocd_mps, const T& drag_N, const T& vtas, const T& m_
   return drag_N + rocd_mps * m_kg * constants::g0 / (vtas * esf * temp_ratio);
 }
 
+/// The thrust [N] that flies a rate of climb and a TAS rate at TAS v with drag D: the energy
+/// equation of rocd_for_tas_rate() solved for T (C_pow,red = 1), T = D + m (g ḣ / τ + V V̇) / V.
+/// @param drag_N drag [N]
+/// @param vtas true airspeed [m/s], > 0
+/// @param m_kg mass [kg]
+/// @param rocd_mps rate of climb [m/s]
+/// @param dv_dt TAS rate [m/s^2]
+/// @param temp_ratio (T − ΔT)/T [-]
+/// @return the thrust [N] (negative: the rates need more drag)
+template <class T>
+T thrust_for_rates(const T& drag_N, const T& vtas, const T& m_kg, const T& rocd_mps, const T& dv_dt, const T& temp_ratio) {
+  return drag_N + m_kg * (constants::g0 * rocd_mps / temp_ratio + vtas * dv_dt) / vtas;
+}
+
 /// Rate of climb [m/s] that the power P = (T − D)·V [W] leaves when the TAS changes at dV/dt [m/s^2].
 /// Implements eq. 3.1-1.
 /// @param power_W (T − D)·V·C_pow,red [W]
