@@ -583,6 +583,42 @@ class Aircraft:
         mass_low_kg, mass_nominal_kg, mass_high_kg: the table's masses [kg] (None: 1.2 m_min rounded to kg, m_ref, m_max).
         """
 
+    def predict_from_state(self, h_m: float, *, t_s: float = 0.0, vtas_mps: float | None = None, vcas_mps: float | None = None, mach: float | None = None, ground_speed_mps: float | None = None, track_deg: float | None = None, wind_east_mps: float = 0.0, wind_north_mps: float = 0.0, rocd_mps: float = 0.0, lat_deg: float | None = None, lon_deg: float | None = None, mass_kg: float | None = None, cruise_fl: float | None = None, distance_nm: float | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None, horizon_s: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> Prediction:
+        """
+        Predict from an observed airborne state: h_m pressure altitude [m], one airspeed (vtas_mps, else vcas_mps,
+        else mach, else ground_speed_mps with track_deg and the wind wind_east_mps/wind_north_mps [m/s]), rocd_mps
+        the vertical rate [m/s], t_s the observation's time [s] (the samples continue it), lat_deg/lon_deg (needed
+        with a flight plan: it is joined at its next waypoint), mass_kg (None: m_ref). What remains of the intent:
+        cruise_fl the cleared level (None: the highest reachable, or the altitude held), distance_nm the remaining
+        distance or flight_plan (as Aircraft.predict; neither: the level is held, a finite horizon_s is needed),
+        isa_dev_K, wind, weather, weather_time (the observation's time on the field's clock), speeds (APF overrides
+        {'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}}, e.g. the observed CAS/Mach). The phase: at the
+        cleared level (+-300 ft) cruise, below it climb, above it a descent to it, descending (< -300 fpm) towards
+        the destination the descent; the aircraft joins its schedule from the observed speed. horizon_s: stop
+        that long after the observation (None: at the landing). Returns a Prediction; ValueError naming the field,
+        the value and the allowed range for a state or request that cannot be flown.
+        """
+
+    def estimate_mass(self, t_s: ArrayLike, h_m: ArrayLike, vtas_mps: ArrayLike, rocd_mps: ArrayLike, dv_dt_mps2: ArrayLike, phase: str = 'climb', isa_dev_K: ArrayLike | None = None, h_field_m: float = 0.0, reduced_power: bool = True, model: str = 'bada37', start: int = 0, stop: int | None = None) -> dict[str, Any]:
+        """
+        The mass [kg] that explains the energy rate of points [start, stop) of an observed, smoothed track
+        (t_s [s], pressure altitude h_m [m], TAS [m/s], rate of climb [m/s], TAS rate [m/s^2]; isa_dev_K a
+        number or one per point) in phase 'climb' (max climb thrust, reduced power) or 'descent' (the descent
+        thrust of the configuration): the least-squares fit of the model's rate of climb at the observed TAS
+        and TAS rate, within [m_min, m_max]. Returns {'mass_kg', 'bound' (-1 on m_min, +1 on m_max, 0 inside),
+        'rms_mps', 'points'}.
+        """
+
+    def fuel_along_track(self, t_s: ArrayLike, h_m: ArrayLike, vtas_mps: ArrayLike, rocd_mps: ArrayLike, dv_dt_mps2: ArrayLike, initial_mass_kg: float, isa_dev_K: ArrayLike | None = None, h_departure_m: float = 0.0, h_destination_m: float = 0.0, level_vs_mps: float = 1.524, model: str = 'bada37') -> dict[str, NDArray[Any]]:
+        """
+        Thrust, drag, fuel flow and mass along an observed track (no prediction): the thrust the observed rates
+        need (the energy equation), the drag of the configuration of 3.5, the fuel flow of 3.9 on it (cruise flow
+        in level flight, within +-level_vs_mps; never below idle), the mass from initial_mass_kg less the fuel
+        burnt. Any mass is accepted (flags bit 0: outside [m_min, m_max]; bit 1: thrust above max climb; bit 2:
+        idle flow). Returns arrays mass_kg, thrust_N, drag_N, fuel_flow_kgps, fuel_kg (burnt so far), phase
+        (0 climb, 1 level, 2 descent), config, flags.
+        """
+
     def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> Prediction:
         """
         Predict a whole flight (climb, cruise, descent; fixed-step RK4 of step dt [s]) with the top of descent

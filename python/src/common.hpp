@@ -107,5 +107,6 @@ void bind_predict(nb::module_& m, nb::class_<AircraftHandle>& aircraft);
 void bind_fleet(nb::module_& m);
 void bind_bluesky(nb::module_& m);
 void bind_ensemble(nb::module_& m);
+void bind_real_flights(nb::module_& m, nb::class_<AircraftHandle>& aircraft);
 
 }  // namespace badatp::py

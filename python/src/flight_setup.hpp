@@ -20,6 +20,7 @@ struct FlightArgs {
   nb::handle cruise_fl, distance_nm, mass_kg, isa_dev_K, wind, flight_plan, weather, weather_time;
   nb::handle model;  ///< 'bada37', 'pressure-altitude', or None: pressure-altitude with weather, else bada37
   bool reduced_power = true, expedited_descent = false;
+  nb::handle speeds = nb::handle();  ///< {'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}} or None
 };
 
 /// A flight ready for the core: the core's set-up (setup_flight()) and what it refers to. The
@@ -29,7 +30,20 @@ struct PyFlight {
   std::optional<LoadedFlightPlan> plan;  ///< the plan as read (its positions name the fields' places)
   bool plan_from_file = false;           ///< (the positions name lines of a file, not of a dict)
   std::shared_ptr<const LoadedWeather> weather;
+  FlightRequest request;                 ///< the request (its plan and weather: request_of())
+  /// The request with its plan and weather pointing into this object.
+  /// @return the request
+  FlightRequest request_of() const {
+    FlightRequest r = request;
+    r.plan = plan ? &plan->plan : nullptr;
+    r.weather = weather ? &weather->field : nullptr;
+    return r;
+  }
 };
+
+/// The arguments converted into a FlightRequest (kept in the result, with the plan and the weather
+/// it refers to), not yet set up. Needs the GIL.
+PyFlight flight_request(const FlightArgs& a);
 
 /// Convert the arguments into a FlightRequest and set the flight up with the core's setup_flight()
 /// (ValueError with its message, TypeError for arguments of the wrong type, LoadError for a bad
@@ -39,6 +53,9 @@ PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a);
 /// The samples of one or more predictions as NumPy columns, concatenated in order (the route's columns
 /// too when `route`). Needs the GIL.
 nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bool route);
+
+/// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
+nb::dict prediction_dict(const Prediction& p, bool route);
 
 /// f(), with a badatp::FlightPlanError turned into a PlanError that names where the field is written.
 template <class F>

@@ -678,4 +678,5 @@ NB_MODULE(_badatp, m) {
   bind_fleet(m);
   bind_bluesky(m);
   bind_ensemble(m);
+  bind_real_flights(m, aircraft);
 }

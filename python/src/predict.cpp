@@ -103,7 +103,7 @@ nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bo
 }
 
 /// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
-static nb::dict prediction_dict(const Prediction& p, bool route) {
+nb::dict prediction_dict(const Prediction& p, bool route) {
   const nb::dict c = sample_columns({&p.samples}, route);
   nb::dict d;
   d["samples"] = c;
@@ -224,9 +224,30 @@ void read_weather(const FlightArgs& a, PyFlight& s, FlightRequest& r) {
 
 }  // namespace
 
-PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a) {
+/// APF speed overrides of the phases: {'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}}.
+void read_speeds(nb::handle h, FlightRequest& r) {
+  if (!nb::isinstance<nb::dict>(h)) throw nb::type_error("speeds: expected {'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}}");
+  for (auto [key, value] : nb::borrow<nb::dict>(h)) {
+    const std::string phase = nb::cast<std::string>(key);
+    SpeedOverride* o = phase == "climb" ? &r.climb_speeds : phase == "cruise" ? &r.cruise_speeds
+                       : phase == "descent" ? &r.descent_speeds : nullptr;
+    if (!o || !nb::isinstance<nb::dict>(value))
+      throw nb::value_error(("speeds: expected the phases 'climb', 'cruise', 'descent' with a dict each, got '" + phase + "'").c_str());
+    for (auto [k, v] : nb::borrow<nb::dict>(value)) {
+      const std::string name = nb::cast<std::string>(k);
+      double* field = name == "v1_kt" ? &o->v1_kt : name == "v2_kt" ? &o->v2_kt : name == "mach" ? &o->mach : nullptr;
+      if (!field) throw nb::value_error(("speeds['" + phase + "']: expected 'v1_kt', 'v2_kt' or 'mach', got '" + name + "'").c_str());
+      if (v.is_none()) continue;
+      const double x = finite(nb::cast<double>(v), ("speeds['" + phase + "']['" + name + "']").c_str());
+      if (!(x > 0)) throw nb::value_error(("speeds['" + phase + "']['" + name + "'] must be positive, got " + num_text(x)).c_str());
+      *field = x;
+    }
+  }
+}
+
+PyFlight flight_request(const FlightArgs& a) {
   PyFlight s;
-  FlightRequest r;
+  FlightRequest& r = s.request;
   r.reduced_power = a.reduced_power;
   r.expedited_descent = a.expedited_descent;
   if (given(a.model)) r.model = parse_model(nb::cast<std::string>(a.model));
@@ -239,9 +260,17 @@ PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a) {
     r.plan = &s.plan->plan;
   }
   if (given(a.wind)) read_wind(a.wind, r.plan != nullptr, r);
+  if (given(a.speeds)) read_speeds(a.speeds, r);
   read_weather(a, s, r);
+  r.plan = nullptr;  // (request_of() points them into the result, which may move)
+  r.weather = nullptr;
+  return s;
+}
+
+PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a) {
+  PyFlight s = flight_request(a);
   try {
-    s.core = setup_flight(ac, r);
+    s.core = setup_flight(ac, s.request_of());
   } catch (const FlightSetupError& e) {
     throw nb::value_error(e.what());
   }
