@@ -725,6 +725,12 @@ class Weather:
 
     def __repr__(self) -> str: ...
 
+def geodesic_direct(lat_deg: float, lon_deg: float, azimuth_deg: float, distance_m: float) -> tuple[float, float, float]:
+    """
+    The point distance_m [m] from (lat_deg, lon_deg) [deg] on the WGS84 geodesic of initial azimuth
+    azimuth_deg [deg true] (GeographicLib's direct problem): (lat [deg], lon [deg], azimuth there [deg]).
+    """
+
 def read_weather(files: str | os.PathLike[str] | Sequence[str | os.PathLike[str]]) -> Weather:
     """
     Read u, v and t on pressure levels from GRIB2/GRIB1 files (ecCodes) into one weather field.

@@ -449,14 +449,49 @@ def _wind(m: pd.DataFrame, wind: Any, h_m: np.ndarray, labels: pd.Index) -> tupl
     return we, wn
 
 
-def _air_meas(m: pd.DataFrame, to_tas: ToTas | None, h_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Each row's true-airspeed measurement [m/s] from TAS, CAS, IAS, Mach (first present; CAS, IAS and
-    Mach only with to_tas), and its kind ("" where none)."""
+#: The values an airborne transport aircraft's airspeed fields can hold (TAS and CAS/IAS [kt], Mach):
+#: outside them a value is a gross error of the field (FlightRadar24's EMS records carry a Mach of
+#: 0.100 at FL380 among 0.79s, and a TAS in the IAS field) and is left out.
+AIRSPEED_RANGE: dict[str, tuple[float, float]] = {"TAS": (60.0, 650.0), "CAS": (60.0, 450.0), "IAS": (60.0, 450.0),
+                                                  "Mach": (0.2, 1.0)}
+
+
+#: The Hampel identifier of the speeds: a value farther than HAMPEL_K scaled MADs (and HAMPEL_FLOOR_MPS)
+#: from the median of the values within ±HAMPEL_HALF_S of it is a gross error.
+HAMPEL_HALF_S, HAMPEL_K, HAMPEL_FLOOR_MPS = 120.0, 5.0, 10.0
+
+
+def _hampel(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The running median of x (finite values within ±HAMPEL_HALF_S in time; NaN where none) and the mask
+    of its gross errors (Hampel's identifier: |x − median| > max(HAMPEL_K · 1.4826 · MAD, the floor)). Robust
+    to runs of errors as long as they are under half of a window (FlightRadar24's EMS records carry
+    Mach 0.100 and groundspeeds of 50 kt at FL380 among the good values)."""
+    ok = np.flatnonzero(np.isfinite(x))
+    med, bad = np.full(len(x), np.nan), np.zeros(len(x), bool)
+    if not len(ok):
+        return med, bad
+    lo = np.searchsorted(t[ok], t - HAMPEL_HALF_S, "left")
+    hi = np.searchsorted(t[ok], t + HAMPEL_HALF_S, "right")
+    for i in range(len(x)):
+        w = x[ok[lo[i]:hi[i]]]
+        if not len(w):
+            continue
+        med[i] = np.median(w)
+        mad = 1.4826 * np.median(np.abs(w - med[i]))
+        bad[i] = bool(abs(x[i] - med[i]) > max(HAMPEL_K * mad, HAMPEL_FLOOR_MPS))
+    return med, bad
+
+
+def _air_meas(m: pd.DataFrame, to_tas: ToTas | None, h_m: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each row's true-airspeed measurement [m/s] from TAS, CAS, IAS, Mach (the first present within its
+    AIRSPEED_RANGE; CAS, IAS and Mach only with to_tas), the gross errors among them left out (_hampel()),
+    and its kind ("" where none)."""
     n = len(m)
     z, kind = np.full(n, np.nan), np.full(n, "", dtype=object)
     for k in _AIRSPEEDS:
         v = m[k].to_numpy(dtype=float)
-        todo = np.isfinite(v) & ~np.isfinite(z) & (v > 0)
+        lo, hi = AIRSPEED_RANGE[k]
+        todo = np.isfinite(v) & ~np.isfinite(z) & (v >= lo) & (v <= hi)
         if not todo.any() or (k != "TAS" and to_tas is None):
             continue
         if k == "TAS":
@@ -465,14 +500,16 @@ def _air_meas(m: pd.DataFrame, to_tas: ToTas | None, h_m: np.ndarray) -> tuple[n
             value = v[todo] if k == "Mach" else v[todo] * KT
             tas = np.asarray(to_tas("Mach" if k == "Mach" else "CAS", value, h_m[todo]), dtype=float)  # type: ignore[misc]
         z[todo], kind[todo] = tas, k
+    z[_hampel(t, z)[1]] = np.nan  # gross errors among the airspeeds themselves
     kind[~np.isfinite(z)] = ""
     return z, kind
 
 
-def _ground_meas(m: pd.DataFrame, we: np.ndarray, wn: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _ground_meas(m: pd.DataFrame, we: np.ndarray, wn: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Each row's groundspeed-based TAS measurement [m/s] (the air vector = ground vector - wind where a
-    wind and the track are known) and its kind."""
+    wind and the track are known; its gross errors left out, _hampel()) and its kind."""
     gs = m["groundspeed"].to_numpy(dtype=float) * KT
+    gs[_hampel(t, gs)[1]] = np.nan
     trk = np.radians(m["track"].to_numpy(dtype=float))
     with_wind = np.isfinite(we) & np.isfinite(trk)
     ve, vn = gs * np.sin(trk) - we, gs * np.cos(trk) - wn
@@ -644,7 +681,7 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     seg = m["segment"].to_numpy()
     hs = _smooth_h(t, seg, m["alt_ft"].to_numpy(), m["vertical_rate"].to_numpy(), altitude_step_ft, vr_sd_fpm, q_h, gate)
     w = _wind(m, wind, hs["h"], labels)
-    vs = _smooth_v(t, seg, _air_meas(m, to_tas, hs["h"]), _ground_meas(m, *w), hold_s, sd, q_v, gate,
+    vs = _smooth_v(t, seg, _air_meas(m, to_tas, hs["h"], t), _ground_meas(m, *w, t), hold_s, sd, q_v, gate,
                    m["pos"].to_numpy())
     trk = _build(m, t, hs, vs, w, to_tas, labels)
     trk.skipped = sorted(skipped, key=lambda s: s.position)

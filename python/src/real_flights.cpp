@@ -3,6 +3,7 @@
 // track (badatp/estimation/observed_track.hpp): the mass of a climb or descent window, the fuel along
 // the track. badatp.track turns an ADS-B track into the smoothed arrays these take; badatp.traffic
 // plugs them into the traffic library.
+#include <GeographicLib/Geodesic.hpp>
 #include <nanobind/stl/string.h>
 
 #include <cmath>
@@ -155,7 +156,20 @@ const char* kPredictFromStateDoc =
 
 }  // namespace
 
-void bind_real_flights(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
+void bind_real_flights(nb::module_& m, nb::class_<AircraftHandle>& aircraft) {
+  m.def(
+      "geodesic_direct",
+      [](double lat, double lon, double azi, double s) {
+        if (!(std::fabs(lat) <= 90.0) || !std::isfinite(lon) || !std::isfinite(azi) || !std::isfinite(s))
+          throw nb::value_error("geodesic_direct: a finite position (|lat| <= 90), azimuth and distance");
+        double lat2, lon2, azi2;
+        GeographicLib::Geodesic::WGS84().Direct(lat, lon, azi, s, lat2, lon2, azi2);
+        return nb::make_tuple(lat2, lon2, azi2);
+      },
+      "lat_deg"_a, "lon_deg"_a, "azimuth_deg"_a, "distance_m"_a,
+      nb::sig("def geodesic_direct(lat_deg: float, lon_deg: float, azimuth_deg: float, distance_m: float) -> tuple[float, float, float]"),
+      "The point distance_m [m] from (lat_deg, lon_deg) [deg] on the WGS84 geodesic of initial azimuth\n"
+      "azimuth_deg [deg true] (GeographicLib's direct problem): (lat [deg], lon [deg], azimuth there [deg]).");
   aircraft.def(
       "predict_from_state",
       [](const AircraftHandle& ac, nb::handle h_m, nb::handle t_s, nb::handle vtas, nb::handle vcas, nb::handle mach,

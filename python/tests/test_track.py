@@ -720,7 +720,7 @@ def test_fr24_thy9bp_full_flight_with_mode_s():
     # smoothed CAS / Mach (from the smoothed TAS) against the reported IAS / Mach: a few glitches apart
     obs, obs_m = np.isfinite(trk.cas_mps), np.isfinite(trk.mach)
     assert np.median(np.abs(trk.cas_smooth_mps - trk.cas_mps)[obs]) / KT < 3.0
-    assert np.median(np.abs(trk.mach_smooth - trk.mach)[obs_m]) < 0.005
+    assert np.nanmedian(np.abs(trk.mach_smooth - trk.mach)[obs_m]) < 0.005  # (NaN where TAS = groundspeed)
     assert rms((trk.rocd_mps - trk.vertical_rate_mps)[np.isfinite(trk.vertical_rate_mps)]) / FPM < 150.0
     segs = [s for s in track.speed_segments(trk) if s.phase == "climb" and s.kind == "CAS"]
     assert any(abs(s.value - 250.0) < 5.0 and s.h1_m < 11000 * FT for s in segs), segs
@@ -832,3 +832,22 @@ def test_traffic_flights_directly():
     denver = track.observations(landing_denver, to_tas=to_tas)
     check_defined(denver)
     assert sum(s.reason == "on ground (altitude 'ground')" for s in denver.skipped) == 394
+
+
+# Fails when: the range gates of AIRSPEED_RANGE or the Hampel identifier of the groundspeeds are
+# removed (the smoothed TAS follows the glitches down to ~30 m/s).
+def test_gross_errors_of_the_speed_fields_are_left_out():
+    """FlightRadar24's cruise of THY9BP carries a Mach of 0.100 in about every other EMS record and
+    groundspeeds of 50 kt at FL380: a cruise at M0.78 with such records keeps its TAS."""
+    rng = np.random.default_rng(7)
+    t = np.cumsum(rng.uniform(5.0, 20.0, 200))
+    h_ft = np.full(len(t), 38000.0)
+    tas_true = float(to_tas("Mach", np.array([0.78]), np.array([38000 * FT]))[0])
+    mach = np.where(rng.random(len(t)) < 0.45, 0.100, 0.78)
+    gs = np.where(rng.random(len(t)) < 0.3, 50.0, tas_true / KT - 10.0)
+    df = pd.DataFrame({"timestamp": pd.to_datetime(1.7e9 + t, unit="s", utc=True), "altitude": h_ft,
+                       "groundspeed": gs, "track": 90.0, "vertical_rate": 0.0, "Mach": mach})
+    trk = track.observations(df, to_tas=to_tas)
+    check_defined(trk)
+    assert np.max(np.abs(trk.tas_mps - tas_true)) < 1.0
+    assert np.all(trk.airspeed_source == "Mach")

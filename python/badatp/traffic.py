@@ -1,0 +1,318 @@
+"""badatp as the performance methods of the traffic library (xoolive/traffic >= 2.13), and the same on
+plain pandas DataFrames.
+
+    import badatp, badatp.traffic as bt
+    db = badatp.Database(path)                      # or None: the package's A306
+    f2 = flight.fuelflow(bt.FuelFlow(db, typecode=None, initial_mass=None))
+    f3 = flight.predict(bt.Predict(db, forward="10 min", typecode=None, mass="estimate",
+                                   speeds="estimate", cruise_fl=None, destination=None, flight_plan=None))
+
+FuelFlow is traffic's EstimatorBase (``estimate(flight) -> Flight``), Predict its PredictBase
+(``predict(flight) -> Flight``); both take a traffic Flight or a DataFrame with traffic's columns
+(timestamp, altitude [ft], groundspeed [kt], track [deg], vertical_rate [ft/min], optional latitude,
+longitude, TAS/CAS/IAS [kt], Mach, selected_mcp/selected_fms [ft], typecode) and give back the same
+kind. The track is cleaned and smoothed by badatp.track (its rows on ground, without a time, repeated
+or running backwards are left out: the results have the kept rows only, and the ones left out are
+in ``.attrs["badatp_skipped"]`` of the result's DataFrame, badatp.track.Skipped records). The physics is badatp's C++ core: the mass
+from a climb's energy rate (Aircraft.estimate_mass), the fuel along the track
+(Aircraft.fuel_along_track), the prediction from the last observed state (Aircraft.predict_from_state).
+
+Only numpy and pandas are needed; traffic (``pip install badatp[traffic]``: traffic 2.13 pins
+pandas < 3) only to hand back traffic Flights.
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from . import Database, geodesic_direct
+from .track import FT, FPM, KT, Track, climb_windows, observations, speed_segments
+
+__all__ = ["FuelFlow", "Predict", "model_of", "estimated_mass", "observed_speeds"]
+
+
+# ----------------------------------------------------------------------------------------------
+# The aircraft, the track, the mass and the speeds.
+
+
+def _frame(flight: Any) -> pd.DataFrame:
+    df = flight if isinstance(flight, pd.DataFrame) else getattr(flight, "data", None)
+    if not isinstance(df, pd.DataFrame):
+        raise TypeError(f"badatp.traffic: expected a traffic Flight or a pandas DataFrame, got {type(flight).__name__}")
+    return df
+
+
+def _typecode(flight: Any, df: pd.DataFrame, given: str | None) -> str:
+    if given:
+        return given
+    code = getattr(flight, "typecode", None) if not isinstance(flight, pd.DataFrame) else None
+    if not code and "typecode" in df.columns:
+        known = df["typecode"].dropna()
+        code = str(known.iloc[0]) if len(known) else None
+    if not code:
+        raise ValueError("badatp.traffic: no aircraft type: give typecode=..., or a flight with a typecode column")
+    return str(code)
+
+
+def model_of(db: Database | None, flight: Any, typecode: str | None = None):
+    """The badatp.Aircraft of a flight: typecode (else the flight's typecode, else its typecode column)
+    resolved through the database's synonym files (A320, B738 -> J2M___ in EUROCONTROL's demo set).
+    ValueError for an unknown type (with the database's closest codes)."""
+    db = db if db is not None else Database()
+    code = _typecode(flight, _frame(flight), typecode)
+    try:
+        return db.load(code)
+    except Exception as e:  # badatp.LoadError: say which type and where its closest codes are
+        raise ValueError(f"badatp.traffic: unknown aircraft type {code!r}: {e}") from None
+
+
+def _to_tas(ac: Any, isa_dev_K: float):
+    from . import cas_to_tas, mach_to_tas
+
+    def to_tas(kind: str, value: np.ndarray, h_m: np.ndarray) -> np.ndarray:
+        f = cas_to_tas if kind == "CAS" else mach_to_tas
+        return np.asarray(f(value, h_m, isa_dev_K))
+
+    return to_tas
+
+
+def _track(ac: Any, flight: Any, wind: Any, isa_dev_K: float, gap_s: float) -> Track:
+    trk = observations(_frame(flight), to_tas=_to_tas(ac, isa_dev_K), wind=wind, gap_s=gap_s)
+    if len(trk) < 10:
+        raise ValueError(f"badatp.traffic: too few usable points ({len(trk)}; at least 10 after cleaning)")
+    if np.all(trk.airspeed_source == "groundspeed") and wind is None:
+        warnings.warn("badatp.traffic: no airspeed in the flight and no wind: TAS = groundspeed", stacklevel=3)
+    return trk
+
+
+def _dv(trk: Track, w: range) -> dict[str, np.ndarray]:
+    return {"t_s": trk.t_s[w.start:w.stop], "h_m": trk.h_m[w.start:w.stop], "vtas_mps": trk.tas_mps[w.start:w.stop],
+            "rocd_mps": trk.rocd_mps[w.start:w.stop], "dv_dt_mps2": trk.dv_dt[w.start:w.stop]}
+
+
+def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None) -> tuple[float, str]:
+    """The mass [kg] of a track at its row `at` (None: the first) and how it was found: the energy-rate
+    fit of its first climb window (Aircraft.estimate_mass, mass_usable rows) carried to `at` by the fuel
+    burnt, or the reference mass m_ref with a warning when the track has no climb window."""
+    windows = [w for w in climb_windows(trk) if trk.flags.get("mass_usable", np.ones(len(trk), bool))[w].sum() >= 20]
+    if not windows:
+        warnings.warn("badatp.traffic: no climb window in the flight: the reference mass m_ref", stacklevel=3)
+        return ac.opf.m_ref_t * 1000.0, "reference (no climb)"
+    w = windows[0]
+    e = ac.estimate_mass(**_dv(trk, w), phase="climb", isa_dev_K=isa_dev_K)
+    note = "estimated from the climb" + (" (on a bound of the model's range)" if e["bound"] else "")
+    mid = (w.start + w.stop) // 2
+    at = 0 if at is None else at
+    a, b = (at, mid) if at <= mid else (mid, at)
+    part = range(a, b + 1)
+    burnt = ac.fuel_along_track(**_dv(trk, part), initial_mass_kg=e["mass_kg"], isa_dev_K=isa_dev_K)["fuel_kg"][-1]
+    return float(e["mass_kg"] + burnt if at <= mid else e["mass_kg"] - burnt), note
+
+
+def observed_speeds(trk: Track) -> dict[str, dict[str, float]]:
+    """The speed intent of a track: the CAS of its climb's constant-CAS segment above FL100 (V2) and the
+    Mach of its constant-Mach segment (M), and the same for its descent; for the speed overrides of
+    Aircraft.predict_from_state (the APF's V2/M replaced where observed)."""
+    out: dict[str, dict[str, float]] = {}
+    for s in speed_segments(trk):
+        if s.kind == "CAS" and s.h0_m < 10000 * FT and s.h1_m < 10000 * FT:
+            continue  # below FL100: the 250 kt limit, not the schedule's V2
+        key = "v2_kt" if s.kind == "CAS" else "mach"
+        out.setdefault(s.phase, {})[key] = float(s.value)
+    return out
+
+
+def _initial_mass(ac: Any, trk: Track, df: pd.DataFrame, initial: Any, isa_dev_K: float) -> tuple[float | np.ndarray, str]:
+    if initial is None:
+        return estimated_mass(ac, trk, isa_dev_K=isa_dev_K)
+    if isinstance(initial, str):
+        if initial not in df.columns:
+            raise ValueError(f"badatp.traffic: initial_mass={initial!r}: no such column")
+        return df[initial].to_numpy(dtype=float)[trk.position], f"column {initial}"
+    m = float(initial)
+    if not np.isfinite(m) or m <= 0:
+        raise ValueError(f"badatp.traffic: initial_mass must be positive, got {initial!r}")
+    return (m * ac.opf.m_max_t * 1000.0 if m <= 1.0 else m), "given"
+
+
+def _as_input(flight: Any, df: pd.DataFrame) -> Any:
+    """The result in the kind of the input: a traffic Flight for a Flight, else the DataFrame."""
+    if isinstance(flight, pd.DataFrame):
+        return df
+    return type(flight)(df)
+
+
+# ----------------------------------------------------------------------------------------------
+# Fuel flow along the observed track.
+
+
+class FuelFlow:
+    """Mass and fuel flow along a flight with BADA 3 (traffic's EstimatorBase).
+
+    The columns of OpenAP's FuelflowEstimation, same names and units: mass [kg], fuelflow [kg/s], fuel
+    [kg burnt since the first kept row]; and badatp's: thrust, drag [N], bada_tas [kt] (the smoothed TAS),
+    bada_airspeed (its source), bada_phase (climb/level/descent), bada_config (TO IC CR AP LD), bada_flags
+    (bit 0: mass outside the model's range, 1: thrust above max climb, 2: idle flow), bada_mass_note.
+
+    initial_mass: as OpenAP's: a mass [kg] (> 1), a fraction of the model's maximum mass (<= 1), a column
+    name (its mass at each row, not updated), or None: estimated from the flight's first climb (the
+    energy rate, Aircraft.estimate_mass), else the reference mass (with a warning).
+    typecode: None: the flight's. wind: (east, north) [m/s] or a callable (lat, lon, h_m, t), for the
+    groundspeed where no airspeed is observed. isa_dev_K [K]. gap_s [s]: a longer gap starts a segment.
+    """
+
+    def __init__(self, db: Database | None = None, typecode: str | None = None, initial_mass: Any = None, *,
+                 wind: Any = None, isa_dev_K: float = 0.0, gap_s: float = 60.0):
+        self.db, self.typecode, self.initial_mass = db, typecode, initial_mass
+        self.wind, self.isa_dev_K, self.gap_s = wind, isa_dev_K, gap_s
+
+    def estimate(self, flight: Any) -> Any:
+        ac = model_of(self.db, flight, self.typecode)
+        df = _frame(flight)
+        trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
+        m0, note = _initial_mass(ac, trk, df, self.initial_mass, self.isa_dev_K)
+        full = range(0, len(trk))
+        if np.ndim(m0) == 0:
+            f = ac.fuel_along_track(**_dv(trk, full), initial_mass_kg=float(m0), isa_dev_K=self.isa_dev_K)
+        else:  # the mass of a column at every row: the fuel flow at it, the mass not updated
+            f = ac.fuel_along_track(**_dv(trk, full), initial_mass_kg=float(m0[0]), isa_dev_K=self.isa_dev_K)
+            f["mass_kg"] = m0
+        out = df.iloc[trk.position].copy()
+        out = out.assign(mass=f["mass_kg"], fuelflow=f["fuel_flow_kgps"], fuel=f["fuel_kg"], thrust=f["thrust_N"],
+                         drag=f["drag_N"], bada_tas=trk.tas_mps / KT, bada_airspeed=trk.airspeed_source,
+                         bada_phase=np.array(["climb", "level", "descent"])[f["phase"]],
+                         bada_config=np.array(["TO", "IC", "CR", "AP", "LD"])[f["config"]],
+                         bada_flags=f["flags"], bada_mass_note=note)
+        out.attrs["badatp_skipped"] = tuple(trk.skipped)  # (Skipped records: comparable, as attrs must be)
+        return _as_input(flight, out)
+
+
+# ----------------------------------------------------------------------------------------------
+# Prediction ahead of the last observed point.
+
+
+def _last(values: np.ndarray) -> float:
+    ok = np.flatnonzero(np.isfinite(values))
+    return float(values[ok[-1]]) if len(ok) else float("nan")
+
+
+def _state(trk: Track) -> dict[str, float]:
+    """The last kept row as the observed state of Aircraft.predict_from_state (smoothed values)."""
+    i = len(trk) - 1
+    return {"h_m": float(trk.h_m[i]), "vtas_mps": float(trk.tas_mps[i]), "rocd_mps": float(trk.rocd_mps[i]),
+            "lat_deg": float(trk.lat[i]), "lon_deg": float(trk.lon[i]), "track_deg": _last(trk.track_deg)}
+
+
+def _cleared_fl(trk: Track, cruise_fl: float | None) -> float | None:
+    """The cleared level: the argument's, else the last selected altitude of the flight, else (level
+    within 300 ft/min) the altitude held; None (climbing or descending): the model's ceiling or the
+    destination decide."""
+    if cruise_fl is not None:
+        return float(cruise_fl)
+    sel = _last(trk.selected_h_m)
+    if np.isfinite(sel) and sel > 0:
+        return round(sel / FT / 100.0)
+    if abs(trk.rocd_mps[-1]) <= 300.0 * FPM:
+        return round(trk.h_m[-1] / FT / 100.0)
+    return None
+
+
+def _plan(state: dict[str, float], destination: Any, flight_plan: Any, fl: float | None, ac: Any) -> Any:
+    """The flight plan the prediction flies: the given one, one to the destination, or (neither, with
+    a position) one along the last track far beyond the horizon (the level is held up to it)."""
+    if flight_plan is not None:
+        return flight_plan
+    if not (np.isfinite(state["lat_deg"]) and np.isfinite(state["lon_deg"])):
+        return None
+    level = fl if fl else (ac.opf.h_mo_ft / 100.0 if state["rocd_mps"] > 0 else round(state["h_m"] / FT / 100.0))
+    here = {"name": "HERE", "lat": state["lat_deg"], "lon": state["lon_deg"], "elevation_ft": 0.0}
+    if destination is not None:
+        lat, lon, *elev = destination
+        there = {"name": "DEST", "lat": float(lat), "lon": float(lon), "elevation_ft": float(elev[0]) if elev else 0.0}
+        return {"aircraft": ac.stem, "cruise_fl": level, "departure": here, "destination": there}
+    if not np.isfinite(state["track_deg"]):
+        return None
+    lat, lon, _ = geodesic_direct(state["lat_deg"], state["lon_deg"], state["track_deg"], 5.0e6)
+    return {"aircraft": ac.stem, "cruise_fl": level, "departure": here, "destination": {"name": "AHEAD", "lat": lat, "lon": lon}}
+
+
+_PHASE = np.array(["CLIMB", "LEVEL", "DESCENT", "GROUND"])
+
+
+def _result(p: Any, last: pd.Series, t0: pd.Timestamp, horizon_s: float) -> pd.DataFrame:
+    """The prediction in traffic's columns and units, its first row the flight's last one: the observed
+    values where the row has them, the predictor's (smoothed) state elsewhere."""
+    s = p.samples
+    s = s[s["t_s"].to_numpy() <= horizon_s + 1e-6]
+    has = lambda c: s[c].to_numpy() if c in s else np.full(len(s), np.nan)  # noqa: E731
+    out = pd.DataFrame({
+        "timestamp": t0 + pd.to_timedelta(s["t_s"].to_numpy(), unit="s"), "latitude": has("lat_deg"),
+        "longitude": has("lon_deg"), "altitude": s["h_m"].to_numpy() / FT, "groundspeed": s["ground_speed"].to_numpy() / KT,
+        "vertical_rate": s["rocd_mps"].to_numpy() / FPM, "track": has("track_deg"), "CAS": s["vcas"].to_numpy() / KT,
+        "TAS": s["vtas"].to_numpy() / KT, "Mach": s["mach"].to_numpy(), "mass": s["mass_kg"].to_numpy(),
+        "phase": _PHASE[s["phase"].to_numpy()]})
+    for c in ("latitude", "longitude", "altitude", "groundspeed", "vertical_rate", "track"):
+        v = pd.to_numeric(pd.Series([last.get(c)]), errors="coerce").iloc[0]
+        if np.isfinite(v):
+            out.loc[0, c] = v
+    out.loc[0, "timestamp"] = last["timestamp"]
+    for c in ("icao24", "callsign", "typecode", "flight_id"):
+        if c in last.index:
+            out[c] = last[c]
+    return out
+
+
+class Predict:
+    """The flight predicted ahead of its last point with BADA 3 (traffic's PredictBase): a Flight that
+    starts at the flight's last row (as traffic's StraightLinePredict) and goes `forward` on, with
+    timestamp, latitude, longitude, altitude [ft], groundspeed [kt], vertical_rate [ft/min], track [deg],
+    CAS, TAS [kt], Mach, mass [kg], phase (CLIMB, LEVEL, DESCENT, GROUND).
+
+    The last observed state (smoothed by badatp.track) is flown by Aircraft.predict_from_state: it
+    joins its schedule from the observed speed, climbs to the cleared level, holds it, descends.
+    typecode: None: the flight's, through the database's synonyms. mass: "estimate" (the energy rate of
+    the flight's first climb, carried to the last point; without a climb m_ref with a warning),
+    "reference" (m_ref) or a mass [kg]. speeds: "estimate" (the CAS and Mach of the flight's
+    constant-speed segments replace the APF's V2 and M) or "apf". cruise_fl: the cleared level; None: the
+    flight's selected altitude (selected_mcp/selected_fms) where it has one, else the model's ceiling.
+    destination (lat, lon[, elevation_ft]) or flight_plan (a JSON file or dict; joined at its next
+    waypoint) enable the descent; without either the flight holds its level after the top of climb.
+    forward: a pandas Timedelta or its text ("10 min"). wind, isa_dev_K, gap_s as FuelFlow; dt [s].
+    """
+
+    def __init__(self, db: Database | None = None, forward: Any = "10 min", typecode: str | None = None,
+                 mass: Any = "estimate", speeds: str = "estimate", cruise_fl: float | None = None,
+                 destination: Any = None, flight_plan: Any = None, *, wind: Any = None, isa_dev_K: float = 0.0,
+                 gap_s: float = 60.0, dt: float = 1.0):
+        if speeds not in ("estimate", "apf"):
+            raise ValueError(f"badatp.traffic.Predict: speeds must be 'estimate' or 'apf', got {speeds!r}")
+        self.db, self.forward, self.typecode, self.mass, self.speeds = db, pd.Timedelta(forward), typecode, mass, speeds
+        self.cruise_fl, self.destination, self.flight_plan = cruise_fl, destination, flight_plan
+        self.wind, self.isa_dev_K, self.gap_s, self.dt = wind, isa_dev_K, gap_s, dt
+
+    def _mass(self, ac: Any, trk: Track) -> float:
+        if isinstance(self.mass, str):
+            if self.mass == "estimate":
+                return estimated_mass(ac, trk, isa_dev_K=self.isa_dev_K, at=len(trk) - 1)[0]
+            if self.mass == "reference":
+                return ac.opf.m_ref_t * 1000.0
+            raise ValueError(f"badatp.traffic.Predict: mass must be 'estimate', 'reference' or kg, got {self.mass!r}")
+        return float(self.mass)
+
+    def predict(self, flight: Any) -> Any:
+        ac = model_of(self.db, flight, self.typecode)
+        df = _frame(flight)
+        trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
+        state = _state(trk)
+        fl = _cleared_fl(trk, self.cruise_fl)
+        plan = _plan(state, self.destination, self.flight_plan, fl, ac)
+        horizon = self.forward.total_seconds()
+        p = ac.predict_from_state(**state, mass_kg=self._mass(ac, trk), cruise_fl=fl, flight_plan=plan,
+                                  speeds=observed_speeds(trk) if self.speeds == "estimate" else None,
+                                  isa_dev_K=self.isa_dev_K, horizon_s=horizon, dt=self.dt)
+        last = df.iloc[trk.position[-1]]
+        return _as_input(flight, _result(p, last, last["timestamp"], horizon))
