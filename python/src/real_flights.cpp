@@ -154,9 +154,7 @@ const char* kPredictFromStateDoc =
     "that long after the observation (None: at the landing). Returns a Prediction; ValueError naming the field,\n"
     "the value and the allowed range for a state or request that cannot be flown.";
 
-}  // namespace
-
-void bind_real_flights(nb::module_& m, nb::class_<AircraftHandle>& aircraft) {
+void bind_geodesic(nb::module_& m) {
   m.def(
       "geodesic_direct",
       [](double lat, double lon, double azi, double s) {
@@ -170,6 +168,9 @@ void bind_real_flights(nb::module_& m, nb::class_<AircraftHandle>& aircraft) {
       nb::sig("def geodesic_direct(lat_deg: float, lon_deg: float, azimuth_deg: float, distance_m: float) -> tuple[float, float, float]"),
       "The point distance_m [m] from (lat_deg, lon_deg) [deg] on the WGS84 geodesic of initial azimuth\n"
       "azimuth_deg [deg true] (GeographicLib's direct problem): (lat [deg], lon [deg], azimuth there [deg]).");
+}
+
+void bind_predict_from_state(nb::class_<AircraftHandle>& aircraft) {
   aircraft.def(
       "predict_from_state",
       [](const AircraftHandle& ac, nb::handle h_m, nb::handle t_s, nb::handle vtas, nb::handle vcas, nb::handle mach,
@@ -201,6 +202,13 @@ void bind_real_flights(nb::module_& m, nb::class_<AircraftHandle>& aircraft) {
               "horizon_s: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, "
               "expedited_descent: bool = False) -> Prediction"),
       kPredictFromStateDoc);
+}
+
+}  // namespace
+
+void bind_real_flights(nb::module_& m, nb::class_<AircraftHandle>& aircraft) {
+  bind_geodesic(m);
+  bind_predict_from_state(aircraft);
   aircraft.def("estimate_mass", &estimate_mass_py, "t_s"_a, "h_m"_a, "vtas_mps"_a, "rocd_mps"_a, "dv_dt_mps2"_a,
                "phase"_a = "climb", "isa_dev_K"_a = nb::none(), "h_field_m"_a = 0.0, "reduced_power"_a = true,
                "model"_a = "bada37", "start"_a = 0, "stop"_a = nb::none(),
