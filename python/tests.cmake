@@ -34,7 +34,7 @@ endif()
 # cache in <build>/bluesky-work). test_ensemble: badatp.ensemble over the demo dataset, on LocalClusters
 # of one and two worker processes.
 list(APPEND _badatp_py_env "BADATP_DEMO_DIR=${BADATP_DEMO_PATH}" "BADATP_BLUESKY_WORKDIR=${CMAKE_BINARY_DIR}/bluesky-work")
-foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky test_ensemble test_track)
+foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky test_ensemble test_real_flights test_track)
   add_test(NAME python:${t}
            COMMAND "${BADATP_PY_VENV}/bin/python" -m pytest -q -p no:cacheprovider
                    "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"

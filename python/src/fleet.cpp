@@ -40,15 +40,40 @@ class PyFleet {
     return f();
   }
 
-  FleetId add(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm) {
+  /// An aircraft that enters airborne: its observed state and what remains of its intent
+  /// (airborne_flight(): the set-up, the remaining plan's route, the state with its top of descent).
+  FleetId add_airborne(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state) {
+    ObservedState x = observed_state_of(state);
+    const PyFlight s = flight_request(args);
+    x.mass_kg = s.request.mass_kg;
+    finite(dt, "dt");
+    const std::optional<double> tod_m = tod_of(tod_nm);
+    auto e = std::make_unique<Entry>();
+    e->model = ac.model;
+    e->globals = ac.globals;
+    e->weather = s.weather;
+    State st;
+    try {
+      nb::gil_scoped_release release;
+      with_plan_errors(s, [&] {
+        AirborneFlight a = airborne_flight(*e->model, *e->globals, x, s.request_of(), dt);
+        e->intent = a.setup.intent;
+        e->env = a.setup.env;
+        if (a.route) e->route = std::make_unique<Route>(std::move(*a.route));
+        st = a.state;
+        if (tod_m) st.tod_m = *tod_m;
+      });
+    } catch (const FlightSetupError& err) {
+      throw nb::value_error(err.what());
+    }
+    return enter(std::move(e), st);
+  }
+
+  FleetId add(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state) {
+    if (state.is_valid() && !state.is_none()) return add_airborne(ac, args, dt, tod_nm, state);
     const PyFlight s = flight_setup(*ac.model, args);
     finite(dt, "dt");
-    std::optional<double> tod_m;
-    if (!tod_nm.is_none()) {
-      const double t = nb::cast<double>(tod_nm);
-      if (std::isnan(t) || t < 0) throw nb::value_error("tod_nm must be >= 0 [NM] (inf: never descend)");
-      tod_m = t * units::nm;
-    }
+    const std::optional<double> tod_m = tod_of(tod_nm);
     auto e = std::make_unique<Entry>();
     e->model = ac.model;
     e->globals = ac.globals;
@@ -75,6 +100,19 @@ class PyFleet {
         }
       });
     }
+    return enter(std::move(e), st);
+  }
+
+  /// The top of descent of the argument [m] (None: solved by a prediction).
+  static std::optional<double> tod_of(nb::handle tod_nm) {
+    if (tod_nm.is_none()) return std::nullopt;
+    const double t = nb::cast<double>(tod_nm);
+    if (std::isnan(t) || t < 0) throw nb::value_error("tod_nm must be >= 0 [NM] (inf: never descend)");
+    return t * units::nm;
+  }
+
+  /// Add an entry's aircraft in state st to the fleet (under the mutex); its id.
+  FleetId enter(std::unique_ptr<Entry> e, const State& st) {
     return locked([&] {
       const FleetId id = fleet_.add(*e->model, *e->globals, e->intent, e->env, e->route.get(), st);
       entries_[id] = std::move(e);
@@ -202,26 +240,30 @@ void bind_fleet_methods(nb::class_<PyFleet>& cls) {
           "add",
           [](PyFleet& f, const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg,
              nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
-             nb::handle tod_nm, double dt, nb::handle model, bool reduced_power, bool expedited) {
+             nb::handle tod_nm, double dt, nb::handle model, bool reduced_power, bool expedited, nb::handle state,
+             nb::handle speeds) {
             return f.add(ac,
                          FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
-                                    reduced_power, expedited},
-                         dt, tod_nm);
+                                    reduced_power, expedited, speeds},
+                         dt, tod_nm, state);
           },
           "aircraft"_a, "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(),
           "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),
           "weather_time"_a = nb::none(), "tod_nm"_a = nb::none(), "dt"_a = 1.0, "model"_a = nb::none(),
-          "reduced_power"_a = true, "expedited_descent"_a = false,
+          "reduced_power"_a = true, "expedited_descent"_a = false, "state"_a = nb::none(), "speeds"_a = nb::none(),
           nb::sig("def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, "
                   "mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, "
                   "flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, "
                   "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
                   "weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, "
-                  "model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> int"),
-          "Add an aircraft at its departure field, on the climb schedule; returns its id (ids of removed aircraft are\n"
-          "reused). The flight's arguments are those of Aircraft.predict(). tod_nm: top-of-descent distance [NM]\n"
-          "(None: solved by a prediction with step dt [s], so that it lands at the destination; inf: never descends).\n"
-          "Invalidates the views.")
+                  "model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False, "
+                  "state: Mapping[str, float] | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None) -> int"),
+          "Add an aircraft at its departure field, on the climb schedule, or airborne (state: a dict of the observed\n"
+          "state with the keys of Aircraft.predict_from_state: h_m, vcas_mps, rocd_mps, lat_deg, ...; the flight's\n"
+          "arguments are then what remains of its intent, a flight plan joined at its next waypoint); returns its id\n"
+          "(ids of removed aircraft are reused). The flight's arguments are those of Aircraft.predict(). tod_nm:\n"
+          "top-of-descent distance [NM] from where it enters (None: solved by a prediction with step dt [s], so that it\n"
+          "lands at the destination; inf: never descends). Invalidates the views.")
       .def("remove", &PyFleet::remove, "id"_a,
            "Remove an aircraft (KeyError for an unknown id): the last aircraft takes its place. Invalidates the views.")
       .def("step", &PyFleet::step, "dt"_a,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "badatp/flight/from_state.hpp"
 #include "badatp/flight/inputs.hpp"
 #include "badatp/flight/setup.hpp"
 #include "badatp/flight/outputs.hpp"
@@ -53,6 +54,11 @@ PyFlight flight_setup(const AircraftModel& ac, const FlightArgs& a);
 /// The samples of one or more predictions as NumPy columns, concatenated in order (the route's columns
 /// too when `route`). Needs the GIL.
 nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bool route);
+
+/// An observed airborne state from a dict with the keys of Aircraft.predict_from_state (h_m, t_s,
+/// vtas_mps, vcas_mps, mach, ground_speed_mps, track_deg, wind_east_mps, wind_north_mps, rocd_mps,
+/// lat_deg, lon_deg; TypeError/ValueError for others). Needs the GIL.
+ObservedState observed_state_of(nb::handle state);
 
 /// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
 nb::dict prediction_dict(const Prediction& p, bool route);

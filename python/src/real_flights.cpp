@@ -7,7 +7,9 @@
 #include <nanobind/stl/string.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,26 @@ ObservedState observed_state(const StateArgs& a) {
   x.lon_deg = opt_number(a.lon, "lon_deg");
   return x;
 }
+
+}  // namespace
+
+ObservedState observed_state_of(nb::handle state) {
+  if (!nb::isinstance<nb::dict>(state)) throw nb::type_error("state: expected a dict of the observed state (h_m, vcas_mps, ...)");
+  static const char* keys[] = {"t_s", "h_m", "vtas_mps", "vcas_mps", "mach", "ground_speed_mps", "track_deg",
+                               "wind_east_mps", "wind_north_mps", "rocd_mps", "lat_deg", "lon_deg"};
+  nb::dict d = nb::borrow<nb::dict>(state);
+  for (auto [k, v] : d) {
+    const std::string key = nb::cast<std::string>(k);
+    if (std::find(std::begin(keys), std::end(keys), key) == std::end(keys))
+      throw nb::value_error(("state: unknown key '" + key + "' (expected those of Aircraft.predict_from_state)").c_str());
+  }
+  auto get = [&](const char* key) { return d.contains(key) ? nb::handle(d[key]) : nb::handle(); };
+  return observed_state(StateArgs{get("t_s"), get("h_m"), get("vtas_mps"), get("vcas_mps"), get("mach"),
+                                  get("ground_speed_mps"), get("track_deg"), get("wind_east_mps"), get("wind_north_mps"),
+                                  get("rocd_mps"), get("lat_deg"), get("lon_deg")});
+}
+
+namespace {
 
 nb::object predict_from_state_py(const AircraftHandle& ac, const StateArgs& sa, const FlightArgs& fa, nb::handle horizon,
                                  double dt) {

@@ -546,6 +546,64 @@ inline FlightPlan remaining_plan(const FlightPlan& plan, double lat_deg, double 
   return r;
 }
 
+/// A flight from an observed airborne state, ready to be flown by step() or a Fleet: its set-up (the
+/// intent and environment the stepping references), its route on a flight plan (what remains of it
+/// from the observed position), the state (airborne_state() at distance 0, located on the route)
+/// with the top of descent of its prediction, and that prediction.
+struct AirborneFlight {
+  FlightSetup setup;           ///< intent, environment and (on a plan) the remaining plan
+  std::optional<Route> route;  ///< on a plan: the route of the remaining plan, its speeds from the state
+  State state;                 ///< the observed state in its phase, tod_m the prediction's top of descent
+  Prediction prediction;       ///< the prediction from the state (to the options' horizon)
+};
+
+/// A flight from an observed state (see AirborneFlight): over a distance (or open-ended) as
+/// predict_from_state(), on a flight plan joined at its next waypoint from the observed position
+/// (remaining_plan()) with the route built from flights from the state.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param x the observation (its latitude and longitude are needed with a plan)
+/// @param rq what remains of the intent (the plan or the remaining distance, the cleared level as cruise_fl, …)
+/// @param dt the time step [s], > 0 and finite
+/// @param r the phase rules and the horizon
+/// @param opt the route's options (its start is the observed state)
+/// @return the set-up, route, state and prediction
+/// @throws FlightSetupError for a request or a state that cannot be flown (names the field)
+/// @throws FlightPlanError for a plan the aircraft cannot fly
+/// @throws PredictionError when no profile exists
+inline AirborneFlight airborne_flight(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
+                                      const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {},
+                                      RouteOptions opt = {}) {
+  AirborneFlight a;
+  FlightRequest q = rq;
+  FlightPlan rest;
+  if (rq.plan) {
+    if (!(std::fabs(x.lat_deg) <= 90.0) || !std::isfinite(x.lon_deg))
+      throw FlightSetupError("lat_deg", "lat_deg, lon_deg: a flight plan is joined from the observed position: give it");
+    rest = remaining_plan(*rq.plan, x.lat_deg, x.lon_deg);
+    q.plan = &rest;
+  }
+  bool destination = true;
+  a.setup = detail::observed_setup(ac, x, q, r, destination);
+  const FlightSetup& s = a.setup;
+  check_observed_state(ac, gl, x, s, r);
+  a.state = airborne_state(ac, gl, x, s, destination, r);
+  if (!s.plan) {
+    check_flight(ac, s.intent, s.env, dt);
+    detail::Flight f(ac, gl, s.intent, s.env);
+    a.prediction = detail::continue_flight(f, a.state, dt, x.t_s + r.horizon_s);
+  } else {
+    opt.start = &a.state;
+    a.route.emplace(build_route(ac, gl, *s.plan, s.intent, s.env, dt, opt));
+    a.prediction = detail::predict_on_route(ac, gl, *a.route, s.intent, s.env, dt, &a.state, x.t_s + r.horizon_s);
+    detail::check_constraints(*a.route, a.prediction);
+    detail::Flight f(ac, gl, s.intent, s.env, &*a.route);
+    detail::locate(f, a.state);
+  }
+  if (a.state.tod_m != 0.0) a.state.tod_m = s.intent.tod_distance_m >= 0 ? s.intent.tod_distance_m : a.prediction.tod_dist_m;
+  return a;
+}
+
 /// Predict a flight from an observed airborne state (from_state.hpp) on what remains of a flight
 /// plan's route: the plan joined at its next waypoint from the observed position (remaining_plan()),
 /// the route built with the speeds of flights from the state, the profile from the state along it
@@ -566,20 +624,7 @@ inline Prediction predict_from_state_on_route(const AircraftModel& ac, const Glo
                                               const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {},
                                               RouteOptions opt = {}) {
   if (!rq.plan) return predict_from_state(ac, gl, x, rq, dt, r);
-  if (!(std::fabs(x.lat_deg) <= 90.0) || !std::isfinite(x.lon_deg))
-    throw FlightSetupError("lat_deg", "lat_deg, lon_deg: a flight plan is joined from the observed position: give it");
-  const FlightPlan rest = remaining_plan(*rq.plan, x.lat_deg, x.lon_deg);
-  FlightRequest q = rq;
-  q.plan = &rest;
-  bool destination = true;
-  const FlightSetup s = detail::observed_setup(ac, x, q, r, destination);
-  check_observed_state(ac, gl, x, s, r);
-  const State start = airborne_state(ac, gl, x, s, true, r);
-  opt.start = &start;
-  const Route route = build_route(ac, gl, *s.plan, s.intent, s.env, dt, opt);
-  Prediction pr = detail::predict_on_route(ac, gl, route, s.intent, s.env, dt, &start, x.t_s + r.horizon_s);
-  detail::check_constraints(route, pr);
-  return pr;
+  return airborne_flight(ac, gl, x, rq, dt, r, opt).prediction;
 }
 
 }  // namespace badatp
