@@ -16,6 +16,7 @@ add_test(NAME python_package
                  "-DBUILD_DIR=${CMAKE_BINARY_DIR}/python-build"
                  "-DPIP_CACHE=${CMAKE_BINARY_DIR}/pip-cache"
                  "-DREQUIREMENTS=${PROJECT_SOURCE_DIR}/python/tests/requirements.txt"
+                 "-DWHEEL_DIR=${CMAKE_BINARY_DIR}/python-wheel"
                  -P "${PROJECT_SOURCE_DIR}/python/tests/build_package.cmake")
 # PROCESSORS 2: the build takes both cores, nothing else runs beside it.
 set_tests_properties(python_package PROPERTIES FIXTURES_SETUP python_package TIMEOUT 1800 PROCESSORS 2 LABELS "python")
@@ -34,7 +35,7 @@ endif()
 # cache in <build>/bluesky-work). test_ensemble: badatp.ensemble over the demo dataset, on LocalClusters
 # of one and two worker processes.
 list(APPEND _badatp_py_env "BADATP_DEMO_DIR=${BADATP_DEMO_PATH}" "BADATP_BLUESKY_WORKDIR=${CMAKE_BINARY_DIR}/bluesky-work")
-foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky test_ensemble test_real_flights test_track)
+foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky test_ensemble test_real_flights test_track test_extras)
   add_test(NAME python:${t}
            COMMAND "${BADATP_PY_VENV}/bin/python" -m pytest -q -p no:cacheprovider
                    "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"
@@ -60,3 +61,26 @@ add_test(NAME function_length
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(function_length PROPERTIES FIXTURES_REQUIRED python_package FAIL_REGULAR_EXPRESSION "[^ \t\r\n]"
                      LABELS "lint" TIMEOUT 300)
+
+# badatp.traffic against traffic 2.13 itself (it pins pandas < 3: a venv of its own, <build>/traffic-venv,
+# with the wheel of python_package): its tests and those of badatp.track on traffic's sample flights.
+set(BADATP_TRAFFIC_VENV "${CMAKE_BINARY_DIR}/traffic-venv")
+add_test(NAME python_traffic
+         COMMAND "${CMAKE_COMMAND}"
+                 "-DPYTHON=${Python3_EXECUTABLE}"
+                 "-DVENV=${BADATP_TRAFFIC_VENV}"
+                 "-DWHEEL_DIR=${CMAKE_BINARY_DIR}/python-wheel"
+                 "-DPIP_CACHE=${CMAKE_BINARY_DIR}/pip-cache"
+                 "-DREQUIREMENTS=${PROJECT_SOURCE_DIR}/python/tests/requirements-traffic.txt"
+                 -P "${PROJECT_SOURCE_DIR}/python/tests/traffic_venv.cmake")
+set_tests_properties(python_traffic PROPERTIES FIXTURES_SETUP python_traffic FIXTURES_REQUIRED python_package
+                     TIMEOUT 1200 LABELS "python")
+foreach(t test_traffic test_track)
+  add_test(NAME python-traffic:${t}
+           COMMAND "${BADATP_TRAFFIC_VENV}/bin/python" -m pytest -q -p no:cacheprovider
+                   "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"
+           WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+  set_tests_properties(python-traffic:${t} PROPERTIES FIXTURES_REQUIRED "python_traffic;demo_data"
+                       ENVIRONMENT "BADATP_DATA_DIR=${PROJECT_SOURCE_DIR}/data;BADATP_DEMO_DIR=${BADATP_DEMO_PATH};PYTHONDONTWRITEBYTECODE=1"
+                       LABELS "python" TIMEOUT 600)
+endforeach()

@@ -68,7 +68,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import pandas as pd
+
+from ._extras import module as _module
+
+pd = _module("pandas", "badatp.track", "pandas")
 
 FT = 0.3048  #: metres per foot
 KT = 1852.0 / 3600.0  #: m/s per knot

@@ -27,9 +27,11 @@ import warnings
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from . import Database, geodesic_direct
+from ._extras import module as _module
+
+pd = _module("pandas", "badatp.traffic", "traffic")
 from .track import FT, FPM, KT, Track, climb_windows, observations, speed_segments
 
 __all__ = ["FuelFlow", "Predict", "model_of", "estimated_mass", "observed_speeds"]

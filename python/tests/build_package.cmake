@@ -34,3 +34,10 @@ set(ENV{CMAKE_BUILD_PARALLEL_LEVEL} 2)
 run("pip install ${SOURCE_DIR}" "${vpy}" -m pip install --disable-pip-version-check --no-build-isolation --no-deps
     --cache-dir "${PIP_CACHE}" "--config-settings=build-dir=${BUILD_DIR}" "${SOURCE_DIR}")
 run("import badatp" "${vpy}" -c "import badatp; print('badatp', badatp.__version__, badatp.__file__)")
+# The same build as a wheel (the build directory is up to date: no compilation) for the venvs of other
+# fixtures (python_traffic: traffic pins pandas < 3).
+if(DEFINED WHEEL_DIR)
+  file(REMOVE_RECURSE "${WHEEL_DIR}")
+  run("pip wheel ${SOURCE_DIR}" "${vpy}" -m pip wheel --disable-pip-version-check --no-build-isolation --no-deps
+      --cache-dir "${PIP_CACHE}" "--config-settings=build-dir=${BUILD_DIR}" -w "${WHEEL_DIR}" "${SOURCE_DIR}")
+endif()

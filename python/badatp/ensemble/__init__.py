@@ -15,6 +15,10 @@ Needs pyarrow, tqdm and (unless workers=0) dask.distributed: ``pip install badat
 
 from __future__ import annotations
 
+from .._extras import require as _require
+
+_require("badatp.ensemble", "ensemble", ("pandas", "pyarrow"))  # (tqdm and dask.distributed where they are used)
+
 from ._members import DRAWS, STREAM_VERSION, Spread, member_normals, perturbations
 from ._run import SUMMARY_COLUMNS, EnsembleError, EnsembleIncomplete, EnsembleResult, predict_chunk, run
 from ._traffic import COLUMNS, NUMERIC, Traffic, TrafficError, read_traffic

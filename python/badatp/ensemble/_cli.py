@@ -72,6 +72,13 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     ap = _parser()
     a = ap.parse_args(argv)
+    from .._extras import MissingExtra, require
+
+    try:  # (dask's distributed only with workers: workers=0 runs serially)
+        require("badatp-ensemble", "ensemble", ("pandas", "pyarrow", "tqdm") + (("distributed",) if a.workers != 0 else ()))
+    except MissingExtra as e:
+        print(f"badatp-ensemble: error: {e}", file=sys.stderr)
+        return 2
     if a.members < 1:
         ap.error("--members must be >= 1")
     if a.seed < 0:
