@@ -8,11 +8,8 @@ traffic venv: pandas 2.x). The atmosphere of to_tas is a small ISA, here only.
 
 from __future__ import annotations
 
-import glob
 import importlib
 import importlib.util
-import json
-import os
 import sys
 from pathlib import Path
 
@@ -36,6 +33,7 @@ def _load(name: str, rel: str):
 
 track = _load("track", "track.py")
 adsb = _load("testing.adsb", "testing/adsb.py")
+samples = _load("testing.samples", "testing/samples.py")
 FT, KT, FPM = track.FT, track.KT, track.FPM
 START = pd.Timestamp("2024-06-01T08:00:00Z")
 ALWAYS = ("t_s", "h_m", "rocd_mps", "tas_mps", "dv_dt", "rocd_sd_mps", "tas_sd_mps", "dv_dt_sd")
@@ -649,53 +647,12 @@ def test_airspeed_priority_and_conversion():
 
 # ----------------------------------------------------------------------------------------------
 # traffic's sample files (FlightRadar24 with EMS/Mode S fields, readsb with "ground" altitudes), read
-# with json and pandas here: skipped where traffic's samples are not on this machine.
+# with json and pandas (badatp.testing.samples): skipped where traffic's samples are not on this machine.
 
 
-def _samples_dir():
-    """traffic/data/samples of an installed traffic (this interpreter's, or the venv /tmp/trf), or None."""
-    spec = importlib.util.find_spec("traffic") if "traffic" not in sys.modules else sys.modules["traffic"].__spec__
-    roots = [Path(spec.origin).parent] if spec is not None and spec.origin else []
-    roots += [Path(p) for p in glob.glob("/tmp/trf/lib/python3*/site-packages/traffic")]
-    if os.environ.get("BADATP_TRAFFIC_SAMPLES"):
-        return Path(os.environ["BADATP_TRAFFIC_SAMPLES"])
-    return next((r / "data" / "samples" for r in roots if (r / "data" / "samples" / "fr24").is_dir()), None)
-
-
-SAMPLES = _samples_dir()
+SAMPLES = samples.samples_dir()
 needs_samples = pytest.mark.skipif(SAMPLES is None, reason="traffic's sample files not found (no traffic installed)")
-
-
-def read_fr24(path):
-    """A FlightRadar24 flight JSON as a traffic-style DataFrame: the position records and the EMS
-    records (their own times; IAS, TAS [kt], Mach, the selected altitudes), in time order."""
-    fl = json.loads(Path(path).read_text())["result"]["response"]["data"]["flight"]
-    pts = fl["track"]
-    pos = pd.DataFrame({
-        "timestamp": [p["timestamp"] for p in pts], "latitude": [p["latitude"] for p in pts],
-        "longitude": [p["longitude"] for p in pts], "altitude": [p["altitude"]["feet"] for p in pts],
-        "groundspeed": [p["speed"]["kts"] for p in pts], "vertical_speed": [p["verticalSpeed"]["fpm"] for p in pts],
-        "track": [p["heading"] for p in pts]})
-    ems = [p["ems"] for p in pts if p.get("ems")]
-    ems = pd.DataFrame({
-        "timestamp": [e["ts"] for e in ems], "IAS": [e["ias"] for e in ems], "TAS": [e["tas"] for e in ems],
-        "Mach": [np.nan if e["mach"] is None else e["mach"] / 1000.0 for e in ems],
-        "selected_mcp": [e["mcp"] for e in ems], "selected_fms": [e["fms"] for e in ems]}).astype(float)
-    df = pd.concat([pos, ems], ignore_index=True).sort_values("timestamp", kind="stable")
-    return df.assign(timestamp=pd.to_datetime(df["timestamp"], unit="s", utc=True), typecode=fl["aircraft"]["model"]["code"])
-
-
-def read_readsb(path):
-    """A readsb trace JSON as a traffic-style DataFrame (altitude "ground" kept as the string)."""
-    d = json.loads(Path(path).read_text())
-    rows = d["trace"]
-    det = [r[8] or {} for r in rows]
-    return pd.DataFrame({
-        "timestamp": pd.to_datetime([d["timestamp"] + r[0] for r in rows], unit="s", utc=True),
-        "latitude": [r[1] for r in rows], "longitude": [r[2] for r in rows], "altitude": [r[3] for r in rows],
-        "groundspeed": [r[4] for r in rows], "track": [r[5] for r in rows], "vertical_rate": [r[7] for r in rows],
-        "ias": [r[12] if len(r) > 12 else None for r in rows], "TAS": [x.get("tas") for x in det],
-        "Mach": [x.get("mach") for x in det], "selected_mcp": [x.get("nav_altitude_mcp") for x in det], "typecode": d.get("t")})
+read_fr24, read_readsb = samples.read_fr24, samples.read_readsb
 
 
 def _reasons(trk):
