@@ -32,7 +32,7 @@ import pandas as pd
 from . import Database, geodesic_direct
 from .track import FT, FPM, KT, Track, climb_windows, observations, speed_segments
 
-__all__ = ["FuelFlow", "Predict", "model_of", "estimated_mass", "observed_speeds"]
+__all__ = ["FuelFlow", "Predict", "model_of", "estimated_mass", "observed_speeds", "observed_tailwind"]
 
 
 # ----------------------------------------------------------------------------------------------
@@ -47,12 +47,20 @@ def _frame(flight: Any) -> pd.DataFrame:
 
 
 def _typecode(flight: Any, df: pd.DataFrame, given: str | None) -> str:
+    """The given typecode, else the flight's typecode column, else (a traffic Flight without one) its
+    typecode property: traffic 2.13's reads its aircraft database, downloaded on first use, so only
+    when the data have no type (and any error of it is a missing type)."""
     if given:
         return given
-    code = getattr(flight, "typecode", None) if not isinstance(flight, pd.DataFrame) else None
-    if not code and "typecode" in df.columns:
+    code = None
+    if "typecode" in df.columns:
         known = df["typecode"].dropna()
         code = str(known.iloc[0]) if len(known) else None
+    if not code and not isinstance(flight, pd.DataFrame):
+        try:
+            code = getattr(flight, "typecode", None)
+        except Exception:  # traffic's aircraft database not reachable
+            code = None
     if not code:
         raise ValueError("badatp.traffic: no aircraft type: give typecode=..., or a flight with a typecode column")
     return str(code)
@@ -94,16 +102,18 @@ def _dv(trk: Track, w: range) -> dict[str, np.ndarray]:
             "rocd_mps": trk.rocd_mps[w.start:w.stop], "dv_dt_mps2": trk.dv_dt[w.start:w.stop]}
 
 
-def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None) -> tuple[float, str]:
+def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None,
+                   reduced_power: bool = True) -> tuple[float, str]:
     """The mass [kg] of a track at its row `at` (None: the first) and how it was found: the energy-rate
-    fit of its first climb window (Aircraft.estimate_mass, mass_usable rows) carried to `at` by the fuel
-    burnt, or the reference mass m_ref with a warning when the track has no climb window."""
+    fit of its first climb window (Aircraft.estimate_mass, mass_usable rows; reduced_power: the climb
+    thrust with BADA's reduced climb power of 3.8) carried to `at` by the fuel burnt, or the reference
+    mass m_ref with a warning when the track has no climb window."""
     windows = [w for w in climb_windows(trk) if trk.flags.get("mass_usable", np.ones(len(trk), bool))[w].sum() >= 20]
     if not windows:
         warnings.warn("badatp.traffic: no climb window in the flight: the reference mass m_ref", stacklevel=3)
         return ac.opf.m_ref_t * 1000.0, "reference (no climb)"
     w = windows[0]
-    e = ac.estimate_mass(**_dv(trk, w), phase="climb", isa_dev_K=isa_dev_K)
+    e = ac.estimate_mass(**_dv(trk, w), phase="climb", isa_dev_K=isa_dev_K, reduced_power=reduced_power)
     note = "estimated from the climb" + (" (on a bound of the model's range)" if e["bound"] else "")
     mid = (w.start + w.stop) // 2
     at = 0 if at is None else at
@@ -126,9 +136,10 @@ def observed_speeds(trk: Track) -> dict[str, dict[str, float]]:
     return out
 
 
-def _initial_mass(ac: Any, trk: Track, df: pd.DataFrame, initial: Any, isa_dev_K: float) -> tuple[float | np.ndarray, str]:
+def _initial_mass(ac: Any, trk: Track, df: pd.DataFrame, initial: Any, isa_dev_K: float,
+                  reduced_power: bool) -> tuple[float | np.ndarray, str]:
     if initial is None:
-        return estimated_mass(ac, trk, isa_dev_K=isa_dev_K)
+        return estimated_mass(ac, trk, isa_dev_K=isa_dev_K, reduced_power=reduced_power)
     if isinstance(initial, str):
         if initial not in df.columns:
             raise ValueError(f"badatp.traffic: initial_mass={initial!r}: no such column")
@@ -163,18 +174,20 @@ class FuelFlow:
     energy rate, Aircraft.estimate_mass), else the reference mass (with a warning).
     typecode: None: the flight's. wind: (east, north) [m/s] or a callable (lat, lon, h_m, t), for the
     groundspeed where no airspeed is observed. isa_dev_K [K]. gap_s [s]: a longer gap starts a segment.
+    reduced_power: the climb thrust of the mass estimate with BADA's reduced climb power (3.8), as
+    Aircraft.predict flies by default; False: the maximum climb thrust.
     """
 
     def __init__(self, db: Database | None = None, typecode: str | None = None, initial_mass: Any = None, *,
-                 wind: Any = None, isa_dev_K: float = 0.0, gap_s: float = 60.0):
+                 wind: Any = None, isa_dev_K: float = 0.0, gap_s: float = 60.0, reduced_power: bool = True):
         self.db, self.typecode, self.initial_mass = db, typecode, initial_mass
-        self.wind, self.isa_dev_K, self.gap_s = wind, isa_dev_K, gap_s
+        self.wind, self.isa_dev_K, self.gap_s, self.reduced_power = wind, isa_dev_K, gap_s, reduced_power
 
     def estimate(self, flight: Any) -> Any:
         ac = model_of(self.db, flight, self.typecode)
         df = _frame(flight)
         trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
-        m0, note = _initial_mass(ac, trk, df, self.initial_mass, self.isa_dev_K)
+        m0, note = _initial_mass(ac, trk, df, self.initial_mass, self.isa_dev_K, self.reduced_power)
         full = range(0, len(trk))
         if np.ndim(m0) == 0:
             f = ac.fuel_along_track(**_dv(trk, full), initial_mass_kg=float(m0), isa_dev_K=self.isa_dev_K)
@@ -200,10 +213,36 @@ def _last(values: np.ndarray) -> float:
     return float(values[ok[-1]]) if len(ok) else float("nan")
 
 
-def _state(trk: Track) -> dict[str, float]:
-    """The last kept row as the observed state of Aircraft.predict_from_state (smoothed values)."""
+_MEASURED = ("TAS", "CAS", "IAS", "Mach", "groundspeed+wind")
+
+
+def _own_airspeed(trk: Track) -> np.ndarray:
+    """The rows whose TAS is a measurement of their own (an airspeed, or a groundspeed less a given
+    wind), not the smoother's between or past them."""
+    held = trk.flags.get("airspeed_held", np.zeros(len(trk), bool))
+    return np.isin(trk.airspeed_source, _MEASURED) & ~held
+
+
+def _last_tas(trk: Track, tailwind: float, after_s: float = 10.0) -> float:
+    """The TAS [m/s] of the last row: the smoothed one, unless the last airspeed measurement of the last
+    segment is more than after_s [s] older and groundspeeds came since: the smoother's TAS is then its
+    extrapolation at the last acceleration (it has nothing after it), and the last groundspeeds less
+    the observed tailwind are the measurement (the wind held since the last airspeed)."""
     i = len(trk) - 1
-    return {"h_m": float(trk.h_m[i]), "vtas_mps": float(trk.tas_mps[i]), "rocd_mps": float(trk.rocd_mps[i]),
+    seg = trk.segment == trk.segment[i]
+    own = np.flatnonzero(_own_airspeed(trk) & seg)
+    if not len(own) or trk.t_s[i] - trk.t_s[own[-1]] <= after_s:
+        return float(trk.tas_mps[i])
+    gs = trk.groundspeed_mps[seg & (trk.t_s >= trk.t_s[i] - after_s)]
+    gs = gs[np.isfinite(gs)]
+    return float(np.median(gs) - tailwind) if len(gs) else float(trk.tas_mps[i])
+
+
+def _state(trk: Track, tailwind: float = 0.0) -> dict[str, float]:
+    """The last kept row as the observed state of Aircraft.predict_from_state (smoothed values; the TAS
+    as _last_tas)."""
+    i = len(trk) - 1
+    return {"h_m": float(trk.h_m[i]), "vtas_mps": _last_tas(trk, tailwind), "rocd_mps": float(trk.rocd_mps[i]),
             "lat_deg": float(trk.lat[i]), "lon_deg": float(trk.lon[i]), "track_deg": _last(trk.track_deg)}
 
 
@@ -222,31 +261,59 @@ def _cleared_fl(trk: Track, cruise_fl: float | None) -> float | None:
 
 
 def _plan(state: dict[str, float], destination: Any, flight_plan: Any, fl: float | None, ac: Any) -> Any:
-    """The flight plan the prediction flies: the given one, one to the destination, or (neither, with
-    a position) one along the last track far beyond the horizon (the level is held up to it)."""
+    """The flight plan the prediction flies: the given one, or one to the destination; None (neither):
+    the open-ended prediction, the cleared level held after the top of climb."""
     if flight_plan is not None:
         return flight_plan
-    if not (np.isfinite(state["lat_deg"]) and np.isfinite(state["lon_deg"])):
+    if destination is None or not (np.isfinite(state["lat_deg"]) and np.isfinite(state["lon_deg"])):
         return None
     level = fl if fl else (ac.opf.h_mo_ft / 100.0 if state["rocd_mps"] > 0 else round(state["h_m"] / FT / 100.0))
     here = {"name": "HERE", "lat": state["lat_deg"], "lon": state["lon_deg"], "elevation_ft": 0.0}
-    if destination is not None:
-        lat, lon, *elev = destination
-        there = {"name": "DEST", "lat": float(lat), "lon": float(lon), "elevation_ft": float(elev[0]) if elev else 0.0}
-        return {"aircraft": ac.stem, "cruise_fl": level, "departure": here, "destination": there}
-    if not np.isfinite(state["track_deg"]):
+    lat, lon, *elev = destination
+    there = {"name": "DEST", "lat": float(lat), "lon": float(lon), "elevation_ft": float(elev[0]) if elev else 0.0}
+    return {"aircraft": ac.stem, "cruise_fl": level, "departure": here, "destination": there}
+
+
+def observed_tailwind(trk: Track, span_s: float = 120.0) -> float:
+    """The wind along the track [m/s] at the flight's last point: the median of groundspeed - TAS over
+    the rows of the last segment whose TAS is measured (an airspeed, or the groundspeed less a given
+    wind), in the span_s [s] up to the last of them; 0 without any (the wind is then unknown)."""
+    seg = trk.segment == trk.segment[-1]
+    own = _own_airspeed(trk) & seg & np.isfinite(trk.groundspeed_mps)
+    if not own.any():
+        return 0.0
+    air = own & (trk.t_s >= trk.t_s[np.flatnonzero(own)[-1]] - span_s)
+    if not air.any():
+        return 0.0
+    return float(np.clip(np.median(trk.groundspeed_mps[air] - trk.tas_mps[air]), -100.0, 100.0))
+
+
+def _wind(tailwind: float, state: dict[str, float], plan: Any) -> Any:
+    """The observed tailwind as predict_from_state's wind: a number over a distance, on a route a wind
+    blowing along the last track (None on a route without a track)."""
+    if plan is None:
+        return tailwind
+    if not np.isfinite(state["track_deg"]) or tailwind == 0.0:
         return None
-    lat, lon, _ = geodesic_direct(state["lat_deg"], state["lon_deg"], state["track_deg"], 5.0e6)
-    return {"aircraft": ac.stem, "cruise_fl": level, "departure": here, "destination": {"name": "AHEAD", "lat": lat, "lon": lon}}
+    return {"from_deg": (state["track_deg"] + (180.0 if tailwind > 0 else 0.0)) % 360.0, "speed_mps": abs(tailwind)}
+
+
+def _positions(s: pd.DataFrame, state: dict[str, float]) -> pd.DataFrame:
+    """The open-ended prediction's positions: dist_m along the geodesic of the last track from the last
+    position (none without them)."""
+    if "lat_deg" in s or not all(np.isfinite(state[k]) for k in ("lat_deg", "lon_deg", "track_deg")):
+        return s
+    pts = [geodesic_direct(state["lat_deg"], state["lon_deg"], state["track_deg"], float(d)) for d in s["dist_m"]]
+    lat, lon, az = (np.array(c) for c in zip(*pts)) if pts else (np.array([]),) * 3
+    return s.assign(lat_deg=lat, lon_deg=lon, track_deg=az % 360.0)
 
 
 _PHASE = np.array(["CLIMB", "LEVEL", "DESCENT", "GROUND"])
 
 
-def _result(p: Any, last: pd.Series, t0: pd.Timestamp, horizon_s: float) -> pd.DataFrame:
-    """The prediction in traffic's columns and units, its first row the flight's last one: the observed
-    values where the row has them, the predictor's (smoothed) state elsewhere."""
-    s = p.samples
+def _result(s: pd.DataFrame, last: pd.Series, t0: pd.Timestamp, horizon_s: float) -> pd.DataFrame:
+    """The prediction's samples in traffic's columns and units, its first row the flight's last one: the
+    observed values where the row has them, the predictor's (smoothed) state elsewhere."""
     s = s[s["t_s"].to_numpy() <= horizon_s + 1e-6]
     has = lambda c: s[c].to_numpy() if c in s else np.full(len(s), np.nan)  # noqa: E731
     out = pd.DataFrame({
@@ -280,24 +347,27 @@ class Predict:
     constant-speed segments replace the APF's V2 and M) or "apf". cruise_fl: the cleared level; None: the
     flight's selected altitude (selected_mcp/selected_fms) where it has one, else the model's ceiling.
     destination (lat, lon[, elevation_ft]) or flight_plan (a JSON file or dict; joined at its next
-    waypoint) enable the descent; without either the flight holds its level after the top of climb.
-    forward: a pandas Timedelta or its text ("10 min"). wind, isa_dev_K, gap_s as FuelFlow; dt [s].
+    waypoint) enable the descent; without either the prediction is open-ended (the level held after
+    the top of climb, no range limit) and its positions follow the geodesic of the last track. The
+    wind of the prediction is the observed one along the track at the last point (observed_tailwind:
+    groundspeed - TAS), held constant. forward: a pandas Timedelta or its text ("10 min"). wind,
+    isa_dev_K, gap_s, reduced_power as FuelFlow (reduced_power also for the prediction's climb); dt [s].
     """
 
     def __init__(self, db: Database | None = None, forward: Any = "10 min", typecode: str | None = None,
                  mass: Any = "estimate", speeds: str = "estimate", cruise_fl: float | None = None,
                  destination: Any = None, flight_plan: Any = None, *, wind: Any = None, isa_dev_K: float = 0.0,
-                 gap_s: float = 60.0, dt: float = 1.0):
+                 gap_s: float = 60.0, dt: float = 1.0, reduced_power: bool = True):
         if speeds not in ("estimate", "apf"):
             raise ValueError(f"badatp.traffic.Predict: speeds must be 'estimate' or 'apf', got {speeds!r}")
         self.db, self.forward, self.typecode, self.mass, self.speeds = db, pd.Timedelta(forward), typecode, mass, speeds
         self.cruise_fl, self.destination, self.flight_plan = cruise_fl, destination, flight_plan
-        self.wind, self.isa_dev_K, self.gap_s, self.dt = wind, isa_dev_K, gap_s, dt
+        self.wind, self.isa_dev_K, self.gap_s, self.dt, self.reduced_power = wind, isa_dev_K, gap_s, dt, reduced_power
 
     def _mass(self, ac: Any, trk: Track) -> float:
         if isinstance(self.mass, str):
             if self.mass == "estimate":
-                return estimated_mass(ac, trk, isa_dev_K=self.isa_dev_K, at=len(trk) - 1)[0]
+                return estimated_mass(ac, trk, isa_dev_K=self.isa_dev_K, at=len(trk) - 1, reduced_power=self.reduced_power)[0]
             if self.mass == "reference":
                 return ac.opf.m_ref_t * 1000.0
             raise ValueError(f"badatp.traffic.Predict: mass must be 'estimate', 'reference' or kg, got {self.mass!r}")
@@ -307,12 +377,15 @@ class Predict:
         ac = model_of(self.db, flight, self.typecode)
         df = _frame(flight)
         trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
-        state = _state(trk)
+        tailwind = observed_tailwind(trk)
+        state = _state(trk, tailwind)
         fl = _cleared_fl(trk, self.cruise_fl)
         plan = _plan(state, self.destination, self.flight_plan, fl, ac)
         horizon = self.forward.total_seconds()
         p = ac.predict_from_state(**state, mass_kg=self._mass(ac, trk), cruise_fl=fl, flight_plan=plan,
                                   speeds=observed_speeds(trk) if self.speeds == "estimate" else None,
-                                  isa_dev_K=self.isa_dev_K, horizon_s=horizon, dt=self.dt)
+                                  wind=_wind(tailwind, state, plan), isa_dev_K=self.isa_dev_K,
+                                  horizon_s=horizon, dt=self.dt, reduced_power=self.reduced_power)
         last = df.iloc[trk.position[-1]]
-        return _as_input(flight, _result(p, last, last["timestamp"], horizon))
+        samples = _positions(p.samples, state) if plan is None else p.samples
+        return _as_input(flight, _result(samples, last, last["timestamp"], horizon))
