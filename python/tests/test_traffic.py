@@ -1,0 +1,327 @@
+"""badatp.traffic (FuelFlow, Predict) on badatp's own flights turned into noisy ADS-B, on dirty and
+degenerate tracks, and on traffic's Flights and sample files where traffic is installed.
+
+The round trip (the acceptance of badatp.traffic): a prediction of the demo dataset (EUROCONTROL's
+DUMMY models J2M___, J2H___, J4H___, TP2M__, BZJT__, at a low, mid and high take-off mass) flown with
+full climb power (reduced_power=False), as noisy ADS-B (badatp.testing.adsb: 25 ft steps, 1-10 s
+gaps, vertical-rate noise, Mode S on 30 % of the rows, dirty rows); FuelFlow estimates the mass from
+the climb with the same climb thrust, then the fuel along the track. BADA's reduced climb power (3.8)
+is measured apart (test_fuel_round_trip_reduced_power_measured): its climb fuel is the maximum climb
+thrust's while its rate of climb is the reduced power's, and the energy equation of the fuel along the
+track gives the thrust of that reduced rate: a smaller flow, by construction of BADA, not a tolerance.
+
+The demo dataset: $BADATP_DEMO_DIR (set by ctest), else the dev build's demo-data; skipped without it.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import badatp
+import badatp.traffic as bt
+from badatp.testing.adsb import noisy_adsb
+from badatp.testing.samples import read_fr24, read_readsb, samples_dir
+
+FT, KT, FPM = 0.3048, 1852.0 / 3600.0, 0.3048 / 60.0
+START = pd.Timestamp("2024-06-01T08:00:00Z")
+#: model, distance [NM], cruise level (None: the highest reachable) of the round-trip flights
+MODELS = (("J2M___", 400.0, None), ("J2H___", 500.0, None), ("J4H___", 600.0, None), ("TP2M__", 250.0, None),
+          ("BZJT__", 220.0, 350.0))
+STEMS = [m[0] for m in MODELS]
+#: the take-off masses: m_min + f (m_max - m_min)
+MASSES = {"low": 0.15, "mid": 0.5, "high": 0.9}
+SAMPLES = samples_dir()
+
+
+def _demo_dir() -> Path | None:
+    here = Path(__file__).resolve().parents[2]
+    for d in (os.environ.get("BADATP_DEMO_DIR"), here / "build" / "dev" / "demo-data" / "BADA3",
+              "/work/main/build/dev/demo-data/BADA3"):
+        if d and (Path(d) / "SYNONYM.NEW").is_file():
+            return Path(d)
+    return None
+
+
+DEMO = _demo_dir()
+needs_demo = pytest.mark.skipif(DEMO is None, reason="EUROCONTROL's demo dataset not found (BADATP_DEMO_DIR)")
+needs_samples = pytest.mark.skipif(SAMPLES is None, reason="traffic's sample files not found")
+
+
+@pytest.fixture(scope="module")
+def demo():
+    if DEMO is None:
+        pytest.skip("EUROCONTROL's demo dataset not found (BADATP_DEMO_DIR)")
+    return badatp.Database(str(DEMO))
+
+
+_flights: dict = {}
+
+
+def fly(db, stem: str, mass: str, *, reduced_power: bool = False, seed: int = 1, dirty=("ground", "repeat", "backward", "nan")):
+    """(prediction, its noisy ADS-B DataFrame, the take-off mass [kg]) of a model, cached."""
+    key = (stem, mass, reduced_power, seed, tuple(dirty))
+    if key not in _flights:
+        ac = db.load(stem)
+        o = ac.opf
+        m0 = (o.m_min_t + MASSES[mass] * (o.m_max_t - o.m_min_t)) * 1000.0
+        _, dist, fl = next(m for m in MODELS if m[0] == stem)
+        p = ac.predict(distance_nm=dist, cruise_fl=fl, mass_kg=m0, reduced_power=reduced_power)
+        df = noisy_adsb(p.samples, start=START, rng=np.random.default_rng(seed), mode_s=0.3, dirty=dirty, typecode=stem)
+        _flights[key] = (p, df, m0)
+    return _flights[key]
+
+
+def seconds(ts) -> np.ndarray:
+    return (pd.to_datetime(pd.Series(ts), utc=True) - START).dt.total_seconds().to_numpy()
+
+
+def truth(p, t_s: np.ndarray, column: str) -> np.ndarray:
+    s = p.samples
+    return np.interp(t_s, s["t_s"].to_numpy(), s[column].to_numpy())
+
+
+def fuel_errors(p, out: pd.DataFrame) -> tuple[float, float, float, float]:
+    """(estimated mass at the first kept row, its truth, fuel estimated from there to the last kept
+    row, the prediction's over the same time) [kg]."""
+    t = seconds(out["timestamp"])
+    m_true = truth(p, t[[0, -1]], "mass_kg")
+    return float(out["mass"].iloc[0]), float(m_true[0]), float(out["fuel"].iloc[-1]), float(m_true[0] - m_true[1])
+
+
+def check_columns(out: pd.DataFrame) -> None:
+    for c in ("mass", "fuelflow", "fuel", "thrust", "drag"):
+        assert np.all(np.isfinite(out[c].to_numpy(dtype=float))), c
+    assert np.all(np.diff(out["fuel"].to_numpy()) >= -1e-9) and np.all(out["fuelflow"] > 0)
+
+
+# ----------------------------------------------------------------------------------------------
+# Round trips: FuelFlow's mass and fuel, Predict's altitude.
+
+
+@needs_demo
+@pytest.mark.parametrize("mass", MASSES)
+@pytest.mark.parametrize("stem", STEMS)
+def test_fuel_round_trip(demo, stem, mass):
+    """The take-off mass (at the first airborne row, seconds after lift-off) within 3 % and the fuel
+    within 2 % of the prediction's, the dirty rows (a "ground" altitude, a repeated and a backward row)
+    left out, a NaN altitude harmless."""
+    p, df, m0 = fly(demo, stem, mass)
+    out = bt.FuelFlow(demo, initial_mass=None, reduced_power=False).estimate(df)
+    check_columns(out)
+    assert out["bada_mass_note"].iloc[0].startswith("estimated from the climb")
+    m_est, m_true, f_est, f_true = fuel_errors(p, out)
+    msg = (f"{stem} {mass}: mass {m_est:.0f} kg vs {m_true:.0f} ({100 * (m_est / m_true - 1):+.2f} %), "
+           f"fuel {f_est:.0f} kg vs {f_true:.0f} ({100 * (f_est / f_true - 1):+.2f} %)")
+    print(msg)
+    assert abs(m_est / m_true - 1.0) < 0.03, msg
+    assert abs(f_est / f_true - 1.0) < 0.02, msg
+    for case in ("ground", "repeat", "backward"):  # (the NaN altitude's row keeps its airspeed)
+        assert df.attrs["dirty"][case][0] not in out.index, case
+
+
+@needs_demo
+@pytest.mark.parametrize("stem", STEMS)
+def test_fuel_round_trip_reduced_power_measured(demo, stem):
+    """BADA's default flight (reduced climb power, 3.8) estimated with the same reduced power: measured
+    and printed, not held to a tolerance (see the module docstring); only defined and in range."""
+    p, df, _ = fly(demo, stem, "mid", reduced_power=True)
+    out = bt.FuelFlow(demo, initial_mass=None).estimate(df)
+    check_columns(out)
+    m_est, m_true, f_est, f_true = fuel_errors(p, out)
+    o = demo.load(stem).opf
+    print(f"reduced power {stem}: mass {100 * (m_est / m_true - 1):+.2f} %, fuel {f_est:.0f} kg vs {f_true:.0f} "
+          f"({100 * (f_est / f_true - 1):+.2f} %)")
+    assert o.m_min_t * 1000.0 <= m_est <= o.m_max_t * 1000.0
+
+
+def cut(p, df: pd.DataFrame, h_ft: float) -> pd.DataFrame:
+    """The ADS-B rows up to the prediction's first passage of h_ft in its climb."""
+    s = p.samples
+    climb = s["t_s"].to_numpy() <= p.toc.t_s
+    t = float(np.interp(h_ft * FT, s["h_m"].to_numpy()[climb], s["t_s"].to_numpy()[climb]))
+    return df[df["timestamp"] <= START + pd.Timedelta(seconds=t)]
+
+
+@needs_demo
+@pytest.mark.parametrize("mass", MASSES)
+@pytest.mark.parametrize("stem", STEMS)
+def test_predict_round_trip(demo, stem, mass):
+    """From cuts of the noisy climb at 0.5 and 0.75 of the cruise altitude, 10 min ahead with the mass
+    and speeds estimated and the flight's cruise level: altitude RMS < 300 ft against the original
+    prediction, the position within 2 NM after 10 min. Measured over seeds 1-5 (75 cuts each): at 0.5
+    median 33 ft, worst 277 ft; at 0.75 median 24 ft, worst 110 ft. Earlier cuts have a shorter climb
+    window for the mass (with the acceleration at FL100 in it): at 15,000 ft median 41 ft but up to
+    360 ft (mass 2-5 % off), at 10,000 ft some have fewer than 20 usable rows and fly m_ref (up to
+    6,000 ft off at a low mass): not held to the bound. With the true mass the error is ~1 ft."""
+    p, df, _ = fly(demo, stem, mass, dirty=())
+    fl = round(p.cruise_h_m / FT / 100.0)
+    for h_ft in (0.5 * fl * 100.0, 0.75 * fl * 100.0):
+        part = cut(p, df, h_ft)
+        r = bt.Predict(demo, forward="10 min", cruise_fl=fl, reduced_power=False).predict(part)
+        t = seconds(r["timestamp"])
+        assert t[-1] - t[0] == pytest.approx(600.0) and r["timestamp"].iloc[0] == part["timestamp"].iloc[-1]
+        e = r["altitude"].to_numpy() - truth(p, t, "h_m") / FT
+        rms = float(np.sqrt(np.mean(e**2)))
+        nm = horizontal_nm(r, df, t)
+        msg = (f"{stem} {mass} cut {h_ft:.0f} ft: altitude RMS {rms:.0f} ft, max {np.max(np.abs(e)):.0f} ft; "
+               f"position after 10 min {nm[-1]:.2f} NM off")
+        print(msg)
+        assert rms < 300.0, msg
+        assert nm[-1] < 2.0, msg
+        assert np.all(np.isfinite(r[["latitude", "longitude", "altitude", "mass"]].to_numpy(dtype=float)))
+
+
+def horizontal_nm(r: pd.DataFrame, df: pd.DataFrame, t: np.ndarray) -> np.ndarray:
+    """Distance [NM] of the predicted positions from the ADS-B's (interpolated at the same times)."""
+    td = seconds(df["timestamp"])
+    lat, lon = (np.interp(t, td, df[c].to_numpy(dtype=float)) for c in ("latitude", "longitude"))
+    dn = np.radians(r["latitude"].to_numpy() - lat) * 6371e3
+    de = np.radians(r["longitude"].to_numpy() - lon) * 6371e3 * np.cos(np.radians(lat))
+    return np.hypot(dn, de) / 1852.0
+
+
+# ----------------------------------------------------------------------------------------------
+# Errors and fallbacks.
+
+
+@needs_demo
+def test_unknown_type_names_it(demo):
+    _, df, _ = fly(demo, "J2M___", "mid")
+    for method in (bt.FuelFlow(demo), bt.Predict(demo)):
+        with pytest.raises(ValueError, match=r"unknown aircraft type 'ZZZZ'"):
+            method.estimate(df.assign(typecode="ZZZZ")) if isinstance(method, bt.FuelFlow) else method.predict(
+                df.assign(typecode="ZZZZ"))
+    with pytest.raises(ValueError, match=r"no aircraft type"):
+        bt.FuelFlow(demo).estimate(df.drop(columns="typecode"))
+    assert bt.FuelFlow(demo, typecode="B738").estimate(df.drop(columns="typecode"))["mass"].notna().all()
+
+
+@needs_demo
+def test_too_few_points(demo):
+    _, df, _ = fly(demo, "J2M___", "mid")
+    few = df.iloc[100:106]
+    for call in (bt.FuelFlow(demo).estimate, bt.Predict(demo).predict):
+        with pytest.raises(ValueError, match=r"too few usable points \(\d+; at least 10"):
+            call(few)
+
+
+@needs_demo
+def test_no_airspeed_no_wind_warns(demo):
+    """Mode S off: TAS = groundspeed, with a warning; a given wind silences it (TAS = groundspeed - wind)."""
+    p, _, _ = fly(demo, "J2M___", "mid")
+    df = noisy_adsb(p.samples, start=START, rng=np.random.default_rng(5), typecode="J2M___")
+    with pytest.warns(UserWarning, match="no airspeed in the flight and no wind"):
+        out = bt.FuelFlow(demo, reduced_power=False).estimate(df)
+    check_columns(out)
+    assert set(out["bada_airspeed"]) == {"groundspeed"}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        windy = bt.FuelFlow(demo, wind=(0.0, 0.0), reduced_power=False).estimate(df)
+    assert set(windy["bada_airspeed"]) == {"groundspeed+wind"}
+
+
+@needs_demo
+def test_no_climb_window_falls_back_on_m_ref(demo):
+    """A cruise-only piece: FuelFlow and Predict(mass="estimate") fly m_ref, with a warning, no exception."""
+    p, df, _ = fly(demo, "J2M___", "low", dirty=())
+    t = seconds(df["timestamp"])
+    cruise = df[(t > p.toc.t_s + 120.0) & (t < p.tod.t_s - 120.0)]
+    m_ref = demo.load("J2M___").opf.m_ref_t * 1000.0
+    with pytest.warns(UserWarning, match="no climb window"):
+        out = bt.FuelFlow(demo).estimate(cruise)
+    assert out["mass"].iloc[0] == pytest.approx(m_ref) and out["bada_mass_note"].iloc[0] == "reference (no climb)"
+    check_columns(out)
+    with pytest.warns(UserWarning, match="no climb window"):
+        r = bt.Predict(demo, forward="5 min").predict(cruise)
+    assert r["mass"].iloc[0] == pytest.approx(m_ref, rel=1e-3) and np.isfinite(r["altitude"]).all()
+    assert abs(r["altitude"].iloc[-1] - r["altitude"].iloc[0]) < 100.0  # the level held
+
+
+@needs_demo
+@pytest.mark.parametrize("stem", STEMS)
+def test_dirty_rows_never_crash_nor_nan(demo, stem):
+    """Every dirty case at once ("ground" strings, repeated, backward and NaT timestamps, a NaN altitude,
+    a 20-min hole in the cruise): FuelFlow and Predict (from before and after the hole) give finite
+    mass, fuelflow and fuel; the dirty rows are in attrs["badatp_skipped"]."""
+    p, df, m0 = fly(demo, stem, "mid", dirty=("ground", "repeat", "backward", "hole", "nan", "nat"), seed=3)
+    out = bt.FuelFlow(demo, reduced_power=False).estimate(df)
+    check_columns(out)
+    skipped = {s.label for s in out.attrs["badatp_skipped"]}
+    for case in ("ground", "repeat", "backward", "nat"):
+        assert df.attrs["dirty"][case][0] in skipped, case
+    m_est, m_true, f_est, f_true = fuel_errors(p, out)
+    print(f"{stem} with a 20-min hole: mass {100 * (m_est / m_true - 1):+.2f} %, fuel {100 * (f_est / f_true - 1):+.2f} %")
+    h0, h1 = df.attrs["dirty"]["hole"]
+    for until in (h0 - 30.0, h1 + 300.0):
+        r = bt.Predict(demo, forward="10 min", reduced_power=False).predict(df[seconds(df["timestamp"]) <= until])
+        assert np.isfinite(r[["altitude", "mass", "latitude", "longitude"]].to_numpy(dtype=float)).all()
+
+
+@needs_demo
+def test_bad_arguments(demo):
+    with pytest.raises(ValueError, match="speeds must be"):
+        bt.Predict(demo, speeds="fast")
+    with pytest.raises(TypeError, match="expected a traffic Flight or a pandas DataFrame"):
+        bt.FuelFlow(demo, typecode="B738").estimate([1, 2, 3])
+
+
+# ----------------------------------------------------------------------------------------------
+# traffic's Flights and sample files.
+
+
+def _traffic():
+    try:
+        import traffic.core
+    except ImportError:
+        return None
+    return traffic.core
+
+
+@needs_demo
+def test_on_traffic_flights(demo):
+    """A traffic Flight in, a traffic Flight out, the same numbers as from its DataFrame; through
+    Flight.fuelflow and Flight.predict (traffic's own entry points)."""
+    core = _traffic()
+    if core is None:
+        pytest.skip("traffic is not importable")
+    _, df, _ = fly(demo, "J2H___", "mid", dirty=())
+    flight = core.Flight(df.assign(icao24="abcdef", callsign="TEST1"))
+    out = flight.fuelflow(bt.FuelFlow(demo, reduced_power=False))
+    assert isinstance(out, core.Flight)
+    ref = bt.FuelFlow(demo, reduced_power=False).estimate(df)
+    np.testing.assert_allclose(out.data["fuel"].to_numpy(), ref["fuel"].to_numpy())
+    r = flight.before(START + pd.Timedelta(minutes=8)).predict(bt.Predict(demo, forward="10 min"))
+    assert isinstance(r, core.Flight) and r.callsign == "TEST1"
+    assert r.duration == pd.Timedelta(minutes=10)
+
+
+@needs_demo
+@needs_samples
+def test_traffic_samples_fr24_and_readsb(demo):
+    """THY9BP (B738 -> J2M___), SPAR19 (B737 -> J2M___) and N899DN (readsb, B739, several legs with
+    "ground" altitudes): FuelFlow and Predict run, finite. (THY9BP's climb fits J2M___'s m_max: the
+    estimate is on the bound, and its first row above it by the fuel burnt up to the window.)"""
+    cases = ((read_fr24, "fr24/372355e5.json"), (read_fr24, "fr24/2ce4f83f.json"), (read_readsb, "readsb/trace_full_ac671b.json"))
+    o = demo.load("J2M___").opf
+    for read, name in cases:
+        df = read(SAMPLES / name)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # (readsb: TAS = groundspeed)
+            out = bt.FuelFlow(demo, gap_s=120.0).estimate(df)
+            r = bt.Predict(demo, forward="10 min").predict(df.iloc[: len(df) // 4])
+        check_columns(out)
+        assert o.m_min_t * 1000.0 <= out["mass"].iloc[0] <= o.m_max_t * 1000.0 + out["fuel"].iloc[-1], name
+        assert np.isfinite(r[["altitude", "mass"]].to_numpy(dtype=float)).all(), name
+        print(f"{name}: {out['bada_mass_note'].iloc[0]}, take-off mass {out['mass'].iloc[0]:.0f} kg, fuel {out['fuel'].iloc[-1]:.0f} kg")
+    core = _traffic()
+    if core is not None:
+        from traffic.data.samples import fr24
+
+        f = fr24.flight("372355e5").fuelflow(bt.FuelFlow(demo, typecode="B738"))  # (Flight.typecode downloads)
+        assert isinstance(f, core.Flight) and np.isfinite(f.data["fuel"]).all()
