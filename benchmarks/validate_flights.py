@@ -6,10 +6,11 @@ flights from badatp's own predictions.
 For each flight whose type the database resolves: cuts every 60 s (--quick: 180 s) through the climb
 and the descent; from each cut, predictions 2, 5, 10 and 20 min ahead by
 - badatp: Predict(mass="estimate", speeds="estimate"); in the climb cruise_fl = the flight's own
-  cruise level (the highest level held 5 min: what a filed RFL would give), in the descent the
-  destination (the last observed position) with the selected altitude as the cleared level;
-- badatp sel.alt (climb only): the same with cruise_fl=None (the ADS-B selected altitude, which steps
-  with ATC's clearances);
+  cruise level (the highest level held 5 min: what a filed RFL would give), in the descent
+  cruise_fl=None: the selected altitude as the cleared level (else the altitude held);
+- badatp sel.alt (climb only): cruise_fl=None (the ADS-B selected altitude, which steps with ATC's
+  clearances);
+- badatp dest. (descent only): towards the destination (the last observed position), direct;
 - badatp ref/APF: mass="reference", speeds="apf", the same intent as badatp;
 - straight line: traffic's StraightLinePredict (the mean groundspeed and vertical rate of the last 20 s);
 and the errors against the observed track at the same time (altitude interpolated in the recorded
@@ -47,7 +48,8 @@ from badatp.track import FPM, FT, KT, climb_windows, descent_windows
 
 HORIZONS_MIN = (2, 5, 10, 20)
 LEVELS_FL = (100, 200, 300)
-METHODS = ("badatp", "badatp sel.alt", "badatp ref/APF", "straight line")
+LEVEL_METHODS = ("badatp", "badatp ref/APF", "straight line")
+METHODS = ("badatp", "badatp sel.alt", "badatp dest.", "badatp ref/APF", "straight line")
 
 
 @dataclass
@@ -213,8 +215,10 @@ def straight_line(o: Observed, t_cut: float, horizons_s: list[float]) -> pd.Data
         from traffic.core import Flight as TFlight
     except ImportError:
         return None
-    flight = TFlight(_straight_input(o, t_cut))
-    rows = []
+    df = _straight_input(o, t_cut)
+    flight = TFlight(df)
+    rows = [(float(seconds_of(df["timestamp"].iloc[-1:], o.t0)[0]), float(df["altitude"].iloc[-1]),
+             float(df["latitude"].iloc[-1]), float(df["longitude"].iloc[-1]))]
     for h in horizons_s:
         r = StraightLinePredict(forward=pd.Timedelta(seconds=h)).predict(flight).data.iloc[-1]
         rows.append((t_cut + h, float(r["altitude"]), float(r["latitude"]), float(r["longitude"])))
@@ -228,8 +232,8 @@ def badatp_methods(db: Any, phase: str, fl: float | None, dest: Any, forward_s: 
         return {"badatp": bt.Predict(db, fwd, cruise_fl=fl),
                 "badatp sel.alt": bt.Predict(db, fwd, cruise_fl=None),
                 "badatp ref/APF": bt.Predict(db, fwd, mass="reference", speeds="apf", cruise_fl=fl)}
-    return {"badatp": bt.Predict(db, fwd, destination=dest),
-            "badatp ref/APF": bt.Predict(db, fwd, mass="reference", speeds="apf", destination=dest)}
+    return {"badatp": bt.Predict(db, fwd), "badatp dest.": bt.Predict(db, fwd, destination=dest),
+            "badatp ref/APF": bt.Predict(db, fwd, mass="reference", speeds="apf")}
 
 
 def predictions(db: Any, f: Flight, o: Observed, phase: str, t_cut: float, ctx: dict[str, Any],
@@ -288,12 +292,12 @@ def time_to_levels(db: Any, f: Flight, o: Observed, ctx: dict[str, Any]) -> list
     if not w:
         return []
     h = o.trk.h_m
-    above = np.flatnonzero(h >= h[0] + 1500.0 * FT)
+    above = np.flatnonzero((h >= h[0] + 1500.0 * FT) & (np.arange(len(h)) >= 12))
     if not len(above):
         return []
     t_cut = float(o.t[above[0]])
     preds = predictions(db, f, o, "climb", t_cut, ctx, 2400.0, [2400.0])
-    preds = {k: v for k, v in preds.items() if k != "badatp sel.alt"}
+    preds = {k: v for k, v in preds.items() if k in LEVEL_METHODS}
     out = []
     for fl in LEVELS_FL:
         obs = o.t[np.flatnonzero(h >= fl * 100.0 * FT)]
@@ -316,7 +320,7 @@ def _openap(out: pd.DataFrame, typecode: str) -> tuple[float, float]:
                                "TAS": out["bada_tas"].to_numpy(), "vertical_rate": out["bada_vr_fpm"].to_numpy(),
                                "groundspeed": out["bada_tas"].to_numpy(), "typecode": typecode, "icao24": "abcdef",
                                "callsign": "X"}))
-    r = FuelflowEstimation().estimate(tr).data
+    r = FuelflowEstimation(typecode=typecode).estimate(tr).data  # (Flight.typecode would download a database)
     return float(r["mass"].iloc[0]), float(r["fuel"].iloc[-1])
 
 
@@ -421,7 +425,7 @@ def report(results: dict[str, dict[str, Any]], skipped: list[str], elapsed: floa
     errs = pd.DataFrame([e for r in results.values() for e in r["errs"]],
                         columns=["flight", "phase", "method", "h_min", "alt_ft", "nm"])
     flights = [[n, r["ctx"]["model"], _fmt(r["ctx"]["fl"]), len(r["errs"]), r["fuel"]["note"]] for n, r in results.items()]
-    levels = [[x["flight"], x["FL"], x["cut_ft"], _fmt(x["observed"], 1)] + [_fmt(x.get(m, np.nan), 1) for m in METHODS if m != "badatp sel.alt"]
+    levels = [[x["flight"], x["FL"], x["cut_ft"], _fmt(x["observed"], 1)] + [_fmt(x.get(m, np.nan), 1) for m in LEVEL_METHODS]
               for r in results.values() for x in r["levels"]]
     fuel = [[x["flight"]] + [_fmt(x.get(k, np.nan)) for k in ("badatp mass", "OpenAP mass", "true mass", "badatp fuel", "OpenAP fuel", "true fuel")]
             for x in (r["fuel"] for r in results.values())]
@@ -433,7 +437,7 @@ def report(results: dict[str, dict[str, Any]], skipped: list[str], elapsed: floa
         "## Targets (climb, 10 min ahead)", "", targets(errs), "",
         "## Prediction errors (predicted - observed)", "", error_table(errs, "flight"), "",
         "## Time to the flight levels from take-off [min] (cut at ~1,500 ft above the first airborne altitude)", "",
-        _md(["flight", "FL", "cut [ft]", "observed"] + [m for m in METHODS if m != "badatp sel.alt"], levels), "",
+        _md(["flight", "FL", "cut [ft]", "observed"] + list(LEVEL_METHODS), levels), "",
         "## Fuel along the track [kg] (OpenAP: its default initial mass, on badatp's cleaned rows)", "",
         _md(["flight", "badatp mass", "OpenAP mass", "true mass", "badatp fuel", "OpenAP fuel", "true fuel"], fuel), ""]
     errors = [e for r in results.values() for e in r["ctx"]["errors"]]
