@@ -32,15 +32,17 @@ if(TARGET badatp-make-test-grib)
 endif()
 # test_bluesky: BlueSky headless with PERF BADATP over three types of the demo dataset (its navdata
 # cache in <build>/bluesky-work). test_ensemble: badatp.ensemble over the demo dataset, on LocalClusters
-# of one and two worker processes.
+# of one and two worker processes. test_traffic: badatp.traffic's round trips over five demo models
+# (its traffic-Flight cases skip where traffic is not installed).
 list(APPEND _badatp_py_env "BADATP_DEMO_DIR=${BADATP_DEMO_PATH}" "BADATP_BLUESKY_WORKDIR=${CMAKE_BINARY_DIR}/bluesky-work")
-foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky test_ensemble test_track)
+foreach(t test_data test_arrays test_performance test_predict test_fleet test_stubs test_readme test_bluesky test_ensemble test_track
+          test_traffic)
   add_test(NAME python:${t}
            COMMAND "${BADATP_PY_VENV}/bin/python" -m pytest -q -p no:cacheprovider
                    "${PROJECT_SOURCE_DIR}/python/tests/${t}.py"
            WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
   set(_fixtures python_package)
-  if(t STREQUAL "test_bluesky" OR t STREQUAL "test_ensemble")
+  if(t STREQUAL "test_bluesky" OR t STREQUAL "test_ensemble" OR t STREQUAL "test_traffic")
     list(APPEND _fixtures demo_data)
   endif()
   set_tests_properties(python:${t} PROPERTIES FIXTURES_REQUIRED "${_fixtures}" ENVIRONMENT "${_badatp_py_env}"
