@@ -402,6 +402,7 @@ def plot(db: Any, f: Flight, o: Observed, ctx: dict[str, Any], path: Path) -> No
         ax.axvline(t_cut / 60.0, color="0.85", lw=0.8)
     ax.set(xlabel=f"minutes since {o.t0:%Y-%m-%d %H:%M} UTC", ylabel="altitude [ft]",
            title=f"{f.name}: observed altitude and 20-min predictions from {len(picks)} cuts ({ctx['model']})")
+    ax.set_ylim(-1000.0, 1.15 * float(np.nanmax(o.alt_ft)))  # (the straight line runs far out of it)
     ax.legend(loc="lower center")
     ax.grid(alpha=0.3)
     fig.tight_layout()
