@@ -270,11 +270,11 @@ def _nm(lat0: float, lon0: float, lat1: float, lon1: float) -> float:
 
 def cut_errors(o: Observed, preds: dict[str, pd.DataFrame], t_cut: float) -> list[tuple[str, int, float, float]]:
     """(method, horizon [min], altitude error [ft], horizontal error [NM] or NaN) at each horizon inside
-    the observed track."""
+    the observed track, from the prediction's start (the cut's last row)."""
     rows = []
     for name, p in preds.items():
         for h in HORIZONS_MIN:
-            t = t_cut + 60.0 * h
+            t = float(p["t"].iloc[0]) + 60.0 * h
             alt = o.at(t)
             if not np.isfinite(alt) or t > p["t"].iloc[-1] + 1.0:
                 continue
