@@ -69,16 +69,8 @@ def _parser() -> argparse.ArgumentParser:
     return ap
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = _parser()
-    a = ap.parse_args(argv)
-    from .._extras import MissingExtra, require
-
-    try:  # (dask's distributed only with workers: workers=0 runs serially)
-        require("badatp-ensemble", "ensemble", ("pandas", "pyarrow", "tqdm") + (("distributed",) if a.workers != 0 else ()))
-    except MissingExtra as e:
-        print(f"badatp-ensemble: error: {e}", file=sys.stderr)
-        return 2
+def _checked_spread(ap: argparse.ArgumentParser, a: argparse.Namespace) -> Spread:
+    """The arguments' ranges checked (argparse's error: exit 2), and the spread they give."""
     if a.members < 1:
         ap.error("--members must be >= 1")
     if a.seed < 0:
@@ -90,10 +82,23 @@ def main(argv: list[str] | None = None) -> int:
     if not (a.dt > 0 and a.dt < float("inf")):
         ap.error(f"--dt must be positive and finite, got {a.dt}")
     try:
-        spread = Spread.none() if a.no_spread else Spread(a.mass_sd_pct, a.mass_sd_kg, a.isa_dev_sd_K, a.wind_sd_kt,
-                                                           a.wind_dir_sd_deg, a.cas_sd_kt, a.mach_sd)
+        return Spread.none() if a.no_spread else Spread(a.mass_sd_pct, a.mass_sd_kg, a.isa_dev_sd_K, a.wind_sd_kt,
+                                                         a.wind_dir_sd_deg, a.cas_sd_kt, a.mach_sd)
     except ValueError as e:
         ap.error(str(e))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = _parser()
+    a = ap.parse_args(argv)
+    from .._extras import MissingExtra, require
+
+    try:  # (dask's distributed only with workers: workers=0 runs serially)
+        require("badatp-ensemble", "ensemble", ("pandas", "pyarrow", "tqdm") + (("distributed",) if a.workers != 0 else ()))
+    except MissingExtra as e:
+        print(f"badatp-ensemble: error: {e}", file=sys.stderr)
+        return 2
+    spread = _checked_spread(ap, a)
     say = (lambda s: None) if a.quiet else (lambda s: print(f"badatp-ensemble: {s}", file=sys.stderr))
     from .._badatp import LoadError
     from ._run import EnsembleError, EnsembleIncomplete, run
