@@ -161,6 +161,8 @@ T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, co
 template <class T, class C, class B>
 T configuration_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const BasicAir<T>& air, const T& vtas,
                      const B& cos_phi) {
+  // All clean (cruise, and descents above the approach): the clean polar without the selects.
+  if (num::all(config == code(Configuration::CR))) return clean_drag(k, m_kg, air, vtas, cos_phi);
   const T cd0 = num::select(config == code(Configuration::LD), k.cd0_ld,
                             num::select(config == code(Configuration::AP), k.cd0_ap, k.cd0_cr));
   const T cd2 = num::select(config == code(Configuration::LD), k.cd2_ld,

@@ -86,22 +86,24 @@ enum class Control {
 };
 
 /// What a point is flown at, element by element (T a number or an array; M its mask type; B the
-/// type of cos φ). The phase, the kind of speed law and the engine type are point_at()'s template
-/// arguments; everything else is here.
+/// type of cos φ; S the type of the speed law's flags, M or, where all the elements fly one law as a
+/// trajectory step's mode does, bool). The phase, the kind of speed law and the engine type are
+/// point_at()'s template arguments; everything else is here.
 /// @tparam T the number type
 /// @tparam M the mask type (bool, or an array of bool)
 /// @tparam B the type of cos φ (a number, or one per element)
-template <class T, class M, class B = double>
+/// @tparam S the type of is_mach and cas_law (M, or bool: one law for all the elements)
+template <class T, class M, class B = double, class S = M>
 struct PointQuery {
   T h_m;          ///< altitude [m]
   T mass_kg;      ///< mass [kg], > 0
   T h_agl_m;      ///< height above the phase's field [m] (climb: departure, descent: destination; 3.5 (b))
   Laws<M> laws;   ///< tropopause, reduced power, h_des: laws_at() of the point, or a trajectory step's mode
-  M is_mach;      ///< a constant law flies `mach` where set, `vcas` elsewhere
+  S is_mach;      ///< a constant law flies `mach` where set, `vcas` elsewhere
   T vcas;         ///< the CAS of a constant law [m/s] (the schedule's band_cas(), an assigned CAS)
   T mach;         ///< the Mach number of a constant law [-]
   T vtas;         ///< the TAS [m/s] of a speed change (flown through its CAS, as a point takes a speed)
-  M cas_law;      ///< a constant law's energy share factor is the constant-CAS one (else constant Mach)
+  S cas_law;      ///< a constant law's energy share factor is the constant-CAS one (else constant Mach)
   /// The configuration (code()) flown in descent (the rule of 3.5 where < 0) and whose polar gives
   /// the drag of level flight (CR where < 0).
   T config;
@@ -110,14 +112,21 @@ struct PointQuery {
   const Speeds<T>* speed = nullptr;  ///< the speeds flown when the caller has them (else computed)
 };
 
-/// Every quantity of a point, element by element (SI).
+/// What a point flies at its air and speeds: its configuration and its control case (SI).
 /// @tparam T the number type
 template <class T>
-struct PointValues {
-  BasicAir<T> air;   ///< the air: T [K], p [Pa], ρ [kg/m^3], a [m/s]
-  Speeds<T> speed;   ///< TAS, CAS [m/s], Mach [-]
+struct PointControl {
   T config;          ///< the configuration flown (code())
   Forces<T> f;       ///< thrust, drag, fuel flow, ESF, C_pow,red, ROCD, TAS rate, the limits' flags
+};
+
+/// Every quantity of a point, element by element (SI): its air and speeds, and what it flies at
+/// them (PointControl: config, f).
+/// @tparam T the number type
+template <class T>
+struct PointValues : PointControl<T> {
+  BasicAir<T> air;   ///< the air: T [K], p [Pa], ρ [kg/m^3], a [m/s]
+  Speeds<T> speed;   ///< TAS, CAS [m/s], Mach [-]
 };
 
 /// The speeds a point flies at the air `air`: a constant law's CAS or Mach (per element, q.is_mach),
@@ -127,8 +136,8 @@ struct PointValues {
 /// @param q the point
 /// @param air the air at the point
 /// @return TAS, CAS [m/s] and Mach [-]
-template <SpeedLaw L, class Num = num::Exact, class T, class M, class B>
-Speeds<T> point_speeds(const PointQuery<T, M, B>& q, const BasicAir<T>& air) {
+template <SpeedLaw L, class Num = num::Exact, class T, class M, class B, class S>
+Speeds<T> point_speeds(const PointQuery<T, M, B, S>& q, const BasicAir<T>& air) {
   if (q.speed) return *q.speed;
   if constexpr (!constant_speed(L)) {
     return speeds_at_cas<Num>(T(tas_to_cas<Num>(q.vtas, air)), air);
@@ -150,8 +159,8 @@ Speeds<T> point_speeds(const PointQuery<T, M, B>& q, const BasicAir<T>& air) {
 /// @param q the point
 /// @param vcas the CAS flown [m/s]
 /// @return the configuration code
-template <Phase P, class Num = num::Exact, class C, class T, class M, class B>
-T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B>& q, const T& vcas) {
+template <Phase P, class Num = num::Exact, class C, class T, class M, class B, class S>
+T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const T& vcas) {
   const auto by_rule = q.config < 0.0;
   if constexpr (P == Phase::Climb) {
     return climb_configuration_of(k, q.h_agl_m);
@@ -174,8 +183,8 @@ T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B>& q, co
 /// @param config the configuration code
 /// @return thrust, drag, fuel flow, ESF, C_pow,red, ROCD, TAS rate and the limits' flags
 template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
-          class M, class B>
-Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B>& q, const BasicAir<T>& air,
+          class M, class B, class S>
+Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const BasicAir<T>& air,
                        const Speeds<T>& spd, const T& config) {
   if constexpr (P == Phase::Cruise) {
     if constexpr (R == Control::Table) {
@@ -198,6 +207,23 @@ Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B>& q, c
   }
 }
 
+/// What a point flies at the air `air` and the speeds `spd`: its configuration (point_configuration())
+/// and the control case of phase P, speed law L, engine type E under the control rules R at it
+/// (point_forces()); point_at()'s last steps, for a caller that has the air and the speeds (the
+/// trajectory integrator's stages). The forces are built in place (no copy of a block's arrays).
+/// @param k the flight's coefficients
+/// @param q the point
+/// @param air the air at the point
+/// @param spd the speeds flown
+/// @return the configuration and the forces
+template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
+          class M, class B, class S>
+PointControl<T> point_control(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const BasicAir<T>& air,
+                              const Speeds<T>& spd) {
+  const T config = point_configuration<P, Num>(k, q, spd.vcas);
+  return PointControl<T>{config, point_forces<P, L, E, Num, R>(k, q, air, spd, config)};
+}
+
 /// Every quantity of a point: the air in the layer of q.laws (3.2), the speeds flown, the
 /// configuration (3.5), the energy share factor (3.1) and the control case of phase P, speed law L,
 /// engine type E under the control rules R. Element by element; with num::Exact a block's numbers
@@ -212,15 +238,12 @@ Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B>& q, c
 /// @param q the point
 /// @return air, speeds, configuration and forces
 template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
-          class M, class B>
-PointValues<T> point_at(const Coefficients<C>& k, const PointQuery<T, M, B>& q) {
+          class M, class B, class S>
+PointValues<T> point_at(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q) {
   static_assert(P != Phase::Landed, "a landed state is computed as a descent");
-  PointValues<T> r;
-  r.air = q.air ? *q.air : atmosphere<Num>(q.h_m, k.atm, q.laws.above_trop);
-  r.speed = point_speeds<L, Num>(q, r.air);
-  r.config = point_configuration<P, Num>(k, q, r.speed.vcas);
-  r.f = point_forces<P, L, E, Num, R>(k, q, r.air, r.speed, r.config);
-  return r;
+  const BasicAir<T> air = q.air ? *q.air : atmosphere<Num>(q.h_m, k.atm, q.laws.above_trop);
+  const Speeds<T> speed = point_speeds<L, Num>(q, air);
+  return PointValues<T>{point_control<P, L, E, Num, R>(k, q, air, speed), air, speed};
 }
 
 }  // namespace generic
@@ -277,7 +300,8 @@ inline generic::PointQuery<double, bool> table_query(const generic::Coefficients
   const bool forced = opt.force_config && (phase == Phase::Descent || phase == Phase::Landed);
   return {h_m,           m_kg,        h_m - opt.h_field_m, generic::laws_at(k, h_m, m_kg),
           speed.is_mach, speed.vcas,  speed.mach,          0.0,
-          !speed.is_mach, forced ? generic::code(opt.config) : -1.0, std::cos(opt.bank_rad)};
+          !speed.is_mach, forced ? generic::code(opt.config) : -1.0,
+          opt.bank_rad == 0.0 ? 1.0 : std::cos(opt.bank_rad)};  // (cos 0 = 1 without the call)
 }
 
 /// Point performance with the coefficients of the flight given (the table engine computes them once).

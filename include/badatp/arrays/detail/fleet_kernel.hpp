@@ -136,11 +136,11 @@ class FleetKernel {
     gather<P, Cached>(lanes, idx, n, st);
     // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
     // atmosphere, band and laws; the first one from the cache.
-    const generic::Laws<Mask> laws = laws_of(md_);
     generic::Speeds<Block> spd;
     Rates<Block> k[4];
+    set_mode_query<P, L>(q_, b_, laws_of(md_), md_.config, 1.0, h0_);  // the mode's part of the query, once a chunk
     const Vars<Block> d = rk4_increments(Vars<Block>{h0_, x0_, v0_, m0_}, dt, [&](int s, const Vars<Block>& y, double) {
-      return stage<P, L, E, Cached>(lanes, idx, n, s, y, laws, spd);
+      return stage<P, L, E, Cached>(lanes, idx, n, s, y, spd);
     }, k);
     End e{Block(h0_ + d.h), Block(x0_ + d.x), Block(v0_ + d.v), Block(m0_ + d.m), d.m, Block()};
     // The end state: the mode's speed there (constrain_speed()), then its mode and the phase-end
@@ -148,17 +148,21 @@ class FleetKernel {
     // that of the mode's layer, which is the end state's own wherever the mode stays the same.
     if constexpr (!level) air_ = generic::atmosphere<Num>(e.h, k_.atm, Mask(md_.above_trop != 0.0));
     if constexpr (constant) {
-      if (!level) spd = generic::point_speeds<L, Num>(stage_query<P, L, Num>(b_, f_, laws, e.h, e.m, e.v, md_.config, 1.0), air_);
+      if (!level) {
+        move_stage_query<P, L, Num>(q_, b_, f_, e.h, e.m, e.v);
+        spd = generic::point_speeds<L, Num>(q_, air_);
+      }
       e.v = spd.vtas;
     }
     // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
     e.cas = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(e.v, air_));
     const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, e.h, e.m, e.v, config0_, air_, e.cas);
     const Mask ends = phase_ends<P>(k_, f_, e.h, e.x, e.m, tod_, L == SpeedLaw::Accelerate, k[3].dh, [&] {
-      generic::PointQuery<Block, Mask> q = stage_query<P, L, Num>(b_, f_, laws, e.h, e.m, e.v, md_.config, 1.0,
-                                                                  constant ? &spd : nullptr);
-      q.air = &air_;
-      return stage_values<P, L, E, Num>(k_, q).f.rocd_mps;
+      move_stage_query<P, L, Num>(q_, b_, f_, e.h, e.m, e.v, constant ? &spd : nullptr);
+      if (!constant) spd = generic::point_speeds<L, Num>(q_, air_);  // (a speed change: the end's TAS)
+      q_.air = &air_;
+      q_.speed = &spd;
+      return stage_values<P, L, E, Num>(k_, q_).f.rocd_mps;
     });
     const Mask take = in_band(e.h) && !ends && same_mode(md1, md_) && e.x < limit_;
     scatter<constant>(lanes, idx, n, dt, st, taken, take, e, spd);
@@ -174,22 +178,21 @@ class FleetKernel {
   /// in level flight at a constant law the first stage's), the point composition, the wind.
   template <Phase P, SpeedLaw L, EngineType E, bool Cached>
   Rates<Block> stage(const std::vector<FleetLane>& lanes, const int* idx, int n, int s, const Vars<Block>& y,
-                     const generic::Laws<Mask>& laws, generic::Speeds<Block>& spd) {
+                     generic::Speeds<Block>& spd) {
     constexpr bool constant = constant_speed(L);
     constexpr bool level = P == Phase::Cruise;
     if (s == 0 && Cached) air_ = c_air_;
-    else if (s == 0 || !level) air_ = generic::atmosphere<Num>(y.h, k_.atm, laws.above_trop);
+    else if (s == 0 || !level) air_ = generic::atmosphere<Num>(y.h, k_.atm, q_.laws.above_trop);
     // A constant law in level flight flies the same speed at every stage (the band's CAS in
     // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
     if (s == 0 && Cached && constant) spd = c_spd_;
     else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
     const bool given = (s > 0 && level && constant) || (s == 0 && Cached);
-    generic::PointQuery<Block, Mask> q =
-        stage_query<P, L, Num>(b_, f_, laws, y.h, y.m, y.v, md_.config, 1.0, given ? &spd : nullptr);
-    if (!given) spd = generic::point_speeds<L, Num>(q, air_);
-    q.air = &air_;
-    q.speed = &spd;
-    const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, q);
+    move_stage_query<P, L, Num>(q_, b_, f_, y.h, y.m, y.v, given ? &spd : nullptr);
+    if (!given) spd = generic::point_speeds<L, Num>(q_, air_);
+    q_.air = &air_;
+    q_.speed = &spd;
+    const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, q_);
     Rates<Block> r{sv.f.rocd_mps, sv.gs_air, sv.f.dv_dt, Block(-sv.f.fuel_kgps)};
     wind(lanes, idx, n, y.h, y.x, r.dx);
     return r;
@@ -328,6 +331,7 @@ class FleetKernel {
   BasicAir<Block> c_air_{}, air_{};
   generic::Speeds<Block> c_spd_{};
   Block c_cas_;
+  generic::PointQuery<Block, Mask, double, bool> q_{};  ///< the chunk's query (stage_query(), move_stage_query())
 };
 
 }  // namespace badatp::detail

@@ -148,41 +148,57 @@ Vars<T> rk4_increments(const Vars<T>& y0, double dt, F&& rates, Rates<T> (&k)[4]
   return Vars<T>{inc(&Rates<T>::dh), inc(&Rates<T>::dx), inc(&Rates<T>::dv), inc(&Rates<T>::dm)};
 }
 
-/// The query of a stage of mode (P, L) at altitude h [m], mass m [kg] and TAS v [m/s]: the mode's
-/// laws, its band `b` (the CAS at the mass, or the Mach; not read with `given` speeds or for a speed
-/// change), its configuration in descent (the climb's by height above the departure field, clean in
-/// cruise), the flight's facts `f` and the bank's cos φ.
+/// The part of a stage's query that its mode (P, L) fixes: the mode's laws, the law's flags (one law
+/// for all the elements), the Mach of a constant-Mach band `b`, the configuration (the mode's in
+/// descent; by the rule of its phase elsewhere: the climb's by height above the departure field, clean
+/// in cruise) and the bank's cos φ; `like` gives the arrays' size.
+template <Phase P, SpeedLaw L, class T, class B, class M, class CP>
+void set_mode_query(generic::PointQuery<T, M, CP, bool>& q, const generic::ScheduleBand<B>& b,
+                    const generic::Laws<M>& laws, const T& mode_config, const CP& cos_phi, const T& like) {
+  q.laws = laws;
+  q.is_mach = L == SpeedLaw::ConstantMach;
+  q.cas_law = L == SpeedLaw::ConstantCas;
+  if constexpr (L == SpeedLaw::ConstantMach) q.mach = num::constant_like(like, b.mach);
+  if constexpr (P == Phase::Descent) q.config = mode_config;
+  else q.config = num::constant_like(like, -1.0);
+  q.cos_phi = cos_phi;
+}
+
+/// The part of a stage's query that the stage sets: altitude h [m], mass m [kg], TAS v [m/s] (a speed
+/// change's), the height above the departure field (the climb's: the other phases fly the mode's
+/// configuration, or clean), the CAS of a constant-CAS band `b` at the mass (not read with `given`
+/// speeds). The fleet kernel keeps one query per block and mode and moves it from stage to stage.
 template <Phase P, SpeedLaw L, class Num, class T, class B, class M, class CP>
-generic::PointQuery<T, M, CP> stage_query(const generic::ScheduleBand<B>& b, const FlightFacts<B>& f,
-                                          const generic::Laws<M>& laws, const T& h, const T& m, const T& v,
-                                          const T& mode_config, const CP& cos_phi,
-                                          const generic::Speeds<T>* given = nullptr) {
-  constexpr bool cas = L == SpeedLaw::ConstantCas, mach = L == SpeedLaw::ConstantMach;
-  generic::PointQuery<T, M, CP> q{h,
-                                  m,
-                                  T(h - f.h_dep_m),
-                                  laws,
-                                  num::mask_like(h, mach),
-                                  T{},
-                                  T{},
-                                  v,
-                                  num::mask_like(h, cas),
-                                  P == Phase::Descent ? mode_config : T(num::constant_like(h, -1.0)),
-                                  cos_phi};
+void move_stage_query(generic::PointQuery<T, M, CP, bool>& q, const generic::ScheduleBand<B>& b, const FlightFacts<B>& f,
+                      const T& h, const T& m, const T& v, const generic::Speeds<T>* given = nullptr) {
+  q.h_m = h;
+  q.mass_kg = m;
+  if constexpr (P == Phase::Climb) q.h_agl_m = h - f.h_dep_m;
+  if constexpr (!constant_speed(L)) q.vtas = v;
   q.speed = given;
-  if (!given) {
-    if constexpr (cas) q.vcas = generic::band_cas<Num>(b, m);
-    if constexpr (mach) q.mach = num::constant_like(h, b.mach);
-  }
+  if constexpr (L == SpeedLaw::ConstantCas)
+    if (!given) q.vcas = generic::band_cas<Num>(b, m);
+}
+
+/// The query of a stage of mode (P, L) at altitude h [m], mass m [kg] and TAS v [m/s]
+/// (set_mode_query(), move_stage_query()): the mode's laws and configuration, its band `b` (the CAS
+/// at the mass, or the Mach; not read with `given` speeds or for a speed change), the flight's facts
+/// `f` and the bank's cos φ.
+template <Phase P, SpeedLaw L, class Num, class T, class B, class M, class CP>
+generic::PointQuery<T, M, CP, bool> stage_query(const generic::ScheduleBand<B>& b, const FlightFacts<B>& f,
+                                                const generic::Laws<M>& laws, const T& h, const T& m, const T& v,
+                                                const T& mode_config, const CP& cos_phi,
+                                                const generic::Speeds<T>* given = nullptr) {
+  generic::PointQuery<T, M, CP, bool> q{};
+  set_mode_query<P, L>(q, b, laws, mode_config, cos_phi, h);
+  move_stage_query<P, L, Num>(q, b, f, h, m, v, given);
   return q;
 }
 
 /// The physical quantities of a stage beyond its air and speeds: the forces and rates, the
 /// configuration flown and the ground speed in still air.
 template <class T>
-struct StageValues {
-  generic::Forces<T> f;
-  T config;  ///< the configuration (code())
+struct StageValues : generic::PointControl<T> {
   T gs_air;  ///< V cos γ [m/s]
 };
 
@@ -193,13 +209,15 @@ T ground_speed_still_air(const T& vtas, const T& rocd_mps) {
   return vtas * Num::sqrt(1.0 - sin_gamma * sin_gamma);
 }
 
-/// The right-hand side at a stage of mode (P, L) for engine type E: the point composition
-/// (generic::point_at(), the control cases of a flown trajectory) at the query `q` (the mode's laws,
-/// speed and configuration), and the ground speed in still air. P is Climb, Cruise or Descent.
-template <Phase P, SpeedLaw L, EngineType E, class Num, class T, class C, class M, class B>
-StageValues<T> stage_values(const generic::Coefficients<C>& k, const generic::PointQuery<T, M, B>& q) {
-  const generic::PointValues<T> v = generic::point_at<P, L, E, Num, generic::Control::Flight>(k, q);
-  return StageValues<T>{v.f, v.config, ground_speed_still_air<Num>(v.speed.vtas, v.f.rocd_mps)};
+/// The right-hand side at a stage of mode (P, L) for engine type E: the point composition at the
+/// query `q` (the mode's laws, speed and configuration) whose air and speeds the stepper has (q.air,
+/// q.speed: generic::point_control(), the control cases of a flown trajectory), and the ground speed
+/// in still air. P is Climb, Cruise or Descent.
+template <Phase P, SpeedLaw L, EngineType E, class Num, class T, class C, class M, class B, class S>
+StageValues<T> stage_values(const generic::Coefficients<C>& k, const generic::PointQuery<T, M, B, S>& q) {
+  StageValues<T> r{generic::point_control<P, L, E, Num, generic::Control::Flight>(k, q, *q.air, *q.speed), T()};
+  r.gs_air = ground_speed_still_air<Num>(q.speed->vtas, r.f.rocd_mps);
+  return r;
 }
 
 /// The laws of a mode (its numbers) as masks.
