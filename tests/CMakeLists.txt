@@ -133,20 +133,34 @@ badatp_add_test(test_flight_sweep DEMO SOURCES test_flight_sweep.cpp)
 badatp_add_test(test_fleet DEMO SOURCES test_fleet.cpp)
 badatp_add_test(test_api_edges SOURCES test_api_edges.cpp)
 
-# The README's API example, extracted from README.md at configure time, compiled and run on data/.
+# The README's C++ examples, extracted from README.md at configure time, compiled and run on data/:
+# the API example and the real-flights example (each between its begin/end markers), each with the
+# output it must print.
 file(READ ${PROJECT_SOURCE_DIR}/README.md BADATP_README)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
-string(REGEX MATCH "<!-- readme-example-begin -->[^`]*```cpp\n(.*)```[^`]*<!-- readme-example-end -->" _m "${BADATP_README}")
+function(badatp_readme_example name marker expect_var expect)
+  string(REGEX MATCH "<!-- ${marker}-begin -->[^`]*```cpp\n(.*)```[^`]*<!-- ${marker}-end -->" _m "${BADATP_README}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "README.md: no example between ${marker}-begin/end")
+  endif()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp "${CMAKE_MATCH_1}")
+  add_executable(${name} ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE badatp::loader)
+  target_compile_options(${name} PRIVATE ${BADATP_WARNINGS})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} "-D${expect_var}=${expect}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:${name}> ${PROJECT_SOURCE_DIR}/data)
+endfunction()
+badatp_readme_example(readme_example readme-example EXPECT_STDOUT "FL240 climb: TAS [0-9.]+ kt.*flight: [0-9.]+ min")
+# The real-flights example prints exactly what README shows after it (its "prints" block).
+string(REGEX MATCH "<!-- readme-real-flights-example-end -->[^`]*```\n([^`]*)```" _m "${BADATP_README}")
 if(NOT CMAKE_MATCH_1)
-  message(FATAL_ERROR "README.md: no example between readme-example-begin/end")
+  message(FATAL_ERROR "README.md: no output block after readme-real-flights-example-end")
 endif()
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp "${CMAKE_MATCH_1}")
-add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
-target_link_libraries(readme_example PRIVATE badatp::loader)
-target_compile_options(readme_example PRIVATE ${BADATP_WARNINGS})
-add_test(NAME readme_example
-         COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=FL240 climb: TAS [0-9.]+ kt.*flight: [0-9.]+ min"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:readme_example> ${PROJECT_SOURCE_DIR}/data)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_real_flights_example.expected "${CMAKE_MATCH_1}")
+badatp_readme_example(readme_real_flights_example readme-real-flights-example EXPECT_STDOUT_FILE
+                      ${CMAKE_CURRENT_BINARY_DIR}/readme_real_flights_example.expected)
+
 badatp_add_test(test_trajectory_regression DEMO SOURCES test_trajectory_regression.cpp)
 
 # Each equation of sections 3-5 is implemented on one line of the library (one physics for every

@@ -178,3 +178,40 @@ def test_readme_ensemble_example_runs():
     # physics: the longer flight takes longer and burns more (800 NM > 450 NM > 300 NM)
     t, fuel = p.set_index("id")["time_s_p50"], p.set_index("id")["fuel_kg_p50"]
     assert t["LH2"] > t["AF1"] > t["BA3"] and fuel["LH2"] > fuel["AF1"] > fuel["BA3"]
+
+
+def _real_flights_example():
+    text = README.read_text(encoding="utf-8")
+    m = re.search(r"<!-- real-flights-python-example-begin -->\s*```python\n(.*?)```\s*<!-- real-flights-python-example-end -->",
+                  text, re.S)
+    assert m, "README.md has no real-flights-python-example block"
+    namespace = {}
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(m.group(1), "README.md (real flights example)", "exec"), namespace)
+    shown = re.search(r"<!-- real-flights-python-example-end -->\s*prints\s*```\n(.*?)```", text, re.S)
+    return namespace, out.getvalue(), shown and shown.group(1)
+
+
+# Fails when: the state's phase is taken as cruise (no climb to FL330), the observed CAS is replaced by
+# the schedule's (a jump in speed at the start), the mass estimate drops reduced power or the TAS rate
+# (a mass several % off), FuelFlow integrates the wrong flow (fuel > 2 % off), or Predict starts from
+# an older state than the last observation.
+def test_readme_real_flights_example():
+    pytest.importorskip("pandas")
+    ns, printed, shown = _real_flights_example()
+    assert shown == printed, f"README shows\n{shown}\nthe example prints\n{printed}"
+    ft, kt = 0.3048, 1852 / 3600
+    s = ns["p"].samples
+    # The prediction starts at the observation (its clock, altitude, CAS) and climbs to the cleared level.
+    assert s.t_s.iloc[0] == 43200.0 and abs(s.h_m.iloc[0] - 18000 * ft) < 1e-9
+    assert abs(s.vcas.iloc[0] - 290 * kt) < 1e-9
+    assert s.t_s.iloc[-1] == pytest.approx(43200.0 + 1200.0)
+    assert abs(s.h_m.iloc[-1] - 33000 * ft) < 1e-6 and (np.diff(s.h_m) >= -1e-9).all()
+    # The ADS-B round trip against the flight it was made from (150 t).
+    truth, fuel, ahead = ns["truth"].samples, ns["fuel"], ns["ahead"]
+    assert abs(fuel.mass.iloc[0] / 150e3 - 1) < 0.01
+    t_last = (fuel.timestamp.iloc[-1] - ns["t0"]).total_seconds()
+    assert abs(fuel.fuel.iloc[-1] / np.interp(t_last, truth.t_s, truth.fuel_kg) - 1) < 0.02
+    t_end = (ahead.timestamp.iloc[-1] - ns["t0"]).total_seconds()
+    assert abs(ahead.altitude.iloc[-1] - ns["at"](t_end)) < 300.0
