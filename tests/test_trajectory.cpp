@@ -135,7 +135,7 @@ TEST_CASE("trajectory samples equal the point performance in constant-speed clim
   CHECK(checked > 1000);
 }
 
-// The scheme (trajectory.hpp, detail/integrator.hpp) is classical RK4 with every switch located by bisection to 1e-6 of
+// The scheme (trajectory.hpp, flight/detail/stepper.hpp) is classical RK4 with every switch located by bisection to 1e-6 of
 // the step and the rest of the step flown under the new law, "so the scheme keeps its order across
 // switches". Up to the first speed-band change (1,500 ft) the J2M climb has one switch, TO -> IC at
 // 400 ft (t = 9.4 s); the state at t = 32 s, a sample of every step of the study, is compared with
@@ -180,7 +180,7 @@ TEST_CASE("RK4 keeps fourth order through a located switch (J2M take-off to t = 
 // 0.02-0.62 s at dt = 8 ... 1 s, fitted orders -0.3 to 1.2): the last stage of a step cut at a
 // switch was evaluated under the new law, because the right-hand side re-decided the speed band,
 // the reduced power and h_des from the stage's altitude. Now the right-hand side of a step follows
-// its mode throughout (detail/integrator.hpp, detail/rhs.hpp). Measured on 2026-12-16 (errors of
+// its mode throughout (flight/detail/stepper.hpp, flight/detail/rhs.hpp). Measured on 2026-12-16 (errors of
 // the landing time and the fuel against dt = 0.25 s, printed by this test): at dt = 8 s at most
 // 2.5e-3 s and 4.0e-3 kg (A306, 6678 kg: 5.9e-7 of the fuel), at dt = 1 s at most 5.7e-6 s and
 // 6.7e-6 kg, with the TOD given or solved. Required, with a margin of about 4: every error at
@@ -201,7 +201,7 @@ TEST_CASE("whole-flight totals at dt = 8 s agree with dt = 0.25 s to 1e-2 s and 
   }
 }
 
-// What the event location promises (detail/integrator.hpp): RK4's fourth order across switches, down to
+// What the event location promises (flight/detail/stepper.hpp): RK4's fourth order across switches, down to
 // the floor set by the location tolerance (1e-6 of the step per switch; some 40 switches per
 // flight: of order 1e-5 s at dt = 1 s). Required for the flights with an explicit top of descent
 // (with a solved TOD the secant's 0.05 NM tolerance masks the order): a fitted order of at least

@@ -1,6 +1,7 @@
 # Every public header must compile on its own (self-contained, no missing includes) as strict
 # C++17, whatever CMAKE_CXX_STANDARD the rest of the build uses. The scalar core compiles without
-# Eigen on the include path (badatp::badatp only); the Eigen-array headers with badatp::arrays. One generated TU per header,
+# Eigen on the include path (badatp::badatp only); the Eigen-array headers with badatp::arrays; the
+# route headers (GeographicLib) with badatp::route. One generated TU per header,
 # each including its header twice (checks the include guard). A failure breaks the normal build;
 # the ctest entry `header_check` re-runs that build so the result is also visible in ctest.
 file(GLOB_RECURSE _badatp_public_headers CONFIGURE_DEPENDS
@@ -11,8 +12,11 @@ list(SORT _badatp_public_headers)
 set(_badatp_eigen_headers badatp/arrays.hpp)
 file(GLOB_RECURSE _badatp_arrays_headers RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/badatp/arrays/*.hpp")
 list(APPEND _badatp_eigen_headers ${_badatp_arrays_headers})
+# The headers that need GeographicLib (badatp::route).
+set(_badatp_route_headers badatp/lateral/route.hpp badatp/lateral/route_prediction.hpp)
 set(_badatp_header_tus)
 set(_badatp_eigen_tus)
+set(_badatp_route_tus)
 foreach(header IN LISTS _badatp_public_headers)
   string(MAKE_C_IDENTIFIER "${header}" stem)
   set(tu "${CMAKE_CURRENT_BINARY_DIR}/tu/${stem}.cpp")
@@ -23,6 +27,8 @@ foreach(header IN LISTS _badatp_public_headers)
 " @ONLY)
   if(header IN_LIST _badatp_eigen_headers)
     list(APPEND _badatp_eigen_tus "${tu}")
+  elseif(header IN_LIST _badatp_route_headers)
+    list(APPEND _badatp_route_tus "${tu}")
   else()
     list(APPEND _badatp_header_tus "${tu}")
   endif()
@@ -39,9 +45,14 @@ if(_badatp_header_tus)
   set_target_properties(badatp_header_check_arrays PROPERTIES
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   target_compile_options(badatp_header_check_arrays PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  add_library(badatp_header_check_route OBJECT ${_badatp_route_tus})
+  target_link_libraries(badatp_header_check_route PRIVATE badatp::route)
+  set_target_properties(badatp_header_check_route PROPERTIES
+    CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(badatp_header_check_route PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
   add_test(NAME header_check
            COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --config $<CONFIG>
-                   --target badatp_header_check badatp_header_check_arrays)
+                   --target badatp_header_check badatp_header_check_arrays badatp_header_check_route)
   set_tests_properties(header_check PROPERTIES LABELS "packaging" TIMEOUT 300)
 endif()

@@ -232,8 +232,9 @@ inline FlightSetup observed_setup(const AircraftModel& ac, const ObservedState& 
 /// @throws PredictionError when no profile exists (e.g. the remaining distance is too short)
 inline Prediction predict_from_state(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
                                      const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {}) {
-  if (rq.plan) throw FlightSetupError("plan", "plan: a flight plan is flown from a state by predict_from_state() of "
-                                              "badatp/lateral/route_prediction.hpp");
+  if (rq.plan)
+    throw FlightSetupError("plan", "plan: a flight plan is flown from a state by predict_from_state_on_route() of "
+                                   "badatp/lateral/route_prediction.hpp");
   bool destination = false;
   const FlightSetup s = detail::observed_setup(ac, x, rq, r, destination);
   check_observed_state(ac, gl, x, s, r);

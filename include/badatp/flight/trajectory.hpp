@@ -3,7 +3,7 @@
 /// along the airline procedures of section 4, from take-off to landing.
 ///
 /// The scheme (RK4 with every switch of the piecewise right-hand side located inside its step) is
-/// described in detail/integrator.hpp; the right-hand side is the generic model (detail/rhs.hpp), the
+/// described in flight/detail/stepper.hpp; the right-hand side is the generic model (detail/rhs.hpp), the
 /// same code that the fleet (fleet.hpp) evaluates for many aircraft at once.
 #pragma once
 

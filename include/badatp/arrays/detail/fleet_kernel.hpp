@@ -4,10 +4,11 @@
 // group, no per-element branches on any of them), gathering a group's aircraft into blocks of up
 // to num::kBlockSize on the stack, the RK4 of a block, and scattering the steps it could take back.
 // The physics is not: the step is detail::rk4_increments(), every stage is detail::stage_values()
-// (the point composition generic::point_at()), the mode at the end of the step is detail::mode_at()
-// and the end of the phase detail::phase_ends(): the functions that the scalar step() evaluates
-// for one aircraft, here on arrays. With the exact numeric policy the block's numbers are therefore those of step(), bit for
-// bit; with num::Fast the transcendental functions are Eigen's vectorised ones.
+// (the point composition: generic::point_control(), point_at()'s last steps), the mode at the end of
+// the step is detail::mode_at() and the end of the phase detail::phase_ends(): the functions that
+// the scalar step() evaluates for one aircraft, here on arrays. With the exact numeric policy the
+// block's numbers are therefore those of step(), bit for bit; with num::Fast the transcendental
+// functions are Eigen's vectorised ones.
 //
 // A block integrates one RK4 piece per aircraft under the mode it had at the start of the step. An
 // aircraft whose mode changes or whose phase ends inside the step (a speed band, the crossover,

@@ -1,6 +1,7 @@
 // Internal: the right-hand side at one state under one mode: the stage's query (rhs.hpp), the air,
-// the speeds flown, a route's bank and wind triangle, and the point composition (generic::point_at()
-// with the control cases of a flown trajectory). What the stepper integrates and what a sample shows.
+// the speeds flown, a route's bank and wind triangle, and the point composition (generic::point_control()
+// of point_at(), with the control cases of a flown trajectory). What the stepper integrates and what
+// a sample shows.
 #pragma once
 
 #include <cmath>

@@ -1,8 +1,8 @@
 // Internal: what the trajectory integrator does at a state, generic over the number type, for one
 // aircraft (double: step(), predict()) and a block of aircraft (arrays: the fleet kernel): the
-// query of a stage and its right-hand side (the point composition, generic::point_at()), the RK4
-// step, the discrete mode of a state (mode_at()) and the end of its phase (phase_ends()). Both paths
-// make the same floating-point operations through these functions.
+// query of a stage and its right-hand side (the point composition: generic::point_control(),
+// point_at()'s last steps), the RK4 step, the discrete mode of a state (mode_at()) and the end of its
+// phase (phase_ends()). Both paths make the same floating-point operations through these functions.
 #pragma once
 
 #include "badatp/model/airspeed.hpp"
