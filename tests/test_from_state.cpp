@@ -300,3 +300,119 @@ TEST_CASE("the fleet takes an airborne aircraft and steps it bit for bit with st
   CHECK(fleet.stats().vectorised > 0);
   for (const State& s : states) CHECK(s.phase == Phase::Landed);
 }
+
+namespace {
+
+/// An A306 observed at `fl` at 300 kt CAS with the vertical rate `vs_fpm`.
+ObservedState a306_at(double fl, double vs_fpm) {
+  ObservedState x;
+  x.h_m = units::fl_to_m(fl);
+  x.vcas = units::kt_to_mps(300);
+  x.rocd_mps = units::fpm_to_mps(vs_fpm);
+  return x;
+}
+
+/// The highest altitude of a prediction's samples [m].
+double highest_m(const Prediction& p) {
+  double h = -HUGE_VAL;
+  for (const Sample& a : p.samples) h = std::max(h, a.h_m);
+  return h;
+}
+
+}  // namespace
+
+// A remaining distance shorter than the climb to the cleared level and the descent need (an ADS-B
+// state near the destination with a stale or too high cleared level): a climbing state levels off at
+// its altitude and the top of descent is solved from there, so it still lands at the destination.
+// Measured: the climb to FL330 and the descent need 196 NM; levelled off at FL120 it lands within
+// 0.1 NM of the 70 NM left.
+// Fails when: the fallback is dropped (DistanceTooShortError), the level-off climbs on, or the note
+// does not say so; with ShortDistance::Throw when it does not throw.
+TEST_CASE("from_state_short_distance_climb_levels_off_at_the_observed_altitude", "[from_state][short]") {
+  const AircraftModel& ac = badatp::test::a306();
+  const Globals& gl = badatp::test::data_globals();
+  const ObservedState x = a306_at(120, 2000);
+  FlightRequest rq;
+  rq.cruise_fl = 330;
+  rq.distance_nm = 70;
+  const Prediction p = predict_from_state(ac, gl, x, rq);
+  INFO(p.note);
+  CHECK(p.samples.back().phase == Phase::Landed);
+  CHECK(std::fabs(p.landing_error_m) < 0.1 * units::nm);
+  CHECK(highest_m(p) <= x.h_m + 1e-6);
+  CHECK(p.cruise_h_m == Approx(x.h_m).margin(1e-6));
+  CHECK_THAT(p.note, Catch::Contains("distance too short") && Catch::Contains("levelled off at FL120, the observed altitude"));
+  FromStateOptions strict;
+  strict.short_distance = ShortDistance::Throw;
+  CHECK_THROWS_AS(predict_from_state(ac, gl, x, rq, 1.0, strict), DistanceTooShortError);
+}
+
+// Too short even for the descent from the observed altitude: the descent starts at the state and
+// lands beyond the destination, which the note and landing_error_m say (a prediction, not an error).
+// Fails when: it throws, climbs first, or lands short; or the note or the horizon's cut are lost.
+TEST_CASE("from_state_short_distance_descends_from_the_state_and_lands_beyond", "[from_state][short]") {
+  const AircraftModel& ac = badatp::test::a306();
+  const Globals& gl = badatp::test::data_globals();
+  FlightRequest rq;
+  rq.cruise_fl = 330;
+  rq.distance_nm = 15;
+  for (const double vs : {2000.0, 0.0, -1500.0}) {  // climbing, level below the level, descending (to the field)
+    const ObservedState x = a306_at(120, vs);
+    const Prediction p = predict_from_state(ac, gl, x, rq);
+    INFO("vs " << vs << " fpm: " << p.note << ", landing error " << p.landing_error_m / units::nm << " NM");
+    CHECK(p.samples.back().phase == Phase::Landed);
+    CHECK(p.landing_error_m > 1.0 * units::nm);
+    CHECK(highest_m(p) <= x.h_m + 1e-6);
+    CHECK_THAT(p.note, Catch::Contains("NM beyond the destination"));
+    if (vs >= 0) CHECK_THAT(p.note, Catch::Contains("descending from the observed state at FL120"));
+  }
+  // Above a cleared level on the way, too close to hold it: down through it.
+  ObservedState high = a306_at(330, -1500);
+  high.vcas = NAN;
+  high.mach = 0.79;
+  rq.cruise_fl = 250;
+  rq.distance_nm = 60;
+  const Prediction d = predict_from_state(ac, gl, high, rq);
+  INFO(d.note);
+  CHECK(d.samples.back().phase == Phase::Landed);
+  CHECK(d.landing_error_m > 1.0 * units::nm);
+  CHECK(std::none_of(d.samples.begin(), d.samples.end(), [](const Sample& a) { return a.phase == Phase::Cruise; }));
+  CHECK_THAT(d.note, Catch::Contains("descending from the observed state at FL330"));
+  // With a horizon: cut there, the fallback noted.
+  FromStateOptions r;
+  r.horizon_s = 300.0;
+  const Prediction h = predict_from_state(ac, gl, high, rq, 1.0, r);
+  CHECK(h.samples.back().t_s == Approx(300.0).margin(1e-9));
+  CHECK_THAT(h.note, Catch::Contains("descending from the observed state"));
+}
+
+// The same on a flight plan's route: a state level at FL250 a few minutes before the destination of
+// the A306's plan (where its own flight descends already) descends from the state along the route.
+// Fails when: the route's fallback is missing (DistanceTooShortError), or the positions beyond the
+// destination are not finite.
+TEST_CASE("from_state_short_distance_on_a_route_descends_from_the_state", "[from_state][short][route]") {
+  const AircraftModel& ac = badatp::test::a306();
+  const Globals& gl = badatp::test::data_globals();
+  const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json");
+  FlightRequest rq;
+  rq.plan = &lp.plan;
+  const Prediction whole = predict(ac, gl, setup_flight(ac, rq));
+  const Sample* x = cuts(whole, {0.97}).front();
+  ObservedState o = observed(*x);
+  o.h_m = units::fl_to_m(250);
+  o.vtas = NAN;
+  o.vcas = units::kt_to_mps(300);
+  o.rocd_mps = 0.0;
+  rq.cruise_fl = 250;
+  const Prediction p = predict_from_state_on_route(ac, gl, o, rq);
+  INFO(p.note);
+  CHECK(p.samples.back().phase == Phase::Landed);
+  CHECK(p.landing_error_m > 1.0 * units::nm);
+  CHECK_THAT(p.note, Catch::Contains("descending from the observed state at FL250"));
+  CHECK(std::all_of(p.samples.begin(), p.samples.end(),
+                    [](const Sample& a) { return std::isfinite(a.lat_deg) && std::isfinite(a.lon_deg); }));
+  const AirborneFlight a = airborne_flight(ac, gl, o, rq);
+  CHECK(a.state.phase == Phase::Descent);
+  CHECK(a.state.tod_m == 0.0);
+  CHECK(a.prediction.samples.size() == p.samples.size());
+}

@@ -583,7 +583,7 @@ class Aircraft:
         mass_low_kg, mass_nominal_kg, mass_high_kg: the table's masses [kg] (None: 1.2 m_min rounded to kg, m_ref, m_max).
         """
 
-    def predict_from_state(self, h_m: float, *, t_s: float = 0.0, vtas_mps: float | None = None, vcas_mps: float | None = None, mach: float | None = None, ground_speed_mps: float | None = None, track_deg: float | None = None, wind_east_mps: float = 0.0, wind_north_mps: float = 0.0, rocd_mps: float = 0.0, lat_deg: float | None = None, lon_deg: float | None = None, mass_kg: float | None = None, cruise_fl: float | None = None, distance_nm: float | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None, horizon_s: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> Prediction:
+    def predict_from_state(self, h_m: float, *, t_s: float = 0.0, vtas_mps: float | None = None, vcas_mps: float | None = None, mach: float | None = None, ground_speed_mps: float | None = None, track_deg: float | None = None, wind_east_mps: float = 0.0, wind_north_mps: float = 0.0, rocd_mps: float = 0.0, lat_deg: float | None = None, lon_deg: float | None = None, mass_kg: float | None = None, cruise_fl: float | None = None, distance_nm: float | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None, horizon_s: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False, short_distance: str = 'adapt') -> Prediction:
         """
         Predict from an observed airborne state: h_m pressure altitude [m], one airspeed (vtas_mps, else vcas_mps,
         else mach, else ground_speed_mps with track_deg and the wind wind_east_mps/wind_north_mps [m/s]), rocd_mps
@@ -595,7 +595,10 @@ class Aircraft:
         {'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}}, e.g. the observed CAS/Mach). The phase: at the
         cleared level (+-300 ft) cruise, below it climb, above it a descent to it, descending (< -300 fpm) towards
         the destination the descent; the aircraft joins its schedule from the observed speed. horizon_s: stop
-        that long after the observation (None: at the landing). Returns a Prediction; ValueError naming the field,
+        that long after the observation (None: at the landing). short_distance: a remaining distance shorter than
+        the profile needs: 'adapt' (a climb levels off at the observed altitude; if that is still too long, or not
+        climbing, the descent starts at the state and may land beyond the destination; the Prediction's note says
+        which) or 'raise' (PredictionError, as Aircraft.predict). Returns a Prediction; ValueError naming the field,
         the value and the allowed range for a state or request that cannot be flown.
         """
 

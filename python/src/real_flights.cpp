@@ -74,7 +74,7 @@ ObservedState observed_state_of(nb::handle state) {
 namespace {
 
 nb::object predict_from_state_py(const AircraftHandle& ac, const StateArgs& sa, const FlightArgs& fa, nb::handle horizon,
-                                 double dt) {
+                                 double dt, const std::string& short_distance) {
   const ObservedState x0 = observed_state(sa);
   PyFlight s = flight_request(fa);
   ObservedState x = x0;
@@ -82,6 +82,9 @@ nb::object predict_from_state_py(const AircraftHandle& ac, const StateArgs& sa, 
   FromStateOptions r;
   r.horizon_s = opt_number(horizon, "horizon_s", HUGE_VAL);
   if (!(r.horizon_s > 0)) throw nb::value_error(("horizon_s must be positive, got " + num_text(r.horizon_s)).c_str());
+  if (short_distance != "adapt" && short_distance != "raise")
+    throw nb::value_error(("short_distance must be 'adapt' or 'raise', got '" + short_distance + "'").c_str());
+  r.short_distance = short_distance == "adapt" ? ShortDistance::Adapt : ShortDistance::Throw;
   finite(dt, "dt");
   const FlightRequest rq = s.request_of();
   Prediction p;
@@ -173,7 +176,10 @@ const char* kPredictFromStateDoc =
     "{'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}}, e.g. the observed CAS/Mach). The phase: at the\n"
     "cleared level (+-300 ft) cruise, below it climb, above it a descent to it, descending (< -300 fpm) towards\n"
     "the destination the descent; the aircraft joins its schedule from the observed speed. horizon_s: stop\n"
-    "that long after the observation (None: at the landing). Returns a Prediction; ValueError naming the field,\n"
+    "that long after the observation (None: at the landing). short_distance: a remaining distance shorter than\n"
+    "the profile needs: 'adapt' (a climb levels off at the observed altitude; if that is still too long, or not\n"
+    "climbing, the descent starts at the state and may land beyond the destination; the Prediction's note says\n"
+    "which) or 'raise' (PredictionError, as Aircraft.predict). Returns a Prediction; ValueError naming the field,\n"
     "the value and the allowed range for a state or request that cannot be flown.";
 
 void bind_geodesic(nb::module_& m) {
@@ -199,11 +205,11 @@ void bind_predict_from_state(nb::class_<AircraftHandle>& aircraft) {
          nb::handle gs, nb::handle track, nb::handle we, nb::handle wn, nb::handle rocd, nb::handle lat, nb::handle lon,
          nb::handle mass, nb::handle cruise_fl, nb::handle distance_nm, nb::handle flight_plan, nb::handle isa,
          nb::handle wind, nb::handle weather, nb::handle weather_time, nb::handle speeds, nb::handle horizon, double dt,
-         nb::handle model, bool reduced_power, bool expedited) {
+         nb::handle model, bool reduced_power, bool expedited, const std::string& short_distance) {
         return predict_from_state_py(ac, StateArgs{t_s, h_m, vtas, vcas, mach, gs, track, we, wn, rocd, lat, lon},
                                      FlightArgs{cruise_fl, distance_nm, mass, isa, wind, flight_plan, weather, weather_time,
                                                 model, reduced_power, expedited, speeds},
-                                     horizon, dt);
+                                     horizon, dt, short_distance);
       },
       "h_m"_a, nb::kw_only(), "t_s"_a = 0.0, "vtas_mps"_a = nb::none(), "vcas_mps"_a = nb::none(), "mach"_a = nb::none(),
       "ground_speed_mps"_a = nb::none(), "track_deg"_a = nb::none(), "wind_east_mps"_a = 0.0, "wind_north_mps"_a = 0.0,
@@ -211,7 +217,7 @@ void bind_predict_from_state(nb::class_<AircraftHandle>& aircraft) {
       "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "flight_plan"_a = nb::none(), "isa_dev_K"_a = nb::none(),
       "wind"_a = nb::none(), "weather"_a = nb::none(), "weather_time"_a = nb::none(), "speeds"_a = nb::none(),
       "horizon_s"_a = nb::none(), "dt"_a = 1.0, "model"_a = nb::none(), "reduced_power"_a = true,
-      "expedited_descent"_a = false,
+      "expedited_descent"_a = false, "short_distance"_a = "adapt",
       nb::sig("def predict_from_state(self, h_m: float, *, t_s: float = 0.0, vtas_mps: float | None = None, "
               "vcas_mps: float | None = None, mach: float | None = None, ground_speed_mps: float | None = None, "
               "track_deg: float | None = None, wind_east_mps: float = 0.0, wind_north_mps: float = 0.0, "
@@ -222,7 +228,7 @@ void bind_predict_from_state(nb::class_<AircraftHandle>& aircraft) {
               "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
               "weather_time: str | float | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None, "
               "horizon_s: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, "
-              "expedited_descent: bool = False) -> Prediction"),
+              "expedited_descent: bool = False, short_distance: str = 'adapt') -> Prediction"),
       kPredictFromStateDoc);
 }
 

@@ -44,6 +44,25 @@ def test_horizon_and_open_ended_flight(ac):
         ac.predict_from_state(4000.0, vcas_mps=150.0, cruise_fl=310)
 
 
+# A remaining distance too short for the climb to the cleared level and the descent: 'adapt' (the
+# default) levels a climb off at the observed altitude and says so in the note; 'raise' gives the
+# PredictionError of Aircraft.predict; too short even for the descent, it lands beyond the destination.
+# Fails when: the binding drops short_distance, maps it the wrong way round, or loses the note.
+def test_short_remaining_distance_levels_off_or_descends(ac):
+    state = dict(vcas_mps=300 * KT, rocd_mps=2000 * FPM, cruise_fl=330)
+    p = ac.predict_from_state(12000 * FT, distance_nm=70, **state)
+    assert "levelled off at FL120, the observed altitude" in p.note
+    assert p.samples["h_m"].max() <= 12000 * FT + 1e-6 and badatp.PHASES[p.samples["phase"].iloc[-1]] == "landed"
+    assert abs(p.landing_error_m) < 0.1 * 1852.0
+    with pytest.raises(badatp.PredictionError, match="distance too short"):
+        ac.predict_from_state(12000 * FT, distance_nm=70, short_distance="raise", **state)
+    q = ac.predict_from_state(12000 * FT, distance_nm=15, **state)
+    assert "descending from the observed state at FL120" in q.note and "NM beyond the destination" in q.note
+    assert q.landing_error_m > 1852.0
+    with pytest.raises(ValueError, match="short_distance must be 'adapt' or 'raise', got 'ignore'"):
+        ac.predict_from_state(12000 * FT, distance_nm=15, short_distance="ignore", **state)
+
+
 # Fails when: a field's check is dropped from the core, or its message loses the value or the range.
 def test_bad_states_name_the_field_value_and_range(ac):
     with pytest.raises(ValueError, match=r"h_m: 45000 ft is above the ceiling h_MO = 41000 ft"):

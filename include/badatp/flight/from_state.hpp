@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "badatp/flight/setup.hpp"
 #include "badatp/flight/trajectory.hpp"
@@ -38,6 +39,15 @@ struct ObservedState {
   double lon_deg = NAN;        ///< longitude [deg]
 };
 
+/// What a prediction from a state does when the remaining distance is shorter than the profile of its
+/// intent needs (the climb to the cleared level, or the level held, and the descent from it).
+enum class ShortDistance {
+  Adapt,  ///< a climbing state levels off at its altitude (the top of descent solved from there); when that is
+          ///< still too long, or the state is not climbing, the descent starts at the state (landing beyond the
+          ///< destination); Prediction::note says which
+  Throw,  ///< DistanceTooShortError, as predict() from the departure field
+};
+
 /// How the phase of an observed state is decided and where the prediction stops.
 struct FromStateOptions {
   double level_tol_m = 300.0 * units::ft;  ///< within this of the cleared level: at the level (cruise)
@@ -46,6 +56,7 @@ struct FromStateOptions {
   double speed_tol = 0.10;      ///< a speed beyond [V_stall, V_MO/M_MO] by more than this fraction is an error
   double ceiling_tol_m = 500.0 * units::ft;  ///< an altitude above h_MO by more than this is an error
   double field_tol_m = 100.0 * units::ft;    ///< an altitude below the destination field by more than this is an error
+  ShortDistance short_distance = ShortDistance::Adapt;  ///< a remaining distance too short for the profile
 };
 
 /// The TAS [m/s] of an observation and which quantity gave it.
@@ -212,6 +223,62 @@ inline FlightSetup observed_setup(const AircraftModel& ac, const ObservedState& 
   return s;
 }
 
+/// How a prediction from a state is flown: as observed, levelled off at the observed altitude (the
+/// cleared level replaced by it), or descending to the destination from the state.
+enum class FromStateAttempt { AsObserved, LevelOff, DescendNow };
+
+/// The request of an attempt: levelling off, the cleared level is the observed altitude.
+inline FlightRequest attempt_request(FlightRequest rq, const ObservedState& x, FromStateAttempt a) {
+  if (a == FromStateAttempt::LevelOff) rq.cruise_fl = units::m_to_ft(x.h_m) / 100.0;
+  return rq;
+}
+
+/// The state of an attempt: descending from the state, it is the descent to the destination (its top
+/// of descent here, no level held on the way) in its configuration of 3.5 (b).
+inline void apply_attempt(const AircraftModel& ac, const Globals& gl, const FlightSetup& s, FromStateAttempt a, State& st) {
+  if (a != FromStateAttempt::DescendNow || (st.phase == Phase::Descent && st.tod_m == 0.0)) return;
+  st.phase = Phase::Descent;
+  st.tod_m = 0.0;
+  const double cas = tas_to_cas(st.vtas, atmosphere(st.h_m, s.env.atmosphere));
+  st.config = descent_configuration(st.h_m - s.env.h_destination_m, cas, st.mass_kg, ac.opf, gl);
+}
+
+/// Add a clause to a prediction's note.
+inline void add_note(Prediction& p, const std::string& what) { p.note += (p.note.empty() ? "" : "; ") + what; }
+
+/// A prediction from a state with the fallbacks of FromStateOptions::short_distance. `fly(rq, attempt,
+/// phase)` flies the request's attempt from the state, `phase` receiving the observed phase;
+/// `prediction_of` gives the Prediction of its result. A landing beyond the destination is noted.
+template <class Fly, class Of>
+auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const FromStateOptions& r, Fly&& fly,
+                         Of&& prediction_of) {
+  Phase phase = Phase::Cruise;
+  auto landed_beyond = [&](auto&& result) {
+    Prediction& p = prediction_of(result);
+    if (!p.samples.empty() && p.samples.back().phase == Phase::Landed && p.landing_error_m > kLandingTol)
+      add_note(p, "lands " + number_text(std::round(p.landing_error_m / units::nm * 10) / 10) +
+                      " NM beyond the destination (the remaining distance is shorter than the descent needs)");
+    return std::forward<decltype(result)>(result);
+  };
+  try {
+    return landed_beyond(fly(rq, FromStateAttempt::AsObserved, phase));
+  } catch (const DistanceTooShortError& e) {
+    if (r.short_distance == ShortDistance::Throw) throw;
+    const std::string why = "from the observed state, " + std::string(e.what());
+    if (phase == Phase::Climb) {
+      try {
+        auto level = fly(rq, FromStateAttempt::LevelOff, phase);
+        add_note(prediction_of(level), why + ": levelled off at " + fl_text(x.h_m) + ", the observed altitude");
+        return landed_beyond(std::move(level));
+      } catch (const DistanceTooShortError&) {  // the descent from here alone is longer: descend now
+      }
+    }
+    auto now = fly(rq, FromStateAttempt::DescendNow, phase);
+    add_note(prediction_of(now), why + ": descending from the observed state at " + fl_text(x.h_m));
+    return landed_beyond(std::move(now));
+  }
+}
+
 }  // namespace detail
 
 /// Predict a flight over a distance from an observed airborne state: the flight set up from the
@@ -219,7 +286,9 @@ inline FlightSetup observed_setup(const AircraftModel& ac, const ObservedState& 
 /// speed overrides; the observation's mass), the state checked (check_observed_state()) and placed
 /// in its phase (airborne_state()), then flown ahead to the rules' horizon or to the landing, the top
 /// of descent solved so that it lands at the remaining distance. Without a distance the flight holds
-/// its level after the climb (a finite horizon is needed). Samples continue the observation's clock.
+/// its level after the climb (a finite horizon is needed). A remaining distance too short for that
+/// profile is flown as the rules' short_distance says (a level-off at the observed altitude, else the
+/// descent from the state, with a note). Samples continue the observation's clock.
 /// @param ac the aircraft model
 /// @param gl the global parameters
 /// @param x the observation
@@ -229,18 +298,25 @@ inline FlightSetup observed_setup(const AircraftModel& ac, const ObservedState& 
 /// @param r the phase rules and the horizon
 /// @return the prediction from the state (climb, cruise and descent totals from it)
 /// @throws FlightSetupError for a request or a state that cannot be flown (names the field)
-/// @throws PredictionError when no profile exists (e.g. the remaining distance is too short)
+/// @throws PredictionError when no profile exists; DistanceTooShortError for a remaining distance too
+///         short for the profile only with ShortDistance::Throw (the default adapts: see ShortDistance)
 inline Prediction predict_from_state(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
                                      const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {}) {
   if (rq.plan)
     throw FlightSetupError("plan", "plan: a flight plan is flown from a state by predict_from_state_on_route() of "
                                    "badatp/lateral/route_prediction.hpp");
-  bool destination = false;
-  const FlightSetup s = detail::observed_setup(ac, x, rq, r, destination);
-  check_observed_state(ac, gl, x, s, r);
-  check_flight(ac, s.intent, s.env, dt);
-  detail::Flight f(ac, gl, s.intent, s.env);
-  return detail::continue_flight(f, airborne_state(ac, gl, x, s, destination, r), dt, x.t_s + r.horizon_s);
+  auto fly = [&](const FlightRequest& q, detail::FromStateAttempt a, Phase& phase) {
+    bool destination = false;
+    const FlightSetup s = detail::observed_setup(ac, x, detail::attempt_request(q, x, a), r, destination);
+    check_observed_state(ac, gl, x, s, r);
+    check_flight(ac, s.intent, s.env, dt);
+    detail::Flight f(ac, gl, s.intent, s.env);
+    State st = airborne_state(ac, gl, x, s, destination, r);
+    if (a == detail::FromStateAttempt::AsObserved) phase = st.phase;
+    detail::apply_attempt(ac, gl, s, a, st);
+    return detail::continue_flight(f, st, dt, x.t_s + r.horizon_s);
+  };
+  return detail::with_short_distance(x, rq, r, fly, [](Prediction& p) -> Prediction& { return p; });
 }
 
 }  // namespace badatp

@@ -79,6 +79,14 @@ struct PredictionError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The PredictionError of a remaining distance too short for the profile of the intent (the climb to
+/// the cruise level and the descent need more): predict_from_state() catches it and flies the
+/// fallback of FromStateOptions::short_distance.
+struct DistanceTooShortError : PredictionError {
+  /// The constructors of PredictionError (the message is the reason).
+  using PredictionError::PredictionError;
+};
+
 /// Totals of one phase.
 struct PhaseTotals {
   /// @var time_s

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -557,37 +558,21 @@ struct AirborneFlight {
   Prediction prediction;       ///< the prediction from the state (to the options' horizon)
 };
 
-/// A flight from an observed state (see AirborneFlight): over a distance (or open-ended) as
-/// predict_from_state(), on a flight plan joined at its next waypoint from the observed position
-/// (remaining_plan()) with the route built from flights from the state.
-/// @param ac the aircraft model
-/// @param gl the global parameters
-/// @param x the observation (its latitude and longitude are needed with a plan)
-/// @param rq what remains of the intent (the plan or the remaining distance, the cleared level as cruise_fl, …)
-/// @param dt the time step [s], > 0 and finite
-/// @param r the phase rules and the horizon
-/// @param opt the route's options (its start is the observed state)
-/// @return the set-up, route, state and prediction
-/// @throws FlightSetupError for a request or a state that cannot be flown (names the field)
-/// @throws FlightPlanError for a plan the aircraft cannot fly
-/// @throws PredictionError when no profile exists
-inline AirborneFlight airborne_flight(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
-                                      const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {},
-                                      RouteOptions opt = {}) {
+namespace detail {
+
+/// airborne_flight() of one attempt (FromStateAttempt) of a request whose plan is the remaining one;
+/// `phase` receives the observed state's phase before the flight (which may throw) is flown.
+inline AirborneFlight airborne_flight_of(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
+                                         const FlightRequest& q, double dt, const FromStateOptions& r,
+                                         RouteOptions opt, FromStateAttempt how, Phase& phase) {
   AirborneFlight a;
-  FlightRequest q = rq;
-  FlightPlan rest;
-  if (rq.plan) {
-    if (!(std::fabs(x.lat_deg) <= 90.0) || !std::isfinite(x.lon_deg))
-      throw FlightSetupError("lat_deg", "lat_deg, lon_deg: a flight plan is joined from the observed position: give it");
-    rest = remaining_plan(*rq.plan, x.lat_deg, x.lon_deg);
-    q.plan = &rest;
-  }
   bool destination = true;
   a.setup = detail::observed_setup(ac, x, q, r, destination);
   const FlightSetup& s = a.setup;
   check_observed_state(ac, gl, x, s, r);
   a.state = airborne_state(ac, gl, x, s, destination, r);
+  if (how == FromStateAttempt::AsObserved) phase = a.state.phase;
+  apply_attempt(ac, gl, s, how, a.state);
   if (!s.plan) {
     check_flight(ac, s.intent, s.env, dt);
     detail::Flight f(ac, gl, s.intent, s.env);
@@ -602,6 +587,37 @@ inline AirborneFlight airborne_flight(const AircraftModel& ac, const Globals& gl
   }
   if (a.state.tod_m != 0.0) a.state.tod_m = s.intent.tod_distance_m >= 0 ? s.intent.tod_distance_m : a.prediction.tod_dist_m;
   return a;
+}
+
+}  // namespace detail
+
+/// A flight from an observed state (see AirborneFlight): over a distance (or open-ended) as
+/// predict_from_state(), on a flight plan joined at its next waypoint from the observed position
+/// (remaining_plan()) with the route built from flights from the state.
+/// @param ac the aircraft model
+/// @param gl the global parameters
+/// @param x the observation (its latitude and longitude are needed with a plan)
+/// @param rq what remains of the intent (the plan or the remaining distance, the cleared level as cruise_fl, …)
+/// @param dt the time step [s], > 0 and finite
+/// @param r the phase rules and the horizon
+/// @param opt the route's options (its start is the observed state)
+/// @return the set-up, route, state and prediction
+/// @throws FlightSetupError for a request or a state that cannot be flown (names the field)
+/// @throws FlightPlanError for a plan the aircraft cannot fly
+/// @throws PredictionError when no profile exists (a remaining distance too short: see ShortDistance)
+inline AirborneFlight airborne_flight(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
+                                      const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {},
+                                      RouteOptions opt = {}) {
+  if (rq.plan && (!(std::fabs(x.lat_deg) <= 90.0) || !std::isfinite(x.lon_deg)))
+    throw FlightSetupError("lat_deg", "lat_deg, lon_deg: a flight plan is joined from the observed position: give it");
+  const std::optional<FlightPlan> rest =
+      rq.plan ? std::optional<FlightPlan>(remaining_plan(*rq.plan, x.lat_deg, x.lon_deg)) : std::nullopt;
+  auto fly = [&](const FlightRequest& attempt, detail::FromStateAttempt how, Phase& phase) {
+    FlightRequest q = detail::attempt_request(attempt, x, how);
+    if (rest) q.plan = &*rest;
+    return detail::airborne_flight_of(ac, gl, x, q, dt, r, opt, how, phase);
+  };
+  return detail::with_short_distance(x, rq, r, fly, [](AirborneFlight& a) -> Prediction& { return a.prediction; });
 }
 
 /// Predict a flight from an observed airborne state (from_state.hpp) on what remains of a flight

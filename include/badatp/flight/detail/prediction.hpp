@@ -160,7 +160,7 @@ inline double solve_top_of_descent(DescentTrials& trials, double distance_m, dou
   double t0 = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
   double f0 = miss(t0);
   if (t0 <= toc.dist_m && f0 > kLandingTol)
-    throw PredictionError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
+    throw DistanceTooShortError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
                           std::to_string(static_cast<int>((f0 + distance_m) / units::nm)) + " NM, more than the " +
                           std::to_string(static_cast<int>(distance_m / units::nm)) + " NM given");
   double t1 = std::max(toc.dist_m, t0 - f0);
@@ -173,7 +173,7 @@ inline double solve_top_of_descent(DescentTrials& trials, double distance_m, dou
     t1 = t2;
     f1 = miss(t1);
     if (t1 <= toc.dist_m && f1 > kLandingTol)
-      throw PredictionError("distance too short: climb and descent alone need " +
+      throw DistanceTooShortError("distance too short: climb and descent alone need " +
                             std::to_string(static_cast<int>((f1 + distance_m) / units::nm)) + " NM");
   }
   return t1;
