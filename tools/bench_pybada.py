@@ -27,6 +27,12 @@ every time is seconds per call, the median and the min over samples):
   ptd_create        PTD(AC).create(deltaTemp=0, saveToPath=tmp) (compute + write the .PTD).
   mission           TCL climb (CASMACH, 0 -> FL350) + TCL cruise (constant Mach, 300 NM)
                     + TCL descent (CASMACH, FL350 -> 0), integrated.
+  lookahead_*       from an airborne state for 10 min (--lookahead-s), as badatp-bench's group 8:
+                    climb from FL150 at CAS V_cl2 (trajectorySegments.constantSpeedRating to the
+                    crossover, 1,000 ft steps, then constantSpeedRating_time at M_cl, 1 s steps);
+                    cruise at FL350 at M_cr (constantSpeedLevel over the time, 1 s and 100 s steps);
+                    descent from FL350 at M_des (constantSpeedRating to the crossover, then
+                    constantSpeedRating_time at V_des2, 1 s steps). Reference mass, no reduced power.
 
 Inputs of the point benchmarks are Python floats in SI units (converted outside the timed call).
 """
@@ -126,14 +132,15 @@ def import_pybada():
     import pandas as pd
 
     import pyBADA
-    from pyBADA import TCL, configuration, myTypes
+    from pyBADA import TCL, configuration, myTypes, trajectorySegments
+    from pyBADA import conversions as conv
     from pyBADA import atmosphere as atm
     from pyBADA import constants as const
     from pyBADA.bada3 import PTD, PTF, Bada3Aircraft
 
     return argparse.Namespace(np=np, pd=pd, pyBADA=pyBADA, TCL=TCL, configuration=configuration,
                               myTypes=myTypes, atm=atm, const=const, PTD=PTD, PTF=PTF,
-                              Bada3Aircraft=Bada3Aircraft)
+                              Bada3Aircraft=Bada3Aircraft, ts=trajectorySegments, conv=conv)
 
 
 def aircraft_loader(pb, dataset, name):
@@ -332,6 +339,90 @@ def mission_scenario(pb, AC, args):
     return Scenario("mission", covers, mission, args.mission_min_samples), inputs
 
 
+def _to_crossover_then_time(pb, AC, phase, first, second, hp_init, mass, horizon_s):
+    """A climb or descent at (speedType, v) `first` from hp_init [ft] to the crossover altitude of
+    the two speeds (constantSpeedRating, its default 1,000 ft steps), then at `second` for the rest
+    of horizon_s (constantSpeedRating_time, 1 s steps): its callable returns the two DataFrames."""
+    ts, conv = pb.ts, pb.conv
+    speeds = {first[0]: first[1], second[0]: second[1]}
+    hx_ft = float(conv.m2ft(pb.atm.crossOver(conv.kt2ms(speeds["CAS"]), speeds["M"])))
+
+    def flight():
+        # (constantSpeedRating takes no phase: it climbs or descends as Hp_final is above or below.)
+        to_x = ts.constantSpeedRating(AC=AC, speedType=first[0], v=first[1], Hp_init=hp_init, Hp_final=hx_ft,
+                                      m_init=mass, deltaTemp=0.0, reducedPower=False)
+        rest = ts.constantSpeedRating_time(AC=AC, length=horizon_s - float(to_x["time"].iloc[-1]),
+                                           speedType=second[0], v=second[1], Hp_init=float(to_x["Hp"].iloc[-1]),
+                                           phase=phase, m_init=float(to_x["mass"].iloc[-1]), deltaTemp=0.0,
+                                           reducedPower=False, step_length=1)
+        return [to_x, rest]
+
+    return flight
+
+
+def _level_for_time(pb, AC, mach, hp, mass, horizon_s, step_s):
+    """A level flight at Mach `mach` at hp [ft] for horizon_s (constantSpeedLevel, step_s steps)."""
+    def flight():
+        return [pb.ts.constantSpeedLevel(AC=AC, lengthType="TIME", length=horizon_s, speedType="M", v=mach,
+                                         Hp_init=hp, m_init=mass, deltaTemp=0.0, step_length=step_s)]
+
+    return flight
+
+
+def lookahead_scenarios(pb, AC, args):
+    """J2M from an airborne state for args.lookahead_s at its schedule's speed, the reference mass,
+    ISA (badatp-bench's group 8): climbing through FL150, level at FL350, descending from FL350."""
+    mass = float(AC.mass["reference"])
+    kt = pb.conv.ms2kt
+    _, v_cl2, m_cl = AC.flightEnvelope.getSpeedSchedule(phase="Climb")
+    m_cr = float(AC.flightEnvelope.getSpeedSchedule(phase="Cruise")[2])
+    _, v_des2, m_des = AC.flightEnvelope.getSpeedSchedule(phase="Descent")
+    h, n = args.lookahead_s, args.mission_min_samples
+    climb = (("CAS", float(kt(v_cl2))), ("M", float(m_cl)))
+    descent = (("M", float(m_des)), ("CAS", float(kt(v_des2))))
+    return [
+        Scenario("lookahead_climb",
+                 f"climb from FL150 at CAS {climb[0][1]:g} kt (constantSpeedRating to the crossover,"
+                 f" 1,000 ft steps), then constantSpeedRating_time at M {climb[1][1]:g} (1 s steps) to {h:g} s",
+                 _to_crossover_then_time(pb, AC, "Climb", *climb, 15000.0, mass, h), n),
+        Scenario("lookahead_cruise", f"constantSpeedLevel(TIME, {h:g} s, M {m_cr:g}) at FL350, 1 s steps",
+                 _level_for_time(pb, AC, m_cr, 35000.0, mass, h, 1.0), n),
+        Scenario("lookahead_cruise_100s", f"constantSpeedLevel(TIME, {h:g} s, M {m_cr:g}) at FL350,"
+                 " 100 s steps (its default)", _level_for_time(pb, AC, m_cr, 35000.0, mass, h, 100.0), n),
+        Scenario("lookahead_descent",
+                 f"descent from FL350 at M {descent[0][1]:g} (constantSpeedRating to the crossover, 1,000 ft"
+                 f" steps), then constantSpeedRating_time at CAS {descent[1][1]:g} kt (1 s steps) to {h:g} s",
+                 _to_crossover_then_time(pb, AC, "Descent", *descent, 35000.0, mass, h), n),
+    ]
+
+
+def lookahead_notes(summaries):
+    """Notes when a look-ahead's horizon (--lookahead-s) reaches where pyBADA's segments no longer
+    fly what badatp-bench's group 8 predicts: the climb past FL350 (badatp levels off at the cleared
+    level; constantSpeedRating_time climbs on) or the descent below FL100 (badatp slows to its
+    schedule's CAS there; constantSpeedRating_time keeps V_des2)."""
+    notes = []
+    if summaries.get("lookahead_climb", {}).get("Hp_end_ft", 0.0) > 35000.0:
+        notes.append("lookahead_climb climbed past FL350, where badatp levels off: not the same flight")
+    if summaries.get("lookahead_descent", {}).get("Hp_end_ft", 1e9) < 10000.0:
+        notes.append("lookahead_descent went below FL100, where badatp slows down: not the same flight")
+    return notes
+
+
+def lookahead_summary(segments):
+    """The end of a look-ahead's segments (DataFrames, each counted from 0): its time, altitude,
+    distance, fuel and mass, and the rows."""
+    last = segments[-1]
+    return {
+        "time_s": sum(float(df["time"].iloc[-1]) for df in segments),
+        "Hp_end_ft": float(last["Hp"].iloc[-1]),
+        "dist_nm": sum(float(df["dist"].iloc[-1]) for df in segments),
+        "fuel_kg": sum(float(df["FUELCONSUMED"].iloc[-1]) for df in segments),
+        "mass_end_kg": float(last["mass"].iloc[-1]),
+        "rows": sum(len(df) for df in segments),
+    }
+
+
 # ====================================================================== report
 
 
@@ -435,16 +526,8 @@ NOTES = [
 ]
 
 
-def run(args):
-    """Every wanted scenario measured; the report without the warnings."""
-    pb = import_pybada()
-    all_names = ["aircraft_load", "atmosphere", "atmosphere_cas2tas", "full_point",
-                 "ptf_create", "ptd_create", "mission"]
-    only = set(args.only.split(",")) if args.only else set(all_names)
-    if not only <= set(all_names):
-        raise SystemExit(f"bench_pybada: unknown --only names {sorted(only - set(all_names))};"
-                         f" choose from {all_names}")
-
+def load_aircraft(pb, args):
+    """The dataset's directory, the aircraft's loader and the aircraft (SystemExit when missing)."""
     dataset = os.path.abspath(args.dataset or pb.configuration.getBadaVersionPath(
         badaFamily="BADA3", badaVersion="DUMMY"))
     load = aircraft_loader(pb, dataset, args.aircraft)
@@ -454,6 +537,30 @@ def run(args):
         raise SystemExit(f"bench_pybada: cannot load {args.aircraft!r} from {dataset}: {e}")
     if not getattr(AC, "ACModelAvailable", False):
         raise SystemExit(f"bench_pybada: aircraft {args.aircraft!r} not found in {dataset}")
+    return dataset, load, AC
+
+
+def busy_note(report):
+    """A note when the machine was busy during the run (None when it was not)."""
+    load_avg = max(report["machine"]["loadavg_1_5_15_start"][0], report["machine"]["loadavg_1_5_15_end"][0])
+    if load_avg > 0.5 * (os.cpu_count() or 1):
+        return (f"the machine was busy (1-min load average up to {load_avg:.2f} on {os.cpu_count()}"
+                " logical CPUs): medians are inflated by other processes; min_s is the least disturbed"
+                " figure")
+    return None
+
+
+def run(args):
+    """Every wanted scenario measured; the report without the warnings."""
+    pb = import_pybada()
+    all_names = ["aircraft_load", "atmosphere", "atmosphere_cas2tas", "full_point",
+                 "ptf_create", "ptd_create", "mission", "lookahead_climb", "lookahead_cruise",
+                 "lookahead_cruise_100s", "lookahead_descent"]
+    only = set(args.only.split(",")) if args.only else set(all_names)
+    if not only <= set(all_names):
+        raise SystemExit(f"bench_pybada: unknown --only names {sorted(only - set(all_names))};"
+                         f" choose from {all_names}")
+    dataset, load, AC = load_aircraft(pb, args)
 
     report = report_header(pb, AC, dataset, args)
     notes = []
@@ -465,12 +572,15 @@ def run(args):
         report["mission"] = {"inputs": mission_inputs, "totals": totals, "events": events}
         if not complete:
             notes.append("mission did not reach its target altitudes: see mission.totals")
+    lookaheads = lookahead_scenarios(pb, AC, args)
+    report["lookahead"] = {sc.name: lookahead_summary(sc.fn()) for sc in lookaheads if sc.name in only}
+    notes += lookahead_notes(report["lookahead"])
 
     with tempfile.TemporaryDirectory(prefix="bench_pybada_") as tmp:
         loading = Scenario("aircraft_load",
                            "Bada3Aircraft(badaVersion, acName, filePath): parse OPF+APF (+GPF, SYNONYM)"
                            " of one aircraft into the pyBADA model object", load)
-        for sc in [loading, *points, *table_scenarios(pb, AC, tmp), mission]:
+        for sc in [loading, *points, *table_scenarios(pb, AC, tmp), mission, *lookaheads]:
             if sc.name not in only:
                 continue
             log(f"measuring {sc.name} ...")
@@ -482,13 +592,8 @@ def run(args):
 
     notes += NOTES
     report["machine"]["loadavg_1_5_15_end"] = list(os.getloadavg())
-    load_avg = max(report["machine"]["loadavg_1_5_15_start"][0], report["machine"]["loadavg_1_5_15_end"][0])
-    if load_avg > 0.5 * (os.cpu_count() or 1):
-        notes.append(
-            f"the machine was busy (1-min load average up to {load_avg:.2f} on {os.cpu_count()}"
-            " logical CPUs): medians are inflated by other processes; min_s is the least disturbed"
-            " figure"
-        )
+    if (busy := busy_note(report)) is not None:
+        notes.append(busy)
     report["notes"] = notes
     return report
 
@@ -515,6 +620,8 @@ def parse_args():
     ap.add_argument("--alt-step", type=float, default=1000.0, help="TCL altitude step [ft]")
     ap.add_argument("--cruise-step-nm", type=float, default=100.0,
                     help="TCL cruise integration step [NM] (the segment's own default is 100)")
+    ap.add_argument("--lookahead-s", type=float, default=600.0,
+                    help="how far ahead the look-aheads from an airborne state fly [s]")
     ap.add_argument("--only", default=None, help="comma list of measurements to run (default: all)")
     return ap.parse_args()
 
