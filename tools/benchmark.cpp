@@ -238,6 +238,76 @@ std::vector<Row> route_rows(const AircraftModel& j2m, const Globals& gl, double 
            measure(plain, 1, budget, kMinSamplesMission)}};
 }
 
+/// (8) A look-ahead from an observed airborne state: pyBADA's key for the same flight, the row's
+/// label, its name under the table, the observation, what remains of the intent and the step;
+/// `end`: the prediction's last sample (set by lookahead_rows()).
+struct LookAhead {
+  std::string key, name, what;
+  ObservedState x;
+  FlightRequest rq;
+  double dt = 1.0;
+  Sample end{};
+};
+
+inline constexpr double kLookAhead_s = 600.0;  // tools/bench_pybada.py's --lookahead-s default
+
+/// J2M observed at flight level `fl` at the speed of its `phase` schedule there (CAS or Mach, the
+/// reference mass, ISA) with the vertical rate `vs_fpm` (which only decides the phase: the
+/// prediction flies its own).
+ObservedState on_schedule(const AircraftModel& ac, const Globals& gl, Phase phase, double fl, double vs_fpm) {
+  ObservedState x;
+  x.h_m = units::fl_to_m(fl);
+  x.mass_kg = reference_mass_kg(ac);
+  x.rocd_mps = units::fpm_to_mps(vs_fpm);
+  const ScheduledSpeed v = scheduled_speed(ac, gl, phase, x.h_m, x.mass_kg, Environment{});
+  if (v.is_mach) x.mach = v.mach;
+  else x.vcas = v.vcas;
+  return x;
+}
+
+/// The look-aheads of group 8 (no reduced power, as pyBADA's segments): climbing through FL150
+/// cleared to FL350, level at FL350 (in 1 s and 100 s steps), both without a destination (the level
+/// is held: the prediction ends at the horizon without a search for the top of descent), and
+/// descending from FL350 with 120 NM to go.
+std::vector<LookAhead> lookaheads(const AircraftModel& j2m, const Globals& gl) {
+  FlightRequest level;
+  level.cruise_fl = 350;
+  level.reduced_power = false;
+  FlightRequest descent = level;
+  descent.distance_nm = 120;
+  const ObservedState cruise = on_schedule(j2m, gl, Phase::Cruise, 350, 0);
+  return {{"lookahead_climb",
+           "look-ahead from an airborne state: J2M climbing through FL150 at its schedule (cleared FL350), 10 min ahead, "
+           "dt = 1 s (pyBADA: constantSpeedRating at CAS to the crossover, 1,000 ft steps, then constantSpeedRating_time "
+           "at Mach, 1 s steps)",
+           "climb from FL150", on_schedule(j2m, gl, Phase::Climb, 150, 2900), level},
+          {"lookahead_cruise", "the same from a cruise state at FL350 (M0.74), 10 min ahead, dt = 1 s (pyBADA: "
+           "constantSpeedLevel over 600 s, 1 s steps)", "cruise at FL350", cruise, level},
+          {"lookahead_cruise_100s", "the same cruise in 100 s steps on both sides (dt = 100 s; pyBADA's default step)",
+           "cruise at FL350, dt = 100 s", cruise, level, 100.0},
+          {"lookahead_descent",
+           "the same from a descent state at FL350 (M0.74, 120 NM to go), 10 min ahead, dt = 1 s (pyBADA: "
+           "constantSpeedRating at Mach to the crossover, 1,000 ft steps, then constantSpeedRating_time at CAS, 1 s steps)",
+           "descent from FL350", on_schedule(j2m, gl, Phase::Descent, 350, -3000), descent}};
+}
+
+/// (8) predict_from_state() 10 min ahead of each look-ahead (lookaheads()); `cases`: the
+/// look-aheads with their last samples.
+std::vector<Row> lookahead_rows(const AircraftModel& j2m, const Globals& gl, double budget, std::vector<LookAhead>& cases) {
+  cases = lookaheads(j2m, gl);
+  FromStateOptions r;
+  r.horizon_s = kLookAhead_s;
+  std::vector<Row> rows;
+  for (LookAhead& c : cases) {
+    const auto ahead = [&] {
+      c.end = predict_from_state(j2m, gl, c.x, c.rq, c.dt, r).samples.back();
+      g_sink = g_sink + c.end.fuel_kg;
+    };
+    rows.push_back({"8", c.name, c.key, measure(ahead, 1, budget, kMinSamplesMission)});
+  }
+  return rows;
+}
+
 /// The weather of row group 7: a GFS-like grid over Europe (0.25°, 35 … 65°N, 15°W … 25°E), its 31
 /// isobaric levels 1000 … 50 hPa [Pa] and its two times 6 h apart.
 struct WeatherGrid {
@@ -436,6 +506,23 @@ void print_notes(int fleet_n, const tools::FleetFigures& fleet, const tools::Fle
   if (!pybada_ran) std::printf("pyBADA: not run (make a venv with tools/setup-pybada-venv.sh and pass --pybada)\n");
 }
 
+/// The lines under the table on the look-aheads: where each ends after 10 min on both sides (its
+/// time, altitude, distance and fuel; pyBADA's from `py`, its report, when it ran).
+void print_lookaheads(const std::vector<LookAhead>& cases, const nlohmann::json& py) {
+  for (const LookAhead& c : cases) {
+    const Sample& e = c.end;
+    std::printf("look-ahead, %s: badatp ends after %.1f s at %.0f ft, %.2f NM, %.2f kg", c.what.c_str(), e.t_s - c.x.t_s,
+                units::m_to_ft(e.h_m), e.dist_m / units::nm, e.fuel_kg);
+    const nlohmann::json::json_pointer at("/lookahead/" + c.key);
+    if (!py.is_null() && py.contains(at)) {
+      const nlohmann::json& q = py[at];
+      std::printf(" | pyBADA after %.1f s at %.0f ft, %.2f NM, %.2f kg", q.at("time_s").get<double>(),
+                  q.at("Hp_end_ft").get<double>(), q.at("dist_nm").get<double>(), q.at("fuel_kg").get<double>());
+    }
+    std::printf("\n");
+  }
+}
+
 void append(std::vector<Row>& rows, std::vector<Row> more) {
   for (Row& r : more) rows.push_back(std::move(r));
 }
@@ -471,6 +558,8 @@ int main(int argc, char** argv) {
     append(rows, weather_rows(j2m, gl, budget));
     append(rows, fleet_rows(db, gl, fleet_n, budget, fleet, fast));
     append(rows, native_rows(fs::path(argv[0]).parent_path() / "badatp-bench-native", dir, budget, fleet_n));
+    std::vector<LookAhead> ahead;
+    append(rows, lookahead_rows(j2m, gl, budget, ahead));
     nlohmann::json py;  // pyBADA, same run
     if (python != "none" && fs::exists(python)) {
       std::fprintf(stderr, "badatp-bench: running pyBADA 0.1.14 (%s)...\n", python.c_str());
@@ -478,6 +567,7 @@ int main(int argc, char** argv) {
     }
     print_table(rows, py, budget);
     print_notes(fleet_n, fleet, fast, mission, !py.is_null());
+    print_lookaheads(ahead, py);
     return 0;
   });
 }
