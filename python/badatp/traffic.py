@@ -104,12 +104,52 @@ def _dv(trk: Track, w: range) -> dict[str, np.ndarray]:
             "rocd_mps": trk.rocd_mps[w.start:w.stop], "dv_dt_mps2": trk.dv_dt[w.start:w.stop]}
 
 
+#: The level band of the ground-stop test [m/s]: Aircraft.fuel_along_track's (level_vs_mps, 300 ft/min).
+_LEVEL_MPS = 300.0 * FPM
+#: A ground stop's shortest time on the ground [s] (taxi in, taxi out) and the rate [m/s] (3,000 ft/min,
+#: more than transport aircraft sustain near the ground) at which it came down to it and went up again.
+_GROUND_MIN_S, _GROUND_RATE_MPS = 300.0, 3000.0 * FPM
+
+
+def _ground_stops(ac: Any, trk: Track) -> np.ndarray:
+    """The rows that start a segment after a ground stop (the criterion: FuelFlow's docstring): the gap
+    before them is one of trk.flags["segment_start"]; the row before it coming down (not climbing, and
+    descending or slower than the model's minimum clean speed C_Vmin V_stall,CR), the row after it going
+    up (not descending, and climbing or that slow), and the gap at least _GROUND_MIN_S plus the time to
+    come down from the one's pressure altitude to sea level and go up to the other's at _GROUND_RATE_MPS."""
+    starts = np.flatnonzero(trk.flags["segment_start"])
+    b = starts[starts > 0]
+    a = b - 1
+    v_clean = ac.globals.c_vmin * ac.opf.aero["CR"].vstall_kt * KT  # (CAS; compared with TAS >= CAS)
+    slow = trk.tas_mps < v_clean
+    down = (trk.rocd_mps[a] <= _LEVEL_MPS) & ((trk.rocd_mps[a] < -_LEVEL_MPS) | slow[a])
+    up = (trk.rocd_mps[b] >= -_LEVEL_MPS) & ((trk.rocd_mps[b] > _LEVEL_MPS) | slow[b])
+    h = np.maximum(trk.h_m[a], 0.0) + np.maximum(trk.h_m[b], 0.0)
+    long = trk.t_s[b] - trk.t_s[a] >= _GROUND_MIN_S + h / _GROUND_RATE_MPS
+    return b[down & up & long]
+
+
+def _fuel(ac: Any, trk: Track, rows: range, initial_mass_kg: float, isa_dev_K: float) -> dict[str, np.ndarray]:
+    """Aircraft.fuel_along_track over the rows, no fuel burnt across a ground stop (_ground_stops()): each
+    airborne part on its own, from the mass the part before it left; fuel_kg the total burnt since the
+    first row (flat across a stop)."""
+    cuts = [int(i) for i in _ground_stops(ac, trk) if rows.start < i < rows.stop]
+    bounds = [rows.start, *cuts, rows.stop]
+    parts, m, burnt = [], float(initial_mass_kg), 0.0
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        f = ac.fuel_along_track(**_dv(trk, range(a, b)), initial_mass_kg=m, isa_dev_K=isa_dev_K)
+        f["fuel_kg"] = f["fuel_kg"] + burnt
+        m, burnt = float(f["mass_kg"][-1]), float(f["fuel_kg"][-1])
+        parts.append(f)
+    return {k: np.concatenate([f[k] for f in parts]) for k in parts[0]}
+
+
 def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None,
                    reduced_power: bool = True) -> tuple[float, str]:
     """The mass [kg] of a track at its row `at` (None: the first) and how it was found: the energy-rate
     fit of its first climb window (Aircraft.estimate_mass, mass_usable rows; reduced_power: the climb
-    thrust with BADA's reduced climb power of 3.8) carried to `at` by the fuel burnt, or the reference
-    mass m_ref with a warning when the track has no climb window."""
+    thrust with BADA's reduced climb power of 3.8) carried to `at` by the fuel burnt (none across a ground
+    stop: see FuelFlow), or the reference mass m_ref with a warning when the track has no climb window."""
     windows = [w for w in climb_windows(trk) if trk.flags.get("mass_usable", np.ones(len(trk), bool))[w].sum() >= 20]
     if not windows:
         warnings.warn("badatp.traffic: no climb window in the flight: the reference mass m_ref", stacklevel=3)
@@ -121,7 +161,7 @@ def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | Non
     at = 0 if at is None else at
     a, b = (at, mid) if at <= mid else (mid, at)
     part = range(a, b + 1)
-    burnt = ac.fuel_along_track(**_dv(trk, part), initial_mass_kg=e["mass_kg"], isa_dev_K=isa_dev_K)["fuel_kg"][-1]
+    burnt = _fuel(ac, trk, part, e["mass_kg"], isa_dev_K)["fuel_kg"][-1]
     return float(e["mass_kg"] + burnt if at <= mid else e["mass_kg"] - burnt), note
 
 
@@ -178,6 +218,29 @@ class FuelFlow:
     groundspeed where no airspeed is observed. isa_dev_K [K]. gap_s [s]: a longer gap starts a segment.
     reduced_power: the climb thrust of the mass estimate with BADA's reduced climb power (3.8), as
     Aircraft.predict flies by default; False: the maximum climb thrust.
+
+    Ground stops. The rows on the ground are left out (badatp.track), so a flight with a stop (a landing,
+    time on the ground, a take-off) has a gap there; no fuel is burnt across it: each airborne part is
+    integrated on its own from the mass the part before it left (carried over: a refuelling or a change
+    of payload is not known; bada_mass_note says so on the rows after the stop, unless the masses are a
+    column's), and fuel, the total burnt since the first kept row, is flat across the stop. A gap is a
+    ground stop when all of these hold:
+    - it starts a segment (longer than gap_s);
+    - the aircraft was coming down before it: its last row not climbing (smoothed rate of climb at most
+      +300 ft/min, the level band of Aircraft.fuel_along_track), and either descending (below
+      -300 ft/min) or slower (TAS) than the model's minimum clean speed C_Vmin V_stall,CR (the GPF's 1.3
+      times the OPF's clean stall speed, a CAS at the reference mass: flown only with flaps out, on the
+      runway, in the initial climb or in the approach);
+    - it was going up after it: its first row not descending, and either climbing or that slow;
+    - it lasts at least 5 min (taxi in and out) plus the time to come down from the last row's pressure
+      altitude to sea level and to go up to the first row's at 3,000 ft/min (more than transport
+      aircraft sustain near the ground): so no altitude limit, the coverage of a field may end and
+      begin high (readsb's N899DN in traffic's samples: 8.4 h between a descent at 9,100 ft and a climb
+      at 11,300 ft), but the higher the rows, the longer the gap.
+    Any other gap (a coverage hole in cruise, in a climb or in a descent: level and fast, climbing
+    before, or descending after) is flown through: its fuel is the trapezoid of the flows at its ends.
+    An aircraft that descends into a coverage hole and climbs out of it (a go-around, a diversion from a
+    hold) after more than that time is taken as having landed.
     """
 
     def __init__(self, db: Database | None = None, typecode: str | None = None, initial_mass: Any = None, *,
@@ -185,23 +248,30 @@ class FuelFlow:
         self.db, self.typecode, self.initial_mass = db, typecode, initial_mass
         self.wind, self.isa_dev_K, self.gap_s, self.reduced_power = wind, isa_dev_K, gap_s, reduced_power
 
+    @staticmethod
+    def _notes(ac: Any, trk: Track, note: str, carried: bool) -> np.ndarray:
+        """bada_mass_note per row: the note, and on the rows after a ground stop (a mass carried over it)
+        that it was."""
+        out = np.full(len(trk), note, dtype=object)
+        stops = _ground_stops(ac, trk)
+        if carried and len(stops):
+            out[stops[0]:] = note + "; carried over a ground stop (a refuelling is not known)"
+        return out
+
     def estimate(self, flight: Any) -> Any:
         ac = model_of(self.db, flight, self.typecode)
         df = _frame(flight)
         trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
         m0, note = _initial_mass(ac, trk, df, self.initial_mass, self.isa_dev_K, self.reduced_power)
-        full = range(0, len(trk))
-        if np.ndim(m0) == 0:
-            f = ac.fuel_along_track(**_dv(trk, full), initial_mass_kg=float(m0), isa_dev_K=self.isa_dev_K)
-        else:  # the mass of a column at every row: the fuel flow at it, the mass not updated
-            f = ac.fuel_along_track(**_dv(trk, full), initial_mass_kg=float(m0[0]), isa_dev_K=self.isa_dev_K)
+        f = _fuel(ac, trk, range(0, len(trk)), float(m0 if np.ndim(m0) == 0 else m0[0]), self.isa_dev_K)
+        if np.ndim(m0):  # the mass of a column at every row: the fuel flow at it, the mass not updated
             f["mass_kg"] = m0
         out = df.iloc[trk.position].copy()
         out = out.assign(mass=f["mass_kg"], fuelflow=f["fuel_flow_kgps"], fuel=f["fuel_kg"], thrust=f["thrust_N"],
                          drag=f["drag_N"], bada_tas=trk.tas_mps / KT, bada_airspeed=trk.airspeed_source,
                          bada_phase=np.array(["climb", "level", "descent"])[f["phase"]],
                          bada_config=np.array(["TO", "IC", "CR", "AP", "LD"])[f["config"]],
-                         bada_flags=f["flags"], bada_mass_note=note)
+                         bada_flags=f["flags"], bada_mass_note=self._notes(ac, trk, note, np.ndim(m0) == 0))
         out.attrs["badatp_skipped"] = tuple(trk.skipped)  # (Skipped records: comparable, as attrs must be)
         return _as_input(flight, out)
 

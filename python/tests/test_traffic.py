@@ -24,6 +24,7 @@ import pandas as pd
 import pytest
 
 import badatp
+import badatp.track
 import badatp.traffic as bt
 from badatp.testing.adsb import noisy_adsb
 from badatp.testing.samples import read_fr24, read_readsb, samples_dir
@@ -184,6 +185,91 @@ def horizontal_nm(r: pd.DataFrame, df: pd.DataFrame, t: np.ndarray) -> np.ndarra
     dn = np.radians(r["latitude"].to_numpy() - lat) * 6371e3
     de = np.radians(r["longitude"].to_numpy() - lon) * 6371e3 * np.cos(np.radians(lat))
     return np.hypot(dn, de) / 1852.0
+
+
+# ----------------------------------------------------------------------------------------------
+# Ground stops and coverage holes.
+
+STOP_S = 45 * 60.0  #: the ground stop of the two-leg flight [s]
+
+
+def to_tas(kind: str, value, h_m):
+    """badatp.track's to_tas with badatp's ISA."""
+    return np.asarray((badatp.cas_to_tas if kind == "CAS" else badatp.mach_to_tas)(value, h_m, 0.0))
+
+
+def two_legs(db) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, float]:
+    """J2M___'s round-trip flight (400 NM, mid mass), STOP_S on the ground, and a second flight (250 NM)
+    from its landing mass and position, the rows on the ground left out of the frames (no ADS-B there
+    at all): (the first leg, the second, both joined, the prediction's fuel of both legs [kg])."""
+    p1, df1, m0 = fly(db, "J2M___", "mid", dirty=())
+    s1 = p1.samples
+    p2 = db.load("J2M___").predict(distance_nm=250.0, mass_kg=float(s1["mass_kg"].iloc[-1]), reduced_power=False)
+    takeoff = START + pd.Timedelta(seconds=float(s1["t_s"].iloc[-1]) + STOP_S)
+    df2 = noisy_adsb(p2.samples, start=takeoff, rng=np.random.default_rng(2), mode_s=0.3, typecode="J2M___",
+                     origin=(float(df1["latitude"].iloc[-1]), float(df1["longitude"].iloc[-1])))
+    df1, df2 = df1[~df1["onground"]], df2[~df2["onground"]].reset_index(drop=True)
+    both = pd.concat([df1, df2], ignore_index=True)
+    return df1, df2, both, m0 - float(p2.samples["mass_kg"].iloc[-1])
+
+
+@needs_demo
+def test_no_fuel_across_a_ground_stop(demo):
+    """Two flights joined by 45 min on the ground, no row there: the fuel is flat across the stop, each leg
+    is its own estimate (the first from its climb, the second from the mass the first left), to floating
+    precision, and the mass at the last row (estimated_mass, Predict's) burns nothing on the ground.
+    Breaks when fuel_along_track runs over the whole track (45 min of flight fuel at the stop: see the
+    printed jump of fuel_along_track through it), when the mass is not carried over the stop, or when the
+    stop is not recognised (the last kept row of the first leg: 4 ft, -760 ft/min, 133 kt; the first of
+    the second: 180 ft, +3,160 ft/min, 156 kt)."""
+    df1, df2, both, f_true = two_legs(demo)
+    ff = bt.FuelFlow(demo, reduced_power=False)
+    out, leg1 = ff.estimate(both), ff.estimate(df1)
+    leg2 = bt.FuelFlow(demo, initial_mass=float(leg1["mass"].iloc[-1]), reduced_power=False).estimate(df2)
+    n1 = len(leg1)
+    assert len(out) == n1 + len(leg2)
+    fuel = out["fuel"].to_numpy()
+    ac = demo.load("J2M___")
+    trk = badatp.track.observations(both, to_tas=to_tas)
+    through = ac.fuel_along_track(trk.t_s, trk.h_m, trk.tas_mps, trk.rocd_mps, trk.dv_dt,
+                                  initial_mass_kg=float(out["mass"].iloc[0]))["fuel_kg"]
+    print(f"fuel at the stop: {fuel[n1 - 1]:.1f} -> {fuel[n1]:.1f} kg (through it: {through[n1 - 1]:.1f} -> "
+          f"{through[n1]:.1f} kg); total {fuel[-1]:.0f} kg, through it {through[-1]:.0f} kg, "
+          f"the prediction's {f_true:.0f} kg")
+    assert fuel[n1] == fuel[n1 - 1]
+    np.testing.assert_allclose(fuel[:n1], leg1["fuel"].to_numpy(), rtol=1e-9, atol=1e-6)
+    np.testing.assert_allclose(fuel[n1:], leg1["fuel"].iloc[-1] + leg2["fuel"].to_numpy(), rtol=1e-9, atol=1e-6)
+    for c in ("mass", "fuelflow"):
+        np.testing.assert_allclose(out[c].to_numpy(), np.concatenate([leg1[c], leg2[c]]), rtol=1e-9)
+    assert out["bada_mass_note"].iloc[n1].endswith("carried over a ground stop (a refuelling is not known)")
+    assert not out["bada_mass_note"].iloc[n1 - 1].endswith("(a refuelling is not known)")
+    assert abs(fuel[-1] / f_true - 1.0) < 0.03
+    m = [bt.estimated_mass(ac, trk, at=i, reduced_power=False)[0] for i in (n1 - 1, n1, len(trk) - 1)]
+    assert m[0] == m[1] and m[2] == pytest.approx(out["mass"].iloc[-1], rel=1e-3)
+    r = bt.Predict(demo, forward="1 min", reduced_power=False).predict(both)
+    assert r["mass"].iloc[0] == pytest.approx(m[2], rel=1e-6)
+
+
+@needs_demo
+def test_fuel_through_a_coverage_hole_in_cruise(demo):
+    """A 5-min hole in the cruise is flown through: the fuel across it is the cruise flow times its
+    duration (the trapezoid of the flows at its ends), and the total within 0.5 % of the same flight's
+    without the hole. Breaks when a gap in the air is taken as a ground stop (no fuel across it)."""
+    p, _, _ = fly(demo, "J2M___", "mid", dirty=())
+    hole = 0.5 * (p.toc.t_s + p.tod.t_s)
+    df = noisy_adsb(p.samples, start=START, rng=np.random.default_rng(1), mode_s=0.3, typecode="J2M___",
+                    dirty=("hole",), hole_at_s=hole, hole_s=300.0)
+    out = bt.FuelFlow(demo, reduced_power=False).estimate(df)
+    full = bt.FuelFlow(demo, reduced_power=False).estimate(fly(demo, "J2M___", "mid", dirty=())[1])
+    t = seconds(out["timestamp"])
+    i = int(np.flatnonzero(np.diff(t) > 60.0)[0]) + 1  # the first row after the hole
+    dt, burnt = t[i] - t[i - 1], out["fuel"].iloc[i] - out["fuel"].iloc[i - 1]
+    cruise = float(np.median(out["fuelflow"].to_numpy()[(t > p.toc.t_s + 120.0) & (t < p.tod.t_s - 120.0)]))
+    print(f"cruise hole of {dt:.0f} s: {burnt:.1f} kg burnt across it, cruise flow {cruise:.4f} kg/s x {dt:.0f} s = "
+          f"{cruise * dt:.1f} kg; total {out['fuel'].iloc[-1]:.0f} kg, without the hole {full['fuel'].iloc[-1]:.0f} kg")
+    assert dt > 290.0 and burnt == pytest.approx(cruise * dt, rel=0.02)
+    assert out["fuel"].iloc[-1] == pytest.approx(full["fuel"].iloc[-1], rel=0.005)
+    assert set(out["bada_mass_note"]) == {out["bada_mass_note"].iloc[0]}
 
 
 # ----------------------------------------------------------------------------------------------
