@@ -1,7 +1,7 @@
 """Validation of badatp.traffic on recorded flights (traffic's sample files) and on synthetic noisy
 flights from badatp's own predictions.
 
-    /tmp/trf/bin/python benchmarks/validate_flights.py --bada /path/to/BADA3 --out out/validate [--quick]
+    build/dev/traffic-venv/bin/python benchmarks/validate_flights.py --bada build/dev/demo-data/BADA3 --out build/dev/validate [--quick]
 
 For each flight whose type the database resolves: cuts every 60 s (--quick: 180 s) through the climb
 and the descent; from each cut, predictions 2, 5, 10 and 20 min ahead by
