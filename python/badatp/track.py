@@ -538,25 +538,51 @@ def _air_class(t: np.ndarray, seg: np.ndarray, has_air: np.ndarray, hold_s: floa
     return air, near
 
 
+def _speedless(m: pd.DataFrame, z_air: np.ndarray, z_ground: np.ndarray, labels: pd.Index,
+               skipped: list[Skipped]) -> np.ndarray:
+    """The rows of the segments with no speed measurement left (no airspeed nor groundspeed in any row:
+    missing, out of AIRSPEED_RANGE, NaN from to_tas, or gross errors), each listed in `skipped` (column
+    'groundspeed') with why its own speeds do not count: nothing can be smoothed there."""
+    seg = m["segment"].to_numpy()
+    has = np.isfinite(z_air) | np.isfinite(z_ground)
+    dead = ~np.isin(seg, np.unique(seg[has]))
+    gs = m["groundspeed"].to_numpy(dtype=float)
+    air = m[list(_AIRSPEEDS)].notna().to_numpy().any(axis=1)
+    for i in np.flatnonzero(dead):
+        p, s = int(m["pos"].iat[i]), m["pos"].to_numpy()[seg == seg[i]]
+        g = "groundspeed missing" if not np.isfinite(gs[i]) else f"groundspeed {gs[i]:g} kt a gross error (_hampel)"
+        a = "its airspeed out of range, a gross error or NaN from to_tas" if air[i] else "no airspeed"
+        skipped.append(Skipped(p, labels[p], "groundspeed", f"no speed left in its segment (positions {s[0]} to "
+                                                           f"{s[-1]}, {len(s)} rows): {g}, {a}"))
+    return dead
+
+
+def _join_empty_runs(seg: np.ndarray, is_air: np.ndarray, z_ground: np.ndarray) -> np.ndarray:
+    """is_air with each run of groundspeed rows that has no measurement left (its groundspeeds missing or
+    gross errors: a take-off's acceleration before the first Mode S reply can look like one) joined to the
+    airspeed rows of its segment, which has some (_speedless): the smoother holds the TAS there."""
+    out = is_air.copy()
+    for i in np.split(np.arange(len(seg)), np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1):
+        if len(i) and not is_air[i[0]] and not np.isfinite(z_ground[i]).any():
+            out[i] = True
+    return out
+
+
 def _smooth_v(t: np.ndarray, seg: np.ndarray, air: tuple[np.ndarray, np.ndarray], ground: tuple[np.ndarray, np.ndarray],
-              hold_s: float, sd: dict[str, float], q_v: float, gate: float, pos: np.ndarray) -> dict[str, np.ndarray]:
+              hold_s: float, sd: dict[str, float], q_v: float, gate: float) -> dict[str, np.ndarray]:
     """TAS [m/s], dTAS/dt [m/s^2] and sd's, smoothed per run of one class (airspeed / groundspeed) within a
-    segment; the source and the held (no own measurement) and gated rows. pos: input positions (errors)."""
+    segment; the source and the held (no own measurement) and gated rows. Every segment has a measurement
+    (_speedless); a groundspeed run with none is smoothed with its airspeed neighbours (_join_empty_runs)."""
     z_air, k_air = air
-    is_air, near = _air_class(t, seg, np.isfinite(z_air), hold_s)
+    near = _air_class(t, seg, np.isfinite(z_air), np.inf)[1]  # the nearest airspeed of the segment
+    is_air = (near >= 0) & (np.abs(t[np.maximum(near, 0)] - t) <= hold_s)
+    is_air = _join_empty_runs(seg, is_air, ground[0])
     z = np.where(is_air, z_air, ground[0])
     src = np.where(is_air, k_air[np.maximum(near, 0)], ground[1]).astype(object)
     n = len(t)
-    brk = np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1
-    for i in np.split(np.arange(n), brk):  # a run without any measurement (cannot be, checked rows) ...
-        if not np.isfinite(z[i]).any():  # ... falls back on the groundspeed
-            z[i], src[i] = ground[0][i], ground[1][i]
-        if not np.isfinite(z[i]).any():  # to_tas gave NaN and no groundspeed: nothing to smooth
-            raise ValueError(f"observations: no airspeed (to_tas gave NaN) and column 'groundspeed' missing from "
-                             f"position {pos[i[0]]} to {pos[i[-1]]}")
     out = {k: np.zeros(n) for k in ("v", "dv", "v_sd", "dv_sd")}
     out.update(v_out=np.zeros(n, bool), held=~np.isfinite(z), source=src)
-    for i in np.split(np.arange(n), brk):
+    for i in np.split(np.arange(n), np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1):
         r = np.array([sd[k] ** 2 for k in src[i]])
         res = _rts(t[i], z[i], r, None, 1.0, q_v, 1.0, gate, (5.0, np.inf))
         for k, v in zip(("v", "dv", "v_sd", "dv_sd", "v_out"), res[:5]):
@@ -638,6 +664,28 @@ def _build(m: pd.DataFrame, t: np.ndarray, hs: dict[str, np.ndarray], vs: dict[s
     )
 
 
+def _smoothed(m: pd.DataFrame, labels: pd.Index, skipped: list[Skipped], n_input: int, to_tas: ToTas | None,
+              wind: Any, h_args: tuple[float, float, float, float], v_args: tuple[float, dict[str, float], float, float]
+              ) -> tuple[pd.DataFrame, np.ndarray, dict[str, np.ndarray], tuple[np.ndarray, np.ndarray], dict[str, np.ndarray]]:
+    """The kept rows, their times [s], smoothed altitude (_smooth_h), wind and TAS (_smooth_v). A segment
+    with no speed measurement left (_speedless) is skipped and the rest smoothed again (the first kept row
+    and the gross errors of the speeds can change); ValueError (_nothing_left) when no row remains."""
+    while True:
+        if not len(m):
+            raise _nothing_left(skipped, n_input)
+        ts = m["ts"].to_numpy()
+        t = (ts - ts[0]) / 1e9
+        seg = m["segment"].to_numpy()
+        hs = _smooth_h(t, seg, m["alt_ft"].to_numpy(), m["vertical_rate"].to_numpy(), *h_args)
+        w = _wind(m, wind, hs["h"], labels)
+        air, ground = _air_meas(m, to_tas, hs["h"], t), _ground_meas(m, *w, t)
+        dead = _speedless(m, air[0], ground[0], labels, skipped)
+        if not dead.any():
+            return m, t, hs, w, _smooth_v(t, seg, air, ground, *v_args)
+        m = m[~dead].reset_index(drop=True)
+        m["segment"] = np.unique(m["segment"].to_numpy(), return_inverse=True)[1]
+
+
 def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, gap_s: float = 60.0,
                  hold_s: float = 60.0, min_segment_rows: int = 3, min_airborne_gs_kt: float | None = 50.0,
                  altitude_step_ft: float = 25.0, vr_sd_fpm: float = 150.0, q_h: float = 0.02,
@@ -677,15 +725,8 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     m = _merge_repeats(std, labels, skipped)
     m = _check_rows(m, labels, min_airborne_gs_kt, to_tas is not None, skipped)
     m = _segments(m, gap_s, min_segment_rows, labels, skipped, notes) if len(m) else m
-    if not len(m):
-        raise _nothing_left(skipped, len(df))
-    ts = m["ts"].to_numpy()
-    t = (ts - ts[0]) / 1e9
-    seg = m["segment"].to_numpy()
-    hs = _smooth_h(t, seg, m["alt_ft"].to_numpy(), m["vertical_rate"].to_numpy(), altitude_step_ft, vr_sd_fpm, q_h, gate)
-    w = _wind(m, wind, hs["h"], labels)
-    vs = _smooth_v(t, seg, _air_meas(m, to_tas, hs["h"], t), _ground_meas(m, *w, t), hold_s, sd, q_v, gate,
-                   m["pos"].to_numpy())
+    m, t, hs, w, vs = _smoothed(m, labels, skipped, len(df), to_tas, wind, (altitude_step_ft, vr_sd_fpm, q_h, gate),
+                                (hold_s, sd, q_v, gate))
     trk = _build(m, t, hs, vs, w, to_tas, labels)
     trk.skipped = sorted(skipped, key=lambda s: s.position)
     trk.notes = notes

@@ -763,8 +763,44 @@ def test_unconvertible_airspeeds():
     nan_tas = track.observations(df.assign(groundspeed=250.0), to_tas=lambda kind, v, h: np.full_like(v, np.nan))
     assert set(nan_tas.airspeed_source) == {"groundspeed"}
     check_defined(nan_tas)
-    with pytest.raises(ValueError, match=r"column 'groundspeed' missing from position 0 to 29"):
+    with pytest.raises(ValueError, match=r"column 'groundspeed', first at position 0 \(label 0\): no speed left in "
+                                         r"its segment \(positions 0 to 29, 30 rows\): groundspeed missing, its airspeed"):
         track.observations(df.assign(groundspeed=np.nan), to_tas=lambda kind, v, h: np.full_like(v, np.nan))
+
+
+# Fails when: a run of groundspeed rows whose groundspeeds are all gross errors (_hampel) is smoothed
+# on its own (before: ValueError "no airspeed (to_tas gave NaN) and column 'groundspeed' missing from
+# position 0 to 0", raised on TP2M__'s synthetic 300 NM flight, see test_traffic.py), or is dropped.
+def test_groundspeed_run_with_only_gross_errors_joins_its_airspeed_neighbours():
+    """Row 0 is 65 s (> hold_s) before the first TAS, a one-row groundspeed run, and its 100 kt among
+    250 kt is a gross error: nothing of its own is left to smooth, it is held from the TAS rows (source
+    TAS, flag airspeed_held), not skipped and not an error."""
+    df = _small(n=40)
+    df.loc[0, "groundspeed"] = 100.0
+    df["TAS"] = np.where(np.arange(40) >= 13, 260.0, np.nan)
+    trk = track.observations(df)
+    check_defined(trk)
+    assert trk.position[0] == 0 and trk.skipped == []
+    assert trk.airspeed_source[0] == "TAS" and trk.flags["airspeed_held"][0]
+    assert set(trk.airspeed_source) == {"TAS"}
+    np.testing.assert_allclose(trk.tas_mps, 260.0 * KT, atol=0.05)
+
+
+# Fails when: a segment without any speed measurement left raises for the whole flight (the other
+# segment has speeds), or is kept (its TAS would be a NaN or a made-up value).
+def test_segment_without_any_speed_is_skipped_with_its_reason():
+    """Two segments (a 100 s gap): the second has only a Mach, which to_tas cannot convert (NaN), and
+    no groundspeed: its rows are skipped, named in Track.skipped, and the first segment is kept."""
+    df = pd.concat([_small(n=30), _small(n=20)], ignore_index=True)
+    df.loc[30:, "timestamp"] = df.loc[30:, "timestamp"] + pd.Timedelta(seconds=245.0)
+    df.loc[30:, "groundspeed"] = np.nan
+    df["Mach"] = np.where(df.index >= 30, 0.6, np.nan)
+    trk = track.observations(df, to_tas=lambda kind, v, h: np.full_like(v, np.nan))
+    check_defined(trk)
+    assert list(trk.position) == list(range(30)) and set(trk.segment) == {0}
+    assert [s.position for s in trk.skipped] == list(range(30, 50))
+    assert all(s.column == "groundspeed" and s.reason.startswith("no speed left in its segment (positions 30 to 49, "
+               "20 rows): groundspeed missing, its airspeed") for s in trk.skipped)
 
 
 def test_no_vertical_rate_values():
