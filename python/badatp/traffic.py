@@ -144,6 +144,21 @@ def _fuel(ac: Any, trk: Track, rows: range, initial_mass_kg: float, isa_dev_K: f
     return {k: np.concatenate([f[k] for f in parts]) for k in parts[0]}
 
 
+def _fuel_at(ac: Any, trk: Track, mass_kg: np.ndarray, isa_dev_K: float) -> dict[str, np.ndarray]:
+    """Aircraft.fuel_along_track at each row at its own mass (a column's, not updated): the core takes one
+    initial mass and burns from it, so one point at a time (its values at that mass); fuel_kg the
+    trapezoid of these flows since the first row, none across a ground stop (_ground_stops())."""
+    cols = (trk.t_s, trk.h_m, trk.tas_mps, trk.rocd_mps, trk.dv_dt)
+    rows = [ac.fuel_along_track(*(c[i:i + 1] for c in cols), initial_mass_kg=float(m), isa_dev_K=isa_dev_K)
+            for i, m in enumerate(mass_kg)]
+    out = {k: np.concatenate([r[k] for r in rows]) for k in rows[0]}
+    f = out["fuel_flow_kgps"]
+    step = 0.5 * np.diff(trk.t_s) * (f[1:] + f[:-1])
+    step[_ground_stops(ac, trk) - 1] = 0.0
+    out["fuel_kg"] = np.concatenate([[0.0], np.cumsum(step)])
+    return out
+
+
 def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None,
                    reduced_power: bool = True) -> tuple[float, str]:
     """The mass [kg] of a track at its row `at` (None: the first) and how it was found: the energy-rate
@@ -185,7 +200,12 @@ def _initial_mass(ac: Any, trk: Track, df: pd.DataFrame, initial: Any, isa_dev_K
     if isinstance(initial, str):
         if initial not in df.columns:
             raise ValueError(f"badatp.traffic: initial_mass={initial!r}: no such column")
-        return df[initial].to_numpy(dtype=float)[trk.position], f"column {initial}"
+        m = pd.to_numeric(df[initial], errors="coerce").to_numpy(dtype=float)[trk.position]
+        if bad := np.flatnonzero(~(m > 0) | ~np.isfinite(m)).tolist():
+            p = int(trk.position[bad[0]])
+            raise ValueError(f"badatp.traffic: initial_mass={initial!r}: column {initial!r} has no positive mass at "
+                             f"{len(bad)} kept row(s), first at position {p} (label {df.index[p]!r}): {df[initial].iat[p]}")
+        return m, f"column {initial}"
     m = float(initial)
     if not np.isfinite(m) or m <= 0:
         raise ValueError(f"badatp.traffic: initial_mass must be positive, got {initial!r}")
@@ -212,7 +232,9 @@ class FuelFlow:
     (bit 0: mass outside the model's range, 1: thrust above max climb, 2: idle flow), bada_mass_note.
 
     initial_mass: as OpenAP's: a mass [kg] (> 1), a fraction of the model's maximum mass (<= 1), a column
-    name (its mass at each row, not updated), or None: estimated from the flight's first climb (the
+    name (its mass [kg] at each row, not updated: each row's fuel flow, thrust, drag, configuration and
+    flags are at that row's mass, and fuel is the trapezoid of those flows; ValueError naming the row
+    when a kept row has no positive mass there), or None: estimated from the flight's first climb (the
     energy rate, Aircraft.estimate_mass), else the reference mass (with a warning).
     typecode: None: the flight's. wind: (east, north) [m/s] or a callable (lat, lon, h_m, t), for the
     groundspeed where no airspeed is observed. isa_dev_K [K]. gap_s [s]: a longer gap starts a segment.
@@ -263,9 +285,10 @@ class FuelFlow:
         df = _frame(flight)
         trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
         m0, note = _initial_mass(ac, trk, df, self.initial_mass, self.isa_dev_K, self.reduced_power)
-        f = _fuel(ac, trk, range(0, len(trk)), float(m0 if np.ndim(m0) == 0 else m0[0]), self.isa_dev_K)
         if np.ndim(m0):  # the mass of a column at every row: the fuel flow at it, the mass not updated
-            f["mass_kg"] = m0
+            f = _fuel_at(ac, trk, np.asarray(m0), self.isa_dev_K)
+        else:
+            f = _fuel(ac, trk, range(0, len(trk)), float(m0), self.isa_dev_K)
         out = df.iloc[trk.position].copy()
         out = out.assign(mass=f["mass_kg"], fuelflow=f["fuel_flow_kgps"], fuel=f["fuel_kg"], thrust=f["thrust_N"],
                          drag=f["drag_N"], bada_tas=trk.tas_mps / KT, bada_airspeed=trk.airspeed_source,

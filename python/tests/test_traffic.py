@@ -299,6 +299,44 @@ def test_fuel_through_a_coverage_hole_in_cruise(demo):
 # Errors and fallbacks.
 
 
+# Fails when: a mass column's fuel flow is that of the column's first value less the fuel burnt (as
+# until dd36bac: the heavy rows' flows are then their light neighbours'), when the mass reported is not
+# the column's, or when the fuel is burnt across a ground stop.
+@needs_demo
+def test_initial_mass_column_gives_each_rows_flow_at_its_mass(demo):
+    """initial_mass a column name: the fuel flow at each row at that row's mass, not updated. The column:
+    the estimated take-off mass on even rows, 1.3 times it on odd rows; the even rows' flows are those of
+    a column constant at the estimate, the odd rows' higher wherever the thrust matters (climb and level,
+    not the idle flow), the fuel the trapezoid of the flows; on the two-leg flight, none across the stop."""
+    _, df, _ = fly(demo, "J2M___", "mid", dirty=())
+    m0 = float(bt.FuelFlow(demo, reduced_power=False).estimate(df)["mass"].iloc[0])
+    heavy = np.arange(len(df)) % 2 == 1
+    df = df.assign(m_col=np.where(heavy, 1.3 * m0, m0), m_flat=m0)
+    out = bt.FuelFlow(demo, initial_mass="m_col").estimate(df)
+    flat = bt.FuelFlow(demo, initial_mass="m_flat").estimate(df)
+    np.testing.assert_array_equal(out["mass"].to_numpy(), out["m_col"].to_numpy())
+    assert (out["bada_mass_note"] == "column m_col").all()
+    odd = heavy[df.index.get_indexer(out.index)]
+    f, g = out["fuelflow"].to_numpy(), flat["fuelflow"].to_numpy()
+    np.testing.assert_allclose(f[~odd], g[~odd], rtol=1e-12)
+    thrust = odd & out["bada_phase"].isin(["climb", "level"]).to_numpy() & (out["bada_flags"].to_numpy() & 4 == 0)
+    print(f"heavy rows: flow {np.median(f[thrust] / g[thrust]):.3f} times the light one's (median of {thrust.sum()})")
+    assert thrust.sum() > 100 and np.all(f[thrust] > 1.02 * g[thrust])
+    t = seconds(out["timestamp"])
+    np.testing.assert_allclose(out["fuel"].to_numpy(), np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t) * (f[1:] + f[:-1]))]),
+                               rtol=1e-9)
+    both = two_legs(demo)[2]
+    legs = bt.FuelFlow(demo, initial_mass="m").estimate(both.assign(m=m0))
+    t = seconds(legs["timestamp"])
+    stop = int(np.argmax(np.diff(t))) + 1  # the first row after the ground stop
+    assert t[stop] - t[stop - 1] > STOP_S and legs["fuel"].iloc[stop] == legs["fuel"].iloc[stop - 1]
+    with pytest.raises(ValueError, match=r"initial_mass='m': column 'm' has no positive mass at 1 kept row\(s\), first at "
+                                         r"position 7 \(label 7\): nan"):
+        bt.FuelFlow(demo, initial_mass="m").estimate(both.assign(m=np.where(np.arange(len(both)) == 7, np.nan, m0)))
+    with pytest.raises(ValueError, match=r"initial_mass='none': no such column"):
+        bt.FuelFlow(demo, initial_mass="none").estimate(both)
+
+
 @needs_demo
 def test_unknown_type_names_it(demo):
     _, df, _ = fly(demo, "J2M___", "mid")
