@@ -23,7 +23,8 @@ callable (lat, lon, h_m, t) -> (east, north) called per row) when a wind is give
 else the groundspeed itself ("groundspeed", and `airspeed_note` says that TAS = groundspeed there).
 Airspeed and groundspeed rows are smoothed as separate runs, so that a wind never shows up as an
 acceleration. Where a row has no measurement of its own, its TAS is the smoother's (flag
-"airspeed_held") and its source is that of the run.
+"airspeed_held") and its source is that of the run; a run of groundspeed rows with none left (missing
+or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes.
 
 Smoothing, and why. ADS-B altitude is quantised to 25 ft (a uniform error: sd 25/sqrt(12) ft =
 2.2 m), its barometric vertical rate comes in 64 ft/min steps with a noise of the order of
@@ -56,7 +57,9 @@ out-of-range altitude, unless the row carries an airspeed (it then measures only
 a timestamp not after the last kept row (backward, or repeated not next to its twin); rows next to one
 another with the same timestamp are merged first (the first non-missing value of each column, as
 FlightRadar24's position and EMS records of one second; the merged rows are listed as skipped);
-segments of fewer than `min_segment_rows` rows or with fewer than 2 altitudes. A missing required column (timestamp, altitude,
+segments of fewer than `min_segment_rows` rows or with fewer than 2 altitudes; segments with no speed
+measurement left in any row (column 'groundspeed': the groundspeeds missing or gross errors, the
+airspeeds missing, out of AIRSPEED_RANGE, NaN from to_tas or gross errors). A missing required column (timestamp, altitude,
 groundspeed, track, vertical_rate), or no usable row, raises ValueError naming the column and the row
 (the most frequent column at fault, and its first row).
 """
