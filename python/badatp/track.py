@@ -24,7 +24,12 @@ else the groundspeed itself ("groundspeed", and `airspeed_note` says that TAS = 
 Airspeed and groundspeed rows are smoothed as separate runs, so that a wind never shows up as an
 acceleration. Where a row has no measurement of its own, its TAS is the smoother's (flag
 "airspeed_held") and its source is that of the run; a run of groundspeed rows with none left (missing
-or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes.
+or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes. Gross errors
+of the speed fields are left out before: values out of AIRSPEED_RANGE, and those of Hampel's identifier
+(_hampel: farther than 5 scaled MADs and 10 m/s from the median of the speeds within ±120 s), unless it
+is within 10 m/s of the least-squares line through its 6 nearest kept neighbours and that line fits them
+(5 scaled MADs of their residuals within 10 m/s): a trend; at the start of a track the window is
+one-sided, and its median is the speed after the take-off's acceleration.
 
 Smoothing, and why. ADS-B altitude is quantised to 25 ft (a uniform error: sd 25/sqrt(12) ft =
 2.2 m), its barometric vertical rate comes in 64 ft/min steps with a noise of the order of
@@ -463,15 +468,17 @@ AIRSPEED_RANGE: dict[str, tuple[float, float]] = {"TAS": (60.0, 650.0), "CAS": (
 
 
 #: The Hampel identifier of the speeds: a value farther than HAMPEL_K scaled MADs (and HAMPEL_FLOOR_MPS)
-#: from the median of the values within ±HAMPEL_HALF_S of it is a gross error.
-HAMPEL_HALF_S, HAMPEL_K, HAMPEL_FLOOR_MPS = 120.0, 5.0, 10.0
+#: from the median of the values within ±HAMPEL_HALF_S of it is a gross error, unless within the floor of
+#: the straight line through the HAMPEL_TREND_N nearest values of that window the median keeps (_on_trend).
+HAMPEL_HALF_S, HAMPEL_K, HAMPEL_FLOOR_MPS, HAMPEL_TREND_N = 120.0, 5.0, 10.0, 6
 
 
 def _hampel(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The running median of x (finite values within ±HAMPEL_HALF_S in time; NaN where none) and the mask
-    of its gross errors (Hampel's identifier: |x − median| > max(HAMPEL_K · 1.4826 · MAD, the floor)). Robust
-    to runs of errors as long as they are under half of a window (FlightRadar24's EMS records carry
-    Mach 0.100 and groundspeeds of 50 kt at FL380 among the good values)."""
+    of its gross errors (Hampel's identifier: |x − median| > max(HAMPEL_K · 1.4826 · MAD, the floor), less
+    the values on the local trend, _on_trend()). Robust to runs of errors as long as they are under half
+    of a window (FlightRadar24's EMS records carry Mach 0.100 and groundspeeds of 50 kt at FL380 among the
+    good values)."""
     ok = np.flatnonzero(np.isfinite(x))
     med, bad = np.full(len(x), np.nan), np.zeros(len(x), bool)
     if not len(ok):
@@ -485,7 +492,32 @@ def _hampel(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         med[i] = np.median(w)
         mad = 1.4826 * np.median(np.abs(w - med[i]))
         bad[i] = bool(abs(x[i] - med[i]) > max(HAMPEL_K * mad, HAMPEL_FLOOR_MPS))
-    return med, bad
+    return med, _on_trend(t, x, bad)
+
+
+def _on_trend(t: np.ndarray, x: np.ndarray, bad: np.ndarray) -> np.ndarray:
+    """`bad` less the values within HAMPEL_FLOOR_MPS of the least-squares line through the HAMPEL_TREND_N
+    values nearest in time (within ±HAMPEL_HALF_S, at least 3) that are not in `bad`, where that line fits
+    them (HAMPEL_K scaled MADs of their residuals within HAMPEL_FLOOR_MPS). Where the window is one-sided
+    (the start or end of a track, a coverage hole), its median is that of the values after (before) the
+    row, and an acceleration's first values (the take-off's, before its speed levels off) are far from
+    it; the line through their kept neighbours extrapolates the trend. A gross error is far from the line
+    of good values: the line is fitted to the values the median keeps only, so the errors it found cannot
+    pull it, and where errors it missed are among them (a window with as many errors as good values) the
+    line does not fit them and keeps nothing."""
+    good = np.flatnonzero(np.isfinite(x) & ~bad)
+    out = bad.copy()
+    for i in np.flatnonzero(bad):
+        near = good[np.abs(t[good] - t[i]) <= HAMPEL_HALF_S]
+        near = near[np.argsort(np.abs(t[near] - t[i]), kind="stable")[:HAMPEL_TREND_N]]
+        if len(near) < 3:
+            continue
+        dt, y = t[near] - t[i], x[near]
+        slope = np.sum((dt - dt.mean()) * (y - y.mean())) / np.sum((dt - dt.mean()) ** 2)
+        at_i = y.mean() - slope * dt.mean()  # the line at t[i]
+        scatter = HAMPEL_K * 1.4826 * np.median(np.abs(y - (at_i + slope * dt)))
+        out[i] = not (scatter <= HAMPEL_FLOOR_MPS and abs(x[i] - at_i) <= HAMPEL_FLOOR_MPS)
+    return out
 
 
 def _air_meas(m: pd.DataFrame, to_tas: ToTas | None, h_m: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -844,3 +844,54 @@ def test_gross_errors_of_the_speed_fields_are_left_out():
     check_defined(trk)
     assert np.max(np.abs(trk.tas_mps - tas_true)) < 1.0
     assert np.all(trk.airspeed_source == "Mach")
+
+
+def _take_off(n=60, seed=3):
+    """A take-off's acceleration at the start of a track: TAS 125 kt accelerating to 175 kt in 60 s
+    (0.43 m/s^2), then steady; groundspeeds 10 kt more (a tailwind on the track of 45 deg) with noise
+    0.5 kt, rounded to 1 kt. (DataFrame, true TAS [kt], the wind (east, north) [m/s])."""
+    t = np.arange(n) * 5.0
+    tas_kt = np.minimum(125.0 + 50.0 * t / 60.0, 175.0)
+    gs = np.round(tas_kt + 10.0 + np.random.default_rng(seed).normal(0.0, 0.5, n))
+    wind = (10.0 * KT * np.sin(np.radians(45.0)), 10.0 * KT * np.cos(np.radians(45.0)))
+    return _small(n=n, groundspeed=gs), tas_kt, wind
+
+
+# Fails when: _hampel() compares each speed with the median of its window only (main until this test:
+# at the start of a track the window is one-sided, its median the steady speed after the acceleration,
+# and the take-off's first 8 groundspeeds, 125-155 kt against 185, were gross errors, the TAS held
+# backward over them); or when the trend lets gross errors through.
+def test_take_off_groundspeeds_are_not_gross_errors():
+    """The take-off's groundspeeds are all kept (no row held: each has its measurement), TAS within
+    1 m/s RMS of the truth; gross errors of 55 kt in the acceleration (one at the second row) and in the
+    steady part are still left out."""
+    df, tas_kt, wind = _take_off()
+    trk = track.observations(df, wind=wind)
+    check_defined(trk)
+    assert not trk.flags["airspeed_held"].any() and set(trk.airspeed_source) == {"groundspeed+wind"}
+    assert rms(trk.tas_mps - tas_kt * KT) < 1.0
+    bad = [1, 4, 5, 30, 31, 45]
+    df.loc[bad, "groundspeed"] = 55.0
+    dirty = track.observations(df, wind=wind)
+    check_defined(dirty)
+    assert list(np.flatnonzero(dirty.flags["airspeed_held"])) == bad
+    assert rms(dirty.tas_mps - tas_kt * KT) < 1.0
+
+
+# Fails when: the trend of _on_trend() lets FlightRadar24's groundspeeds of 50 kt through where they are
+# the only speed.
+def test_gross_groundspeeds_left_out_without_airspeed():
+    """A cruise as THY9BP's in test_gross_errors_of_the_speed_fields_are_left_out, groundspeeds only, 20 %
+    of them 50 kt: all left out (held), the TAS (= groundspeed) kept. (With 30 %, some windows of
+    ±HAMPEL_HALF_S hold as many errors as good values, where no median tells them apart: main's
+    identifier then misses some, and the trend lets no more through.)"""
+    rng = np.random.default_rng(7)
+    t = np.cumsum(rng.uniform(5.0, 20.0, 200))
+    gs_true = 440.0
+    gs = np.where(rng.random(len(t)) < 0.2, 50.0, gs_true)
+    df = pd.DataFrame({"timestamp": pd.to_datetime(1.7e9 + t, unit="s", utc=True), "altitude": 38000.0,
+                       "groundspeed": gs, "track": 90.0, "vertical_rate": 0.0})
+    trk = track.observations(df)
+    check_defined(trk)
+    np.testing.assert_array_equal(trk.flags["airspeed_held"], gs == 50.0)
+    assert np.max(np.abs(trk.tas_mps - gs_true * KT)) < 1.0

@@ -190,11 +190,13 @@ def horizontal_nm(r: pd.DataFrame, df: pd.DataFrame, t: np.ndarray) -> np.ndarra
 # Fails when: a run of groundspeed rows with nothing left to smooth raises (until this test: "no airspeed
 # (to_tas gave NaN) and column 'groundspeed' missing from position 1 to 1"): the first airborne row,
 # 62 s before the first Mode S reply (hold_s 60 s), is a one-row groundspeed run, and its 125 kt in the
-# take-off's acceleration is a gross error to _hampel() among the 175-180 kt of the next two minutes.
+# take-off's acceleration was a gross error to _hampel() among the 175-180 kt of the next two minutes;
+# or when _hampel() takes the take-off's groundspeeds for gross errors again (main until this test: the
+# first 4, t = 0-25 s: the median of a one-sided window is the speed after the acceleration).
 @needs_demo
 def test_tp2m_300nm_first_row_alone_before_mode_s(demo):
     """TP2M__ over 300 NM, mid mass, seed 1, clean: observations and FuelFlow run; the first airborne row
-    is kept, its TAS held from the airspeed rows after it."""
+    is kept, a groundspeed row of its own (its groundspeed no gross error)."""
     ac = demo.load("TP2M__")
     o = ac.opf
     p = ac.predict(distance_nm=300.0, mass_kg=(o.m_min_t + MASSES["mid"] * (o.m_max_t - o.m_min_t)) * 1000.0,
@@ -202,7 +204,7 @@ def test_tp2m_300nm_first_row_alone_before_mode_s(demo):
     df = noisy_adsb(p.samples, start=START, rng=np.random.default_rng(1), mode_s=0.3, typecode="TP2M__")
     trk = badatp.track.observations(df, to_tas=to_tas)
     assert trk.position[0] == 1 and [s.position for s in trk.skipped] == [0]  # row 0: on ground
-    assert trk.airspeed_source[0] == "TAS" and trk.flags["airspeed_held"][0]
+    assert trk.airspeed_source[0] == "groundspeed" and not trk.flags["airspeed_held"][0]
     out = bt.FuelFlow(demo, reduced_power=False).estimate(df)
     check_columns(out)
     m_est, m_true, f_est, f_true = fuel_errors(p, out)
