@@ -24,7 +24,22 @@ else the groundspeed itself ("groundspeed", and `airspeed_note` says that TAS = 
 Airspeed and groundspeed rows are smoothed as separate runs, so that a wind never shows up as an
 acceleration. Where a row has no measurement of its own, its TAS is the smoother's (flag
 "airspeed_held") and its source is that of the run; a run of groundspeed rows with none left (missing
-or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes. Gross errors
+or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes.
+Between two airspeeds of a run the smoother interpolates; before its first or after its last one it can
+only extrapolate at the last acceleration it saw (before the first Mode S reply of a take-off that held
+a TAS up to 22 m/s off and a rate of 0.04 instead of 0.4 m/s^2). So a row of an airspeed run more than
+`extrapolate_s` (10 s) before its first or after its last airspeed (flag "airspeed_extrapolated") is
+measured by its groundspeed (less the given wind) less the offset of that groundspeed measurement from
+the airspeeds at that end of the run (their median difference over the run's rows within hold_s of
+that airspeed): what is held there is the wind along the track, which changes little in a minute, not
+the airspeed, which an acceleration changes by tens of m/s (a turn changes that wind, by up to twice its
+speed in a reversal: hold_s bounds both). The row keeps the source of its run and is flagged
+"airspeed_from_groundspeed". Without a given wind its rate is the groundspeed's, which carries the wind's
+change with height: it is not "mass_usable", as no "groundspeed" row is (with a wind it is). Where it has
+no such measurement its TAS is held, and it is not mass_usable either: no groundspeed (missing or a
+gross error), no offset (the differences disagree, by more than 10 m/s in 5 scaled MADs, or exceed
+MAX_OFFSET_MPS: groundspeeds that are mostly gross errors, as FlightRadar24's 50 kt at FL380 on some
+stretches), or a result out of AIRSPEED_RANGE or more than MAX_OFFSET_MPS from the airspeed at the end. Gross errors
 of the speed fields are left out before: values out of AIRSPEED_RANGE, and those of Hampel's identifier
 (_hampel: farther than 5 scaled MADs and 10 m/s from the median of the speeds within ±120 s), unless it
 is within 10 m/s of the least-squares line through its 6 nearest kept neighbours and that line fits them
@@ -603,23 +618,77 @@ def _join_empty_runs(seg: np.ndarray, is_air: np.ndarray, z_ground: np.ndarray) 
     return out
 
 
+def _runs(seg: np.ndarray, is_air: np.ndarray) -> list[np.ndarray]:
+    """The runs of rows of one class (airspeed / groundspeed) within a segment, as index arrays."""
+    return np.split(np.arange(len(seg)), np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1)
+
+
+#: The largest difference [m/s] between a groundspeed measurement and the airspeeds at the end of their
+#: run taken as real: a wind along the track (the strongest jet streams) or the change of the TAS over
+#: hold_s (1.7 m/s^2 for a minute, more than transport aircraft sustain airborne). Beyond, the groundspeed
+#: is a gross error (FlightRadar24's 50 kt at FL380, where they outnumber the good values and no median
+#: finds them).
+MAX_OFFSET_MPS = 100.0
+
+
+def _offset(z_ground: np.ndarray, z_air: np.ndarray) -> float:
+    """The offset of the groundspeed measurements from the airspeeds of the same rows: their median
+    difference, where they agree (HAMPEL_K scaled MADs within HAMPEL_FLOOR_MPS) and it is at most
+    MAX_OFFSET_MPS; else (or without any row) NaN."""
+    d = z_ground - z_air
+    if not len(d):
+        return float("nan")
+    med = float(np.median(d))
+    agree = HAMPEL_K * 1.4826 * np.median(np.abs(d - med)) <= HAMPEL_FLOOR_MPS
+    return med if agree and abs(med) <= MAX_OFFSET_MPS else float("nan")
+
+
+def _extrapolated(t: np.ndarray, runs: list[np.ndarray], is_air: np.ndarray, z_air: np.ndarray, z_ground: np.ndarray,
+                  extrapolate_s: float, hold_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """The rows of the airspeed runs before their first or after their last airspeed measurement by more
+    than extrapolate_s, and their measurement: the groundspeed's less its offset (_offset() over the run's
+    rows within hold_s of that first (last) airspeed), NaN where there is none, where it is out of
+    AIRSPEED_RANGE["TAS"] or more than MAX_OFFSET_MPS from that airspeed."""
+    far, z = np.zeros(len(t), bool), np.full(len(t), np.nan)
+    lo, hi = (v * KT for v in AIRSPEED_RANGE["TAS"])
+    for i in runs:
+        if not len(i) or not is_air[i[0]]:
+            continue
+        m = i[np.isfinite(z_air[i])]
+        for end, side in ((m[0], t[i] < t[m[0]] - extrapolate_s), (m[-1], t[i] > t[m[-1]] + extrapolate_s)):
+            if side.any():
+                both = m[(np.abs(t[m] - t[end]) <= hold_s) & np.isfinite(z_ground[m])]
+                v = z_ground[i[side]] - _offset(z_ground[both], z_air[both])
+                with np.errstate(invalid="ignore"):
+                    ok = (v >= lo) & (v <= hi) & (np.abs(v - z_air[end]) <= MAX_OFFSET_MPS)
+                far[i[side]] = True
+                z[i[side]] = np.where(ok, v, np.nan)
+    return far, z
+
+
 def _smooth_v(t: np.ndarray, seg: np.ndarray, air: tuple[np.ndarray, np.ndarray], ground: tuple[np.ndarray, np.ndarray],
-              hold_s: float, sd: dict[str, float], q_v: float, gate: float) -> dict[str, np.ndarray]:
+              holds: tuple[float, float], sd: dict[str, float], q_v: float, gate: float) -> dict[str, np.ndarray]:
     """TAS [m/s], dTAS/dt [m/s^2] and sd's, smoothed per run of one class (airspeed / groundspeed) within a
-    segment; the source and the held (no own measurement) and gated rows. Every segment has a measurement
-    (_speedless); a groundspeed run with none is smoothed with its airspeed neighbours (_join_empty_runs)."""
+    segment; the source and the held (no own measurement), extrapolated (_extrapolated: measured by the
+    groundspeed less its offset where it has one, `offset`) and gated rows. holds: (hold_s, extrapolate_s).
+    Every segment has a measurement (_speedless); a groundspeed run with none is smoothed with its
+    airspeed neighbours (_join_empty_runs)."""
     z_air, k_air = air
     near = _air_class(t, seg, np.isfinite(z_air), np.inf)[1]  # the nearest airspeed of the segment
-    is_air = (near >= 0) & (np.abs(t[np.maximum(near, 0)] - t) <= hold_s)
+    is_air = (near >= 0) & (np.abs(t[np.maximum(near, 0)] - t) <= holds[0])
     is_air = _join_empty_runs(seg, is_air, ground[0])
-    z = np.where(is_air, z_air, ground[0])
+    runs = _runs(seg, is_air)
+    far, z_far = _extrapolated(t, runs, is_air, z_air, ground[0], holds[1], holds[0])
+    by_ground = ~is_air | np.isfinite(z_far)
+    z = np.where(~is_air, ground[0], np.where(by_ground, z_far, z_air))
     src = np.where(is_air, k_air[np.maximum(near, 0)], ground[1]).astype(object)
+    r = np.array([sd[k] ** 2 for k in np.where(by_ground, ground[1], src)])
     n = len(t)
     out = {k: np.zeros(n) for k in ("v", "dv", "v_sd", "dv_sd")}
-    out.update(v_out=np.zeros(n, bool), held=~np.isfinite(z), source=src)
-    for i in np.split(np.arange(n), np.flatnonzero((np.diff(seg) != 0) | (np.diff(is_air) != 0)) + 1):
-        r = np.array([sd[k] ** 2 for k in src[i]])
-        res = _rts(t[i], z[i], r, None, 1.0, q_v, 1.0, gate, (5.0, np.inf))
+    out.update(v_out=np.zeros(n, bool), held=~np.isfinite(z), source=src, far=far, offset=is_air & by_ground,
+               ground_kind=ground[1])
+    for i in runs:
+        res = _rts(t[i], z[i], r[i], None, 1.0, q_v, 1.0, gate, (5.0, np.inf))
         for k, v in zip(("v", "dv", "v_sd", "dv_sd", "v_out"), res[:5]):
             out[k][i] = v
     return out
@@ -646,11 +715,14 @@ def _nothing_left(skipped: list[Skipped], n: int) -> ValueError:
                       f"'{first.column}', first at position {first.position} (label {first.label!r}): {first.reason}")
 
 
-def _airspeed_note(src: np.ndarray, to_tas: ToTas | None, m: pd.DataFrame) -> str:
+def _airspeed_note(src: np.ndarray, to_tas: ToTas | None, m: pd.DataFrame, offset: np.ndarray) -> str:
     """What the TAS was made of, in a sentence."""
     n = len(src)
     parts = [f"{k} {np.count_nonzero(src == k) / n:.0%}" for k in SOURCES if np.any(src == k)]
     note = "TAS from: " + ", ".join(parts)
+    if offset.any():
+        note += (f" ({np.count_nonzero(offset) / n:.0%} of the rows the groundspeed less its offset from the "
+                 "airspeeds, more than extrapolate_s before or after them)")
     if np.any(src == "groundspeed"):
         note += "; without wind and without airspeed, TAS = groundspeed on the 'groundspeed' rows"
     if to_tas is None and m[["CAS", "IAS", "Mach"]].notna().any().any():
@@ -667,10 +739,11 @@ def _flags(m: pd.DataFrame, hs: dict[str, np.ndarray], vs: dict[str, np.ndarray]
         "no_altitude": ~np.isfinite(m["alt_ft"].to_numpy()),
         "no_vertical_rate": ~np.isfinite(m["vertical_rate"].to_numpy()),
         "h_outlier": hs["h_out"], "vr_outlier": hs["vr_out"], "v_outlier": vs["v_out"],
-        "airspeed_held": vs["held"],
-        "airspeed_from_groundspeed": np.isin(vs["source"], ["groundspeed", "groundspeed+wind"]),
+        "airspeed_held": vs["held"], "airspeed_extrapolated": vs["far"],
+        "airspeed_from_groundspeed": np.isin(vs["source"], ["groundspeed", "groundspeed+wind"]) | vs["offset"],
     }
-    f["mass_usable"] = ~(f["h_outlier"] | f["v_outlier"] | (vs["source"] == "groundspeed"))
+    with_wind = vs["offset"] & (vs["ground_kind"] == "groundspeed+wind")
+    f["mass_usable"] = ~(f["h_outlier"] | f["v_outlier"] | (vs["source"] == "groundspeed") | (vs["far"] & ~with_wind))
     return f
 
 
@@ -700,7 +773,8 @@ def _build(m: pd.DataFrame, t: np.ndarray, hs: dict[str, np.ndarray], vs: dict[s
 
 
 def _smoothed(m: pd.DataFrame, labels: pd.Index, skipped: list[Skipped], n_input: int, to_tas: ToTas | None,
-              wind: Any, h_args: tuple[float, float, float, float], v_args: tuple[float, dict[str, float], float, float]
+              wind: Any, h_args: tuple[float, float, float, float],
+              v_args: tuple[tuple[float, float], dict[str, float], float, float]
               ) -> tuple[pd.DataFrame, np.ndarray, dict[str, np.ndarray], tuple[np.ndarray, np.ndarray], dict[str, np.ndarray]]:
     """The kept rows, their times [s], smoothed altitude (_smooth_h), wind and TAS (_smooth_v). A segment
     with no speed measurement left (_speedless) is skipped and the rest smoothed again (the first kept row
@@ -722,7 +796,7 @@ def _smoothed(m: pd.DataFrame, labels: pd.Index, skipped: list[Skipped], n_input
 
 
 def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, gap_s: float = 60.0,
-                 hold_s: float = 60.0, min_segment_rows: int = 3, min_airborne_gs_kt: float | None = 50.0,
+                 hold_s: float = 60.0, extrapolate_s: float = 10.0, min_segment_rows: int = 3, min_airborne_gs_kt: float | None = 50.0,
                  altitude_step_ft: float = 25.0, vr_sd_fpm: float = 150.0, q_h: float = 0.02,
                  q_v: float = 0.0005, gate: float = 6.0, source_sd_mps: dict[str, float] | None = None) -> Track:
     """Clean, smoothed observations of a recorded track (see the module docstring for the method).
@@ -732,7 +806,9 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     wind: None, (east, north) [m/s], or a callable (lat [deg], lon [deg], h_m [m], t [pd.Timestamp])
     -> (east, north) [m/s], used where the groundspeed measures the airspeed (and output per row).
     gap_s [s]: a longer gap starts a new segment. hold_s [s]: rows within this of an airspeed
-    measurement are measured by airspeeds. min_segment_rows: shorter segments are skipped.
+    measurement are measured by airspeeds. extrapolate_s [s]: those before the first or after the last
+    airspeed of their run by more are measured by their groundspeed less its offset from the airspeeds
+    there, not held (see the module docstring). min_segment_rows: shorter segments are skipped.
     min_airborne_gs_kt [kt]: below, a row is on ground (None: only the flags/"ground" say so).
     altitude_step_ft [ft]: the quantum of the altitudes (25; 100 for Gillham-coded transponders).
     vr_sd_fpm [ft/min]: sd of the reported vertical rate. q_h [m^2/s^3], q_v [m^2/s^3]: densities of
@@ -742,8 +818,10 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
 
     Flags (bool per row): segment_start, merged (from rows of one timestamp), no_altitude (kept for its
     airspeed), no_vertical_rate, h_outlier / vr_outlier / v_outlier (gated out), airspeed_held (no
-    measurement of its own), airspeed_from_groundspeed, mass_usable (no outlier, and TAS from an
-    airspeed or from groundspeed and wind: on-ground rows are never kept).
+    measurement of its own), airspeed_extrapolated (more than extrapolate_s before the first or after the
+    last airspeed of its run), airspeed_from_groundspeed, mass_usable (no outlier, TAS from an airspeed or
+    from groundspeed and wind, and not extrapolated unless from groundspeed and wind: on-ground rows are
+    never kept).
     Measured accuracy (python/tests/test_track.py: 25 ft altitudes, vertical rates with noise sd
     100 ft/min in 64 ft/min steps, 1-10 s samples, TAS from Mode S or from the groundspeed): RMS
     errors of rocd 36-40 ft/min over whole climbs and descents (level-offs, accelerations and
@@ -761,11 +839,11 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     m = _check_rows(m, labels, min_airborne_gs_kt, to_tas is not None, skipped)
     m = _segments(m, gap_s, min_segment_rows, labels, skipped, notes) if len(m) else m
     m, t, hs, w, vs = _smoothed(m, labels, skipped, len(df), to_tas, wind, (altitude_step_ft, vr_sd_fpm, q_h, gate),
-                                (hold_s, sd, q_v, gate))
+                                ((hold_s, extrapolate_s), sd, q_v, gate))
     trk = _build(m, t, hs, vs, w, to_tas, labels)
     trk.skipped = sorted(skipped, key=lambda s: s.position)
     trk.notes = notes
-    trk.airspeed_note = _airspeed_note(vs["source"], to_tas, m)
+    trk.airspeed_note = _airspeed_note(vs["source"], to_tas, m, vs["offset"])
     if "typecode" in names:
         tc = df[names["typecode"]].dropna()
         trk.typecode = str(tc.iloc[0]) if len(tc) else None

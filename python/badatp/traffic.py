@@ -313,9 +313,11 @@ _MEASURED = ("TAS", "CAS", "IAS", "Mach", "groundspeed+wind")
 
 def _own_airspeed(trk: Track) -> np.ndarray:
     """The rows whose TAS is a measurement of their own (an airspeed, or a groundspeed less a given
-    wind), not the smoother's between or past them."""
-    held = trk.flags.get("airspeed_held", np.zeros(len(trk), bool))
-    return np.isin(trk.airspeed_source, _MEASURED) & ~held
+    wind), not the smoother's between or past them, nor a groundspeed less the offset observed at the
+    airspeeds (flag airspeed_extrapolated: badatp.track)."""
+    none = np.zeros(len(trk), bool)
+    held, far = trk.flags.get("airspeed_held", none), trk.flags.get("airspeed_extrapolated", none)
+    return np.isin(trk.airspeed_source, _MEASURED) & ~held & ~far
 
 
 def _last_tas(trk: Track, tailwind: float, after_s: float = 10.0) -> float:

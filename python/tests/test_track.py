@@ -625,7 +625,8 @@ def test_airspeed_runs_do_not_smooth_the_wind_into_dv_dt(windy):
 
 
 def test_airspeed_priority_and_conversion():
-    """TAS, then CAS, then IAS, then Mach; CAS/IAS/Mach need to_tas; rows between measurements are held."""
+    """TAS, then CAS, then IAS, then Mach; CAS/IAS/Mach need to_tas; rows between measurements are held,
+    and after the last one for extrapolate_s (10 s)."""
     t = np.arange(0.0, 300.0, 5.0)
     n = len(t)
     h_ft = 30000.0
@@ -637,7 +638,12 @@ def test_airspeed_priority_and_conversion():
     trk = track.observations(df, to_tas=to_tas)
     assert list(trk.airspeed_source[[0, 14, 15, 29, 30, 44, 45, 54, 58]]) == [
         "TAS", "TAS", "CAS", "CAS", "IAS", "IAS", "Mach", "Mach", "Mach"]
-    assert trk.flags["airspeed_held"][55:].all() and not trk.flags["airspeed_held"][:55].any()
+    # 5 and 10 s after the last Mach: held; 15-25 s after (> extrapolate_s): the groundspeed less its
+    # offset from the Machs, not mass_usable (without a wind its rate is the groundspeed's)
+    assert trk.flags["airspeed_held"][55:57].all() and not trk.flags["airspeed_held"][:55].any()
+    far = trk.flags["airspeed_extrapolated"]
+    assert far[57:].all() and not far[:57].any() and not trk.flags["airspeed_held"][57:].any()
+    assert trk.flags["mass_usable"][:57].all() and not trk.flags["mass_usable"][57:].any()
     np.testing.assert_allclose(trk.tas_mps, tas_kt * KT, rtol=0, atol=0.01)
     np.testing.assert_allclose(trk.cas_smooth_mps, cas_kt * KT, rtol=0, atol=0.01)
     np.testing.assert_allclose(trk.mach_smooth, 0.7, rtol=0, atol=1e-4)
@@ -878,6 +884,36 @@ def test_take_off_groundspeeds_are_not_gross_errors():
     assert rms(dirty.tas_mps - tas_kt * KT) < 1.0
 
 
+# Fails when: the rows before the first airspeed (within hold_s of it) have their TAS held backward
+# from it however far (main until this test: 175 kt over the whole acceleration from 125 kt, and those
+# rows mass_usable), or when held rows far from their measurement stay mass_usable.
+def test_take_off_before_the_first_airspeed_follows_the_groundspeed():
+    """TAS from 70 s on only: rows 0-1 (> hold_s before it) are groundspeed rows; rows 2-11 (10-60 s
+    before it, > extrapolate_s) are measured by their groundspeed less its offset from the TAS rows
+    (the 10 kt tailwind held, not the airspeed: flag airspeed_extrapolated), not mass_usable without a
+    wind (their rate is the groundspeed's), mass_usable with one; rows 12-13 (<= 10 s) are held. Where such
+    a row has no groundspeed left (gross errors), it is held and not mass_usable."""
+    df, tas_kt, wind = _take_off()
+    df["TAS"] = np.where(np.arange(len(df)) >= 14, tas_kt, np.nan)
+    trk = track.observations(df)
+    check_defined(trk)
+    f = trk.flags
+    assert list(trk.airspeed_source[:3]) == ["groundspeed", "groundspeed", "TAS"] and set(trk.airspeed_source[2:]) == {"TAS"}
+    assert list(np.flatnonzero(f["airspeed_extrapolated"])) == list(range(2, 12))
+    assert list(np.flatnonzero(f["airspeed_held"])) == [12, 13]
+    assert not f["mass_usable"][:12].any() and f["mass_usable"][12:].all()
+    assert f["airspeed_from_groundspeed"][:12].all() and not f["airspeed_from_groundspeed"][12:].any()
+    assert np.abs(trk.tas_mps[2:] - tas_kt[2:] * KT).max() < 1.5  # (held backward: up to 23 m/s)
+    assert np.mean(trk.dv_dt[2:10]) > 0.3  # 0.43 m/s^2 (held: 0)
+    windy = track.observations(df, wind=wind)
+    assert windy.airspeed_source[0] == "groundspeed+wind" and windy.flags["mass_usable"].all()
+    assert np.abs(windy.tas_mps[2:] - tas_kt[2:] * KT).max() < 2.5  # (sd 1.5 m/s: the corner at 60 s rounder)
+    df.loc[5:7, "groundspeed"] = 55.0  # gross errors
+    gaps = track.observations(df)
+    assert list(np.flatnonzero(gaps.flags["airspeed_held"])) == [5, 6, 7, 12, 13]
+    assert not gaps.flags["mass_usable"][:12].any() and gaps.flags["airspeed_extrapolated"][5:8].all()
+
+
 # Fails when: the trend of _on_trend() lets FlightRadar24's groundspeeds of 50 kt through where they are
 # the only speed.
 def test_gross_groundspeeds_left_out_without_airspeed():
@@ -895,3 +931,23 @@ def test_gross_groundspeeds_left_out_without_airspeed():
     check_defined(trk)
     np.testing.assert_array_equal(trk.flags["airspeed_held"], gs == 50.0)
     assert np.max(np.abs(trk.tas_mps - gs_true * KT)) < 1.0
+
+
+# Fails when: the offset of the groundspeeds from the airspeeds is taken from groundspeeds that are
+# mostly gross errors (FlightRadar24's THY9BP: 50 kt at FL380 on most rows of a stretch of its cruise,
+# which no median finds), and so puts TAS of 300-430 m/s after its last Mach.
+def test_no_offset_from_disagreeing_groundspeeds():
+    """A cruise at M0.78 with the Mach until 600 s and groundspeeds of 50 kt on 60 % of the rows: after
+    the last Mach the rows (> extrapolate_s) are extrapolated but the groundspeeds at the Machs disagree,
+    so there is no offset: their TAS is held, and they are not mass_usable."""
+    rng = np.random.default_rng(11)
+    t = np.arange(0.0, 800.0, 5.0)
+    tas_true = float(to_tas("Mach", np.array([0.78]), np.array([38000 * FT]))[0])
+    gs = np.where(rng.random(len(t)) < 0.6, 50.0, np.round(tas_true / KT - 10.0))
+    df = pd.DataFrame({"timestamp": pd.to_datetime(1.7e9 + t, unit="s", utc=True), "altitude": 38000.0,
+                       "groundspeed": gs, "track": 90.0, "vertical_rate": 0.0, "Mach": np.where(t <= 600.0, 0.78, np.nan)})
+    trk = track.observations(df, to_tas=to_tas)
+    check_defined(trk)
+    run = (trk.t_s > 610.0) & (trk.airspeed_source == "Mach")
+    assert run.sum() >= 10 and trk.flags["airspeed_extrapolated"][run].all() and trk.flags["airspeed_held"][run].all()
+    assert not trk.flags["mass_usable"][run].any() and np.abs(trk.tas_mps[run] - tas_true).max() < 0.5

@@ -187,16 +187,20 @@ def horizontal_nm(r: pd.DataFrame, df: pd.DataFrame, t: np.ndarray) -> np.ndarra
     return np.hypot(dn, de) / 1852.0
 
 
-# Fails when: a run of groundspeed rows with nothing left to smooth raises (until this test: "no airspeed
-# (to_tas gave NaN) and column 'groundspeed' missing from position 1 to 1"): the first airborne row,
-# 62 s before the first Mode S reply (hold_s 60 s), is a one-row groundspeed run, and its 125 kt in the
-# take-off's acceleration was a gross error to _hampel() among the 175-180 kt of the next two minutes;
-# or when _hampel() takes the take-off's groundspeeds for gross errors again (main until this test: the
-# first 4, t = 0-25 s: the median of a one-sided window is the speed after the acceleration).
+# Fails when: a run of groundspeed rows with nothing left to smooth raises (until 7109f72: "no airspeed
+# (to_tas gave NaN) and column 'groundspeed' missing from position 1 to 1": the first airborne row, more
+# than hold_s before the first Mode S reply, a one-row groundspeed run whose 125 kt was a gross error to
+# _hampel() among the 175-180 kt of the next two minutes); when _hampel() takes the take-off's first
+# groundspeeds for gross errors again (until cf54f79: the first 4, t = 0-25 s); or when the TAS is held
+# backward from the first reply across the take-off's acceleration (until this test: 88-90 m/s on rows
+# 2-12 against a true 67-88 m/s, dTAS/dt 0.04 m/s^2, and those rows mass_usable).
 @needs_demo
-def test_tp2m_300nm_first_row_alone_before_mode_s(demo):
-    """TP2M__ over 300 NM, mid mass, seed 1, clean: observations and FuelFlow run; the first airborne row
-    is kept, a groundspeed row of its own (its groundspeed no gross error)."""
+def test_tp2m_300nm_take_off_before_mode_s(demo):
+    """TP2M__ over 300 NM, mid mass, seed 1, clean: the first Mode S reply 68 s after the first airborne
+    row. The take-off's groundspeeds are kept (none a gross error); the first row (> hold_s before the
+    reply) is a groundspeed row; the rows more than extrapolate_s (10 s) before it are measured by their
+    groundspeed less its offset from the first replies (airspeed_extrapolated, not held), so their TAS
+    follows the acceleration, and they are not mass_usable (no wind given); the round trip holds."""
     ac = demo.load("TP2M__")
     o = ac.opf
     p = ac.predict(distance_nm=300.0, mass_kg=(o.m_min_t + MASSES["mid"] * (o.m_max_t - o.m_min_t)) * 1000.0,
@@ -204,7 +208,14 @@ def test_tp2m_300nm_first_row_alone_before_mode_s(demo):
     df = noisy_adsb(p.samples, start=START, rng=np.random.default_rng(1), mode_s=0.3, typecode="TP2M__")
     trk = badatp.track.observations(df, to_tas=to_tas)
     assert trk.position[0] == 1 and [s.position for s in trk.skipped] == [0]  # row 0: on ground
-    assert trk.airspeed_source[0] == "groundspeed" and not trk.flags["airspeed_held"][0]
+    t = seconds(trk.timestamp)
+    first = int(np.flatnonzero(np.isfinite(df["TAS"].to_numpy()[trk.position]))[0])
+    before = np.arange(first)[t[:first] < t[first] - 10.0]
+    assert len(before) >= 8 and trk.airspeed_source[0] == "groundspeed" and set(trk.airspeed_source[1:first]) == {"TAS"}
+    assert not trk.flags["airspeed_held"][before].any() and trk.flags["airspeed_extrapolated"][before[1:]].all()
+    assert not trk.flags["mass_usable"][before].any()
+    assert np.abs(trk.tas_mps[:first] - truth(p, t[:first], "vtas")).max() < 2.5  # (held: up to 22 m/s)
+    assert np.mean(trk.dv_dt[before[1:]]) > 0.3  # the take-off's acceleration (held: 0.04 m/s^2)
     out = bt.FuelFlow(demo, reduced_power=False).estimate(df)
     check_columns(out)
     m_est, m_true, f_est, f_true = fuel_errors(p, out)
