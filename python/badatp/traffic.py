@@ -99,9 +99,11 @@ def _track(ac: Any, flight: Any, wind: Any, isa_dev_K: float, gap_s: float) -> T
     return trk
 
 
-def _dv(trk: Track, w: range) -> dict[str, np.ndarray]:
-    return {"t_s": trk.t_s[w.start:w.stop], "h_m": trk.h_m[w.start:w.stop], "vtas_mps": trk.tas_mps[w.start:w.stop],
-            "rocd_mps": trk.rocd_mps[w.start:w.stop], "dv_dt_mps2": trk.dv_dt[w.start:w.stop]}
+def _dv(trk: Track, w: range | np.ndarray) -> dict[str, np.ndarray]:
+    """The rows w (a range, or row indices) as the arguments of estimate_mass / fuel_along_track."""
+    rows = slice(w.start, w.stop) if isinstance(w, range) else w
+    return {"t_s": trk.t_s[rows], "h_m": trk.h_m[rows], "vtas_mps": trk.tas_mps[rows], "rocd_mps": trk.rocd_mps[rows],
+            "dv_dt_mps2": trk.dv_dt[rows]}
 
 
 #: The level band of the ground-stop test [m/s]: Aircraft.fuel_along_track's (level_vs_mps, 300 ft/min).
@@ -162,15 +164,18 @@ def _fuel_at(ac: Any, trk: Track, mass_kg: np.ndarray, isa_dev_K: float) -> dict
 def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None,
                    reduced_power: bool = True) -> tuple[float, str]:
     """The mass [kg] of a track at its row `at` (None: the first) and how it was found: the energy-rate
-    fit of its first climb window (Aircraft.estimate_mass, mass_usable rows; reduced_power: the climb
-    thrust with BADA's reduced climb power of 3.8) carried to `at` by the fuel burnt (none across a ground
-    stop: see FuelFlow), or the reference mass m_ref with a warning when the track has no climb window."""
-    windows = [w for w in climb_windows(trk) if trk.flags.get("mass_usable", np.ones(len(trk), bool))[w].sum() >= 20]
+    fit of the mass_usable rows of its first climb window with at least 20 of them (Aircraft.estimate_mass;
+    not fitted: a gated altitude or speed, TAS = groundspeed, a TAS extrapolated without a wind; reduced_power:
+    the climb thrust with BADA's reduced climb power of 3.8) carried to `at` by the fuel burnt (none across a
+    ground stop: see FuelFlow), or the reference mass m_ref with a warning when the track has no climb window."""
+    usable = trk.flags.get("mass_usable", np.ones(len(trk), bool))
+    windows = [w for w in climb_windows(trk) if usable[w].sum() >= 20]
     if not windows:
         warnings.warn("badatp.traffic: no climb window in the flight: the reference mass m_ref", stacklevel=3)
         return ac.opf.m_ref_t * 1000.0, "reference (no climb)"
     w = windows[0]
-    e = ac.estimate_mass(**_dv(trk, w), phase="climb", isa_dev_K=isa_dev_K, reduced_power=reduced_power)
+    fit = np.arange(w.start, w.stop)[usable[w]]
+    e = ac.estimate_mass(**_dv(trk, fit), phase="climb", isa_dev_K=isa_dev_K, reduced_power=reduced_power)
     note = "estimated from the climb" + (" (on a bound of the model's range)" if e["bound"] else "")
     mid = (w.start + w.stop) // 2
     at = 0 if at is None else at

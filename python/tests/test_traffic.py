@@ -386,6 +386,26 @@ def test_no_airspeed_no_wind_warns(demo):
     assert set(windy["bada_airspeed"]) == {"groundspeed+wind"}
 
 
+# Fails when: the energy-rate fit takes every row of its climb window (main until this test: the flag
+# mass_usable only counted the window's rows, so a held TAS or a groundspeed row entered the fit).
+@needs_demo
+def test_mass_fit_takes_only_the_mass_usable_rows(demo):
+    """A third of the climb window's rows given a TAS rate 0.5 m/s^2 off and flagged not mass_usable: the
+    mass at the middle of the window is the fit of the other rows."""
+    _, df, _ = fly(demo, "J2M___", "mid", dirty=())
+    ac = demo.load("J2M___")
+    trk = badatp.track.observations(df, to_tas=to_tas)
+    w = badatp.track.climb_windows(trk)[0]
+    bad = np.arange(w.start, w.stop)[::3]
+    trk.dv_dt[bad] += 0.5
+    trk.flags["mass_usable"][bad] = False
+    rows = np.arange(w.start, w.stop)[trk.flags["mass_usable"][w.start:w.stop]]
+    fit = ac.estimate_mass(trk.t_s[rows], trk.h_m[rows], trk.tas_mps[rows], trk.rocd_mps[rows], trk.dv_dt[rows],
+                           phase="climb", reduced_power=False)["mass_kg"]
+    m, note = bt.estimated_mass(ac, trk, at=(w.start + w.stop) // 2, reduced_power=False)
+    assert note.startswith("estimated from the climb") and m == pytest.approx(fit, rel=1e-12)
+
+
 @needs_demo
 def test_no_climb_window_falls_back_on_m_ref(demo):
     """A cruise-only piece: FuelFlow and Predict(mass="estimate") fly m_ref, with a warning, no exception."""
