@@ -378,6 +378,15 @@ TEST_CASE("from_state_short_distance_descends_from_the_state_and_lands_beyond", 
   CHECK(d.landing_error_m > 1.0 * units::nm);
   CHECK(std::none_of(d.samples.begin(), d.samples.end(), [](const Sample& a) { return a.phase == Phase::Cruise; }));
   CHECK_THAT(d.note, Catch::Contains("descending from the observed state at FL330"));
+  // Descending far out (no cleared level): the descent reaches the field first, which the note says.
+  rq.cruise_fl = NAN;
+  rq.distance_nm = 200;
+  const Prediction early = predict_from_state(ac, gl, a306_at(120, -1500), rq);
+  INFO(early.note);
+  CHECK(early.landing_error_m < -1.0 * units::nm);
+  CHECK_THAT(early.note, Catch::Contains("NM before the destination"));
+  rq.cruise_fl = 250;
+  rq.distance_nm = 60;
   // With a horizon: cut there, the fallback noted.
   FromStateOptions r;
   r.horizon_s = 300.0;

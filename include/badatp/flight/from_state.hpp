@@ -248,16 +248,20 @@ inline void add_note(Prediction& p, const std::string& what) { p.note += (p.note
 
 /// A prediction from a state with the fallbacks of FromStateOptions::short_distance. `fly(rq, attempt,
 /// phase)` flies the request's attempt from the state, `phase` receiving the observed phase;
-/// `prediction_of` gives the Prediction of its result. A landing beyond the destination is noted.
+/// `prediction_of` gives the Prediction of its result. A landing beyond or before the destination
+/// (by more than kLandingTol) is noted.
 template <class Fly, class Of>
 auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const FromStateOptions& r, Fly&& fly,
                          Of&& prediction_of) {
   Phase phase = Phase::Cruise;
-  auto landed_beyond = [&](auto&& result) {
+  auto landed_beyond = [&](auto&& result) {  // (or before it: a descent observed far out, no level known)
     Prediction& p = prediction_of(result);
-    if (!p.samples.empty() && p.samples.back().phase == Phase::Landed && p.landing_error_m > kLandingTol)
-      add_note(p, "lands " + number_text(std::round(p.landing_error_m / units::nm * 10) / 10) +
-                      " NM beyond the destination (the remaining distance is shorter than the descent needs)");
+    const double miss = p.landing_error_m;
+    if (!p.samples.empty() && p.samples.back().phase == Phase::Landed && std::fabs(miss) > kLandingTol)
+      add_note(p, "lands " + number_text(std::round(std::fabs(miss) / units::nm * 10) / 10) +
+                      (miss > 0 ? " NM beyond the destination (the remaining distance is shorter than the descent needs)"
+                                : " NM before the destination (the descent from the state reaches the field first: "
+                                  "no level to hold on the way is known)"));
     return std::forward<decltype(result)>(result);
   };
   try {
