@@ -144,7 +144,8 @@ T rocd_for_tas_rate(const T& power_W, const T& vtas, const T& m_kg, const T& dv_
 /// @param cos_phi cos φ [-] of the bank angle
 /// @return the drag of the clean polar [N]
 template <class T, class C, class B>
-T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, const T& vtas, const B& cos_phi) {
+BADATP_ALWAYS_INLINE T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, const T& vtas,
+                                  const B& cos_phi) {
   return drag_force(drag_coefficient(k.cd0_cr, k.cd2_cr, lift_coefficient(m_kg, air.rho, vtas, k.s_m2, cos_phi)),
                     air.rho, vtas, k.s_m2);
 }
@@ -159,8 +160,8 @@ T clean_drag(const Coefficients<C>& k, const T& m_kg, const BasicAir<T>& air, co
 /// @param cos_phi cos φ [-] of the bank angle
 /// @return the drag [N]
 template <class T, class C, class B>
-T configuration_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const BasicAir<T>& air, const T& vtas,
-                     const B& cos_phi) {
+BADATP_ALWAYS_INLINE T configuration_drag(const Coefficients<C>& k, const T& config, const T& m_kg, const BasicAir<T>& air,
+                                          const T& vtas, const B& cos_phi) {
   // All clean (cruise, and descents above the approach): the clean polar without the selects.
   if (num::all(config == code(Configuration::CR))) return clean_drag(k, m_kg, air, vtas, cos_phi);
   const T cd0 = num::select(config == code(Configuration::LD), k.cd0_ld,
@@ -274,7 +275,7 @@ struct Laws {
 /// @param m_kg mass [kg]
 /// @return above the tropopause, below the reduced-power cut-off, above h_des
 template <class T, class C>
-Laws<num::mask_t<T>> laws_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
+BADATP_ALWAYS_INLINE Laws<num::mask_t<T>> laws_at(const Coefficients<C>& k, const T& h_m, const T& m_kg) {
   return {above_tropopause(k.atm, h_m), below_reduced_power_cutoff(k, h_m, m_kg), above_h_des(k.des, h_m)};
 }
 

@@ -43,7 +43,8 @@ namespace generic {
 /// @param temp_ratio (T − ΔT)/T [-] (temperature_ratio())
 /// @return the energy share factor f{M} [-] (> 0; 1 at constant Mach above the tropopause)
 template <class Num = num::Exact, class T, class MaskCas, class MaskBelow>
-T energy_share_constant_speed(const T& mach, const MaskCas& cas, const MaskBelow& below_trop, const T& temp_ratio) {
+BADATP_ALWAYS_INLINE T energy_share_constant_speed(const T& mach, const MaskCas& cas, const MaskBelow& below_trop,
+                                                   const T& temp_ratio) {
   using namespace constants;
   const T kt_term = num::select(below_trop, gamma * R * kappa_T / (2.0 * g0) * mach * mach * temp_ratio, 0.0);
   // b^(−1/(γ−1)) · (b^(γ/(γ−1)) − 1) with γ = 1.4: b^−2.5 (b^3.5 − 1) = b − b^−2.5 (no pow needed)

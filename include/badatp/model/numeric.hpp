@@ -26,6 +26,18 @@
 #include <cmath>
 #include <type_traits>
 
+/// Inline always (GCC, Clang; MSVC: __forceinline): the glue of the point composition
+/// (generic::point_at() and its steps), whose callers each fix phase, law and engine at compile
+/// time. Left to the compiler, a large translation unit with many of these callers (a simulator, the
+/// benchmark) emits them out of line and pays a call and the copies of the result per point.
+#if defined(__GNUC__) || defined(__clang__)
+#define BADATP_ALWAYS_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define BADATP_ALWAYS_INLINE __forceinline
+#else
+#define BADATP_ALWAYS_INLINE inline
+#endif
+
 /// The numeric layer: element-wise operations over a number type (double, or an Eigen column
 /// array of double with numeric_eigen.hpp) and the numeric policies num::Exact and num::Fast.
 namespace badatp::num {

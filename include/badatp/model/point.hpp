@@ -137,7 +137,7 @@ struct PointValues : PointControl<T> {
 /// @param air the air at the point
 /// @return TAS, CAS [m/s] and Mach [-]
 template <SpeedLaw L, class Num = num::Exact, class T, class M, class B, class S>
-Speeds<T> point_speeds(const PointQuery<T, M, B, S>& q, const BasicAir<T>& air) {
+BADATP_ALWAYS_INLINE Speeds<T> point_speeds(const PointQuery<T, M, B, S>& q, const BasicAir<T>& air) {
   if (q.speed) return *q.speed;
   if constexpr (!constant_speed(L)) {
     return speeds_at_cas<Num>(T(tas_to_cas<Num>(q.vtas, air)), air);
@@ -160,7 +160,7 @@ Speeds<T> point_speeds(const PointQuery<T, M, B, S>& q, const BasicAir<T>& air) 
 /// @param vcas the CAS flown [m/s]
 /// @return the configuration code
 template <Phase P, class Num = num::Exact, class C, class T, class M, class B, class S>
-T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const T& vcas) {
+BADATP_ALWAYS_INLINE T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const T& vcas) {
   const auto by_rule = q.config < 0.0;
   if constexpr (P == Phase::Climb) {
     return climb_configuration_of(k, q.h_agl_m);
@@ -184,8 +184,8 @@ T point_configuration(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q,
 /// @return thrust, drag, fuel flow, ESF, C_pow,red, ROCD, TAS rate and the limits' flags
 template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
           class M, class B, class S>
-Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const BasicAir<T>& air,
-                       const Speeds<T>& spd, const T& config) {
+BADATP_ALWAYS_INLINE Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q,
+                                            const BasicAir<T>& air, const Speeds<T>& spd, const T& config) {
   if constexpr (P == Phase::Cruise) {
     if constexpr (R == Control::Table) {
       return cruise_at_speed<E>(k, q.h_m, q.mass_kg, air, spd.vtas, config, q.cos_phi);
@@ -218,8 +218,8 @@ Forces<T> point_forces(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q
 /// @return the configuration and the forces
 template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
           class M, class B, class S>
-PointControl<T> point_control(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q, const BasicAir<T>& air,
-                              const Speeds<T>& spd) {
+BADATP_ALWAYS_INLINE PointControl<T> point_control(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q,
+                                                   const BasicAir<T>& air, const Speeds<T>& spd) {
   const T config = point_configuration<P, Num>(k, q, spd.vcas);
   return PointControl<T>{config, point_forces<P, L, E, Num, R>(k, q, air, spd, config)};
 }
@@ -239,7 +239,7 @@ PointControl<T> point_control(const Coefficients<C>& k, const PointQuery<T, M, B
 /// @return air, speeds, configuration and forces
 template <Phase P, SpeedLaw L, EngineType E, class Num = num::Exact, Control R = Control::Table, class C, class T,
           class M, class B, class S>
-PointValues<T> point_at(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q) {
+BADATP_ALWAYS_INLINE PointValues<T> point_at(const Coefficients<C>& k, const PointQuery<T, M, B, S>& q) {
   static_assert(P != Phase::Landed, "a landed state is computed as a descent");
   const BasicAir<T> air = q.air ? *q.air : atmosphere<Num>(q.h_m, k.atm, q.laws.above_trop);
   const Speeds<T> speed = point_speeds<L, Num>(q, air);

@@ -3,7 +3,7 @@
 // What is the kernel's own: grouping (by phase, speed law and engine type: one compiled kernel per
 // group, no per-element branches on any of them), gathering a group's aircraft into blocks of up
 // to num::kBlockSize on the stack, the RK4 of a block, and scattering the steps it could take back.
-// The physics is not: the step is detail::rk4_increments(), every stage is detail::stage_values()
+// The physics is not: the step is detail::rk4_stages() and rk4_increment(), every stage is detail::stage_values()
 // (the point composition: generic::point_control(), point_at()'s last steps), the mode at the end of
 // the step is detail::mode_at() and the end of the phase detail::phase_ends(): the functions that
 // the scalar step() evaluates for one aircraft, here on arrays. With the exact numeric policy the
@@ -140,10 +140,12 @@ class FleetKernel {
     generic::Speeds<Block> spd;
     Rates<Block> k[4];
     set_mode_query<P, L>(q_, b_, laws_of(md_), md_.config, 1.0, h0_);  // the mode's part of the query, once a chunk
-    const Vars<Block> d = rk4_increments(Vars<Block>{h0_, x0_, v0_, m0_}, dt, [&](int s, const Vars<Block>& y, double) {
-      return stage<P, L, E, Cached>(lanes, idx, n, s, y, spd);
+    rk4_stages(Vars<Block>{h0_, x0_, v0_, m0_}, dt, [&](int s, const Vars<Block>& y, double, Rates<Block>& r) {
+      stage<P, L, E, Cached>(lanes, idx, n, s, y, spd, r);
     }, k);
-    End e{Block(h0_ + d.h), Block(x0_ + d.x), Block(v0_ + d.v), Block(m0_ + d.m), d.m, Block()};
+    const Block dm = rk4_increment(dt, k, &Rates<Block>::dm);
+    End e{Block(h0_ + rk4_increment(dt, k, &Rates<Block>::dh)), Block(x0_ + rk4_increment(dt, k, &Rates<Block>::dx)),
+          Block(v0_ + rk4_increment(dt, k, &Rates<Block>::dv)), Block(m0_ + dm), dm, Block()};
     // The end state: the mode's speed there (constrain_speed()), then its mode and the phase-end
     // tests (classify(), with the last stage's rate of climb as the ceiling test's hint). The air is
     // that of the mode's layer, which is the end state's own wherever the mode stays the same.
@@ -178,8 +180,8 @@ class FleetKernel {
   /// cache's at stage 0; in level flight the start's throughout), the speeds flown (the cache's, or
   /// in level flight at a constant law the first stage's), the point composition, the wind.
   template <Phase P, SpeedLaw L, EngineType E, bool Cached>
-  Rates<Block> stage(const std::vector<FleetLane>& lanes, const int* idx, int n, int s, const Vars<Block>& y,
-                     generic::Speeds<Block>& spd) {
+  void stage(const std::vector<FleetLane>& lanes, const int* idx, int n, int s, const Vars<Block>& y,
+             generic::Speeds<Block>& spd, Rates<Block>& r) {
     constexpr bool constant = constant_speed(L);
     constexpr bool level = P == Phase::Cruise;
     if (s == 0 && Cached) air_ = c_air_;
@@ -194,9 +196,11 @@ class FleetKernel {
     q_.air = &air_;
     q_.speed = &spd;
     const StageValues<Block> sv = stage_values<P, L, E, Num>(k_, q_);
-    Rates<Block> r{sv.f.rocd_mps, sv.gs_air, sv.f.dv_dt, Block(-sv.f.fuel_kgps)};
+    r.dh = sv.f.rocd_mps;
+    r.dx = sv.gs_air;
+    r.dv = sv.f.dv_dt;
+    r.dm = -sv.f.fuel_kgps;
     wind(lanes, idx, n, y.h, y.x, r.dx);
-    return r;
   }
 
   /// Scatter the steps taken into the state arrays, with what the next step starts from (the air, the

@@ -130,22 +130,24 @@ struct Rates {
   T dh, dx, dv, dm;
 };
 
-/// One classical RK4 step of length dt [s] from y0: `rates(s, y, f)` gives the rates of stage s
-/// (0 … 3) at the variables y = y0 + f·dt·k(s−1) (f = 0, ½, ½, 1); `k` receives the four stages'
-/// rates. Returns the step's increments dt/6 (k1 + 2 k2 + 2 k3 + k4).
+/// The four stages of one classical RK4 step of length dt [s] from y0: `rates(s, y, f, k[s])`
+/// writes the rates of stage s (0 … 3) at the variables y = y0 + f·dt·k(s−1) (f = 0, ½, ½, 1) into
+/// k[s] (in place: on a block no copy of the stage's arrays). The step is then y0 + rk4_increment().
 template <class T, class F>
-Vars<T> rk4_increments(const Vars<T>& y0, double dt, F&& rates, Rates<T> (&k)[4]) {
-  for (int s = 0; s < 4; ++s) {
-    const double f = s == 0 ? 0.0 : s == 3 ? 1.0 : 0.5;
-    if (s == 0) {
-      k[0] = rates(0, y0, 0.0);
-    } else {
-      const Rates<T>& d = k[s - 1];
-      k[s] = rates(s, Vars<T>{y0.h + f * dt * d.dh, y0.x + f * dt * d.dx, y0.v + f * dt * d.dv, y0.m + f * dt * d.dm}, f);
-    }
+void rk4_stages(const Vars<T>& y0, double dt, F&& rates, Rates<T> (&k)[4]) {
+  rates(0, y0, 0.0, k[0]);
+  for (int s = 1; s < 4; ++s) {
+    const double f = s == 3 ? 1.0 : 0.5;
+    const Rates<T>& d = k[s - 1];
+    rates(s, Vars<T>{y0.h + f * dt * d.dh, y0.x + f * dt * d.dx, y0.v + f * dt * d.dv, y0.m + f * dt * d.dm}, f, k[s]);
   }
-  auto inc = [&](T Rates<T>::*r) { return T(dt / 6.0 * (k[0].*r + 2 * (k[1].*r) + 2 * (k[2].*r) + k[3].*r)); };
-  return Vars<T>{inc(&Rates<T>::dh), inc(&Rates<T>::dx), inc(&Rates<T>::dv), inc(&Rates<T>::dm)};
+}
+
+/// The RK4 increment dt/6 (k1 + 2 k2 + 2 k3 + k4) of the variable whose rate is `r` (on a block an
+/// expression, evaluated where it is used: y0 + rk4_increment() is one pass over the block).
+template <class T>
+auto rk4_increment(double dt, const Rates<T> (&k)[4], T Rates<T>::*r) {
+  return dt / 6.0 * (k[0].*r + 2 * (k[1].*r) + 2 * (k[2].*r) + k[3].*r);
 }
 
 /// The part of a stage's query that its mode (P, L) fixes: the mode's laws, the law's flags (one law

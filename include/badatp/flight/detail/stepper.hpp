@@ -19,7 +19,7 @@ namespace badatp::detail {
 /// millimetre at 250 m/s (20 bisection probes).
 inline constexpr double kEventTimeTol = 1e-6;
 
-/// One classical RK4 step of length dt under a fixed mode (rk4_increments(), the stages' states at
+/// One classical RK4 step of length dt under a fixed mode (rk4_stages(), the stages' states at
 /// their times: a weather field may depend on it). `k4_dh`, when given, receives the last stage's
 /// rate of climb (a cheap estimate of the end state's); `stages`, when given, the four stage
 /// derivatives (for dense_output()).
@@ -27,21 +27,22 @@ inline State rk4(Flight& f, const State& s0, const Mode& md, double dt, double* 
                  Deriv* stages = nullptr) noexcept {
   Deriv k[4];
   const Vars<double> y0{s0.h_m, s0.dist_m, s0.vtas, s0.mass_kg};
-  const Vars<double> d = rk4_increments(y0, dt, [&](int, const Vars<double>& y, double frac) {
+  rk4_stages(y0, dt, [&](int, const Vars<double>& y, double frac, Deriv& out) {
     State s = s0;  // a constant-speed law takes its TAS from the schedule inside evaluate()
     s.h_m = y.h, s.dist_m = y.x, s.vtas = y.v, s.mass_kg = y.m;
     s.t_s += frac * dt;  // the stage's time (a weather field may depend on it)
-    return deriv(f, s, md);
+    out = deriv(f, s, md);
   }, k);
   if (k4_dh) *k4_dh = k[3].dh;
   if (stages)
     for (int i = 0; i < 4; ++i) stages[i] = k[i];
   State s = s0;
-  s.h_m += d.h;
-  s.dist_m += d.x;
-  s.vtas += d.v;
-  s.mass_kg += d.m;
-  s.fuel_kg -= d.m;
+  const double dm = rk4_increment(dt, k, &Deriv::dm);
+  s.h_m += rk4_increment(dt, k, &Deriv::dh);
+  s.dist_m += rk4_increment(dt, k, &Deriv::dx);
+  s.vtas += rk4_increment(dt, k, &Deriv::dv);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
   s.t_s += dt;
   constrain_speed(f, s, md);
   return s;
