@@ -80,6 +80,29 @@ struct WindTriangle {
   bool solvable = true;       ///< false when the crosswind is not below the airspeed
 };
 
+namespace detail {
+
+/// The wind's components along (tailwind) and across (to the right of) a track, the crosswind over
+/// the air speed, and the sine of the drift angle (that ratio within [−1, 1]).
+struct WindSides {
+  double along, r, sin_drift;
+};
+
+inline WindSides wind_sides(double v_air, double track_rad, double east_mps, double north_mps) noexcept {
+  const double st = std::sin(track_rad), ct = std::cos(track_rad);
+  const double along = east_mps * st + north_mps * ct;  // tailwind component
+  const double cross = east_mps * ct - north_mps * st;  // component to the right of the track
+  const double r = cross / v_air;
+  return {along, r, std::clamp(r, -1.0, 1.0)};
+}
+
+/// The ground speed [m/s] of air speed v_air [m/s] on the heading that holds the track.
+inline double ground_speed_of(double v_air, const WindSides& c) noexcept {
+  return v_air * std::sqrt(1.0 - c.sin_drift * c.sin_drift) + c.along;
+}
+
+}  // namespace detail
+
 /// The wind triangle: air speed `v_air` [m/s] (horizontal) on a heading chosen so that the ground
 /// track is `track_rad`, in a wind (east, north) [m/s].
 /// @param v_air horizontal speed through the air [m/s], > 0
@@ -88,16 +111,23 @@ struct WindTriangle {
 /// @param north_mps northward wind [m/s]
 /// @return ground speed [m/s] and drift angle [rad]
 inline WindTriangle wind_triangle(double v_air, double track_rad, double east_mps, double north_mps) noexcept {
-  const double st = std::sin(track_rad), ct = std::cos(track_rad);
-  const double along = east_mps * st + north_mps * ct;   // tailwind component
-  const double cross = east_mps * ct - north_mps * st;   // component to the right of the track
-  const double r = cross / v_air;
+  const detail::WindSides c = detail::wind_sides(v_air, track_rad, east_mps, north_mps);
   WindTriangle w;
-  w.solvable = std::fabs(r) < 1.0;
-  const double sd = std::clamp(r, -1.0, 1.0);
-  w.drift_rad = std::asin(sd);
-  w.ground_speed = v_air * std::sqrt(1.0 - sd * sd) + along;
+  w.solvable = std::fabs(c.r) < 1.0;
+  w.drift_rad = std::asin(c.sin_drift);
+  w.ground_speed = detail::ground_speed_of(v_air, c);
   return w;
+}
+
+/// The ground speed [m/s] of wind_triangle() without its drift angle (no asin): what the trajectory's
+/// right-hand side and the bank in a turn need.
+/// @param v_air horizontal speed through the air [m/s], > 0
+/// @param track_rad true track [rad]
+/// @param east_mps eastward wind [m/s]
+/// @param north_mps northward wind [m/s]
+/// @return the ground speed along the track [m/s]
+inline double wind_ground_speed(double v_air, double track_rad, double east_mps, double north_mps) noexcept {
+  return detail::ground_speed_of(v_air, detail::wind_sides(v_air, track_rad, east_mps, north_mps));
 }
 
 }  // namespace badatp

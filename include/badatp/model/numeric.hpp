@@ -32,11 +32,14 @@
 /// benchmark) emits them out of line and pays a call and the copies of the result per point.
 #if defined(__GNUC__) || defined(__clang__)
 #define BADATP_ALWAYS_INLINE inline __attribute__((always_inline))
-#elif defined(_MSC_VER)
-#define BADATP_ALWAYS_INLINE __forceinline
 #else
 #define BADATP_ALWAYS_INLINE inline
 #endif
+#if defined(_MSC_VER) && !defined(__clang__)
+#undef BADATP_ALWAYS_INLINE
+#define BADATP_ALWAYS_INLINE __forceinline
+#endif
+
 
 /// The numeric layer: element-wise operations over a number type (double, or an Eigen column
 /// array of double with numeric_eigen.hpp) and the numeric policies num::Exact and num::Fast.

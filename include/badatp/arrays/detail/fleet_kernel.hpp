@@ -309,7 +309,7 @@ class FleetKernel {
       const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
       if (l.vectors) {
         const WindVector w = l.vectors->at(h[j]);
-        gs[j] = wind_triangle(gs[j], l.path->track_rad(l.mode.segment, x[j]), w.east_mps, w.north_mps).ground_speed;
+        gs[j] = wind_ground_speed(gs[j], l.path->track_rad(l.mode.segment, x[j]), w.east_mps, w.north_mps);
       }
       if (const WindProfile* w = l.wind) gs[j] += w->at(h[j]);
     }

@@ -28,7 +28,7 @@ struct Eval {
 /// gives for TAS V (5.3: tan φ = V_gs²/(g R), the rate of turn of eq. 5.3-1 over the ground).
 inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, const WindVector& w) noexcept {
   if (g.radius_m <= 0.0) return 0.0;
-  const double gs = wind_triangle(vtas, track_rad, w.east_mps, w.north_mps).ground_speed;
+  const double gs = wind_ground_speed(vtas, track_rad, w.east_mps, w.north_mps);
   return generic::bank_for_turn_radius(gs, g.radius_m, g.turn);
 }
 
@@ -67,7 +67,7 @@ Eval evaluate(const Context& c, const State& s, const Mode& md, const Local& l) 
   e.v = stage_values<P, L, E, num::Exact>(k, q);
   e.config = e.v.config;
   if (c.path)
-    e.gs = wind_triangle(e.v.gs_air, track, e.wind.east_mps, e.wind.north_mps).ground_speed + c.env->wind.at(s.h_m);
+    e.gs = wind_ground_speed(e.v.gs_air, track, e.wind.east_mps, e.wind.north_mps) + c.env->wind.at(s.h_m);
   else
     e.gs = e.v.gs_air + c.env->wind.at(s.h_m);
   return e;
