@@ -19,14 +19,8 @@ README = ROOT / "README.md"
 @pytest.fixture(scope="module")
 def example():
     """The python example's namespace and what it printed."""
-    text = README.read_text(encoding="utf-8")
-    m = re.search(r"<!-- python-example-begin -->\s*```python\n(.*?)```\s*<!-- python-example-end -->", text, re.S)
-    assert m, "README.md has no python-example block"
-    namespace = {}
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        exec(compile(m.group(1), "README.md (python example)", "exec"), namespace)
-    return namespace, out.getvalue()
+    namespace, printed, _ = _readme_block("python-example", "python example")
+    return namespace, printed
 
 
 def test_readme_python_example_runs(example):
@@ -158,18 +152,24 @@ def test_readme_fleet_lighter_climbs_higher(example):
     assert h.shape == (3,) and (h > 0).all() and h[0] > h[1] > h[2], h
 
 
-def test_readme_ensemble_example_runs():
+def _readme_block(name, what):
+    """Run README's Python block between <!-- NAME-begin --> and <!-- NAME-end -->: its namespace, what
+    it printed, and the output README shows under it ("prints")."""
     text = README.read_text(encoding="utf-8")
-    m = re.search(r"<!-- ensemble-python-example-begin -->\s*```python\n(.*?)```\s*<!-- ensemble-python-example-end -->",
-                  text, re.S)
-    assert m, "README.md has no ensemble-python-example block"
+    m = re.search(rf"<!-- {name}-begin -->\s*```python\n(.*?)```\s*<!-- {name}-end -->", text, re.S)
+    assert m, f"README.md has no {name} block"
     namespace = {}
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        exec(compile(m.group(1), "README.md (ensemble example)", "exec"), namespace)
+        exec(compile(m.group(1), f"README.md ({what})", "exec"), namespace)
+    shown = re.search(rf"<!-- {name}-end -->\s*prints\s*```\n(.*?)```", text, re.S)
+    return namespace, out.getvalue(), shown and shown.group(1)
+
+
+def test_readme_ensemble_example_runs():
+    namespace, printed, shown = _readme_block("ensemble-python-example", "ensemble example")
     # The output README shows is the output.
-    shown = re.search(r"<!-- ensemble-python-example-end -->\s*prints\s*```\n(.*?)```", text, re.S)
-    assert shown and shown.group(1) == out.getvalue(), f"README shows\n{shown and shown.group(1)}\nthe example prints\n{out.getvalue()}"
+    assert shown == printed, f"README shows\n{shown}\nthe example prints\n{printed}"
     res = namespace["res"]
     assert len(res.summary) == 30 and (res.summary["error"] == "").all()
     p = res.percentiles
@@ -181,16 +181,7 @@ def test_readme_ensemble_example_runs():
 
 
 def _real_flights_example():
-    text = README.read_text(encoding="utf-8")
-    m = re.search(r"<!-- real-flights-python-example-begin -->\s*```python\n(.*?)```\s*<!-- real-flights-python-example-end -->",
-                  text, re.S)
-    assert m, "README.md has no real-flights-python-example block"
-    namespace = {}
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        exec(compile(m.group(1), "README.md (real flights example)", "exec"), namespace)
-    shown = re.search(r"<!-- real-flights-python-example-end -->\s*prints\s*```\n(.*?)```", text, re.S)
-    return namespace, out.getvalue(), shown and shown.group(1)
+    return _readme_block("real-flights-python-example", "real flights example")
 
 
 # Fails when: the state's phase is taken as cruise (no climb to FL330), the observed CAS is replaced by
