@@ -425,3 +425,33 @@ TEST_CASE("from_state_short_distance_on_a_route_descends_from_the_state", "[from
   CHECK(a.state.tod_m == 0.0);
   CHECK(a.prediction.samples.size() == p.samples.size());
 }
+
+// The fallback does not depend on the horizon: a climb whose top of climb lies beyond a 5-min
+// horizon levels off as it does without one (the climb is flown to its level for the check). And an
+// open-ended prediction (no destination) that lands says nothing of a destination.
+// Fails when: the check before a finite horizon is dropped (the 5-min prediction climbs on to FL330),
+// or the landing note reads the made-up distance of an open-ended prediction.
+TEST_CASE("from_state_short_distance_is_the_same_with_a_horizon", "[from_state][short]") {
+  const AircraftModel& ac = badatp::test::a306();
+  const Globals& gl = badatp::test::data_globals();
+  const ObservedState x = a306_at(120, 2000);
+  FlightRequest rq;
+  rq.cruise_fl = 330;
+  rq.distance_nm = 70;
+  FromStateOptions r;
+  r.horizon_s = 300.0;
+  const Prediction whole = predict_from_state(ac, gl, x, rq);
+  const Prediction cut = predict_from_state(ac, gl, x, rq, 1.0, r);
+  INFO(cut.note);
+  CHECK_THAT(cut.note, Catch::Contains("levelled off at FL120, the observed altitude"));
+  CHECK(highest_m(cut) <= x.h_m + 1e-6);
+  REQUIRE(cut.samples.size() <= whole.samples.size());
+  for (std::size_t i = 0; i + 1 < cut.samples.size(); ++i) CHECK(cut.samples[i].h_m == whole.samples[i].h_m);
+  // Open-ended, descending to the field within the horizon: no note of a destination.
+  FlightRequest open;
+  FromStateOptions far;
+  far.horizon_s = 4 * 3600.0;
+  const Prediction down = predict_from_state(ac, gl, a306_at(60, -1500), open, 1.0, far);
+  CHECK(down.samples.back().phase == Phase::Landed);
+  CHECK(down.note.find("destination") == std::string::npos);
+}

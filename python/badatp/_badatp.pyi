@@ -789,11 +789,12 @@ class Fleet:
     def __init__(self, capacity: int = 0) -> None:
         """A fleet with room for `capacity` aircraft."""
 
-    def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False, state: Mapping[str, float] | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None) -> int:
+    def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False, state: Mapping[str, float] | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None, short_distance: str = 'adapt') -> int:
         """
         Add an aircraft at its departure field, on the climb schedule, or airborne (state: a dict of the observed
         state with the keys of Aircraft.predict_from_state: h_m, vcas_mps, rocd_mps, lat_deg, ...; the flight's
-        arguments are then what remains of its intent, a flight plan joined at its next waypoint); returns its id
+        arguments are then what remains of its intent, a flight plan joined at its next waypoint; short_distance as
+        Aircraft.predict_from_state's, a UserWarning when it adapts); returns its id
         (ids of removed aircraft are reused). The flight's arguments are those of Aircraft.predict(). tod_nm:
         top-of-descent distance [NM] from where it enters (None: solved by a prediction with step dt [s], so that it
         lands at the destination; inf: never descends). Invalidates the views.

@@ -42,8 +42,11 @@ class PyFleet {
 
   /// An aircraft that enters airborne: its observed state and what remains of its intent
   /// (airborne_flight(): the set-up, the remaining plan's route, the state with its top of descent).
-  FleetId add_airborne(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state) {
+  FleetId add_airborne(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state,
+                       const std::string& short_distance) {
     ObservedState x = observed_state_of(state);
+    FromStateOptions r;
+    r.short_distance = short_distance_of(short_distance);
     const PyFlight s = flight_request(args);
     x.mass_kg = s.request.mass_kg;
     finite(dt, "dt");
@@ -53,10 +56,12 @@ class PyFleet {
     e->globals = ac.globals;
     e->weather = s.weather;
     State st;
+    std::string note;
     try {
       nb::gil_scoped_release release;
       with_plan_errors(s, [&] {
-        AirborneFlight a = airborne_flight(*e->model, *e->globals, x, s.request_of(), dt);
+        AirborneFlight a = airborne_flight(*e->model, *e->globals, x, s.request_of(), dt, r);
+        note = a.prediction.note;
         e->intent = a.setup.intent;
         e->env = a.setup.env;
         if (a.route) e->route = std::make_unique<Route>(std::move(*a.route));
@@ -66,11 +71,16 @@ class PyFleet {
     } catch (const FlightSetupError& err) {
       throw nb::value_error(err.what());
     }
+    // A remaining distance too short for the profile, flown as short_distance says: said as a warning.
+    if (note.find("distance too short") != std::string::npos &&
+        PyErr_WarnEx(PyExc_UserWarning, ("Fleet.add: " + note).c_str(), 1) != 0)
+      throw nb::python_error();
     return enter(std::move(e), st);
   }
 
-  FleetId add(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state) {
-    if (state.is_valid() && !state.is_none()) return add_airborne(ac, args, dt, tod_nm, state);
+  FleetId add(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state,
+              const std::string& short_distance) {
+    if (state.is_valid() && !state.is_none()) return add_airborne(ac, args, dt, tod_nm, state, short_distance);
     const PyFlight s = flight_setup(*ac.model, args);
     finite(dt, "dt");
     const std::optional<double> tod_m = tod_of(tod_nm);
@@ -241,26 +251,29 @@ void bind_fleet_methods(nb::class_<PyFleet>& cls) {
           [](PyFleet& f, const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg,
              nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
              nb::handle tod_nm, double dt, nb::handle model, bool reduced_power, bool expedited, nb::handle state,
-             nb::handle speeds) {
+             nb::handle speeds, const std::string& short_distance) {
             return f.add(ac,
                          FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
                                     reduced_power, expedited, speeds},
-                         dt, tod_nm, state);
+                         dt, tod_nm, state, short_distance);
           },
           "aircraft"_a, "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(),
           "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),
           "weather_time"_a = nb::none(), "tod_nm"_a = nb::none(), "dt"_a = 1.0, "model"_a = nb::none(),
           "reduced_power"_a = true, "expedited_descent"_a = false, "state"_a = nb::none(), "speeds"_a = nb::none(),
+          "short_distance"_a = "adapt",
           nb::sig("def add(self, aircraft: Aircraft, cruise_fl: float | None = None, distance_nm: float | None = None, "
                   "mass_kg: float | None = None, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, "
                   "flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, "
                   "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
                   "weather_time: str | float | None = None, tod_nm: float | None = None, dt: float = 1.0, "
                   "model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False, "
-                  "state: Mapping[str, float] | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None) -> int"),
+                  "state: Mapping[str, float] | None = None, speeds: Mapping[str, Mapping[str, float]] | None = None, "
+                  "short_distance: str = 'adapt') -> int"),
           "Add an aircraft at its departure field, on the climb schedule, or airborne (state: a dict of the observed\n"
           "state with the keys of Aircraft.predict_from_state: h_m, vcas_mps, rocd_mps, lat_deg, ...; the flight's\n"
-          "arguments are then what remains of its intent, a flight plan joined at its next waypoint); returns its id\n"
+          "arguments are then what remains of its intent, a flight plan joined at its next waypoint; short_distance as\n"
+          "Aircraft.predict_from_state's, a UserWarning when it adapts); returns its id\n"
           "(ids of removed aircraft are reused). The flight's arguments are those of Aircraft.predict(). tod_nm:\n"
           "top-of-descent distance [NM] from where it enters (None: solved by a prediction with step dt [s], so that it\n"
           "lands at the destination; inf: never descends). Invalidates the views.")

@@ -60,6 +60,9 @@ nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bo
 /// lat_deg, lon_deg; TypeError/ValueError for others). Needs the GIL.
 ObservedState observed_state_of(nb::handle state);
 
+/// FromStateOptions::short_distance of its Python name ('adapt' or 'raise'; ValueError otherwise).
+ShortDistance short_distance_of(const std::string& name);
+
 /// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
 nb::dict prediction_dict(const Prediction& p, bool route);
 

@@ -71,6 +71,12 @@ ObservedState observed_state_of(nb::handle state) {
                                   get("rocd_mps"), get("lat_deg"), get("lon_deg")});
 }
 
+ShortDistance short_distance_of(const std::string& name) {
+  if (name != "adapt" && name != "raise")
+    throw nb::value_error(("short_distance must be 'adapt' or 'raise', got '" + name + "'").c_str());
+  return name == "adapt" ? ShortDistance::Adapt : ShortDistance::Throw;
+}
+
 namespace {
 
 nb::object predict_from_state_py(const AircraftHandle& ac, const StateArgs& sa, const FlightArgs& fa, nb::handle horizon,
@@ -82,9 +88,7 @@ nb::object predict_from_state_py(const AircraftHandle& ac, const StateArgs& sa, 
   FromStateOptions r;
   r.horizon_s = opt_number(horizon, "horizon_s", HUGE_VAL);
   if (!(r.horizon_s > 0)) throw nb::value_error(("horizon_s must be positive, got " + num_text(r.horizon_s)).c_str());
-  if (short_distance != "adapt" && short_distance != "raise")
-    throw nb::value_error(("short_distance must be 'adapt' or 'raise', got '" + short_distance + "'").c_str());
-  r.short_distance = short_distance == "adapt" ? ShortDistance::Adapt : ShortDistance::Throw;
+  r.short_distance = short_distance_of(short_distance);
   finite(dt, "dt");
   const FlightRequest rq = s.request_of();
   Prediction p;

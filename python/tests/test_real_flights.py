@@ -61,6 +61,13 @@ def test_short_remaining_distance_levels_off_or_descends(ac):
     assert q.landing_error_m > 1852.0
     with pytest.raises(ValueError, match="short_distance must be 'adapt' or 'raise', got 'ignore'"):
         ac.predict_from_state(12000 * FT, distance_nm=15, short_distance="ignore", **state)
+    # The fleet takes the same state: it adapts with a warning, or raises as asked.
+    fleet = badatp.Fleet()
+    entry = dict(h_m=12000 * FT, vcas_mps=300 * KT, rocd_mps=2000 * FPM)
+    with pytest.warns(UserWarning, match="levelled off at FL120"):
+        fleet.add(ac, cruise_fl=330, distance_nm=70, state=entry)
+    with pytest.raises(badatp.PredictionError, match="distance too short"):
+        fleet.add(ac, cruise_fl=330, distance_nm=70, state=entry, short_distance="raise")
 
 
 # Fails when: a field's check is dropped from the core, or its message loses the value or the range.

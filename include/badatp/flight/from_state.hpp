@@ -254,14 +254,14 @@ template <class Fly, class Of>
 auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const FromStateOptions& r, Fly&& fly,
                          Of&& prediction_of) {
   Phase phase = Phase::Cruise;
-  auto landed_beyond = [&](auto&& result) {  // (or before it: a descent observed far out, no level known)
+  const bool destination = rq.plan || !std::isnan(rq.distance_nm);  // (else the distance is a made-up one)
+  auto landed_beyond = [&](auto&& result) {  // (or before it: a descent observed far out)
     Prediction& p = prediction_of(result);
     const double miss = p.landing_error_m;
-    if (!p.samples.empty() && p.samples.back().phase == Phase::Landed && std::fabs(miss) > kLandingTol)
+    if (destination && !p.samples.empty() && p.samples.back().phase == Phase::Landed && std::fabs(miss) > kLandingTol)
       add_note(p, "lands " + number_text(std::round(std::fabs(miss) / units::nm * 10) / 10) +
                       (miss > 0 ? " NM beyond the destination (the remaining distance is shorter than the descent needs)"
-                                : " NM before the destination (the descent from the state reaches the field first: "
-                                  "no level to hold on the way is known)"));
+                                : " NM before the destination (the descent from the state reaches the field first)"));
     return std::forward<decltype(result)>(result);
   };
   try {
@@ -269,12 +269,13 @@ auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const 
   } catch (const DistanceTooShortError& e) {
     if (r.short_distance == ShortDistance::Throw) throw;
     const std::string why = "from the observed state, " + std::string(e.what());
-    if (phase == Phase::Climb) {
+    if (phase == Phase::Climb && x.h_m > 0.0) {  // (a level needs a positive flight level)
       try {
         auto level = fly(rq, FromStateAttempt::LevelOff, phase);
         add_note(prediction_of(level), why + ": levelled off at " + fl_text(x.h_m) + ", the observed altitude");
         return landed_beyond(std::move(level));
       } catch (const DistanceTooShortError&) {  // the descent from here alone is longer: descend now
+      } catch (const std::invalid_argument&) {  // (FlightSetupError too) no level there, e.g. below a field
       }
     }
     auto now = fly(rq, FromStateAttempt::DescendNow, phase);
@@ -318,6 +319,7 @@ inline Prediction predict_from_state(const AircraftModel& ac, const Globals& gl,
     State st = airborne_state(ac, gl, x, s, destination, r);
     if (a == detail::FromStateAttempt::AsObserved) phase = st.phase;
     detail::apply_attempt(ac, gl, s, a, st);
+    if (destination && std::isfinite(r.horizon_s)) detail::check_level_fits(f, st, dt);  // (as without a horizon)
     return detail::continue_flight(f, st, dt, x.t_s + r.horizon_s);
   };
   return detail::with_short_distance(x, rq, r, fly, [](Prediction& p) -> Prediction& { return p; });

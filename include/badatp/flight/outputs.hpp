@@ -80,8 +80,9 @@ struct PredictionError : std::runtime_error {
 };
 
 /// The PredictionError of a remaining distance too short for the profile of the intent (the climb to
-/// the cruise level and the descent need more): predict_from_state() catches it and flies the
-/// fallback of FromStateOptions::short_distance.
+/// the cruise level and the descent need more): the predictions from a state (predict_from_state(),
+/// predict_from_state_on_route(), airborne_flight()) catch it and fly the fallback of
+/// FromStateOptions::short_distance.
 struct DistanceTooShortError : PredictionError {
   /// The constructors of PredictionError (the message is the reason).
   using PredictionError::PredictionError;

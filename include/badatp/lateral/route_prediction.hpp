@@ -576,6 +576,7 @@ inline AirborneFlight airborne_flight_of(const AircraftModel& ac, const Globals&
   if (!s.plan) {
     check_flight(ac, s.intent, s.env, dt);
     detail::Flight f(ac, gl, s.intent, s.env);
+    if (destination && std::isfinite(r.horizon_s)) check_level_fits(f, a.state, dt);  // (as without a horizon)
     a.prediction = detail::continue_flight(f, a.state, dt, x.t_s + r.horizon_s);
   } else {
     opt.start = &a.state;
@@ -635,7 +636,7 @@ inline AirborneFlight airborne_flight(const AircraftModel& ac, const Globals& gl
 /// @return the prediction from the state
 /// @throws FlightSetupError for a request or a state that cannot be flown (names the field)
 /// @throws FlightPlanError for a plan the aircraft cannot fly
-/// @throws PredictionError when no profile exists
+/// @throws PredictionError when no profile exists (a remaining distance too short: see ShortDistance)
 inline Prediction predict_from_state_on_route(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
                                               const FlightRequest& rq, double dt = 1.0, const FromStateOptions& r = {},
                                               RouteOptions opt = {}) {

@@ -150,6 +150,30 @@ class DescentTrials {
   double dt_;
 };
 
+/// The DistanceTooShortError of a profile whose descent from its top of climb `toc` (or level-off)
+/// lands `miss_m` beyond `distance_m`.
+inline DistanceTooShortError distance_too_short(const State& toc, double miss_m, double distance_m) {
+  return DistanceTooShortError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
+                               std::to_string(static_cast<int>((miss_m + distance_m) / units::nm)) + " NM, more than the " +
+                               std::to_string(static_cast<int>(distance_m / units::nm)) + " NM given");
+}
+
+/// Throw the DistanceTooShortError that solve_top_of_descent() would throw for a state on its way to
+/// a level (a climb, or a descent to a level), known before a horizon cuts that part: the state flown
+/// to the level without samples, then one trial descent from there. Nothing for other states or a
+/// given top of descent.
+inline void check_level_fits(Flight& f, State s, double dt) {
+  const Context& c = f.c;
+  if (c.intent->tod_distance_m >= 0) return;
+  if (!(s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m))) return;
+  fly(f, s, dt, Phase::Cruise, nullptr);
+  if (s.phase != Phase::Cruise) return;
+  const std::vector<State> level{s};
+  DescentTrials trials(f, level, dt);
+  const double miss = trials.land(s.dist_m, nullptr).dist_m - c.intent->distance_m;
+  if (miss > kLandingTol) throw distance_too_short(s, miss, c.intent->distance_m);
+}
+
 /// The top of descent [m] that lands within kLandingTol/2 of `distance_m`, by a secant iteration
 /// on the landing distance (which grows with the TOD almost one for one; it is smooth up to
 /// metre-level jitter from the located switches): at most 12 trial descents after the first two.
@@ -159,10 +183,7 @@ inline double solve_top_of_descent(DescentTrials& trials, double distance_m, dou
   // First guess: 3 NM per 1,000 ft to lose.
   double t0 = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
   double f0 = miss(t0);
-  if (t0 <= toc.dist_m && f0 > kLandingTol)
-    throw DistanceTooShortError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
-                          std::to_string(static_cast<int>((f0 + distance_m) / units::nm)) + " NM, more than the " +
-                          std::to_string(static_cast<int>(distance_m / units::nm)) + " NM given");
+  if (t0 <= toc.dist_m && f0 > kLandingTol) throw distance_too_short(toc, f0, distance_m);
   double t1 = std::max(toc.dist_m, t0 - f0);
   double f1 = miss(t1);
   for (int it = 0; it < 12 && std::fabs(f1) > 0.5 * kLandingTol; ++it) {
