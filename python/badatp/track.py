@@ -24,7 +24,9 @@ else the groundspeed itself ("groundspeed", and `airspeed_note` says that TAS = 
 Airspeed and groundspeed rows are smoothed as separate runs, so that a wind never shows up as an
 acceleration. Where a row has no measurement of its own, its TAS is the smoother's (flag
 "airspeed_held") and its source is that of the run; a run of groundspeed rows with none left (missing
-or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes.
+or gross errors) is smoothed with the airspeed rows of its segment, whose source it takes; a held row
+farther than hold_s from every airspeed of its segment (such a run, interpolated between the airspeeds
+on both sides over any length of time, or held past an end) is not "mass_usable".
 Between two airspeeds of a run the smoother interpolates; before its first or after its last one it can
 only extrapolate at the last acceleration it saw (before the first Mode S reply of a take-off that held
 a TAS up to 22 m/s off and a rate of 0.04 instead of 0.4 m/s^2). So a row of an airspeed run more than
@@ -670,13 +672,14 @@ def _smooth_v(t: np.ndarray, seg: np.ndarray, air: tuple[np.ndarray, np.ndarray]
               holds: tuple[float, float], sd: dict[str, float], q_v: float, gate: float) -> dict[str, np.ndarray]:
     """TAS [m/s], dTAS/dt [m/s^2] and sd's, smoothed per run of one class (airspeed / groundspeed) within a
     segment; the source and the held (no own measurement), extrapolated (_extrapolated: measured by the
-    groundspeed less its offset where it has one, `offset`) and gated rows. holds: (hold_s, extrapolate_s).
+    groundspeed less its offset where it has one, `offset`) and gated rows, and the held rows of airspeed
+    runs farther than hold_s from any airspeed (`held_far`). holds: (hold_s, extrapolate_s).
     Every segment has a measurement (_speedless); a groundspeed run with none is smoothed with its
     airspeed neighbours (_join_empty_runs)."""
     z_air, k_air = air
     near = _air_class(t, seg, np.isfinite(z_air), np.inf)[1]  # the nearest airspeed of the segment
-    is_air = (near >= 0) & (np.abs(t[np.maximum(near, 0)] - t) <= holds[0])
-    is_air = _join_empty_runs(seg, is_air, ground[0])
+    near_air = (near >= 0) & (np.abs(t[np.maximum(near, 0)] - t) <= holds[0])
+    is_air = _join_empty_runs(seg, near_air, ground[0])
     runs = _runs(seg, is_air)
     far, z_far = _extrapolated(t, runs, is_air, z_air, ground[0], holds[1], holds[0])
     by_ground = ~is_air | np.isfinite(z_far)
@@ -686,7 +689,7 @@ def _smooth_v(t: np.ndarray, seg: np.ndarray, air: tuple[np.ndarray, np.ndarray]
     n = len(t)
     out = {k: np.zeros(n) for k in ("v", "dv", "v_sd", "dv_sd")}
     out.update(v_out=np.zeros(n, bool), held=~np.isfinite(z), source=src, far=far, offset=is_air & by_ground,
-               ground_kind=ground[1])
+               ground_kind=ground[1], held_far=~np.isfinite(z) & is_air & ~near_air)
     for i in runs:
         res = _rts(t[i], z[i], r[i], None, 1.0, q_v, 1.0, gate, (5.0, np.inf))
         for k, v in zip(("v", "dv", "v_sd", "dv_sd", "v_out"), res[:5]):
@@ -743,7 +746,8 @@ def _flags(m: pd.DataFrame, hs: dict[str, np.ndarray], vs: dict[str, np.ndarray]
         "airspeed_from_groundspeed": np.isin(vs["source"], ["groundspeed", "groundspeed+wind"]) | vs["offset"],
     }
     with_wind = vs["offset"] & (vs["ground_kind"] == "groundspeed+wind")
-    f["mass_usable"] = ~(f["h_outlier"] | f["v_outlier"] | (vs["source"] == "groundspeed") | (vs["far"] & ~with_wind))
+    f["mass_usable"] = ~(f["h_outlier"] | f["v_outlier"] | (vs["source"] == "groundspeed") | (vs["far"] & ~with_wind)
+                        | vs["held_far"])
     return f
 
 
@@ -820,8 +824,8 @@ def observations(data: Any, *, to_tas: ToTas | None = None, wind: Any = None, ga
     airspeed), no_vertical_rate, h_outlier / vr_outlier / v_outlier (gated out), airspeed_held (no
     measurement of its own), airspeed_extrapolated (more than extrapolate_s before the first or after the
     last airspeed of its run), airspeed_from_groundspeed, mass_usable (no outlier, TAS from an airspeed or
-    from groundspeed and wind, and not extrapolated unless from groundspeed and wind: on-ground rows are
-    never kept).
+    from groundspeed and wind, not extrapolated unless from groundspeed and wind, and not held farther
+    than hold_s from every airspeed: on-ground rows are never kept).
     Measured accuracy (python/tests/test_track.py: 25 ft altitudes, vertical rates with noise sd
     100 ft/min in 64 ft/min steps, 1-10 s samples, TAS from Mode S or from the groundspeed): RMS
     errors of rocd 36-40 ft/min over whole climbs and descents (level-offs, accelerations and

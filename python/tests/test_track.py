@@ -951,3 +951,23 @@ def test_no_offset_from_disagreeing_groundspeeds():
     run = (trk.t_s > 610.0) & (trk.airspeed_source == "Mach")
     assert run.sum() >= 10 and trk.flags["airspeed_extrapolated"][run].all() and trk.flags["airspeed_held"][run].all()
     assert not trk.flags["mass_usable"][run].any() and np.abs(trk.tas_mps[run] - tas_true).max() < 0.5
+
+
+# Fails when: a groundspeed run with no measurement left between two airspeed runs is joined to them
+# (_join_empty_runs) and its rows, interpolated by the smoother over 300 s, stay mass_usable (flagged
+# airspeed_held but not airspeed_extrapolated: before, every row of the cruise was mass_usable).
+def test_tas_held_farther_than_hold_s_from_an_airspeed_is_not_mass_usable():
+    """A cruise with a TAS every 5 s, but from 100 to 400 s no groundspeed and a TAS out of AIRSPEED_RANGE
+    (kept rows with no speed measurement): their TAS is held between the airspeeds at 100 and 400 s, and
+    those farther than hold_s (60 s) from both are not mass_usable; the held rows within hold_s are."""
+    df = _small(n=101, TAS=260.0)
+    mid = (df.index > 20) & (df.index < 80)
+    df.loc[mid, "groundspeed"], df.loc[mid, "TAS"] = np.nan, 900.0
+    trk = track.observations(df)
+    check_defined(trk)
+    f = trk.flags
+    assert trk.skipped == [] and set(trk.airspeed_source) == {"TAS"}
+    np.testing.assert_array_equal(f["airspeed_held"], mid)
+    assert not f["airspeed_extrapolated"].any()
+    far = (trk.t_s > 160.0) & (trk.t_s < 340.0)
+    np.testing.assert_array_equal(f["mass_usable"], ~far)
