@@ -161,6 +161,23 @@ def _fuel_at(ac: Any, trk: Track, mass_kg: np.ndarray, isa_dev_K: float) -> dict
     return out
 
 
+def _usable(trk: Track) -> np.ndarray:
+    """The rows a mass may be fitted on (badatp.track's mass_usable; all without that flag)."""
+    return trk.flags.get("mass_usable", np.ones(len(trk), bool))
+
+
+def _fit_window(trk: Track) -> range | None:
+    """The climb window estimated_mass fits the mass on: the first with at least 20 mass_usable rows."""
+    usable = _usable(trk)
+    return next((w for w in climb_windows(trk) if usable[w].sum() >= 20), None)
+
+
+def _mass_row(w: range | None) -> int:
+    """The row the mass of estimated_mass is known at: the middle of its fit window w (None: row 0, the
+    reference mass or a given one)."""
+    return 0 if w is None else (w.start + w.stop) // 2
+
+
 def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | None = None,
                    reduced_power: bool = True) -> tuple[float, str]:
     """The mass [kg] of a track at its row `at` (None: the first) and how it was found: the energy-rate
@@ -168,16 +185,14 @@ def estimated_mass(ac: Any, trk: Track, *, isa_dev_K: float = 0.0, at: int | Non
     not fitted: a gated altitude or speed, TAS = groundspeed, a TAS extrapolated without a wind; reduced_power:
     the climb thrust with BADA's reduced climb power of 3.8) carried to `at` by the fuel burnt (none across a
     ground stop: see FuelFlow), or the reference mass m_ref with a warning when the track has no climb window."""
-    usable = trk.flags.get("mass_usable", np.ones(len(trk), bool))
-    windows = [w for w in climb_windows(trk) if usable[w].sum() >= 20]
-    if not windows:
+    w = _fit_window(trk)
+    if w is None:
         warnings.warn("badatp.traffic: no climb window in the flight: the reference mass m_ref", stacklevel=3)
         return ac.opf.m_ref_t * 1000.0, "reference (no climb)"
-    w = windows[0]
-    fit = np.arange(w.start, w.stop)[usable[w]]
+    fit = np.arange(w.start, w.stop)[_usable(trk)[w]]
     e = ac.estimate_mass(**_dv(trk, fit), phase="climb", isa_dev_K=isa_dev_K, reduced_power=reduced_power)
     note = "estimated from the climb" + (" (on a bound of the model's range)" if e["bound"] else "")
-    mid = (w.start + w.stop) // 2
+    mid = _mass_row(w)
     at = 0 if at is None else at
     a, b = (at, mid) if at <= mid else (mid, at)
     part = range(a, b + 1)
@@ -249,8 +264,9 @@ class FuelFlow:
     Ground stops. The rows on the ground are left out (badatp.track), so a flight with a stop (a landing,
     time on the ground, a take-off) has a gap there; no fuel is burnt across it: each airborne part is
     integrated on its own from the mass the part before it left (carried over: a refuelling or a change
-    of payload is not known; bada_mass_note says so on the rows after the stop, unless the masses are a
-    column's), and fuel, the total burnt since the first kept row, is flat across the stop. A gap is a
+    of payload is not known; bada_mass_note says so on the rows on the far side of the stop from the
+    mass: from the climb window it is estimated on, carried backwards when that is after the stop, or
+    the first row's given or reference mass; not when the masses are a column's), and fuel, the total burnt since the first kept row, is flat across the stop. A gap is a
     ground stop when all of these hold:
     - it starts a segment (longer than gap_s);
     - the aircraft was coming down before it: its last row not climbing (smoothed rate of climb at most
@@ -276,13 +292,15 @@ class FuelFlow:
         self.wind, self.isa_dev_K, self.gap_s, self.reduced_power = wind, isa_dev_K, gap_s, reduced_power
 
     @staticmethod
-    def _notes(ac: Any, trk: Track, note: str, carried: bool) -> np.ndarray:
-        """bada_mass_note per row: the note, and on the rows after a ground stop (a mass carried over it)
-        that it was."""
+    def _notes(ac: Any, trk: Track, note: str, known_at: int | None) -> np.ndarray:
+        """bada_mass_note per row: the note, and on the rows on the far side of a ground stop from the row
+        the mass is known at (known_at: the middle of the fit window, _mass_row(); carried backwards over
+        the stop when that window is after it; None: a column's mass, carried over nothing) that it was."""
         out = np.full(len(trk), note, dtype=object)
         stops = _ground_stops(ac, trk)
-        if carried and len(stops):
-            out[stops[0]:] = note + "; carried over a ground stop (a refuelling is not known)"
+        if known_at is not None and len(stops):
+            leg = np.searchsorted(stops, np.arange(len(trk)), side="right")  # the stops before each row
+            out[leg != leg[known_at]] = note + "; carried over a ground stop (a refuelling is not known)"
         return out
 
     def estimate(self, flight: Any) -> Any:
@@ -290,8 +308,9 @@ class FuelFlow:
         df = _frame(flight)
         trk = _track(ac, flight, self.wind, self.isa_dev_K, self.gap_s)
         m0, note = _initial_mass(ac, trk, df, self.initial_mass, self.isa_dev_K, self.reduced_power)
+        known_at = _mass_row(_fit_window(trk) if self.initial_mass is None else None)
         if np.ndim(m0):  # the mass of a column at every row: the fuel flow at it, the mass not updated
-            f = _fuel_at(ac, trk, np.asarray(m0), self.isa_dev_K)
+            f, known_at = _fuel_at(ac, trk, np.asarray(m0), self.isa_dev_K), None
         else:
             f = _fuel(ac, trk, range(0, len(trk)), float(m0), self.isa_dev_K)
         out = df.iloc[trk.position].copy()
@@ -299,7 +318,7 @@ class FuelFlow:
                          drag=f["drag_N"], bada_tas=trk.tas_mps / KT, bada_airspeed=trk.airspeed_source,
                          bada_phase=np.array(["climb", "level", "descent"])[f["phase"]],
                          bada_config=np.array(["TO", "IC", "CR", "AP", "LD"])[f["config"]],
-                         bada_flags=f["flags"], bada_mass_note=self._notes(ac, trk, note, np.ndim(m0) == 0))
+                         bada_flags=f["flags"], bada_mass_note=self._notes(ac, trk, note, known_at))
         out.attrs["badatp_skipped"] = tuple(trk.skipped)  # (Skipped records: comparable, as attrs must be)
         return _as_input(flight, out)
 

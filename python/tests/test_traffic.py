@@ -286,6 +286,28 @@ def test_no_fuel_across_a_ground_stop(demo):
     assert r["mass"].iloc[0] == pytest.approx(m[2], rel=1e-6)
 
 
+# Fails when: the note marks the rows after the first ground stop whatever side the mass came from
+# (before: the second leg, whose climb the mass is fitted on, "carried over a ground stop", and the first
+# leg, to which estimated_mass(at=0) carries that mass backwards over the stop, not).
+@needs_demo
+def test_mass_carried_back_over_a_ground_stop_notes_the_rows_before_it(demo):
+    """The two-leg flight with the first leg's climb cut away (its rows from 2 min after its top of climb):
+    the mass is fitted on the second leg's climb, so the first leg's rows carry the note and the second's
+    do not; with a given initial mass (known at the first row) it is the other way round."""
+    df1, df2, _, _ = two_legs(demo)
+    p1 = fly(demo, "J2M___", "mid", dirty=())[0]
+    both = pd.concat([df1[seconds(df1["timestamp"]) > p1.toc.t_s + 120.0], df2], ignore_index=True)
+    carried = "; carried over a ground stop (a refuelling is not known)"
+    out = bt.FuelFlow(demo, reduced_power=False).estimate(both)
+    stop = int(np.argmax(np.diff(seconds(out["timestamp"])))) + 1  # the first row after the ground stop
+    note = out["bada_mass_note"].str.endswith(carried).to_numpy()
+    assert out["bada_mass_note"].iloc[-1].startswith("estimated from the climb")
+    assert note[:stop].all() and not note[stop:].any()
+    given = bt.FuelFlow(demo, initial_mass=float(out["mass"].iloc[0]), reduced_power=False).estimate(both)
+    note = given["bada_mass_note"].str.endswith(carried).to_numpy()
+    assert not note[:stop].any() and note[stop:].all()
+
+
 @needs_demo
 def test_fuel_through_a_coverage_hole_in_cruise(demo):
     """A 5-min hole in the cruise is flown through: the fuel across it is the cruise flow times its
