@@ -455,3 +455,30 @@ TEST_CASE("from_state_short_distance_is_the_same_with_a_horizon", "[from_state][
   CHECK(down.samples.back().phase == Phase::Landed);
   CHECK(down.note.find("destination") == std::string::npos);
 }
+
+// The state airborne_flight() gives a simulator steps with the top of descent of the whole flight,
+// also when the prediction it returns stops at a horizon before it (cruise at FL330, 300 NM to go,
+// 5 min ahead), over a distance and on a flight plan's route.
+// Fails when: the state takes the cut prediction's top of descent (its start: it would descend at once).
+TEST_CASE("airborne_flight_state_keeps_its_top_of_descent_with_a_horizon", "[from_state][fleet]") {
+  const AircraftModel& ac = badatp::test::a306();
+  const Globals& gl = badatp::test::data_globals();
+  FromStateOptions r;
+  r.horizon_s = 300.0;
+  FlightRequest rq;
+  rq.cruise_fl = 330;
+  rq.distance_nm = 300;
+  const ObservedState x = a306_at(330, 0);
+  const AirborneFlight whole = airborne_flight(ac, gl, x, rq), cut = airborne_flight(ac, gl, x, rq, 1.0, r);
+  CHECK(cut.prediction.samples.back().t_s == Approx(300.0).margin(1e-9));
+  CHECK(whole.state.tod_m > 100 * units::nm);
+  CHECK(cut.state.tod_m == whole.state.tod_m);
+  const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json");
+  FlightRequest on;
+  on.plan = &lp.plan;
+  const Prediction plan = predict(ac, gl, setup_flight(ac, on));
+  const ObservedState y = observed(*cuts(plan, {0.5}).front());
+  const AirborneFlight rw = airborne_flight(ac, gl, y, on), rc = airborne_flight(ac, gl, y, on, 1.0, r);
+  CHECK(rw.state.tod_m > 0.0);
+  CHECK(rc.state.tod_m == rw.state.tod_m);
+}

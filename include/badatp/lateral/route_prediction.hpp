@@ -560,6 +560,18 @@ struct AirborneFlight {
 
 namespace detail {
 
+/// The top of descent [m] an airborne flight's state steps with: the intent's, else its prediction's;
+/// where a horizon may have cut that prediction before it, the one of a prediction to the landing.
+inline double airborne_tod(const AircraftModel& ac, const Globals& gl, const AirborneFlight& a, bool destination,
+                           const FromStateOptions& r, double dt) {
+  const FlightSetup& s = a.setup;
+  if (s.intent.tod_distance_m >= 0) return s.intent.tod_distance_m;
+  if (!destination || !std::isfinite(r.horizon_s)) return a.prediction.tod_dist_m;
+  if (a.route) return predict_on_route(ac, gl, *a.route, s.intent, s.env, dt, &a.state).tod_dist_m;
+  Flight f(ac, gl, s.intent, s.env);
+  return continue_flight(f, a.state, dt).tod_dist_m;
+}
+
 /// airborne_flight() of one attempt (FromStateAttempt) of a request whose plan is the remaining one;
 /// `phase` receives the observed state's phase before the flight (which may throw) is flown.
 inline AirborneFlight airborne_flight_of(const AircraftModel& ac, const Globals& gl, const ObservedState& x,
@@ -586,7 +598,7 @@ inline AirborneFlight airborne_flight_of(const AircraftModel& ac, const Globals&
     detail::Flight f(ac, gl, s.intent, s.env, &*a.route);
     detail::locate(f, a.state);
   }
-  if (a.state.tod_m != 0.0) a.state.tod_m = s.intent.tod_distance_m >= 0 ? s.intent.tod_distance_m : a.prediction.tod_dist_m;
+  if (a.state.tod_m != 0.0) a.state.tod_m = airborne_tod(ac, gl, a, destination, r, dt);
   return a;
 }
 
