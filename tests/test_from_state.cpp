@@ -312,6 +312,15 @@ ObservedState a306_at(double fl, double vs_fpm) {
   return x;
 }
 
+/// What remains of the intent of a306_at(120, 2000) near its destination: cleared FL330, 70 NM to go
+/// (the climb to FL330 and the descent need 196 NM).
+FlightRequest cleared_fl330_with_70_nm() {
+  FlightRequest rq;
+  rq.cruise_fl = 330;
+  rq.distance_nm = 70;
+  return rq;
+}
+
 /// The highest altitude of a prediction's samples [m].
 double highest_m(const Prediction& p) {
   double h = -HUGE_VAL;
@@ -332,9 +341,7 @@ TEST_CASE("from_state_short_distance_climb_levels_off_at_the_observed_altitude",
   const AircraftModel& ac = badatp::test::a306();
   const Globals& gl = badatp::test::data_globals();
   const ObservedState x = a306_at(120, 2000);
-  FlightRequest rq;
-  rq.cruise_fl = 330;
-  rq.distance_nm = 70;
+  const FlightRequest rq = cleared_fl330_with_70_nm();
   const Prediction p = predict_from_state(ac, gl, x, rq);
   INFO(p.note);
   CHECK(p.samples.back().phase == Phase::Landed);
@@ -435,9 +442,7 @@ TEST_CASE("from_state_short_distance_is_the_same_with_a_horizon", "[from_state][
   const AircraftModel& ac = badatp::test::a306();
   const Globals& gl = badatp::test::data_globals();
   const ObservedState x = a306_at(120, 2000);
-  FlightRequest rq;
-  rq.cruise_fl = 330;
-  rq.distance_nm = 70;
+  const FlightRequest rq = cleared_fl330_with_70_nm();
   FromStateOptions r;
   r.horizon_s = 300.0;
   const Prediction whole = predict_from_state(ac, gl, x, rq);
