@@ -47,6 +47,26 @@ std::vector<const Sample*> cuts(const Prediction& p, std::initializer_list<doubl
   return out;
 }
 
+/// The A306 flight plan of data/ (flight_plans/a306-route.json), a request on it, and its whole
+/// flight from the departure field; read and flown once (the request points into the plan).
+struct A306Route {
+  A306Route()
+      : lp(read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json")) {
+    rq.plan = &lp.plan;
+    whole = predict(badatp::test::a306(), badatp::test::data_globals(), setup_flight(badatp::test::a306(), rq));
+  }
+  A306Route(const A306Route&) = delete;
+  A306Route& operator=(const A306Route&) = delete;
+  LoadedFlightPlan lp;
+  FlightRequest rq;
+  Prediction whole;
+};
+
+const A306Route& a306_route() {
+  static const A306Route r;
+  return r;
+}
+
 }  // namespace
 
 // A state from predict()'s own samples, fed back with what remains (the distance, the cruise level,
@@ -91,10 +111,8 @@ TEST_CASE("a state on a flight plan's route continues that flight (landing withi
           "[from_state][route]") {
   const AircraftModel& ac = badatp::test::a306();
   const Globals& gl = badatp::test::data_globals();
-  const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json");
-  FlightRequest rq;
-  rq.plan = &lp.plan;
-  const Prediction whole = predict(ac, gl, setup_flight(ac, rq));
+  const FlightRequest& rq = a306_route().rq;
+  const Prediction& whole = a306_route().whole;
   const Sample& end = whole.samples.back();
   for (const Sample* x : cuts(whole, {0.1, 0.5, 0.9})) {
     const Prediction p = predict_from_state_on_route(ac, gl, observed(*x), rq);
@@ -409,11 +427,8 @@ TEST_CASE("from_state_short_distance_descends_from_the_state_and_lands_beyond", 
 TEST_CASE("from_state_short_distance_on_a_route_descends_from_the_state", "[from_state][short][route]") {
   const AircraftModel& ac = badatp::test::a306();
   const Globals& gl = badatp::test::data_globals();
-  const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json");
-  FlightRequest rq;
-  rq.plan = &lp.plan;
-  const Prediction whole = predict(ac, gl, setup_flight(ac, rq));
-  const Sample* x = cuts(whole, {0.97}).front();
+  FlightRequest rq = a306_route().rq;
+  const Sample* x = cuts(a306_route().whole, {0.97}).front();
   ObservedState o = observed(*x);
   o.h_m = units::fl_to_m(250);
   o.vtas = NAN;
@@ -478,11 +493,8 @@ TEST_CASE("airborne_flight_state_keeps_its_top_of_descent_with_a_horizon", "[fro
   CHECK(cut.prediction.samples.back().t_s == Approx(300.0).margin(1e-9));
   CHECK(whole.state.tod_m > 100 * units::nm);
   CHECK(cut.state.tod_m == whole.state.tod_m);
-  const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json");
-  FlightRequest on;
-  on.plan = &lp.plan;
-  const Prediction plan = predict(ac, gl, setup_flight(ac, on));
-  const ObservedState y = observed(*cuts(plan, {0.5}).front());
+  const FlightRequest& on = a306_route().rq;
+  const ObservedState y = observed(*cuts(a306_route().whole, {0.5}).front());
   const AirborneFlight rw = airborne_flight(ac, gl, y, on), rc = airborne_flight(ac, gl, y, on, 1.0, r);
   CHECK(rw.state.tod_m > 0.0);
   CHECK(rc.state.tod_m == rw.state.tod_m);

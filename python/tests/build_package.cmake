@@ -7,28 +7,10 @@
 #    directory);
 # 3. pip install --no-build-isolation of the source tree, scikit-build-core's build directory kept in
 #    BUILD_DIR so that a second run rebuilds only what changed.
-foreach(v PYTHON VENV SOURCE_DIR BUILD_DIR PIP_CACHE REQUIREMENTS)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "build_package.cmake: -D${v}=... is required")
-  endif()
-endforeach()
-
-function(run what)
-  string(TIMESTAMP t0 "%s")
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
-  string(TIMESTAMP t1 "%s")
-  math(EXPR dt "${t1} - ${t0}")
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "python_package: ${what} failed (${rc}): ${ARGN}")
-  endif()
-  message(STATUS "python_package: ${what}: ${dt} s")
-endfunction()
-
-set(vpy "${VENV}/bin/python")
-if(NOT EXISTS "${vpy}")
-  run("venv ${VENV}" "${PYTHON}" -m venv "${VENV}")
-endif()
-run("requirements" "${vpy}" -m pip install --disable-pip-version-check --cache-dir "${PIP_CACHE}" -r "${REQUIREMENTS}")
+set(FIXTURE python_package)
+include("${CMAKE_CURRENT_LIST_DIR}/venv_common.cmake")
+venv_require(build_package.cmake PYTHON VENV SOURCE_DIR BUILD_DIR PIP_CACHE REQUIREMENTS)
+venv_with_requirements()
 # Two build jobs (the CI machine's cores); ctest runs this test alone (PROCESSORS 2).
 set(ENV{CMAKE_BUILD_PARALLEL_LEVEL} 2)
 run("pip install ${SOURCE_DIR}" "${vpy}" -m pip install --disable-pip-version-check --no-build-isolation --no-deps

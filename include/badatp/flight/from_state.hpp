@@ -255,7 +255,7 @@ auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const 
                          Of&& prediction_of) {
   Phase phase = Phase::Cruise;
   const bool destination = rq.plan || !std::isnan(rq.distance_nm);  // (else the distance is a made-up one)
-  auto landed_beyond = [&](auto&& result) {  // (or before it: a descent observed far out)
+  auto note_landing = [&](auto&& result) {  // (or before it: a descent observed far out)
     Prediction& p = prediction_of(result);
     const double miss = p.landing_error_m;
     if (destination && !p.samples.empty() && p.samples.back().phase == Phase::Landed && std::fabs(miss) > kLandingTol)
@@ -265,7 +265,7 @@ auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const 
     return std::forward<decltype(result)>(result);
   };
   try {
-    return landed_beyond(fly(rq, FromStateAttempt::AsObserved, phase));
+    return note_landing(fly(rq, FromStateAttempt::AsObserved, phase));
   } catch (const DistanceTooShortError& e) {
     if (r.short_distance == ShortDistance::Throw) throw;
     const std::string why = "from the observed state, " + std::string(e.what());
@@ -273,14 +273,14 @@ auto with_short_distance(const ObservedState& x, const FlightRequest& rq, const 
       try {
         auto level = fly(rq, FromStateAttempt::LevelOff, phase);
         add_note(prediction_of(level), why + ": levelled off at " + fl_text(x.h_m) + ", the observed altitude");
-        return landed_beyond(std::move(level));
+        return note_landing(std::move(level));
       } catch (const DistanceTooShortError&) {  // the descent from here alone is longer: descend now
       } catch (const std::invalid_argument&) {  // (FlightSetupError too) no level there, e.g. below a field
       }
     }
     auto now = fly(rq, FromStateAttempt::DescendNow, phase);
     add_note(prediction_of(now), why + ": descending from the observed state at " + fl_text(x.h_m));
-    return landed_beyond(std::move(now));
+    return note_landing(std::move(now));
   }
 }
 
