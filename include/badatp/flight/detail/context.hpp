@@ -14,6 +14,57 @@
 
 namespace badatp::detail {
 
+/// The air and speeds of the last evaluations of a flight: a step evaluates the state it starts from
+/// more than once (its mode, its first stage, the sample of the step before and that sample's mode),
+/// and a cruise at a constant Mach keeps its altitude and TAS from step to step. The same inputs give
+/// the same values bit for bit, so the memo only skips work: each entry is keyed on every input of
+/// its function (altitude, the atmosphere's constants and layer; the TAS, CAS or Mach in that air).
+struct EvalMemo {
+  /// The air at h_m in the layer `above` (generic::atmosphere()).
+  const Air& air_at(double h_m, const AtmosphereParams<double>& a, bool above) noexcept {
+    if (!(h_m == h_ && a.T0_p == atm_.T0_p && a.h_trop == atm_.h_trop && a.dT_T == atm_.dT_T && above == above_)) {
+      h_ = h_m, atm_ = a, above_ = above;
+      air_ = generic::atmosphere(h_m, a, above);
+      ++gen_;
+    }
+    return air_;
+  }
+  /// The air at h_m in its own layer (generic::atmosphere(h, a)).
+  const Air& air_at(double h_m, const AtmosphereParams<double>& a) noexcept {
+    return air_at(h_m, a, generic::above_tropopause(a, h_m));
+  }
+  /// The CAS of TAS `vtas` [m/s] in the air of the last air_at() (generic::tas_to_cas()).
+  double cas_of(double vtas) noexcept {
+    if (!(vtas == tas_ && cas_gen_ == gen_)) tas_ = vtas, cas_gen_ = gen_, cas_ = generic::tas_to_cas(vtas, air_);
+    return cas_;
+  }
+  /// The speeds of a point of law L in the air of the last air_at() (generic::point_speeds()).
+  template <SpeedLaw L, class Q>
+  const generic::Speeds<double>& speeds(const Q& q) noexcept {
+    const int kind = !constant_speed(L) ? 0 : q.is_mach ? 2 : 1;
+    const double in = kind == 0 ? q.vtas : kind == 2 ? q.mach : q.vcas;
+    if (!(kind == kind_ && in == in_ && speed_gen_ == gen_)) {
+      kind_ = kind, in_ = in, speed_gen_ = gen_;
+      speed_ = kind == 0 ? generic::speeds_at_cas(cas_of(q.vtas), air_)
+               : kind == 2 ? generic::speeds_at_mach(q.mach, air_) : generic::speeds_at_cas(q.vcas, air_);
+    }
+    return speed_;
+  }
+
+ private:
+  double h_ = NAN;
+  AtmosphereParams<double> atm_{NAN, NAN, NAN};
+  bool above_ = false;
+  Air air_{};
+  unsigned gen_ = 0;
+  double tas_ = NAN, cas_ = NAN;
+  unsigned cas_gen_ = ~0u;
+  int kind_ = -1;
+  double in_ = NAN;
+  unsigned speed_gen_ = ~0u;
+  generic::Speeds<double> speed_{};
+};
+
 /// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
 /// schedules of its three phases, its facts, and its path when it flies a route. Refers to the
 /// model, globals, intent, environment and path. In a weather field (on a route) the coefficients
@@ -50,6 +101,8 @@ struct Context {
   std::array<double, 3> theta_trans{};    ///< θ of the crossovers (pressure_theta(); ΔT-independent)
   static std::size_t index_of(Phase p) noexcept { return p == Phase::Climb ? 0 : p == Phase::Cruise ? 1 : 2; }
   const SpeedSchedule& schedule_of(Phase p) const noexcept { return schedule[index_of(p)]; }
+  /// The last evaluations' air and speeds (a cache: not part of what the flight fixes).
+  mutable EvalMemo memo;
 };
 
 /// The path segment of a state (−1 without a route).

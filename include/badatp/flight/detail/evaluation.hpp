@@ -49,8 +49,8 @@ Eval evaluate(const Context& c, const State& s, const Mode& md, const Local& l) 
   Eval e;
   const generic::Coefficients<double>& k = coefficients_of(c, l);
   generic::PointQuery<double, bool> q = query_of<P, L>(c, s, md, l);
-  e.air = generic::atmosphere(s.h_m, k.atm, md.above_trop);
-  e.speed = generic::point_speeds<L>(q, e.air);
+  e.air = c.memo.air_at(s.h_m, k.atm, md.above_trop);
+  e.speed = c.memo.speeds<L>(q);
   e.dT_isa_K = atmosphere_of(c, l).dT_isa_K;
   double track = 0.0;
   if (c.path) {
@@ -105,11 +105,11 @@ inline void constrain_speed(Flight& f, State& s, const Mode& md) noexcept {
   if (!constant_speed(md.law)) return;
   const Local& l = f.local(md.segment, s);
   const generic::Coefficients<double>& k = coefficients_of(f.c, l);
-  const Air air = generic::atmosphere(s.h_m, k.atm, md.above_trop);
+  f.c.memo.air_at(s.h_m, k.atm, md.above_trop);  // the speeds' air
   s.vtas = with_phase(md.phase, [&](auto p) {
     return with_law(md.law, [&](auto law) {
       constexpr SpeedLaw L = decltype(law)::value;
-      return generic::point_speeds<L>(query_of<decltype(p)::value, L>(f.c, s, md, l), air).vtas;
+      return f.c.memo.speeds<L>(query_of<decltype(p)::value, L>(f.c, s, md, l)).vtas;
     });
   });
 }

@@ -121,8 +121,8 @@ inline Mode mode_of(const Context& c, const State& s, const Local& l) noexcept {
   const generic::ScheduleBand<double> b = band_at(c, s.phase, i, md.segment, l);
   const FlightFacts<double> facts = facts_at(c, md.segment, s);
   const int band = generic::schedule_is_mach(b, s.h_m) ? ScheduledSpeed::kMachBand : i;
-  const Air air = generic::atmosphere(s.h_m, k.atm);
-  const double cas = generic::tas_to_cas(s.vtas, air);
+  const Air air = c.memo.air_at(s.h_m, k.atm);
+  const double cas = c.memo.cas_of(s.vtas);
   const ModeNumbers<double> n = with_phase(s.phase, [&](auto p) {
     return mode_at<decltype(p)::value, num::Exact>(k, b, facts, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
                                                    generic::code(s.config), air, cas);
