@@ -62,7 +62,9 @@ std::string check_profile(const Prediction& p) {
   if (p.samples.empty()) return "no samples";
   if (p.samples.back().phase != Phase::Landed)
     return std::string("truncated profile: last sample in ") + to_string(p.samples.back().phase);
-  if (!(std::fabs(p.landing_error_m) <= 0.1 * units::nm))
+  // (A landing point that jumps across the destination at the top of descent is flown on its nearer
+  // side and noted: test "tod_solve_GA_34nm_landing_point_jumps_across_the_destination".)
+  if (!(std::fabs(p.landing_error_m) <= 0.1 * units::nm) && p.note.find("the landing point jumps") == std::string::npos)
     return "landing " + std::to_string(p.landing_error_m / units::nm) + " NM from the destination";
   for (std::size_t i = 0; i < p.samples.size(); ++i) {
     const Sample& s = p.samples[i];
@@ -166,4 +168,70 @@ TEST_CASE("flight sweep: complete profiles or a PredictionError with the reason"
   for (const auto& f : failures) std::printf("  FAIL %s\n", f.c_str());
   CHECK(failures.empty());
   CHECK(complete >= 7);
+}
+
+namespace {
+
+/// A member of the ensemble summary that "top of descent not found" lost (issue 22): a demo model,
+/// its distance, level, mass, ΔT, tailwind and the offsets of every phase's APF V1/V2 [kt] and M.
+struct Member {
+  const char* code;
+  double nm, fl, mass_kg, dT_K, tail_kt, d_cas_kt, d_mach;
+};
+
+Prediction fly_member(const Member& m, double tod_nm = -1.0) {
+  const Database db = Database::open(test::demo_dir());
+  const AircraftModel ac = db.load(m.code);
+  Intent in;
+  in.cruise_h_m = units::fl_to_m(static_cast<int>(m.fl));
+  in.distance_m = m.nm * units::nm;
+  in.takeoff_mass_kg = m.mass_kg;
+  in.tod_distance_m = tod_nm < 0 ? -1.0 : tod_nm * units::nm;
+  const ApfSpeeds& s = ac.apf.nominal();
+  in.climb_speeds = {s.v_cl1_kt + m.d_cas_kt, s.v_cl2_kt + m.d_cas_kt, s.m_cl + m.d_mach};
+  in.cruise_speeds = {s.v_cr1_kt + m.d_cas_kt, s.v_cr2_kt + m.d_cas_kt, s.m_cr + m.d_mach};
+  in.descent_speeds = {s.v_des1_kt + m.d_cas_kt, s.v_des2_kt + m.d_cas_kt, s.m_des + m.d_mach};
+  FlightEnvironment env;
+  env.atmosphere.dT_isa_K = m.dT_K;
+  env.wind = WindProfile::constant(units::kt_to_mps(m.tail_kt));
+  return predict(ac, db.globals(), in, env, 1.0);
+}
+
+}  // namespace
+
+// The landing point jumps by 0.85 NM where the top of descent passes 2,365.32 NM: the descent slows
+// to 220 kt at 5,600 ft, at this mass V_min,CR + 10 kt, and from a top of descent a metre earlier it is
+// just below it and extends the approach configuration (3.5 (b)), which it keeps. A TOD 0.06 NM short
+// of the destination lies beside the jump. Fails when: the solve oscillates across the jump again (the
+// secant of 12 trials: "top of descent not found: landing point 0.848 NM"), or stops outside 0.1 NM.
+TEST_CASE("tod_solve_J4H_2476nm_landing_point_jumps_beside_the_destination", "[trajectory][tod]") {
+  const Member m{"J4H___", 2476, 340, 327360.090761, 1.602118, -5.148868, 6.781368, -0.010183};
+  const Prediction p = fly_member(m);
+  INFO("TOD " << p.tod_dist_m / units::nm << " NM, landing error " << p.landing_error_m << " m, note: " << p.note);
+  CHECK(std::fabs(p.landing_error_m) <= 0.1 * units::nm);
+  CHECK(p.note.find("jumps") == std::string::npos);
+  // The jump: 0.05 NM later the landing point is 0.8 NM further on.
+  const Prediction later = fly_member(m, p.tod_dist_m / units::nm + 0.05);
+  CHECK(later.landing_error_m - p.landing_error_m > 0.8 * units::nm);
+}
+
+// GA on a 34.6 NM leg: from a top of descent in the first 0.13 NM of its cruise the aircraft is still
+// accelerating below V_min,CR + 10 kt and descends in the approach configuration (3.5 (b)), landing
+// 0.58 NM short; from one later it descends clean and lands 0.39 NM beyond. No top of descent lands
+// within 0.1 NM: the nearer side is flown and the note says so. Fails when: the solve throws "top of
+// descent not found" (as before), flies the farther side, or does not say why it misses.
+TEST_CASE("tod_solve_GA_34nm_landing_point_jumps_across_the_destination", "[trajectory][tod]") {
+  const Member m{"GA____", 34.6, 60, 928.852722, 4.797082, -3.179847, -15.193864, -0.009816};
+  const Prediction p = fly_member(m);
+  INFO("TOD " << p.tod_dist_m / units::nm << " NM, landing error " << p.landing_error_m / units::nm << " NM, note: " << p.note);
+  CHECK_THAT(p.note, Catch::Contains("the landing point jumps from -0.58 to +0.39 NM") &&
+                         Catch::Contains("the nearer is flown, +0.39 NM"));
+  CHECK(p.landing_error_m > 0.1 * units::nm);
+  CHECK(p.landing_error_m < 0.45 * units::nm);
+  CHECK(p.samples.back().phase == Phase::Landed);
+  // Either side of the jump misses by more than 0.1 NM, and the side flown is the nearer: a metre
+  // earlier it lands 0.5 NM short.
+  const Prediction before = fly_member(m, p.tod_dist_m / units::nm - 1.0 / units::nm);
+  CHECK(before.landing_error_m < -0.5 * units::nm);
+  CHECK(-before.landing_error_m > p.landing_error_m);
 }

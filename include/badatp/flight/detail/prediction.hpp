@@ -117,32 +117,43 @@ class DescentTrials {
   /// horizon, when it comes first); with `out`, the cruise samples up to it and the descent's are
   /// appended.
   State land(double tod_m, std::vector<Sample>* out, double t_stop = HUGE_VAL) {
-    std::size_t k = last_before(tod_m);
-    while (k > 0 && cruise_[k].t_s > t_stop) --k;  // the horizon inside the cruise: flown again from before it
-    State q = cruise_[k];
+    cruise_samples(tod_m, t_stop, out);
+    return descend(tod_m, out, t_stop);
+  }
+  /// The descent of land() alone: its samples (the top of descent's own when it is the top of
+  /// climb, then the descent's) appended to `out` when given; flown in steps of `dt` (0: the
+  /// trials' step; a longer one estimates the landing for less).
+  State descend(double tod_m, std::vector<Sample>* out, double t_stop = HUGE_VAL, double dt = 0.0) {
+    State q = cruise_[start_of(tod_m, t_stop)];
     q.tod_m = tod_m;
-    if (out) {
-      std::size_t b = 0;
-      for (std::size_t i = 1; i <= k; ++i) {
-        for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
-          out->push_back(sample(f_, (*between_)[b]));
-        out->push_back(sample(f_, cruise_[i]));
-      }
-    }
     if (tod_m <= toc().dist_m) {  // descent from the top of climb: the TOD is the TOC, a sample of its own
       q.phase = Phase::Descent;
       if (out) out->push_back(sample(f_, q));
     }
-    fly(f_, q, dt_, Phase::Landed, out, t_stop);
+    fly(f_, q, dt > 0.0 ? dt : dt_, Phase::Landed, out, t_stop);
     return q;
   }
+  /// The cruise samples of land() (those after the top of climb, up to the state its descent starts from).
+  void cruise_samples(double tod_m, double t_stop, std::vector<Sample>* out) const {
+    if (!out) return;
+    const std::size_t k = start_of(tod_m, t_stop);
+    std::size_t b = 0;
+    for (std::size_t i = 1; i <= k; ++i) {
+      for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
+        out->push_back(sample(f_, (*between_)[b]));
+      out->push_back(sample(f_, cruise_[i]));
+    }
+  }
   const State& toc() const noexcept { return cruise_.front(); }
+  double dt() const noexcept { return dt_; }
 
  private:
-  std::size_t last_before(double tod_m) const {  // last cruise state strictly before the TOD
+  std::size_t start_of(double tod_m, double t_stop) const {  // the last cruise state before the TOD and the horizon
     const auto it = std::lower_bound(cruise_.begin(), cruise_.end(), tod_m,
                                      [](const State& a, double d) { return a.dist_m < d; });
-    return it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
+    std::size_t k = it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
+    while (k > 0 && cruise_[k].t_s > t_stop) --k;  // the horizon inside the cruise: flown again from before it
+    return k;
   }
   Flight& f_;
   const std::vector<State>& cruise_;
@@ -174,30 +185,116 @@ inline void check_level_fits(Flight& f, State s, double dt) {
   if (miss > kLandingTol) throw distance_too_short(s, miss, c.intent->distance_m);
 }
 
-/// The top of descent [m] that lands within kLandingTol/2 of `distance_m`, by a secant iteration
-/// on the landing distance (which grows with the TOD almost one for one; it is smooth up to
-/// metre-level jitter from the located switches): at most 12 trial descents after the first two.
-inline double solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m) {
-  const State& toc = trials.toc();
-  auto miss = [&](double tod) { return trials.land(tod, nullptr).dist_m - distance_m; };
-  // First guess: 3 NM per 1,000 ft to lose.
-  double t0 = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
-  double f0 = miss(t0);
-  if (t0 <= toc.dist_m && f0 > kLandingTol) throw distance_too_short(toc, f0, distance_m);
-  double t1 = std::max(toc.dist_m, t0 - f0);
-  double f1 = miss(t1);
-  for (int it = 0; it < 12 && std::fabs(f1) > 0.5 * kLandingTol; ++it) {
-    const double slope = (t1 != t0 && f1 != f0) ? (f1 - f0) / (t1 - t0) : 1.0;
-    const double t2 = std::max(toc.dist_m, t1 - f1 / (std::fabs(slope) > 0.2 ? slope : 1.0));
-    t0 = t1;
-    f0 = f1;
-    t1 = t2;
-    f1 = miss(t1);
-    if (t1 <= toc.dist_m && f1 > kLandingTol)
-      throw DistanceTooShortError("distance too short: climb and descent alone need " +
-                            std::to_string(static_cast<int>((f1 + distance_m) / units::nm)) + " NM");
+/// A solved top of descent: where it is, the landing it gives (with the descent's samples when they
+/// were asked for) and, where the landing point jumps across the destination, what the jump is.
+struct TodSolution {
+  double tod_m = 0.0;           ///< the top of descent [m]
+  State fin{};                  ///< the landing state of the descent from it
+  std::vector<Sample> descent;  ///< that descent's samples (DescentTrials::descend()), when `recorded`
+  bool recorded = false;        ///< `descent` holds them
+  std::string jump;             ///< the note of a landing point that jumps across the destination (empty: none)
+};
+
+/// Most trial descents of a solve (a bisection of a 30 NM bracket down to kJumpWidth takes 27).
+inline constexpr int kMaxTodTrials = 60;
+/// Width of a bracket of tops of descent [m] below which a sign change of the landing miss that is
+/// still larger than kLandingTol is a jump of the landing point, not a slope.
+inline constexpr double kJumpWidth = 1e-3;
+/// Step of the estimating first descent, in steps of the flight.
+inline constexpr double kEstimateSteps = 4.0;
+/// The landing miss a solve aims at [m]: within it a flight's totals do not depend on where inside
+/// kLandingTol the solve stopped (test "whole-flight totals at dt = 8 s agree with dt = 0.25 s":
+/// 1e-2 s). Exact trials after the first within kLandingTol/2 try for it at most kAimTrials times.
+inline constexpr double kLandingAim = 1.0;
+inline constexpr int kAimTrials = 2;
+
+/// The bracket of a top-of-descent solve: the trials nearest the destination on either side.
+struct TodBracket {
+  double t_short = NAN, f_short = NAN;  ///< a TOD that lands before the destination, and its miss (< 0) [m]
+  double t_long = NAN, f_long = NAN;    ///< one that lands beyond it, and its miss (> 0) [m]
+  void keep(double t, double f) {
+    if (f < 0 && !(t <= t_short)) t_short = t, f_short = f;
+    if (f > 0 && !(t >= t_long)) t_long = t, f_long = f;
   }
-  return t1;
+  double ref_width = HUGE_VAL;  ///< the width the next trials must halve
+  int stalls = 0;               ///< trials since it was last halved
+  bool closed() const { return !std::isnan(t_short) && !std::isnan(t_long); }
+  double width() const { return std::fabs(t_long - t_short); }
+};
+
+/// The note of a landing point that jumps across the destination at a top of descent.
+inline std::string landing_jump_note(const TodBracket& br, double miss_m) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "top of descent at %.3f NM: the landing point jumps from %.2f to %+.2f NM from the destination there "
+                "(a decision of the descent, such as its configuration (3.5), changes with the state at the top of "
+                "descent); the nearer is flown, %+.2f NM",
+                0.5 * (br.t_short + br.t_long) / units::nm, br.f_short / units::nm, br.f_long / units::nm, miss_m / units::nm);
+  return buf;
+}
+
+/// The next top of descent of a solve from the last trial (t, f) and the one before (t0, f0): inside a
+/// closed bracket the secant of its ends (regula falsi), or its midpoint after two trials that did not
+/// halve it; before one, the secant of the last two (the landing distance grows with the TOD almost
+/// one for one), not before the top of climb.
+inline double next_tod(TodBracket& br, double t0, double f0, double t, double f, double toc_m) {
+  if (br.closed()) {
+    const double w = br.width(), lo = std::min(br.t_short, br.t_long), hi = std::max(br.t_short, br.t_long);
+    const double rf = br.t_short - br.f_short * (br.t_long - br.t_short) / (br.f_long - br.f_short);
+    if (w <= 0.5 * br.ref_width) br.ref_width = w, br.stalls = 0;
+    else ++br.stalls;
+    if (br.stalls < 2 && rf > lo && rf < hi) return rf;
+    br.ref_width = w, br.stalls = 0;  // the midpoint halves it
+    return 0.5 * (lo + hi);
+  }
+  const double slope = (t != t0 && f != f0) ? (f - f0) / (t - t0) : 1.0;
+  return std::max(toc_m, t - f / (std::fabs(slope) > 0.2 ? slope : 1.0));
+}
+
+/// The top of descent that lands within kLandingAim of `distance_m` (or the nearest trial, within
+/// kLandingTol/2 after kAimTrials more), with its landing (and the descent's samples when `record`).
+/// One estimating descent in kEstimateSteps-times longer steps from a first guess moves the TOD by
+/// its miss (a later top of descent flies the same descent, shifted, up to the fuel burnt in between);
+/// the trials from there on are exact, usually two. Where a trial misses by more, a secant, then a safeguarded regula falsi
+/// in the bracket. Where the landing point jumps across the destination (a discrete decision of
+/// the descent changes with the state at the top of descent) the nearer side is flown and `jump`
+/// says so. DistanceTooShortError when the descent from the top of climb lands beyond the destination.
+inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m, bool record = false) {
+  const State& toc = trials.toc();
+  TodSolution best;
+  double best_f = HUGE_VAL;
+  const auto trial = [&](double tod) {
+    std::vector<Sample> samples;
+    const State fin = trials.descend(tod, record ? &samples : nullptr);
+    const double f = fin.dist_m - distance_m;
+    if (std::fabs(f) < best_f) best_f = std::fabs(f), best.tod_m = tod, best.fin = fin, best.descent = std::move(samples);
+    if (tod <= toc.dist_m && f > kLandingTol) throw distance_too_short(toc, f, distance_m);
+    return f;
+  };
+  // First guess: 3 NM per 1,000 ft to lose; its estimate moves it.
+  double t = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
+  if (t > toc.dist_m) {
+    try {
+      t = std::max(toc.dist_m, t - (trials.descend(t, nullptr, HUGE_VAL, kEstimateSteps * trials.dt()).dist_m - distance_m));
+    } catch (const PredictionError&) {  // (the guess's descent fails, e.g. below m_min: the trials decide)
+    }
+  }
+  double f = trial(t), t0 = t, f0 = f;
+  TodBracket br;
+  br.keep(t, f);
+  int aiming = 0;  // trials since the first within kLandingTol/2
+  for (int it = 0; it < kMaxTodTrials && std::fabs(f) > kLandingAim; ++it) {
+    if (br.closed() && br.width() < kJumpWidth) break;
+    if (best_f <= 0.5 * kLandingTol && aiming++ >= kAimTrials) break;
+    const double next = next_tod(br, t0, f0, t, f, toc.dist_m);
+    t0 = t, f0 = f;
+    t = next;
+    f = trial(t);
+    br.keep(t, f);
+  }
+  best.recorded = record;
+  if (best_f > kLandingTol && br.closed() && br.width() < kJumpWidth) best.jump = landing_jump_note(br, best.fin.dist_m - distance_m);
+  return best;
 }
 
 /// The phase totals, the top of descent and the notes of a prediction from its samples, its start
@@ -238,6 +335,34 @@ inline State initial_state_of(Flight& f) {
   return s;
 }
 
+/// The cruise from the top of climb `toc` (flown once) and the descent from the solved or the
+/// intent's top of descent, to the landing or to `t_stop`: their samples appended, the last state in
+/// `fin`, a landing point's jump across the destination in `jump`; returns the top of descent [m].
+/// Without a horizon the solve keeps the samples of the descent it lands with (none is flown twice).
+inline double cruise_and_descent(Flight& f, const State& toc, double dt, double t_stop, std::vector<Sample>& samples,
+                                 State& fin, std::string& jump) {
+  const Context& c = f.c;
+  std::vector<State> between;
+  const bool solve = c.intent->tod_distance_m < 0;
+  const std::vector<State> cruise = cruise_track(f, toc, c.intent->distance_m, dt, &between, solve ? HUGE_VAL : t_stop);
+  DescentTrials trials(f, cruise, dt, &between);
+  if (!solve) {
+    fin = trials.land(c.intent->tod_distance_m, &samples, t_stop);
+    return c.intent->tod_distance_m;
+  }
+  const bool whole = !(t_stop < HUGE_VAL);
+  TodSolution sol = solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m, whole);
+  jump = sol.jump;
+  if (!whole) {
+    fin = trials.land(sol.tod_m, &samples, t_stop);
+    return sol.tod_m;
+  }
+  trials.cruise_samples(sol.tod_m, HUGE_VAL, &samples);
+  samples.insert(samples.end(), sol.descent.begin(), sol.descent.end());
+  fin = sol.fin;
+  return sol.tod_m;
+}
+
 /// The flight of a context from state `s` (at the departure field, or airborne: climbing, cruising,
 /// or descending to a level or to the destination) to the landing, or to `t_stop` (a horizon) when
 /// that comes first: the climb, the cruise flown once, the top of descent solved (unless the intent
@@ -260,22 +385,17 @@ inline Prediction continue_flight(Flight& f, State s, double dt, double t_stop =
               " below the intended cruise level (ceiling: residual ROC or h_max/act, 3.5)";
   State fin = s;
   double tod = s.tod_m;
+  std::string jump;
   if (s.phase == Phase::Cruise) {
-    // Cruise (once) and descent (from the solved or given top of descent).
-    std::vector<State> between;
-    const bool solve = c.intent->tod_distance_m < 0;
-    const std::vector<State> cruise =
-        cruise_track(f, toc, c.intent->distance_m, dt, &between, solve ? HUGE_VAL : t_stop);
-    DescentTrials trials(f, cruise, dt, &between);
-    tod = !solve ? c.intent->tod_distance_m : solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m);
-    fin = trials.land(tod, &pr.samples, t_stop);
+    tod = cruise_and_descent(f, toc, dt, t_stop, pr.samples, fin, jump);
   } else if (s.phase == Phase::Descent) {
     fly(f, fin, dt, Phase::Landed, &pr.samples, t_stop);  // descending to the destination already
     tod = toc.dist_m;
   }
   add_up(pr, start, toc, fin, c.intent->distance_m, tod);
+  if (!jump.empty()) pr.note += std::string(pr.note.empty() ? "" : "; ") + jump;
   if (fin.phase == Phase::Landed && c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol &&
-      toc.phase == Phase::Cruise)
+      toc.phase == Phase::Cruise && jump.empty())
     throw PredictionError("top of descent not found: landing point " + std::to_string(pr.landing_error_m / units::nm) +
                           " NM from the destination");
   return pr;
