@@ -242,3 +242,61 @@ TEST_CASE("climb ROCD falls strictly with mass at fixed altitude and speed", "[c
   rocd_falls_with_mass(oracle::turboprop());
   rocd_falls_with_mass(oracle::piston());
 }
+
+namespace {
+
+/// The fields of two points that differ (exact comparison; empty when they are the same bits).
+std::string point_differences(const PointPerformance& a, const PointPerformance& b) {
+  const std::pair<const char*, std::pair<double, double>> v[] = {
+      {"T", {a.air.T, b.air.T}},           {"p", {a.air.p, b.air.p}},          {"rho", {a.air.rho, b.air.rho}},
+      {"a", {a.air.a, b.air.a}},           {"vtas", {a.vtas, b.vtas}},         {"vcas", {a.vcas, b.vcas}},
+      {"mach", {a.mach, b.mach}},          {"thrust", {a.thrust_N, b.thrust_N}}, {"drag", {a.drag_N, b.drag_N}},
+      {"fuel", {a.fuel_kgps, b.fuel_kgps}}, {"esf", {a.esf, b.esf}},           {"cpow_red", {a.cpow_red, b.cpow_red}},
+      {"rocd", {a.rocd_mps, b.rocd_mps}},  {"max_cruise_thrust", {a.max_cruise_thrust_N, b.max_cruise_thrust_N}}};
+  std::string out;
+  for (const auto& [name, x] : v)
+    if (!(x.first == x.second)) out += fmt::format(" {} {:.17g} vs {:.17g}", name, x.first, x.second);
+  if (a.config != b.config) out += " config";
+  if (a.constant_mach != b.constant_mach || a.thrust_limited != b.thrust_limited) out += " flags";
+  return out;
+}
+
+}  // namespace
+
+// PreparedPoint keeps the coefficients, crossovers and schedules that point_performance() builds at
+// every call: the same functions of the same values, so the same bits, over every phase, FL0..FL450,
+// three masses, ΔT −20/0/+15 K in both atmosphere readings and two option sets (defaults; a 500 m
+// field, APF overrides, no reduced power, expedited descent, 25° of bank). Fails when: PreparedPoint
+// builds a schedule without the options' field elevation or overrides, its coefficients without
+// the options' reduced power or expedited descent, or the cruise schedule with the field elevation.
+TEST_CASE("prepared_point_equals_point_performance_bit_for_bit", "[core][sweep]") {
+  PointOptions other;
+  other.h_field_m = 500.0;
+  other.reduced_power = false;
+  other.expedited = true;
+  other.bank_rad = 25.0 * units::deg;
+  other.speeds = SpeedOverride{250.0, 280.0, 0.76};
+  const Globals gl;
+  long n = 0, bad = 0;
+  for (const AircraftModel& ac : {oracle::a306(), oracle::turboprop(), oracle::piston()})
+    for (auto model : {AtmosphereModel::Bada37, AtmosphereModel::PressureAltitude})
+      for (double dT : {-20.0, 0.0, 15.0})
+        for (const PointOptions& opt : {PointOptions{}, other}) {
+          const Environment env{dT, model};
+          const PreparedPoint pt(ac, gl, env, opt);
+          for (Phase ph : {Phase::Climb, Phase::Cruise, Phase::Descent, Phase::Landed})
+            for (int i = 0; i <= 2; ++i)
+              for (int fl = 0; fl <= 450; fl += 10) {
+                const double m = (ac.opf.m_min_t + (ac.opf.m_max_t - ac.opf.m_min_t) * i / 2.0) * 1000.0;
+                const double h = units::fl_to_m(fl);
+                const std::string d = point_differences(pt.at(ph, h, m), point_performance(ac, gl, ph, h, m, env, opt));
+                ++n;
+                if (!d.empty() && ++bad <= 20)
+                  std::printf("  %s %s FL%d m %.0f dT %g%s:%s\n", ac.opf.actype.c_str(), to_string(ph), fl, m, dT,
+                              opt.expedited ? " (options)" : "", d.c_str());
+              }
+        }
+  std::printf("prepared point: %ld points, %ld differ from point_performance()\n", n, bad);
+  CHECK(bad == 0);
+  CHECK(n == 3 * 2 * 3 * 2 * 4 * 3 * 46);
+}

@@ -133,10 +133,18 @@ std::vector<Row> scalar_point_rows(const AircraftModel& j2m, const Globals& gl, 
     for (double h : hs) acc += point_performance(j2m, gl, Phase::Climb, h, 58000.0).rocd_mps;
     g_sink = g_sink + acc;
   };
+  const PreparedPoint prepared(j2m, gl);
+  const auto prepared_point = [&] {
+    double acc = 0;
+    for (double h : hs) acc += prepared.at(Phase::Climb, h, 58000.0).rocd_mps;
+    g_sink = g_sink + acc;
+  };
   // (A braced list is evaluated in order: the rows are measured one after the other, as listed.)
   return {{"1", "atmosphere + CAS→TAS, scalar", "atmosphere_cas2tas", measure(air, kCalls, budget)},
           {"1", "full climb point (atm, CAS→TAS, thrust, drag, ESF, ROCD, fuel), scalar", "full_point",
-           measure(point, kCalls, budget)}};
+           measure(point, kCalls, budget)},
+          {"1", "the same point prepared (PreparedPoint: coefficients and schedules once per aircraft)", "full_point",
+           measure(prepared_point, kCalls, budget)}};
 }
 
 /// (2) the same point over 10,000 conditions in one batch (Eigen arrays), per condition, with each

@@ -73,13 +73,7 @@ inline PerformanceTable performance_table(const AircraftModel& ac, const Globals
   t.mass_kg = table_masses(ac.opf, o);
   t.env = o.env;
   // Once per table, not per point: the coefficients, the crossovers and the three schedules.
-  const generic::Coefficients<double> k = generic::coefficients(ac, gl, o.env);
-  const Crossovers x = schedule_crossovers(ac, o.env);
-  const SpeedSchedule climb = speed_schedule(ac, gl, Phase::Climb, x.climb_m);
-  const SpeedSchedule cruise = speed_schedule(ac, gl, Phase::Cruise, x.cruise_m);
-  const SpeedSchedule descent = speed_schedule(ac, gl, Phase::Descent, x.descent_m);
-  const EngineType e = ac.opf.engine;
-  const PointOptions opt{};
+  const PreparedPoint pt(ac, gl, o.env);
   const auto fls = table_flight_levels(ac.opf);
   t.rows.reserve(fls.size());
   for (int fl : fls) {
@@ -89,12 +83,11 @@ inline PerformanceTable performance_table(const AircraftModel& ac, const Globals
     row.has_cruise = fl >= 30;
     for (std::size_t i = 0; i < 3; ++i) {
       const double m = t.mass_kg[i];
-      row.climb[i] = detail::point_at_speed(k, e, Phase::Climb, h, m, scheduled_speed(climb, h, m), opt);
-      if (row.has_cruise)
-        row.cruise[i] = detail::point_at_speed(k, e, Phase::Cruise, h, m, scheduled_speed(cruise, h, m), opt);
+      row.climb[i] = pt.at(Phase::Climb, h, m);
+      if (row.has_cruise) row.cruise[i] = pt.at(Phase::Cruise, h, m);
     }
     const double m = t.mass_kg[1];
-    row.descent = detail::point_at_speed(k, e, Phase::Descent, h, m, scheduled_speed(descent, h, m), opt);
+    row.descent = pt.at(Phase::Descent, h, m);
     t.rows.push_back(row);
   }
   return t;

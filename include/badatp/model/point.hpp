@@ -16,7 +16,9 @@
 /// (Control::Table) or of a flown trajectory (Control::Flight); see Control.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <type_traits>
 
 #include "badatp/model/control.hpp"
@@ -366,5 +368,55 @@ inline PointPerformance point_performance(const AircraftModel& ac, const Globals
   const ScheduledSpeed s = scheduled_speed(ac, gl, phase, h_m, m_kg, env, opt.h_field_m, opt.speeds);
   return point_at_speed(ac, gl, phase, h_m, m_kg, s, env, opt);
 }
+
+/// A flight's point performance prepared once: its coefficients in its atmosphere (with the options'
+/// reduced power and expedited descent), its crossover altitudes and the speed schedules of its three
+/// phases (section 4, with the options' field elevation and speed overrides). at() then costs the
+/// point's arithmetic alone, and gives point_performance()'s result bit for bit: the same functions
+/// of the same values. What a caller evaluating many points of one aircraft in one atmosphere keeps
+/// (a simulator's tick, the PTF/PTD engine).
+class PreparedPoint {
+ public:
+  /// Prepare the points of a model in an atmosphere.
+  /// @param ac the aircraft model (not referenced afterwards)
+  /// @param gl the global parameters
+  /// @param env temperature deviation ΔT_ISA [K] (finite) and atmosphere model
+  /// @param opt field elevation, reduced power, expedited descent, bank angle, speed overrides, forced configuration
+  PreparedPoint(const AircraftModel& ac, const Globals& gl, const Environment& env = {}, const PointOptions& opt = {}) noexcept
+      : k_(generic::coefficients(ac, gl, env, opt.reduced_power, opt.expedited)), engine_(ac.opf.engine), opt_(opt) {
+    for (const Phase p : {Phase::Climb, Phase::Cruise, Phase::Descent})
+      schedule_[index(p)] = speed_schedule(ac, gl, p, schedule_crossover_m(ac, p, env, opt.speeds),
+                                           p == Phase::Cruise ? 0.0 : opt.h_field_m, opt.speeds);
+  }
+  /// Point performance on the speed schedule of `phase` (point_performance()).
+  /// @param phase the phase (Landed counts as descent)
+  /// @param h_m altitude [m], below about 20 km; NaN in, NaN out
+  /// @param m_kg mass [kg], > 0 (normally within [m_min, m_max])
+  /// @return the point: air, speeds, configuration, thrust, drag, fuel flow, ESF, ROCD (SI)
+  PointPerformance at(Phase phase, double h_m, double m_kg) const noexcept {
+    return at_speed(phase, h_m, m_kg, scheduled_speed(schedule(phase), h_m, m_kg));
+  }
+  /// Point performance flying a given speed (point_at_speed()).
+  /// @param phase the phase (Landed counts as descent)
+  /// @param h_m altitude [m]
+  /// @param m_kg mass [kg], > 0
+  /// @param speed the speed flown: a CAS [m/s] or a Mach number
+  /// @return the point (SI)
+  PointPerformance at_speed(Phase phase, double h_m, double m_kg, const ScheduledSpeed& speed) const noexcept {
+    return detail::point_at_speed(k_, engine_, phase, h_m, m_kg, speed, opt_);
+  }
+  /// @param phase the phase (Landed counts as descent)
+  /// @return its speed schedule
+  const SpeedSchedule& schedule(Phase phase) const noexcept { return schedule_[index(phase)]; }
+  /// @return the coefficients of the model in the atmosphere
+  const generic::Coefficients<double>& coefficients() const noexcept { return k_; }
+
+ private:
+  static std::size_t index(Phase p) noexcept { return p == Phase::Climb ? 0 : p == Phase::Cruise ? 1 : 2; }
+  generic::Coefficients<double> k_;
+  EngineType engine_;
+  PointOptions opt_;
+  std::array<SpeedSchedule, 3> schedule_{};
+};
 
 }  // namespace badatp
