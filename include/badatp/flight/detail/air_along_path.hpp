@@ -108,6 +108,7 @@ struct Flight {
       : c(a, g, i, e, p) {}
   Context c;
   AirAlongPath air;
+  LastEval last;  ///< the last evaluation (evaluate(Flight&, ...))
   /// The weather read at a state on its segment (segment_of()).
   const Local& local(int segment, const State& s) noexcept { return air.at(c, segment, s); }
 };

@@ -65,6 +65,56 @@ struct EvalMemo {
   generic::Speeds<double> speed_{};
 };
 
+/// Discrete mode of the right-hand side (constant over an integration stage).
+struct Mode {
+  Phase phase = Phase::Climb;
+  SpeedLaw law = SpeedLaw::ConstantCas;
+  int band = 0;
+  Configuration config = Configuration::CR;
+  bool above_trop = false, high_descent_thrust = false, reduced = false;
+  int segment = -1;  ///< the path segment (−1: no route)
+  bool operator==(const Mode& o) const noexcept {
+    return phase == o.phase && law == o.law && band == o.band && config == o.config && above_trop == o.above_trop &&
+           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced && segment == o.segment;
+  }
+  bool operator!=(const Mode& o) const noexcept { return !(*this == o); }
+  /// The mode's numbers (as a block holds them).
+  ModeNumbers<double> numbers() const noexcept {
+    return {static_cast<double>(band), law_code(law), generic::code(config), above_trop ? 1.0 : 0.0,
+            high_descent_thrust ? 1.0 : 0.0, reduced ? 1.0 : 0.0};
+  }
+};
+
+/// The physical quantities at one state under one mode.
+struct Eval {
+  Air air;
+  generic::Speeds<double> speed;
+  double config;    ///< configuration code
+  StageValues<double> v;
+  double gs = 0.0;  ///< ground speed [m/s] (with the wind)
+  double bank_rad = 0.0;  ///< bank angle [rad] (> 0 in a right turn)
+  double dT_isa_K = 0.0;  ///< the ΔT_ISA evaluated at [K]
+  WindVector wind{};      ///< the wind of the wind triangle (on a route)
+};
+
+/// The last evaluation of a flight (evaluation.hpp: evaluate(Flight&, ...)), keyed on what it reads
+/// of its state (altitude, mass, TAS, distance and time: the weather and the path are read at
+/// them) and on its mode: the sample at a step's end and the next step's first stage evaluate the
+/// same state under the same mode.
+struct LastEval {
+  bool valid = false;
+  double h_m = 0, mass_kg = 0, vtas = 0, dist_m = 0, t_s = 0;
+  Mode md{};
+  Eval e{};
+  bool matches(const State& s, const Mode& m) const noexcept {
+    return valid && s.h_m == h_m && s.mass_kg == mass_kg && s.vtas == vtas && s.dist_m == dist_m && s.t_s == t_s &&
+           m == md;
+  }
+  void keep(const State& s, const Mode& m, const Eval& v) noexcept {
+    valid = true, h_m = s.h_m, mass_kg = s.mass_kg, vtas = s.vtas, dist_m = s.dist_m, t_s = s.t_s, md = m, e = v;
+  }
+};
+
 /// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
 /// schedules of its three phases, its facts, and its path when it flies a route. Refers to the
 /// model, globals, intent, environment and path. In a weather field (on a route) the coefficients

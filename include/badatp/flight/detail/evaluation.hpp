@@ -12,18 +12,6 @@
 
 namespace badatp::detail {
 
-/// The physical quantities at one state under one mode.
-struct Eval {
-  Air air;
-  generic::Speeds<double> speed;
-  double config;    ///< configuration code
-  StageValues<double> v;
-  double gs = 0.0;  ///< ground speed [m/s] (with the wind)
-  double bank_rad = 0.0;  ///< bank angle [rad] (> 0 in a right turn)
-  double dT_isa_K = 0.0;  ///< the ΔT_ISA evaluated at [K]
-  WindVector wind{};      ///< the wind of the wind triangle (on a route)
-};
-
 /// The bank angle [rad] that flies a turn segment of radius R at the ground speed the wind triangle
 /// gives for TAS V (5.3: tan φ = V_gs²/(g R), the rate of turn of eq. 5.3-1 over the ground).
 inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, const WindVector& w) noexcept {
@@ -82,6 +70,7 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Loc
 
 /// The right-hand side at a state under a mode (the weather read at it).
 inline Eval evaluate(Flight& f, const State& s, const Mode& md) noexcept {
+  if (f.last.matches(s, md)) return f.last.e;
   return evaluate(f.c, s, md, f.local(md.segment, s));
 }
 

@@ -86,26 +86,6 @@ inline generic::ScheduleBand<double> band_at(const Context& c, Phase phase, int 
   return capped(b, c, segment, l);
 }
 
-/// Discrete mode of the right-hand side (constant over an integration stage).
-struct Mode {
-  Phase phase = Phase::Climb;
-  SpeedLaw law = SpeedLaw::ConstantCas;
-  int band = 0;
-  Configuration config = Configuration::CR;
-  bool above_trop = false, high_descent_thrust = false, reduced = false;
-  int segment = -1;  ///< the path segment (−1: no route)
-  bool operator==(const Mode& o) const noexcept {
-    return phase == o.phase && law == o.law && band == o.band && config == o.config && above_trop == o.above_trop &&
-           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced && segment == o.segment;
-  }
-  bool operator!=(const Mode& o) const noexcept { return !(*this == o); }
-  /// The mode's numbers (as a block holds them).
-  ModeNumbers<double> numbers() const noexcept {
-    return {static_cast<double>(band), law_code(law), generic::code(config), above_trop ? 1.0 : 0.0,
-            high_descent_thrust ? 1.0 : 0.0, reduced ? 1.0 : 0.0};
-  }
-};
-
 /// The mode of a state (the schedule's band at its altitude, the law from its speed error, ...);
 /// `l` localized at the state on its segment (segment_of()).
 inline Mode mode_of(const Context& c, const State& s, const Local& l) noexcept {

@@ -45,11 +45,14 @@ inline void fly(Flight& f, State& s, double dt, Phase until, std::vector<Sample>
   const double t_end = s.t_s + kMaxPhaseTime;
   const double m_min = c.k.m_min_kg;
   double left = dt;
+  Mode md;  // the mode of s once a step has decided it
+  const Mode* known = nullptr;
   while (s.phase != until && s.phase != Phase::Landed && s.t_s < t_stop - 1e-9 * dt) {
     const Phase before = s.phase;
-    const double done = advance(f, s, std::min(left, t_stop - s.t_s), true);
+    const double done = advance(f, s, std::min(left, t_stop - s.t_s), true, &md, known);
+    known = &md;
     left -= done;
-    if (out) out->push_back(sample(f, s));
+    if (out) out->push_back(sample(f, s, &md));
     // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
     if (!(left > 1e-9 * dt) || (s.phase == before && (!c.path || !(done > 0.0)))) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
@@ -82,18 +85,22 @@ inline std::vector<State> cruise_track(Flight& f, const State& toc, double dista
   std::vector<State> track{toc};
   State q = toc;
   const double t_end = q.t_s + kMaxPhaseTime;
+  Mode md;  // the mode of q once a step has decided it
+  const Mode* known = nullptr;
   while (q.dist_m < distance_m && q.t_s < t_stop) {
     const double d0 = q.dist_m;
     if (between && c.path) {  // the states at the path's segment changes and phase changes inside the step
       double left = dt;
       for (int k = 0; k < 64 && left > 1e-9 * dt; ++k) {
-        const double done = advance(f, q, left, true);
+        const double done = advance(f, q, left, true, &md, known);
+        known = &md;
         left -= done;
         if (left > 1e-9 * dt) between->push_back(q);
         if (!(done > 0.0) && q.phase == Phase::Landed) break;
       }
     } else {
-      advance(f, q, dt, false);
+      advance(f, q, dt, false, &md, known);
+      known = &md;
     }
     track.push_back(q);
     if (!(q.dist_m > d0))

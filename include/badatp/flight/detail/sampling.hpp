@@ -48,12 +48,13 @@ inline void locate(Flight& f, State& s) noexcept {
 }
 
 /// The sample of a state: the quantities the integrator uses there.
-inline Sample sample(Flight& f, const State& s) noexcept {
+inline Sample sample(Flight& f, const State& s, const Mode* mode = nullptr) noexcept {
   const Context& c = f.c;
   State q = s;
   if (q.phase == Phase::Landed) q.phase = Phase::Descent;
-  const Mode md = mode_of(f, q);
+  const Mode md = mode && s.phase != Phase::Landed ? *mode : mode_of(f, q);
   const Eval e = evaluate(f, q, md);
+  f.last.keep(q, md, e);  // (the next step's first stage evaluates it again)
   Sample r{};
   r.t_s = s.t_s;
   r.dist_m = s.dist_m;

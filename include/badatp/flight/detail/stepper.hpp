@@ -136,12 +136,14 @@ inline void next_phase(const Context& c, State& s) noexcept {
 /// bisection. With `stop_on_phase`, return right after a phase change (top of climb, top of descent,
 /// landing) and, on a route, after a change of path segment (so that a profile has a sample at each
 /// turn's ends and waypoint). Returns the time advanced. `final_mode`, when given, receives mode_of()
-/// of the final state.
-inline double advance(Flight& f, State& s, double dt, bool stop_on_phase, Mode* final_mode = nullptr) noexcept {
+/// of the final state; `start_mode`, when given, is mode_of() of `s` (a previous advance()'s
+/// `final_mode`: a flight flown step by step decides each state's mode once).
+inline double advance(Flight& f, State& s, double dt, bool stop_on_phase, Mode* final_mode = nullptr,
+                      const Mode* start_mode = nullptr) noexcept {
   double left = dt;
   int events = 0;
   constexpr int kMaxEvents = 16;  // bound on switches per step (a chattering law cannot hang the step)
-  Mode md = mode_of(f, s);
+  Mode md = start_mode ? *start_mode : mode_of(f, s);
   while (left > 0.0 && s.phase != Phase::Landed) {
     constrain_speed(f, s, md);
     double hint;
