@@ -225,8 +225,8 @@ std::vector<Row> mission_rows(const AircraftModel& j2m, const Globals& gl, doubl
 }
 
 /// (4) a flight on a 10-waypoint route (j2m_route_plan()), dt = 1 s: with the route built (its turn
-/// radii from two predictions), on the built route, and the same flight without a route over the
-/// path's length.
+/// radii from two predictions at RouteOptions::speeds_dt_s = 10 s), on the built route, and the same
+/// flight without a route over the path's length.
 std::vector<Row> route_rows(const AircraftModel& j2m, const Globals& gl, double budget) {
   const FlightPlan plan = j2m_route_plan();
   Intent in;

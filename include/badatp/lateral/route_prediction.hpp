@@ -48,6 +48,12 @@ struct RouteOptions {
   /// An airborne state the route's flights start from (prediction from an observed state; its
   /// distance 0 is the path's start), instead of the departure field; not owned (nullptr: none).
   const State* start = nullptr;
+  /// The time step [s] of the flights that give the turn radii their speeds (the flight over the
+  /// geodesic distance, then one on each route before the last): the larger of this and the
+  /// prediction's own dt. RK4 at 10 s flies the profile of 1 s to within milliseconds
+  /// (test_trajectory), so the radii barely move, and the route costs one fine prediction instead of
+  /// `iterations` + 1. ≤ 0: the prediction's dt.
+  double speeds_dt_s = 10.0;
 };
 
 /// Check a flight plan against an aircraft: a cruise level, finite positions in range, no two equal
@@ -287,17 +293,30 @@ inline void check_constraints(const Route& route, Prediction& pr) {
 /// time step, and their context (for the turn plans).
 struct RouteFlight {
   RouteFlight(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, double step,
-              const State* from = nullptr)
-      : ac(a), gl(g), intent(i), env(e), dt(step), start(from), c(a, g, i, e) {}
+              const State* from = nullptr, double step_for_speeds = 0.0)
+      : ac(a), gl(g), intent(i), env(e), dt(step), speeds_dt(std::max(step, step_for_speeds)), start(from), c(a, g, i, e) {}
   const AircraftModel& ac;
   const Globals& gl;
   const Intent& intent;
   const FlightEnvironment& env;
   double dt;
+  double speeds_dt;    ///< the step of the flights that give the turn radii their speeds (RouteOptions::speeds_dt_s)
   const State* start;  ///< the airborne state the flights start from (nullptr: the departure field)
   Context c;
-  /// The prediction on a route (predict_on_route()).
-  Prediction on(const Route& r) const { return predict_on_route(ac, gl, r, intent, env, dt, start); }
+  /// The prediction on a route (predict_on_route()), at the step `step` (0: dt).
+  Prediction on(const Route& r, double step = 0.0) const {
+    return predict_on_route(ac, gl, r, intent, env, step > 0.0 ? step : dt, start);
+  }
+  /// fly(speeds_dt), or fly(dt) where that fails (a profile at the edge of its fuel or distance).
+  template <class F>
+  auto with_speeds_step(F&& fly) const {
+    if (speeds_dt == dt) return fly(dt);
+    try {
+      return fly(speeds_dt);
+    } catch (const PredictionError&) {
+      return fly(dt);
+    }
+  }
 };
 
 /// The first flight of a route: over the waypoints' geodesic distance, in still air.
@@ -326,13 +345,13 @@ inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& pl
   FlightEnvironment e0 = f.env;
   e0.wind_vectors = {};
   e0.weather = nullptr;
-  if (f.start) {  // from an airborne state: its flight over the geodesic distance
-    check_flight(f.ac, i0, e0, f.dt);
+  const auto fly = [&](double step) {
+    if (!f.start) return badatp::predict(f.ac, f.gl, i0, e0, step).samples;
+    check_flight(f.ac, i0, e0, step);  // from an airborne state: its flight over the geodesic distance
     Flight fl(f.ac, f.gl, i0, e0);
-    g.samples = continue_flight(fl, *f.start, f.dt).samples;
-  } else {
-    g.samples = badatp::predict(f.ac, f.gl, i0, e0, f.dt).samples;
-  }
+    return continue_flight(fl, *f.start, step).samples;
+  };
+  g.samples = f.with_speeds_step(fly);
   return g;
 }
 
@@ -359,7 +378,7 @@ inline double turn_wind_mps(const RouteOptions& opt, const FlightEnvironment& en
 /// flight on the one before.
 inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, int iterations, double wind) {
   for (int it = 1; it < std::max(iterations, 1); ++it) {
-    const Prediction p = f.on(r);
+    const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step); });
     std::vector<double> at(plan.route.size());
     for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
     r = Route(plan, f.gl, turn_plans(f.c, plan, p.samples, at), wind);
@@ -434,7 +453,7 @@ inline void apply_descent_constraints(const RouteFlight& f, const FlightPlan& pl
 inline Route build_route(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent,
                          const FlightEnvironment& env, double dt = 1.0, const RouteOptions& opt = {}) {
   check_flight_plan(plan, ac, gl);
-  const detail::RouteFlight f(ac, gl, intent, env, dt, opt.start);
+  const detail::RouteFlight f(ac, gl, intent, env, dt, opt.start, opt.speeds_dt_s);
   const detail::GeodesicFlight first = detail::geodesic_flight(f, plan);
   std::vector<TurnPlan> turns = detail::turn_plans(f.c, plan, first.samples, first.along);
   const double wind = detail::turn_wind_mps(opt, env, plan, first);
