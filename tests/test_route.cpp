@@ -768,3 +768,34 @@ TEST_CASE("a Mach limit below the schedule's crossover is flown as a Mach (the c
   CHECK(worst <= 0.70 + 1e-9);
   CHECK(pr.misses.empty());
 }
+
+// The flights that give the turn radii their speeds fly in 10 s steps (RouteOptions::speeds_dt_s):
+// against 1 s ones the A306's radii move by 7.6 mm at most on a306-route.json, the turns' ends by
+// 0.5 mm; on eddf-lfpg.json, whose descent constraints are solved to 10 m on the fine flight, by
+// 0.10 m and 1.8 m. Fails when: the speeds come from a coarse flight flown with another intent or
+// environment, its profile is not RK4's (radii metres off), or the fallback to dt is taken always.
+TEST_CASE("route_turn_radii_from_10s_speed_flights_match_1s_ones", "[route]") {
+  const struct {
+    const char* file;
+    double radius_tol_m, end_tol_m;
+  } plans[] = {{"a306-route.json", 0.02, 0.002}, {"eddf-lfpg.json", 0.3, 10.0}};
+  for (const auto& c : plans) {
+    const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + c.file).plan;
+    Intent in;
+    FlightEnvironment en;
+    apply_flight_plan(p, {}, {}, in, en);
+    RouteOptions fine;
+    fine.speeds_dt_s = 0.0;
+    const Route a = build_route(a306(), globals(), p, in, en), b = build_route(a306(), globals(), p, in, en, 1.0, fine);
+    REQUIRE(a.segments().size() == b.segments().size());
+    double dr = 0, de = 0;
+    for (std::size_t i = 0; i < a.segments().size(); ++i) {
+      dr = std::max(dr, std::fabs(a.segments()[i].radius_m - b.segments()[i].radius_m));
+      de = std::max(de, std::fabs(a.segments()[i].s1_m - b.segments()[i].s1_m));
+    }
+    INFO(c.file << ": radii differ by " << dr << " m at most, segment ends by " << de << " m");
+    CHECK(dr <= c.radius_tol_m);
+    CHECK(de <= c.end_tol_m);
+    CHECK(dr > 0.0);  // (the coarse flights are flown: equal radii would mean the option is ignored)
+  }
+}
