@@ -76,12 +76,17 @@ TEST_CASE("predict: negative mass means m_ref; infeasible flights give Predictio
   const Prediction p = predict(ac, gl, in);
   CHECK(p.samples.front().mass_kg == ac.opf.m_ref_t * units::tonne);
   CHECK(p.samples.back().phase == Phase::Landed);
-  // Too short for the climb and the descent.
-  try {
-    (void)predict(ac, gl, flight(20, 350));
-    FAIL("expected PredictionError");
-  } catch (const PredictionError& e) {
-    CHECK(std::string(e.what()).find("distance too short") != std::string::npos);
+  // Too short for the climb and the descent: with ShortDistance::Throw the error (the default flies a
+  // lower level, test_short_leg.cpp), and too short for any level even by default.
+  Intent strict = flight(20, 350);
+  strict.short_distance = ShortDistance::Throw;
+  for (const Intent& q : {strict, flight(2, 350)}) {
+    try {
+      (void)predict(ac, gl, q);
+      FAIL("expected PredictionError");
+    } catch (const PredictionError& e) {
+      CHECK(std::string(e.what()).find("distance too short") != std::string::npos);
+    }
   }
   // Far more fuel than the aircraft carries at 1.05 m_min.
   in = flight(3000, 100);

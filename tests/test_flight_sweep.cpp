@@ -17,8 +17,11 @@
 // (the full grid: about 7-12 s in a RelWithDebInfo build; under AddressSanitizer the 3000 NM flights
 // are skipped). The reference-mass 1000 NM flight at the
 // typical level without wind must be complete for every model. Many others legitimately fail: at
-// 1.05·m_min there is fuel for a short flight only ("fuel exhausted"), 50 NM is too short for a climb
-// to FL300+ ("distance too short"), a −100 kt wind stops a GA aircraft ("no progress in cruise").
+// 1.05·m_min there is fuel for a short flight only ("fuel exhausted"), a −100 kt wind stops a GA
+// aircraft ("no progress in cruise"). 50 NM is too short for a climb to FL300+: those flights are
+// complete at a lower level (ShortDistance::Adapt, the default), which must be below the request and
+// flagged on every sample (kFlagLevelLoweredForDistance); "distance too short" is left for a leg too
+// short for any level.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -89,7 +92,7 @@ TEST_CASE("flight sweep: complete profiles or a PredictionError with the reason"
   REQUIRE(models.size() == 7);
   const double distances_nm[] = {50, 200, 1000, 3000};
   const double winds_kt[] = {-100, 0, 100};
-  int flights = 0, complete = 0, ceiling = 0;
+  int flights = 0, complete = 0, ceiling = 0, lowered = 0;
   std::map<std::string, int> errors;            // reason -> count
   std::vector<std::string> failures, examples;  // failures; one example per (model, reason)
   std::map<std::string, bool> seen;
@@ -128,6 +131,12 @@ TEST_CASE("flight sweep: complete profiles or a PredictionError with the reason"
               if (bad.empty()) {
                 ++complete;
                 if (p.ceiling_limited) ++ceiling;
+                if (p.level_lowered) ++lowered;
+                const bool flagged = std::all_of(p.samples.begin(), p.samples.end(), [](const Sample& x) {
+                  return (x.flags & kFlagLevelLoweredForDistance) != 0;
+                });
+                if (p.level_lowered && !(flagged && p.cruise_h_m < in.cruise_h_m))
+                  failures.push_back(std::string(label) + ": lowered level not below the request or not flagged");
               } else {
                 failures.push_back(std::string(label) + ": " + bad);
               }
@@ -157,13 +166,14 @@ TEST_CASE("flight sweep: complete profiles or a PredictionError with the reason"
           }
         }
   }
-  std::printf("flight sweep: %d flights, %d complete (%d levelled off below the intended level), %d PredictionError, "
-              "%zu failures; %.1f s in predict() (slowest %.2f s: %s)\n",
-              flights, complete, ceiling, flights - complete - static_cast<int>(failures.size()), failures.size(), total_s,
-              slowest_s, slowest.c_str());
+  std::printf("flight sweep: %d flights, %d complete (%d levelled off below the intended level, %d at a level lowered "
+              "for the distance), %d PredictionError, %zu failures; %.1f s in predict() (slowest %.2f s: %s)\n",
+              flights, complete, ceiling, lowered, flights - complete - static_cast<int>(failures.size()),
+              failures.size(), total_s, slowest_s, slowest.c_str());
   for (const auto& [r, n] : errors) std::printf("  PredictionError %4d x \"%s\"\n", n, r.c_str());
   for (const auto& e : examples) std::printf("  e.g. %s\n", e.c_str());
   for (const auto& f : failures) std::printf("  FAIL %s\n", f.c_str());
   CHECK(failures.empty());
   CHECK(complete >= 7);
+  CHECK(lowered > 0);  // (the 50 NM flights at the typical level)
 }

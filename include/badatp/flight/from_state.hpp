@@ -39,15 +39,6 @@ struct ObservedState {
   double lon_deg = NAN;        ///< longitude [deg]
 };
 
-/// What a prediction from a state does when the remaining distance is shorter than the profile of its
-/// intent needs (the climb to the cleared level, or the level held, and the descent from it).
-enum class ShortDistance {
-  Adapt,  ///< a climbing state levels off at its altitude (the top of descent solved from there); when that is
-          ///< still too long, or the state is not climbing, the descent starts at the state (landing beyond the
-          ///< destination); Prediction::note says which
-  Throw,  ///< DistanceTooShortError, as predict() from the departure field
-};
-
 /// How the phase of an observed state is decided and where the prediction stops.
 struct FromStateOptions {
   double level_tol_m = 300.0 * units::ft;  ///< within this of the cleared level: at the level (cruise)

@@ -24,6 +24,21 @@ struct FlightEnvironment {
   double h_destination_m = 0.0;  ///< destination field elevation [m]
 };
 
+/// What a prediction does when its distance is too short for the profile of its intent (the climb to
+/// the cruise level, or the level held, and the descent from it: the descent from the top of climb
+/// lands beyond the destination).
+///
+/// From the departure field (Intent::short_distance: predict() over a distance or on a flight plan):
+/// Adapt flies the highest whole flight level, not above the requested one, whose climb and immediate
+/// descent land at the destination (Prediction::level_lowered; detail/level_fit.hpp). From an
+/// observed state (FromStateOptions::short_distance, from_state.hpp): Adapt levels a climbing state off
+/// at its altitude, and where that is still too long, or the state is not climbing, descends from the
+/// state (landing beyond the destination). Prediction::note says which.
+enum class ShortDistance {
+  Adapt,  ///< fly a lower profile that fits (see above), flagged and noted
+  Throw,  ///< DistanceTooShortError
+};
+
 /// What the flight is asked to do.
 struct Intent {
   double cruise_h_m = -1.0;       ///< cruise altitude [m]; < 0: the highest reachable (h_max/act, 3.5 (a))
@@ -39,6 +54,10 @@ struct Intent {
   SpeedOverride climb_speeds{}, cruise_speeds{}, descent_speeds{};  // APF overrides (section 4)
   bool reduced_power = true;      ///< reduced climb power (3.8)
   bool expedited_descent = false; ///< drag × C_des,exp in descent (5.4)
+  /// From the departure field, a distance too short for the climb to the cruise level and the descent:
+  /// Adapt flies the highest flight level that fits (Prediction::level_lowered), Throw throws
+  /// DistanceTooShortError (ShortDistance).
+  ShortDistance short_distance = ShortDistance::Adapt;
 };
 
 }  // namespace badatp

@@ -3,6 +3,7 @@
 /// passages, holdings and missed constraints, and the error when no profile exists.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -79,13 +80,24 @@ struct PredictionError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The PredictionError of a remaining distance too short for the profile of the intent (the climb to
-/// the cruise level and the descent need more): the predictions from a state (predict_from_state(),
-/// predict_from_state_on_route(), airborne_flight()) catch it and fly the fallback of
-/// FromStateOptions::short_distance.
+/// The PredictionError of a (remaining) distance too short for the profile of the intent (the climb to
+/// the cruise level and the descent need more): predict() from the departure field catches it and flies
+/// a lower level under Intent::short_distance (ShortDistance::Adapt), the predictions from a state
+/// (predict_from_state(), predict_from_state_on_route(), airborne_flight()) fly the fallback of
+/// FromStateOptions::short_distance; with ShortDistance::Throw it reaches the caller.
 struct DistanceTooShortError : PredictionError {
   /// The constructors of PredictionError (the message is the reason).
   using PredictionError::PredictionError;
+  /// The error with its numbers.
+  /// @param what the message
+  /// @param level the level climbed (or descended) to [m]
+  /// @param need the distance the profile needs [m]
+  /// @param given the distance given [m]
+  DistanceTooShortError(const std::string& what, double level, double need, double given)
+      : PredictionError(what), level_h_m(level), need_m(need), given_m(given) {}
+  double level_h_m = NAN;  ///< the level of the profile that does not fit [m] (NaN: not known)
+  double need_m = NAN;     ///< the distance that profile needs [m] (NaN: not known)
+  double given_m = NAN;    ///< the distance given [m] (NaN: not known)
 };
 
 /// Totals of one phase.
@@ -113,7 +125,14 @@ struct Prediction {
   double toc_t_s = 0, toc_dist_m = 0, tod_t_s = 0, tod_dist_m = 0;
   double cruise_h_m = 0;          ///< altitude of the cruise (may be below the intent: see ceiling_limited)
   bool ceiling_limited = false;   ///< the climb levelled off below the intended cruise level
-  std::string note;               ///< human-readable remarks (ceiling, capped thrust)
+  /// The distance is too short for the climb to the requested cruise level and the descent: the flight
+  /// cruises at cruise_h_m, the highest flight level that fits (ShortDistance::Adapt; every sample
+  /// carries kFlagLevelLoweredForDistance, the note says why).
+  bool level_lowered = false;
+  /// With level_lowered: the cruise altitude asked for [m] (the intent's, or the highest reachable the
+  /// climb levelled off at when it asked for none); NaN otherwise.
+  double requested_cruise_h_m = NAN;
+  std::string note;               ///< human-readable remarks (ceiling, capped thrust, level lowered)
   /// @var climb
   /// Totals of the climb (take-off to top of climb).
   /// @var cruise

@@ -11,7 +11,7 @@
 
 namespace badatp {
 
-/// Bit flags of a sample: a limit bound or was violated.
+/// Bit flags of a sample: a limit bound or was violated, or the profile departs from its intent.
 enum SampleFlag : std::uint32_t {
   kFlagBelowMinSpeed = 1u << 0,     ///< CAS below V_min (stall, buffet above 15,000 ft for jets) (3.5, 3.6.2)
   kFlagAboveMaxSpeed = 1u << 1,     ///< CAS above VMO or Mach above MMO (3.5)
@@ -24,6 +24,10 @@ enum SampleFlag : std::uint32_t {
   kFlagConstraint = 1u << 8,        ///< levelled off by an altitude constraint of the route
   kFlagSpeedLimit = 1u << 9,        ///< at a speed limit of the route (a waypoint's, or the holding speed)
   kFlagOutsideWeather = 1u << 10,   ///< the flight left its weather field's area or time span (sticky; predict() throws)
+  /// The whole flight cruises below its requested level: the distance is too short for the climb to it and
+  /// the descent, so predict() flew the highest flight level that fits (ShortDistance::Adapt,
+  /// Prediction::level_lowered). On every sample of such a prediction; never set by step().
+  kFlagLevelLoweredForDistance = 1u << 11,
 };
 
 /// State of one aircraft: plain data the caller owns, copies and rolls back.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "badatp/flight/detail/level_fit.hpp"
 #include "badatp/flight/detail/prediction.hpp"
 #include "badatp/flight/inputs.hpp"
 #include "badatp/flight/outputs.hpp"
@@ -169,8 +170,11 @@ inline Sample sample_of(const AircraftModel& ac, const Globals& gl, const State&
 
 /// Predict a whole flight: climb from the departure field, cruise, descent to the destination field,
 /// on a fixed step dt [s]. The top of descent is solved (unless the intent gives it) so that the
-/// landing point is within 0.1 NM of intent.distance_m. Throws PredictionError with the reason if no
-/// complete profile exists (e.g. the distance is too short for the climb and the descent, the fuel
+/// landing point is within 0.1 NM of intent.distance_m. A distance too short for the climb to the
+/// cruise level and the descent is flown at the highest flight level that fits (Intent::short_distance
+/// = ShortDistance::Adapt: Prediction::level_lowered, kFlagLevelLoweredForDistance, the note; with
+/// ShortDistance::Throw a DistanceTooShortError). Throws PredictionError with the reason if no
+/// complete profile exists (e.g. the distance is too short even for the lowest level, the fuel
 /// runs out, a headwind stops the aircraft) and std::invalid_argument for bad input (check_flight()).
 /// @param ac the aircraft model
 /// @param gl the global parameters
@@ -188,7 +192,7 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Inte
     throw std::invalid_argument("badatp::predict: a weather field needs a route (it is read at the flight's position): "
                                 "predict on a flight plan or a Route");
   detail::Flight f(ac, gl, intent, env);
-  return detail::predict_flight(f, dt);
+  return detail::predict_flight_fitting(f, dt);
 }
 
 }  // namespace badatp

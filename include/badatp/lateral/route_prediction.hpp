@@ -323,6 +323,7 @@ inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& pl
   GeographicLib::Geodesic::WGS84().Inverse(lat, lon, plan.destination.lat_deg, plan.destination.lon_deg, s12);
   Intent i0 = f.intent;
   i0.distance_m = d + s12;
+  i0.short_distance = ShortDistance::Throw;  // (the route's level is the plan's: predict() on a plan lowers it)
   FlightEnvironment e0 = f.env;
   e0.wind_vectors = {};
   e0.weather = nullptr;
@@ -443,6 +444,103 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
   return r;
 }
 
+namespace detail {
+
+/// predict() on a flight plan at the plan's levels (DistanceTooShortError where they do not fit).
+inline Prediction predict_plan(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent,
+                               const FlightEnvironment& env, double dt, const RouteOptions& opt) {
+  Intent in;
+  FlightEnvironment en;
+  apply_flight_plan(plan, intent, env, in, en);
+  const Route r = build_route(ac, gl, plan, in, en, dt, opt);
+  Prediction pr = detail::predict_on_route(ac, gl, r, in, en, dt);
+  detail::check_constraints(r, pr);
+  return pr;
+}
+
+/// A plan at a lower cruise level `h_m`: its level, and its steps above it, at `h_m`.
+inline FlightPlan plan_at_level(FlightPlan p, double h_m) {
+  p.cruise_h_m = h_m;
+  for (Waypoint& w : p.route)
+    if (w.cruise_h_m > h_m) w.cruise_h_m = h_m;
+  return p;
+}
+
+/// The flight level that fits a plan over its geodesic length, from the departure field in still air
+/// (level_fit.hpp: one climb and descent per level tried): the first guess of the route's level.
+inline int plan_level_guess(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent,
+                            const FlightEnvironment& env, double dt) {
+  Intent in;
+  FlightEnvironment en;
+  apply_flight_plan(plan, intent, env, in, en);
+  const GeographicLib::Geodesic& g = GeographicLib::Geodesic::WGS84();
+  double d = 0.0, lat = plan.departure.lat_deg, lon = plan.departure.lon_deg, s12;
+  for (const Waypoint& w : plan.route) {
+    g.Inverse(lat, lon, w.lat_deg, w.lon_deg, s12);
+    d += s12, lat = w.lat_deg, lon = w.lon_deg;
+  }
+  g.Inverse(lat, lon, plan.destination.lat_deg, plan.destination.lon_deg, s12);
+  in.distance_m = d + s12;
+  en.wind_vectors = {};
+  en.weather = nullptr;
+  try {
+    return static_cast<int>(std::lround(fl_of(badatp::predict(ac, gl, in, en, dt).cruise_h_m)));
+  } catch (const PredictionError&) {
+    return lowest_fl(en);
+  }
+}
+
+/// The plan's prediction at flight level `fl` with ShortDistance::Throw into `out`; the
+/// DistanceTooShortError when it does not fit.
+inline std::optional<DistanceTooShortError> plan_fits(const AircraftModel& ac, const Globals& gl,
+                                                      const FlightPlan& plan, Intent intent,
+                                                      const FlightEnvironment& env, double dt, const RouteOptions& opt,
+                                                      int fl, Prediction& out) {
+  intent.short_distance = ShortDistance::Throw;
+  try {
+    out = predict_plan(ac, gl, plan_at_level(plan, units::fl_to_m(fl)), intent, env, dt, opt);
+    return std::nullopt;
+  } catch (const DistanceTooShortError& e) {
+    return e;
+  }
+}
+
+/// predict() on a flight plan too short for its level (`too_short`: its error): the plan flown at the
+/// highest whole flight level that fits (from the first at least 1,000 ft above the higher field,
+/// lowest_fl()), each level tried a whole prediction on the plan's route at it. From the guess of
+/// plan_level_guess(), steps doubling away from it up to a level that does not fit (or down to one
+/// that does), then a bisection. Flagged as over a distance (mark_level_lowered()).
+inline Prediction predict_plan_at_fitting_level(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan,
+                                                const Intent& intent, const FlightEnvironment& env, double dt,
+                                                const RouteOptions& opt, const DistanceTooShortError& too_short) {
+  FlightEnvironment en = env;
+  en.h_departure_m = plan.departure.elevation_m;
+  en.h_destination_m = plan.destination.elevation_m;
+  const int lo = lowest_fl(en), hi = whole_fl_below(plan.cruise_h_m);
+  if (lo > hi) throw too_short;
+  int fit = lo - 1, fail = hi + 1, step = 1;  // a level known to fit (lo - 1: none yet), the lowest known not to
+  bool fail_probed = false;
+  int probe = std::clamp(plan_level_guess(ac, gl, plan, intent, env, dt), lo, hi);
+  Prediction best, q;
+  for (;;) {
+    const std::optional<DistanceTooShortError> e = plan_fits(ac, gl, plan, intent, env, dt, opt, probe, q);
+    if (!e) fit = probe, best = std::move(q);
+    else fail = probe, fail_probed = true;
+    if (e && probe == lo)
+      throw DistanceTooShortError(std::string(e->what()) + " (no cruise level from " + fl_text(units::fl_to_m(lo)) +
+                                      " to " + fl_text(plan.cruise_h_m) + " fits)",
+                                  e->level_h_m, e->need_m, e->given_m);
+    if (fit >= lo && fail - fit <= 1) break;
+    if (fit < lo) probe = std::max(lo, fail - step), step *= 2;  // down from the guess to a level that fits
+    else if (!fail_probed) probe = std::min(fail - 1, fit + step), step *= 2;  // up from it to one that does not
+    else probe = fit + (fail - fit) / 2;
+  }
+  mark_level_lowered(best, plan.cruise_h_m, too_short);
+  return best;
+}
+
+}  // namespace detail
+
 /// Predict a whole flight on a flight plan's route: the route built (build_route()), the profile
 /// from the departure field along the path to the destination field, the top of descent solved on
 /// the flown path so that the landing is within 0.1 NM of the destination, the waypoints passed,
@@ -460,13 +558,13 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
 /// @throws PredictionError when no complete profile exists
 inline Prediction predict(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const Intent& intent = {},
                           const FlightEnvironment& env = {}, double dt = 1.0, const RouteOptions& opt = {}) {
-  Intent in;
-  FlightEnvironment en;
-  apply_flight_plan(plan, intent, env, in, en);
-  const Route r = build_route(ac, gl, plan, in, en, dt, opt);
-  Prediction pr = detail::predict_on_route(ac, gl, r, in, en, dt);
-  detail::check_constraints(r, pr);
-  return pr;
+  if (intent.short_distance == ShortDistance::Throw || opt.start || intent.tod_distance_m >= 0)
+    return detail::predict_plan(ac, gl, plan, intent, env, dt, opt);
+  try {
+    return detail::predict_plan(ac, gl, plan, intent, env, dt, opt);
+  } catch (const DistanceTooShortError& e) {
+    return detail::predict_plan_at_fitting_level(ac, gl, plan, intent, env, dt, opt, e);
+  }
 }
 
 /// Predict a whole flight on a route already built (build_route(), perhaps after clearances): the

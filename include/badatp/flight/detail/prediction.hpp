@@ -154,8 +154,10 @@ class DescentTrials {
 /// lands `miss_m` beyond `distance_m`.
 inline DistanceTooShortError distance_too_short(const State& toc, double miss_m, double distance_m) {
   return DistanceTooShortError("distance too short: the climb to " + fl_text(toc.h_m) + " and the descent need " +
-                               std::to_string(static_cast<int>((miss_m + distance_m) / units::nm)) + " NM, more than the " +
-                               std::to_string(static_cast<int>(distance_m / units::nm)) + " NM given");
+                                   std::to_string(static_cast<int>((miss_m + distance_m) / units::nm)) +
+                                   " NM, more than the " + std::to_string(static_cast<int>(distance_m / units::nm)) +
+                                   " NM given",
+                               toc.h_m, miss_m + distance_m, distance_m);
 }
 
 /// Throw the DistanceTooShortError that solve_top_of_descent() would throw for a state on its way to
