@@ -135,11 +135,21 @@ if(TARGET trajectory-generator)
                     ${TRAJGEN} --mass 1000 --out ${TOOLS_OUT}/tool_trajectory_mass_out_of_range.out)
   badatp_tool_error(tool_trajectory_bad_wind "--wind: '/nonexistent/wind' is neither a number"
                     ${TRAJGEN} --wind /nonexistent/wind)
-  # Not an error of the arguments but no flight: exit status 1.
+  # Not an error of the arguments but no flight: exit status 1 (--short-distance raise; and a leg too
+  # short for any level).
   add_test(NAME tool_trajectory_distance_too_short
     COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_STDERR=distance too short: the climb to FL350 and the descent need"
             -DOUTFILE=${TOOLS_OUT}/short.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
-            ${TRAJGEN} --distance-nm 20 --out ${TOOLS_OUT}/short.csv)
+            ${TRAJGEN} --distance-nm 20 --short-distance raise --out ${TOOLS_OUT}/short.csv)
+  add_test(NAME tool_trajectory_distance_too_short_for_any_level
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_RC=1 "-DEXPECT_STDERR=distance too short: .*no cruise level from FL10 to FL350 fits"
+            -DOUTFILE=${TOOLS_OUT}/short_any.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake
+            ${TRAJGEN} --distance-nm 2 --out ${TOOLS_OUT}/short_any.csv)
+  # Fails when: the tool refuses a short leg by default, or its summary and JSON lose the lowered level.
+  add_test(NAME tool_trajectory_short_leg_lowered
+    COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDERR=cruise FL[0-9]+ \\(lowered from FL350: distance too short\\)"
+            "-DEXPECT_STDOUT=\"level_lowered\": *true.*\"requested_cruise_fl\": *350\\.0.*level_lowered"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake ${TRAJGEN} --distance-nm 20 --format json)
 
   # --- --weather: flights on a flight plan through GRIB weather fields: synthetic files of ---
   # --- badatp-make-test-grib (tests/support), written into the build tree by a fixture.   ---

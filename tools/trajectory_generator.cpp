@@ -53,6 +53,7 @@ std::string flag_names(std::uint32_t f) {
   add(kFlagHolding, "holding");
   add(kFlagConstraint, "constraint");
   add(kFlagSpeedLimit, "speed_limit");
+  add(kFlagLevelLoweredForDistance, "level_lowered");
   return s;
 }
 
@@ -304,6 +305,9 @@ std::string json(const Prediction& p, const std::string& stem, const FlightPlan*
   Json doc = {{"aircraft", stem},
                     {"cruise_fl", rounded(units::m_to_ft(p.cruise_h_m) / 100.0, 1)},
                     {"ceiling_limited", p.ceiling_limited},
+                    {"level_lowered", p.level_lowered},
+                    {"requested_cruise_fl",
+                     p.level_lowered ? Json(rounded(units::m_to_ft(p.requested_cruise_h_m) / 100.0, 1)) : Json(nullptr)},
                     {"note", p.note},
                     {"toc", event(p.toc_t_s, p.toc_dist_m)},
                     {"tod", event(p.tod_t_s, p.tod_dist_m)},
@@ -474,6 +478,7 @@ std::string at_field(const LoadedFlightPlan& lp, const std::string& pointer) {
 /// needs --flight-plan, --weather-time needs --weather.
 struct Options {
   std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file, weather_time, atmosphere;
+  std::string short_distance = "adapt";
   std::vector<std::string> weather_files;
   double mass = -1, cruise_fl = 350, distance_nm = 500, dt = 1.0, isa_dev = 0;
   bool expedited = false, no_reduced = false;
@@ -533,6 +538,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--out", o.out, "output file (default standard output)");
   app.add_flag("--expedited-descent", o.expedited, "expedited descent: drag x C_des,exp (5.4)");
   app.add_flag("--no-reduced-power", o.no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
+  app.add_option("--short-distance", o.short_distance, "a distance too short for the climb to the cruise level and "
+                                                       "the descent: adapt (fly the highest flight level that fits, "
+                                                       "flagged level_lowered) or raise (no flight, exit status 1)")
+      ->check(CLI::IsMember({"adapt", "raise"}))->capture_default_str();
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
 }
 
@@ -630,6 +639,7 @@ FlightSetup flight_inputs(const Options& o, const tools::LoadedModel& m, const L
     r.model = o.atmosphere == "bada37" ? AtmosphereModel::Bada37 : AtmosphereModel::PressureAltitude;
   r.reduced_power = !o.no_reduced;
   r.expedited_descent = o.expedited;
+  r.short_distance = o.short_distance == "raise" ? ShortDistance::Throw : ShortDistance::Adapt;
   if (wx) {
     r.weather = &wx->loaded.field;
     r.departure_time_s = wx->departure_time_s;
@@ -680,8 +690,11 @@ void print_summary(const Prediction& p, const std::string& stem, const FlightPla
     return fmt::format("  {:<8} {:8.1f} min {:9.1f} NM {:9.1f} kg\n", n, t.time_s / units::minute,
                        t.distance_m / units::nm, t.fuel_kg);
   };
-  std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}\n", stem, p.samples.front().mass_kg,
-                           units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "");
+  const std::string lowered = p.level_lowered ? fmt::format(" (lowered from FL{:.0f}: distance too short)",
+                                                          units::m_to_ft(p.requested_cruise_h_m) / 100.0)
+                                              : "";
+  std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}{}\n", stem, p.samples.front().mass_kg,
+                           units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "", lowered);
   if (plan)
     std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM\n", plan->departure.name,
                              plan->destination.name, p.waypoints.size(), plan->route.size(),
