@@ -55,6 +55,9 @@ FLIGHT_PLANS_DIR: Path = DATA_DIR / "flight_plans"
 PHASES: tuple[str, ...] = ("climb", "cruise", "descent", "landed")
 #: Names of the configuration codes (index = code).
 CONFIGURATIONS: tuple[str, ...] = ("TO", "IC", "CR", "AP", "LD")
+#: The sample flag (bit of the samples' flags) of a flight cruising below its requested level because the
+#: distance is too short for the climb to it and the descent (kFlagLevelLoweredForDistance of the core).
+FLAG_LEVEL_LOWERED: int = 1 << 11
 
 __all__ = [
     "APF",
@@ -65,6 +68,7 @@ __all__ = [
     "ApfSpeeds",
     "CONFIGURATIONS",
     "DATA_DIR",
+    "FLAG_LEVEL_LOWERED",
     "Database",
     "FLIGHT_PLANS_DIR",
     "Fleet",

@@ -622,7 +622,7 @@ class Aircraft:
         (0 climb, 1 level, 2 descent), config, flags.
         """
 
-    def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False) -> Prediction:
+    def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, weather_time: str | float | None = None, model: str | None = None, reduced_power: bool = True, expedited_descent: bool = False, short_distance: str = 'adapt') -> Prediction:
         """
         Predict a whole flight (climb, cruise, descent; fixed-step RK4 of step dt [s]) with the top of descent
         solved so that it lands at the destination.
@@ -639,9 +639,11 @@ class Aircraft:
 
         model: 'bada37' or 'pressure-altitude' (None: 'pressure-altitude' with weather, else 'bada37');
         reduced_power: reduced climb power (3.8); expedited_descent:
-        descent drag x C_des,exp (5.4). Returns a Prediction. Raises ValueError for bad arguments (the core's
-        checks included), FlightPlanError for a plan the aircraft cannot fly, LoadError for an unreadable plan or
-        GRIB file, PredictionError when no complete profile exists.
+        descent drag x C_des,exp (5.4). short_distance: a distance too short for the climb to the cruise level and
+        the descent, 'adapt' (the highest flight level that fits is flown: Prediction.level_lowered, the note, the
+        sample flag badatp.FLAG_LEVEL_LOWERED) or 'raise' (PredictionError). Returns a Prediction. Raises ValueError
+        for bad arguments (the core's checks included), FlightPlanError for a plan the aircraft cannot fly,
+        LoadError for an unreadable plan or GRIB file, PredictionError when no complete profile exists.
         """
 
 class Database:
@@ -794,7 +796,8 @@ class Fleet:
         Add an aircraft at its departure field, on the climb schedule, or airborne (state: a dict of the observed
         state with the keys of Aircraft.predict_from_state: h_m, vcas_mps, rocd_mps, lat_deg, ...; the flight's
         arguments are then what remains of its intent, a flight plan joined at its next waypoint; short_distance as
-        Aircraft.predict_from_state's, a UserWarning when it adapts); returns its id
+        Aircraft.predict_from_state's, a UserWarning when it adapts; from the field over a distance as
+        Aircraft.predict's: the aircraft then flies the lowered level, with a UserWarning); returns its id
         (ids of removed aircraft are reused). The flight's arguments are those of Aircraft.predict(). tod_nm:
         top-of-descent distance [NM] from where it enters (None: solved by a prediction with step dt [s], so that it
         lands at the destination; inf: never descends). Invalidates the views.

@@ -113,7 +113,10 @@ class Prediction:
     columns: the same as a dict of NumPy arrays, always.
     toc, tod: Point(t_s, dist_m) of the top of climb and of descent; climb, cruise, descent:
     PhaseTotals(time_s, distance_m, fuel_kg); total: the landing's (the last sample's time, distance, fuel). cruise_h_m [m], ceiling_limited, note,
-    landing_error_m [m]; on a route: route_distance_m [m], waypoints, holdings, misses (lists of dicts).
+    landing_error_m [m]; level_lowered: the distance is too short for the requested level, the flight cruises at
+    the highest flight level that fits (short_distance='adapt'; every sample has FLAG_LEVEL_LOWERED), and
+    requested_cruise_h_m [m] the level asked for (NaN when not lowered); on a route: route_distance_m [m],
+    waypoints, holdings, misses (lists of dicts).
     """
 
     def __init__(self, core: dict[str, Any]):
@@ -128,6 +131,8 @@ class Prediction:
         self.total = PhaseTotals(float(c["t_s"][-1]), float(c["dist_m"][-1]), float(c["fuel_kg"][-1]))
         self.cruise_h_m: float = core["cruise_h_m"]
         self.ceiling_limited: bool = core["ceiling_limited"]
+        self.level_lowered: bool = core["level_lowered"]
+        self.requested_cruise_h_m: float = core["requested_cruise_h_m"]
         self.note: str = core["note"]
         self.landing_error_m: float = core["landing_error_m"]
         self.on_route: bool = core["on_route"]
@@ -144,5 +149,6 @@ class Prediction:
         return (
             f"Prediction({len(self)} samples, {t.time_s / 60:.1f} min, {t.distance_m / 1852:.1f} NM, "
             f"{t.fuel_kg:.1f} kg, cruise FL{self.cruise_h_m / 0.3048 / 100:.0f}"
-            f"{' (ceiling)' if self.ceiling_limited else ''})"
+            f"{' (ceiling)' if self.ceiling_limited else ''}"
+            f"{f' (lowered from FL{self.requested_cruise_h_m / 0.3048 / 100:.0f})' if self.level_lowered else ''})"
         )

@@ -46,8 +46,8 @@ struct Outcome {
   double cruise_fl = NAN, landing_error_m = NAN, climb_time_s = NAN, climb_fuel_kg = NAN, cruise_time_s = NAN,
          cruise_fuel_kg = NAN, descent_time_s = NAN, descent_fuel_kg = NAN;
   double mass_kg = NAN, isa_dev_K = NAN, tailwind_kt = NAN, wind_from_deg = NAN, wind_speed_kt = NAN;
-  double cas_offset_kt = NAN, mach_offset = NAN;
-  bool ceiling_limited = false;
+  double cas_offset_kt = NAN, mach_offset = NAN, requested_cruise_fl = NAN;
+  bool ceiling_limited = false, level_lowered = false;
   std::int32_t constraints_missed = 0, holdings = 0;
   std::string error, note;
   std::vector<Sample> samples;
@@ -113,6 +113,8 @@ void fill(const Prediction& p, Outcome& r, bool keep_samples) {
   r.descent_time_s = p.descent.time_s;
   r.descent_fuel_kg = p.descent.fuel_kg;
   r.ceiling_limited = p.ceiling_limited;
+  r.level_lowered = p.level_lowered;
+  r.requested_cruise_fl = p.requested_cruise_h_m / (100.0 * units::ft);
   r.constraints_missed = static_cast<std::int32_t>(p.misses.size());
   r.holdings = static_cast<std::int32_t>(p.holdings.size());
   r.note = p.note;
@@ -322,8 +324,10 @@ nb::dict outcome_dict(std::vector<Outcome>& rs, bool samples) {
   BADATP_OUT(wind_speed_kt);
   BADATP_OUT(cas_offset_kt);
   BADATP_OUT(mach_offset);
+  BADATP_OUT(requested_cruise_fl);
 #undef BADATP_OUT
   d["ceiling_limited"] = out<std::uint8_t>(rs, [](const Outcome& r) { return r.ceiling_limited; });
+  d["level_lowered"] = out<std::uint8_t>(rs, [](const Outcome& r) { return r.level_lowered; });
   d["constraints_missed"] = out<std::int32_t>(rs, [](const Outcome& r) { return r.constraints_missed; });
   d["holdings"] = out<std::int32_t>(rs, [](const Outcome& r) { return r.holdings; });
   nb::list errors, notes;
@@ -376,7 +380,9 @@ void bind_ensemble(nb::module_& m) {
         "'aircraft', 'plan' and float64 (NaN: not given) 'cruise_fl', 'distance_nm', 'mass_kg', 'isa_dev_K',\n"
         "'tailwind_kt', 'wind_from_deg', 'wind_speed_kt' and the member's perturbations 'd_mass_kg', 'd_mass_rel' (x the base mass), 'd_isa_K',\n"
         "'d_wind_u_kt', 'd_wind_v_kt' (east/north; along track without a plan), 'd_wind_rot_deg', 'd_cas_kt',\n"
-        "'d_mach'. Returns a dict of arrays (NaN where a prediction failed), 'error' and 'note' (lists of str,\n"
+        "'d_mach'. Returns a dict of arrays (NaN where a prediction failed; 'level_lowered' and 'requested_cruise_fl':\n"
+        "a distance too short for the requested level, flown at the highest flight level that fits), 'error' and\n"
+        "'note' (lists of str,\n"
         "'' when none) and with samples=True 'samples' (every prediction's samples concatenated, with the\n"
         "column 'prediction': the index of the prediction). The GIL is released while predicting.");
 }

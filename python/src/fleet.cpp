@@ -81,7 +81,9 @@ class PyFleet {
   FleetId add(const AircraftHandle& ac, const FlightArgs& args, double dt, nb::handle tod_nm, nb::handle state,
               const std::string& short_distance) {
     if (state.is_valid() && !state.is_none()) return add_airborne(ac, args, dt, tod_nm, state, short_distance);
-    const PyFlight s = flight_setup(*ac.model, args);
+    FlightArgs a = args;
+    a.short_distance = short_distance_of(short_distance);
+    const PyFlight s = flight_setup(*ac.model, a);
     finite(dt, "dt");
     const std::optional<double> tod_m = tod_of(tod_nm);
     auto e = std::make_unique<Entry>();
@@ -91,6 +93,7 @@ class PyFleet {
     e->intent = s.core.intent;
     e->env = s.core.env;
     State st;
+    std::string lowered;
     {
       nb::gil_scoped_release release;
       with_plan_errors(s, [&] {
@@ -105,11 +108,15 @@ class PyFleet {
           st = initial_state(m, gl, e->intent, e->env, e->route.get(), tod);
         } else {
           check_flight(m, e->intent, e->env, dt);
-          const double tod = tod_m ? *tod_m : predict(m, gl, e->intent, e->env, dt).tod_dist_m;
-          st = initial_state(m, gl, e->intent, e->env, tod);
+          const Prediction p = tod_m ? Prediction{} : predict(m, gl, e->intent, e->env, dt);
+          if (p.level_lowered) e->intent.cruise_h_m = p.cruise_h_m, lowered = p.note;  // (stepped at the level flown)
+          st = initial_state(m, gl, e->intent, e->env, tod_m ? *tod_m : p.tod_dist_m);
         }
       });
     }
+    // A distance too short for the level, flown lower (short_distance 'adapt'): said as a warning.
+    if (!lowered.empty() && PyErr_WarnEx(PyExc_UserWarning, ("Fleet.add: " + lowered).c_str(), 1) != 0)
+      throw nb::python_error();
     return enter(std::move(e), st);
   }
 
@@ -273,7 +280,8 @@ void bind_fleet_methods(nb::class_<PyFleet>& cls) {
           "Add an aircraft at its departure field, on the climb schedule, or airborne (state: a dict of the observed\n"
           "state with the keys of Aircraft.predict_from_state: h_m, vcas_mps, rocd_mps, lat_deg, ...; the flight's\n"
           "arguments are then what remains of its intent, a flight plan joined at its next waypoint; short_distance as\n"
-          "Aircraft.predict_from_state's, a UserWarning when it adapts); returns its id\n"
+          "Aircraft.predict_from_state's, a UserWarning when it adapts; from the field over a distance as\n"
+          "Aircraft.predict's: the aircraft then flies the lowered level, with a UserWarning); returns its id\n"
           "(ids of removed aircraft are reused). The flight's arguments are those of Aircraft.predict(). tod_nm:\n"
           "top-of-descent distance [NM] from where it enters (None: solved by a prediction with step dt [s], so that it\n"
           "lands at the destination; inf: never descends). Invalidates the views.")

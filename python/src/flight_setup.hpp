@@ -22,6 +22,7 @@ struct FlightArgs {
   nb::handle model;  ///< 'bada37', 'pressure-altitude', or None: pressure-altitude with weather, else bada37
   bool reduced_power = true, expedited_descent = false;
   nb::handle speeds = nb::handle();  ///< {'climb'|'cruise'|'descent': {'v1_kt', 'v2_kt', 'mach'}} or None
+  ShortDistance short_distance = ShortDistance::Adapt;  ///< a distance too short for the level ('adapt' or 'raise')
 };
 
 /// A flight ready for the core: the core's set-up (setup_flight()) and what it refers to. The
@@ -60,7 +61,8 @@ nb::dict sample_columns(const std::vector<const std::vector<Sample>*>& parts, bo
 /// lat_deg, lon_deg; TypeError/ValueError for others). Needs the GIL.
 ObservedState observed_state_of(nb::handle state);
 
-/// FromStateOptions::short_distance of its Python name ('adapt' or 'raise'; ValueError otherwise).
+/// ShortDistance (Intent::short_distance, FromStateOptions::short_distance) of its Python name ('adapt' or
+/// 'raise'; ValueError otherwise).
 ShortDistance short_distance_of(const std::string& name);
 
 /// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).

@@ -112,6 +112,7 @@ def test_deterministic_members_are_the_predictions(db, bada):
         assert got[4:] == pytest.approx(want[4:], rel=1e-15), row["id"]  # (x / 1852 * 1852)
         assert r["cruise_fl"] == pytest.approx(p.cruise_h_m / 30.48, rel=1e-15)
         assert r["ceiling_limited"] == p.ceiling_limited
+        assert r["level_lowered"] == p.level_lowered
     # The intent's options too: full climb power, expedited descent.
     full = run(t.head(3), members=1, spread=Spread.none(), bada_dir=bada, workers=0, reduced_power=False,
                expedited_descent=True).summary
@@ -373,10 +374,17 @@ def test_bad_rows_are_reported_and_the_rest_predicted(bada, tmp_path):
     assert bad["time_s"].isna().all() and bad["fuel_kg"].isna().all()
     # A member that failed in the predictor keeps its inputs (to fly it again); a rejected row has none.
     assert bad.loc[bad["id"] == "d1", "mass_kg"].isna().all()
-    short = run(pd.DataFrame([{"id": "S", "aircraft": "J2M", "cruise_fl": 370, "distance_nm": 120}]), members=2,
+    # Fails when: a leg too short for its level is lost (it is flown lower, with the column and the note)
+    # or one too short for any level stops naming the reason.
+    short = run(pd.DataFrame([{"id": "S", "aircraft": "J2M", "cruise_fl": 370, "distance_nm": 120},
+                              {"id": "T", "aircraft": "J2M", "cruise_fl": 370, "distance_nm": 2}]), members=2,
                 bada_dir=bada, workers=0).summary
-    assert short["error"].str.contains("distance too short").all() and short["mass_kg"].notna().all()
-    assert short["time_s"].isna().all()
+    lowered, none = short[short["id"] == "S"], short[short["id"] == "T"]
+    assert (lowered["error"] == "").all() and lowered["level_lowered"].all() and lowered["time_s"].notna().all()
+    assert (lowered["cruise_fl"] < 370).all() and np.allclose(lowered["requested_cruise_fl"], 370)
+    assert lowered["note"].str.startswith("cruise level lowered from FL370 to FL").all()
+    assert none["error"].str.contains("distance too short").all() and none["mass_kg"].notna().all()
+    assert none["time_s"].isna().all() and none["level_lowered"].isna().all()
     t = pq.read_table(tmp_path / "o" / "summary.parquet")
     assert t.column("time_s").null_count == len(bad)  # nulls, not NaN, in the file
     assert not np.isnan(t.column("time_s").drop_null().to_numpy()).any()

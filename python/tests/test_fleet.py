@@ -110,3 +110,23 @@ def test_threads_step_and_add_without_deadlock(ac):
         assert len(fleet.ids) == len(fleet)
     t.join(timeout=120)
     assert not t.is_alive() and len(fleet) == 6
+
+
+# Fails when: Fleet.add from the field refuses a short leg by default, steps it at the requested level
+# (it would not land at the destination), drops the warning, or 'raise' stops raising.
+def test_fleet_flies_a_short_leg_at_the_lowered_level(ac):
+    p = ac.predict(cruise_fl=350, distance_nm=20)
+    assert p.level_lowered
+    fleet = badatp.Fleet()
+    with pytest.warns(UserWarning, match="Fleet.add: cruise level lowered from FL350 to FL"):
+        fleet.add(ac, cruise_fl=350, distance_nm=20)
+    top = 0.0
+    for _ in range(3000):
+        fleet.step(1.0)
+        top = max(top, float(fleet.h_m[0]))
+        if fleet.phase[0] == 3:
+            break
+    assert fleet.phase[0] == 3 and abs(fleet.dist_m[0] - 20 * 1852) <= 0.1 * 1852
+    assert top == pytest.approx(p.cruise_h_m, abs=1.0)
+    with pytest.raises(badatp.PredictionError, match="distance too short"):
+        fleet.add(ac, cruise_fl=350, distance_nm=20, short_distance="raise")

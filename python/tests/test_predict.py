@@ -113,7 +113,28 @@ def test_bad_arguments(ac):
     with pytest.raises(ValueError, match="weather: a weather field needs a flight plan"):
         ac.predict(distance_nm=100, weather="x.grib2")
     with pytest.raises(badatp.PredictionError, match="distance too short"):
-        ac.predict(cruise_fl=350, distance_nm=20)
+        ac.predict(cruise_fl=350, distance_nm=20, short_distance="raise")
+    with pytest.raises(badatp.PredictionError, match="distance too short: .*no cruise level from FL10 to FL350 fits"):
+        ac.predict(cruise_fl=350, distance_nm=2)
+    with pytest.raises(ValueError, match="short_distance must be 'adapt' or 'raise', got 'x'"):
+        ac.predict(cruise_fl=350, distance_nm=20, short_distance="x")
+
+
+# Fails when: the binding refuses a short leg by default, loses level_lowered, requested_cruise_h_m, the
+# note or the sample flag, or maps short_distance the wrong way round.
+def test_short_leg_is_flown_at_a_lower_level(ac):
+    p = ac.predict(cruise_fl=350, distance_nm=20)
+    assert p.level_lowered and p.requested_cruise_h_m == pytest.approx(35000 * 0.3048)
+    assert p.cruise_h_m < p.requested_cruise_h_m and abs(p.landing_error_m) <= 0.1 * 1852
+    assert p.note.startswith("cruise level lowered from FL350 to FL")
+    assert (p.columns["flags"] & badatp.FLAG_LEVEL_LOWERED).all()
+    assert "lowered from FL350" in repr(p)
+    fl = round(p.cruise_h_m / 0.3048 / 100)
+    same = ac.predict(cruise_fl=fl, distance_nm=20, short_distance="raise")
+    assert not same.level_lowered and np.isnan(same.requested_cruise_h_m)
+    assert same.total.fuel_kg == p.total.fuel_kg and not (same.columns["flags"] & badatp.FLAG_LEVEL_LOWERED).any()
+    with pytest.raises(badatp.PredictionError, match="distance too short"):
+        ac.predict(cruise_fl=fl + 1, distance_nm=20, short_distance="raise")
 
 
 def test_flight_plan_errors(ac, tmp_path):

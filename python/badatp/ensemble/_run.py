@@ -42,8 +42,10 @@ SUMMARY_COLUMNS: tuple[tuple[str, str, str], ...] = (
     ("tod_s", "float64", "time of the top of descent [s]"),
     ("tod_dist_nm", "float64", "distance of the top of descent [NM]"),
     ("distance_nm", "float64", "ground distance flown [NM]"),
-    ("cruise_fl", "float64", "flight level of the cruise [FL] (below the request when ceiling_limited)"),
+    ("cruise_fl", "float64", "flight level of the cruise [FL] (below the request: ceiling_limited, level_lowered)"),
     ("ceiling_limited", "bool", "the climb levelled off below the requested level"),
+    ("level_lowered", "bool", "the distance is too short for the requested level: cruise_fl is the highest that fits"),
+    ("requested_cruise_fl", "float64", "the requested flight level [FL] when level_lowered (else null)"),
     ("constraints_missed", "int32", "flight plan constraints not met"),
     ("holdings", "int32", "holdings flown"),
     ("landing_error_m", "float64", "landing point minus destination [m]"),
@@ -60,7 +62,7 @@ SUMMARY_COLUMNS: tuple[tuple[str, str, str], ...] = (
     ("wind_speed_kt", "float64", "the member's wind speed on a flight plan [kt] (null over a distance)"),
     ("cas_offset_kt", "float64", "the member's offset of the schedule's CAS [kt]"),
     ("mach_offset", "float64", "the member's offset of the schedule's Mach [-]"),
-    ("note", "string", "the predictor's remarks (ceiling, capped thrust)"),
+    ("note", "string", "the predictor's remarks (ceiling, capped thrust, level lowered)"),
 )
 _M_TO_NM = {"toc_dist_nm": "toc_dist_m", "tod_dist_nm": "tod_dist_m", "distance_nm": "distance_m"}
 
