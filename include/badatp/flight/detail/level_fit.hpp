@@ -55,22 +55,21 @@ inline int whole_fl_below(double h_m) noexcept {
 
 /// The highest flight level in [lo, hi) that fits, `lo` fitting with miss m_lo [m] and the level
 /// x_hi [FL] (≥ hi − 1) not fitting with miss m_hi. The landing distance of "climb to h, descend at
-/// once" grows with h: an interpolation on the miss for the probe (a bisection when that does not halve
-/// the bracket twice in a row), each probe one climb and one descent.
+/// once" grows with h: the probe is where the secant through the last two levels tried reaches
+/// kLandingTol (rounded down, inside the bracket), a bisection once the bracket has not halved six
+/// times in a row; each probe one climb and one descent.
 inline int highest_fitting_fl(const Context& c, const State& start, double dt, int lo, double m_lo, int hi, double x_hi,
                               double m_hi) {
-  double x_lo = lo;
+  double x0 = x_hi, f0 = m_hi - kLandingTol, x1 = lo, f1 = m_lo - kLandingTol;  // the last two levels tried
   int slow = 0;
   while (hi - lo > 1) {
     int probe = lo + (hi - lo) / 2;
-    if (slow < 2 && m_hi > m_lo) {
-      const double x = x_lo + (x_hi - x_lo) * (kLandingTol - m_lo) / (m_hi - m_lo);
-      probe = std::clamp(static_cast<int>(std::floor(x)), lo + 1, hi - 1);
-    }
+    if (slow < 6 && f1 != f0)
+      probe = std::clamp(static_cast<int>(std::floor(x1 - f1 * (x1 - x0) / (f1 - f0))), lo + 1, hi - 1);
     const int before = hi - lo;
-    const double m = immediate_descent(c, start, units::fl_to_m(probe), dt).miss_m;
-    if (m <= kLandingTol) lo = probe, x_lo = probe, m_lo = m;
-    else hi = probe, x_hi = probe, m_hi = m;
+    const double f = immediate_descent(c, start, units::fl_to_m(probe), dt).miss_m - kLandingTol;
+    (f <= 0.0 ? lo : hi) = probe;
+    x0 = x1, f0 = f1, x1 = probe, f1 = f;
     slow = 2 * (hi - lo) > before ? slow + 1 : 0;
   }
   return lo;
@@ -111,7 +110,9 @@ inline void mark_level_lowered(Prediction& pr, double requested_m, const Distanc
 /// when even that does not fit.
 inline int fitting_fl(const Context& c, const State& start, double dt, const DistanceTooShortError& too_short) {
   const Intent& in = *c.intent;
-  const LevelTrial top = immediate_descent(c, start, in.cruise_h_m, dt);
+  LevelTrial top{too_short.need_m - too_short.given_m, start};  // (the flight that threw: its numbers)
+  top.toc.h_m = too_short.level_h_m;
+  if (!std::isfinite(top.miss_m) || !std::isfinite(top.toc.h_m)) top = immediate_descent(c, start, in.cruise_h_m, dt);
   const int lo = lowest_fl(*c.env), hi = whole_fl_below(top.toc.h_m);
   if (!(top.miss_m > kLandingTol) || lo > hi) throw too_short;  // (nothing lower to try)
   const LevelTrial low = immediate_descent(c, start, units::fl_to_m(lo), dt);
