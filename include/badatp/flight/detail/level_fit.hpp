@@ -2,7 +2,7 @@
 // departure field throws DistanceTooShortError when the descent from the top of climb lands beyond
 // the destination (solve_top_of_descent()); here the flight is flown instead at the highest whole flight
 // level (100 ft steps) not above the level it climbed to whose climb and immediate descent land at or
-// before the destination (within kLandingTol), with the top of descent solved at that level as usual.
+// before the destination (the lowest level: within kLandingTol), with the top of descent solved there as usual.
 //
 // BADA 3.7 leaves the choice of the cruise level to the user (section 4 gives the speed schedules of
 // the phases, not the level). The lowest level tried is the first flight level at least 1,000 ft above
@@ -26,7 +26,7 @@ inline constexpr double kLowestLevelAboveFieldFt = 1000.0;
 
 /// A climb from the departure field to a level and the descent from its top of climb at once.
 struct LevelTrial {
-  double miss_m;  ///< landing distance − intended distance [m] (≤ kLandingTol: the level fits)
+  double miss_m;  ///< landing distance − intended distance [m] (≤ 0: the level fits; the lowest, ≤ kLandingTol)
   State toc;      ///< the top of climb (the level reached)
 };
 
@@ -54,20 +54,22 @@ inline int whole_fl_below(double h_m) noexcept {
 }
 
 /// The highest flight level in [lo, hi) that fits, `lo` fitting with miss m_lo [m] and the level
-/// x_hi [FL] (≥ hi − 1) not fitting with miss m_hi. The landing distance of "climb to h, descend at
-/// once" grows with h: the probe is where the secant through the last two levels tried reaches
-/// kLandingTol (rounded down, inside the bracket), a bisection once the bracket has not halved six
-/// times in a row; each probe one climb and one descent.
+/// x_hi [FL] (≥ hi − 1) not fitting with miss m_hi. A level above `lo` fits when its immediate
+/// descent lands at or before the destination, so that the top of descent is then solved to the
+/// metre (kLandingAim) rather than flown from the top of climb up to kLandingTol beyond. The landing
+/// distance of "climb to h, descend at once" grows with h: the probe is where the secant through the
+/// last two levels tried reaches the destination (rounded down, inside the bracket), a bisection once
+/// the bracket has not halved six times in a row; each probe one climb and one descent.
 inline int highest_fitting_fl(const Context& c, const State& start, double dt, int lo, double m_lo, int hi, double x_hi,
                               double m_hi) {
-  double x0 = x_hi, f0 = m_hi - kLandingTol, x1 = lo, f1 = m_lo - kLandingTol;  // the last two levels tried
+  double x0 = x_hi, f0 = m_hi, x1 = lo, f1 = m_lo;  // the last two levels tried
   int slow = 0;
   while (hi - lo > 1) {
     int probe = lo + (hi - lo) / 2;
     if (slow < 6 && f1 != f0)
       probe = std::clamp(static_cast<int>(std::floor(x1 - f1 * (x1 - x0) / (f1 - f0))), lo + 1, hi - 1);
     const int before = hi - lo;
-    const double f = immediate_descent(c, start, units::fl_to_m(probe), dt).miss_m - kLandingTol;
+    const double f = immediate_descent(c, start, units::fl_to_m(probe), dt).miss_m;
     (f <= 0.0 ? lo : hi) = probe;
     x0 = x1, f0 = f1, x1 = probe, f1 = f;
     slow = 2 * (hi - lo) > before ? slow + 1 : 0;
