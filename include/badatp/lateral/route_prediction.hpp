@@ -52,7 +52,7 @@ struct RouteOptions {
   /// geodesic distance, then one on each route before the last): the larger of this and the
   /// prediction's own dt. RK4 at 10 s flies the profile of 1 s to within milliseconds
   /// (test_trajectory), so the radii barely move, and the route costs one fine prediction instead of
-  /// `iterations` + 1. ≤ 0: the prediction's dt.
+  /// `iterations` + 1. ≤ 0 or not finite: the prediction's dt.
   double speeds_dt_s = 10.0;
 };
 
@@ -294,7 +294,8 @@ inline void check_constraints(const Route& route, Prediction& pr) {
 struct RouteFlight {
   RouteFlight(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, double step,
               const State* from = nullptr, double step_for_speeds = 0.0)
-      : ac(a), gl(g), intent(i), env(e), dt(step), speeds_dt(std::max(step, step_for_speeds)), start(from), c(a, g, i, e) {}
+      : ac(a), gl(g), intent(i), env(e), dt(step),
+        speeds_dt(std::isfinite(step_for_speeds) ? std::max(step, step_for_speeds) : step), start(from), c(a, g, i, e) {}
   const AircraftModel& ac;
   const Globals& gl;
   const Intent& intent;

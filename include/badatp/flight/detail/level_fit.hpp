@@ -67,7 +67,7 @@ inline int highest_fitting_fl(const Context& c, const State& start, double dt, i
   while (hi - lo > 1) {
     int probe = lo + (hi - lo) / 2;
     if (slow < 6 && f1 != f0)
-      probe = std::clamp(static_cast<int>(std::floor(x1 - f1 * (x1 - x0) / (f1 - f0))), lo + 1, hi - 1);
+      probe = static_cast<int>(std::floor(std::clamp(x1 - f1 * (x1 - x0) / (f1 - f0), lo + 1.0, hi - 1.0)));
     const int before = hi - lo;
     const double f = immediate_descent(c, start, units::fl_to_m(probe), dt).miss_m;
     (f <= 0.0 ? lo : hi) = probe;

@@ -204,8 +204,9 @@ struct TodSolution {
   std::string jump;             ///< the note of a landing point that jumps across the destination (empty: none)
 };
 
-/// Most trial descents of a solve (a bisection of a 30 NM bracket down to kJumpWidth takes 27).
-inline constexpr int kMaxTodTrials = 60;
+/// Most trial descents of a solve: a 30 NM bracket halves down to kLandingTol in 9 halvings of at most
+/// two trials each, then to kJumpWidth by 18 bisections.
+inline constexpr int kMaxTodTrials = 80;
 /// Width of a bracket of tops of descent [m] below which a sign change of the landing miss that is
 /// still larger than kLandingTol is a jump of the landing point, not a slope.
 inline constexpr double kJumpWidth = 1e-3;
@@ -243,16 +244,18 @@ inline std::string landing_jump_note(const TodBracket& br, double miss_m) {
 }
 
 /// The next top of descent of a solve from the last trial (t, f) and the one before (t0, f0): inside a
-/// closed bracket the secant of its ends (regula falsi), or its midpoint after two trials that did not
-/// halve it; before one, the secant of the last two (the landing distance grows with the TOD almost
-/// one for one), not before the top of climb.
+/// closed bracket the secant of its ends (regula falsi), or its midpoint after a trial that did not
+/// halve it, or once it is narrower than kLandingTol with both ends missing by more (a jump of the
+/// landing point, not a slope); before one, the secant of the last two (the landing distance grows
+/// with the TOD almost one for one), not before the top of climb.
 inline double next_tod(TodBracket& br, double t0, double f0, double t, double f, double toc_m) {
   if (br.closed()) {
     const double w = br.width(), lo = std::min(br.t_short, br.t_long), hi = std::max(br.t_short, br.t_long);
     const double rf = br.t_short - br.f_short * (br.t_long - br.t_short) / (br.f_long - br.f_short);
+    const bool jump = w < kLandingTol && -br.f_short > kLandingTol && br.f_long > kLandingTol;
     if (w <= 0.5 * br.ref_width) br.ref_width = w, br.stalls = 0;
     else ++br.stalls;
-    if (br.stalls < 2 && rf > lo && rf < hi) return rf;
+    if (!jump && br.stalls < 1 && rf > lo && rf < hi) return rf;
     br.ref_width = w, br.stalls = 0;  // the midpoint halves it
     return 0.5 * (lo + hi);
   }
@@ -296,6 +299,7 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
     if (br.closed() && br.width() < kJumpWidth) break;
     if (best_f <= 0.5 * kLandingTol && aiming++ >= kAimTrials) break;
     const double next = next_tod(br, t0, f0, t, f, toc.dist_m);
+    if (next == t) break;  // (the top of climb again: the descent from it lands beyond, within kLandingTol)
     t0 = t, f0 = f;
     t = next;
     f = trial(t);
