@@ -39,7 +39,8 @@ double immediate_miss(const Intent& in, int fl) {
   const Demo& d = demo();
   Intent at = in;
   at.cruise_h_m = units::fl_to_m(fl);
-  detail::Flight f(d.j2m, d.db.globals(), at, FlightEnvironment{});
+  const FlightEnvironment env{};  // (the Flight refers to it: it must outlive the flight)
+  detail::Flight f(d.j2m, d.db.globals(), at, env);
   return detail::immediate_descent(f.c, detail::initial_state_of(f), at.cruise_h_m, 1.0).miss_m;
 }
 

@@ -210,8 +210,10 @@ inline constexpr int kMaxTodTrials = 80;
 /// Width of a bracket of tops of descent [m] below which a sign change of the landing miss that is
 /// still larger than kLandingTol is a jump of the landing point, not a slope.
 inline constexpr double kJumpWidth = 1e-3;
-/// Step of the estimating first descent, in steps of the flight.
+/// Step of the estimating first descent, in steps of the flight, and at most kEstimateMaxStep [s] (or
+/// the flight's step, when longer: RK4 in steps of minutes would estimate little).
 inline constexpr double kEstimateSteps = 4.0;
+inline constexpr double kEstimateMaxStep = 8.0;
 /// The landing miss a solve aims at [m]: within it a flight's totals do not depend on where inside
 /// kLandingTol the solve stopped (test "whole-flight totals at dt = 8 s agree with dt = 0.25 s":
 /// 1e-2 s). Exact trials after the first within kLandingTol/2 try for it at most kAimTrials times.
@@ -287,7 +289,8 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
   double t = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
   if (t > toc.dist_m) {
     try {
-      t = std::max(toc.dist_m, t - (trials.descend(t, nullptr, HUGE_VAL, kEstimateSteps * trials.dt()).dist_m - distance_m));
+      const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
+      t = std::max(toc.dist_m, t - (trials.descend(t, nullptr, HUGE_VAL, step).dist_m - distance_m));
     } catch (const PredictionError&) {  // (the guess's descent fails, e.g. below m_min: the trials decide)
     }
   }
