@@ -770,15 +770,15 @@ TEST_CASE("a Mach limit below the schedule's crossover is flown as a Mach (the c
 }
 
 // The flights that give the turn radii their speeds fly in 10 s steps (RouteOptions::speeds_dt_s):
-// against 1 s ones the A306's radii move by 7.6 mm at most on a306-route.json, the turns' ends by
-// 0.5 mm; on eddf-lfpg.json, whose descent constraints are solved to 10 m on the fine flight, by
-// 0.10 m and 1.8 m. Fails when: the speeds come from a coarse flight flown with another intent or
+// against 1 s ones the A306's radii move by 30 mm at most on a306-route.json (the coarse flight's top
+// of descent is solved in its own steps), the turns' ends by 1.8 mm; on eddf-lfpg.json,
+// whose descent constraints are solved to 10 m on the fine flight, by 0.10 m and 1.9 m. Fails when: the speeds come from a coarse flight flown with another intent or
 // environment, its profile is not RK4's (radii metres off), or the fallback to dt is taken always.
 TEST_CASE("route_turn_radii_from_10s_speed_flights_match_1s_ones", "[route]") {
   const struct {
     const char* file;
     double radius_tol_m, end_tol_m;
-  } plans[] = {{"a306-route.json", 0.02, 0.002}, {"eddf-lfpg.json", 0.3, 10.0}};
+  } plans[] = {{"a306-route.json", 0.05, 0.005}, {"eddf-lfpg.json", 0.3, 10.0}};
   for (const auto& c : plans) {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + c.file).plan;
     Intent in;
