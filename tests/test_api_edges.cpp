@@ -178,6 +178,23 @@ TEST_CASE("format_e10_5 fits 10 columns for every finite double and reads back",
   CHECK(format_e10_5(kNaN) == ".00000E+00");
 }
 
+TEST_CASE("table_field_that_is_not_finite_prints_asterisks", "[api][writer]") {
+  // A field the writer cannot print (NaN, infinite, beyond 18 digits) fills its width with '*' as a
+  // Fortran edit descriptor does, rather than printing the digits of an undefined conversion.
+  // Fails when: a NaN or an overflowing value reaches the text as digits or as "nan".
+  PerformanceTable t = performance_table(test::a306(), Globals{});
+  t.rows[0].climb[0].thrust_N = std::numeric_limits<double>::quiet_NaN();
+  t.rows[0].climb[0].drag_N = 1e300;
+  for (auto& r : t.rows)
+    if (r.has_cruise) r.cruise[0].fuel_kgps = -std::numeric_limits<double>::infinity();
+  const std::string ptd = format_ptd(test::a306(), t);
+  const std::string ptf = format_ptf(test::a306(), t, TableHeader{"Dec 24 2026"});
+  CHECK(ptd.find(" ********* ********* ") != std::string::npos);  // I9 thrust, I9 drag
+  CHECK(ptf.find("*****") != std::string::npos);                   // F5.1 cruise fuel
+  CHECK(ptd.find("nan") == std::string::npos);
+  CHECK(ptf.find("inf") == std::string::npos);
+}
+
 TEST_CASE("round_for_print equals its definition with log10 (snap to 12 digits, half away from zero)", "[api][writer]") {
   // The writer finds the decimal exponent by comparing with exact powers of ten; the definition uses
   // floor(log10). They may disagree only within an ulp or so of a power of ten, where snapping to 12
@@ -211,6 +228,21 @@ TEST_CASE("round_for_print equals its definition with log10 (snap to 12 digits, 
         check((std::round(up * 1e3) + 0.5) / 1e3, d);
       }
     }
+  // The writer skips the snap where the fraction of |y| is more than 1e-10·|y| from 0.5 (the snap
+  // moves |y| by at most 5e-12·|y|). Values on both sides of that edge and of the 5e-12 band, over
+  // the magnitudes a table prints (Fails when: the fast path's margin is too narrow).
+  std::uniform_real_distribution<double> magnitude(-1.0, 10.5), factor(0.05, 2.0);
+  for (int i = 0; i < 200000; ++i) {
+    const double ay = std::pow(10.0, magnitude(rng)), whole = std::floor(ay);
+    for (double c : {factor(rng), 0.05, 0.5, 0.9, 1.0, 1.1}) {
+      for (double band : {1e-10, 1e-11, 5e-12}) {
+        const double d_tie = c * band * ay;
+        const int d = static_cast<int>(rng() % 4);
+        check((whole + 0.5 + d_tie) / std::pow(10.0, d), d);
+        check(-(whole + 0.5 - d_tie) / std::pow(10.0, d), d);
+      }
+    }
+  }
   INFO(differ << " of " << n << " values differ");
   CHECK(differ == 0);
 }
