@@ -75,6 +75,17 @@ inline void check_takeoff(Flight& f, const State& s) {
                           " fpm, below the residual 300 fpm of 3.5");
 }
 
+/// Room for a cruise track whose first step is `track[0..1]`: the steps to `distance_m` at that
+/// step's ground distance, 5 % more, within the horizon and kMaxPhaseTime (a hint for reserve(): the
+/// track grows by doubling beyond it, and a long cruise's doublings and fresh pages cost a fifth of
+/// its steps' time).
+inline std::size_t cruise_steps_hint(const std::vector<State>& track, double distance_m, double dt, double t_stop) {
+  const double step_m = track[1].dist_m - track[0].dist_m;
+  double steps = 1.05 * (distance_m - track[1].dist_m) / step_m;
+  steps = std::min({steps, (t_stop - track[1].t_s) / dt, kMaxPhaseTime / dt}) + 8.0;
+  return track.size() + static_cast<std::size_t>(std::isfinite(steps) && steps > 0.0 ? std::min(steps, 1e6) : 0.0);
+}
+
 /// The cruise from the top of climb to the destination distance, flown once on the fixed step grid
 /// (one state per step, the top of climb first). It stops early where the mass falls below m_min
 /// (a top of descent beyond that point then fails in fly() with the reason). On a route, `between`
@@ -105,6 +116,7 @@ inline std::vector<State> cruise_track(Flight& f, const State& toc, double dista
     track.push_back(q);
     if (!(q.dist_m > d0))
       throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
+    if (track.size() == 2) track.reserve(cruise_steps_hint(track, distance_m, dt, t_stop));
     if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
     check_weather(c, q);
     if (q.mass_kg < c.k.m_min_kg) break;
@@ -124,6 +136,7 @@ class DescentTrials {
   /// horizon, when it comes first); with `out`, the cruise samples up to it and the descent's are
   /// appended.
   State land(double tod_m, std::vector<Sample>* out, double t_stop = HUGE_VAL) {
+    if (out) out->reserve(out->size() + samples_hint(tod_m, t_stop));
     cruise_samples(tod_m, t_stop, out);
     return descend(tod_m, out, t_stop);
   }
@@ -151,7 +164,22 @@ class DescentTrials {
       out->push_back(sample(f_, cruise_[i]));
     }
   }
+  /// Room for land()'s samples: the cruise's up to the top of descent and the descent's, counted
+  /// as twice its ground distance at the cruise's ground distance per step (a descent's ground
+  /// speed is rarely below half the cruise's), within the horizon.
+  std::size_t samples_hint(double tod_m, double t_stop) const {
+    const std::size_t k = start_of(tod_m, t_stop);
+    double descent = 64.0;
+    if (cruise_.size() > 1) {
+      const double step_m = cruise_[1].dist_m - cruise_[0].dist_m;
+      const double d = 2.0 * (f_.c.intent->distance_m - std::max(tod_m, cruise_[0].dist_m)) / step_m;
+      if (std::isfinite(d) && d > 0.0) descent += std::min({d, (t_stop - cruise_[k].t_s) / dt_, 1e6});
+    }
+    return k + (between_ ? between_->size() : 0) + static_cast<std::size_t>(std::max(descent, 0.0));
+  }
   const State& toc() const noexcept { return cruise_.front(); }
+  /// The time of the cruise state a descent from `tod_m` starts from [s].
+  double start_time(double tod_m) const { return cruise_[start_of(tod_m, HUGE_VAL)].t_s; }
   double dt() const noexcept { return dt_; }
 
  private:
@@ -277,9 +305,12 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
   const State& toc = trials.toc();
   TodSolution best;
   double best_f = HUGE_VAL;
+  std::size_t room = 0;  // samples of the last descent flown: room for the next
   const auto trial = [&](double tod) {
     std::vector<Sample> samples;
+    if (record) samples.reserve(room);
     const State fin = trials.descend(tod, record ? &samples : nullptr);
+    room = samples.size() + 16;
     const double f = fin.dist_m - distance_m;
     if (std::fabs(f) < best_f) best_f = std::fabs(f), best.tod_m = tod, best.fin = fin, best.descent = std::move(samples);
     if (tod <= toc.dist_m && f > kLandingTol) throw distance_too_short(toc, f, distance_m);
@@ -290,7 +321,9 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
   if (t > toc.dist_m) {
     try {
       const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
-      t = std::max(toc.dist_m, t - (trials.descend(t, nullptr, HUGE_VAL, step).dist_m - distance_m));
+      const State est = trials.descend(t, nullptr, HUGE_VAL, step);
+      room = static_cast<std::size_t>(std::max(0.0, std::min((est.t_s - trials.start_time(t)) / trials.dt(), 1e6))) + 32;
+      t = std::max(toc.dist_m, t - (est.dist_m - distance_m));
     } catch (const PredictionError&) {  // (the guess's descent fails, e.g. below m_min: the trials decide)
     }
   }
@@ -373,6 +406,7 @@ inline double cruise_and_descent(Flight& f, const State& toc, double dt, double 
     fin = trials.land(sol.tod_m, &samples, t_stop);
     return sol.tod_m;
   }
+  samples.reserve(samples.size() + cruise.size() + between.size() + sol.descent.size());  // (at most)
   trials.cruise_samples(sol.tod_m, HUGE_VAL, &samples);
   samples.insert(samples.end(), sol.descent.begin(), sol.descent.end());
   fin = sol.fin;
@@ -387,6 +421,10 @@ inline Prediction continue_flight(Flight& f, State s, double dt, double t_stop =
   const Context& c = f.c;
   Prediction pr;
   const State start = s;
+  // Room for the climb's samples at 3 m/s (most climb faster; land() makes room for the rest): a
+  // vector grown by doubling in fresh pages cost a fifth of a 300 NM flight.
+  const double climb_steps = (std::max(c.intent->cruise_h_m - s.h_m, 0.0) / 3.0) / dt;
+  pr.samples.reserve(64 + static_cast<std::size_t>(std::max(0.0, std::min({climb_steps, (t_stop - s.t_s) / dt, 1e5}))));
   pr.samples.push_back(sample(f, s));
   // To the level: the climb to the top of climb, or a descent to a level (which then levels off).
   if (s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m))
