@@ -189,3 +189,38 @@ TEST_CASE("envelope sweep: every point finite and physical, schedules monotonic,
   CHECK(failures == 0);
   CHECK(points > 50000);
 }
+
+TEST_CASE("below_buffet_onset_equals_the_comparison_with_the_roots", "[envelope][buffet]") {
+  // below_buffet_onset() skips the roots where the cubic is clearly negative at the Mach; it must
+  // answer as isnan(M_b) || M < M_b (1 − 1e-12) everywhere: every jet with buffet data, masses from
+  // m_min to m_max, FL150–FL510, Machs on a grid and at M_b (1 ± 10^-j), j = 2 … 14.
+  // Fails when: the shortcut's margin is too narrow (a Mach just above M_b, or near the buffet
+  // ceiling where the roots meet, answered without the roots and wrongly).
+  long n = 0, differ = 0;
+  for (const Model& M : test::demo_and_a306_models()) {
+    const Opf& opf = M.ac.opf;
+    if (opf.engine != EngineType::Jet || opf.c_lbo == 0 || opf.k_buffet == 0) continue;
+    for (int im = 0; im <= 8; ++im) {
+      const double m = (opf.m_min_t + (opf.m_max_t - opf.m_min_t) * im / 8.0) * units::tonne;
+      for (double fl = 150; fl <= 510; fl += 5) {
+        const double p = atmosphere(units::ft_to_m(fl * 100), Environment{}).p;
+        const double mb = buffet_onset_mach(opf, m, p);
+        std::vector<double> machs;
+        for (double x = 0.2; x < 0.96; x += 0.005) machs.push_back(x);
+        if (!std::isnan(mb))
+          for (int j = 2; j <= 14; ++j)
+            for (double sgn : {-1.0, 1.0}) machs.push_back(mb * (1 + sgn * std::pow(10.0, -j)));
+        for (double x : machs) {
+          ++n;
+          const bool want = std::isnan(mb) || x < mb * (1.0 - 1e-12);
+          const bool got = below_buffet_onset(opf, m, p, x);
+          if (got != want && ++differ <= 5)
+            UNSCOPED_INFO(M.name << " m " << m << " FL" << fl << " M " << x << " M_b " << mb << ": " << got);
+        }
+      }
+    }
+  }
+  INFO(differ << " of " << n << " differ");
+  CHECK(differ == 0);
+  CHECK(n > 20000);
+}

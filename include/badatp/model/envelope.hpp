@@ -150,6 +150,31 @@ inline double buffet_onset_mach(const Opf& opf, double m_kg, double p_Pa) noexce
   return best;
 }
 
+/// Whether Mach `mach` lies below the buffet onset Mach, or there is none (above the buffet ceiling,
+/// or no buffet data): std::isnan(M_b) || mach < M_b (1 − 1e-12), M_b = buffet_onset_mach(). Where
+/// the monic cubic g(M) = M³ − (C_Lbo/k) M² + W/(S p 0.583 k) of 3.6-6 is negative at `mach`, mach
+/// lies between its two positive roots, at least |g| / max|g'| above the lower one, and where that
+/// is more than 1e-6·mach (far beyond the trigonometric roots' error) the answer is false without
+/// the roots (their acos and three cos were most of a sample's cost in a long cruise).
+/// @param opf the model (C_Lbo, k, S [m^2])
+/// @param m_kg mass [kg], > 0
+/// @param p_Pa static pressure [Pa], > 0
+/// @param mach Mach number [-]
+/// @return true below the buffet onset Mach or where there is none
+inline bool below_buffet_onset(const Opf& opf, double m_kg, double p_Pa, double mach) noexcept {
+  if (opf.c_lbo != 0.0 && opf.k_buffet != 0.0 && mach > 0.0) {
+    const double a1 = -opf.c_lbo / opf.k_buffet;                                       // App. B (sign corrected)
+    const double a3 = m_kg * constants::g0 / opf.s_m2 / (0.583 * p_Pa * opf.k_buffet);  // eq. 3.6-6 over k
+    const double m2 = mach * mach;
+    const double g = m2 * mach + a1 * m2 + a3;                   // the cubic at mach (a2 = 0)
+    const double slope = 3.0 * m2 + 2.0 * std::fabs(a1) * mach;  // ≥ |g'| on [0, mach]
+    const double rounding = 1e-12 * (m2 * mach + std::fabs(a1) * m2 + std::fabs(a3));
+    if (g < -(1e-6 * mach * slope + rounding)) return false;
+  }
+  const double mb = buffet_onset_mach(opf, m_kg, p_Pa);
+  return std::isnan(mb) || mach < mb * (1.0 - 1e-12);
+}
+
 /// Minimum speed [m/s CAS] at altitude h [m] in configuration c (3.5 (b), 3.6.2): the stall minimum,
 /// and for jets with buffet data above 15,000 ft the larger of that and the buffet onset Mach
 /// converted to CAS. If the buffet cubic has no root (above the buffet ceiling) the result is +inf.

@@ -21,8 +21,7 @@ inline std::uint32_t envelope_flags(const Context& c, const State& s, const Eval
   // Mach (3.6.2), compared as Mach at the same air (the MAX of 3.6.2 in either unit; no conversion).
   if (e.speed.vcas < min_speed_stall(o, *c.gl, config, s.mass_kg) * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;
   if (o.engine == EngineType::Jet && o.c_lbo != 0.0 && o.k_buffet != 0.0 && s.h_m > units::ft_to_m(15000.0)) {
-    const double mb = buffet_onset_mach(o, s.mass_kg, e.air.p);
-    if (std::isnan(mb) || e.speed.mach < mb * (1.0 - 1e-12)) f |= kFlagBelowMinSpeed;  // NaN: above the buffet ceiling
+    if (below_buffet_onset(o, s.mass_kg, e.air.p, e.speed.mach)) f |= kFlagBelowMinSpeed;  // (or above the buffet ceiling)
   }
   if (e.speed.vcas > units::kt_to_mps(o.vmo_kt) * (1.0 + 1e-12) || e.speed.mach > o.mmo * (1.0 + 1e-12))
     f |= kFlagAboveMaxSpeed;
