@@ -121,6 +121,18 @@ inline double min_speed_stall(const Opf& opf, const Globals& gl, Configuration c
                                   units::kt_to_mps(opf.aero(aero_index(c)).vstall_kt), m_kg, opf.m_ref_t * units::tonne);
 }
 
+namespace detail {
+/// The monic buffet onset cubic M³ + a1 M² + a3 = 0 (a2 = 0): 3.6-6 divided by k.
+struct BuffetCubic {
+  double a1, a3;
+};
+inline BuffetCubic buffet_cubic(const Opf& opf, double m_kg, double p_Pa) noexcept {
+  const double W = m_kg * constants::g0;
+  return {-opf.c_lbo / opf.k_buffet,                                 // App. B (sign corrected)
+          W / opf.s_m2 / (0.583 * p_Pa * opf.k_buffet)};             // eq. 3.6-6 over k (App. B)
+}
+}  // namespace detail
+
 /// Lowest positive root of the buffet onset cubic k M^3 − C_Lbo M^2 + W/(S p 0.583) = 0 (3.6.2).
 /// Appendix B as printed sets a1 = +C_Lbo/k; in the monic form M^3 + a1 M^2 + a2 M + a3 = 0 it is
 /// a1 = −C_Lbo/k (with +C_Lbo/k the discriminant is positive and there are no real roots).
@@ -132,10 +144,8 @@ inline double min_speed_stall(const Opf& opf, const Globals& gl, Configuration c
 /// @return the buffet onset Mach number [-], or NaN
 inline double buffet_onset_mach(const Opf& opf, double m_kg, double p_Pa) noexcept {
   if (opf.c_lbo == 0.0 || opf.k_buffet == 0.0) return std::nan("");
-  const double W = m_kg * constants::g0;
-  const double a1 = -opf.c_lbo / opf.k_buffet;                          // App. B (sign corrected)
-  const double a2 = 0.0;                                                // App. B
-  const double a3 = W / opf.s_m2 / (0.583 * p_Pa * opf.k_buffet);       // eq. 3.6-6 over k (App. B)
+  const detail::BuffetCubic cubic = detail::buffet_cubic(opf, m_kg, p_Pa);
+  const double a1 = cubic.a1, a2 = 0.0, a3 = cubic.a3;                  // App. B
   const double Q = (3.0 * a2 - a1 * a1) / 9.0;                          // App. B
   const double R = (9.0 * a1 * a2 - 27.0 * a3 - 2.0 * a1 * a1 * a1) / 54.0;  // App. B
   const double D = Q * Q * Q + R * R;                                   // App. B discriminant
@@ -163,8 +173,8 @@ inline double buffet_onset_mach(const Opf& opf, double m_kg, double p_Pa) noexce
 /// @return true below the buffet onset Mach or where there is none
 inline bool below_buffet_onset(const Opf& opf, double m_kg, double p_Pa, double mach) noexcept {
   if (opf.c_lbo != 0.0 && opf.k_buffet != 0.0 && mach > 0.0) {
-    const double a1 = -opf.c_lbo / opf.k_buffet;                                       // App. B (sign corrected)
-    const double a3 = m_kg * constants::g0 / opf.s_m2 / (0.583 * p_Pa * opf.k_buffet);  // eq. 3.6-6 over k
+    const detail::BuffetCubic cubic = detail::buffet_cubic(opf, m_kg, p_Pa);
+    const double a1 = cubic.a1, a3 = cubic.a3;
     const double m2 = mach * mach;
     const double g = m2 * mach + a1 * m2 + a3;                   // the cubic at mach (a2 = 0)
     const double slope = 3.0 * m2 + 2.0 * std::fabs(a1) * mach;  // ≥ |g'| on [0, mach]
