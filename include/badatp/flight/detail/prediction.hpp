@@ -1,4 +1,4 @@
-// Internal: the steps of predict() (trajectory.hpp): fly the climb, integrate the cruise once,
+// Internal: the steps of predict() (trajectory.hpp): fly the climb, the cruise once as far as needed,
 // solve the top of descent by trial descents, add up the phases.
 #pragma once
 
@@ -86,58 +86,117 @@ inline std::size_t cruise_steps_hint(const std::vector<State>& track, double dis
   return track.size() + static_cast<std::size_t>(std::isfinite(steps) && steps > 0.0 ? std::min(steps, 1e6) : 0.0);
 }
 
-/// The cruise from the top of climb to the destination distance, flown once on the fixed step grid
-/// (one state per step, the top of climb first). It stops early where the mass falls below m_min
-/// (a top of descent beyond that point then fails in fly() with the reason). On a route, `between`
-/// receives the states inside the steps where a path segment or a phase changes (for the samples).
-inline std::vector<State> cruise_track(Flight& f, const State& toc, double distance_m, double dt,
-                                       std::vector<State>* between = nullptr, double t_stop = HUGE_VAL) {
-  const Context& c = f.c;
-  std::vector<State> track{toc};
-  State q = toc;
-  const double t_end = q.t_s + kMaxPhaseTime;
-  Mode md;  // the mode of q once a step has decided it
-  const Mode* known = nullptr;
-  while (q.dist_m < distance_m && q.t_s < t_stop) {
+/// Room for the descent's samples after a cruise track whose first step is `track[0..1]`: twice
+/// the descent's ground distance at that step's (a descent's ground speed is rarely below half the
+/// cruise's) counted from the destination, when no descent is known, 160 NM before it.
+inline std::size_t descent_samples_hint(const std::vector<State>& track, double distance_m, double dt, double t_stop) {
+  const double step_m = track[1].dist_m - track[0].dist_m;
+  const double d = 2.0 * std::min(160.0 * units::nm, distance_m - track[0].dist_m) / step_m;
+  const double n = std::min({d, (t_stop - track[1].t_s) / dt, 1e6}) + 64.0;
+  return static_cast<std::size_t>(std::isfinite(n) && n > 0.0 ? n : 0.0);
+}
+
+/// The cruise from the top of climb towards the destination distance on the fixed step grid (one
+/// state per step, the top of climb first), flown once and only as far as it is asked for
+/// (extend_to(): the trial descents need it up to their tops of descent, not to the destination; the
+/// steps are those of a track flown to the end, the same states). It stops where the mass falls
+/// below m_min (a top of descent beyond that point then fails in fly() with the reason). On a route,
+/// `between` receives the states inside the steps where a path segment or a phase changes (for the
+/// samples).
+class CruiseTrack {
+ public:
+  /// With `out`, the sample of each state flown (and of each state inside a step, on a route) is
+  /// appended to it as the state is flown, so that the next step's first stage reuses its evaluation
+  /// (Flight::last); cruise_samples_to() cuts them at a top of descent.
+  CruiseTrack(Flight& f, const State& toc, double distance_m, double dt, std::vector<State>* between = nullptr,
+              double t_stop = HUGE_VAL, std::vector<Sample>* out = nullptr)
+      : f_(f), between_(between), out_(out), distance_m_(distance_m), dt_(dt), t_stop_(t_stop),
+        t_end_(toc.t_s + kMaxPhaseTime), track_{toc}, sample_end_{out ? out->size() : 0} {}
+  CruiseTrack(const CruiseTrack&) = delete;
+  CruiseTrack& operator=(const CruiseTrack&) = delete;
+
+  /// The states flown so far (references into it are invalidated by extend_to()).
+  const std::vector<State>& states() const noexcept { return track_; }
+  /// Whether the samples of the states are appended to `out` as they are flown.
+  bool samples_to(const std::vector<Sample>* out) const noexcept { return out && out == out_; }
+  /// Keep in the samples appended those up to and including state k's (the cruise samples of a
+  /// descent from state k).
+  void cut_samples_after(std::size_t k) { out_->resize(sample_end_[k]); }
+  /// Fly on until the last state is at or beyond `dist_m`, or the cruise ends (the destination
+  /// distance, the horizon, m_min).
+  void extend_to(double dist_m) {
+    while (!ended_ && track_.back().dist_m < dist_m) step();
+  }
+
+ private:
+  void step() {
+    const Context& c = f_.c;
+    State q = track_.back();
+    if (!(q.dist_m < distance_m_ && q.t_s < t_stop_)) {
+      ended_ = true;
+      return;
+    }
     const double d0 = q.dist_m;
-    if (between && c.path) {  // the states at the path's segment changes and phase changes inside the step
-      double left = dt;
-      for (int k = 0; k < 64 && left > 1e-9 * dt; ++k) {
-        const double done = advance(f, q, left, true, &md, known);
-        known = &md;
+    if (between_ && c.path) {  // the states at the path's segment changes and phase changes inside the step
+      double left = dt_;
+      for (int k = 0; k < 64 && left > 1e-9 * dt_; ++k) {
+        const double done = advance(f_, q, left, true, &md_, known_);
+        known_ = &md_;
         left -= done;
-        if (left > 1e-9 * dt) between->push_back(q);
+        if (left > 1e-9 * dt_) {
+          between_->push_back(q);
+          if (out_) out_->push_back(sample(f_, q));
+        }
         if (!(done > 0.0) && q.phase == Phase::Landed) break;
       }
     } else {
-      advance(f, q, dt, false, &md, known);
-      known = &md;
+      advance(f_, q, dt_, false, &md_, known_);
+      known_ = &md_;
     }
-    track.push_back(q);
+    track_.push_back(q);
+    if (out_) {
+      out_->push_back(sample(f_, q, &md_));
+      sample_end_.push_back(out_->size());
+    }
     if (!(q.dist_m > d0))
       throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
-    if (track.size() == 2) track.reserve(cruise_steps_hint(track, distance_m, dt, t_stop));
-    if (!(q.t_s < t_end)) throw PredictionError("the cruise did not end within 24 h");
+    if (track_.size() == 2) {
+      const std::size_t n = cruise_steps_hint(track_, distance_m_, dt_, t_stop_);
+      track_.reserve(n);
+      if (out_) out_->reserve(out_->size() + n + descent_samples_hint(track_, distance_m_, dt_, t_stop_)), sample_end_.reserve(n);
+    }
+    if (!(q.t_s < t_end_)) throw PredictionError("the cruise did not end within 24 h");
     check_weather(c, q);
-    if (q.mass_kg < c.k.m_min_kg) break;
+    if (q.mass_kg < c.k.m_min_kg) ended_ = true;
   }
-  return track;
-}
+
+  Flight& f_;
+  std::vector<State>* between_;
+  std::vector<Sample>* out_;
+  double distance_m_, dt_, t_stop_, t_end_;
+  std::vector<State> track_;
+  std::vector<std::size_t> sample_end_;  // the size of out_ after state i's sample (i = 0: before the first)
+  Mode md_;  // the mode of the last state once a step has decided it
+  const Mode* known_ = nullptr;
+  bool ended_ = false;
+};
 
 /// Trial descents from a cruise track: the states before a top of descent are the same whatever
 /// the top of descent, so each trial restarts from the last cruise state before it and costs one
-/// descent.
+/// descent. The track is a fixed one or a CruiseTrack, flown on as far as the trials need it.
 class DescentTrials {
  public:
   DescentTrials(Flight& f, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
       : f_(f), cruise_(cruise), between_(between), dt_(dt) {}
+  DescentTrials(Flight& f, CruiseTrack& cruise, double dt, const std::vector<State>* between = nullptr)
+      : f_(f), cruise_(cruise.states()), track_(&cruise), between_(between), dt_(dt) {}
 
   /// The landing state for a top of descent at `tod_m` (or the state at `t_stop`, a prediction's
   /// horizon, when it comes first); with `out`, the cruise samples up to it and the descent's are
   /// appended.
   State land(double tod_m, std::vector<Sample>* out, double t_stop = HUGE_VAL) {
-    if (out) out->reserve(out->size() + samples_hint(tod_m, t_stop));
     cruise_samples(tod_m, t_stop, out);
+    if (out) out->reserve(out->size() + descent_hint(tod_m, t_stop));
     return descend(tod_m, out, t_stop);
   }
   /// The descent of land() alone: its samples (the top of descent's own when it is the top of
@@ -154,9 +213,11 @@ class DescentTrials {
     return q;
   }
   /// The cruise samples of land() (those after the top of climb, up to the state its descent starts from).
-  void cruise_samples(double tod_m, double t_stop, std::vector<Sample>* out) const {
+  void cruise_samples(double tod_m, double t_stop, std::vector<Sample>* out) {
     if (!out) return;
     const std::size_t k = start_of(tod_m, t_stop);
+    if (track_ && track_->samples_to(out)) return track_->cut_samples_after(k);  // (taken as the track was flown)
+    out->reserve(out->size() + k + (between_ ? between_->size() : 0));
     std::size_t b = 0;
     for (std::size_t i = 1; i <= k; ++i) {
       for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
@@ -164,10 +225,10 @@ class DescentTrials {
       out->push_back(sample(f_, cruise_[i]));
     }
   }
-  /// Room for land()'s samples: the cruise's up to the top of descent and the descent's, counted
-  /// as twice its ground distance at the cruise's ground distance per step (a descent's ground
-  /// speed is rarely below half the cruise's), within the horizon.
-  std::size_t samples_hint(double tod_m, double t_stop) const {
+  /// Room for the samples of the descent from `tod_m`: twice its ground distance at the cruise's
+  /// ground distance per step (a descent's ground speed is rarely below half the cruise's), within
+  /// the horizon.
+  std::size_t descent_hint(double tod_m, double t_stop) {
     const std::size_t k = start_of(tod_m, t_stop);
     double descent = 64.0;
     if (cruise_.size() > 1) {
@@ -175,15 +236,17 @@ class DescentTrials {
       const double d = 2.0 * (f_.c.intent->distance_m - std::max(tod_m, cruise_[0].dist_m)) / step_m;
       if (std::isfinite(d) && d > 0.0) descent += std::min({d, (t_stop - cruise_[k].t_s) / dt_, 1e6});
     }
-    return k + (between_ ? between_->size() : 0) + static_cast<std::size_t>(std::max(descent, 0.0));
+    return static_cast<std::size_t>(std::max(descent, 0.0));
   }
-  const State& toc() const noexcept { return cruise_.front(); }
+  /// The top of climb (a copy: the track may grow).
+  State toc() const noexcept { return cruise_.front(); }
   /// The time of the cruise state a descent from `tod_m` starts from [s].
-  double start_time(double tod_m) const { return cruise_[start_of(tod_m, HUGE_VAL)].t_s; }
+  double start_time(double tod_m) { return cruise_[start_of(tod_m, HUGE_VAL)].t_s; }
   double dt() const noexcept { return dt_; }
 
  private:
-  std::size_t start_of(double tod_m, double t_stop) const {  // the last cruise state before the TOD and the horizon
+  std::size_t start_of(double tod_m, double t_stop) {  // the last cruise state before the TOD and the horizon
+    if (track_) track_->extend_to(tod_m);
     const auto it = std::lower_bound(cruise_.begin(), cruise_.end(), tod_m,
                                      [](const State& a, double d) { return a.dist_m < d; });
     std::size_t k = it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
@@ -192,6 +255,7 @@ class DescentTrials {
   }
   Flight& f_;
   const std::vector<State>& cruise_;
+  CruiseTrack* track_ = nullptr;  // (nullptr: the fixed track cruise_)
   const std::vector<State>* between_;
   double dt_;
 };
@@ -302,7 +366,7 @@ inline double next_tod(TodBracket& br, double t0, double f0, double t, double f,
 /// the descent changes with the state at the top of descent) the nearer side is flown and `jump`
 /// says so. DistanceTooShortError when the descent from the top of climb lands beyond the destination.
 inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m, bool record = false) {
-  const State& toc = trials.toc();
+  const State toc = trials.toc();
   TodSolution best;
   double best_f = HUGE_VAL;
   std::size_t room = 0;  // samples of the last descent flown: room for the next
@@ -393,7 +457,7 @@ inline double cruise_and_descent(Flight& f, const State& toc, double dt, double 
   const Context& c = f.c;
   std::vector<State> between;
   const bool solve = c.intent->tod_distance_m < 0;
-  const std::vector<State> cruise = cruise_track(f, toc, c.intent->distance_m, dt, &between, solve ? HUGE_VAL : t_stop);
+  CruiseTrack cruise(f, toc, c.intent->distance_m, dt, &between, solve ? HUGE_VAL : t_stop, &samples);
   DescentTrials trials(f, cruise, dt, &between);
   if (!solve) {
     fin = trials.land(c.intent->tod_distance_m, &samples, t_stop);
@@ -406,8 +470,8 @@ inline double cruise_and_descent(Flight& f, const State& toc, double dt, double 
     fin = trials.land(sol.tod_m, &samples, t_stop);
     return sol.tod_m;
   }
-  samples.reserve(samples.size() + cruise.size() + between.size() + sol.descent.size());  // (at most)
   trials.cruise_samples(sol.tod_m, HUGE_VAL, &samples);
+  samples.reserve(samples.size() + sol.descent.size());
   samples.insert(samples.end(), sol.descent.begin(), sol.descent.end());
   fin = sol.fin;
   return sol.tod_m;
