@@ -189,22 +189,32 @@ struct Member {
   double nm, fl, mass_kg, dT_K, tail_kt, d_cas_kt, d_mach;
 };
 
-Prediction fly_member(const Member& m, double tod_nm = -1.0) {
-  const Database db = Database::open(test::demo_dir());
-  const AircraftModel ac = db.load(m.code);
+/// The inputs of a member's flight (the demo model, its intent and environment).
+struct MemberInputs {
+  Database db;
+  AircraftModel ac;
   Intent in;
+  FlightEnvironment env;
+};
+MemberInputs member_inputs(const Member& m, double tod_nm = -1.0, double tod_m = -1.0) {
+  MemberInputs x{Database::open(test::demo_dir()), {}, {}, {}};
+  x.ac = x.db.load(m.code);
+  Intent& in = x.in;
   in.cruise_h_m = units::fl_to_m(static_cast<int>(m.fl));
   in.distance_m = m.nm * units::nm;
   in.takeoff_mass_kg = m.mass_kg;
-  in.tod_distance_m = tod_nm < 0 ? -1.0 : tod_nm * units::nm;
-  const ApfSpeeds& s = ac.apf.nominal();
+  in.tod_distance_m = tod_m >= 0 ? tod_m : tod_nm < 0 ? -1.0 : tod_nm * units::nm;
+  const ApfSpeeds& s = x.ac.apf.nominal();
   in.climb_speeds = {s.v_cl1_kt + m.d_cas_kt, s.v_cl2_kt + m.d_cas_kt, s.m_cl + m.d_mach};
   in.cruise_speeds = {s.v_cr1_kt + m.d_cas_kt, s.v_cr2_kt + m.d_cas_kt, s.m_cr + m.d_mach};
   in.descent_speeds = {s.v_des1_kt + m.d_cas_kt, s.v_des2_kt + m.d_cas_kt, s.m_des + m.d_mach};
-  FlightEnvironment env;
-  env.atmosphere.dT_isa_K = m.dT_K;
-  env.wind = WindProfile::constant(units::kt_to_mps(m.tail_kt));
-  return predict(ac, db.globals(), in, env, 1.0);
+  x.env.atmosphere.dT_isa_K = m.dT_K;
+  x.env.wind = WindProfile::constant(units::kt_to_mps(m.tail_kt));
+  return x;
+}
+Prediction fly_member(const Member& m, double tod_nm = -1.0, double tod_m = -1.0) {
+  const MemberInputs x = member_inputs(m, tod_nm, tod_m);
+  return predict(x.ac, x.db.globals(), x.in, x.env, 1.0);
 }
 
 }  // namespace
@@ -244,4 +254,53 @@ TEST_CASE("tod_solve_GA_34nm_landing_point_jumps_across_the_destination", "[traj
   const Prediction before = fly_member(m, p.tod_dist_m / units::nm - 1.0 / units::nm);
   CHECK(before.landing_error_m < -0.5 * units::nm);
   CHECK(-before.landing_error_m > p.landing_error_m);
+}
+
+// The solve keeps the samples of the trial it lands with and of the cruise as it was flown (the
+// cruise only as far as the trials asked for it, its samples cut at the top of descent); a flight
+// given that top of descent flies the cruise to it and the descent in one pass. Both must be the
+// same samples, bit for bit, for short and long legs, winds and ΔT, and a landing point that jumps.
+// Fails when: the cut leaves a cruise sample beyond the top of descent (times then go back), the
+// cruise flown on demand differs from the cruise flown at once, or a kept trial is not the flight.
+TEST_CASE("solved_top_of_descent_gives_the_samples_of_the_flight_given_it_bit_for_bit", "[trajectory][tod]") {
+  const Member members[] = {
+      {"J2M___", 300, 350, 60000, 0, 0, 0, 0},          {"J2M___", 120, 250, 50000, 12, 60, 4, 0.005},
+      {"J2H___", 1400, 370, 150000, -8, -40, -6, -0.01}, {"J4H___", 2476, 340, 327360.090761, 1.602118, -5.148868, 6.781368, -0.010183},
+      {"TP2M__", 200, 200, 18000, 5, 30, 0, 0},         {"BZJT__", 500, 370, 6500, -15, -20, 3, 0.004},
+      {"GA____", 90, 80, 900, 3, -10, -5, 0},           {"GA____", 40, 60, 950, 4, -3, -10, 0},
+  };
+  // (Not the GA 34.6 NM reproducer above: where the landing point jumps, the flight given the
+  // reported TOD — the located state's distance, a few 1e-5 m past the solve's parameter — lands
+  // 2e-5 m elsewhere, as before the cruise was flown on demand.)
+  for (const Member& m : members) {
+    const Prediction solved = fly_member(m);
+    Member at = m;  // (a leg too short for its level is flown lower: the given flight flies that level)
+    at.fl = std::round(units::m_to_ft(solved.cruise_h_m) / 100.0);
+    const Prediction given = fly_member(at, -1.0, solved.tod_dist_m);
+    // The cut at the top of descent: times strictly increase, the phases follow each other, and the
+    // last cruise sample lies before the top of descent.
+    std::size_t backwards = 0;
+    for (std::size_t i = 1; i < solved.samples.size(); ++i)
+      if (!(solved.samples[i].t_s > solved.samples[i - 1].t_s) || solved.samples[i].phase < solved.samples[i - 1].phase) ++backwards;
+    CHECK(backwards == 0);
+    const auto first_descent = std::find_if(solved.samples.begin(), solved.samples.end(),
+                                            [](const Sample& x) { return x.phase == Phase::Descent; });
+    REQUIRE(first_descent != solved.samples.begin());
+    REQUIRE(first_descent != solved.samples.end());
+    CHECK((first_descent - 1)->dist_m <= solved.tod_dist_m);
+    INFO(m.code << " " << m.nm << " NM FL" << m.fl << ": TOD " << solved.tod_dist_m << " m, " << solved.samples.size() << " and "
+                << given.samples.size() << " samples");
+    REQUIRE(solved.samples.size() == given.samples.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < solved.samples.size(); ++i) {
+      const Sample &a = solved.samples[i], &b = given.samples[i];
+      const bool same = a.t_s == b.t_s && a.dist_m == b.dist_m && a.h_m == b.h_m && a.vtas == b.vtas && a.vcas == b.vcas &&
+                        a.mass_kg == b.mass_kg && a.fuel_kg == b.fuel_kg && a.thrust_N == b.thrust_N && a.drag_N == b.drag_N &&
+                        a.rocd_mps == b.rocd_mps && (a.flags & ~kFlagLevelLoweredForDistance) == b.flags && a.phase == b.phase &&
+                        a.config == b.config;
+      if (!same && ++differ <= 3) UNSCOPED_INFO("sample " << i << " at t = " << a.t_s << " / " << b.t_s << " s differs");
+    }
+    CHECK(differ == 0);
+    CHECK(solved.landing_error_m == given.landing_error_m);
+  }
 }
