@@ -230,8 +230,8 @@ class BasicFleet {
   /// without a wind or weather field (turns, winds and temperatures by position and time, the
   /// segment changes are the scalar step's).
   static bool kernel_takes(const detail::FleetLane& l) noexcept {
+    if (!l.path) return true;
     const detail::Context& c = l.run->c;
-    if (!c.path) return true;
     return l.limit_m > 0.0 && c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 &&
            c.weather == nullptr;
   }
@@ -273,8 +273,8 @@ class BasicFleet {
         l.set_mode(detail::mode_of(*l.run, get(i)));
         remember(l, i);
       }
-      if (l.run->c.path) on_route(l, i);
-      else l.flight.floor_h_m = detail::descent_floor_m(l.run->c, static_cast<Phase>(phase[i]), dist_m[i], tod_m[i]);
+      if (l.path) on_route(l, i);  // (the lane's copies: no read of the aircraft's Flight, a cache miss)
+      else l.flight.floor_h_m = detail::descent_floor_m(l.base, static_cast<Phase>(phase[i]), dist_m[i], tod_m[i]);
       if (!kernel_takes(l)) continue;  // the scalar step
       group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];
@@ -292,7 +292,7 @@ class BasicFleet {
     if (taken_[i]) {
       ++stats_.vectorised;
       remember(l, i);
-      if (l.run->c.path) {  // the position at the new distance, as advance() sets it
+      if (l.path) {  // the position at the new distance, as advance() sets it
         State s = get(i);
         detail::locate(*l.run, s);
         put(i, s);
@@ -302,7 +302,7 @@ class BasicFleet {
     if (static_cast<Phase>(phase[i]) == Phase::Landed) return;
     State s = get(i);
     detail::Mode md;
-    detail::advance(*l.run, s, dt, false, &md);
+    detail::advance(*l.run, s, dt, false, &md, &l.mode);  // (l.mode is mode_of() of s: group_aircraft())
     put(i, s);
     ++stats_.scalar;
     l.mode_known = false;

@@ -56,6 +56,7 @@ struct FleetLane {
   // fleet's arrays, from one contiguous vector (no pointer chasing in the gather).
   generic::Coefficients<double> k{};
   FlightFacts<double> flight{};
+  FlightFacts<double> base{};  ///< the flight's own facts (Context::flight): `flight` is that at the state
   const WindProfile* wind = nullptr;    ///< the flight's wind (nullptr: none)
   const Path* path = nullptr;           ///< the flight's path (nullptr: none)
   const WindVectorProfile* vectors = nullptr;  ///< the flight's wind vectors on its path (nullptr: none)
@@ -85,7 +86,7 @@ struct FleetLane {
     const Context& c = f.c;
     engine = c.engine;
     k = c.k;
-    flight = c.flight;
+    flight = base = c.flight;
     wind = c.env->wind.h_m.empty() ? nullptr : &c.env->wind;
     path = c.path;
     vectors = c.path && !c.env->wind_vectors.empty() ? &c.env->wind_vectors : nullptr;

@@ -19,10 +19,9 @@ inline constexpr double kLevelTol = 1.0;
 /// Where a descent of a flight over a distance ends: at the destination field, or, for a descent
 /// before the top of descent (a state that descends to its cleared level: prediction from an observed
 /// state), at the intent's cruise level.
-inline double descent_floor_m(const Context& c, Phase phase, double dist_m, double tod_m) noexcept {
-  if (phase == Phase::Descent && dist_m < tod_m && c.flight.cruise_h_m >= 0)
-    return std::max(c.flight.cruise_h_m, c.flight.h_dest_m);
-  return c.flight.floor_h_m;
+inline double descent_floor_m(const FlightFacts<double>& flight, Phase phase, double dist_m, double tod_m) noexcept {
+  if (phase == Phase::Descent && dist_m < tod_m && flight.cruise_h_m >= 0) return std::max(flight.cruise_h_m, flight.h_dest_m);
+  return flight.floor_h_m;
 }
 
 /// The flight's facts at a state on its path: the segment's level to climb to (and hold), and the
@@ -30,7 +29,7 @@ inline double descent_floor_m(const Context& c, Phase phase, double dist_m, doub
 /// Without a path, a descent before the top of descent ends at the cruise level (descent_floor_m()).
 inline FlightFacts<double> facts_at(const Context& c, int segment, const State& s) noexcept {
   FlightFacts<double> f = c.flight;
-  if (!c.path) f.floor_h_m = descent_floor_m(c, s.phase, s.dist_m, s.tod_m);
+  if (!c.path) f.floor_h_m = descent_floor_m(c.flight, s.phase, s.dist_m, s.tod_m);
   if (!c.path || segment < 0) return f;
   const PathSegment& g = c.path->segments()[static_cast<std::size_t>(segment)];
   f.cruise_h_m = g.level_h_m;

@@ -63,7 +63,8 @@ inline Sample sample(Flight& f, const State& s, const Mode* mode = nullptr) noex
   r.mach = e.speed.mach;
   r.ground_speed = e.gs;
   r.rocd_mps = s.phase == Phase::Landed ? 0.0 : e.v.f.rocd_mps;
-  r.gamma_rad = std::asin(generic::sin_path_angle(r.rocd_mps, r.vtas));
+  const double sin_gamma = generic::sin_path_angle(r.rocd_mps, r.vtas);
+  r.gamma_rad = sin_gamma == 0.0 ? sin_gamma : std::asin(sin_gamma);  // (asin(±0) = ±0: level flight needs no call)
   r.mass_kg = s.mass_kg;
   r.fuel_flow_kgps = e.v.f.fuel_kgps;
   r.fuel_kg = s.fuel_kg;
