@@ -112,7 +112,7 @@ class Line {
     constexpr int kMaxField = 48;
     if (width > kMaxField) width = kMaxField;
     room(kMaxField);
-    const double units = std::isfinite(x) ? rounded_units(x, decimals) : HUGE_VAL;
+    const double units = std::fabs(x) * kP10[decimals] < 1e18 ? rounded_units(x, decimals) : HUGE_VAL;  // (NaN: HUGE_VAL)
     if (!(std::fabs(units) < 1e18)) {
       append(static_cast<std::size_t>(std::max(width, 1)), '*');
       return;

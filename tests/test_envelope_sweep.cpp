@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "badatp/badatp.hpp"
@@ -193,11 +194,22 @@ TEST_CASE("envelope sweep: every point finite and physical, schedules monotonic,
 TEST_CASE("below_buffet_onset_equals_the_comparison_with_the_roots", "[envelope][buffet]") {
   // below_buffet_onset() skips the roots where the cubic is clearly negative at the Mach; it must
   // answer as isnan(M_b) || M < M_b (1 − 1e-12) everywhere: every jet with buffet data, masses from
-  // m_min to m_max, FL150–FL510, Machs on a grid and at M_b (1 ± 10^-j), j = 2 … 14.
+  // m_min to m_max, FL150–FL510, Machs on a grid and at M_b (1 ± 10^-j), j = 2 … 14; also the
+  // A306 with a negative k or C_Lbo (data the loader accepts).
   // Fails when: the shortcut's margin is too narrow (a Mach just above M_b, or near the buffet
   // ceiling where the roots meet, answered without the roots and wrongly).
   long n = 0, differ = 0;
-  for (const Model& M : test::demo_and_a306_models()) {
+  std::vector<Model> models = test::demo_and_a306_models();
+  // and OPFs the loader accepts with a negative k or C_Lbo (g(0) < 0: the shortcut must not apply)
+  for (const auto& [k_sign, c_sign] : {std::pair{-1.0, 1.0}, std::pair{-1.0, -1.0}, std::pair{1.0, -1.0}}) {
+    Model v = models.back();  // (the manual's A306)
+    v.name += k_sign < 0 ? " k<0" : " k>0";
+    v.name += c_sign < 0 ? " C_Lbo<0" : "";
+    v.ac.opf.k_buffet *= k_sign;
+    v.ac.opf.c_lbo *= c_sign;
+    models.push_back(v);
+  }
+  for (const Model& M : models) {
     const Opf& opf = M.ac.opf;
     if (opf.engine != EngineType::Jet || opf.c_lbo == 0 || opf.k_buffet == 0) continue;
     for (int im = 0; im <= 8; ++im) {

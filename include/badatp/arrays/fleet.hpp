@@ -302,7 +302,7 @@ class BasicFleet {
     if (static_cast<Phase>(phase[i]) == Phase::Landed) return;
     State s = get(i);
     detail::Mode md;
-    detail::advance(*l.run, s, dt, false, &md, &l.mode);  // (l.mode is mode_of() of s: group_aircraft())
+    detail::advance(*l.run, s, dt, false, &md);
     put(i, s);
     ++stats_.scalar;
     l.mode_known = false;

@@ -179,7 +179,8 @@ inline bool below_buffet_onset(const Opf& opf, double m_kg, double p_Pa, double 
     const double g = m2 * mach + a1 * m2 + a3;                   // the cubic at mach (a2 = 0)
     const double slope = 3.0 * m2 + 2.0 * std::fabs(a1) * mach;  // ≥ |g'| on [0, mach]
     const double rounding = 1e-12 * (m2 * mach + std::fabs(a1) * m2 + std::fabs(a3));
-    if (g < -(1e-6 * mach * slope + rounding)) return false;
+    // (only for a1 < 0 < a3, C_Lbo and k positive: then g(0) > 0 and g < 0 lies between the roots)
+    if (a1 < 0.0 && a3 > 0.0 && g < -(1e-6 * mach * slope + rounding)) return false;
   }
   const double mb = buffet_onset_mach(opf, m_kg, p_Pa);
   return std::isnan(mb) || mach < mb * (1.0 - 1e-12);

@@ -123,7 +123,9 @@ class CruiseTrack {
   /// descent from state k).
   void cut_samples_after(std::size_t k) { out_->resize(sample_end_[k]); }
   /// Fly on until the last state is at or beyond `dist_m`, or the cruise ends (the destination
-  /// distance, the horizon, m_min).
+  /// distance, the horizon, m_min). A step that fails (no progress, 24 h, outside the weather field)
+  /// adds no state, so every later call that needs the cruise beyond it fails the same way (a caller
+  /// that caught the PredictionError, the solve's estimate, cannot fly past it).
   void extend_to(double dist_m) {
     while (!ended_ && track_.back().dist_m < dist_m) step();
   }
@@ -153,20 +155,20 @@ class CruiseTrack {
       advance(f_, q, dt_, false, &md_, known_);
       known_ = &md_;
     }
+    if (!(q.dist_m > d0))
+      throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
+    if (!(q.t_s < t_end_)) throw PredictionError("the cruise did not end within 24 h");
+    check_weather(c, q);
     track_.push_back(q);
     if (out_) {
       out_->push_back(sample(f_, q, &md_));
       sample_end_.push_back(out_->size());
     }
-    if (!(q.dist_m > d0))
-      throw PredictionError("no progress in cruise at " + fl_text(q.h_m) + ": the headwind is not below the true airspeed");
     if (track_.size() == 2) {
       const std::size_t n = cruise_steps_hint(track_, distance_m_, dt_, t_stop_);
       track_.reserve(n);
       if (out_) out_->reserve(out_->size() + n + descent_samples_hint(track_, distance_m_, dt_, t_stop_)), sample_end_.reserve(n);
     }
-    if (!(q.t_s < t_end_)) throw PredictionError("the cruise did not end within 24 h");
-    check_weather(c, q);
     if (q.mass_kg < c.k.m_min_kg) ended_ = true;
   }
 
