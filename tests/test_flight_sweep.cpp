@@ -189,32 +189,22 @@ struct Member {
   double nm, fl, mass_kg, dT_K, tail_kt, d_cas_kt, d_mach;
 };
 
-/// The inputs of a member's flight (the demo model, its intent and environment).
-struct MemberInputs {
-  Database db;
-  AircraftModel ac;
+Prediction fly_member(const Member& m, double tod_nm = -1.0, double tod_m = -1.0) {
+  const Database db = Database::open(test::demo_dir());
+  const AircraftModel ac = db.load(m.code);
   Intent in;
-  FlightEnvironment env;
-};
-MemberInputs member_inputs(const Member& m, double tod_nm = -1.0, double tod_m = -1.0) {
-  MemberInputs x{Database::open(test::demo_dir()), {}, {}, {}};
-  x.ac = x.db.load(m.code);
-  Intent& in = x.in;
   in.cruise_h_m = units::fl_to_m(static_cast<int>(m.fl));
   in.distance_m = m.nm * units::nm;
   in.takeoff_mass_kg = m.mass_kg;
   in.tod_distance_m = tod_m >= 0 ? tod_m : tod_nm < 0 ? -1.0 : tod_nm * units::nm;
-  const ApfSpeeds& s = x.ac.apf.nominal();
+  const ApfSpeeds& s = ac.apf.nominal();
   in.climb_speeds = {s.v_cl1_kt + m.d_cas_kt, s.v_cl2_kt + m.d_cas_kt, s.m_cl + m.d_mach};
   in.cruise_speeds = {s.v_cr1_kt + m.d_cas_kt, s.v_cr2_kt + m.d_cas_kt, s.m_cr + m.d_mach};
   in.descent_speeds = {s.v_des1_kt + m.d_cas_kt, s.v_des2_kt + m.d_cas_kt, s.m_des + m.d_mach};
-  x.env.atmosphere.dT_isa_K = m.dT_K;
-  x.env.wind = WindProfile::constant(units::kt_to_mps(m.tail_kt));
-  return x;
-}
-Prediction fly_member(const Member& m, double tod_nm = -1.0, double tod_m = -1.0) {
-  const MemberInputs x = member_inputs(m, tod_nm, tod_m);
-  return predict(x.ac, x.db.globals(), x.in, x.env, 1.0);
+  FlightEnvironment env;
+  env.atmosphere.dT_isa_K = m.dT_K;
+  env.wind = WindProfile::constant(units::kt_to_mps(m.tail_kt));
+  return predict(ac, db.globals(), in, env, 1.0);
 }
 
 }  // namespace

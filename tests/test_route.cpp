@@ -778,7 +778,7 @@ TEST_CASE("route_turn_radii_from_10s_speed_flights_match_1s_ones", "[route]") {
   const struct {
     const char* file;
     double radius_tol_m, end_tol_m;
-  } plans[] = {{"a306-route.json", 0.05, 0.005}, {"eddf-lfpg.json", 0.3, 10.0}};
+  } plans[] = {{"a306-route.json", 0.04, 0.0025}, {"eddf-lfpg.json", 0.15, 2.5}};
   for (const auto& c : plans) {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + c.file).plan;
     Intent in;

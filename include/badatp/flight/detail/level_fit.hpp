@@ -38,7 +38,7 @@ inline LevelTrial immediate_descent(const Context& c, const State& start, double
   Flight g(*c.ac, *c.gl, in, *c.env);
   State s = start;
   fly(g, s, dt, Phase::Cruise, nullptr);
-  const std::vector<State> level{s};
+  CruiseTrack level(g, s, in.distance_m, dt);  // (the descent from the level-off: none of it is flown)
   DescentTrials trials(g, level, dt);
   return {trials.land(s.dist_m, nullptr).dist_m - in.distance_m, s};
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,31 +87,28 @@ inline std::size_t cruise_steps_hint(const std::vector<State>& track, double dis
   return track.size() + static_cast<std::size_t>(std::isfinite(steps) && steps > 0.0 ? std::min(steps, 1e6) : 0.0);
 }
 
-/// Room for the descent's samples after a cruise track whose first step is `track[0..1]`: twice
-/// the descent's ground distance at that step's (a descent's ground speed is rarely below half the
-/// cruise's) counted from the destination, when no descent is known, 160 NM before it.
-inline std::size_t descent_samples_hint(const std::vector<State>& track, double distance_m, double dt, double t_stop) {
-  const double step_m = track[1].dist_m - track[0].dist_m;
-  const double d = 2.0 * std::min(160.0 * units::nm, distance_m - track[0].dist_m) / step_m;
-  const double n = std::min({d, (t_stop - track[1].t_s) / dt, 1e6}) + 64.0;
-  return static_cast<std::size_t>(std::isfinite(n) && n > 0.0 ? n : 0.0);
+/// Room for the samples of a descent over `ground_m` [m]: twice its steps at the cruise's ground
+/// distance per step `step_m` (a descent's ground speed is rarely below half the cruise's), at most
+/// `steps_left` (the horizon), and 64 more (a hint for reserve()).
+inline std::size_t descent_samples_hint(double ground_m, double step_m, double steps_left) {
+  const double d = std::min({2.0 * ground_m / step_m, steps_left, 1e6});
+  return 64 + static_cast<std::size_t>(std::isfinite(d) && d > 0.0 ? d : 0.0);
 }
 
 /// The cruise from the top of climb towards the destination distance on the fixed step grid (one
 /// state per step, the top of climb first), flown once and only as far as it is asked for
 /// (extend_to(): the trial descents need it up to their tops of descent, not to the destination; the
 /// steps are those of a track flown to the end, the same states). It stops where the mass falls
-/// below m_min (a top of descent beyond that point then fails in fly() with the reason). On a route,
-/// `between` receives the states inside the steps where a path segment or a phase changes (for the
-/// samples).
+/// below m_min (a top of descent beyond that point then fails in fly() with the reason).
 class CruiseTrack {
  public:
-  /// With `out`, the sample of each state flown (and of each state inside a step, on a route) is
-  /// appended to it as the state is flown, so that the next step's first stage reuses its evaluation
-  /// (Flight::last); cruise_samples_to() cuts them at a top of descent.
-  CruiseTrack(Flight& f, const State& toc, double distance_m, double dt, std::vector<State>* between = nullptr,
-              double t_stop = HUGE_VAL, std::vector<Sample>* out = nullptr)
-      : f_(f), between_(between), out_(out), distance_m_(distance_m), dt_(dt), t_stop_(t_stop),
+  /// With `out`, the sample of each state flown is appended to it as the state is flown, so that the
+  /// next step's first stage reuses its evaluation (Flight::last), and on a route also those of the
+  /// states inside a step where a path segment or a phase changes; DescentTrials::cruise_samples()
+  /// cuts them at a top of descent.
+  CruiseTrack(Flight& f, const State& toc, double distance_m, double dt, double t_stop = HUGE_VAL,
+              std::vector<Sample>* out = nullptr)
+      : f_(f), out_(out), distance_m_(distance_m), dt_(dt), t_stop_(t_stop),
         t_end_(toc.t_s + kMaxPhaseTime), track_{toc}, sample_end_{out ? out->size() : 0} {}
   CruiseTrack(const CruiseTrack&) = delete;
   CruiseTrack& operator=(const CruiseTrack&) = delete;
@@ -139,16 +137,13 @@ class CruiseTrack {
       return;
     }
     const double d0 = q.dist_m;
-    if (between_ && c.path) {  // the states at the path's segment changes and phase changes inside the step
+    if (out_ && c.path) {  // the samples at the path's segment changes and phase changes inside the step
       double left = dt_;
       for (int k = 0; k < 64 && left > 1e-9 * dt_; ++k) {
         const double done = advance(f_, q, left, true, &md_, known_);
         known_ = &md_;
         left -= done;
-        if (left > 1e-9 * dt_) {
-          between_->push_back(q);
-          if (out_) out_->push_back(sample(f_, q));
-        }
+        if (left > 1e-9 * dt_) out_->push_back(sample(f_, q));
         if (!(done > 0.0) && q.phase == Phase::Landed) break;
       }
     } else {
@@ -164,16 +159,19 @@ class CruiseTrack {
       out_->push_back(sample(f_, q, &md_));
       sample_end_.push_back(out_->size());
     }
-    if (track_.size() == 2) {
+    if (track_.size() == 2) {  // (the cruise's room, and for the samples a descent's: 160 NM when none is known)
       const std::size_t n = cruise_steps_hint(track_, distance_m_, dt_, t_stop_);
       track_.reserve(n);
-      if (out_) out_->reserve(out_->size() + n + descent_samples_hint(track_, distance_m_, dt_, t_stop_)), sample_end_.reserve(n);
+      if (out_) {
+        const double ground_m = std::min(160.0 * units::nm, distance_m_ - track_[0].dist_m);
+        out_->reserve(out_->size() + n + descent_samples_hint(ground_m, q.dist_m - d0, (t_stop_ - q.t_s) / dt_));
+        sample_end_.reserve(n);
+      }
     }
     if (q.mass_kg < c.k.m_min_kg) ended_ = true;
   }
 
   Flight& f_;
-  std::vector<State>* between_;
   std::vector<Sample>* out_;
   double distance_m_, dt_, t_stop_, t_end_;
   std::vector<State> track_;
@@ -185,13 +183,10 @@ class CruiseTrack {
 
 /// Trial descents from a cruise track: the states before a top of descent are the same whatever
 /// the top of descent, so each trial restarts from the last cruise state before it and costs one
-/// descent. The track is a fixed one or a CruiseTrack, flown on as far as the trials need it.
+/// descent. The track is flown on as far as the trials need it.
 class DescentTrials {
  public:
-  DescentTrials(Flight& f, const std::vector<State>& cruise, double dt, const std::vector<State>* between = nullptr)
-      : f_(f), cruise_(cruise), between_(between), dt_(dt) {}
-  DescentTrials(Flight& f, CruiseTrack& cruise, double dt, const std::vector<State>* between = nullptr)
-      : f_(f), cruise_(cruise.states()), track_(&cruise), between_(between), dt_(dt) {}
+  DescentTrials(Flight& f, CruiseTrack& cruise, double dt) : f_(f), track_(cruise), cruise_(cruise.states()), dt_(dt) {}
 
   /// The landing state for a top of descent at `tod_m` (or the state at `t_stop`, a prediction's
   /// horizon, when it comes first); with `out`, the cruise samples up to it and the descent's are
@@ -214,31 +209,19 @@ class DescentTrials {
     fly(f_, q, dt > 0.0 ? dt : dt_, Phase::Landed, out, t_stop);
     return q;
   }
-  /// The cruise samples of land() (those after the top of climb, up to the state its descent starts from).
+  /// The cruise samples of land() (those after the top of climb, up to the state its descent starts
+  /// from): the track's, taken as it was flown, cut there. `out` is the track's samples (or nullptr).
   void cruise_samples(double tod_m, double t_stop, std::vector<Sample>* out) {
     if (!out) return;
-    const std::size_t k = start_of(tod_m, t_stop);
-    if (track_ && track_->samples_to(out)) return track_->cut_samples_after(k);  // (taken as the track was flown)
-    out->reserve(out->size() + k + (between_ ? between_->size() : 0));
-    std::size_t b = 0;
-    for (std::size_t i = 1; i <= k; ++i) {
-      for (; between_ && b < between_->size() && (*between_)[b].t_s < cruise_[i].t_s; ++b)
-        out->push_back(sample(f_, (*between_)[b]));
-      out->push_back(sample(f_, cruise_[i]));
-    }
+    if (!track_.samples_to(out)) throw std::logic_error("DescentTrials::cruise_samples: not the track's samples");
+    track_.cut_samples_after(start_of(tod_m, t_stop));
   }
-  /// Room for the samples of the descent from `tod_m`: twice its ground distance at the cruise's
-  /// ground distance per step (a descent's ground speed is rarely below half the cruise's), within
-  /// the horizon.
+  /// Room for the samples of the descent from `tod_m` (descent_samples_hint()).
   std::size_t descent_hint(double tod_m, double t_stop) {
     const std::size_t k = start_of(tod_m, t_stop);
-    double descent = 64.0;
-    if (cruise_.size() > 1) {
-      const double step_m = cruise_[1].dist_m - cruise_[0].dist_m;
-      const double d = 2.0 * (f_.c.intent->distance_m - std::max(tod_m, cruise_[0].dist_m)) / step_m;
-      if (std::isfinite(d) && d > 0.0) descent += std::min({d, (t_stop - cruise_[k].t_s) / dt_, 1e6});
-    }
-    return static_cast<std::size_t>(std::max(descent, 0.0));
+    if (cruise_.size() < 2) return descent_samples_hint(0.0, 1.0, 0.0);
+    return descent_samples_hint(f_.c.intent->distance_m - std::max(tod_m, cruise_[0].dist_m),
+                                cruise_[1].dist_m - cruise_[0].dist_m, (t_stop - cruise_[k].t_s) / dt_);
   }
   /// The top of climb (a copy: the track may grow).
   State toc() const noexcept { return cruise_.front(); }
@@ -248,7 +231,7 @@ class DescentTrials {
 
  private:
   std::size_t start_of(double tod_m, double t_stop) {  // the last cruise state before the TOD and the horizon
-    if (track_) track_->extend_to(tod_m);
+    track_.extend_to(tod_m);
     const auto it = std::lower_bound(cruise_.begin(), cruise_.end(), tod_m,
                                      [](const State& a, double d) { return a.dist_m < d; });
     std::size_t k = it == cruise_.begin() ? 0 : static_cast<std::size_t>(it - cruise_.begin()) - 1;
@@ -256,9 +239,8 @@ class DescentTrials {
     return k;
   }
   Flight& f_;
-  const std::vector<State>& cruise_;
-  CruiseTrack* track_ = nullptr;  // (nullptr: the fixed track cruise_)
-  const std::vector<State>* between_;
+  CruiseTrack& track_;
+  const std::vector<State>& cruise_;  // (track_.states(): it grows as the track is flown on)
   double dt_;
 };
 
@@ -282,7 +264,7 @@ inline void check_level_fits(Flight& f, State s, double dt) {
   if (!(s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m))) return;
   fly(f, s, dt, Phase::Cruise, nullptr);
   if (s.phase != Phase::Cruise) return;
-  const std::vector<State> level{s};
+  CruiseTrack level(f, s, c.intent->distance_m, dt);  // (the descent from the level-off: none of it is flown)
   DescentTrials trials(f, level, dt);
   const double miss = trials.land(s.dist_m, nullptr).dist_m - c.intent->distance_m;
   if (miss > kLandingTol) throw distance_too_short(s, miss, c.intent->distance_m);
@@ -457,10 +439,9 @@ inline State initial_state_of(Flight& f) {
 inline double cruise_and_descent(Flight& f, const State& toc, double dt, double t_stop, std::vector<Sample>& samples,
                                  State& fin, std::string& jump) {
   const Context& c = f.c;
-  std::vector<State> between;
   const bool solve = c.intent->tod_distance_m < 0;
-  CruiseTrack cruise(f, toc, c.intent->distance_m, dt, &between, solve ? HUGE_VAL : t_stop, &samples);
-  DescentTrials trials(f, cruise, dt, &between);
+  CruiseTrack cruise(f, toc, c.intent->distance_m, dt, solve ? HUGE_VAL : t_stop, &samples);
+  DescentTrials trials(f, cruise, dt);
   if (!solve) {
     fin = trials.land(c.intent->tod_distance_m, &samples, t_stop);
     return c.intent->tod_distance_m;
