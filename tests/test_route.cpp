@@ -154,6 +154,57 @@ TEST_CASE("positions along a straight leg equal the direct problem from its star
   CHECK(straight >= 4);
 }
 
+// Fails when: the interpolation between a leg's exact points (route.hpp: Knots) drifts from the
+// geodesic by more than 5 µm or 1e-9° of azimuth anywhere (spacing too wide for the latitude, a
+// wrong rate, the longitude or azimuth not unrolled across ±180°), or the polar fallback is off.
+TEST_CASE("interpolated positions on a leg are within 5 µm of GeographicLib's", "[route]") {
+  struct Case {
+    const char* name;
+    LatLon dep, dest;
+    std::vector<LatLon> via;
+  };
+  const std::vector<Case> cases = {
+      {"mid-latitudes", {48.0, 2.0}, {40.0, -74.0}, {{52.0, -10.0}, {55.0, -30.0}}},
+      {"across the antimeridian", {35.0, 140.0}, {21.0, -158.0}, {{45.0, 170.0}, {40.0, -170.0}}},
+      {"southbound across 180° of azimuth", {60.0, 10.0}, {-30.0, 18.0}, {{20.0, 12.0}}},
+      {"high latitudes", {70.0, 20.0}, {64.0, -150.0}, {{80.0, 60.0}, {84.0, -120.0}}},
+      {"over the pole (no knots)", {80.0, 0.0}, {80.0, 180.0}, {}},
+      {"equator", {0.0, -10.0}, {0.5, 30.0}, {{0.0, 10.0}}}};
+  for (const Case& c : cases) {
+    FlightPlan p = plan_of(c.dep, c.dest, 330);
+    for (std::size_t i = 0; i < c.via.size(); ++i) p.route.push_back(wpt("V" + std::to_string(i), c.via[i]));
+    const Route r(p, globals(), std::vector<TurnPlan>(p.route.size(), TurnPlan{230.0, 10000.0, false, 200.0}));
+    const auto& sg = r.segments();
+    double worst_m = 0.0, worst_deg = 0.0, worst_track = 0.0;
+    int straight = 0;
+    for (std::size_t i = 0; i < sg.size(); ++i) {
+      if (sg[i].radius_m > 0) continue;
+      ++straight;
+      const int k = static_cast<int>(i);
+      const PathPoint a = r.position(k, sg[i].s0_m);
+      for (int j = 0; j <= 400; ++j) {
+        const double s = sg[i].s0_m + (j + 0.5 * std::sin(j)) / 401.0 * (sg[i].s1_m - sg[i].s0_m);
+        const PathPoint b = r.position(k, s);
+        double lat, lon, azi;
+        wgs84().Direct(a.lat_deg, a.lon_deg, a.track_deg, s - sg[i].s0_m, lat, lon, azi);
+        worst_m = std::max(worst_m, distance_m(b.lat_deg, b.lon_deg, lat, lon));
+        worst_deg = std::max({worst_deg, std::fabs(b.lat_deg - lat), std::fabs(wrap180(b.lon_deg - lon))});
+        worst_track = std::max({worst_track, std::fabs(wrap180(b.track_deg - azi)),
+                                std::fabs(wrap180(r.track_rad(k, s) / units::deg - azi))});
+        REQUIRE(b.lon_deg >= -180.0);
+        REQUIRE(b.lon_deg <= 180.0);
+        REQUIRE(b.track_deg >= 0.0);
+        REQUIRE(b.track_deg < 360.0);
+      }
+    }
+    INFO(c.name << ": " << straight << " legs, worst " << worst_m << " m, " << worst_deg << "°, track " << worst_track << "°");
+    CHECK(straight >= 1);
+    CHECK(worst_m <= 5e-6);
+    CHECK(worst_deg <= 1e-10);
+    CHECK(worst_track <= 1e-9);
+  }
+}
+
 namespace {
 // East onto the waypoint, then north from it: a 90° left fly-by turn at W.
 const LatLon kTurnW{47.0, 5.0};

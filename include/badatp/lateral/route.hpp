@@ -47,6 +47,7 @@
 #include "badatp/flight/inputs.hpp"
 #include "badatp/flight/state.hpp"
 #include "badatp/lateral/flight_plan.hpp"
+#include "badatp/lateral/geodesy.hpp"
 #include "badatp/lateral/path.hpp"
 
 namespace badatp {
@@ -121,6 +122,8 @@ class Route : public Path {
     const Geo& g = geo_[static_cast<std::size_t>(seg)];
     const PathSegment& p = segments_[static_cast<std::size_t>(seg)];
     if (p.radius_m > 0) return arc_track(g, p, s_m);
+    Hermite h;
+    if (g.leg.at(s_m - g.origin, h)) return h.azi_deg() * units::deg;
     double lat, lon, azi, s12, m12, M12, M21, S12;
     g.line.GenPosition(false, s_m - g.origin, GeographicLib::GeodesicLine::AZIMUTH, lat, lon, azi, s12, m12, M12, M21, S12);
     return azi * units::deg;
@@ -139,6 +142,12 @@ class Route : public Path {
       double h;
       g.frame.Reverse(g.cx + p.radius_m * std::cos(th), g.cy + p.radius_m * std::sin(th), 0.0, r.lat_deg, r.lon_deg, h);
       r.track_deg = arc_track(g, p, s_m) / units::deg;
+    } else if (Hermite h; g.leg.at(s_m - g.origin, h)) {
+      r.lat_deg = h.lat_deg();
+      r.lon_deg = h.lon_deg();
+      r.track_deg = h.azi_deg();
+      if (r.lon_deg > 180.0) r.lon_deg -= 360.0;  // (unrolled along the leg: less than a turn from its start)
+      else if (r.lon_deg < -180.0) r.lon_deg += 360.0;
     } else {
       g.line.Position(s_m - g.origin, r.lat_deg, r.lon_deg, r.track_deg);
     }
@@ -267,8 +276,85 @@ class Route : public Path {
   }
 
  private:
+  /// A point of a straight leg, exact (GeographicLib), with the rates along the geodesic [deg/m] of
+  /// its latitude, longitude and azimuth (on the ellipsoid: cos α/M, sin α/(N cos φ), sin α tan φ/N).
+  struct Knot {
+    double lat, lon, azi;     // [deg]; the longitude and azimuth unrolled along the leg
+    double dlat, dlon, dazi;  // [deg/m]
+  };
+  /// The cubic Hermite interpolant between two knots at a fraction u of their interval.
+  struct Hermite {
+    const Knot* a = nullptr;
+    double h00 = 0, h10 = 0, h01 = 0, h11 = 0;  // the basis, h10 and h11 times the spacing
+    double of(double Knot::*v, double Knot::*dv) const noexcept {
+      return h00 * a->*v + h01 * (a + 1)->*v + (h10 * (a->*dv) + h11 * ((a + 1)->*dv));
+    }
+    double lat_deg() const noexcept { return of(&Knot::lat, &Knot::dlat); }
+    double lon_deg() const noexcept { return of(&Knot::lon, &Knot::dlon); }
+    double azi_deg() const noexcept { return of(&Knot::azi, &Knot::dazi); }
+  };
+  /// A straight leg's knots at a uniform spacing of at most kKnotSpacing_m, shorter at high
+  /// latitudes (kKnotSpacingCos_m cos φ): the interpolant is within 5 µm of the geodesic and 1e-9°
+  /// of its azimuth (test "interpolated positions on a leg are within 5 µm of GeographicLib's").
+  /// Poleward of kKnotLatitude the leg has none: GeographicLib at every point.
+  struct Knots {
+    std::vector<Knot> k;
+    double spacing = 0.0, inv_spacing = 0.0;
+    /// The interpolant at distance d [m] from the leg's start; false outside the knots (or none).
+    bool at(double d, Hermite& h) const noexcept {
+      const double x = d * inv_spacing;
+      if (k.empty() || !(x >= 0.0 && x <= static_cast<double>(k.size() - 1))) return false;
+      const std::size_t i = std::min(static_cast<std::size_t>(x), k.size() - 2);
+      const double u = x - static_cast<double>(i), v = 1.0 - u;
+      h.a = &k[i];
+      h.h00 = (1.0 + 2.0 * u) * v * v;
+      h.h10 = u * v * v * spacing;
+      h.h01 = u * u * (3.0 - 2.0 * u);
+      h.h11 = -u * u * v * spacing;
+      return true;
+    }
+  };
+  static constexpr double kKnotSpacing_m = 10000.0;
+  static constexpr double kKnotSpacingCos_m = 20000.0;
+  static constexpr double kKnotLatitude = 85.0;
+  /// The knots of a geodesic leg of length `len` [m].
+  static Knots knots_of(const GeographicLib::GeodesicLine& line, double len) {
+    Knots r;
+    const auto fill = [&](double spacing) {
+      const std::size_t n = static_cast<std::size_t>(std::max(1.0, std::ceil(len / spacing)));
+      r.spacing = len / static_cast<double>(n);
+      r.inv_spacing = 1.0 / r.spacing;
+      r.k.resize(n + 1);
+      double lat_max = 0.0;
+      for (std::size_t i = 0; i <= n; ++i) {
+        Knot& q = r.k[i];
+        double s12, m12, M12, M21, S12;
+        line.GenPosition(false, static_cast<double>(i) * r.spacing,
+                         GeographicLib::GeodesicLine::LATITUDE | GeographicLib::GeodesicLine::LONGITUDE |
+                             GeographicLib::GeodesicLine::AZIMUTH | GeographicLib::GeodesicLine::LONG_UNROLL,
+                         q.lat, q.lon, q.azi, s12, m12, M12, M21, S12);
+        if (i > 0) q.azi += 360.0 * std::round((r.k[i - 1].azi - q.azi) / 360.0);  // continuous across ±180°
+        const double sp = std::sin(q.lat * units::deg), cp = std::cos(q.lat * units::deg);
+        const double sa = std::sin(q.azi * units::deg), ca = std::cos(q.azi * units::deg);
+        const geodesy::Radii rc = geodesy::wgs84_radii(q.lat);
+        q.dlat = ca / rc.meridian_m / units::deg;
+        q.dlon = sa / (rc.prime_vertical_m * cp) / units::deg;
+        q.dazi = sa * sp / cp / rc.prime_vertical_m / units::deg;
+        lat_max = std::max(lat_max, std::fabs(q.lat));
+      }
+      return lat_max;
+    };
+    // (between knots kKnotSpacing_m apart the latitude is at most 0.09° above theirs)
+    const double lat_max = fill(kKnotSpacing_m) + 0.1;
+    if (!(len > 0.0) || lat_max > kKnotLatitude) return Knots{};
+    const double spacing = std::min(kKnotSpacing_m, kKnotSpacingCos_m * std::cos(lat_max * units::deg));
+    if (spacing < r.spacing) fill(spacing);
+    return r;
+  }
+
   struct Geo {
     GeographicLib::GeodesicLine line;   // a straight leg
+    Knots leg;                          // its knots (position() and track_rad() interpolate)
     GeographicLib::LocalCartesian frame;  // the tangent plane of a turn's start
     double cx = 0, cy = 0, theta0 = 0;  // the turn's centre [m] and the start angle of its radius [rad]
     double origin = 0;                  // the distance [m] where the leg or the turn begins
@@ -298,6 +384,7 @@ class Route : public Path {
     if (!(len > 0.0)) return;
     Geo g;
     g.line = GeographicLib::GeodesicLine(wgs84(), c.lat, c.lon, course);
+    g.leg = knots_of(g.line, len);
     g.origin = c.s;
     PathSegment p;
     p.s0_m = c.s;

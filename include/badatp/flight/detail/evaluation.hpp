@@ -41,20 +41,22 @@ Eval evaluate(const Context& c, const State& s, const Mode& md, const Local& l) 
   e.speed = c.memo.speeds<L>(q);
   e.dT_isa_K = atmosphere_of(c, l).dT_isa_K;
   double track = 0.0;
+  bool wind = false;  // a wind vector that is not zero (in still air the ground speed is the TAS's, exactly)
   if (c.path) {
     const PathSegment& g = c.path->segments()[static_cast<std::size_t>(md.segment)];
     if (l.field || !c.env->wind_vectors.empty()) {  // in still air the track does not matter
       track = c.path->track_rad(md.segment, s.dist_m);
       e.wind = wind_at(c, s, l);
+      wind = e.wind.east_mps != 0.0 || e.wind.north_mps != 0.0;
     }
     e.bank_rad = bank_in_turn(g, e.speed.vtas, track, e.wind);
-    q.cos_phi = std::cos(e.bank_rad);
+    if (e.bank_rad != 0.0) q.cos_phi = std::cos(e.bank_rad);
   }
   q.air = &e.air;
   q.speed = &e.speed;
   e.v = stage_values<P, L, E, num::Exact>(k, q);
   e.config = e.v.config;
-  if (c.path)
+  if (wind)
     e.gs = wind_ground_speed(e.v.gs_air, track, e.wind.east_mps, e.wind.north_mps) + c.env->wind.at(s.h_m);
   else
     e.gs = e.v.gs_air + c.env->wind.at(s.h_m);

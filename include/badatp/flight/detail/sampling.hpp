@@ -42,7 +42,10 @@ inline void locate(Flight& f, State& s) noexcept {
   s.lon_deg = p.lon_deg;
   s.track_deg = p.track_deg;
   const WindVector w = wind_at(c, s, l);
-  const double drift = s.vtas > 0 ? wind_triangle(s.vtas, p.track_deg * units::deg, w.east_mps, w.north_mps).drift_rad : 0.0;
+  // (in still air the triangle's drift is ±0: the heading is the track)
+  const bool wind = w.east_mps != 0.0 || w.north_mps != 0.0;
+  const double drift =
+      s.vtas > 0 && wind ? wind_triangle(s.vtas, p.track_deg * units::deg, w.east_mps, w.north_mps).drift_rad : 0.0;
   s.heading_deg = std::fmod(p.track_deg - drift / units::deg + 360.0, 360.0);
 }
 
