@@ -294,3 +294,57 @@ TEST_CASE("solved_top_of_descent_gives_the_samples_of_the_flight_given_it_bit_fo
     CHECK(solved.landing_error_m == given.landing_error_m);
   }
 }
+
+// The top of descent from two estimating descents: the first moves the guess by its miss, the second
+// measures how the landing distance moves with the top of descent (a little less than one for one:
+// the fuel of the cruise in between), and the one exact trial from the corrected top of descent
+// lands within the aim (kLandingAim, 1 m). Over the demo models and the A306, short and long legs,
+// light and heavy, winds ±50 kt: one exact trial in at least 90 % of the solves (87 of 94 when
+// written; without the second estimate 1 of 94), every landing within 0.1 NM, the median miss below
+// 1 cm (6 mm; 4 cm without). Fails when: the second estimate is dropped or its slope is wrong (the
+// first exact trial then misses by metres after a move of kilometres, and a second one is flown),
+// or the estimates' correction overshoots.
+TEST_CASE("tod_solve_second_estimate_lands_the_first_exact_trial", "[trajectory][tod]") {
+  int solves = 0, one_trial = 0;
+  std::vector<double> miss;
+  std::string more;  // the solves with more than one exact trial
+  for (const test::Model& m : test::demo_and_a306_models()) {
+    const Opf& o = m.ac.opf;
+    for (double nm : {150.0, 400.0, 1200.0})
+      for (double mass_t : {o.m_ref_t, 0.5 * (o.m_ref_t + o.m_max_t)})
+        for (double tail_kt : {-50.0, 0.0, 50.0}) {
+          Intent in;
+          in.cruise_h_m = 0.85 * units::ft_to_m(o.h_mo_ft);
+          in.distance_m = nm * units::nm;
+          in.takeoff_mass_kg = mass_t * units::tonne;
+          FlightEnvironment env;
+          env.wind = WindProfile::constant(units::kt_to_mps(tail_kt));
+          detail::Flight f(m.ac, m.gl, in, env);
+          State s = detail::initial_state_of(f);
+          detail::fly(f, s, 1.0, Phase::Cruise, nullptr);
+          if (s.phase != Phase::Cruise) continue;
+          detail::CruiseTrack cruise(f, s, in.distance_m, 1.0);
+          detail::DescentTrials trials(f, cruise, 1.0);
+          detail::TodSolution sol;
+          try {
+            sol = detail::solve_top_of_descent(trials, in.distance_m, env.h_destination_m);
+          } catch (const PredictionError& e) {
+            UNSCOPED_INFO(m.name << " " << nm << " NM " << mass_t << " t " << tail_kt << " kt: " << e.what());
+            continue;
+          }
+          ++solves;
+          const double f_m = sol.fin.dist_m - in.distance_m;
+          miss.push_back(std::fabs(f_m));
+          if (sol.exact_trials == 1) ++one_trial;
+          else
+            more += m.name + " " + std::to_string(nm) + " NM " + std::to_string(mass_t) + " t " + std::to_string(tail_kt) +
+                    " kt: " + std::to_string(sol.exact_trials) + " exact trials, landing " + std::to_string(f_m) + " m\n";
+          CHECK(std::fabs(f_m) <= 0.1 * units::nm);
+        }
+  }
+  std::sort(miss.begin(), miss.end());
+  REQUIRE(solves >= 80);
+  INFO(one_trial << " of " << solves << " solves in one exact trial; median miss " << miss[miss.size() / 2] << " m\n" << more);
+  CHECK(one_trial >= 0.9 * solves);
+  CHECK(miss[miss.size() / 2] < 0.01);
+}

@@ -278,6 +278,7 @@ struct TodSolution {
   std::vector<Sample> descent;  ///< that descent's samples (DescentTrials::descend()), when `recorded`
   bool recorded = false;        ///< `descent` holds them
   std::string jump;             ///< the note of a landing point that jumps across the destination (empty: none)
+  int exact_trials = 0;         ///< the exact trial descents flown (the estimates not counted)
 };
 
 /// Most trial descents of a solve: a 30 NM bracket halves down to kLandingTol in 9 halvings of at most
@@ -288,7 +289,7 @@ inline constexpr int kMaxTodTrials = 80;
 inline constexpr double kJumpWidth = 1e-3;
 /// Step of the estimating first descent, in steps of the flight, and at most kEstimateMaxStep [s] (or
 /// the flight's step, when longer: RK4 in steps of minutes would estimate little).
-inline constexpr double kEstimateSteps = 4.0;
+inline constexpr double kEstimateSteps = 8.0;
 inline constexpr double kEstimateMaxStep = 8.0;
 /// The landing miss a solve aims at [m]: within it a flight's totals do not depend on where inside
 /// kLandingTol the solve stopped (test "whole-flight totals at dt = 8 s agree with dt = 0.25 s":
@@ -341,11 +342,34 @@ inline double next_tod(TodBracket& br, double t0, double f0, double t, double f,
   return std::max(toc_m, t - f / (std::fabs(slope) > 0.2 ? slope : 1.0));
 }
 
+/// Shortest move of the top of descent [m] over which a second estimate measures the slope of the
+/// landing distance in it.
+inline constexpr double kSlopeBase = 10.0;
+
+/// The top of descent `t` that the first estimate (from `t_est`, missing by `f_est`) gives, corrected
+/// by a second estimate from `t`: the landing distance grows with the top of descent a little less
+/// than one for one (the cruise flown in between burns fuel, and a lighter aircraft descends in a
+/// shorter distance: J2M FL350, 2 m over 790 m), and the two estimates give that slope; the
+/// estimates' step barely changes it (their misses differ from an exact trial's alike). A slope not
+/// in [0.2, 5], or a second estimate that fails, leaves `t`.
+inline double corrected_by_second_estimate(DescentTrials& trials, double t, double t_est, double f_est, double step,
+                                           double distance_m, double toc_m) {
+  try {
+    const double f = trials.descend(t, nullptr, HUGE_VAL, step).dist_m - distance_m;
+    const double slope = (f - f_est) / (t - t_est);
+    if (slope >= 0.2 && slope <= 5.0) return std::max(toc_m, t - f / slope);
+  } catch (const PredictionError&) {
+  }
+  return t;
+}
+
 /// The top of descent that lands within kLandingAim of `distance_m` (or the nearest trial, within
 /// kLandingTol/2 after kAimTrials more), with its landing (and the descent's samples when `record`).
 /// One estimating descent in kEstimateSteps-times longer steps from a first guess moves the TOD by
-/// its miss (a later top of descent flies the same descent, shifted, up to the fuel burnt in between);
-/// the trials from there on are exact, usually two. Where a trial misses by more, a secant, then a safeguarded regula falsi
+/// its miss (a later top of descent flies the same descent, shifted, up to the fuel burnt in between),
+/// and a second estimate from there corrects that move by the slope of the two
+/// (corrected_by_second_estimate(); not where the estimates' step is the flight's own, dt ≥
+/// kEstimateMaxStep); the trials from there on are exact, usually one. Where a trial misses by more, a secant, then a safeguarded regula falsi
 /// in the bracket. Where the landing point jumps across the destination (a discrete decision of
 /// the descent changes with the state at the top of descent) the nearer side is flown and `jump`
 /// says so. DistanceTooShortError when the descent from the top of climb lands beyond the destination.
@@ -358,6 +382,7 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
     std::vector<Sample> samples;
     if (record) samples.reserve(room);
     const State fin = trials.descend(tod, record ? &samples : nullptr);
+    ++best.exact_trials;
     room = samples.size() + 16;
     const double f = fin.dist_m - distance_m;
     if (std::fabs(f) < best_f) best_f = std::fabs(f), best.tod_m = tod, best.fin = fin, best.descent = std::move(samples);
@@ -371,7 +396,9 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
       const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
       const State est = trials.descend(t, nullptr, HUGE_VAL, step);
       room = static_cast<std::size_t>(std::max(0.0, std::min((est.t_s - trials.start_time(t)) / trials.dt(), 1e6))) + 32;
-      t = std::max(toc.dist_m, t - (est.dist_m - distance_m));
+      const double f_est = est.dist_m - distance_m, t_est = t;
+      t = std::max(toc.dist_m, t - f_est);
+      if (step > trials.dt() && std::fabs(t - t_est) > kSlopeBase) t = corrected_by_second_estimate(trials, t, t_est, f_est, step, distance_m, toc.dist_m);
     } catch (const PredictionError&) {  // (the guess's descent fails, e.g. below m_min: the trials decide)
     }
   }
