@@ -31,6 +31,16 @@ struct PathSegment {
   int hold = -1;              ///< index of the waypoint whose holding this segment belongs to (−1: none)
 };
 
+namespace detail {
+/// fmod(x + 360, 360) [deg] without the division where x + 360 lies in [0, 720): the same number
+/// (fmod is exact, and so is y − 360 for y in [360, 720)).
+inline double plus_360_mod_360(double x) noexcept {
+  const double y = x + 360.0;
+  if (!(y >= 0.0 && y < 720.0)) return std::fmod(y, 360.0);
+  return y < 360.0 ? y : y - 360.0;
+}
+}  // namespace detail
+
 /// A position on a path.
 struct PathPoint {
   double lat_deg = NAN;    ///< geodetic latitude [deg]

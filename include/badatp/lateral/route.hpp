@@ -151,7 +151,7 @@ class Route : public Path {
     } else {
       g.line.Position(s_m - g.origin, r.lat_deg, r.lon_deg, r.track_deg);
     }
-    r.track_deg = std::fmod(r.track_deg + 360.0, 360.0);
+    r.track_deg = detail::plus_360_mod_360(r.track_deg);
     return r;
   }
 

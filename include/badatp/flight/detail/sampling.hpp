@@ -46,7 +46,7 @@ inline void locate(Flight& f, State& s) noexcept {
   const bool wind = w.east_mps != 0.0 || w.north_mps != 0.0;
   const double drift =
       s.vtas > 0 && wind ? wind_triangle(s.vtas, p.track_deg * units::deg, w.east_mps, w.north_mps).drift_rad : 0.0;
-  s.heading_deg = std::fmod(p.track_deg - drift / units::deg + 360.0, 360.0);
+  s.heading_deg = plus_360_mod_360(p.track_deg - drift / units::deg);
 }
 
 /// The sample of a state: the quantities the integrator uses there.
