@@ -287,8 +287,8 @@ inline constexpr int kMaxTodTrials = 80;
 /// Width of a bracket of tops of descent [m] below which a sign change of the landing miss that is
 /// still larger than kLandingTol is a jump of the landing point, not a slope.
 inline constexpr double kJumpWidth = 1e-3;
-/// Step of the estimating first descent, in steps of the flight, and at most kEstimateMaxStep [s] (or
-/// the flight's step, when longer: RK4 in steps of minutes would estimate little).
+/// Step of the estimating descents, in steps of the flight, and at most kEstimateMaxStep [s] (or the
+/// flight's step, when longer: RK4 in steps of minutes would estimate little).
 inline constexpr double kEstimateSteps = 8.0;
 inline constexpr double kEstimateMaxStep = 8.0;
 /// The landing miss a solve aims at [m]: within it a flight's totals do not depend on where inside
@@ -369,10 +369,11 @@ inline double corrected_by_second_estimate(DescentTrials& trials, double t, doub
 /// its miss (a later top of descent flies the same descent, shifted, up to the fuel burnt in between),
 /// and a second estimate from there corrects that move by the slope of the two
 /// (corrected_by_second_estimate(); not where the estimates' step is the flight's own, dt ≥
-/// kEstimateMaxStep); the trials from there on are exact, usually one. Where a trial misses by more, a secant, then a safeguarded regula falsi
-/// in the bracket. Where the landing point jumps across the destination (a discrete decision of
-/// the descent changes with the state at the top of descent) the nearer side is flown and `jump`
-/// says so. DistanceTooShortError when the descent from the top of climb lands beyond the destination.
+/// kEstimateMaxStep); the trials from there on are exact, usually one. Where a trial misses by more,
+/// a secant, then a safeguarded regula falsi in the bracket. Where the landing point jumps across
+/// the destination (a discrete decision of the descent changes with the state at the top of descent)
+/// the nearer side is flown and `jump` says so. DistanceTooShortError when the descent from the top
+/// of climb lands beyond the destination.
 inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m, bool record = false) {
   const State toc = trials.toc();
   TodSolution best;
@@ -398,7 +399,8 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
       room = static_cast<std::size_t>(std::max(0.0, std::min((est.t_s - trials.start_time(t)) / trials.dt(), 1e6))) + 32;
       const double f_est = est.dist_m - distance_m, t_est = t;
       t = std::max(toc.dist_m, t - f_est);
-      if (step > trials.dt() && std::fabs(t - t_est) > kSlopeBase) t = corrected_by_second_estimate(trials, t, t_est, f_est, step, distance_m, toc.dist_m);
+      if (step > trials.dt() && std::fabs(t - t_est) > kSlopeBase)
+        t = corrected_by_second_estimate(trials, t, t_est, f_est, step, distance_m, toc.dist_m);
     } catch (const PredictionError&) {  // (the guess's descent fails, e.g. below m_min: the trials decide)
     }
   }
