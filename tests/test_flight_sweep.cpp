@@ -348,3 +348,16 @@ TEST_CASE("tod_solve_second_estimate_lands_the_first_exact_trial", "[trajectory]
   CHECK(one_trial >= 0.9 * solves);
   CHECK(miss[miss.size() / 2] < 0.01);
 }
+
+// A J2M member of the README's ensemble day on a 120 NM leg, lowered from FL250 to FL221: near its
+// top of climb the landing moves only 0.2 m per metre of top of descent. Fails when: the secant
+// before the bracket ignores such a slope and steps by the miss (kMinSecantSlope at 0.2: 20 % closer
+// per trial, and the solve stops 59 m off, inside 0.05 NM, after kAimTrials more).
+TEST_CASE("tod_solve_secant_trusts_the_small_slope_near_the_top_of_climb", "[trajectory][tod]") {
+  const Member m{"J2M___", 120.0015906365, 250, 50900.8193132366, 11.3861373736, 22.6726511597, 7.5886207928, 0.0081735248};
+  const Prediction p = fly_member(m);
+  INFO("FL " << units::m_to_ft(p.cruise_h_m) / 100.0 << ", TOD " << p.tod_dist_m / units::nm << " NM, landing error "
+             << p.landing_error_m << " m");
+  REQUIRE(p.level_lowered);
+  CHECK(std::fabs(p.landing_error_m) <= 1.0);
+}

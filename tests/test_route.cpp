@@ -100,6 +100,30 @@ Route small_turns_route() {
   return Route(p, globals(), turns);
 }
 
+struct Direct {
+  double lat, lon, azi;  // [deg]
+};
+// Each straight leg of a route at the fractions `at` of its length: f(segment, distance, the route's
+// position there, the direct problem's point from the leg's start); returns the straight legs.
+template <class F>
+int for_leg_points(const Route& r, const std::vector<double>& at, F&& f) {
+  const auto& sg = r.segments();
+  int straight = 0;
+  for (std::size_t i = 0; i < sg.size(); ++i) {
+    if (sg[i].radius_m > 0) continue;
+    ++straight;
+    const int k = static_cast<int>(i);
+    const PathPoint a = r.position(k, sg[i].s0_m);
+    for (double u : at) {
+      const double s = sg[i].s0_m + u * (sg[i].s1_m - sg[i].s0_m);
+      Direct d{};
+      wgs84().Direct(a.lat_deg, a.lon_deg, a.track_deg, s - sg[i].s0_m, d.lat, d.lon, d.azi);
+      f(k, s, r.position(k, s), d);
+    }
+  }
+  return straight;
+}
+
 }  // namespace
 
 TEST_CASE("straight legs of a route are geodesics: length and start azimuth equal the inverse problem", "[route]") {
@@ -133,24 +157,12 @@ TEST_CASE("straight legs of a route are geodesics: length and start azimuth equa
 
 TEST_CASE("positions along a straight leg equal the direct problem from its start", "[route]") {
   const Route r = small_turns_route();
-  const auto& sg = r.segments();
-  int straight = 0;
-  for (std::size_t i = 0; i < sg.size(); ++i) {
-    if (sg[i].radius_m > 0) continue;
-    ++straight;
-    const int k = static_cast<int>(i);
-    const PathPoint a = r.position(k, sg[i].s0_m);
-    for (double f : {0.37, 1.0}) {
-      const double s = sg[i].s0_m + f * (sg[i].s1_m - sg[i].s0_m);
-      const PathPoint b = r.position(k, s);
-      double lat, lon, azi;
-      wgs84().Direct(a.lat_deg, a.lon_deg, a.track_deg, s - sg[i].s0_m, lat, lon, azi);
-      CAPTURE(i, f, b.lat_deg, lat, b.lon_deg, lon, b.track_deg, azi);
-      CHECK(std::fabs(b.lat_deg - lat) <= 1e-9);
-      CHECK(std::fabs(wrap180(b.lon_deg - lon)) <= 1e-9);
-      CHECK(std::fabs(wrap180(b.track_deg - azi)) <= 1e-9);
-    }
-  }
+  const int straight = for_leg_points(r, {0.37, 1.0}, [](int k, double s, const PathPoint& b, const Direct& d) {
+    CAPTURE(k, s, b.lat_deg, d.lat, b.lon_deg, d.lon, b.track_deg, d.azi);
+    CHECK(std::fabs(b.lat_deg - d.lat) <= 1e-9);
+    CHECK(std::fabs(wrap180(b.lon_deg - d.lon)) <= 1e-9);
+    CHECK(std::fabs(wrap180(b.track_deg - d.azi)) <= 1e-9);
+  });
   CHECK(straight >= 4);
 }
 
@@ -174,29 +186,19 @@ TEST_CASE("interpolated positions on a leg are within 5 µm of GeographicLib's",
     FlightPlan p = plan_of(c.dep, c.dest, 330);
     for (std::size_t i = 0; i < c.via.size(); ++i) p.route.push_back(wpt("V" + std::to_string(i), c.via[i]));
     const Route r(p, globals(), std::vector<TurnPlan>(p.route.size(), TurnPlan{230.0, 10000.0, false, 200.0}));
-    const auto& sg = r.segments();
     double worst_m = 0.0, worst_deg = 0.0, worst_track = 0.0;
-    int straight = 0;
-    for (std::size_t i = 0; i < sg.size(); ++i) {
-      if (sg[i].radius_m > 0) continue;
-      ++straight;
-      const int k = static_cast<int>(i);
-      const PathPoint a = r.position(k, sg[i].s0_m);
-      for (int j = 0; j <= 400; ++j) {
-        const double s = sg[i].s0_m + (j + 0.5 * std::sin(j)) / 401.0 * (sg[i].s1_m - sg[i].s0_m);
-        const PathPoint b = r.position(k, s);
-        double lat, lon, azi;
-        wgs84().Direct(a.lat_deg, a.lon_deg, a.track_deg, s - sg[i].s0_m, lat, lon, azi);
-        worst_m = std::max(worst_m, distance_m(b.lat_deg, b.lon_deg, lat, lon));
-        worst_deg = std::max({worst_deg, std::fabs(b.lat_deg - lat), std::fabs(wrap180(b.lon_deg - lon))});
-        worst_track = std::max({worst_track, std::fabs(wrap180(b.track_deg - azi)),
-                                std::fabs(wrap180(r.track_rad(k, s) / units::deg - azi))});
-        REQUIRE(b.lon_deg >= -180.0);
-        REQUIRE(b.lon_deg <= 180.0);
-        REQUIRE(b.track_deg >= 0.0);
-        REQUIRE(b.track_deg < 360.0);
-      }
-    }
+    std::vector<double> at;
+    for (int j = 0; j <= 400; ++j) at.push_back((j + 0.5 * std::sin(j)) / 401.0);
+    const int straight = for_leg_points(r, at, [&](int k, double s, const PathPoint& b, const Direct& d) {
+      worst_m = std::max(worst_m, distance_m(b.lat_deg, b.lon_deg, d.lat, d.lon));
+      worst_deg = std::max({worst_deg, std::fabs(b.lat_deg - d.lat), std::fabs(wrap180(b.lon_deg - d.lon))});
+      worst_track = std::max({worst_track, std::fabs(wrap180(b.track_deg - d.azi)),
+                              std::fabs(wrap180(r.track_rad(k, s) / units::deg - d.azi))});
+      REQUIRE(b.lon_deg >= -180.0);
+      REQUIRE(b.lon_deg <= 180.0);
+      REQUIRE(b.track_deg >= 0.0);
+      REQUIRE(b.track_deg < 360.0);
+    });
     INFO(c.name << ": " << straight << " legs, worst " << worst_m << " m, " << worst_deg << "°, track " << worst_track << "°");
     CHECK(straight >= 1);
     CHECK(worst_m <= 5e-6);

@@ -322,11 +322,19 @@ inline std::string landing_jump_note(const TodBracket& br, double miss_m) {
   return buf;
 }
 
+/// Smallest slope of the landing distance in the top of descent that a secant before the bracket
+/// trusts (below it: a step of the miss, slope 1). Near the top of climb of a short leg the landing
+/// moves 0.2 m per metre of TOD (J2M 120 NM at FL221, test
+/// `tod_solve_secant_trusts_the_small_slope_near_the_top_of_climb`); a step of the miss there creeps
+/// 20 % closer per trial.
+inline constexpr double kMinSecantSlope = 0.05;
+
 /// The next top of descent of a solve from the last trial (t, f) and the one before (t0, f0): inside a
 /// closed bracket the secant of its ends (regula falsi), or its midpoint after a trial that did not
 /// halve it, or once it is narrower than kLandingTol with both ends missing by more (a jump of the
 /// landing point, not a slope); before one, the secant of the last two (the landing distance grows
-/// with the TOD almost one for one), not before the top of climb.
+/// with the TOD almost one for one; a slope below kMinSecantSlope is taken as one), not before the
+/// top of climb.
 inline double next_tod(TodBracket& br, double t0, double f0, double t, double f, double toc_m) {
   if (br.closed()) {
     const double w = br.width(), lo = std::min(br.t_short, br.t_long), hi = std::max(br.t_short, br.t_long);
@@ -339,7 +347,7 @@ inline double next_tod(TodBracket& br, double t0, double f0, double t, double f,
     return 0.5 * (lo + hi);
   }
   const double slope = (t != t0 && f != f0) ? (f - f0) / (t - t0) : 1.0;
-  return std::max(toc_m, t - f / (std::fabs(slope) > 0.2 ? slope : 1.0));
+  return std::max(toc_m, t - f / (std::fabs(slope) > kMinSecantSlope ? slope : 1.0));
 }
 
 /// Shortest move of the top of descent [m] over which a second estimate measures the slope of the
