@@ -329,6 +329,14 @@ inline std::string landing_jump_note(const TodBracket& br, double miss_m) {
 /// 20 % closer per trial.
 inline constexpr double kMinSecantSlope = 0.05;
 
+/// The secant of a solve through (t0, f0) and (t, f): the top of descent where the landing miss
+/// would be zero, the slope taken as one where it is unknown or below kMinSecantSlope in size, not
+/// before the top of climb.
+inline double secant_tod(double t0, double f0, double t, double f, double toc_m) {
+  const double slope = (t != t0 && f != f0) ? (f - f0) / (t - t0) : 1.0;
+  return std::max(toc_m, t - f / (std::fabs(slope) > kMinSecantSlope ? slope : 1.0));
+}
+
 /// The next top of descent of a solve from the last trial (t, f) and the one before (t0, f0): inside a
 /// closed bracket the secant of its ends (regula falsi), or its midpoint after a trial that did not
 /// halve it, or once it is narrower than kLandingTol with both ends missing by more (a jump of the
@@ -346,8 +354,7 @@ inline double next_tod(TodBracket& br, double t0, double f0, double t, double f,
     br.ref_width = w, br.stalls = 0;  // the midpoint halves it
     return 0.5 * (lo + hi);
   }
-  const double slope = (t != t0 && f != f0) ? (f - f0) / (t - t0) : 1.0;
-  return std::max(toc_m, t - f / (std::fabs(slope) > kMinSecantSlope ? slope : 1.0));
+  return secant_tod(t0, f0, t, f, toc_m);
 }
 
 /// Shortest move of the top of descent [m] over which a second estimate measures the slope of the
@@ -358,17 +365,16 @@ inline constexpr double kSlopeBase = 10.0;
 /// by a second estimate from `t`: the landing distance grows with the top of descent a little less
 /// than one for one (the cruise flown in between burns fuel, and a lighter aircraft descends in a
 /// shorter distance: J2M FL350, 2 m over 790 m), and the two estimates give that slope; the
-/// estimates' step barely changes it (their misses differ from an exact trial's alike). A slope not
-/// in [0.2, 5], or a second estimate that fails, leaves `t`.
+/// estimates' step barely changes it (their misses differ from an exact trial's alike): the secant
+/// of the two (secant_tod(), as the exact trials' before a bracket). A second estimate that fails
+/// leaves `t`.
 inline double corrected_by_second_estimate(DescentTrials& trials, double t, double t_est, double f_est, double step,
                                            double distance_m, double toc_m) {
   try {
-    const double f = trials.descend(t, nullptr, HUGE_VAL, step).dist_m - distance_m;
-    const double slope = (f - f_est) / (t - t_est);
-    if (slope >= 0.2 && slope <= 5.0) return std::max(toc_m, t - f / slope);
+    return secant_tod(t_est, f_est, t, trials.descend(t, nullptr, HUGE_VAL, step).dist_m - distance_m, toc_m);
   } catch (const PredictionError&) {
+    return t;
   }
-  return t;
 }
 
 /// The top of descent that lands within kLandingAim of `distance_m` (or the nearest trial, within
