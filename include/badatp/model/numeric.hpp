@@ -39,6 +39,13 @@
 #undef BADATP_ALWAYS_INLINE
 #define BADATP_ALWAYS_INLINE __forceinline
 #endif
+/// Inline every call inside the function (GCC, Clang; elsewhere nothing): the fleet kernel's gather,
+/// whose visits of the coefficients fold to fixed copies only when inlined whole.
+#if defined(__GNUC__) || defined(__clang__)
+#define BADATP_FLATTEN __attribute__((flatten))
+#else
+#define BADATP_FLATTEN
+#endif
 
 
 /// The numeric layer: element-wise operations over a number type (double, or an Eigen column

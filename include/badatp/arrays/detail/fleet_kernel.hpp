@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -142,7 +143,7 @@ class FleetKernel {
     Rates<Block> k[4];
     set_mode_query<P, L>(q_, b_, laws_of(md_), md_.config, 1.0, h0_);  // the mode's part of the query, once a chunk
     rk4_stages(Vars<Block>{h0_, x0_, v0_, m0_}, dt, [&](int s, const Vars<Block>& y, double, Rates<Block>& r) {
-      stage<P, L, E, Cached>(lanes, idx, n, s, y, spd, r);
+      stage<P, L, E, Cached>(lanes, idx, s, y, spd, r);
     }, k);
     const Block dm = rk4_increment(dt, k, &Rates<Block>::dm);
     End e{Block(h0_ + rk4_increment(dt, k, &Rates<Block>::dh)), Block(x0_ + rk4_increment(dt, k, &Rates<Block>::dx)),
@@ -181,7 +182,7 @@ class FleetKernel {
   /// cache's at stage 0; in level flight the start's throughout), the speeds flown (the cache's, or
   /// in level flight at a constant law the first stage's), the point composition, the wind.
   template <Phase P, SpeedLaw L, EngineType E, bool Cached>
-  void stage(const std::vector<FleetLane>& lanes, const int* idx, int n, int s, const Vars<Block>& y,
+  void stage(const std::vector<FleetLane>& lanes, const int* idx, int s, const Vars<Block>& y,
              generic::Speeds<Block>& spd, Rates<Block>& r) {
     constexpr bool constant = constant_speed(L);
     constexpr bool level = P == Phase::Cruise;
@@ -201,7 +202,7 @@ class FleetKernel {
     r.dx = sv.gs_air;
     r.dv = sv.f.dv_dt;
     r.dm = -sv.f.fuel_kgps;
-    wind(lanes, idx, n, y.h, y.x, r.dx);
+    wind(lanes, idx, y.h, y.x, r.dx);
   }
 
   /// Scatter the steps taken into the state arrays, with what the next step starts from (the air, the
@@ -251,15 +252,16 @@ class FleetKernel {
   }
 
   /// Gather a chunk's coefficients (those phase P reads), flight facts, band and mode, state, and
-  /// (Cached) the cache.
+  /// (Cached) the cache; note the lanes with a wind.
   template <Phase P, bool Cached>
-  void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
+  BADATP_FLATTEN void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
     constexpr std::uint64_t read = coefficients_read<P>();
     resize<Cached>(n);
     int field = 0;
     generic::for_each_coefficient(k_, generic::Coefficients<double>{}, [&field](Block& d, const double&) {
       if (!(read >> field++ & 1u)) d.setConstant(std::nan(""));
     });
+    n_windy_ = 0;
     constexpr int kAhead = 4;  // lanes prefetched ahead: a group's lanes are spread over the fleet
     for (int j = 0; j < std::min(n, kAhead); ++j) prefetch(lanes[static_cast<std::size_t>(idx[j])]);
     for (int j = 0; j < n; ++j) {
@@ -278,6 +280,7 @@ class FleetKernel {
       tod_[j] = st.tod_m[i];
       limit_[j] = l.limit_m;
       config0_[j] = st.config[i];
+      if (l.vectors || l.wind) windy_[static_cast<std::size_t>(n_windy_++)] = j;
       if constexpr (Cached) {
         c_air_.T[j] = l.air.T, c_air_.p[j] = l.air.p, c_air_.rho[j] = l.air.rho, c_air_.a[j] = l.air.a;
         c_spd_.vtas[j] = l.speed.vtas, c_spd_.vcas[j] = l.speed.vcas, c_spd_.mach[j] = l.speed.mach;
@@ -304,15 +307,16 @@ class FleetKernel {
 
   /// The ground speed from V cos γ at altitude h and path distance x: the wind triangle for the
   /// aircraft with wind vectors on a path (at the track of the lane's segment there, as evaluate()),
-  /// plus the tailwind of those with a wind profile.
-  static void wind(const std::vector<FleetLane>& lanes, const int* idx, int n, const Block& h, const Block& x, Block& gs) {
-    for (int j = 0; j < n; ++j) {
+  /// plus the tailwind of those with a wind profile (the chunk's lanes with a wind: gather()).
+  void wind(const std::vector<FleetLane>& lanes, const int* idx, const Block& h, const Block& x, Block& gs) const {
+    for (int w = 0; w < n_windy_; ++w) {
+      const int j = windy_[static_cast<std::size_t>(w)];
       const FleetLane& l = lanes[static_cast<std::size_t>(idx[j])];
       if (l.vectors) {
-        const WindVector w = l.vectors->at(h[j]);
-        gs[j] = wind_ground_speed(gs[j], l.path->track_rad(l.mode.segment, x[j]), w.east_mps, w.north_mps);
+        const WindVector v = l.vectors->at(h[j]);
+        gs[j] = wind_ground_speed(gs[j], l.path->track_rad(l.mode.segment, x[j]), v.east_mps, v.north_mps);
       }
-      if (const WindProfile* w = l.wind) gs[j] += w->at(h[j]);
+      if (const WindProfile* p = l.wind) gs[j] += p->at(h[j]);
     }
   }
 
@@ -338,6 +342,8 @@ class FleetKernel {
   generic::Speeds<Block> c_spd_{};
   Block c_cas_;
   generic::PointQuery<Block, Mask, double, bool> q_{};  ///< the chunk's query (stage_query(), move_stage_query())
+  std::array<int, kChunk> windy_{};  ///< the chunk's elements whose lane has a wind (the first n_windy_)
+  int n_windy_ = 0;
 };
 
 }  // namespace badatp::detail

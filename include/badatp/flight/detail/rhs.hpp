@@ -218,7 +218,10 @@ T ground_speed_still_air(const T& vtas, const T& rocd_mps) {
 template <Phase P, SpeedLaw L, EngineType E, class Num, class T, class C, class M, class B, class S>
 StageValues<T> stage_values(const generic::Coefficients<C>& k, const generic::PointQuery<T, M, B, S>& q) {
   StageValues<T> r{generic::point_control<P, L, E, Num, generic::Control::Flight>(k, q, *q.air, *q.speed), T()};
-  r.gs_air = ground_speed_still_air<Num>(q.speed->vtas, r.f.rocd_mps);
+  // In cruise the rate of climb is exactly 0 (level flight), so V cos γ is V itself: the same bits
+  // as V·sqrt(1 − 0²) for every TAS > 0, without the division and the root.
+  if constexpr (P == Phase::Cruise) r.gs_air = q.speed->vtas;
+  else r.gs_air = ground_speed_still_air<Num>(q.speed->vtas, r.f.rocd_mps);
   return r;
 }
 
