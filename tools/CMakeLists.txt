@@ -62,3 +62,10 @@ if(BADATP_HAS_MARCH_NATIVE)
   target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} -march=native -Wno-maybe-uninitialized)
 endif()
 target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})
+
+# badatp-bench's flights and fleet step a fixed number of times, for counting their instructions
+# under callgrind (tools/count-instructions.sh; README "Speed"): not a benchmark of time.
+add_executable(badatp-instructions instruction_counts.cpp)
+target_link_libraries(badatp-instructions PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11)
+target_compile_definitions(badatp-instructions PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(badatp-instructions PRIVATE ${BADATP_WARNINGS})

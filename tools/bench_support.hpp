@@ -1,14 +1,17 @@
-// Timing and the fleet traffic of badatp-bench (benchmark.cpp) and badatp-bench-native
-// (bench_native.cpp, the same measurements compiled with -march=native).
+// Timing, the fleet traffic and the flights of badatp-bench (benchmark.cpp), badatp-bench-native
+// (bench_native.cpp, the same measurements compiled with -march=native) and badatp-instructions
+// (instruction_counts.cpp, the same work counted in instructions).
 #pragma once
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <vector>
 
 #include "badatp/arrays.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
 
 namespace badatp::tools {
 
@@ -69,25 +72,39 @@ struct FleetFigures {
   double vectorised = 0, bytes = 0;
 };
 
-/// One fleet step of N mixed aircraft (the given models), per aircraft-step, with the fleet of policy
-/// Num. The fleet is built as traffic arrives: N/60 departures a minute for an hour (400 NM flights),
-/// so the measured steps mix climbs, cruises, descents and approaches as a sector's traffic does.
+/// The benchmark's traffic for a fleet of policy Num: N/60 departures a minute for an hour (all the
+/// given models, FL200–FL340 or FL90 for a piston, 400 NM flights), each minute stepped at 1 s, so
+/// that the fleet then mixes climbs, cruises, descents and approaches as a sector's traffic does.
+/// The fleet references the intents and the environment: a Traffic stays where it was built.
+template <class Num>
+struct Traffic {
+  FlightEnvironment env;
+  std::vector<Intent> intents;
+  BasicFleet<Num> fleet;
+  Traffic(const std::vector<AircraftModel>& models, const Globals& gl, int n)
+      : intents(static_cast<std::size_t>(n)), fleet(static_cast<std::size_t>(n)) {
+    std::mt19937 rng(7);
+    for (int minute = 0, added = 0; minute < 60; ++minute) {
+      for (const int until = n * (minute + 1) / 60; added < until; ++added) {
+        const auto& ac = models[rng() % models.size()];
+        Intent& in = intents[static_cast<std::size_t>(added)];
+        in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
+        in.distance_m = 400 * units::nm;
+        fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
+      }
+      for (int k = 0; k < 60; ++k) fleet.step(1.0);
+    }
+  }
+  Traffic(const Traffic&) = delete;
+  Traffic& operator=(const Traffic&) = delete;
+};
+
+/// One fleet step of N mixed aircraft (the given models, Traffic), per aircraft-step, with the fleet
+/// of policy Num.
 template <class Num>
 FleetFigures fleet_traffic(const std::vector<AircraftModel>& models, const Globals& gl, int n, double budget) {
-  const FlightEnvironment env;
-  std::vector<Intent> intents(static_cast<std::size_t>(n));
-  BasicFleet<Num> fleet(static_cast<std::size_t>(n));
-  std::mt19937 rng(7);
-  for (int minute = 0, added = 0; minute < 60; ++minute) {
-    for (const int until = n * (minute + 1) / 60; added < until; ++added) {
-      const auto& ac = models[rng() % models.size()];
-      Intent& in = intents[static_cast<std::size_t>(added)];
-      in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 90 : 200 + 20.0 * static_cast<double>(rng() % 8));
-      in.distance_m = 400 * units::nm;
-      fleet.add(ac, gl, in, env, initial_state(ac, gl, in, env, 300 * units::nm));
-    }
-    for (int k = 0; k < 60; ++k) fleet.step(1.0);
-  }
+  Traffic<Num> traffic(models, gl, n);
+  BasicFleet<Num>& fleet = traffic.fleet;
   FleetFigures r;
   const auto before = fleet.stats();
   r.step = measure([&] { fleet.step(1.0); }, n, budget, kMinSamplesMission);
@@ -98,6 +115,31 @@ FleetFigures fleet_traffic(const std::vector<AircraftModel>& models, const Globa
   r.bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) +
                                 BasicFleet<Num>::bytes_per_aircraft());
   return r;
+}
+
+/// The intent of row 4's J2M flight: FL350, no reduced power (as pyBADA's TCL mission), the total
+/// distance set (three corrections) so that the cruise is 300 NM.
+inline Intent mission_intent(const AircraftModel& j2m, const Globals& gl) {
+  Intent in;
+  in.cruise_h_m = units::fl_to_m(350);
+  in.reduced_power = false;
+  in.distance_m = 600 * units::nm;
+  Prediction p0 = predict(j2m, gl, in);
+  in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
+  for (int it = 0; it < 3; ++it) {
+    p0 = predict(j2m, gl, in);
+    in.distance_m += 300 * units::nm - p0.cruise.distance_m;
+  }
+  return in;
+}
+
+/// The flight plan of row 4's route flights: data/flight_plans/a306-route.json (10 waypoints) under
+/// `source_dir`, flown by J2M at its reference mass.
+inline FlightPlan j2m_route_plan(const std::filesystem::path& source_dir) {
+  FlightPlan plan = read_flight_plan(source_dir / "data/flight_plans/a306-route.json").plan;
+  plan.aircraft = "J2M";
+  plan.mass_kg = -1;
+  return plan;
 }
 
 /// The full climb point over 10,000 conditions in one batch of policy Num, per condition.

@@ -107,12 +107,7 @@ std::vector<AircraftModel> demo_models(const Database& db) {
 }
 
 /// data/flight_plans/a306-route.json (10 waypoints), flown by J2M at its reference mass.
-FlightPlan j2m_route_plan() {
-  FlightPlan plan = read_flight_plan(fs::path(BADATP_SOURCE_DIR) / "data/flight_plans/a306-route.json").plan;
-  plan.aircraft = "J2M";
-  plan.mass_kg = -1;
-  return plan;
-}
+FlightPlan j2m_route_plan() { return tools::j2m_route_plan(BADATP_SOURCE_DIR); }
 
 /// (1) scalar point: atmosphere + CAS->TAS, and the full climb point (thrust, drag, ESF, ROCD, fuel).
 std::vector<Row> scalar_point_rows(const AircraftModel& j2m, const Globals& gl, double budget) {
@@ -196,17 +191,7 @@ std::vector<Row> table_rows(const Database& db, const AircraftModel& j2m, const 
 /// pyBADA's TCL mission), and the same flight in one pass with its top of descent given (the TCL
 /// composes its segments the same way: no search for the top of descent). `mission`: the flight.
 std::vector<Row> mission_rows(const AircraftModel& j2m, const Globals& gl, double budget, Prediction& mission) {
-  // The total distance is set so that the cruise is 300 NM.
-  Intent in;
-  in.cruise_h_m = units::fl_to_m(350);
-  in.reduced_power = false;
-  in.distance_m = 600 * units::nm;
-  Prediction p0 = predict(j2m, gl, in);
-  in.distance_m = p0.climb.distance_m + 300 * units::nm + p0.descent.distance_m;
-  for (int it = 0; it < 3; ++it) {
-    p0 = predict(j2m, gl, in);
-    in.distance_m += 300 * units::nm - p0.cruise.distance_m;
-  }
+  const Intent in = tools::mission_intent(j2m, gl);  // (the cruise is 300 NM)
   const auto flight = [&] {
     mission = predict(j2m, gl, in);
     g_sink = g_sink + mission.samples.back().fuel_kg;

@@ -9,7 +9,7 @@
 set -euo pipefail
 
 PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libfmt-dev libcli11-dev nlohmann-json3-dev libgeographiclib-dev libeccodes-dev python3 python3-pip python3-venv python3-dev
-          doxygen)
+          doxygen valgrind)
 # Optional group for the fuzz stage (Debian 12: clang 14; libFuzzer and the sanitizer runtimes).
 FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 

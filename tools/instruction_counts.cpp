@@ -1,0 +1,139 @@
+// badatp-instructions: a fixed amount of one row's work of badatp-bench, for counting its machine
+// instructions under valgrind's callgrind (tools/count-instructions.sh). Shared machines time the
+// same code 1.3× apart within an hour; instruction counts do not move, so they decide between two
+// versions of a change. The work runs inside badatp_counted(), the only function callgrind collects
+// in (--collect-atstart=no --toggle-collect=badatp_counted): the set-up (loading the models, building
+// the fleet's traffic or the route) is not counted. Prints the row, the units of work done (flights
+// or aircraft-steps) and a hash of every number the work produced, so that two versions are also
+// seen to give the same bits, or not.
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "badatp/arrays.hpp"
+#include "badatp/lateral/route_prediction.hpp"
+#include "badatp/loader.hpp"
+#include "bench_support.hpp"
+#include "cli.hpp"
+#include "tool_support.hpp"
+
+using namespace badatp;
+
+namespace {
+
+/// FNV-1a over the bytes of doubles.
+struct Hash {
+  std::uint64_t h = 1469598103934665603ULL;
+  void add(double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h = (h ^ b) * 1099511628211ULL;
+  }
+  void add(const Prediction& p) {
+    for (const Sample& s : p.samples)
+      for (double v : {s.t_s, s.dist_m, s.h_m, s.vtas, s.vcas, s.mass_kg, s.fuel_kg, s.thrust_N, s.drag_N, s.esf,
+                       s.rocd_mps, s.lat_deg, s.lon_deg, static_cast<double>(s.flags), static_cast<double>(s.phase)})
+        add(v);
+    add(p.tod_dist_m);
+  }
+};
+
+}  // namespace
+
+/// The counted work: `repeat` calls of `work`. Not inlined, with C linkage: callgrind's
+/// --toggle-collect names it.
+#if defined(__GNUC__) || defined(__clang__)
+#define BADATP_NOINLINE __attribute__((noinline))
+#else
+#define BADATP_NOINLINE
+#endif
+extern "C" BADATP_NOINLINE void badatp_counted(const std::function<void()>* work, int repeat) {
+  for (int i = 0; i < repeat; ++i) (*work)();
+}
+
+/// The set-up of every row (not counted) and the work of one: `work` does it once, adding to `units`
+/// the flights or aircraft-steps done; the hash covers the last prediction or the fleet's state.
+struct Rows {
+  Rows(const Database& db, const std::string& row, int fleet_n)
+      : gl(db.globals()), j2m(db.load("J2M___")), mission(tools::mission_intent(j2m, gl)), one(mission),
+        plan(tools::j2m_route_plan(BADATP_SOURCE_DIR)) {
+    one.tod_distance_m = predict(j2m, gl, mission).tod_dist_m;
+    apply_flight_plan(plan, Intent{}, FlightEnvironment{}, in, env);
+    route = std::make_unique<Route>(build_route(j2m, gl, plan, in, env));
+    straight = in;
+    straight.distance_m = route->length();
+    if (row == "fleet") {
+      for (const auto& m : db.models()) models.push_back(db.load(m.stem));
+      traffic = std::make_unique<tools::Traffic<num::Exact>>(models, gl, fleet_n);
+    }
+    const auto flight = [this](std::function<Prediction()> f) {
+      return std::function<void()>([this, f] {
+        last = f();
+        units += 1;
+      });
+    };
+    if (row == "mission") work = flight([this] { return predict(j2m, gl, mission); });
+    if (row == "one-pass") work = flight([this] { return predict(j2m, gl, one); });
+    if (row == "route-built") work = flight([this] { return predict(j2m, gl, plan); });
+    if (row == "route-flown") work = flight([this] { return predict(j2m, gl, *route, in, env); });
+    if (row == "no-route") work = flight([this] { return predict(j2m, gl, straight, env); });
+    if (row == "fleet") work = [this] { step_fleet(); };
+  }
+  void step_fleet() {
+    Fleet& fl = traffic->fleet;
+    const auto before = fl.stats();
+    fl.step(1.0);
+    const auto after = fl.stats();
+    units += static_cast<double>(after.vectorised + after.scalar - before.vectorised - before.scalar);
+  }
+  std::uint64_t hash() const {
+    Hash h;
+    if (!traffic) {
+      h.add(last);
+      return h.h;
+    }
+    const Fleet& fl = traffic->fleet;
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(fl.size()); ++i)
+      for (double v : {fl.t_s[i], fl.dist_m[i], fl.h_m[i], fl.vtas[i], fl.mass_kg[i], fl.fuel_kg[i]}) h.add(v);
+    return h.h;
+  }
+
+  Globals gl;
+  AircraftModel j2m;
+  Intent mission, one, in, straight;
+  FlightPlan plan;
+  FlightEnvironment env;
+  std::unique_ptr<Route> route;
+  std::vector<AircraftModel> models;
+  std::unique_ptr<tools::Traffic<num::Exact>> traffic;
+  std::function<void()> work;
+  Prediction last;
+  double units = 0;
+};
+
+int main(int argc, char** argv) {
+  CLI::App app{"badatp-instructions: one row of badatp-bench's work, a fixed number of times, for callgrind "
+               "(tools/count-instructions.sh)", "badatp-instructions"};
+  std::string dir, row;
+  int repeat = 2, fleet_n = 10000;
+  app.add_option("--bada-dir", dir, "EUROCONTROL's BADA 3 demo dataset (from the pybada wheel)")->required();
+  app.add_option("--row", row, "the work: mission (J2M FL350, 300 NM cruise, TOD solved), one-pass (the same, "
+                 "TOD given), route-built (a306-route.json built and flown), route-flown (on the built route), "
+                 "no-route (the path's length without a route), fleet (one step of the benchmark's traffic)")
+      ->required()
+      ->check(CLI::IsMember({"mission", "one-pass", "route-built", "route-flown", "no-route", "fleet"}));
+  app.add_option("--repeat", repeat, "how many times the work is done")->check(tools::positive_number());
+  app.add_option("--fleet", fleet_n, "aircraft in the fleet's traffic")->check(tools::positive_number());
+  return tools::run_tool(app, argc, argv, [&] {
+    const Database db = tools::open_bada_dir(dir);
+    Rows rows(db, row, fleet_n);
+    badatp_counted(&rows.work, repeat);
+    std::printf("%s\n", fmt::format("row={} repeat={} units={:.0f} hash={:016x}", row, repeat, rows.units, rows.hash()).c_str());
+    return 0;
+  });
+}
