@@ -822,6 +822,57 @@ TEST_CASE("a Mach limit below the schedule's crossover is flown as a Mach (the c
   CHECK(pr.misses.empty());
 }
 
+// The route is rebuilt from the flight on it until its turn radii settle. On eddf-lfpg.json the
+// radius of the holding at BANOX follows a speed that moves with the path's length (the holding's
+// laps are in it): 3.9 km from the flight over the geodesic distance, then 8.8 and 9.5 km, and two
+// routes (the count before) left it 687 m (7 %) off the speeds flown on it and the path 12 km short. a306-route.json
+// settles in two (3 m of 8 km), so its route is the two-route one, bit for bit.
+// Fails when: the rebuilding stops at `iterations` whatever the radii did, stops on an unsettled
+// radius, or builds more routes than needed where two settle.
+TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
+  const auto plan_of = [](const char* file) {
+    return read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
+  };
+  // How far one more rebuilding moves the turn radii of route r (relative): 0 for a settled route.
+  const auto moved_by_one_more = [](const FlightPlan& p, const Intent& in, const FlightEnvironment& en, const Route& r) {
+    RouteOptions o;
+    const detail::RouteFlight f(a306(), globals(), in, en, 1.0, o.start, o.speeds_dt_s);
+    const double wind = detail::turn_wind_mps(o, en, p, detail::geodesic_flight(f, p));
+    RouteOptions one;
+    one.iterations = one.max_iterations = 2;
+    return detail::radius_change(r, detail::iterate_route(f, p, r, one, wind));
+  };
+  RouteOptions settled, two;
+  settled.descent_constraints = two.descent_constraints = false;
+  two.max_iterations = 2;  // the rule before: two routes, settled or not
+  {
+    const FlightPlan p = plan_of("eddf-lfpg.json");
+    Intent in;
+    FlightEnvironment en;
+    apply_flight_plan(p, {}, {}, in, en);
+    const Route r = build_route(a306(), globals(), p, in, en, 1.0, settled), r2 = build_route(a306(), globals(), p, in, en, 1.0, two);
+    const double now = moved_by_one_more(p, in, en, r), before = moved_by_one_more(p, in, en, r2);
+    INFO("eddf-lfpg: one more rebuilding moves a radius by " << now << " (settled) and " << before << " (two routes); paths "
+                                                            << r.length() << " and " << r2.length() << " m");
+    CHECK(now <= settled.radius_tolerance);
+    CHECK(before > 0.05);
+    CHECK(r.length() - r2.length() > 10e3);
+  }
+  {
+    const FlightPlan p = plan_of("a306-route.json");
+    Intent in;
+    FlightEnvironment en;
+    apply_flight_plan(p, {}, {}, in, en);
+    const Route r = build_route(a306(), globals(), p, in, en, 1.0, settled), r2 = build_route(a306(), globals(), p, in, en, 1.0, two);
+    REQUIRE(r.segments().size() == r2.segments().size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < r.segments().size(); ++i)
+      differ += r.segments()[i].radius_m != r2.segments()[i].radius_m || r.segments()[i].s1_m != r2.segments()[i].s1_m;
+    CHECK(differ == 0);
+    CHECK(moved_by_one_more(p, in, en, r) <= settled.radius_tolerance);
+  }
+}
+
 // The flights that give the turn radii their speeds fly in 10 s steps (RouteOptions::speeds_dt_s):
 // against 1 s ones the A306's radii move by 30 mm at most on a306-route.json (the coarse flight's top
 // of descent is solved in its own steps), the turns' ends by 1.8 mm; on eddf-lfpg.json,

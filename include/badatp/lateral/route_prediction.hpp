@@ -5,8 +5,9 @@
 ///
 /// The turn radii depend on the speed at each turn and the speed on the profile: the route is first
 /// built with the speeds of a flight over the waypoints' geodesic distance, then rebuilt with the
-/// speeds of the flight on it (RouteOptions::iterations routes in all; the radius changes by less
-/// than a metre after the second).
+/// speeds of the flight on it, and again until the turn radii settle (RouteOptions::iterations routes
+/// at least, max_iterations at most; a306-route.json settles in two, within 3 m of 8 km, and the
+/// holding of eddf-lfpg.json in four).
 ///
 /// Constraints. At-or-below and at constraints of the first half of the path level the climb off
 /// (route.hpp). In the second half (the descent), an at-or-below or at constraint that the idle
@@ -39,7 +40,15 @@ namespace badatp {
 
 /// Options of a prediction on a route.
 struct RouteOptions {
-  int iterations = 2;  ///< routes built (≥ 1): the first from a flight over the geodesic distance
+  /// Routes built at least (≥ 1): the first from a flight over the geodesic distance, each next one
+  /// from the speeds of the flight on the route before.
+  int iterations = 2;
+  /// Routes built at most: beyond `iterations`, the route is rebuilt while a turn radius still moves
+  /// by more than `radius_tolerance` of itself from the route before (or the segments change): the
+  /// holding of eddf-lfpg.json, whose radius follows a speed that moves with the path's length (its
+  /// laps are in it), settles in four routes (3.9 → 8.8 → 9.5 km for the A306, the path 12 km longer).
+  int max_iterations = 6;
+  double radius_tolerance = 1e-3;  ///< relative change of every turn radius under which the rebuilding stops
   bool descent_constraints = true;  ///< move the descent earlier for at-or-below constraints of the descent
   /// The wind speed [m/s] the turn radii allow for; < 0: the largest of FlightEnvironment::wind_vectors
   /// plus, in a weather field, the field's largest at the waypoints (at the altitude and time a
@@ -376,14 +385,33 @@ inline double turn_wind_mps(const RouteOptions& opt, const FlightEnvironment& en
   return wind;
 }
 
-/// The route rebuilt until `iterations` routes are built in all, each with the turn plans of the
-/// flight on the one before.
-inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, int iterations, double wind) {
-  for (int it = 1; it < std::max(iterations, 1); ++it) {
+/// The largest relative change of a turn radius from route a to route b, |Δr|/max(r_a, r_b) over
+/// their segments; +inf where their segments differ in number or direction of turn.
+inline double radius_change(const Route& a, const Route& b) {
+  const std::vector<PathSegment>&sa = a.segments(), &sb = b.segments();
+  if (sa.size() != sb.size()) return HUGE_VAL;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    if (sa[i].turn != sb[i].turn) return HUGE_VAL;
+    const double r = std::max(sa[i].radius_m, sb[i].radius_m);
+    if (r > 0.0) worst = std::max(worst, std::fabs(sa[i].radius_m - sb[i].radius_m) / r);
+  }
+  return worst;
+}
+
+/// The route rebuilt, each time with the turn plans of the flight on the one before, until
+/// `opt.iterations` routes are built in all and the last rebuilding moved no turn radius by more than
+/// opt.radius_tolerance of itself, or opt.max_iterations routes are built.
+inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, const RouteOptions& opt, double wind) {
+  const int least = std::max(opt.iterations, 1), most = std::max(opt.max_iterations, least);
+  for (int built = 1; built < most; ++built) {
     const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step); });
     std::vector<double> at(plan.route.size());
     for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
-    r = Route(plan, f.gl, turn_plans(f.c, plan, p.samples, at), wind);
+    Route next(plan, f.gl, turn_plans(f.c, plan, p.samples, at), wind);
+    const bool settled = radius_change(r, next) <= opt.radius_tolerance;
+    r = std::move(next);
+    if (built + 1 >= least && settled) break;
   }
   return r;
 }
@@ -459,7 +487,7 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
   const detail::GeodesicFlight first = detail::geodesic_flight(f, plan);
   std::vector<TurnPlan> turns = detail::turn_plans(f.c, plan, first.samples, first.along);
   const double wind = detail::turn_wind_mps(opt, env, plan, first);
-  Route r = detail::iterate_route(f, plan, Route(plan, gl, turns, wind), opt.iterations, wind);
+  Route r = detail::iterate_route(f, plan, Route(plan, gl, turns, wind), opt, wind);
   if (opt.descent_constraints) detail::apply_descent_constraints(f, plan, r);
   return r;
 }
