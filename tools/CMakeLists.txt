@@ -44,28 +44,32 @@ if(BADATP_INSTALL)
   install(TARGETS trajectory-generator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
-add_executable(badatp-bench benchmark.cpp)
-target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11 Threads::Threads
-                      nlohmann_json::nlohmann_json)
-target_compile_definitions(badatp-bench PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The benchmarks (BADATP_BUILD_BENCHMARKS; the sanitizer preset leaves them out: they are run on
+# demand, in release builds, and no test but instructions_row_* runs them).
+if(BADATP_BUILD_BENCHMARKS)
+  # The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
+  add_executable(badatp-bench benchmark.cpp)
+  target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11 Threads::Threads
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(badatp-bench PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The batch and fleet rows again, compiled for this machine's vector width (-march=native), in an
-# executable of their own (mixing -march levels in one binary would break the one-definition rule
-# of the inline core); badatp-bench runs it and prints its figures.
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-march=native BADATP_HAS_MARCH_NATIVE)
-if(BADATP_HAS_MARCH_NATIVE)
-  add_executable(badatp-bench-native bench_native.cpp)
-  target_link_libraries(badatp-bench-native PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11)
-  # (-Wno-maybe-uninitialized: GCC 12 warns inside its own AVX-512 intrinsics that Eigen uses)
-  target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} -march=native -Wno-maybe-uninitialized)
+  # The batch and fleet rows again, compiled for this machine's vector width (-march=native), in an
+  # executable of their own (mixing -march levels in one binary would break the one-definition rule
+  # of the inline core); badatp-bench runs it and prints its figures.
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native BADATP_HAS_MARCH_NATIVE)
+  if(BADATP_HAS_MARCH_NATIVE)
+    add_executable(badatp-bench-native bench_native.cpp)
+    target_link_libraries(badatp-bench-native PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11)
+    # (-Wno-maybe-uninitialized: GCC 12 warns inside its own AVX-512 intrinsics that Eigen uses)
+    target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} -march=native -Wno-maybe-uninitialized)
+  endif()
+  target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})
+
+  # badatp-bench's flights and fleet step a fixed number of times, for counting their instructions
+  # under callgrind (tools/count-instructions.sh; README "Speed"): not a benchmark of time.
+  add_executable(badatp-instructions instruction_counts.cpp)
+  target_link_libraries(badatp-instructions PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11)
+  target_compile_definitions(badatp-instructions PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(badatp-instructions PRIVATE ${BADATP_WARNINGS})
 endif()
-target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})
-
-# badatp-bench's flights and fleet step a fixed number of times, for counting their instructions
-# under callgrind (tools/count-instructions.sh; README "Speed"): not a benchmark of time.
-add_executable(badatp-instructions instruction_counts.cpp)
-target_link_libraries(badatp-instructions PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11)
-target_compile_definitions(badatp-instructions PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_options(badatp-instructions PRIVATE ${BADATP_WARNINGS})
