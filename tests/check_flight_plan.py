@@ -60,6 +60,9 @@ def check_route(plan_path, csv_path, json_path, geojson_path, svg_path=None):
     assert len(d["samples"]) == len(rows), (len(d["samples"]), len(rows))
     assert list(d["samples"][0]) == header, list(d["samples"][0])
     assert abs(d["route_distance_nm"] - dists[-1]) <= 0.1, (d["route_distance_nm"], dists[-1])
+    # how the turn radii settled: at least the two routes of RouteOptions::iterations, within the tolerance
+    assert d["route_builds"] >= 2 and d["route_unsettled"] is False, (d["route_builds"], d["route_unsettled"])
+    assert 0 <= d["route_radius_change"] <= 1e-3, d["route_radius_change"]
     wpts = d["waypoints"]
     assert [w["name"] for w in wpts] == names, [w["name"] for w in wpts]
     for key in ("t_s", "dist_nm"):

@@ -827,8 +827,10 @@ TEST_CASE("a Mach limit below the schedule's crossover is flown as a Mach (the c
 // laps are in it): 3.9 km from the flight over the geodesic distance, then 8.8 and 9.5 km, and two
 // routes (the count before) left it 687 m (7 %) off the speeds flown on it and the path 12 km short. a306-route.json
 // settles in two (3 m of 8 km), so its route is the two-route one, bit for bit.
+// Route::settling() and the prediction record the routes built and the last change; an unsettled
+// route (two routes on eddf-lfpg) is flown, flagged and noted.
 // Fails when: the rebuilding stops at `iterations` whatever the radii did, stops on an unsettled
-// radius, or builds more routes than needed where two settle.
+// radius, builds more routes than needed where two settle, or an unsettled route is not reported.
 TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
   const auto plan_of = [](const char* file) {
     return read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
@@ -857,6 +859,23 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
     CHECK(now <= settled.radius_tolerance);
     CHECK(before > 0.05);
     CHECK(r.length() - r2.length() > 10e3);
+    CAPTURE(r.settling().routes, r.settling().radius_change, r2.settling().radius_change);
+    CHECK(r.settling().settled);
+    CHECK(r.settling().routes > 2);
+    CHECK(r.settling().routes <= settled.max_iterations);
+    CHECK(r.settling().radius_change <= settled.radius_tolerance);
+    CHECK(!r2.settling().settled);
+    CHECK(r2.settling().routes == 2);
+    CHECK(r2.settling().radius_change > 0.05);
+    const Prediction ok = predict(a306(), globals(), p, {}, {}, 1.0, settled), off = predict(a306(), globals(), p, {}, {}, 1.0, two);
+    CHECK(ok.route_builds == r.settling().routes);
+    CHECK(!ok.route_unsettled);
+    CHECK(ok.note.find("turn radii") == std::string::npos);
+    CHECK(off.route_builds == 2);
+    CHECK(off.route_unsettled);
+    CHECK(off.route_radius_change == r2.settling().radius_change);
+    INFO("note: " << off.note);
+    CHECK(off.note.find("turn radii not settled after 2 routes") != std::string::npos);
   }
   {
     const FlightPlan p = plan_of("a306-route.json");
@@ -870,6 +889,8 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
       differ += r.segments()[i].radius_m != r2.segments()[i].radius_m || r.segments()[i].s1_m != r2.segments()[i].s1_m;
     CHECK(differ == 0);
     CHECK(moved_by_one_more(p, in, en, r) <= settled.radius_tolerance);
+    CHECK(r.settling().routes == 2);
+    CHECK(r.settling().settled);
   }
 }
 

@@ -256,6 +256,10 @@ using Json = nlohmann::ordered_json;
 /// the constraints missed (by in ft for altitudes, kt for CAS, Mach for Mach; `unit` says which).
 void json_route(Json& doc, const Prediction& p) {
   doc["route_distance_nm"] = rounded(p.route_distance_m / units::nm, 4);
+  // (how the turn radii settled: routes built, the last rebuilding's relative change, null when one)
+  doc["route_builds"] = p.route_builds;
+  doc["route_radius_change"] = std::isfinite(p.route_radius_change) ? Json(p.route_radius_change) : Json(nullptr);
+  doc["route_unsettled"] = p.route_unsettled;
   Json wpts = Json::array();
   for (const auto& w : p.waypoints)
     wpts.push_back(Json{{"name", w.name},
@@ -696,9 +700,10 @@ void print_summary(const Prediction& p, const std::string& stem, const FlightPla
   std::cerr << fmt::format("{}: mass {:.0f} kg, cruise FL{:.0f}{}{}\n", stem, p.samples.front().mass_kg,
                            units::m_to_ft(p.cruise_h_m) / 100.0, p.ceiling_limited ? " (ceiling)" : "", lowered);
   if (plan)
-    std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM\n", plan->departure.name,
-                             plan->destination.name, p.waypoints.size(), plan->route.size(),
-                             p.route_distance_m / units::nm);
+    std::cerr << fmt::format("  route    {} to {}: {} of {} waypoints passed, path {:.1f} NM, {} routes built{}\n",
+                             plan->departure.name, plan->destination.name, p.waypoints.size(), plan->route.size(),
+                             p.route_distance_m / units::nm, p.route_builds,
+                             p.route_unsettled ? " (turn radii not settled)" : "");
   if (w) {
     std::string names;
     for (const auto& f : w->loaded.files) names += (names.empty() ? "" : ", ") + f;

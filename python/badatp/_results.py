@@ -116,7 +116,9 @@ class Prediction:
     landing_error_m [m]; level_lowered: the distance is too short for the requested level, the flight cruises at
     the highest flight level that fits (short_distance='adapt'; every sample has FLAG_LEVEL_LOWERED), and
     requested_cruise_h_m [m] the level asked for (NaN when not lowered); on a route: route_distance_m [m],
-    waypoints, holdings, misses (lists of dicts).
+    route_builds (routes built until the turn radii settled), route_radius_change (the last rebuilding's
+    largest relative change of a radius; NaN when one route was built), route_unsettled (still above
+    the tolerance after the most routes allowed: the note says so), waypoints, holdings, misses (lists of dicts).
     """
 
     def __init__(self, core: dict[str, Any]):
@@ -137,6 +139,9 @@ class Prediction:
         self.landing_error_m: float = core["landing_error_m"]
         self.on_route: bool = core["on_route"]
         self.route_distance_m: float = core["route_distance_m"]
+        self.route_builds: int = core["route_builds"]
+        self.route_radius_change: float = core["route_radius_change"]
+        self.route_unsettled: bool = core["route_unsettled"]
         self.waypoints: list[dict[str, Any]] = core["waypoints"]
         self.holdings: list[dict[str, Any]] = core["holdings"]
         self.misses: list[dict[str, Any]] = core["misses"]

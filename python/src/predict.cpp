@@ -122,6 +122,9 @@ nb::dict prediction_dict(const Prediction& p, bool route) {
   d["landing_error_m"] = p.landing_error_m;
   d["on_route"] = route;
   d["route_distance_m"] = p.route_distance_m;
+  d["route_builds"] = p.route_builds;
+  d["route_radius_change"] = p.route_radius_change;
+  d["route_unsettled"] = p.route_unsettled;
   nb::list wpts, holds, misses;
   for (const auto& w : p.waypoints) {
     nb::dict x;

@@ -59,6 +59,7 @@ void flight_records(const char* name, const Prediction& p, bool route) {
   for (double x : {p.toc_t_s, p.toc_dist_m, p.tod_t_s, p.tod_dist_m, p.cruise_h_m, p.climb.time_s, p.climb.distance_m,
                    p.climb.fuel_kg, p.cruise.time_s, p.cruise.distance_m, p.cruise.fuel_kg, p.descent.time_s,
                    p.descent.distance_m, p.descent.fuel_kg, p.landing_error_m, p.route_distance_m,
+                   static_cast<double>(p.route_builds), static_cast<double>(p.route_unsettled),
                    static_cast<double>(p.samples.size())})
     num(x);
   std::printf("\n");

@@ -13,7 +13,8 @@ from conftest import reference, tool
 
 PLAN = badatp.FLIGHT_PLANS_DIR / "eddf-lfpg.json"
 TOTALS = ("toc_t", "toc_dist", "tod_t", "tod_dist", "cruise_h", "climb_t", "climb_d", "climb_f", "cruise_t", "cruise_d",
-          "cruise_f", "descent_t", "descent_d", "descent_f", "landing_error", "route_distance", "n")
+          "cruise_f", "descent_t", "descent_d", "descent_f", "landing_error", "route_distance", "route_builds",
+          "route_unsettled", "n")
 SAMPLE_COLS = ("t_s", "dist_m", "h_m", "vcas", "vtas", "mass_kg", "fuel_kg", "thrust_N", "fuel_flow_kgps", "phase", "config")
 
 
@@ -25,7 +26,7 @@ def flight(recs, name):
 
 def check_equal(p, totals, rows, route=False):
     got = (p.toc.t_s, p.toc.dist_m, p.tod.t_s, p.tod.dist_m, p.cruise_h_m, *p.climb, *p.cruise, *p.descent,
-           p.landing_error_m, p.route_distance_m, len(p))
+           p.landing_error_m, p.route_distance_m, p.route_builds, p.route_unsettled, len(p))
     assert got == tuple(totals[k] for k in TOTALS)
     for k, col in enumerate(SAMPLE_COLS):
         np.testing.assert_array_equal(p.columns[col], rows[:, k], err_msg=col)
@@ -48,6 +49,8 @@ def test_predict_on_a_flight_plan_equals_the_cpp_core(ac):
     check_equal(p, *flight(recs, "plan"), route=True)
     assert p.on_route and [w["name"] for w in p.waypoints] == ["TOBAK", "KOPAG", "RESMI", "VEBEK", "BANOX"]
     assert p.holdings[0]["name"] == "BANOX" and p.holdings[0]["laps"] == 2
+    # (its holding's radius settles in more than the two routes of the minimum: Route::settling())
+    assert p.route_builds > 2 and not p.route_unsettled and 0 <= p.route_radius_change <= 1e-3
     # The same plan as a dict (and as a str path).
     d = json.loads(PLAN.read_text())
     np.testing.assert_array_equal(ac.predict(flight_plan=d).columns["lat_deg"], p.columns["lat_deg"])

@@ -143,6 +143,14 @@ struct Prediction {
   double landing_error_m = 0;     ///< landing distance − intended distance
   // On a route (empty without one).
   double route_distance_m = 0;    ///< length of the flown path (turns and holdings included) [m]
+  /// Routes built for the turn radii' speeds (Route::settling(): build_route() rebuilds the route from
+  /// the flight on it until no radius moves by more than RouteOptions::radius_tolerance); 0 without a route.
+  int route_builds = 0;
+  /// How far the last rebuilding moved a turn radius (relative; NaN: one route built, or none).
+  double route_radius_change = NAN;
+  /// The radii still moved by more than the tolerance after RouteOptions::max_iterations routes: the
+  /// turns are flown at radii from speeds that are not the ones on them (the note says by how much).
+  bool route_unsettled = false;
   /// A waypoint passed: at the turn's closest point for a fly-by, over it for a fly-over.
   struct Passage {
     std::string name;  ///< the waypoint's name

@@ -157,6 +157,19 @@ class Route : public Path {
 
   /// @return the flight plan the route was built from
   const FlightPlan& plan() const noexcept { return plan_; }
+  /// How build_route() settled the turn radii: the routes it built, how far the last rebuilding moved
+  /// a turn radius (the largest relative change; NaN when one route was built, +inf when the turns'
+  /// number or directions changed) and whether that was within RouteOptions::radius_tolerance.
+  struct Settling {
+    int routes = 1;                ///< routes built (1: the route of the plan as constructed)
+    double radius_change = NAN;    ///< the last rebuilding's largest relative change of a turn radius
+    bool settled = true;           ///< radius_change ≤ the tolerance (or one route asked for)
+  };
+  /// @return how the turn radii settled (a route constructed directly: one route, settled)
+  const Settling& settling() const noexcept { return settling_; }
+  /// Records how the turn radii settled (build_route() does).
+  /// @param s the routes built, the last change and whether it was within the tolerance
+  void set_settling(const Settling& s) noexcept { settling_ = s; }
   /// Distance along the path where waypoint i is passed [m] (NaN when not on the path, e.g. after a
   /// direct-to that skipped it).
   /// @param i waypoint index
@@ -699,6 +712,7 @@ class Route : public Path {
   std::vector<Geo> geo_;
   std::vector<double> passage_m_;
   std::vector<HoldSpan> holds_;
+  Settling settling_;
   double level_ = -1.0;        // the level the plan's steps start from
   bool cleared_level_ = false; // an altitude clearance replaced the plan's levels
   double limit_cas_ = HUGE_VAL, limit_mach_ = HUGE_VAL;  // speed limits cleared (limit_speed())

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -199,6 +200,22 @@ inline std::vector<TurnPlan> turn_plans(const Context& c, const FlightPlan& plan
   return t;
 }
 
+/// The route's Settling in a prediction on it, and a note when its turn radii did not settle.
+inline void record_settling(const Route& route, Prediction& pr) {
+  const Route::Settling& how = route.settling();
+  pr.route_builds = how.routes;
+  pr.route_radius_change = how.radius_change;
+  pr.route_unsettled = !how.settled;
+  if (!pr.route_unsettled) return;
+  char what[160];
+  if (std::isfinite(how.radius_change))
+    std::snprintf(what, sizeof what, "turn radii not settled after %d routes (the last rebuilding moved one by %.2g %%)",
+                  how.routes, 100.0 * how.radius_change);
+  else
+    std::snprintf(what, sizeof what, "turn radii not settled after %d routes (the last rebuilding changed the turns)", how.routes);
+  pr.note += (pr.note.empty() ? "" : "; ") + std::string(what);
+}
+
 /// A prediction on a path with the route's passages, holdings and constraint checks.
 inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
                                    const FlightEnvironment& env, double dt, const State* start = nullptr,
@@ -216,6 +233,7 @@ inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, c
     pr = predict_flight(f, dt);
   }
   pr.route_distance_m = route.length();
+  record_settling(route, pr);
   // The top of climb of a route: where the flight first holds a level that no constraint imposes
   // (a level-off at a climb constraint is not it).
   const auto toc = std::find_if(pr.samples.begin(), pr.samples.end(), [](const Sample& x) {
@@ -404,15 +422,19 @@ inline double radius_change(const Route& a, const Route& b) {
 /// opt.radius_tolerance of itself, or opt.max_iterations routes are built.
 inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, const RouteOptions& opt, double wind) {
   const int least = std::max(opt.iterations, 1), most = std::max(opt.max_iterations, least);
+  Route::Settling how;
   for (int built = 1; built < most; ++built) {
     const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step); });
     std::vector<double> at(plan.route.size());
     for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
     Route next(plan, f.gl, turn_plans(f.c, plan, p.samples, at), wind);
-    const bool settled = radius_change(r, next) <= opt.radius_tolerance;
+    how.routes = built + 1;
+    how.radius_change = radius_change(r, next);
+    how.settled = how.radius_change <= opt.radius_tolerance;
     r = std::move(next);
-    if (built + 1 >= least && settled) break;
+    if (built + 1 >= least && how.settled) break;
   }
+  r.set_settling(how);
   return r;
 }
 
