@@ -224,6 +224,10 @@ if(TARGET badatp-instructions)
     set_tests_properties(instructions_row_${row} PROPERTIES FIXTURES_REQUIRED demo_data
                          PASS_REGULAR_EXPRESSION "row=${row} repeat=1 units=[1-9][0-9]* hash=[0-9a-f]+\n")
   endforeach()
+  add_test(NAME instructions_same_bits
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:badatp-instructions> -DBADA_DIR=${BADATP_DEMO_PATH}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/instructions_same_bits.cmake)
+  set_tests_properties(instructions_same_bits PROPERTIES FIXTURES_REQUIRED demo_data)
   find_program(BADATP_VALGRIND valgrind)
   if(BADATP_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     add_test(NAME count_instructions_script
