@@ -229,6 +229,36 @@ def test_dask_equals_serial_for_workers_and_chunks(bada, cluster1, cluster2, tmp
     assert len(run(t, client=cluster2, chunk=1, **args).report["workers"]) == 2  # both workers took chunks
 
 
+# Fails when: the LocalCluster of run(workers=K) starts its workers with distributed's
+# MALLOC_TRIM_THRESHOLD_=65536 alone (which turns glibc's dynamic mmap threshold off: a prediction's
+# samples mapped and faulted in afresh each time, a fifth of the ensemble day's CPU time), also when an
+# earlier cluster left that value in os.environ, or when it overrides malloc settings the user made.
+def test_local_cluster_workers_keep_freed_memory(monkeypatch):
+    import dask
+    from badatp.ensemble import _run
+
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")  # as distributed's nannies leave it
+    monkeypatch.delenv("MALLOC_MMAP_THRESHOLD_", raising=False)
+    own = {}
+    try:
+        client, _ = _run._connect(None, None, 1, lambda s: None, own)
+        env = client.run(lambda: {k: os.environ.get(k) for k in _run.WORKER_MALLOC_ENVIRON})
+        assert list(env.values()) == [_run.WORKER_MALLOC_ENVIRON], env
+    finally:
+        for k in ("client", "cluster"):
+            if k in own:
+                own[k].close()
+    assert os.environ["MALLOC_TRIM_THRESHOLD_"] == "65536" and "MALLOC_MMAP_THRESHOLD_" not in os.environ
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "1000")
+    assert _run._worker_malloc_environ() == {}
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_")
+    assert _run._worker_malloc_environ() == _run.WORKER_MALLOC_ENVIRON
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": {"MALLOC_TRIM_THRESHOLD_": "1000"}}):
+        assert _run._worker_malloc_environ() == {}
+    monkeypatch.setenv("MALLOC_MMAP_THRESHOLD_", "4096")
+    assert _run._worker_malloc_environ() == {}
+
+
 def test_worker_killed_mid_run(bada, cluster2, tmp_path):
     """SIGKILL one worker process while chunks run: Dask reruns its chunks; the result is complete and
     identical to a serial run."""

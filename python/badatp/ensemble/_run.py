@@ -3,6 +3,7 @@ written atomically as they complete (a rerun resumes), then the summary and the 
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import logging
@@ -593,6 +594,51 @@ def _resume(r: _Run) -> None:
         r.say(f"{r.outdir}: resuming, {len(r.done)} of {r.n_chunks} chunks already written")
 
 
+#: glibc malloc settings of the LocalCluster's workers: freed memory is kept for the next prediction.
+WORKER_MALLOC_ENVIRON = {"MALLOC_MMAP_THRESHOLD_": str(32 << 20), "MALLOC_TRIM_THRESHOLD_": str(64 << 20)}
+
+
+def _worker_malloc_environ() -> dict[str, str]:
+    """The malloc variables for the LocalCluster's workers: WORKER_MALLOC_ENVIRON where they would get
+    distributed's own MALLOC_TRIM_THRESHOLD_ (65536, from its configuration or left in os.environ by
+    an earlier cluster) and no MALLOC_MMAP_THRESHOLD_; none where the user set either (configuration
+    or environment). That trim threshold, set explicitly, also turns off glibc's dynamic mmap
+    threshold: every block of 128 KiB or more (a prediction's samples) was then mapped afresh and
+    unmapped when freed, some 520 page faults per prediction and a fifth of a day's CPU time in the
+    kernel (README "Worked example")."""
+    import dask
+    import distributed  # noqa: F401 (its configuration's defaults)
+
+    cfg = dask.config.get("distributed.nanny.pre-spawn-environ", default={}) or {}
+
+    def effective(k: str) -> str | None:  # distributed gives os.environ precedence over its configuration
+        return os.environ.get(k, None if cfg.get(k) is None else str(cfg[k]))
+
+    if effective("MALLOC_TRIM_THRESHOLD_") in (None, "65536") and effective("MALLOC_MMAP_THRESHOLD_") is None:
+        return dict(WORKER_MALLOC_ENVIRON)
+    return {}
+
+
+@contextlib.contextmanager
+def _worker_environ(extra: dict[str, str]):
+    """distributed's pre-spawn environment with `extra`, in its configuration (kept by each nanny for
+    a restarted worker) and in os.environ (which distributed reads first), restored afterwards."""
+    import dask
+
+    before = {k: os.environ.get(k) for k in extra}
+    cfg = dict(dask.config.get("distributed.nanny.pre-spawn-environ", default={}) or {})
+    os.environ.update(extra)
+    try:
+        with dask.config.set({"distributed.nanny.pre-spawn-environ": {**cfg, **extra}}):
+            yield
+    finally:
+        for k, v in before.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
 def _connect(client: Any, scheduler: str | None, workers: int | None, say: Callable[[str], None],
              own: dict) -> tuple[Any, str]:
     """The Dask client to run on and the run's mode: `client`, else one of `scheduler`, else one of a
@@ -607,9 +653,10 @@ def _connect(client: Any, scheduler: str | None, workers: int | None, say: Calla
         return own["client"], f"scheduler {scheduler}"
     nw = workers or _cores()
     # One single-threaded process per worker (the C++ call holds a core); the dashboard (with bokeh
-    # installed) on a free port.
-    own["cluster"] = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
-                                  silence_logs=logging.ERROR)
+    # installed) on a free port; glibc's malloc as _worker_malloc_environ() says.
+    with _worker_environ(_worker_malloc_environ()):
+        own["cluster"] = LocalCluster(n_workers=nw, threads_per_worker=1, processes=True, dashboard_address=":0",
+                                      silence_logs=logging.ERROR)
     own["client"] = client = Client(own["cluster"])
     mode = f"LocalCluster of {nw} worker processes"
     say(f"{mode}, dashboard {client.dashboard_link}")
