@@ -214,27 +214,27 @@ add_test(NAME weather_make_test_grib
          COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=uniform, 60 GRIB2 messages, 10 levels, 2 times from 2026-12-16T00:00Z"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:badatp-make-test-grib> uniform
                  ${CMAKE_CURRENT_BINARY_DIR}/weather-tmp/make-test-grib-uniform.grib2 --wind-from 270 --wind-kt 60)
-# badatp-instructions (tools/instruction_counts.cpp): every row does its work and prints its units and
-# hash; tools/count-instructions.sh counts a row under callgrind (not in the sanitizer build: valgrind and
-# AddressSanitizer do not run together).
+# badatp-instructions (tools/instruction_counts.cpp): its flight rows in instructions_same_bits (exit
+# status, output, and the hashes of two ways of the same flight equal), the fleet row here;
+# tools/count-instructions.sh counts a row under callgrind (not in the sanitizer build: valgrind and
+# AddressSanitizer do not run together). expect_output.cmake, not PASS_REGULAR_EXPRESSION: the exit
+# status counts too.
 if(TARGET badatp-instructions)
-  foreach(row mission one-pass route-built route-flown no-route fleet)
-    add_test(NAME instructions_row_${row}
-             COMMAND badatp-instructions --bada-dir ${BADATP_DEMO_PATH} --row ${row} --repeat 1 --fleet 120)
-    set_tests_properties(instructions_row_${row} PROPERTIES FIXTURES_REQUIRED demo_data
-                         PASS_REGULAR_EXPRESSION "row=${row} repeat=1 units=[1-9][0-9]* hash=[0-9a-f]+\n")
-  endforeach()
   add_test(NAME instructions_same_bits
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:badatp-instructions> -DBADA_DIR=${BADATP_DEMO_PATH}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/instructions_same_bits.cmake)
-  set_tests_properties(instructions_same_bits PROPERTIES FIXTURES_REQUIRED demo_data)
+  add_test(NAME instructions_row_fleet
+           COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=^row=fleet repeat=1 units=[1-9][0-9]* hash=[0-9a-f]+\n$"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake $<TARGET_FILE:badatp-instructions>
+                   --bada-dir ${BADATP_DEMO_PATH} --row fleet --repeat 1 --fleet 120)
+  set_tests_properties(instructions_same_bits instructions_row_fleet PROPERTIES FIXTURES_REQUIRED demo_data)
   find_program(BADATP_VALGRIND valgrind)
   if(BADATP_VALGRIND AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     add_test(NAME count_instructions_script
-             COMMAND sh ${PROJECT_SOURCE_DIR}/tools/count-instructions.sh --exe $<TARGET_FILE:badatp-instructions>
-                     --bada-dir ${BADATP_DEMO_PATH} --repeat 1 one-pass)
-    set_tests_properties(count_instructions_script PROPERTIES FIXTURES_REQUIRED demo_data
-                         PASS_REGULAR_EXPRESSION "one-pass +[1-9][0-9]+ +1  [0-9a-f]+")
+             COMMAND ${CMAKE_COMMAND} "-DEXPECT_STDOUT=\none-pass +[1-9][0-9]+ +1  [0-9a-f]+\n"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake sh ${PROJECT_SOURCE_DIR}/tools/count-instructions.sh
+                     --exe $<TARGET_FILE:badatp-instructions> --bada-dir ${BADATP_DEMO_PATH} --repeat 1 one-pass)
+    set_tests_properties(count_instructions_script PROPERTIES FIXTURES_REQUIRED demo_data)
   endif()
 endif()
 

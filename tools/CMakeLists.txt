@@ -45,7 +45,7 @@ if(BADATP_INSTALL)
 endif()
 
 # The benchmarks (BADATP_BUILD_BENCHMARKS; the sanitizer preset leaves them out: they are run on
-# demand, in release builds, and no test but instructions_row_* runs them).
+# demand, in release builds; only the instructions_* tests run badatp-instructions).
 if(BADATP_BUILD_BENCHMARKS)
   # The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
   add_executable(badatp-bench benchmark.cpp)
