@@ -109,6 +109,7 @@ struct Flight {
   Context c;
   AirAlongPath air;
   LastEval last;  ///< the last evaluation (evaluate(Flight&, ...))
+  LevelCache level;  ///< a level flight's constant part (level_of())
   /// The weather read at a state on its segment (segment_of()).
   const Local& local(int segment, const State& s) noexcept { return air.at(c, segment, s); }
 };

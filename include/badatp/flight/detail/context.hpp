@@ -115,6 +115,30 @@ struct LastEval {
   }
 };
 
+/// What a level flight keeps from state to state (evaluation.hpp: level_of()): a cruise (without a
+/// route, or on one in still air) at a constant-speed law whose speed does not depend on the mass
+/// (the Mach, or a CAS not based on V_stall) holds its altitude (ROCD exactly 0) and its TAS, so its
+/// stages and steps differ only in mass and distance, which the right-hand side then reads only as
+/// the mass (a turn's bank is its segment's, the mode's). The query, the air,
+/// the speeds and the wind of the first state then serve every later one at the same altitude and
+/// mode; an evaluation is the point composition at the mass alone (the same operations as
+/// evaluate(), so the same bits). Keyed on the mode and the altitude.
+struct LevelCache {
+  bool keyed = false;  ///< md and h_m hold a key (and `level` says whether it is a level flight)
+  bool level = false;  ///< the key is a level flight: what follows is set
+  Mode md{};
+  double h_m = NAN;
+  generic::PointQuery<double, bool> q{};  ///< the query of the key's states but for the mass
+  Air air{};
+  generic::Speeds<double> speed{};
+  double wind_mps = 0.0;  ///< the along-track wind at h_m
+  double bank_rad = 0.0;  ///< the bank of the mode's path segment (a turn's) at the TAS
+  double dT_isa_K = 0.0;
+  /// evaluate() of a state of the key at mass m (level_eval<L, E>() of the key's law and the engine)
+  Eval (*eval)(const generic::Coefficients<double>& k, const LevelCache& lv, double m) noexcept = nullptr;
+  bool matches(const Mode& m, double h) const noexcept { return keyed && h == h_m && m == md; }
+};
+
 /// What a flight fixes, computed once: the model's coefficients in the flight's atmosphere, the
 /// schedules of its three phases, its facts, and its path when it flies a route. Refers to the
 /// model, globals, intent, environment and path. In a weather field (on a route) the coefficients

@@ -70,9 +70,71 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Loc
   });
 }
 
+/// evaluate<Phase::Cruise, L, E>() of a state of a level flight's key at mass m (LevelCache): its
+/// query with the mass set, its air, speeds and wind.
+template <SpeedLaw L, EngineType E>
+Eval level_eval(const generic::Coefficients<double>& k, const LevelCache& lv, double m) noexcept {
+  Eval e;
+  generic::PointQuery<double, bool> q = lv.q;
+  q.mass_kg = m;
+  e.air = lv.air;
+  e.speed = lv.speed;
+  e.dT_isa_K = lv.dT_isa_K;
+  e.bank_rad = lv.bank_rad;
+  q.air = &e.air;
+  q.speed = &e.speed;
+  e.v = stage_values<Phase::Cruise, L, E, num::Exact>(k, q);
+  e.config = e.v.config;
+  e.gs = e.v.gs_air + lv.wind_mps;
+  return e;
+}
+
+/// Key f.level on the mode and altitude of `s` (level_of()).
+inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
+  LevelCache& lv = f.level;
+  const Context& c = f.c;
+  lv.keyed = true, lv.md = md, lv.h_m = s.h_m;
+  lv.level = false;
+  // On a route only in still air without a field: the wind triangle reads the track, the field the position.
+  if (!constant_speed(md.law) || (c.path && (c.weather || !c.env->wind_vectors.empty()))) return;
+  const Local& l = f.local(md.segment, s);  // (no field: the flight's own coefficients and atmosphere)
+  // (band_of_mode()'s band before a route's limits, which never make a CAS depend on the mass)
+  const SpeedSchedule& sc = c.schedule_of(Phase::Cruise);
+  if (md.law == SpeedLaw::ConstantCas && !(schedule_band(sc, std::clamp(md.band, 0, sc.n - 1)).inc_kt == HUGE_VAL)) return;
+  with_law(md.law, [&](auto law) {
+    constexpr SpeedLaw L = decltype(law)::value;
+    if constexpr (constant_speed(L)) {
+      lv.q = query_of<Phase::Cruise, L>(c, s, md, l);
+      lv.air = c.memo.air_at(s.h_m, c.k.atm, md.above_trop);
+      lv.speed = c.memo.speeds<L>(lv.q);
+      lv.eval = with_engine(c.engine, [](auto en) { return &level_eval<L, decltype(en)::value>; });
+    }
+  });
+  lv.q.air = nullptr, lv.q.speed = nullptr;
+  lv.bank_rad = 0.0;
+  if (c.path) {  // the bank of a turn at the TAS in still air (evaluate(): track 0, no wind vector)
+    lv.bank_rad = bank_in_turn(c.path->segments()[static_cast<std::size_t>(md.segment)], lv.speed.vtas, 0.0, WindVector{});
+    if (lv.bank_rad != 0.0) lv.q.cos_phi = std::cos(lv.bank_rad);
+  }
+  lv.wind_mps = c.env->wind.at(s.h_m);
+  lv.dT_isa_K = atmosphere_of(c, l).dT_isa_K;
+  lv.level = true;
+}
+
+/// The level flight of a state under a mode (LevelCache), or nullptr where it is none: a cruise
+/// mode at a constant speed that the mass does not change (the Mach; a CAS band not based on
+/// V_stall), without a route or on one in still air (no wind triangle or weather field to read: a
+/// turn's bank is then its segment's at the TAS). Kept for the mode and altitude of the last call.
+inline const LevelCache* level_of(Flight& f, const State& s, const Mode& md) noexcept {
+  if (md.phase != Phase::Cruise) return nullptr;
+  if (!f.level.matches(md, s.h_m)) key_level(f, s, md);
+  return f.level.level ? &f.level : nullptr;
+}
+
 /// The right-hand side at a state under a mode (the weather read at it).
 inline Eval evaluate(Flight& f, const State& s, const Mode& md) noexcept {
   if (f.last.matches(s, md)) return f.last.e;
+  if (const LevelCache* lv = level_of(f, s, md)) return lv->eval(f.c.k, *lv, s.mass_kg);
   return evaluate(f.c, s, md, f.local(md.segment, s));
 }
 
@@ -94,6 +156,10 @@ inline Deriv deriv(Flight& f, const State& s, const Mode& md) noexcept {
 /// In a constant-speed law the TAS is not a state but follows the mode's schedule at the current h and m.
 inline void constrain_speed(Flight& f, State& s, const Mode& md) noexcept {
   if (!constant_speed(md.law)) return;
+  if (const LevelCache* lv = level_of(f, s, md)) {
+    s.vtas = lv->speed.vtas;
+    return;
+  }
   const Local& l = f.local(md.segment, s);
   const generic::Coefficients<double>& k = coefficients_of(f.c, l);
   f.c.memo.air_at(s.h_m, k.atm, md.above_trop);  // the speeds' air

@@ -27,12 +27,20 @@ inline State rk4(Flight& f, const State& s0, const Mode& md, double dt, double* 
                  Deriv* stages = nullptr) noexcept {
   Deriv k[4];
   const Vars<double> y0{s0.h_m, s0.dist_m, s0.vtas, s0.mass_kg};
-  rk4_stages(y0, dt, [&](int, const Vars<double>& y, double frac, Deriv& out) {
-    State s = s0;  // a constant-speed law takes its TAS from the schedule inside evaluate()
-    s.h_m = y.h, s.dist_m = y.x, s.vtas = y.v, s.mass_kg = y.m;
-    s.t_s += frac * dt;  // the stage's time (a weather field may depend on it)
-    out = deriv(f, s, md);
-  }, k);
+  if (const LevelCache* lv = level_of(f, s0, md)) {
+    // A level flight: its stages are at y0's altitude (ROCD is exactly 0) and differ only in mass.
+    rk4_stages(y0, dt, [&](int, const Vars<double>& y, double, Deriv& out) {
+      const Eval e = lv->eval(f.c.k, *lv, y.m);
+      out = Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
+    }, k);
+  } else {
+    rk4_stages(y0, dt, [&](int, const Vars<double>& y, double frac, Deriv& out) {
+      State s = s0;  // a constant-speed law takes its TAS from the schedule inside evaluate()
+      s.h_m = y.h, s.dist_m = y.x, s.vtas = y.v, s.mass_kg = y.m;
+      s.t_s += frac * dt;  // the stage's time (a weather field may depend on it)
+      out = deriv(f, s, md);
+    }, k);
+  }
   if (k4_dh) *k4_dh = k[3].dh;
   if (stages)
     for (int i = 0; i < 4; ++i) stages[i] = k[i];
@@ -101,6 +109,21 @@ inline Classified classify(Flight& f, const State& s, double rocd_hint = std::na
   return r;
 }
 
+/// classify() of the end `end` of a level flight's step from `s` under its mode `md` (mode_of(s)),
+/// where the step kept the altitude and the TAS and stayed on md's path segment: mode_of() reads
+/// nothing else of such a cruise (its speed does not depend on the mass; level_of()), so the mode is
+/// md, and the phase ends at the top of descent or, on a route, where the path's level changes.
+/// False (and `out` untouched) where that does not hold: classify() decides.
+inline bool level_classified(Flight& f, const State& s, const State& end, const Mode& md, Classified& out) noexcept {
+  if (!(end.h_m == s.h_m && end.vtas == s.vtas && end.phase == s.phase) || !level_of(f, s, md)) return false;
+  const Context& c = f.c;
+  if (c.path && c.path->segment_of(end.dist_m) != md.segment) return false;
+  out.mode = md;
+  out.ends_phase = end.dist_m >= end.tod_m;
+  if (c.path && !out.ends_phase) out.ends_phase = level_changed(facts_at(c, md.segment, end), end);
+  return true;
+}
+
 /// Apply the phase change of a state that ends its phase. On a route, a cruise may end in a climb or
 /// a descent to the path's next level, and such a descent ends in cruise at that level.
 inline void next_phase(const Context& c, State& s) noexcept {
@@ -149,7 +172,8 @@ inline double advance(Flight& f, State& s, double dt, bool stop_on_phase, Mode* 
     double hint;
     Deriv k[4];
     const State end = rk4(f, s, md, left, &hint, k);
-    const Classified ce = classify(f, end, hint);
+    Classified ce;
+    if (!(events == 0 && level_classified(f, s, end, md, ce))) ce = classify(f, end, hint);
     // After kMaxEvents switches in one step, mode changes are taken at the step's end, but a phase
     // end (top of climb/descent, landing) is always located.
     if (!ce.ends_phase && (ce.mode == md || events >= kMaxEvents)) {

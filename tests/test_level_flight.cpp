@@ -1,0 +1,218 @@
+// The level flight's memo (flight/detail: LevelCache, level_of(), level_eval(), level_classified()):
+// a cruise at a constant speed that the mass does not change keeps its query, air, speeds and wind
+// from state to state, and its steps keep their mode. It only skips work, so every evaluation, step
+// and classification it gives must be the general path's bit for bit: evaluate() of the context,
+// the RK4 step from those evaluations, classify().
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "badatp/flight/detail/prediction.hpp"
+#include "badatp/lateral/route_prediction.hpp"
+#include "badatp/loader.hpp"
+#include "badatp/loader/flight_plan_reader.hpp"
+#include "support/demo.hpp"
+
+using namespace badatp;
+using namespace badatp::detail;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// Every number of two evaluations equal bit for bit (the first differing one in `what`).
+bool same_eval(const Eval& a, const Eval& b, std::string& what) {
+  const std::pair<const char*, std::pair<double, double>> v[] = {
+      {"air.p", {a.air.p, b.air.p}},           {"air.T", {a.air.T, b.air.T}},
+      {"air.rho", {a.air.rho, b.air.rho}},     {"speed.vtas", {a.speed.vtas, b.speed.vtas}},
+      {"speed.vcas", {a.speed.vcas, b.speed.vcas}}, {"speed.mach", {a.speed.mach, b.speed.mach}},
+      {"config", {a.config, b.config}},        {"thrust", {a.v.f.thrust_N, b.v.f.thrust_N}},
+      {"drag", {a.v.f.drag_N, b.v.f.drag_N}},  {"fuel", {a.v.f.fuel_kgps, b.v.f.fuel_kgps}},
+      {"rocd", {a.v.f.rocd_mps, b.v.f.rocd_mps}}, {"dv_dt", {a.v.f.dv_dt, b.v.f.dv_dt}},
+      {"esf", {a.v.f.esf, b.v.f.esf}},         {"gs_air", {a.v.gs_air, b.v.gs_air}},
+      {"gs", {a.gs, b.gs}},                    {"bank", {a.bank_rad, b.bank_rad}},
+      {"dT", {a.dT_isa_K, b.dT_isa_K}}};
+  for (const auto& [name, p] : v)
+    if (!same_bits(p.first, p.second)) {
+      what = std::string(name) + ": " + std::to_string(p.first) + " against " + std::to_string(p.second);
+      return false;
+    }
+  if (a.v.f.thrust_limited != b.v.f.thrust_limited || a.v.f.accel_limited != b.v.f.accel_limited) {
+    what = "limit flags";
+    return false;
+  }
+  return true;
+}
+
+/// The RK4 step of the general path: the stages evaluated by evaluate() of the context (no memo of
+/// the flight), the TAS of the constant-speed law kept (the schedule's at the step's altitude).
+State general_rk4(Flight& f, const State& s0, const Mode& md, double dt) {
+  Deriv k[4];
+  const Vars<double> y0{s0.h_m, s0.dist_m, s0.vtas, s0.mass_kg};
+  rk4_stages(y0, dt, [&](int, const Vars<double>& y, double frac, Deriv& out) {
+    State s = s0;
+    s.h_m = y.h, s.dist_m = y.x, s.vtas = y.v, s.mass_kg = y.m;
+    s.t_s += frac * dt;
+    const Eval e = evaluate(f.c, s, md, f.local(md.segment, s));
+    out = Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
+  }, k);
+  State s = s0;
+  const double dm = rk4_increment(dt, k, &Deriv::dm);
+  s.h_m += rk4_increment(dt, k, &Deriv::dh);
+  s.dist_m += rk4_increment(dt, k, &Deriv::dx);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
+  s.t_s += dt;
+  return s;
+}
+
+/// Flies `steps` cruise steps from the top of climb of `f` (flown from its take-off), after the
+/// acceleration to the cruise speed there, and checks each step's evaluations, end state and
+/// classification against the general path; returns the steps that the level flight's memo served.
+int check_cruise(Flight& f, int steps, double dt) {
+  State s = initial_state_of(f);
+  fly(f, s, dt, Phase::Cruise, nullptr);
+  REQUIRE(s.phase == Phase::Cruise);
+  for (int i = 0; i < 2000 && !constant_speed(mode_of(f, s).law); ++i) advance(f, s, dt, false);
+  int served = 0;
+  for (int i = 0; i < steps && s.phase == Phase::Cruise; ++i) {
+    const Mode md = mode_of(f, s);
+    const bool level = level_of(f, s, md) != nullptr;
+    served += level;
+    std::string what;
+    INFO("step " << i << " at h " << s.h_m << " m, mass " << s.mass_kg << " kg, d " << s.dist_m << " m, segment "
+                 << md.segment << (level ? " (level)" : ""));
+    f.last = LastEval{};  // (evaluate(Flight&) without the sample's memo)
+    CHECK(same_eval(evaluate(f, s, md), evaluate(f.c, s, md, f.local(md.segment, s)), what));
+    INFO(what);
+    State fast = s;
+    constrain_speed(f, fast, md);
+    CHECK(same_bits(fast.vtas, s.vtas));
+    const State end = rk4(f, s, md, dt), ref = general_rk4(f, s, md, dt);
+    CHECK(same_bits(end.mass_kg, ref.mass_kg));
+    CHECK(same_bits(end.dist_m, ref.dist_m));
+    CHECK(same_bits(end.h_m, ref.h_m));
+    if (level) CHECK(same_bits(end.vtas, s.vtas));
+    Classified quick;
+    if (level_classified(f, s, end, md, quick)) {
+      const Classified c = classify(f, end);
+      CHECK(quick.mode == c.mode);
+      CHECK(quick.ends_phase == c.ends_phase);
+    }
+    advance(f, s, dt, false);
+  }
+  return served;
+}
+
+}  // namespace
+
+// Fails when: the memo is keyed on less than what the cruise's evaluation reads (the altitude, the
+// mode), its query or wind differs from evaluate()'s, a turn's bank is not the segment's, or it is
+// taken where the speed depends on the mass or a wind triangle is read.
+TEST_CASE("level_flight_memo_is_the_general_path_bit_for_bit", "[level]") {
+  const Database demo = Database::open(test::demo_dir());
+  for (const std::string& stem : test::demo_models()) {
+    const AircraftModel ac = demo.load(stem);
+    Intent in;
+    // (the turboprop at FL150: at FL200 its max cruise thrust does not reach its cruise speed)
+    in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 80 : ac.opf.engine == EngineType::Turboprop ? 150 : 330);
+    in.distance_m = 2000 * units::nm;
+    FlightEnvironment env;
+    env.atmosphere.dT_isa_K = 7.5;
+    env.wind.h_m = {0.0, 12000.0};
+    env.wind.tailwind_mps = {-10.0, 35.0};
+    Flight f(ac, demo.globals(), in, env);
+    INFO(stem);
+    const int served = check_cruise(f, 60, 1.0);
+    CHECK(served == 60);  // every demo model cruises at its Mach or a fixed CAS
+  }
+  // Two levels of one mode alternating in one Flight: the memo re-keys on the altitude.
+  {
+    const AircraftModel ac = demo.load("J2M___");
+    Intent in;
+    in.cruise_h_m = units::fl_to_m(350);
+    in.distance_m = 900 * units::nm;
+    const FlightEnvironment still{};
+    Flight f(ac, demo.globals(), in, still);
+    State a = initial_state_of(f);
+    fly(f, a, 1.0, Phase::Cruise, nullptr);
+    State b = a;  // a lower level in the same mode at another mass, its TAS on the cruise schedule there
+    b.h_m = units::fl_to_m(330);
+    b.mass_kg *= 0.9;
+    const ScheduledSpeed v = scheduled_speed(f.c.schedule_of(Phase::Cruise), b.h_m, b.mass_kg);
+    const Air air = generic::atmosphere(b.h_m, f.c.k.atm);
+    b.vtas = v.is_mach ? generic::mach_to_tas(v.mach, air) : generic::cas_to_tas(v.vcas, air);
+    REQUIRE(mode_of(f, a) == mode_of(f, b));  // (only the altitude keys the memo anew)
+    for (int i = 0; i < 6; ++i) {
+      const State& s = i % 2 ? b : a;
+      const Mode md = mode_of(f, s);
+      REQUIRE(level_of(f, s, md) != nullptr);
+      f.last = LastEval{};
+      std::string what;
+      CHECK(same_eval(evaluate(f, s, md), evaluate(f.c, s, md, f.local(md.segment, s)), what));
+      INFO(what);
+    }
+  }
+  // On a route in still air, turns included; with wind vectors the memo is not taken.
+  {
+    const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
+    Intent in;
+    FlightEnvironment env;
+    apply_flight_plan(p, {}, {}, in, env);
+    const Route r = build_route(test::a306(), test::data_globals(), p, in, env);
+    in.distance_m = r.length();
+    Flight f(test::a306(), test::data_globals(), in, env, &r);
+    State s = initial_state_of(f);
+    fly(f, s, 1.0, Phase::Cruise, nullptr);
+    int turns = 0, classified = 0;
+    for (int i = 0; i < 1500 && s.phase == Phase::Cruise; ++i) {
+      const Mode md = mode_of(f, s);
+      const State end = rk4(f, s, md, 1.0);
+      Classified quick;
+      if (level_classified(f, s, end, md, quick)) {  // (not where the step leaves md's segment)
+        const Classified c = classify(f, end);
+        CHECK(quick.mode == c.mode);
+        CHECK(quick.ends_phase == c.ends_phase);
+        ++classified;
+      }
+      if (r.segments()[static_cast<std::size_t>(md.segment)].radius_m > 0) {
+        ++turns;
+        REQUIRE(level_of(f, s, md) != nullptr);
+        f.last = LastEval{};
+        std::string what;
+        CHECK(same_eval(evaluate(f, s, md), evaluate(f.c, s, md, f.local(md.segment, s)), what));
+        INFO(what);
+        CHECK(level_of(f, s, md)->bank_rad != 0.0);
+      }
+      advance(f, s, 1.0, false);
+    }
+    CHECK(turns > 3);  // (a306-route's cruise has turns at four waypoints)
+    CHECK(classified > 1000);
+    FlightEnvironment windy = env;
+    windy.wind_vectors.h_m = {0.0};
+    windy.wind_vectors.wind = {WindVector{20.0, -5.0}};
+    Flight g(test::a306(), test::data_globals(), in, windy, &r);
+    State w = initial_state_of(g);
+    fly(g, w, 1.0, Phase::Cruise, nullptr);
+    CHECK(level_of(g, w, mode_of(g, w)) == nullptr);
+  }
+}
+
+// Long cruises in 4 s steps at other levels (a heavy jet, the turboprop, the piston at FL60): every
+// step is the memo's, and each is the general path's.
+// Fails when: a cruise step taken by the memo differs from one of the general path by a bit.
+TEST_CASE("level_flight_memo_steps_are_the_general_steps", "[level]") {
+  const Database demo = Database::open(test::demo_dir());
+  for (const std::string& stem : {std::string("J4H___"), std::string("TP2M__"), std::string("GA____")}) {
+    const AircraftModel ac = demo.load(stem);
+    Intent in;
+    in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 60 : 240);
+    in.distance_m = 1500 * units::nm;
+    const FlightEnvironment still{};
+    Flight f(ac, demo.globals(), in, still);
+    INFO(stem);
+    CHECK(check_cruise(f, 400, 4.0) == 400);
+  }
+}
