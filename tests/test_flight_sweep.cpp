@@ -349,6 +349,66 @@ TEST_CASE("tod_solve_second_estimate_lands_the_first_exact_trial", "[trajectory]
   CHECK(miss[miss.size() / 2] < 0.01);
 }
 
+// The flights that give a route's turn radii their speeds fly in 10 s steps, where the estimating
+// descent is an exact one, and solve their tops of descent from what they know (build_route()):
+// the flight over the geodesic distance aims at 50 m (kGeodesicLandingAim), and each flight on a
+// route starts from the top of descent of the flight before, moved by the change of the path's
+// length. Over the demo models and the A306 at 10 s (28 solves when written): without either, no
+// solve ends in one exact trial (the estimate moves the guess by kilometres, and the fuel burnt over
+// the move leaves the first trial metres off); from the guess (a leg 3 km longer) the first lands
+// within the aim of 1 m in 24, and at 50 m in 15, never with more trials than at 1 m. Fails when:
+// the guess is not where the solve starts, or the aim is not what ends it.
+TEST_CASE("tod_solve_from_a_guess_or_a_coarse_aim_in_one_exact_trial", "[trajectory][tod]") {
+  int solves = 0, guessed_one = 0, coarse_one = 0, plain_one = 0;
+  std::string more;
+  for (const test::Model& m : test::demo_and_a306_models()) {
+    const Opf& o = m.ac.opf;
+    for (double nm : {400.0, 1200.0})
+      for (double tail_kt : {-40.0, 30.0}) {
+        Intent in;
+        in.cruise_h_m = 0.85 * units::ft_to_m(o.h_mo_ft);
+        in.distance_m = nm * units::nm;
+        FlightEnvironment env;
+        env.wind = WindProfile::constant(units::kt_to_mps(tail_kt));
+        const auto solve = [&](double distance_m, double aim_m, double guess_m) {
+          Intent i = in;
+          i.distance_m = distance_m;
+          detail::Flight f(m.ac, m.gl, i, env);
+          State s = detail::initial_state_of(f);
+          detail::fly(f, s, 10.0, Phase::Cruise, nullptr);
+          REQUIRE(s.phase == Phase::Cruise);
+          detail::CruiseTrack cruise(f, s, distance_m, 10.0);
+          detail::DescentTrials trials(f, cruise, 10.0);
+          return detail::solve_top_of_descent(trials, distance_m, env.h_destination_m, false, aim_m, guess_m);
+        };
+        const detail::TodSolution first = solve(in.distance_m, detail::kLandingAim, NAN);
+        const double longer = in.distance_m + 3000.0;
+        const double guess = first.tod_m - (first.fin.dist_m - in.distance_m) + 3000.0;
+        const detail::TodSolution plain = solve(longer, detail::kLandingAim, NAN);
+        const detail::TodSolution guessed = solve(longer, detail::kLandingAim, guess);
+        const detail::TodSolution coarse = solve(longer, detail::kGeodesicLandingAim, NAN);
+        ++solves;
+        plain_one += plain.exact_trials == 1;
+        guessed_one += guessed.exact_trials == 1;
+        coarse_one += coarse.exact_trials == 1;
+        const double miss_guessed = guessed.fin.dist_m - longer, miss_coarse = coarse.fin.dist_m - longer;
+        if (guessed.exact_trials > 1 || coarse.exact_trials > 1)
+          more += m.name + " " + std::to_string(nm) + " NM " + std::to_string(tail_kt) + " kt: from the guess " +
+                  std::to_string(guessed.exact_trials) + " trials (" + std::to_string(miss_guessed) + " m), aim 50 m " +
+                  std::to_string(coarse.exact_trials) + " (" + std::to_string(miss_coarse) + " m)\n";
+        CHECK(std::fabs(miss_guessed) <= 0.1 * units::nm);
+        CHECK(std::fabs(miss_coarse) <= detail::kGeodesicLandingAim);
+        CHECK(coarse.exact_trials <= plain.exact_trials);
+      }
+  }
+  INFO(solves << " solves at 10 s: one exact trial from the guess in " << guessed_one << ", at the aim of 50 m in "
+              << coarse_one << ", neither in " << plain_one << "\n" << more);
+  REQUIRE(solves >= 25);
+  CHECK(guessed_one >= 0.8 * solves);
+  CHECK(coarse_one >= 0.4 * solves);
+  CHECK(plain_one <= 0.1 * solves);
+}
+
 // A J2M member of the README's ensemble day on a 120 NM leg, lowered from FL250 to FL221: near its
 // top of climb the landing moves only 0.2 m per metre of top of descent. Fails when: the secant
 // before the bracket ignores such a slope and steps by the miss (kMinSecantSlope at 0.2: 20 % closer

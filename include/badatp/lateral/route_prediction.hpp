@@ -219,11 +219,12 @@ inline void record_settling(const Route& route, Prediction& pr) {
 /// A prediction on a path with the route's passages, holdings and constraint checks.
 inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
                                    const FlightEnvironment& env, double dt, const State* start = nullptr,
-                                   double t_stop = HUGE_VAL) {
+                                   double t_stop = HUGE_VAL, const Tuning& tuning = {}) {
   Intent in = intent;
   in.distance_m = route.length();
   check_flight(ac, in, env, dt);
   Flight f(ac, gl, in, env, &route);
+  f.tuning = tuning;
   Prediction pr;
   if (start) {
     State s = *start;
@@ -331,9 +332,9 @@ struct RouteFlight {
   double speeds_dt;    ///< the step of the flights that give the turn radii their speeds (RouteOptions::speeds_dt_s)
   const State* start;  ///< the airborne state the flights start from (nullptr: the departure field)
   Context c;
-  /// The prediction on a route (predict_on_route()), at the step `step` (0: dt).
-  Prediction on(const Route& r, double step = 0.0) const {
-    return predict_on_route(ac, gl, r, intent, env, step > 0.0 ? step : dt, start);
+  /// The prediction on a route (predict_on_route()), at the step `step` (0: dt), flown as `tuning` says.
+  Prediction on(const Route& r, double step = 0.0, const Tuning& tuning = {}) const {
+    return predict_on_route(ac, gl, r, intent, env, step > 0.0 ? step : dt, start, HUGE_VAL, tuning);
   }
   /// fly(speeds_dt), or fly(dt) where that fails (a profile at the edge of its fuel or distance).
   template <class F>
@@ -351,7 +352,13 @@ struct RouteFlight {
 struct GeodesicFlight {
   std::vector<double> along;    ///< the geodesic distance of each waypoint from the departure [m]
   std::vector<Sample> samples;  ///< the profile of the flight
+  double distance_m = NAN;      ///< the geodesic distance flown [m]
+  double tod_m = NAN;           ///< its top of descent less its landing miss [m] (landing_tod_m())
 };
+
+/// The top of descent that would have landed a prediction at its destination, to first order: its
+/// own less its landing miss (the landing moves about one for one with the top of descent).
+inline double landing_tod_m(const Prediction& p) { return p.tod_dist_m - p.landing_error_m; }
 
 /// The flight over the geodesic distance of a plan (its first speeds).
 inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& plan) {
@@ -375,12 +382,16 @@ inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& pl
   e0.wind_vectors = {};
   e0.weather = nullptr;
   const auto fly = [&](double step) {
-    if (!f.start) return badatp::predict(f.ac, f.gl, i0, e0, step).samples;
-    check_flight(f.ac, i0, e0, step);  // from an airborne state: its flight over the geodesic distance
+    check_flight(f.ac, i0, e0, step);
     Flight fl(f.ac, f.gl, i0, e0);
-    return continue_flight(fl, *f.start, step).samples;
+    fl.tuning.landing_aim_m = kGeodesicLandingAim;  // (its radii are only the first route's)
+    // (from an airborne state: its flight over the geodesic distance)
+    return f.start ? continue_flight(fl, *f.start, step) : predict_flight(fl, step);
   };
-  g.samples = f.with_speeds_step(fly);
+  Prediction p = f.with_speeds_step(fly);
+  g.samples = std::move(p.samples);
+  g.distance_m = i0.distance_m;
+  g.tod_m = landing_tod_m(p);
   return g;
 }
 
@@ -419,12 +430,19 @@ inline double radius_change(const Route& a, const Route& b) {
 
 /// The route rebuilt, each time with the turn plans of the flight on the one before, until
 /// `opt.iterations` routes are built in all and the last rebuilding moved no turn radius by more than
-/// opt.radius_tolerance of itself, or opt.max_iterations routes are built.
-inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, const RouteOptions& opt, double wind) {
+/// opt.radius_tolerance of itself, or opt.max_iterations routes are built. Each flight's top of
+/// descent is solved from a guess: that of the flight before (landing_tod_m(); `tod_m` on a path of
+/// `length_m` first: the flight over the geodesic distance), moved by the change of the path's length.
+inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, const RouteOptions& opt, double wind,
+                           double tod_m = NAN, double length_m = NAN) {
   const int least = std::max(opt.iterations, 1), most = std::max(opt.max_iterations, least);
   Route::Settling how;
   for (int built = 1; built < most; ++built) {
-    const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step); });
+    Tuning tuning;
+    tuning.tod_guess_m = tod_m + (r.length() - length_m);
+    const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step, tuning); });
+    tod_m = landing_tod_m(p);
+    length_m = r.length();
     std::vector<double> at(plan.route.size());
     for (std::size_t j = 0; j < at.size(); ++j) at[j] = r.passage_m(static_cast<int>(j));
     Route next(plan, f.gl, turn_plans(f.c, plan, p.samples, at), wind);
@@ -509,7 +527,7 @@ inline Route build_route(const AircraftModel& ac, const Globals& gl, const Fligh
   const detail::GeodesicFlight first = detail::geodesic_flight(f, plan);
   std::vector<TurnPlan> turns = detail::turn_plans(f.c, plan, first.samples, first.along);
   const double wind = detail::turn_wind_mps(opt, env, plan, first);
-  Route r = detail::iterate_route(f, plan, Route(plan, gl, turns, wind), opt, wind);
+  Route r = detail::iterate_route(f, plan, Route(plan, gl, turns, wind), opt, wind, first.tod_m, first.distance_m);
   if (opt.descent_constraints) detail::apply_descent_constraints(f, plan, r);
   return r;
 }

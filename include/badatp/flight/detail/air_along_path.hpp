@@ -98,6 +98,17 @@ class AirAlongPath {
   geodesy::DegreesPerMetre rate_{0.0, 0.0};
 };
 
+/// How a flight's top of descent is solved where it is flown for less than a prediction:
+/// build_route()'s flights, flown only for the speeds at the waypoints, take a coarser aim or a first
+/// guess.
+struct Tuning {
+  /// The landing miss [m] a solve of the top of descent aims at (solve_top_of_descent()); 0:
+  /// kLandingAim.
+  double landing_aim_m = 0.0;
+  /// A first guess of the top of descent [m] for its solve (NaN: 3 NM per 1,000 ft to lose).
+  double tod_guess_m = NAN;
+};
+
 /// A flight being flown: its context and the reader of its weather field. The integrator's
 /// functions take it (non-const: the reader remembers).
 struct Flight {
@@ -110,6 +121,7 @@ struct Flight {
   AirAlongPath air;
   LastEval last;  ///< the last evaluation (evaluate(Flight&, ...))
   LevelCache level;  ///< a level flight's constant part (level_of())
+  Tuning tuning;  ///< how it is flown (the defaults: as a prediction)
   /// The weather read at a state on its segment (segment_of()).
   const Local& local(int segment, const State& s) noexcept { return air.at(c, segment, s); }
 };

@@ -296,6 +296,11 @@ inline constexpr double kEstimateMaxStep = 8.0;
 /// 1e-2 s). Exact trials after the first within kLandingTol/2 try for it at most kAimTrials times.
 inline constexpr double kLandingAim = 1.0;
 inline constexpr int kAimTrials = 2;
+/// The landing miss [m] the flight over the geodesic distance of a route aims at (Tuning::landing_aim_m,
+/// build_route()): it only gives the first route its radii, which the flight on that route gives
+/// anew, and that flight's top of descent a first guess; within it the solve needs one exact trial
+/// descent fewer (test `tod_solve_from_a_guess_or_a_coarse_aim_in_one_exact_trial`).
+inline constexpr double kGeodesicLandingAim = 50.0;
 
 /// The bracket of a top-of-descent solve: the trials nearest the destination on either side.
 struct TodBracket {
@@ -377,9 +382,10 @@ inline double corrected_by_second_estimate(DescentTrials& trials, double t, doub
   }
 }
 
-/// The top of descent that lands within kLandingAim of `distance_m` (or the nearest trial, within
-/// kLandingTol/2 after kAimTrials more), with its landing (and the descent's samples when `record`).
-/// One estimating descent in kEstimateSteps-times longer steps from a first guess moves the TOD by
+/// The top of descent that lands within `aim_m` (kLandingAim) of `distance_m` (or the nearest trial,
+/// within kLandingTol/2 after kAimTrials more), with its landing (and the descent's samples when
+/// `record`). One estimating descent in kEstimateSteps-times longer steps from a first guess (`guess_m`,
+/// or 3 NM per 1,000 ft to lose) moves the TOD by
 /// its miss (a later top of descent flies the same descent, shifted, up to the fuel burnt in between),
 /// and a second estimate from there corrects that move by the slope of the two
 /// (corrected_by_second_estimate(); not where the estimates' step is the flight's own, dt ≥
@@ -388,7 +394,8 @@ inline double corrected_by_second_estimate(DescentTrials& trials, double t, doub
 /// the destination (a discrete decision of the descent changes with the state at the top of descent)
 /// the nearer side is flown and `jump` says so. DistanceTooShortError when the descent from the top
 /// of climb lands beyond the destination.
-inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m, bool record = false) {
+inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m, bool record = false,
+                                        double aim_m = kLandingAim, double guess_m = NAN) {
   const State toc = trials.toc();
   TodSolution best;
   double best_f = HUGE_VAL;
@@ -404,8 +411,10 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
     if (tod <= toc.dist_m && f > kLandingTol) throw distance_too_short(toc, f, distance_m);
     return f;
   };
-  // First guess: 3 NM per 1,000 ft to lose; its estimate moves it.
-  double t = std::max(distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm, toc.dist_m);
+  // First guess: the caller's, or 3 NM per 1,000 ft to lose; its estimate moves it.
+  double t = std::max(std::isfinite(guess_m) ? std::min(guess_m, distance_m)
+                                             : distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm,
+                      toc.dist_m);
   if (t > toc.dist_m) {
     try {
       const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
@@ -422,7 +431,7 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
   TodBracket br;
   br.keep(t, f);
   int aiming = 0;  // trials since the first within kLandingTol/2
-  for (int it = 0; it < kMaxTodTrials && std::fabs(f) > kLandingAim; ++it) {
+  for (int it = 0; it < kMaxTodTrials && std::fabs(f) > aim_m; ++it) {
     if (br.closed() && br.width() < kJumpWidth) break;
     if (best_f <= 0.5 * kLandingTol && aiming++ >= kAimTrials) break;
     const double next = next_tod(br, t0, f0, t, f, toc.dist_m);
@@ -490,7 +499,9 @@ inline double cruise_and_descent(Flight& f, const State& toc, double dt, double 
     return c.intent->tod_distance_m;
   }
   const bool whole = !(t_stop < HUGE_VAL);
-  TodSolution sol = solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m, whole);
+  TodSolution sol = solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m, whole,
+                                         f.tuning.landing_aim_m > 0.0 ? f.tuning.landing_aim_m : kLandingAim,
+                                         f.tuning.tod_guess_m);
   jump = sol.jump;
   if (!whole) {
     fin = trials.land(sol.tod_m, &samples, t_stop);
