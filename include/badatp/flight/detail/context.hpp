@@ -177,6 +177,14 @@ struct Context {
   const SpeedSchedule& schedule_of(Phase p) const noexcept { return schedule[index_of(p)]; }
   /// The last evaluations' air and speeds (a cache: not part of what the flight fixes).
   mutable EvalMemo memo;
+  /// The band of the last mode asked for without a weather field (modes.hpp: band_of_mode()), a
+  /// cache keyed on what it depends on there: the phase, the band and the path segment.
+  mutable struct {
+    bool valid = false;
+    Phase phase = Phase::Climb;
+    int band = 0, segment = -1;
+    generic::ScheduleBand<double> b{};
+  } band_memo;
 };
 
 /// The path segment of a state (−1 without a route).

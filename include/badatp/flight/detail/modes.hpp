@@ -124,7 +124,16 @@ inline Mode mode_of(Flight& f, const State& s) noexcept {
 /// The band of a mode's schedule (the top band for Mach).
 inline generic::ScheduleBand<double> band_of_mode(const Context& c, const Mode& md, const Local& l) noexcept {
   const SpeedSchedule& s = c.schedule_of(md.phase);
-  return band_at(c, md.phase, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1), md.segment, l);
+  const auto band = [&] {
+    return band_at(c, md.phase, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1), md.segment, l);
+  };
+  if (l.field) return band();  // (the local ΔT_ISA moves a crossover)
+  auto& m = c.band_memo;
+  if (!(m.valid && m.phase == md.phase && m.band == md.band && m.segment == md.segment)) {
+    m.b = band();
+    m.valid = true, m.phase = md.phase, m.band = md.band, m.segment = md.segment;
+  }
+  return m.b;
 }
 
 /// Whether a cruise on a route ends because the path's level is no longer the one held (a step, a
