@@ -109,8 +109,8 @@ int check_cruise(Flight& f, int steps, double dt) {
 }  // namespace
 
 // Fails when: the memo is keyed on less than what the cruise's evaluation reads (the altitude, the
-// mode), its query or wind differs from evaluate()'s, a turn's bank is not the segment's, or it is
-// taken where the speed depends on the mass or a wind triangle is read.
+// mode), its query or wind differs from evaluate()'s, a turn's bank is not the segment's at the
+// ground speed of the state's track, or a step's mode is kept across a path segment's end.
 TEST_CASE("level_flight_memo_is_the_general_path_bit_for_bit", "[level]") {
   const Database demo = Database::open(test::demo_dir());
   for (const std::string& stem : test::demo_models()) {
@@ -155,48 +155,52 @@ TEST_CASE("level_flight_memo_is_the_general_path_bit_for_bit", "[level]") {
       INFO(what);
     }
   }
-  // On a route in still air, turns included; with wind vectors the memo is not taken.
+  // On a route, turns included: in still air, and in wind vectors (the wind triangle at each
+  // stage's track, a turn's bank at its ground speed there).
   {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
     Intent in;
-    FlightEnvironment env;
-    apply_flight_plan(p, {}, {}, in, env);
-    const Route r = build_route(test::a306(), test::data_globals(), p, in, env);
+    FlightEnvironment still;
+    apply_flight_plan(p, {}, {}, in, still);
+    const Route r = build_route(test::a306(), test::data_globals(), p, in, still);
     in.distance_m = r.length();
-    Flight f(test::a306(), test::data_globals(), in, env, &r);
-    State s = initial_state_of(f);
-    fly(f, s, 1.0, Phase::Cruise, nullptr);
-    int turns = 0, classified = 0;
-    for (int i = 0; i < 1500 && s.phase == Phase::Cruise; ++i) {
-      const Mode md = mode_of(f, s);
-      const State end = rk4(f, s, md, 1.0);
-      Classified quick;
-      if (level_classified(f, s, end, md, quick)) {  // (not where the step leaves md's segment)
-        const Classified c = classify(f, end);
-        CHECK(quick.mode == c.mode);
-        CHECK(quick.ends_phase == c.ends_phase);
-        ++classified;
-      }
-      if (r.segments()[static_cast<std::size_t>(md.segment)].radius_m > 0) {
-        ++turns;
+    FlightEnvironment windy = still;
+    windy.wind_vectors.h_m = {0.0, 12000.0};
+    windy.wind_vectors.wind = {WindVector{5.0, -3.0}, WindVector{38.0, -21.0}};
+    for (const FlightEnvironment* env : {&still, &windy}) {
+      INFO((env == &still ? "still air" : "wind vectors"));
+      Flight f(test::a306(), test::data_globals(), in, *env, &r);
+      State s = initial_state_of(f);
+      fly(f, s, 1.0, Phase::Cruise, nullptr);
+      int turns = 0, classified = 0, steps = 0;
+      for (int i = 0; i < 1500 && s.phase == Phase::Cruise; ++i) {
+        const Mode md = mode_of(f, s);
+        INFO("step " << i << " at d " << s.dist_m << " m, segment " << md.segment);
         REQUIRE(level_of(f, s, md) != nullptr);
+        ++steps;
         f.last = LastEval{};
         std::string what;
         CHECK(same_eval(evaluate(f, s, md), evaluate(f.c, s, md, f.local(md.segment, s)), what));
         INFO(what);
-        CHECK(level_of(f, s, md)->bank_rad != 0.0);
+        const State end = rk4(f, s, md, 1.0), ref = general_rk4(f, s, md, 1.0);
+        CHECK(same_bits(end.mass_kg, ref.mass_kg));
+        CHECK(same_bits(end.dist_m, ref.dist_m));
+        Classified quick;
+        if (level_classified(f, s, end, md, quick)) {  // (not where the step leaves md's segment)
+          const Classified c = classify(f, end);
+          CHECK(quick.mode == c.mode);
+          CHECK(quick.ends_phase == c.ends_phase);
+          ++classified;
+        }
+        if (r.segments()[static_cast<std::size_t>(md.segment)].radius_m > 0) {
+          ++turns;
+          CHECK(evaluate(f, s, md).bank_rad != 0.0);
+        }
+        advance(f, s, 1.0, false);
       }
-      advance(f, s, 1.0, false);
+      CHECK(turns > 3);  // (a306-route's cruise has turns at four waypoints)
+      CHECK(classified > 0.98 * steps);
     }
-    CHECK(turns > 3);  // (a306-route's cruise has turns at four waypoints)
-    CHECK(classified > 1000);
-    FlightEnvironment windy = env;
-    windy.wind_vectors.h_m = {0.0};
-    windy.wind_vectors.wind = {WindVector{20.0, -5.0}};
-    Flight g(test::a306(), test::data_globals(), in, windy, &r);
-    State w = initial_state_of(g);
-    fly(g, w, 1.0, Phase::Cruise, nullptr);
-    CHECK(level_of(g, w, mode_of(g, w)) == nullptr);
   }
 }
 

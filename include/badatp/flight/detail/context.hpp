@@ -115,11 +115,14 @@ struct LastEval {
   }
 };
 
+struct Context;
+
 /// What a level flight keeps from state to state (evaluation.hpp: level_of()): a cruise (without a
-/// route, or on one in still air) at a constant-speed law whose speed does not depend on the mass
-/// (the Mach, or a CAS not based on V_stall) holds its altitude (ROCD exactly 0) and its TAS, so its
-/// stages and steps differ only in mass and distance, which the right-hand side then reads only as
-/// the mass (a turn's bank is its segment's, the mode's). The query, the air,
+/// route, or on one without a weather field) at a constant-speed law whose speed does not depend on
+/// the mass (the Mach, or a CAS not based on V_stall) holds its altitude (ROCD exactly 0) and its
+/// TAS, so its stages and steps differ only in mass and distance, which the right-hand side then
+/// reads only as the mass and, in a wind triangle, as the track (a turn's bank is its segment's,
+/// the mode's, at the ground speed of that track). The query, the air,
 /// the speeds and the wind of the first state then serve every later one at the same altitude and
 /// mode; an evaluation is the point composition at the mass alone (the same operations as
 /// evaluate(), so the same bits). Keyed on the mode and the altitude.
@@ -132,10 +135,15 @@ struct LevelCache {
   Air air{};
   generic::Speeds<double> speed{};
   double wind_mps = 0.0;  ///< the along-track wind at h_m
-  double bank_rad = 0.0;  ///< the bank of the mode's path segment (a turn's) at the TAS
+  double bank_rad = 0.0;  ///< the bank of the mode's path segment (a turn's) at the TAS, in still air
+  /// On a route with wind vectors: the wind triangle is solved at each state's track (its bank in a
+  /// turn and its ground speed), with the wind vector at h_m.
+  bool triangle = false;
+  WindVector wind{};  ///< the wind vector at h_m (with `triangle`)
   double dT_isa_K = 0.0;
-  /// evaluate() of a state of the key at mass m (level_eval<L, E>() of the key's law and the engine)
-  Eval (*eval)(const generic::Coefficients<double>& k, const LevelCache& lv, double m) noexcept = nullptr;
+  /// evaluate() of a state of the key at mass m and distance d (level_eval<L, E>() of the key's law
+  /// and the engine)
+  Eval (*eval)(const Context& c, const LevelCache& lv, double m, double d) noexcept = nullptr;
   bool matches(const Mode& m, double h) const noexcept { return keyed && h == h_m && m == md; }
 };
 

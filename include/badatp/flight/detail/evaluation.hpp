@@ -70,10 +70,11 @@ inline Eval evaluate(const Context& c, const State& s, const Mode& md, const Loc
   });
 }
 
-/// evaluate<Phase::Cruise, L, E>() of a state of a level flight's key at mass m (LevelCache): its
-/// query with the mass set, its air, speeds and wind.
+/// evaluate<Phase::Cruise, L, E>() of a state of a level flight's key at mass m and distance d
+/// (LevelCache): its query with the mass set, its air, speeds and wind; in a wind triangle the track
+/// at d, a turn's bank at its ground speed there and the ground speed.
 template <SpeedLaw L, EngineType E>
-Eval level_eval(const generic::Coefficients<double>& k, const LevelCache& lv, double m) noexcept {
+Eval level_eval(const Context& c, const LevelCache& lv, double m, double d) noexcept {
   Eval e;
   generic::PointQuery<double, bool> q = lv.q;
   q.mass_kg = m;
@@ -81,11 +82,21 @@ Eval level_eval(const generic::Coefficients<double>& k, const LevelCache& lv, do
   e.speed = lv.speed;
   e.dT_isa_K = lv.dT_isa_K;
   e.bank_rad = lv.bank_rad;
+  double track = 0.0;
+  if (lv.triangle) {
+    track = c.path->track_rad(lv.md.segment, d);
+    e.wind = lv.wind;
+    e.bank_rad = bank_in_turn(c.path->segments()[static_cast<std::size_t>(lv.md.segment)], e.speed.vtas, track, e.wind);
+    if (e.bank_rad != 0.0) q.cos_phi = std::cos(e.bank_rad);
+  }
   q.air = &e.air;
   q.speed = &e.speed;
-  e.v = stage_values<Phase::Cruise, L, E, num::Exact>(k, q);
+  e.v = stage_values<Phase::Cruise, L, E, num::Exact>(c.k, q);
   e.config = e.v.config;
-  e.gs = e.v.gs_air + lv.wind_mps;
+  if (lv.triangle && (e.wind.east_mps != 0.0 || e.wind.north_mps != 0.0))
+    e.gs = wind_ground_speed(e.v.gs_air, track, e.wind.east_mps, e.wind.north_mps) + lv.wind_mps;
+  else
+    e.gs = e.v.gs_air + lv.wind_mps;
   return e;
 }
 
@@ -95,8 +106,8 @@ inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
   const Context& c = f.c;
   lv.keyed = true, lv.md = md, lv.h_m = s.h_m;
   lv.level = false;
-  // On a route only in still air without a field: the wind triangle reads the track, the field the position.
-  if (!constant_speed(md.law) || (c.path && (c.weather || !c.env->wind_vectors.empty()))) return;
+  // On a route only without a weather field (it is read at the position).
+  if (!constant_speed(md.law) || (c.path && c.weather)) return;
   const Local& l = f.local(md.segment, s);  // (no field: the flight's own coefficients and atmosphere)
   // (band_of_mode()'s band before a route's limits, which never make a CAS depend on the mass)
   const SpeedSchedule& sc = c.schedule_of(Phase::Cruise);
@@ -112,7 +123,10 @@ inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
   });
   lv.q.air = nullptr, lv.q.speed = nullptr;
   lv.bank_rad = 0.0;
-  if (c.path) {  // the bank of a turn at the TAS in still air (evaluate(): track 0, no wind vector)
+  // With wind vectors evaluate() solves the wind triangle at each state's track (level_eval()).
+  lv.triangle = c.path && !c.env->wind_vectors.empty();
+  lv.wind = lv.triangle ? wind_at(c, s, l) : WindVector{};
+  if (c.path && !lv.triangle) {  // the bank of a turn at the TAS in still air (evaluate(): track 0, no wind)
     lv.bank_rad = bank_in_turn(c.path->segments()[static_cast<std::size_t>(md.segment)], lv.speed.vtas, 0.0, WindVector{});
     if (lv.bank_rad != 0.0) lv.q.cos_phi = std::cos(lv.bank_rad);
   }
@@ -123,8 +137,8 @@ inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
 
 /// The level flight of a state under a mode (LevelCache), or nullptr where it is none: a cruise
 /// mode at a constant speed that the mass does not change (the Mach; a CAS band not based on
-/// V_stall), without a route or on one in still air (no wind triangle or weather field to read: a
-/// turn's bank is then its segment's at the TAS). Kept for the mode and altitude of the last call.
+/// V_stall), without a route or on one without a weather field (which is read at the position).
+/// Kept for the mode and altitude of the last call.
 inline const LevelCache* level_of(Flight& f, const State& s, const Mode& md) noexcept {
   if (md.phase != Phase::Cruise) return nullptr;
   if (!f.level.matches(md, s.h_m)) key_level(f, s, md);
@@ -134,7 +148,7 @@ inline const LevelCache* level_of(Flight& f, const State& s, const Mode& md) noe
 /// The right-hand side at a state under a mode (the weather read at it).
 inline Eval evaluate(Flight& f, const State& s, const Mode& md) noexcept {
   if (f.last.matches(s, md)) return f.last.e;
-  if (const LevelCache* lv = level_of(f, s, md)) return lv->eval(f.c.k, *lv, s.mass_kg);
+  if (const LevelCache* lv = level_of(f, s, md)) return lv->eval(f.c, *lv, s.mass_kg, s.dist_m);
   return evaluate(f.c, s, md, f.local(md.segment, s));
 }
 

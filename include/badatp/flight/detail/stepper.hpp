@@ -28,9 +28,10 @@ inline State rk4(Flight& f, const State& s0, const Mode& md, double dt, double* 
   Deriv k[4];
   const Vars<double> y0{s0.h_m, s0.dist_m, s0.vtas, s0.mass_kg};
   if (const LevelCache* lv = level_of(f, s0, md)) {
-    // A level flight: its stages are at y0's altitude (ROCD is exactly 0) and differ only in mass.
+    // A level flight: its stages are at y0's altitude (ROCD is exactly 0) and differ only in mass
+    // (and in a wind triangle in the track at their distance).
     rk4_stages(y0, dt, [&](int, const Vars<double>& y, double, Deriv& out) {
-      const Eval e = lv->eval(f.c.k, *lv, y.m);
+      const Eval e = lv->eval(f.c, *lv, y.m, y.x);
       out = Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
     }, k);
   } else {
