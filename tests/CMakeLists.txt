@@ -133,9 +133,9 @@ badatp_add_test(test_flight_sweep DEMO SOURCES test_flight_sweep.cpp)
 badatp_add_test(test_fleet DEMO SOURCES test_fleet.cpp)
 badatp_add_test(test_api_edges SOURCES test_api_edges.cpp)
 badatp_add_test(test_short_leg DEMO SOURCES test_short_leg.cpp)
+target_link_libraries(test_short_leg PRIVATE badatp::route)
 badatp_add_test(test_level_flight DEMO SOURCES test_level_flight.cpp)
 target_link_libraries(test_level_flight PRIVATE badatp::route)
-target_link_libraries(test_short_leg PRIVATE badatp::route)
 
 # The README's C++ examples, extracted from README.md at configure time, compiled and run on data/:
 # the API example and the real-flights example (each between its begin/end markers), each with the

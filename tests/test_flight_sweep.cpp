@@ -396,7 +396,7 @@ TEST_CASE("tod_solve_from_a_guess_or_a_coarse_aim_in_one_exact_trial", "[traject
           more += m.name + " " + std::to_string(nm) + " NM " + std::to_string(tail_kt) + " kt: from the guess " +
                   std::to_string(guessed.exact_trials) + " trials (" + std::to_string(miss_guessed) + " m), aim 50 m " +
                   std::to_string(coarse.exact_trials) + " (" + std::to_string(miss_coarse) + " m)\n";
-        CHECK(std::fabs(miss_guessed) <= 0.1 * units::nm);
+        CHECK(std::fabs(miss_guessed) <= 0.5 * detail::kLandingTol);  // (the aim, or kLandingTol/2 after kAimTrials more)
         CHECK(std::fabs(miss_coarse) <= detail::kGeodesicLandingAim);
         CHECK(coarse.exact_trials <= plain.exact_trials);
       }

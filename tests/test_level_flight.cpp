@@ -55,8 +55,7 @@ State general_rk4(Flight& f, const State& s0, const Mode& md, double dt) {
     State s = s0;
     s.h_m = y.h, s.dist_m = y.x, s.vtas = y.v, s.mass_kg = y.m;
     s.t_s += frac * dt;
-    const Eval e = evaluate(f.c, s, md, f.local(md.segment, s));
-    out = Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
+    out = rates_of(evaluate(f.c, s, md, f.local(md.segment, s)));
   }, k);
   State s = s0;
   const double dm = rk4_increment(dt, k, &Deriv::dm);

@@ -109,9 +109,7 @@ inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
   // On a route only without a weather field (it is read at the position).
   if (!constant_speed(md.law) || (c.path && c.weather)) return;
   const Local& l = f.local(md.segment, s);  // (no field: the flight's own coefficients and atmosphere)
-  // (band_of_mode()'s band before a route's limits, which never make a CAS depend on the mass)
-  const SpeedSchedule& sc = c.schedule_of(Phase::Cruise);
-  if (md.law == SpeedLaw::ConstantCas && !(schedule_band(sc, std::clamp(md.band, 0, sc.n - 1)).inc_kt == HUGE_VAL)) return;
+  if (md.law == SpeedLaw::ConstantCas && !(band_of_mode(c, md, l).inc_kt == HUGE_VAL)) return;
   with_law(md.law, [&](auto law) {
     constexpr SpeedLaw L = decltype(law)::value;
     if constexpr (constant_speed(L)) {
@@ -161,11 +159,11 @@ inline std::uint32_t limit_flags(const Eval& e) noexcept {
 /// Time derivatives of the integrated state (h, distance, TAS, mass).
 using Deriv = Rates<double>;
 
+/// The rates of the integrated state that an evaluation gives.
+inline Deriv rates_of(const Eval& e) noexcept { return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps}; }
+
 /// The rates of a state under a mode.
-inline Deriv deriv(Flight& f, const State& s, const Mode& md) noexcept {
-  const Eval e = evaluate(f, s, md);
-  return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
-}
+inline Deriv deriv(Flight& f, const State& s, const Mode& md) noexcept { return rates_of(evaluate(f, s, md)); }
 
 /// In a constant-speed law the TAS is not a state but follows the mode's schedule at the current h and m.
 inline void constrain_speed(Flight& f, State& s, const Mode& md) noexcept {

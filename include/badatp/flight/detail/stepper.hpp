@@ -30,10 +30,7 @@ inline State rk4(Flight& f, const State& s0, const Mode& md, double dt, double* 
   if (const LevelCache* lv = level_of(f, s0, md)) {
     // A level flight: its stages are at y0's altitude (ROCD is exactly 0) and differ only in mass
     // (and in a wind triangle in the track at their distance).
-    rk4_stages(y0, dt, [&](int, const Vars<double>& y, double, Deriv& out) {
-      const Eval e = lv->eval(f.c, *lv, y.m, y.x);
-      out = Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps};
-    }, k);
+    rk4_stages(y0, dt, [&](int, const Vars<double>& y, double, Deriv& out) { out = rates_of(lv->eval(f.c, *lv, y.m, y.x)); }, k);
   } else {
     rk4_stages(y0, dt, [&](int, const Vars<double>& y, double frac, Deriv& out) {
       State s = s0;  // a constant-speed law takes its TAS from the schedule inside evaluate()
@@ -116,7 +113,7 @@ inline Classified classify(Flight& f, const State& s, double rocd_hint = std::na
 /// md, and the phase ends at the top of descent or, on a route, where the path's level changes.
 /// False (and `out` untouched) where that does not hold: classify() decides.
 inline bool level_classified(Flight& f, const State& s, const State& end, const Mode& md, Classified& out) noexcept {
-  if (!(end.h_m == s.h_m && end.vtas == s.vtas && end.phase == s.phase) || !level_of(f, s, md)) return false;
+  if (!(end.h_m == s.h_m && end.vtas == s.vtas) || !level_of(f, s, md)) return false;
   const Context& c = f.c;
   if (c.path && c.path->segment_of(end.dist_m) != md.segment) return false;
   out.mode = md;
