@@ -34,9 +34,12 @@ double relative_difference(double x, double y) {
 /// piston) in four environments, with random cruise levels, distances and take-off masses (fixed
 /// seed). Four environments: ISA; ΔT +15 K in the PressureAltitude model with a tailwind rising
 /// with altitude; ΔT −10 K (Bada37) with high fields and a headwind; ISA with expedited descents and
-/// full climb power (set per intent).
+/// full climb power (set per intent). The sanitizer build flies the first 250 (each of the 24 pairs
+/// of model and environment at least 6 times): its Debug code took 111 s and 73 s for the two
+/// whole-flight comparisons at 1,000, the CI run's longest entries, and it looks for memory errors
+/// and undefined behaviour, which more of the same flights would not find; the main run flies 1,000.
 struct MixedFleet {
-  static constexpr int kN = 1000;
+  static constexpr int kN = badatp::test::kSanitized ? 250 : 1000;
   std::vector<AircraftModel> models;
   Globals gl;
   std::vector<FlightEnvironment> envs = std::vector<FlightEnvironment>(4);

@@ -40,18 +40,7 @@ using namespace badatp;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
-
+using test::kSanitized;
 using test::Model;
 std::vector<Model> sweep_models() { return test::demo_and_a306_models(); }
 

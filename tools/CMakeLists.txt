@@ -47,6 +47,11 @@ endif()
 # The benchmarks (BADATP_BUILD_BENCHMARKS; the sanitizer preset leaves them out: they are run on
 # demand, in release builds; only the instructions_* tests run badatp-instructions).
 if(BADATP_BUILD_BENCHMARKS)
+  # No debug information in them, even in RelWithDebInfo (the dev and CI build): -g doubles their
+  # compile time (benchmark.cpp 66 -> 128 s), and they are measured in the release build, which has
+  # none either. (A profile that wants source lines: the release preset with
+  # -DCMAKE_CXX_FLAGS_RELEASE='-O3 -g -DNDEBUG'.)
+  set(BADATP_BENCH_NO_DEBUG_INFO $<$<CONFIG:RelWithDebInfo>:-g0>)
   # The benchmark (not a test): badatp against pyBADA in one run; see README "Speed".
   add_executable(badatp-bench benchmark.cpp)
   target_link_libraries(badatp-bench PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11 Threads::Threads
@@ -62,14 +67,15 @@ if(BADATP_BUILD_BENCHMARKS)
     add_executable(badatp-bench-native bench_native.cpp)
     target_link_libraries(badatp-bench-native PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11)
     # (-Wno-maybe-uninitialized: GCC 12 warns inside its own AVX-512 intrinsics that Eigen uses)
-    target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} -march=native -Wno-maybe-uninitialized)
+    target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} ${BADATP_BENCH_NO_DEBUG_INFO} -march=native
+                           -Wno-maybe-uninitialized)
   endif()
-  target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS})
+  target_compile_options(badatp-bench PRIVATE ${BADATP_WARNINGS} ${BADATP_BENCH_NO_DEBUG_INFO})
 
   # badatp-bench's flights and fleet step a fixed number of times, for counting their instructions
   # under callgrind (tools/count-instructions.sh; README "Speed"): not a benchmark of time.
   add_executable(badatp-instructions instruction_counts.cpp)
   target_link_libraries(badatp-instructions PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11)
   target_compile_definitions(badatp-instructions PRIVATE BADATP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_compile_options(badatp-instructions PRIVATE ${BADATP_WARNINGS})
+  target_compile_options(badatp-instructions PRIVATE ${BADATP_WARNINGS} ${BADATP_BENCH_NO_DEBUG_INFO})
 endif()

@@ -14,6 +14,21 @@
 
 namespace badatp::test {
 
+/// Built with AddressSanitizer (GCC's macro, or clang's feature test): the sanitizer run checks
+/// memory and undefined behaviour, so its tests may fly fewer or shorter flights than the main run,
+/// which keeps the full sizes.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 /// The six models of the demo dataset.
 inline const std::vector<std::string>& demo_models() {
   static const std::vector<std::string> m{"GA____", "TP2M__", "J2H___", "J2M___", "J4H___", "BZJT__"};
