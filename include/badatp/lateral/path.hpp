@@ -66,6 +66,21 @@ class Path {
     const long i = static_cast<long>(it - segments_.begin()) - 1;
     return static_cast<int>(std::clamp<long>(i, 0, static_cast<long>(segments_.size()) - 1));
   }
+  /// segment_of(s_m), looked up first at `hint` and the segment after it (a flight's next distance
+  /// is mostly on the segment of its last), then by bisection; `hint` becomes the answer. The same
+  /// answer as segment_of(s_m) for every s_m (NaN too): the hint is taken only where the bisection's
+  /// comparisons would stop at it.
+  /// @param s_m distance along the path [m]
+  /// @param hint the segment of the last lookup (any value: out of range falls back to bisection)
+  /// @return its index
+  int segment_of(double s_m, int& hint) const noexcept {
+    const long n = static_cast<long>(segments_.size());
+    for (long i = hint; i >= 0 && i < n && i <= hint + 1; ++i)
+      if (!(s_m < segments_[static_cast<std::size_t>(i)].s0_m) &&
+          (i + 1 == n || s_m < segments_[static_cast<std::size_t>(i + 1)].s0_m))
+        return hint = static_cast<int>(i);
+    return hint = segment_of(s_m);
+  }
   /// The true track [rad] at distance s [m] of segment `seg` (cheaper than position()).
   /// @param seg segment index
   /// @param s_m distance along the path [m]

@@ -193,9 +193,13 @@ struct Context {
     int band = 0, segment = -1;
     generic::ScheduleBand<double> b{};
   } band_memo;
+  /// The path segment of the last lookup (segment_of(c, s)), where the next one starts.
+  mutable int segment_hint = 0;
 };
 
 /// The path segment of a state (−1 without a route).
-inline int segment_of(const Context& c, const State& s) noexcept { return c.path ? c.path->segment_of(s.dist_m) : -1; }
+inline int segment_of(const Context& c, const State& s) noexcept {
+  return c.path ? c.path->segment_of(s.dist_m, c.segment_hint) : -1;
+}
 
 }  // namespace badatp::detail

@@ -34,7 +34,7 @@ inline std::uint32_t envelope_flags(const Context& c, const State& s, const Eval
 inline void locate(Flight& f, State& s) noexcept {
   const Context& c = f.c;
   if (!c.path) return;
-  const int seg = c.path->segment_of(s.dist_m);
+  const int seg = segment_of(c, s);
   const Local& l = f.local(seg, s);
   const PathPoint p = c.path->position(seg, s.dist_m);
   if (l.field && !l.w.inside) s.flags |= kFlagOutsideWeather;

@@ -115,7 +115,7 @@ inline Classified classify(Flight& f, const State& s, double rocd_hint = std::na
 inline bool level_classified(Flight& f, const State& s, const State& end, const Mode& md, Classified& out) noexcept {
   if (!(end.h_m == s.h_m && end.vtas == s.vtas) || !level_of(f, s, md)) return false;
   const Context& c = f.c;
-  if (c.path && c.path->segment_of(end.dist_m) != md.segment) return false;
+  if (c.path && segment_of(c, end) != md.segment) return false;
   out.mode = md;
   out.ends_phase = end.dist_m >= end.tod_m;
   if (c.path && !out.ends_phase) out.ends_phase = level_changed(facts_at(c, md.segment, end), end);
@@ -125,7 +125,7 @@ inline bool level_classified(Flight& f, const State& s, const State& end, const 
 /// Apply the phase change of a state that ends its phase. On a route, a cruise may end in a climb or
 /// a descent to the path's next level, and such a descent ends in cruise at that level.
 inline void next_phase(const Context& c, State& s) noexcept {
-  const FlightFacts<double> f = facts_at(c, c.path ? c.path->segment_of(s.dist_m) : -1, s);
+  const FlightFacts<double> f = facts_at(c, segment_of(c, s), s);
   switch (s.phase) {
     case Phase::Climb:
       if (c.path && s.dist_m >= s.tod_m) {
