@@ -338,17 +338,19 @@ TEST_CASE("tod_solve_second_estimate_lands_the_first_exact_trial", "[trajectory]
   CHECK(miss[miss.size() / 2] < 0.01);
 }
 
-// The flights that give a route's turn radii their speeds fly in 10 s steps, where the estimating
-// descent is an exact one, and solve their tops of descent from what they know (build_route()):
-// the flight over the geodesic distance aims at 50 m (kGeodesicLandingAim), and each flight on a
-// route starts from the top of descent of the flight before, moved by the change of the path's
-// length. Over the demo models and the A306 at 10 s (28 solves when written): without either, no
-// solve ends in one exact trial (the estimate moves the guess by kilometres, and the fuel burnt over
-// the move leaves the first trial metres off); from the guess (a leg 3 km longer) the first lands
-// within the aim of 1 m in 24, and at 50 m in 15, never with more trials than at 1 m. Fails when:
-// the guess is not where the solve starts, or the aim is not what ends it.
-TEST_CASE("tod_solve_from_a_guess_or_a_coarse_aim_in_one_exact_trial", "[trajectory][tod]") {
-  int solves = 0, guessed_one = 0, coarse_one = 0, plain_one = 0;
+// The flights that give a route's turn radii their speeds fly in 10 s steps and solve their tops
+// of descent from what they know (build_route()): the flight over the geodesic distance has no guess,
+// each flight on a route starts from the top of descent of the flight before, moved by the change of
+// the path's length, and all aim at 50 m (kGeodesicLandingAim). At 10 s an estimating descent would
+// fly the first exact trial's descent, so the trials start at the guess. Over the demo models and
+// the A306 at 10 s (28 solves when written), counting every descent flown: a route's flight (the
+// guess, 50 m) lands in one descent in 27 (29 descents in all; an estimate first made it 2 in each);
+// from the guess at 1 m, 59 descents; the geodesic flight (no guess, 50 m) 69; neither 87, never in
+// one. Fails when: the guess is not where the solve starts, an estimate is flown at the flight's own
+// step, or the aim is not what ends it.
+TEST_CASE("tod_solve_from_a_guess_at_a_coarse_aim_in_one_descent", "[trajectory][tod]") {
+  int solves = 0;
+  int one[4] = {0, 0, 0, 0}, total[4] = {0, 0, 0, 0};  // route, guessed, geodesic, plain
   std::string more;
   for (const test::Model& m : test::demo_and_a306_models()) {
     const Opf& o = m.ac.opf;
@@ -370,32 +372,42 @@ TEST_CASE("tod_solve_from_a_guess_or_a_coarse_aim_in_one_exact_trial", "[traject
           detail::DescentTrials trials(f, cruise, 10.0);
           return detail::solve_top_of_descent(trials, distance_m, env.h_destination_m, false, aim_m, guess_m);
         };
-        const detail::TodSolution first = solve(in.distance_m, detail::kLandingAim, NAN);
+        const detail::TodSolution first = solve(in.distance_m, detail::kGeodesicLandingAim, NAN);
         const double longer = in.distance_m + 3000.0;
         const double guess = first.tod_m - (first.fin.dist_m - in.distance_m) + 3000.0;
-        const detail::TodSolution plain = solve(longer, detail::kLandingAim, NAN);
-        const detail::TodSolution guessed = solve(longer, detail::kLandingAim, guess);
-        const detail::TodSolution coarse = solve(longer, detail::kGeodesicLandingAim, NAN);
+        const detail::TodSolution sol[4] = {solve(longer, detail::kGeodesicLandingAim, guess),
+                                            solve(longer, detail::kLandingAim, guess),
+                                            solve(longer, detail::kGeodesicLandingAim, NAN),
+                                            solve(longer, detail::kLandingAim, NAN)};
         ++solves;
-        plain_one += plain.exact_trials == 1;
-        guessed_one += guessed.exact_trials == 1;
-        coarse_one += coarse.exact_trials == 1;
-        const double miss_guessed = guessed.fin.dist_m - longer, miss_coarse = coarse.fin.dist_m - longer;
-        if (guessed.exact_trials > 1 || coarse.exact_trials > 1)
-          more += m.name + " " + std::to_string(nm) + " NM " + std::to_string(tail_kt) + " kt: from the guess " +
-                  std::to_string(guessed.exact_trials) + " trials (" + std::to_string(miss_guessed) + " m), aim 50 m " +
-                  std::to_string(coarse.exact_trials) + " (" + std::to_string(miss_coarse) + " m)\n";
-        CHECK(std::fabs(miss_guessed) <= 0.5 * detail::kLandingTol);  // (the aim, or kLandingTol/2 after kAimTrials more)
-        CHECK(std::fabs(miss_coarse) <= detail::kGeodesicLandingAim);
-        CHECK(coarse.exact_trials <= plain.exact_trials);
+        for (int k = 0; k < 4; ++k) {
+          one[k] += sol[k].descents == 1;
+          total[k] += sol[k].descents;
+          // No estimate at 10 s: every descent is an exact trial.
+          CHECK(sol[k].descents == sol[k].exact_trials);
+        }
+        const double miss[4] = {sol[0].fin.dist_m - longer, sol[1].fin.dist_m - longer, sol[2].fin.dist_m - longer,
+                                sol[3].fin.dist_m - longer};
+        if (sol[0].descents > 1)
+          more += m.name + " " + std::to_string(nm) + " NM " + std::to_string(tail_kt) + " kt: a route's flight " +
+                  std::to_string(sol[0].descents) + " descents (" + std::to_string(miss[0]) + " m)\n";
+        CHECK(std::fabs(miss[0]) <= detail::kGeodesicLandingAim);
+        CHECK(std::fabs(miss[1]) <= 0.5 * detail::kLandingTol);  // (the aim, or kLandingTol/2 after kAimTrials more)
+        CHECK(std::fabs(miss[2]) <= detail::kGeodesicLandingAim);
+        CHECK(std::fabs(miss[3]) <= 0.5 * detail::kLandingTol);
+        CHECK(sol[0].descents <= sol[1].descents);
+        CHECK(sol[2].descents <= sol[3].descents);
       }
   }
-  INFO(solves << " solves at 10 s: one exact trial from the guess in " << guessed_one << ", at the aim of 50 m in "
-              << coarse_one << ", neither in " << plain_one << "\n" << more);
+  INFO(solves << " solves at 10 s; in one descent / descents in all: a route's flight (the guess, 50 m) " << one[0]
+              << " / " << total[0] << ", from the guess at 1 m " << one[1] << " / " << total[1]
+              << ", the geodesic flight (50 m) " << one[2] << " / " << total[2] << ", neither " << one[3] << " / "
+              << total[3] << "\n" << more);
   REQUIRE(solves >= 25);
-  CHECK(guessed_one >= 0.8 * solves);
-  CHECK(coarse_one >= 0.4 * solves);
-  CHECK(plain_one <= 0.1 * solves);
+  CHECK(one[0] >= 0.9 * solves);
+  CHECK(total[0] < total[1]);
+  CHECK(total[1] < total[3]);
+  CHECK(one[3] == 0);
 }
 
 // A J2M member of the README's ensemble day on a 120 NM leg, lowered from FL250 to FL221: near its

@@ -895,15 +895,16 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
 }
 
 // The flights that give the turn radii their speeds fly in 10 s steps (RouteOptions::speeds_dt_s):
-// against 1 s ones the A306's radii move by 30 mm at most on a306-route.json (the coarse flight's top
-// of descent is solved in its own steps), the turns' ends by 1.8 mm; on eddf-lfpg.json,
+// against 1 s ones the A306's radii move by 45 mm at most on a306-route.json (the coarse flight's top
+// of descent is solved in its own steps, and each speed flight lands within kGeodesicLandingAim, 50 m:
+// 30 mm when they aimed at 1 m), the turns' ends by 2.7 mm (1.8 mm); on eddf-lfpg.json,
 // whose descent constraints are solved to 10 m on the fine flight, by 0.10 m and 1.9 m. Fails when: the speeds come from a coarse flight flown with another intent or
 // environment, its profile is not RK4's (radii metres off), or the fallback to dt is taken always.
 TEST_CASE("route_turn_radii_from_10s_speed_flights_match_1s_ones", "[route]") {
   const struct {
     const char* file;
     double radius_tol_m, end_tol_m;
-  } plans[] = {{"a306-route.json", 0.04, 0.0025}, {"eddf-lfpg.json", 0.15, 2.5}};
+  } plans[] = {{"a306-route.json", 0.06, 0.004}, {"eddf-lfpg.json", 0.15, 2.5}};
   for (const auto& c : plans) {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + c.file).plan;
     Intent in;

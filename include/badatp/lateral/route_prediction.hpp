@@ -432,7 +432,8 @@ inline double radius_change(const Route& a, const Route& b) {
 /// `opt.iterations` routes are built in all and the last rebuilding moved no turn radius by more than
 /// opt.radius_tolerance of itself, or opt.max_iterations routes are built. Each flight's top of
 /// descent is solved from a guess: that of the flight before (landing_tod_m(); `tod_m` on a path of
-/// `length_m` first: the flight over the geodesic distance), moved by the change of the path's length.
+/// `length_m` first: the flight over the geodesic distance), moved by the change of the path's length,
+/// and lands within kGeodesicLandingAim: it gives only the next route's radii and the next guess.
 inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, const RouteOptions& opt, double wind,
                            double tod_m = NAN, double length_m = NAN) {
   const int least = std::max(opt.iterations, 1), most = std::max(opt.max_iterations, least);
@@ -440,6 +441,7 @@ inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r
   for (int built = 1; built < most; ++built) {
     Tuning tuning;
     tuning.tod_guess_m = tod_m + (r.length() - length_m);
+    tuning.landing_aim_m = kGeodesicLandingAim;
     const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step, tuning); });
     tod_m = landing_tod_m(p);
     length_m = r.length();

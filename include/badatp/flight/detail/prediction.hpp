@@ -279,6 +279,7 @@ struct TodSolution {
   bool recorded = false;        ///< `descent` holds them
   std::string jump;             ///< the note of a landing point that jumps across the destination (empty: none)
   int exact_trials = 0;         ///< the exact trial descents flown (the estimates not counted)
+  int descents = 0;             ///< all the descents flown: the estimates and the exact trials
 };
 
 /// Most trial descents of a solve: a 30 NM bracket halves down to kLandingTol in 9 halvings of at most
@@ -296,10 +297,11 @@ inline constexpr double kEstimateMaxStep = 8.0;
 /// 1e-2 s). Exact trials after the first within kLandingTol/2 try for it at most kAimTrials times.
 inline constexpr double kLandingAim = 1.0;
 inline constexpr int kAimTrials = 2;
-/// The landing miss [m] the flight over the geodesic distance of a route aims at (Tuning::landing_aim_m,
-/// build_route()): it only gives the first route its radii, which the flight on that route gives
-/// anew, and that flight's top of descent a first guess; within it the solve needs one exact trial
-/// descent fewer (test `tod_solve_from_a_guess_or_a_coarse_aim_in_one_exact_trial`).
+/// The landing miss [m] the speed flights of a route aim at (Tuning::landing_aim_m, build_route(),
+/// iterate_route()): the flight over the geodesic distance and each flight on a route give only the
+/// next route its turn radii and the next flight a first guess of its top of descent; 50 m moves a
+/// radius by centimetres (test `route_turn_radii_from_10s_speed_flights_match_1s_ones`), and from
+/// the guess the solve then ends in one descent (test `tod_solve_from_a_guess_at_a_coarse_aim_in_one_descent`).
 inline constexpr double kGeodesicLandingAim = 50.0;
 
 /// The bracket of a top-of-descent solve: the trials nearest the destination on either side.
@@ -372,10 +374,11 @@ inline constexpr double kSlopeBase = 10.0;
 /// shorter distance: J2M FL350, 2 m over 790 m), and the two estimates give that slope; the
 /// estimates' step barely changes it (their misses differ from an exact trial's alike): the secant
 /// of the two (secant_tod(), as the exact trials' before a bracket). A second estimate that fails
-/// leaves `t`.
+/// leaves `t`. `descents` counts the descent flown.
 inline double corrected_by_second_estimate(DescentTrials& trials, double t, double t_est, double f_est, double step,
-                                           double distance_m, double toc_m) {
+                                           double distance_m, double toc_m, int& descents) {
   try {
+    ++descents;
     return secant_tod(t_est, f_est, t, trials.descend(t, nullptr, HUGE_VAL, step).dist_m - distance_m, toc_m);
   } catch (const PredictionError&) {
     return t;
@@ -388,8 +391,9 @@ inline double corrected_by_second_estimate(DescentTrials& trials, double t, doub
 /// or 3 NM per 1,000 ft to lose) moves the TOD by
 /// its miss (a later top of descent flies the same descent, shifted, up to the fuel burnt in between),
 /// and a second estimate from there corrects that move by the slope of the two
-/// (corrected_by_second_estimate(); not where the estimates' step is the flight's own, dt ≥
-/// kEstimateMaxStep); the trials from there on are exact, usually one. Where a trial misses by more,
+/// (corrected_by_second_estimate()); the trials from there on are exact, usually one. Where the
+/// estimates' step would be the flight's own (dt ≥ kEstimateMaxStep) an estimate would fly the first
+/// exact trial's descent, so none is flown and the trials start at the guess. Where a trial misses by more,
 /// a secant, then a safeguarded regula falsi in the bracket. Where the landing point jumps across
 /// the destination (a discrete decision of the descent changes with the state at the top of descent)
 /// the nearer side is flown and `jump` says so. DistanceTooShortError when the descent from the top
@@ -405,6 +409,7 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
     if (record) samples.reserve(room);
     const State fin = trials.descend(tod, record ? &samples : nullptr);
     ++best.exact_trials;
+    ++best.descents;
     room = samples.size() + 16;
     const double f = fin.dist_m - distance_m;
     if (std::fabs(f) < best_f) best_f = std::fabs(f), best.tod_m = tod, best.fin = fin, best.descent = std::move(samples);
@@ -415,15 +420,16 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
   double t = std::max(std::isfinite(guess_m) ? std::min(guess_m, distance_m)
                                              : distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm,
                       toc.dist_m);
-  if (t > toc.dist_m) {
+  const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
+  if (t > toc.dist_m && step > trials.dt()) {
     try {
-      const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
+      ++best.descents;
       const State est = trials.descend(t, nullptr, HUGE_VAL, step);
       room = static_cast<std::size_t>(std::max(0.0, std::min((est.t_s - trials.start_time(t)) / trials.dt(), 1e6))) + 32;
       const double f_est = est.dist_m - distance_m, t_est = t;
       t = std::max(toc.dist_m, t - f_est);
-      if (step > trials.dt() && std::fabs(t - t_est) > kSlopeBase)
-        t = corrected_by_second_estimate(trials, t, t_est, f_est, step, distance_m, toc.dist_m);
+      if (std::fabs(t - t_est) > kSlopeBase)
+        t = corrected_by_second_estimate(trials, t, t_est, f_est, step, distance_m, toc.dist_m, best.descents);
     } catch (const PredictionError&) {  // (the guess's descent fails, e.g. below m_min: the trials decide)
     }
   }
