@@ -29,40 +29,90 @@ struct Timing {
   long samples = 0, calls = 0;
 };
 
-/// Per-call timing of f(), which performs `calls` calls of the measured work, within `budget_s`.
+/// The calls of f() per sample of measure(): one warm-up call, then calibrated on >= 20 ms of calls
+/// so that a sample lasts >= kSampleTarget_s.
 template <class F>
-Timing measure(F&& f, long calls, double budget_s, long min_samples = kMinSamples) {
+long calibrated_reps(F&& f) {
   using clk = std::chrono::steady_clock;
   const auto since = [](clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); };
   auto t0 = clk::now();
   f();  // warm-up
-  long reps = 1;
-  if (since(t0) < kSampleTarget_s) {
-    long k = 1;
-    double dt = 0;
-    for (;; k *= 2) {
-      t0 = clk::now();
-      for (long i = 0; i < k; ++i) f();
-      if ((dt = since(t0)) >= 0.02) break;
-    }
-    reps = std::max(1L, static_cast<long>(std::ceil(kSampleTarget_s / (dt / static_cast<double>(k)))));
+  if (since(t0) >= kSampleTarget_s) return 1;
+  long k = 1;
+  double dt = 0;
+  for (;; k *= 2) {
+    t0 = clk::now();
+    for (long i = 0; i < k; ++i) f();
+    if ((dt = since(t0)) >= 0.02) break;
   }
+  return std::max(1L, static_cast<long>(std::ceil(kSampleTarget_s / (dt / static_cast<double>(k)))));
+}
+
+/// The median of `v` (mean of the middle two for an even count); sorts it.
+inline double median_of(std::vector<double>& v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Timing of `reps` calls of f(), per call of the measured work (`calls` per call of f()).
+template <class F>
+double sample_per_call(F&& f, long reps, long calls) {
+  using clk = std::chrono::steady_clock;
+  const auto t0 = clk::now();
+  for (long i = 0; i < reps; ++i) f();
+  return std::chrono::duration<double>(clk::now() - t0).count() / static_cast<double>(reps * calls);
+}
+
+/// Per-call timing of f(), which performs `calls` calls of the measured work, within `budget_s`.
+template <class F>
+Timing measure(F&& f, long calls, double budget_s, long min_samples = kMinSamples) {
+  using clk = std::chrono::steady_clock;
+  const long reps = calibrated_reps(f);
   std::vector<double> per_call;
   const auto start = clk::now();
   do {
-    t0 = clk::now();
-    for (long i = 0; i < reps; ++i) f();
-    per_call.push_back(since(t0) / static_cast<double>(reps * calls));
-  } while (per_call.size() < kMaxSamples &&
-           (static_cast<long>(per_call.size()) < min_samples || since(start) < budget_s));
-  std::sort(per_call.begin(), per_call.end());
-  const std::size_t n = per_call.size();
+    per_call.push_back(sample_per_call(f, reps, calls));
+  } while (per_call.size() < kMaxSamples && (static_cast<long>(per_call.size()) < min_samples ||
+                                             std::chrono::duration<double>(clk::now() - start).count() < budget_s));
   Timing t;
-  t.median_s = n % 2 ? per_call[n / 2] : 0.5 * (per_call[n / 2 - 1] + per_call[n / 2]);
-  t.min_s = per_call.front();
-  t.samples = static_cast<long>(n);
+  t.samples = static_cast<long>(per_call.size());
   t.calls = t.samples * reps * calls;
+  t.min_s = *std::min_element(per_call.begin(), per_call.end());
+  t.median_s = median_of(per_call);
   return t;
+}
+
+/// Two works timed in alternating samples (a, b, a, b, ...; each sample calibrated as measure()'s,
+/// one call of fa() or fb() per call of the work) within `budget_s` for the two: a shared machine's
+/// load, which moves between the rows of a sequential run, enters both alike. `ratio` is the median
+/// of the ratios of each pair's per-call times (a/b), `a` and `b` the two timings.
+struct Paired {
+  Timing a, b;
+  double ratio = 0;
+};
+template <class FA, class FB>
+Paired measure_paired(FA&& fa, FB&& fb, double budget_s, long min_samples = kMinSamples) {
+  using clk = std::chrono::steady_clock;
+  const long ra = calibrated_reps(fa), rb = calibrated_reps(fb);
+  std::vector<double> ta, tb, ratio;
+  const auto start = clk::now();
+  do {
+    ta.push_back(sample_per_call(fa, ra, 1));
+    tb.push_back(sample_per_call(fb, rb, 1));
+    ratio.push_back(ta.back() / tb.back());
+  } while (ta.size() < kMaxSamples && (static_cast<long>(ta.size()) < min_samples ||
+                                       std::chrono::duration<double>(clk::now() - start).count() < budget_s));
+  Paired p;
+  p.a.samples = p.b.samples = static_cast<long>(ta.size());
+  p.a.calls = p.a.samples * ra;
+  p.b.calls = p.b.samples * rb;
+  p.a.min_s = *std::min_element(ta.begin(), ta.end());
+  p.b.min_s = *std::min_element(tb.begin(), tb.end());
+  p.a.median_s = median_of(ta);
+  p.b.median_s = median_of(tb);
+  p.ratio = median_of(ratio);
+  return p;
 }
 
 /// Figures of a fleet step: its per-aircraft-step timing, the share of the aircraft-steps the

@@ -36,6 +36,8 @@
 using namespace badatp;
 using tools::measure;
 using tools::Timing;
+using tools::measure_paired;
+using tools::Paired;
 using tools::g_sink;
 using tools::kMinSamples;
 using tools::kMinSamplesMission;
@@ -223,12 +225,18 @@ std::vector<Row> route_rows(const AircraftModel& j2m, const Globals& gl, double 
   Intent straight = in;
   straight.distance_m = route.length();
   const auto plain = [&] { g_sink = g_sink + predict(j2m, gl, straight, env).samples.back().fuel_kg; };
-  return {{"4", fmt::format("J2M on a {}-waypoint route ({:.0f} NM), dt = 1 s: route built and flown",
-                            plan.route.size(), route.length() / units::nm),
-           "", measure(built, 1, budget, kMinSamplesMission)},
-          {"4", "the same, on the route already built", "", measure(flown, 1, budget, kMinSamplesMission)},
-          {"4", "the same flight without a route (the path's length as the distance)", "",
-           measure(plain, 1, budget, kMinSamplesMission)}};
+  // Each route flight is timed in samples alternating with the flight without a route, and its
+  // ratio to it is the median of the pairs' (measure_paired(); a sequential run's load moved these
+  // ratios by 0.3 between runs of the same binary).
+  const Paired b = measure_paired(built, plain, 2 * budget, kMinSamplesMission);
+  const Paired f = measure_paired(flown, plain, 2 * budget, kMinSamplesMission);
+  return {{"4", fmt::format("J2M on a {}-waypoint route ({:.0f} NM), dt = 1 s: route built and flown, {:.2f}× "
+                            "the flight without a route (pairs; target ≤ 1.5×)",
+                            plan.route.size(), route.length() / units::nm, b.ratio),
+           "", b.a},
+          {"4", fmt::format("the same, on the route already built, {:.2f}× the flight without a route (pairs)", f.ratio),
+           "", f.a},
+          {"4", "the same flight without a route (the path's length as the distance)", "", b.b}};
 }
 
 /// (8) A look-ahead from an observed airborne state: pyBADA's key for the same flight, the row's
@@ -414,15 +422,18 @@ std::vector<Row> weather_flight_rows(const AircraftModel& j2m, const Globals& gl
       g_sink = g_sink + q.samples.back().fuel_kg;
     };
   };
-  const Timing tu = measure(fly(route_uniform, env_uniform, n_uniform), 1, budget, kMinSamplesMission);
-  const Timing tl = measure(fly(route_flat, env_flat, n_flat), 1, budget, kMinSamplesMission);
-  const Timing tf = measure(fly(route_field, env_field, n_field), 1, budget, kMinSamplesMission);
-  const double per_sample = tf.median_s / static_cast<double>(n_field) / (tu.median_s / static_cast<double>(n_uniform));
-  return {{"7", fmt::format("J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5), {}", mname), "", tu},
-          {"7", fmt::format("the same conditions as a 0.25° field: the same flight, {:+.0f} % (target < +30 %)",
-                            100.0 * (tl.median_s / tu.median_s - 1.0)), "", tl},
-          {"7", fmt::format("in the jet and ΔT field above ({} samples against {}: {:+.0f} % per sample)", n_field,
-                            n_uniform, 100.0 * (per_sample - 1.0)), "", tf}};
+  // The fields' flights in samples alternating with the uniform one (measure_paired()): their ratios
+  // are the median of the pairs'.
+  const Paired pl = measure_paired(fly(route_flat, env_flat, n_flat), fly(route_uniform, env_uniform, n_uniform),
+                                   2 * budget, kMinSamplesMission);
+  const Paired pf = measure_paired(fly(route_field, env_field, n_field), fly(route_uniform, env_uniform, n_uniform),
+                                   2 * budget, kMinSamplesMission);
+  const double per_sample = pf.ratio * static_cast<double>(n_uniform) / static_cast<double>(n_field);
+  return {{"7", fmt::format("J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5), {}", mname), "", pl.b},
+          {"7", fmt::format("the same conditions as a 0.25° field: the same flight, {:+.0f} % (pairs; target < +30 %)",
+                            100.0 * (pl.ratio - 1.0)), "", pl.a},
+          {"7", fmt::format("in the jet and ΔT field above ({} samples against {}: {:+.0f} % per sample, pairs)", n_field,
+                            n_uniform, 100.0 * (per_sample - 1.0)), "", pf.a}};
 }
 
 /// (7) weather: a GFS-like field over Europe (WeatherGrid, jet_field()), built in memory (the GRIB
