@@ -191,6 +191,28 @@ TEST_CASE("GriddedWeather rejects bad grids, levels, times and values", "[weathe
   CHECK(w.first_missing() == "250 hPa at 1970-01-01T00:00Z");
 }
 
+// A flight on the route built for `plan` in `env`, and the flight of plan `other` in `other_env` on
+// that same route: the two solve their tops of descent from the same guess (the route's,
+// Route::Settling::speeds_tod_m), so that they differ only where the physics does. (Each plan built
+// into its own route starts from its own build's guess, and the two solves stop at different points
+// within the landing aim: millimetres apart.)
+namespace {
+struct SameRoute {
+  Prediction a, b;
+};
+SameRoute on_the_same_route(const FlightPlan& plan, const FlightEnvironment& env, const FlightPlan& other,
+                            const FlightEnvironment& other_env) {
+  Intent in_a, in_b;
+  FlightEnvironment env_a, env_b;
+  apply_flight_plan(plan, Intent{}, env, in_a, env_a);
+  apply_flight_plan(other, Intent{}, other_env, in_b, env_b);
+  const Route r = build_route(a306(), globals(), plan, in_a, env_a);
+  return {predict(a306(), globals(), r, in_a, env_a), predict(a306(), globals(), r, in_b, env_b)};
+}
+}  // namespace
+
+// Fails when: the field's wind or local ΔT is not what the uniform ones give (the flights on one
+// route differ by more than a micrometre), or a flight built in the field lands off its aim.
 TEST_CASE("a uniform weather field flies as the same wind and ΔT given uniformly, in both atmosphere models",
           "[weather]") {
   const double K = GENERATE(15.0, -10.0);
@@ -206,11 +228,11 @@ TEST_CASE("a uniform weather field flies as the same wind and ΔT given uniforml
   uniform.wind = UniformWind{250.0, units::kt_to_mps(80.0)};
   FlightEnvironment env;
   env.atmosphere.model = model;
-  const Prediction a = predict(a306(), globals(), uniform, Intent{}, env);
   FlightEnvironment in_field = env;
   in_field.weather = &field;
   in_field.departure_time_s = kT0 + 3600.0;
-  const Prediction b = predict(a306(), globals(), p, Intent{}, in_field);
+  const SameRoute same = on_the_same_route(uniform, env, p, in_field);
+  const Prediction &a = same.a, &b = same.b;
   CAPTURE(K, static_cast<int>(model), a.samples.size(), b.samples.size());
   const double t_a = a.samples.back().t_s, t_b = b.samples.back().t_s;
   const double f_a = a.samples.back().fuel_kg, f_b = b.samples.back().fuel_kg;
@@ -231,6 +253,16 @@ TEST_CASE("a uniform weather field flies as the same wind and ΔT given uniforml
   }
   INFO("largest difference of altitude, distance [m] or heading [deg] over the samples: " << worst);
   CHECK(worst < 1e-6);
+  // Each plan built into its own route (the field's flights over the geodesic distance fly in ISA:
+  // they drop the weather, the uniform plan's keep its ΔT): the tops of descent within the solves'
+  // aim of each other, and each lands within it.
+  const Prediction a_built = predict(a306(), globals(), uniform, Intent{}, env);
+  const Prediction b_built = predict(a306(), globals(), p, Intent{}, in_field);
+  CAPTURE(a_built.tod_dist_m, b_built.tod_dist_m, a_built.landing_error_m, b_built.landing_error_m);
+  CHECK(std::fabs(a_built.landing_error_m) <= detail::kLandingAim);
+  CHECK(std::fabs(b_built.landing_error_m) <= detail::kLandingAim);
+  CHECK(b_built.tod_dist_m == Approx(a_built.tod_dist_m).margin(2.0 * detail::kLandingAim));
+  CHECK(b_built.samples.back().t_s == Approx(a_built.samples.back().t_s).epsilon(1e-6));
 }
 
 TEST_CASE("a hot weather field lowers the ceiling as a hot ISA does (thrust and h_max of the local ΔT)", "[weather]") {
@@ -238,16 +270,19 @@ TEST_CASE("a hot weather field lowers the ceiling as a hot ISA does (thrust and 
   FlightPlan p = plan_between(45.0, -5.0, 52.0, 20.0, 410, 165000.0);
   FlightPlan uniform = p;
   uniform.isa_dev_K = 25.0;
-  const Prediction a = predict(a306(), globals(), uniform);
   FlightEnvironment env;
   env.weather = &hot;
   env.departure_time_s = kT0;
-  const Prediction b = predict(a306(), globals(), p, Intent{}, env);
+  const SameRoute same = on_the_same_route(uniform, FlightEnvironment{}, p, env);
+  const Prediction &a = same.a, &b = same.b;
+  const Prediction b_built = predict(a306(), globals(), p, Intent{}, env);
   const Prediction cool = predict(a306(), globals(), p);
-  CAPTURE(a.cruise_h_m, b.cruise_h_m, cool.cruise_h_m);
+  CAPTURE(a.cruise_h_m, b.cruise_h_m, b_built.cruise_h_m, cool.cruise_h_m);
   CHECK(a.ceiling_limited);
   CHECK(b.ceiling_limited);
+  CHECK(b_built.ceiling_limited);
   CHECK(b.cruise_h_m == Approx(a.cruise_h_m).margin(1e-6));
+  CHECK(b_built.cruise_h_m == Approx(a.cruise_h_m).margin(1e-6));
   CHECK(b.cruise_h_m < cool.cruise_h_m - 300.0);
   CHECK(b.samples.back().fuel_kg == Approx(a.samples.back().fuel_kg).epsilon(1e-9));
 }

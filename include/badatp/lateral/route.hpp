@@ -164,6 +164,9 @@ class Route : public Path {
     int routes = 1;                ///< routes built (1: the route of the plan as constructed)
     double radius_change = NAN;    ///< the last rebuilding's largest relative change of a turn radius
     bool settled = true;           ///< radius_change ≤ the tolerance (or one route asked for)
+    /// The top of descent [m] that would have landed build_route()'s last speed flight, moved by the
+    /// change of the path's length: the first guess of a flight's solve on this route (NaN: none).
+    double speeds_tod_m = NAN;
   };
   /// @return how the turn radii settled (a route constructed directly: one route, settled)
   const Settling& settling() const noexcept { return settling_; }

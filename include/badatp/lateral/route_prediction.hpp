@@ -216,6 +216,18 @@ inline void record_settling(const Route& route, Prediction& pr) {
   pr.note += (pr.note.empty() ? "" : "; ") + std::string(what);
 }
 
+/// `t` for a flight on `route`: without a guess of its own, the solve starts at build_route()'s last
+/// flight's top of descent (Route::Settling::speeds_tod_m) and flies its first exact trial there. For
+/// the flight the route was built for it lands within the aim (predict() on the plan is this flight,
+/// bit for bit); a flight of another intent pays one exact descent more than an estimate would cost.
+inline Tuning tuning_on_route(Tuning t, const Route& route) {
+  if (!std::isfinite(t.tod_guess_m) && std::isfinite(route.settling().speeds_tod_m)) {
+    t.tod_guess_m = route.settling().speeds_tod_m;
+    t.guess_lands = true;
+  }
+  return t;
+}
+
 /// A prediction on a path with the route's passages, holdings and constraint checks.
 inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, const Route& route, const Intent& intent,
                                    const FlightEnvironment& env, double dt, const State* start = nullptr,
@@ -224,7 +236,7 @@ inline Prediction predict_on_route(const AircraftModel& ac, const Globals& gl, c
   in.distance_m = route.length();
   check_flight(ac, in, env, dt);
   Flight f(ac, gl, in, env, &route);
-  f.tuning = tuning;
+  f.tuning = tuning_on_route(tuning, route);
   Prediction pr;
   if (start) {
     State s = *start;
@@ -454,6 +466,7 @@ inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r
     r = std::move(next);
     if (built + 1 >= least && how.settled) break;
   }
+  how.speeds_tod_m = tod_m + (r.length() - length_m);
   r.set_settling(how);
   return r;
 }
@@ -488,6 +501,9 @@ inline void descend_for_constraint(const RouteFlight& f, Route& r, double s_j, d
     const double g = distance_reaching(q, x - 1.0, level) - s_j;
     if (!std::isfinite(g)) break;  // not reached: the unconstrained route stays, the miss is reported
     r = trial;
+    Route::Settling how = r.settling();
+    how.speeds_tod_m = landing_tod_m(q);  // (the flight on the route as it now is)
+    r.set_settling(how);
     if (std::fabs(g) < 10.0 || (x <= p.toc_dist_m && g > 0)) break;
     const double slope = std::isfinite(g_prev) && std::fabs(g - g_prev) > 1e-6 ? (g - g_prev) / (x - x_prev) : 1.0;
     x_prev = x;
