@@ -925,3 +925,44 @@ TEST_CASE("route_turn_radii_from_10s_speed_flights_match_1s_ones", "[route]") {
     CHECK(dr > 0.0);  // (the coarse flights are flown: equal radii would mean the option is ignored)
   }
 }
+
+// build_route() leaves its last speed flight's top of descent on the route (Settling::speeds_tod_m,
+// moved by the change of the path's length), and a flight on the route starts its solve there, with
+// the estimating descent. For the flight the route was built for, the estimate moves it by less than
+// kSlopeBase (so no second estimate is flown) and the flight lands within the aim, on both plans;
+// predict() on the plan is the same flight. A flight of another intent on the route (10 % heavier:
+// its top of descent 0.3 and 7 km from the guess) lands within the aim as the same flight on the route
+// without the guess does. Fails when: the route carries no guess, the flight does not start at it,
+// or a guess that is off leaves the solve short of the aim.
+TEST_CASE("route_guess_of_the_top_of_descent_lands_the_flight_it_was_built_for", "[route][tod]") {
+  for (const char* file : {"a306-route.json", "eddf-lfpg.json"}) {
+    const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
+    Intent in;
+    FlightEnvironment en;
+    apply_flight_plan(p, {}, {}, in, en);
+    const Route r = build_route(a306(), globals(), p, in, en);
+    const double guess = r.settling().speeds_tod_m;
+    INFO(file << ": the route's guess " << guess << " m");
+    REQUIRE(std::isfinite(guess));
+    const Prediction f = predict(a306(), globals(), r, in, en);
+    CAPTURE(f.tod_dist_m, f.landing_error_m);
+    CHECK(std::fabs(f.tod_dist_m - guess) < detail::kSlopeBase);
+    CHECK(std::fabs(f.landing_error_m) <= detail::kLandingAim);
+    const Prediction g = predict(a306(), globals(), p, in, en);  // (the plan: built and flown)
+    CHECK(g.tod_dist_m == f.tod_dist_m);
+    CHECK(g.samples.back().fuel_kg == f.samples.back().fuel_kg);
+
+    Intent heavy = in;
+    heavy.takeoff_mass_kg = 1.1 * (in.takeoff_mass_kg > 0 ? in.takeoff_mass_kg : reference_mass_kg(a306()));
+    Route unguessed = r;
+    Route::Settling how = r.settling();
+    how.speeds_tod_m = NAN;
+    unguessed.set_settling(how);
+    const Prediction h = predict(a306(), globals(), r, heavy, en), u = predict(a306(), globals(), unguessed, heavy, en);
+    CAPTURE(h.tod_dist_m, u.tod_dist_m, h.landing_error_m, u.landing_error_m);
+    CHECK(std::fabs(h.tod_dist_m - guess) > 100.0);
+    CHECK(std::fabs(h.landing_error_m) <= detail::kLandingAim);
+    CHECK(std::fabs(u.landing_error_m) <= detail::kLandingAim);
+    CHECK(h.tod_dist_m == Approx(u.tod_dist_m).margin(2.0 * detail::kLandingAim));
+  }
+}

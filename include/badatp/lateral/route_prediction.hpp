@@ -216,15 +216,12 @@ inline void record_settling(const Route& route, Prediction& pr) {
   pr.note += (pr.note.empty() ? "" : "; ") + std::string(what);
 }
 
-/// `t` for a flight on `route`: without a guess of its own, the solve starts at build_route()'s last
-/// flight's top of descent (Route::Settling::speeds_tod_m) and flies its first exact trial there. For
-/// the flight the route was built for it lands within the aim (predict() on the plan is this flight,
-/// bit for bit); a flight of another intent pays one exact descent more than an estimate would cost.
+/// `t` for a flight on `route`: without a guess of its own, the solve starts from build_route()'s
+/// last flight's top of descent (Route::Settling::speeds_tod_m) with its estimating descent. For the
+/// flight the route was built for, the estimate then moves it by centimetres and the second
+/// estimate is not flown; a flight of another intent moves it as far as from the rule of thumb.
 inline Tuning tuning_on_route(Tuning t, const Route& route) {
-  if (!std::isfinite(t.tod_guess_m) && std::isfinite(route.settling().speeds_tod_m)) {
-    t.tod_guess_m = route.settling().speeds_tod_m;
-    t.guess_lands = true;
-  }
+  if (!std::isfinite(t.tod_guess_m)) t.tod_guess_m = route.settling().speeds_tod_m;
   return t;
 }
 

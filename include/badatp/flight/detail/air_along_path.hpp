@@ -107,10 +107,6 @@ struct Tuning {
   double landing_aim_m = 0.0;
   /// A first guess of the top of descent [m] for its solve (NaN: 3 NM per 1,000 ft to lose).
   double tod_guess_m = NAN;
-  /// The guess is expected to land within the aim (a route's Settling::speeds_tod_m: build_route()'s
-  /// last flight, in 10 s steps, of the intent and environment it was built for): the solve's first
-  /// exact trial is flown at it, without an estimating descent.
-  bool guess_lands = false;
 };
 
 /// A flight being flown: its context and the reader of its weather field. The integrator's

@@ -399,7 +399,7 @@ inline double corrected_by_second_estimate(DescentTrials& trials, double t, doub
 /// the nearer side is flown and `jump` says so. DistanceTooShortError when the descent from the top
 /// of climb lands beyond the destination.
 inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m, double h_dest_m, bool record = false,
-                                        double aim_m = kLandingAim, double guess_m = NAN, bool guess_lands = false) {
+                                        double aim_m = kLandingAim, double guess_m = NAN) {
   const State toc = trials.toc();
   TodSolution best;
   double best_f = HUGE_VAL;
@@ -421,7 +421,7 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
                                              : distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm,
                       toc.dist_m);
   const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
-  if (t > toc.dist_m && step > trials.dt() && !(guess_lands && std::isfinite(guess_m))) {
+  if (t > toc.dist_m && step > trials.dt()) {
     try {
       ++best.descents;
       const State est = trials.descend(t, nullptr, HUGE_VAL, step);
@@ -507,7 +507,7 @@ inline double cruise_and_descent(Flight& f, const State& toc, double dt, double 
   const bool whole = !(t_stop < HUGE_VAL);
   TodSolution sol = solve_top_of_descent(trials, c.intent->distance_m, c.env->h_destination_m, whole,
                                          f.tuning.landing_aim_m > 0.0 ? f.tuning.landing_aim_m : kLandingAim,
-                                         f.tuning.tod_guess_m, f.tuning.guess_lands);
+                                         f.tuning.tod_guess_m);
   jump = sol.jump;
   if (!whole) {
     fin = trials.land(sol.tod_m, &samples, t_stop);
