@@ -932,8 +932,9 @@ TEST_CASE("route_turn_radii_from_10s_speed_flights_match_1s_ones", "[route]") {
 // kSlopeBase (so no second estimate is flown) and the flight lands within the aim, on both plans;
 // predict() on the plan is the same flight. A flight of another intent on the route (10 % heavier:
 // its top of descent 0.3 and 7 km from the guess) lands within the aim as the same flight on the route
-// without the guess does. Fails when: the route carries no guess, the flight does not start at it,
-// or a guess that is off leaves the solve short of the aim.
+// without the guess does. Fails when: the route carries no guess or keeps it after a clearance, the
+// flight does not start at it (it then stops where the flight without the guess stops), or a guess
+// that is off leaves the solve short of the aim.
 TEST_CASE("route_guess_of_the_top_of_descent_lands_the_flight_it_was_built_for", "[route][tod]") {
   for (const char* file : {"a306-route.json", "eddf-lfpg.json"}) {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
@@ -958,6 +959,16 @@ TEST_CASE("route_guess_of_the_top_of_descent_lands_the_flight_it_was_built_for",
     Route::Settling how = r.settling();
     how.speeds_tod_m = NAN;
     unguessed.set_settling(how);
+    // The solve starts at the guess: without it the same flight starts from the rule of thumb and
+    // stops elsewhere inside the aim.
+    const Prediction fu = predict(a306(), globals(), unguessed, in, en);
+    CAPTURE(fu.tod_dist_m);
+    CHECK(fu.tod_dist_m != f.tod_dist_m);
+    CHECK(std::fabs(fu.landing_error_m) <= detail::kLandingAim);
+    // A clearance forgets the guess.
+    Route cleared = r;
+    cleared.limit_speed(State{}, false, HUGE_VAL);
+    CHECK(std::isnan(cleared.settling().speeds_tod_m));
     const Prediction h = predict(a306(), globals(), r, heavy, en), u = predict(a306(), globals(), unguessed, heavy, en);
     CAPTURE(h.tod_dist_m, u.tod_dist_m, h.landing_error_m, u.landing_error_m);
     CHECK(std::fabs(h.tod_dist_m - guess) > 100.0);

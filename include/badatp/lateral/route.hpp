@@ -165,7 +165,9 @@ class Route : public Path {
     double radius_change = NAN;    ///< the last rebuilding's largest relative change of a turn radius
     bool settled = true;           ///< radius_change ≤ the tolerance (or one route asked for)
     /// The top of descent [m] that would have landed build_route()'s last speed flight, moved by the
-    /// change of the path's length: the first guess of a flight's solve on this route (NaN: none).
+    /// change of the path's length: the first guess of a flight's solve on this route (NaN: none;
+    /// every clearance resets it). Two routes of the same path built from different flights give
+    /// flights that differ within the landing aim (the solves start from different guesses).
     double speeds_tod_m = NAN;
   };
   /// @return how the turn radii settled (a route constructed directly: one route, settled)
@@ -206,6 +208,7 @@ class Route : public Path {
     turn_to_point(c, s, w.lat_deg, w.lon_deg, i);
     build_from(c, i, level_);
     resume_to_ = -1;
+    forget_tod_guess();
   }
   /// Fly a heading [deg, true]: a turn onto the track that the heading makes in the wind `w`, then
   /// an open leg (10,000 km) on it until the next clearance.
@@ -224,6 +227,7 @@ class Route : public Path {
     straight(c, track, 1.0e7, ahead, -1);
     resume_to_ = ahead;
     finish_levels();
+    forget_tod_guess();
   }
   /// Resume the route after a heading: direct to the waypoint that was next before it (nothing
   /// without a heading clearance).
@@ -238,6 +242,7 @@ class Route : public Path {
     turn_to_point(c, s, plan_.destination.lat_deg, plan_.destination.lon_deg, static_cast<int>(plan_.route.size()));
     build_from(c, static_cast<int>(plan_.route.size()), level_);
     resume_to_ = -1;
+    forget_tod_guess();
   }
   /// Climb or descend to altitude h [m] and hold it (it replaces the plan's levels ahead).
   /// @param s the state
@@ -250,6 +255,7 @@ class Route : public Path {
       }
     level_ = h_m;
     cleared_level_ = true;
+    forget_tod_guess();
   }
   /// Descend to altitude h [m] from distance d [m] on (a level for the segments from there, the
   /// path split at d): how the predictor meets an at-or-below constraint in the descent.
@@ -258,11 +264,13 @@ class Route : public Path {
   void descend_from(double d_m, double h_m) {
     descents_.push_back({d_m, h_m});
     finish_levels();
+    forget_tod_guess();
   }
   /// Remove the levels of descend_from().
   void clear_descents() {
     descents_.clear();
     finish_levels();
+    forget_tod_guess();
   }
 
   /// Limit the speed from the state on: a CAS [m/s] (is_mach false) or a Mach number, as the
@@ -274,6 +282,7 @@ class Route : public Path {
     (is_mach ? limit_mach_ : limit_cas_) = value;
     limit_from_m_ = s.dist_m;
     finish_levels();
+    forget_tod_guess();
   }
   /// Fly a speed from the state on, instead of the schedule, at every altitude: a CAS [m/s]
   /// (is_mach false) or a Mach number (a speed change to it first, with the model's acceleration).
@@ -289,9 +298,13 @@ class Route : public Path {
     assigned_cas_ = is_mach ? NAN : value;
     assigned_mach_ = is_mach ? value : NAN;
     assigned_from_m_ = s.dist_m;
+    forget_tod_guess();
   }
 
  private:
+  /// A clearance changes the path or the speeds: the last speed flight's top of descent is no
+  /// longer a guess for a flight on the route.
+  void forget_tod_guess() noexcept { settling_.speeds_tod_m = NAN; }
   /// A point of a straight leg, exact (GeographicLib), with the rates along the geodesic [deg/m] of
   /// its latitude, longitude and azimuth (on the ellipsoid: cos α/M, sin α/(N cos φ), sin α tan φ/N).
   struct Knot {

@@ -494,6 +494,7 @@ inline void descend_for_constraint(const RouteFlight& f, Route& r, double s_j, d
   for (int it = 0; it < 6; ++it) {
     Route trial = r;
     trial.descend_from(x, level);
+    trial.set_settling(r.settling());  // (the clearance forgets the guess: the flight before's, a guess still)
     const Prediction q = f.on(trial);
     const double g = distance_reaching(q, x - 1.0, level) - s_j;
     if (!std::isfinite(g)) break;  // not reached: the unconstrained route stays, the miss is reported
