@@ -341,7 +341,7 @@ TEST_CASE("tod_solve_second_estimate_lands_the_first_exact_trial", "[trajectory]
 // The flights that give a route's turn radii their speeds fly in 10 s steps and solve their tops
 // of descent from what they know (build_route()): the flight over the geodesic distance has no guess,
 // each flight on a route starts from the top of descent of the flight before, moved by the change of
-// the path's length, and all aim at 50 m (kGeodesicLandingAim). At 10 s an estimating descent would
+// the path's length, and all aim at 50 m (kSpeedFlightLandingAim). At 10 s an estimating descent would
 // fly the first exact trial's descent, so the trials start at the guess. Over the demo models and
 // the A306 at 10 s (28 solves when written), counting every descent flown: a route's flight (the
 // guess, 50 m) lands in one descent in 27 (29 descents in all; an estimate first made it 2 in each);
@@ -372,12 +372,12 @@ TEST_CASE("tod_solve_from_a_guess_at_a_coarse_aim_in_one_descent", "[trajectory]
           detail::DescentTrials trials(f, cruise, 10.0);
           return detail::solve_top_of_descent(trials, distance_m, env.h_destination_m, false, aim_m, guess_m);
         };
-        const detail::TodSolution first = solve(in.distance_m, detail::kGeodesicLandingAim, NAN);
+        const detail::TodSolution first = solve(in.distance_m, detail::kSpeedFlightLandingAim, NAN);
         const double longer = in.distance_m + 3000.0;
         const double guess = first.tod_m - (first.fin.dist_m - in.distance_m) + 3000.0;
-        const detail::TodSolution sol[4] = {solve(longer, detail::kGeodesicLandingAim, guess),
+        const detail::TodSolution sol[4] = {solve(longer, detail::kSpeedFlightLandingAim, guess),
                                             solve(longer, detail::kLandingAim, guess),
-                                            solve(longer, detail::kGeodesicLandingAim, NAN),
+                                            solve(longer, detail::kSpeedFlightLandingAim, NAN),
                                             solve(longer, detail::kLandingAim, NAN)};
         ++solves;
         for (int k = 0; k < 4; ++k) {
@@ -391,9 +391,9 @@ TEST_CASE("tod_solve_from_a_guess_at_a_coarse_aim_in_one_descent", "[trajectory]
         if (sol[0].descents > 1)
           more += m.name + " " + std::to_string(nm) + " NM " + std::to_string(tail_kt) + " kt: a route's flight " +
                   std::to_string(sol[0].descents) + " descents (" + std::to_string(miss[0]) + " m)\n";
-        CHECK(std::fabs(miss[0]) <= detail::kGeodesicLandingAim);
+        CHECK(std::fabs(miss[0]) <= detail::kSpeedFlightLandingAim);
         CHECK(std::fabs(miss[1]) <= 0.5 * detail::kLandingTol);  // (the aim, or kLandingTol/2 after kAimTrials more)
-        CHECK(std::fabs(miss[2]) <= detail::kGeodesicLandingAim);
+        CHECK(std::fabs(miss[2]) <= detail::kSpeedFlightLandingAim);
         CHECK(std::fabs(miss[3]) <= 0.5 * detail::kLandingTol);
         CHECK(sol[0].descents <= sol[1].descents);
         CHECK(sol[2].descents <= sol[3].descents);

@@ -896,7 +896,7 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
 
 // The flights that give the turn radii their speeds fly in 10 s steps (RouteOptions::speeds_dt_s):
 // against 1 s ones the A306's radii move by 45 mm at most on a306-route.json (the coarse flight's top
-// of descent is solved in its own steps, and each speed flight lands within kGeodesicLandingAim, 50 m:
+// of descent is solved in its own steps, and each speed flight lands within kSpeedFlightLandingAim, 50 m:
 // 30 mm when they aimed at 1 m), the turns' ends by 2.7 mm (1.8 mm); on eddf-lfpg.json,
 // whose descent constraints are solved to 10 m on the fine flight, by 0.10 m and 1.9 m. Fails when: the speeds come from a coarse flight flown with another intent or
 // environment, its profile is not RK4's (radii metres off), or the fallback to dt is taken always.

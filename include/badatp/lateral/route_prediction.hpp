@@ -393,7 +393,7 @@ inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& pl
   const auto fly = [&](double step) {
     check_flight(f.ac, i0, e0, step);
     Flight fl(f.ac, f.gl, i0, e0);
-    fl.tuning.landing_aim_m = kGeodesicLandingAim;  // (its radii are only the first route's)
+    fl.tuning.landing_aim_m = kSpeedFlightLandingAim;  // (its radii are only the first route's)
     // (from an airborne state: its flight over the geodesic distance)
     return f.start ? continue_flight(fl, *f.start, step) : predict_flight(fl, step);
   };
@@ -442,15 +442,17 @@ inline double radius_change(const Route& a, const Route& b) {
 /// opt.radius_tolerance of itself, or opt.max_iterations routes are built. Each flight's top of
 /// descent is solved from a guess: that of the flight before (landing_tod_m(); `tod_m` on a path of
 /// `length_m` first: the flight over the geodesic distance), moved by the change of the path's length,
-/// and lands within kGeodesicLandingAim: it gives only the next route's radii and the next guess.
+/// and lands within kSpeedFlightLandingAim: it gives only the next route's radii and the next guess.
 inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r, const RouteOptions& opt, double wind,
                            double tod_m = NAN, double length_m = NAN) {
   const int least = std::max(opt.iterations, 1), most = std::max(opt.max_iterations, least);
   Route::Settling how;
+  // The last flight's top of descent on a path of length_m, moved to route x's length.
+  const auto guess_on = [&](const Route& x) { return tod_m + (x.length() - length_m); };
   for (int built = 1; built < most; ++built) {
     Tuning tuning;
-    tuning.tod_guess_m = tod_m + (r.length() - length_m);
-    tuning.landing_aim_m = kGeodesicLandingAim;
+    tuning.tod_guess_m = guess_on(r);
+    tuning.landing_aim_m = kSpeedFlightLandingAim;
     const Prediction p = f.with_speeds_step([&](double step) { return f.on(r, step, tuning); });
     tod_m = landing_tod_m(p);
     length_m = r.length();
@@ -463,7 +465,7 @@ inline Route iterate_route(const RouteFlight& f, const FlightPlan& plan, Route r
     r = std::move(next);
     if (built + 1 >= least && how.settled) break;
   }
-  how.speeds_tod_m = tod_m + (r.length() - length_m);
+  how.speeds_tod_m = guess_on(r);
   r.set_settling(how);
   return r;
 }

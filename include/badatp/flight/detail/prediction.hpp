@@ -302,7 +302,7 @@ inline constexpr int kAimTrials = 2;
 /// next route its turn radii and the next flight a first guess of its top of descent; 50 m moves a
 /// radius by centimetres (test `route_turn_radii_from_10s_speed_flights_match_1s_ones`), and from
 /// the guess the solve then ends in one descent (test `tod_solve_from_a_guess_at_a_coarse_aim_in_one_descent`).
-inline constexpr double kGeodesicLandingAim = 50.0;
+inline constexpr double kSpeedFlightLandingAim = 50.0;
 
 /// The bracket of a top-of-descent solve: the trials nearest the destination on either side.
 struct TodBracket {
