@@ -322,12 +322,8 @@ class BasicFleet {
             const int count = group_begin_[g + 1] - group_begin_[g];
             if (count == 0) continue;
             detail::with_mode(p, l, e, [&](auto P, auto L, auto E) {
-              if (cached)
-                kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value, true>(
-                    lanes_, idx, count, dt, st, taken_);
-              else
-                kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value, false>(
-                    lanes_, idx, count, dt, st, taken_);
+              kernel_.template step<decltype(P)::value, decltype(L)::value, decltype(E)::value>(
+                  lanes_, idx, count, cached, dt, st, taken_);
             });
           }
   }

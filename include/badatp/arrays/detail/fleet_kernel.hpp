@@ -118,32 +118,35 @@ class FleetKernel {
     Eigen::ArrayXi& config;
   };
 
-  /// Step the aircraft idx[0..n) (all of phase P, law L, engine type E; with `Cached`, all with a
+  /// Step the aircraft idx[0..n) (all of phase P, law L, engine type E; with `cached`, all with a
   /// valid cache) by dt; taken[i] = 1 where the step was taken (the state arrays are updated there),
   /// 0 where the scalar path must take it.
-  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
-  void step(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
+  // (`cached` is a run-time flag, not a template parameter: it decides a few whole-block copies per
+  // chunk, and as a parameter it doubled the kernel's instantiations and its compile time.)
+  template <Phase P, SpeedLaw L, EngineType E>
+  void step(std::vector<FleetLane>& lanes, const int* idx, int n, bool cached, double dt, StateArrays st,
             Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
+    cached_ = cached;
     for (int j0 = 0; j0 < n; j0 += kChunk)
-      chunk<P, L, E, Cached>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, taken);
+      chunk<P, L, E>(lanes, idx + j0, std::min(kChunk, n - j0), dt, st, taken);
   }
 
  private:
   using Mask = num::mask_t<Block>;
 
-  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
+  template <Phase P, SpeedLaw L, EngineType E>
   void chunk(std::vector<FleetLane>& lanes, const int* idx, int n, double dt, StateArrays st,
              Eigen::Array<std::uint8_t, Eigen::Dynamic, 1>& taken) {
     constexpr bool constant = constant_speed(L);
     constexpr bool level = P == Phase::Cruise;  // the altitude, and so the air, stay those of the start
-    gather<P, Cached>(lanes, idx, n, st);
+    gather<P>(lanes, idx, n, st);
     // The four stages of RK4 under the mode (as rk4() takes them), in the mode's layer of the
     // atmosphere, band and laws; the first one from the cache.
     generic::Speeds<Block> spd;
     Rates<Block> k[4];
     set_mode_query<P, L>(q_, b_, laws_of(md_), md_.config, 1.0, h0_);  // the mode's part of the query, once a chunk
     rk4_stages(Vars<Block>{h0_, x0_, v0_, m0_}, dt, [&](int s, const Vars<Block>& y, double, Rates<Block>& r) {
-      stage<P, L, E, Cached>(lanes, idx, s, y, spd, r);
+      stage<P, L, E>(lanes, idx, s, y, spd, r);
     }, k);
     const Block dm = rk4_increment(dt, k, &Rates<Block>::dm);
     End e{Block(h0_ + rk4_increment(dt, k, &Rates<Block>::dh)), Block(x0_ + rk4_increment(dt, k, &Rates<Block>::dx)),
@@ -160,7 +163,8 @@ class FleetKernel {
       e.v = spd.vtas;
     }
     // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
-    e.cas = level && constant && Cached ? c_cas_ : Block(generic::tas_to_cas<Num>(e.v, air_));
+    if (level && constant && cached_) e.cas = c_cas_;
+    else e.cas = generic::tas_to_cas<Num>(e.v, air_);
     const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, e.h, e.m, e.v, config0_, air_, e.cas);
     const Mask ends = phase_ends<P>(k_, f_, e.h, e.x, e.m, tod_, L == SpeedLaw::Accelerate, k[3].dh, [&] {
       move_stage_query<P, L, Num>(q_, b_, f_, e.h, e.m, e.v, constant ? &spd : nullptr);
@@ -181,18 +185,19 @@ class FleetKernel {
   /// The rates of stage s (0 … 3) of a block at the variables y: the air of the mode's layer (the
   /// cache's at stage 0; in level flight the start's throughout), the speeds flown (the cache's, or
   /// in level flight at a constant law the first stage's), the point composition, the wind.
-  template <Phase P, SpeedLaw L, EngineType E, bool Cached>
+  template <Phase P, SpeedLaw L, EngineType E>
   void stage(const std::vector<FleetLane>& lanes, const int* idx, int s, const Vars<Block>& y,
              generic::Speeds<Block>& spd, Rates<Block>& r) {
     constexpr bool constant = constant_speed(L);
     constexpr bool level = P == Phase::Cruise;
-    if (s == 0 && Cached) air_ = c_air_;
+    const bool cached = cached_;
+    if (s == 0 && cached) air_ = c_air_;
     else if (s == 0 || !level) air_ = generic::atmosphere<Num>(y.h, k_.atm, q_.laws.above_trop);
     // A constant law in level flight flies the same speed at every stage (the band's CAS in
     // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
-    if (s == 0 && Cached && constant) spd = c_spd_;
-    else if (s == 0 && Cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
-    const bool given = (s > 0 && level && constant) || (s == 0 && Cached);
+    if (s == 0 && cached && constant) spd = c_spd_;
+    else if (s == 0 && cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
+    const bool given = (s > 0 && level && constant) || (s == 0 && cached);
     move_stage_query<P, L, Num>(q_, b_, f_, y.h, y.m, y.v, given ? &spd : nullptr);
     if (!given) spd = generic::point_speeds<L, Num>(q_, air_);
     q_.air = &air_;
@@ -252,11 +257,11 @@ class FleetKernel {
   }
 
   /// Gather a chunk's coefficients (those phase P reads), flight facts, band and mode, state, and
-  /// (Cached) the cache; note the lanes with a wind.
-  template <Phase P, bool Cached>
+  /// (cached_) the cache; note the lanes with a wind.
+  template <Phase P>
   BADATP_FLATTEN void gather(const std::vector<FleetLane>& lanes, const int* idx, int n, const StateArrays& st) {
     constexpr std::uint64_t read = coefficients_read<P>();
-    resize<Cached>(n);
+    resize(n);
     int field = 0;
     generic::for_each_coefficient(k_, generic::Coefficients<double>{}, [&field](Block& d, const double&) {
       if (!(read >> field++ & 1u)) d.setConstant(std::nan(""));
@@ -281,7 +286,7 @@ class FleetKernel {
       limit_[j] = l.limit_m;
       config0_[j] = st.config[i];
       if (l.vectors || l.wind) windy_[static_cast<std::size_t>(n_windy_++)] = j;
-      if constexpr (Cached) {
+      if (cached_) {
         c_air_.T[j] = l.air.T, c_air_.p[j] = l.air.p, c_air_.rho[j] = l.air.rho, c_air_.a[j] = l.air.a;
         c_spd_.vtas[j] = l.speed.vtas, c_spd_.vcas[j] = l.speed.vcas, c_spd_.mach[j] = l.speed.mach;
         c_cas_[j] = l.state_cas;
@@ -320,7 +325,6 @@ class FleetKernel {
     }
   }
 
-  template <bool Cached>
   void resize(int n) {
     auto sz = [n](Block& b, const double&) { b.resize(n); };
     generic::for_each_coefficient(k_, generic::Coefficients<double>{}, sz);
@@ -328,7 +332,7 @@ class FleetKernel {
     for_each_field(b_, generic::ScheduleBand<double>{}, sz);
     for_each_field(md_, ModeNumbers<double>{}, sz);
     for (Block* b : {&h0_, &x0_, &v0_, &m0_, &tod_, &limit_, &config0_}) b->resize(n);
-    if (Cached)
+    if (cached_)
       for (Block* b : {&c_air_.T, &c_air_.p, &c_air_.rho, &c_air_.a, &c_spd_.vtas, &c_spd_.vcas, &c_spd_.mach, &c_cas_})
         b->resize(n);
   }
@@ -344,6 +348,7 @@ class FleetKernel {
   generic::PointQuery<Block, Mask, double, bool> q_{};  ///< the chunk's query (stage_query(), move_stage_query())
   std::array<int, kChunk> windy_{};  ///< the chunk's elements whose lane has a wind (the first n_windy_)
   int n_windy_ = 0;
+  bool cached_ = false;  ///< whether the group being stepped has a valid cache (step())
 };
 
 }  // namespace badatp::detail
