@@ -15,6 +15,9 @@ set_tests_properties(fetch_demo_data PROPERTIES FIXTURES_SETUP demo_data TIMEOUT
 
 add_library(badatp_test_main OBJECT test_main.cpp)
 target_link_libraries(badatp_test_main PUBLIC Catch2::Catch2)
+# Catch2's runner (test discovery, reporting) unoptimised: 14 s to compile instead of 33 s at -O2 -g.
+# The tests' own code and Catch's assertions are compiled in the test files, at the build's flags.
+target_compile_options(badatp_test_main PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O0>)
 
 # badatp_add_test(<name> SOURCES <files...> [DEMO]) — one Catch2 executable, test cases discovered by ctest.
 function(badatp_add_test name)
@@ -42,7 +45,7 @@ add_subdirectory(header_check)
 
 # tests/consumer built against badatp as a downstream project would use it: installed prefix
 # (find_package + CMAKE_PREFIX_PATH), build tree (badatp_DIR) and add_subdirectory. Same generator,
-# compiler and flags as this build; offline.
+# compiler and flags as this build, the consumer itself in Debug (run_consumer.cmake); offline.
 function(badatp_add_consumer_test mode)
   add_test(NAME consumer_${mode}
            COMMAND "${CMAKE_COMMAND}"
@@ -131,6 +134,11 @@ badatp_add_test(test_envelope_sweep DEMO SOURCES test_envelope_sweep.cpp)
 badatp_add_test(test_batch DEMO SOURCES test_batch.cpp)
 badatp_add_test(test_flight_sweep DEMO SOURCES test_flight_sweep.cpp)
 badatp_add_test(test_fleet DEMO SOURCES test_fleet.cpp)
+# In Debug (the sanitizer build) at -Og, the two test files whose flights take longest there. At -O0
+# the fleet's Eigen kernel ran the two whole-flight comparisons in 76 s and 45 s under ASan+UBSan at
+# 250 aircraft; at -Og in 6.2 s each, for 83 s of compiling instead of 42 s (-O1: 154 s).
+target_compile_options(test_fleet PRIVATE $<$<CONFIG:Debug>:-Og>)
+target_compile_options(test_flight_sweep PRIVATE $<$<CONFIG:Debug>:-Og>)
 badatp_add_test(test_api_edges SOURCES test_api_edges.cpp)
 badatp_add_test(test_short_leg DEMO SOURCES test_short_leg.cpp)
 target_link_libraries(test_short_leg PRIVATE badatp::route)

@@ -2,7 +2,7 @@
 #
 #   cmake -DMODE=install|build-tree|subdirectory
 #         -DBADATP_SOURCE_DIR=<badatp source> -DBADATP_BINARY_DIR=<badatp build> -DWORK_DIR=<scratch dir>
-#         [-DCONFIG=<build type>] [-DGENERATOR=<generator>] [-DCXX_COMPILER=<path>]
+#         [-DCONFIG=<build type>] [-DCONSUMER_CONFIG=<build type>] [-DGENERATOR=<generator>] [-DCXX_COMPILER=<path>]
 #         [-DCXX_FLAGS=<flags>] [-DLINKER_FLAGS=<flags>] [-DJOBS=<n>]
 #         -P run_consumer.cmake
 #
@@ -18,6 +18,12 @@ foreach(var MODE BADATP_SOURCE_DIR BADATP_BINARY_DIR WORK_DIR)
 endforeach()
 if(NOT CONFIG)
   set(CONFIG Release)
+endif()
+# The consumer project's own build type (default Debug): it proves the packaging (targets, include
+# directories, link, the imported configurations of a Release or RelWithDebInfo badatp), not the
+# optimiser. At -O2 -g its fleet program took 52 s to compile in each of the three modes, at -O0 18 s.
+if(NOT CONSUMER_CONFIG)
+  set(CONSUMER_CONFIG Debug)
 endif()
 if(NOT GENERATOR)
   set(GENERATOR Ninja)
@@ -44,7 +50,7 @@ endfunction()
 # inherited from the environment of the outer build.
 set(common_args
   -S "${consumer_src}" -B "${build}" -G "${GENERATOR}"
-  "-DCMAKE_BUILD_TYPE=${CONFIG}"
+  "-DCMAKE_BUILD_TYPE=${CONSUMER_CONFIG}"
   "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF"
   "-DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF"
   "-DBADATP_CONSUMER_DATA_DIR=${BADATP_SOURCE_DIR}/data")
@@ -83,12 +89,13 @@ else()
   message(FATAL_ERROR "run_consumer.cmake: unknown MODE '${MODE}'")
 endif()
 
-run(build "${CMAKE_COMMAND}" --build "${build}" --config "${CONFIG}" --parallel "${JOBS}")
+run(build "${CMAKE_COMMAND}" --build "${build}" --config "${CONSUMER_CONFIG}" --parallel "${JOBS}")
 
 # Single- and multi-config generators place the executables differently.
 foreach(name badatp_consumer badatp_consumer_fleet)
   set(exe "")
-  foreach(candidate "${build}/${name}" "${build}/${CONFIG}/${name}" "${build}/${name}.exe" "${build}/${CONFIG}/${name}.exe")
+  foreach(candidate "${build}/${name}" "${build}/${CONSUMER_CONFIG}/${name}" "${build}/${name}.exe"
+                    "${build}/${CONSUMER_CONFIG}/${name}.exe")
     if(NOT exe AND EXISTS "${candidate}")
       set(exe "${candidate}")
     endif()
