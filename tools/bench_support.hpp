@@ -8,9 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "badatp/arrays.hpp"
+#include "badatp/air/weather.hpp"
+#include "badatp/lateral/route_prediction.hpp"
 #include "badatp/loader/flight_plan_reader.hpp"
 
 namespace badatp::tools {
@@ -191,6 +194,92 @@ inline FlightPlan j2m_route_plan(const std::filesystem::path& source_dir) {
   plan.mass_kg = -1;
   return plan;
 }
+
+/// The weather of row group 7: a GFS-like grid over Europe (0.25°, 35 … 65°N, 15°W … 25°E), its 31
+/// isobaric levels 1000 … 50 hPa [Pa] and its two times 6 h apart.
+struct WeatherGrid {
+  double t0 = utc_seconds(2026, 12, 16);
+  GriddedWeather::Grid grid{65.0, -0.25, 121, -15.0, 0.25, 161};
+  std::vector<double> levels;
+
+  WeatherGrid() {
+    for (double l : {1000, 975, 950, 925, 900, 850, 800, 750, 700, 650, 600, 550, 500, 450, 400, 350, 300, 250, 200,
+                     150, 100, 70, 50, 40, 30, 20, 15, 10, 7, 5, 3})
+      levels.push_back(l * 100.0);
+  }
+
+  /// A field on this grid whose (u, v, T) at every point of every level and time are
+  /// uvt(t, pa, lat, lon, h, T_isa), h the level's ISA pressure altitude and T_isa its ISA temperature.
+  template <class UVT>
+  GriddedWeather field(UVT&& uvt) const {
+    GriddedWeather f(grid, levels, {t0, t0 + 6 * 3600.0});
+    const std::size_t n = static_cast<std::size_t>(grid.n_lat * grid.n_lon);
+    std::vector<double> u(n), v(n), T(n);
+    for (double t : f.times_s())
+      for (double pa : levels) {
+        const double h = isa_pressure_altitude_m(pa);
+        const double T_isa = atmosphere(h, {}).T;
+        for (int j = 0; j < grid.n_lat; ++j)
+          for (int i = 0; i < grid.n_lon; ++i) {
+            const double lat = grid.lat_first_deg + j * grid.lat_step_deg, lon = grid.lon_first_deg + i * grid.lon_step_deg;
+            const std::size_t k = static_cast<std::size_t>(j * grid.n_lon + i);
+            std::tie(u[k], v[k], T[k]) = uvt(t, pa, lat, lon, h, T_isa);
+          }
+        f.set(t, pa, u.data(), v.data(), T.data());
+      }
+    return f;
+  }
+};
+
+/// A jet at 250 hPa and ΔT varying with latitude and altitude.
+inline GriddedWeather jet_field(const WeatherGrid& wg) {
+  return wg.field([t0 = wg.t0](double t, double pa, double lat, double lon, double h, double T_isa) {
+    return std::tuple{
+        60.0 * std::exp(-std::pow((lat - 47.0) / 5.0, 2) - std::pow(std::log(pa / 25000.0) / 0.6, 2)) * (1 + (t - t0) / 86400.0),
+        10.0 * std::sin(lon * units::deg * 6.0), T_isa + 8.0 - 0.3 * (lat - 35.0) + 0.0002 * h};
+  });
+}
+
+/// Uniform wind and ΔT (270/30 m/s, ISA+5) as a field.
+inline GriddedWeather uniform_field(const WeatherGrid& wg) {
+  const WindVector w0 = WindVector::from(270.0, 30.0);
+  return wg.field([w0](double, double, double, double, double, double T_isa) {
+    return std::tuple{w0.east_mps, w0.north_mps, T_isa + 5.0};
+  });
+}
+
+/// The route flights of row group 7 (j2m's on `plan`) in the atmosphere `model`: in uniform wind
+/// and ΔT (270/30 m/s, ISA+5) given uniformly, in the same conditions as the field `flat`, and in
+/// the field `jet`; each on its built route (the fields' flights take off at t0 + 1 h).
+struct WeatherFlights {
+  Intent in;
+  FlightEnvironment env_uniform, env_flat, env_field;
+  Route route_uniform, route_flat, route_field;
+
+  WeatherFlights(const AircraftModel& ac, const Globals& gl, const FlightPlan& plan, const GriddedWeather& flat,
+                 const GriddedWeather& jet, double t0, AtmosphereModel model)
+      : route_uniform(set_up(plan, flat, jet, t0, model, ac, gl, env_uniform)),
+        route_flat(build_route(ac, gl, plan, in, env_flat)),
+        route_field(build_route(ac, gl, plan, in, env_field)) {}
+
+ private:
+  /// Sets in and the three environments; returns the uniform flight's route.
+  Route set_up(const FlightPlan& plan, const GriddedWeather& flat, const GriddedWeather& jet, double t0,
+               AtmosphereModel model, const AircraftModel& ac, const Globals& gl, FlightEnvironment& uniform_env) {
+    FlightPlan uniform = plan;
+    uniform.isa_dev_K = 5.0;
+    uniform.wind = UniformWind{270.0, 30.0};
+    FlightEnvironment base;
+    base.atmosphere.model = model;
+    apply_flight_plan(uniform, Intent{}, base, in, uniform_env);
+    base.departure_time_s = t0 + 3600.0;
+    base.weather = &flat;
+    apply_flight_plan(plan, Intent{}, base, in, env_flat);
+    base.weather = &jet;
+    apply_flight_plan(plan, Intent{}, base, in, env_field);
+    return build_route(ac, gl, uniform, in, uniform_env);
+  }
+};
 
 /// The full climb point over 10,000 conditions in one batch of policy Num, per condition.
 template <class Num>

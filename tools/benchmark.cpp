@@ -38,6 +38,9 @@ using tools::measure;
 using tools::Timing;
 using tools::measure_paired;
 using tools::Paired;
+using tools::WeatherGrid;
+using tools::jet_field;
+using tools::uniform_field;
 using tools::g_sink;
 using tools::kMinSamples;
 using tools::kMinSamplesMission;
@@ -309,59 +312,6 @@ std::vector<Row> lookahead_rows(const AircraftModel& j2m, const Globals& gl, dou
   return rows;
 }
 
-/// The weather of row group 7: a GFS-like grid over Europe (0.25°, 35 … 65°N, 15°W … 25°E), its 31
-/// isobaric levels 1000 … 50 hPa [Pa] and its two times 6 h apart.
-struct WeatherGrid {
-  double t0 = utc_seconds(2026, 12, 16);
-  GriddedWeather::Grid grid{65.0, -0.25, 121, -15.0, 0.25, 161};
-  std::vector<double> levels;
-
-  WeatherGrid() {
-    for (double l : {1000, 975, 950, 925, 900, 850, 800, 750, 700, 650, 600, 550, 500, 450, 400, 350, 300, 250, 200,
-                     150, 100, 70, 50, 40, 30, 20, 15, 10, 7, 5, 3})
-      levels.push_back(l * 100.0);
-  }
-
-  /// A field on this grid whose (u, v, T) at every point of every level and time are
-  /// uvt(t, pa, lat, lon, h, T_isa), h the level's ISA pressure altitude and T_isa its ISA temperature.
-  template <class UVT>
-  GriddedWeather field(UVT&& uvt) const {
-    GriddedWeather f(grid, levels, {t0, t0 + 6 * 3600.0});
-    const std::size_t n = static_cast<std::size_t>(grid.n_lat * grid.n_lon);
-    std::vector<double> u(n), v(n), T(n);
-    for (double t : f.times_s())
-      for (double pa : levels) {
-        const double h = isa_pressure_altitude_m(pa);
-        const double T_isa = atmosphere(h, {}).T;
-        for (int j = 0; j < grid.n_lat; ++j)
-          for (int i = 0; i < grid.n_lon; ++i) {
-            const double lat = grid.lat_first_deg + j * grid.lat_step_deg, lon = grid.lon_first_deg + i * grid.lon_step_deg;
-            const std::size_t k = static_cast<std::size_t>(j * grid.n_lon + i);
-            std::tie(u[k], v[k], T[k]) = uvt(t, pa, lat, lon, h, T_isa);
-          }
-        f.set(t, pa, u.data(), v.data(), T.data());
-      }
-    return f;
-  }
-};
-
-/// A jet at 250 hPa and ΔT varying with latitude and altitude.
-GriddedWeather jet_field(const WeatherGrid& wg) {
-  return wg.field([t0 = wg.t0](double t, double pa, double lat, double lon, double h, double T_isa) {
-    return std::tuple{
-        60.0 * std::exp(-std::pow((lat - 47.0) / 5.0, 2) - std::pow(std::log(pa / 25000.0) / 0.6, 2)) * (1 + (t - t0) / 86400.0),
-        10.0 * std::sin(lon * units::deg * 6.0), T_isa + 8.0 - 0.3 * (lat - 35.0) + 0.0002 * h};
-  });
-}
-
-/// Uniform wind and ΔT (270/30 m/s, ISA+5) as a field.
-GriddedWeather uniform_field(const WeatherGrid& wg) {
-  const WindVector w0 = WindVector::from(270.0, 30.0);
-  return wg.field([w0](double, double, double, double, double, double T_isa) {
-    return std::tuple{w0.east_mps, w0.north_mps, T_isa + 5.0};
-  });
-}
-
 /// (7) one lookup of `field` per point: at points as a flight reads them (consecutive points 60 m
 /// apart along a track, climbing, in time order: the field's cells stay in cache), and at points
 /// scattered over the whole field (a cache miss per corner: the memory's latency).
@@ -397,23 +347,11 @@ std::vector<Row> lookup_rows(const GriddedWeather& field, double t0, double budg
 /// same flight, as test_weather checks); then in the field `jet` (a jet, ΔT varying).
 std::vector<Row> weather_flight_rows(const AircraftModel& j2m, const Globals& gl, const GriddedWeather& flat,
                                      const GriddedWeather& jet, double t0, AtmosphereModel model, double budget) {
-  const FlightPlan plan = j2m_route_plan();
-  FlightPlan uniform = plan;
-  uniform.isa_dev_K = 5.0;
-  uniform.wind = UniformWind{270.0, 30.0};
   const char* mname = model == AtmosphereModel::Bada37 ? "Bada37" : "PressureAltitude";
-  Intent in;
-  FlightEnvironment env_uniform, env_flat, env_field, base;
-  base.atmosphere.model = model;
-  apply_flight_plan(uniform, Intent{}, base, in, env_uniform);
-  base.departure_time_s = t0 + 3600.0;
-  base.weather = &flat;
-  apply_flight_plan(plan, Intent{}, base, in, env_flat);
-  base.weather = &jet;
-  apply_flight_plan(plan, Intent{}, base, in, env_field);
-  const Route route_uniform = build_route(j2m, gl, uniform, in, env_uniform);
-  const Route route_flat = build_route(j2m, gl, plan, in, env_flat);
-  const Route route_field = build_route(j2m, gl, plan, in, env_field);
+  const tools::WeatherFlights wf(j2m, gl, j2m_route_plan(), flat, jet, t0, model);
+  const Intent& in = wf.in;
+  const Route &route_uniform = wf.route_uniform, &route_flat = wf.route_flat, &route_field = wf.route_field;
+  const FlightEnvironment &env_uniform = wf.env_uniform, &env_flat = wf.env_flat, &env_field = wf.env_field;
   std::size_t n_field = 0, n_uniform = 0, n_flat = 0;
   const auto fly = [&](const Route& r, const FlightEnvironment& e, std::size_t& count) {
     return [&] {

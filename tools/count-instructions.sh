@@ -4,9 +4,10 @@
 # that does not drift on a shared machine, for deciding between two versions of a change.
 #   tools/count-instructions.sh [--exe build/release/tools/badatp-instructions]
 #                               [--bada-dir build/dev/demo-data/BADA3] [--repeat 2] [--fleet 10000] [ROW...]
-# ROW: mission one-pass route-built route-flown no-route fleet (default: all). Needs valgrind
-# (Debian: valgrind). Prints one line per row: instructions per unit, units, and the hash of the
-# numbers the work produced (two versions with the same hash gave the same bits).
+# ROW: mission one-pass route-built route-flown no-route fleet (default: these six), weather-uniform
+# weather-flat weather-field. Needs valgrind (Debian: valgrind). Prints one line per row:
+# instructions per unit, units, and the hash of the numbers the work produced (two versions with
+# the same hash gave the same bits).
 set -eu
 exe=build/release/tools/badatp-instructions
 dir=build/dev/demo-data/BADA3
@@ -18,7 +19,7 @@ while [ $# -gt 0 ]; do
     --bada-dir) dir=$2; shift 2 ;;
     --repeat) repeat=$2; shift 2 ;;
     --fleet) fleet=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     -*) echo "count-instructions.sh: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac

@@ -45,13 +45,8 @@ struct Hash {
 
 }  // namespace
 
-/// The counted work: `repeat` calls of `work`. Not inlined, with C linkage: callgrind's
-/// --toggle-collect names it.
-#if defined(__GNUC__) || defined(__clang__)
-#define BADATP_NOINLINE __attribute__((noinline))
-#else
-#define BADATP_NOINLINE
-#endif
+/// The counted work: `repeat` calls of `work`. Not inlined (BADATP_NOINLINE, badatp/model/numeric.hpp),
+/// with C linkage: callgrind's --toggle-collect names it.
 extern "C" BADATP_NOINLINE void badatp_counted(const std::function<void()>* work, int repeat) {
   for (int i = 0; i < repeat; ++i) (*work)();
 }
@@ -83,6 +78,22 @@ struct Rows {
     if (row == "route-flown") work = flight([this] { return predict(j2m, gl, *route, in, env); });
     if (row == "no-route") work = flight([this] { return predict(j2m, gl, straight, env); });
     if (row == "fleet") work = [this] { step_fleet(); };
+    if (row.rfind("weather-", 0) == 0) set_weather(row);
+  }
+  /// Row group 7's route flights (Bada37): in uniform wind and ΔT, in the same conditions as a field,
+  /// and in the jet field.
+  void set_weather(const std::string& row) {
+    grid = std::make_unique<tools::WeatherGrid>();
+    flat = std::make_unique<GriddedWeather>(tools::uniform_field(*grid));
+    jet = std::make_unique<GriddedWeather>(tools::jet_field(*grid));
+    weather = std::make_unique<tools::WeatherFlights>(j2m, gl, plan, *flat, *jet, grid->t0, AtmosphereModel::Bada37);
+    const tools::WeatherFlights& w = *weather;
+    const Route& r = row == "weather-uniform" ? w.route_uniform : row == "weather-flat" ? w.route_flat : w.route_field;
+    const FlightEnvironment& e = row == "weather-uniform" ? w.env_uniform : row == "weather-flat" ? w.env_flat : w.env_field;
+    work = [this, &r, &e] {
+      last = predict(j2m, gl, r, weather->in, e);
+      units += 1;
+    };
   }
   void step_fleet() {
     Fleet& fl = traffic->fleet;
@@ -111,6 +122,9 @@ struct Rows {
   std::unique_ptr<Route> route;
   std::vector<AircraftModel> models;
   std::unique_ptr<tools::Traffic<num::Exact>> traffic;
+  std::unique_ptr<tools::WeatherGrid> grid;
+  std::unique_ptr<GriddedWeather> flat, jet;
+  std::unique_ptr<tools::WeatherFlights> weather;
   std::function<void()> work;
   Prediction last;
   double units = 0;
@@ -124,9 +138,12 @@ int main(int argc, char** argv) {
   app.add_option("--bada-dir", dir, "EUROCONTROL's BADA 3 demo dataset (from the pybada wheel)")->required();
   app.add_option("--row", row, "the work: mission (J2M FL350, 300 NM cruise, TOD solved), one-pass (the same, "
                  "TOD given), route-built (a306-route.json built and flown), route-flown (on the built route), "
-                 "no-route (the path's length without a route), fleet (one step of the benchmark's traffic)")
+                 "no-route (the path's length without a route), fleet (one step of the benchmark's traffic), "
+                 "weather-uniform, weather-flat, weather-field (row group 7's route flight, Bada37: uniform wind "
+                 "and ΔT, the same as a 0.25° field, the jet field)")
       ->required()
-      ->check(CLI::IsMember({"mission", "one-pass", "route-built", "route-flown", "no-route", "fleet"}));
+      ->check(CLI::IsMember({"mission", "one-pass", "route-built", "route-flown", "no-route", "fleet", "weather-uniform",
+                                   "weather-flat", "weather-field"}));
   app.add_option("--repeat", repeat, "how many times the work is done")->check(tools::positive_number());
   app.add_option("--fleet", fleet_n, "aircraft in the fleet's traffic")->check(tools::positive_number());
   return tools::run_tool(app, argc, argv, [&] {
