@@ -236,6 +236,49 @@ std::vector<fs::path> write_layout(const fs::path& dir, const std::string& name,
 
 }  // namespace
 
+TEST_CASE("weather: a column located once reads as at() bit for bit at every altitude", "[weather]") {
+  // GriddedWeather::Column keeps the planes of the last two levels read and the levels around the last
+  // altitude (across locate()): reads in random order over the levels, beyond them, at a NaN altitude,
+  // at points relocated in and out of the grid and the times, against a fresh at() each.
+  GriddedWeather f({50.0, -0.5, 21, -10.0, 0.5, 41}, {85000, 70000, 50000, 30000, 20000}, {t0, t0 + 6 * 3600.0});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> val(-30, 30);
+  std::vector<double> u(21 * 41), v(u.size()), T(u.size());
+  for (double t : f.times_s())
+    for (double p : f.levels_Pa()) {
+      for (std::size_t k = 0; k < u.size(); ++k) u[k] = val(rng), v[k] = val(rng), T[k] = 230.0 + val(rng);
+      f.set(t, p, u.data(), v.data(), T.data());
+    }
+  const auto same = [](const Weather& a, const Weather& b) {
+    return a.wind.east_mps == b.wind.east_mps && a.wind.north_mps == b.wind.north_mps && a.dT_isa_K == b.dT_isa_K &&
+           a.inside == b.inside;
+  };
+  std::uniform_real_distribution<double> lat(38, 52), lon(-12, 12), h(-500, 14000), t(t0 - 3600.0, t0 + 7 * 3600.0);
+  GriddedWeather::Column c;
+  int differing = 0, reads = 0, outside = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double la = lat(rng), lo = lon(rng), tt = t(rng);
+    f.locate(c, la, lo, tt);
+    for (int r = 0; r < 5; ++r) {
+      // fresh altitudes, one altitude at every point (the levels kept across locate()), now and then NaN
+      const double hh = r == 4 && k % 50 == 0 ? NAN : r == 2 ? 9000.0 : h(rng);
+      const Weather a = f.at(c, hh), b = f.at(la, lo, hh, tt);
+      ++reads;
+      outside += !b.inside;
+      if (!same(a, b)) {
+        ++differing;
+        INFO("lat " << la << " lon " << lo << " h " << hh << " t " << tt - t0 << ": column u " << a.wind.east_mps
+                    << " at() u " << b.wind.east_mps);
+        CHECK(same(a, b));
+      }
+    }
+  }
+  CHECK(differing == 0);
+  CHECK(reads == 2000);
+  CHECK(outside > 100);  // the points outside the area, the times and the levels were read too
+  CHECK(outside < 1500);
+}
+
 TEST_CASE("weather: the same content in every layout gives the same lookups bit for bit", "[weather]") {
   const fs::path dir = case_dir("layouts");
   const LoadedWeather base = read_grib_weather(write_layout(dir, "base", Layout{}));

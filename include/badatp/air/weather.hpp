@@ -124,7 +124,32 @@ inline double utc_seconds(int year, int month, int day, int hour = 0, int minute
 /// Outside the grid's latitudes, its longitudes (a regional grid) or its times the point is not
 /// inside (Weather::inside), and the values of the nearest point are returned.
 class GriddedWeather final : public WeatherField {
+  /// Where a point lies on one axis of the field: between index i and next (next = i + 1, but for
+  /// the seam of a global grid's longitudes), at weight f of next.
+  struct Bracket {
+    std::size_t i = 0, next = 1;
+    double f = 0.0;
+  };
+
  public:
+  /// A position and time located in the field (locate()), read at one or more pressure altitudes
+  /// (at(Column&, h)): what a flight's state needs in the Bada37 atmosphere, where the field is read
+  /// at the pressure altitude of the environment's ΔT_ISA and again at that of the corrected one.
+  /// It keeps the rows, columns and times around the point, the bilinear values of the planes (two
+  /// times × two levels) around the last altitude read, and the levels around that altitude (kept
+  /// across locate(): a level flight reads one altitude). Owned by the caller: the field stays const
+  /// and safe to read from several threads.
+  class Column {
+    friend class GriddedWeather;
+    Bracket row_{}, col_{}, time_{};
+    bool inside_ = true;
+    std::size_t planes_level_ = static_cast<std::size_t>(-1);  ///< the lower level of planes_ (−1: none)
+    double planes_[2][2][3] = {};  ///< [time][level][u, v, ΔT] at the point's row and column weights
+    double level_h_m_ = NAN;       ///< the altitude of level_ (NaN: none)
+    Bracket level_{};
+    bool level_inside_ = true;
+  };
+
   /// Points within this fraction of a grid step outside the grid's first or last row or column are
   /// on it (1e-4: 2.8 m at 0.25°).
   static constexpr double kEdge = 1e-4;
@@ -239,13 +264,39 @@ class GriddedWeather final : public WeatherField {
   }
 
   Weather at(double lat_deg, double lon_deg, double h_m, double t_s) const noexcept override {
+    Column c;
+    locate(c, lat_deg, lon_deg, t_s);
+    return at(c, h_m);
+  }
+
+  /// Locate a position and time in the field for at(Column&, h).
+  /// @param c the column (its levels around the last altitude read are kept)
+  /// @param lat_deg geodetic latitude [deg]
+  /// @param lon_deg longitude [deg], any range
+  /// @param t_s time on the field's clock [s]
+  void locate(Column& c, double lat_deg, double lon_deg, double t_s) const noexcept {
+    c.inside_ = complete_;
+    c.row_ = locate_latitude(lat_deg, c.inside_);
+    c.col_ = locate_longitude(lon_deg, c.inside_);
+    c.time_ = locate_time(t_s, c.inside_);
+    c.planes_level_ = static_cast<std::size_t>(-1);
+  }
+
+  /// The weather at the column's position and time and pressure altitude h: at(lat, lon, h, t) bit
+  /// for bit (which is this), the planes computed once for reads between the same two levels.
+  /// @param c a column located by locate()
+  /// @param h_m pressure altitude [m]
+  /// @return the wind, the ΔT_ISA and whether the point is inside the field
+  Weather at(Column& c, double h_m) const noexcept {
+    if (!(h_m == c.level_h_m_)) {
+      c.level_inside_ = true;
+      c.level_ = locate_level(h_m, c.level_inside_);
+      c.level_h_m_ = h_m;
+    }
     Weather w;
-    if (!complete_) w.inside = false;
-    const Bracket row = locate_latitude(lat_deg, w.inside);
-    const Bracket col = locate_longitude(lon_deg, w.inside);
-    const Bracket level = locate_level(h_m, w.inside);
-    const Bracket time = locate_time(t_s, w.inside);
-    interpolate(row, col, level, time, w);
+    w.inside = c.inside_ && c.level_inside_;
+    if (c.planes_level_ != c.level_.i) set_planes(c);
+    interpolate(c, w);
     return w;
   }
 
@@ -295,12 +346,6 @@ class GriddedWeather final : public WeatherField {
     std::snprintf(buf, sizeof buf, "%g hPa", p_Pa / 100.0);
     return buf;
   }
-  /// Where a point lies on one axis of the field: between index i and next (next = i + 1, but for
-  /// the seam of a global grid's longitudes), at weight f of next.
-  struct Bracket {
-    std::size_t i = 0, next = 1;
-    double f = 0.0;
-  };
   /// The rows around a latitude; outside the grid's latitudes, its nearest row (inside = false).
   Bracket locate_latitude(double lat_deg, bool& inside) const noexcept {
     const double last_row = static_cast<double>(n_lat_ - 1);
@@ -383,26 +428,38 @@ class GriddedWeather final : public WeatherField {
     }
     return Bracket{it, it + 1, ft};
   }
-  /// The wind and ΔT of w at a located point: up to four planes (two times × two levels; one of a
-  /// field with one time or one level), each bilinear over the four corners.
-  void interpolate(const Bracket& row, const Bracket& col, const Bracket& level, const Bracket& time,
-                   Weather& w) const noexcept {
+  /// The bilinear values over the four corners of the column's row and column of up to four planes
+  /// (two times × two levels: those around c.level_; one of a field with one time or one level).
+  void set_planes(Column& c) const noexcept {
     const std::size_t nk = level_h_m_.size(), nt = times_s_.size();
-    const std::size_t plane = n_lat_ * n_lon_, row0 = row.i * n_lon_, row1 = row0 + n_lon_;
-    const std::size_t i = col.i, i1 = col.next;
-    const double fy = row.f, fx = col.f;
+    const std::size_t plane = n_lat_ * n_lon_, row0 = c.row_.i * n_lon_, row1 = row0 + n_lon_;
+    const std::size_t i = c.col_.i, i1 = c.col_.next;
+    const double fy = c.row_.f, fx = c.col_.f;
     const double w00 = (1.0 - fy) * (1.0 - fx), w01 = (1.0 - fy) * fx, w10 = fy * (1.0 - fx), w11 = fy * fx;
-    double u = 0.0, v = 0.0, d = 0.0;
     const std::size_t na = nt > 1 ? 2 : 1, nb = nk > 1 ? 2 : 1;
-    for (std::size_t a = 0; a < na; ++a) {
-      const double wt = na > 1 ? (a ? time.f : 1.0 - time.f) : 1.0;
+    for (std::size_t a = 0; a < na; ++a)
       for (std::size_t b = 0; b < nb; ++b) {
-        const double wk = wt * (nb > 1 ? (b ? level.f : 1.0 - level.f) : 1.0);
-        const Node* n = nodes_.data() + ((time.i + a) * nk + level.i + b) * plane;
+        const Node* n = nodes_.data() + ((c.time_.i + a) * nk + c.level_.i + b) * plane;
         const Node &p00 = n[row0 + i], &p01 = n[row0 + i1], &p10 = n[row1 + i], &p11 = n[row1 + i1];
-        u += wk * (w00 * p00.u + w01 * p01.u + w10 * p10.u + w11 * p11.u);
-        v += wk * (w00 * p00.v + w01 * p01.v + w10 * p10.v + w11 * p11.v);
-        d += wk * (w00 * p00.dT + w01 * p01.dT + w10 * p10.dT + w11 * p11.dT);
+        double* q = c.planes_[a][b];
+        q[0] = w00 * p00.u + w01 * p01.u + w10 * p10.u + w11 * p11.u;
+        q[1] = w00 * p00.v + w01 * p01.v + w10 * p10.v + w11 * p11.v;
+        q[2] = w00 * p00.dT + w01 * p01.dT + w10 * p10.dT + w11 * p11.dT;
+      }
+    c.planes_level_ = c.level_.i;
+  }
+  /// The wind and ΔT of w at a located point: its planes weighted linearly in time and in ln p.
+  void interpolate(const Column& c, Weather& w) const noexcept {
+    const std::size_t na = times_s_.size() > 1 ? 2 : 1, nb = level_h_m_.size() > 1 ? 2 : 1;
+    double u = 0.0, v = 0.0, d = 0.0;
+    for (std::size_t a = 0; a < na; ++a) {
+      const double wt = na > 1 ? (a ? c.time_.f : 1.0 - c.time_.f) : 1.0;
+      for (std::size_t b = 0; b < nb; ++b) {
+        const double wk = wt * (nb > 1 ? (b ? c.level_.f : 1.0 - c.level_.f) : 1.0);
+        const double* q = c.planes_[a][b];
+        u += wk * q[0];
+        v += wk * q[1];
+        d += wk * q[2];
       }
     }
     w.wind = WindVector{u, v};

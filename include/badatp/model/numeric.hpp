@@ -46,6 +46,15 @@
 #else
 #define BADATP_FLATTEN
 #endif
+/// Never inline (GCC, Clang, MSVC): a rare path kept out of a hot function, whose own fast path then
+/// stays small (AirAlongPath::at(): a flight without a weather field returns at its first test).
+#if defined(__GNUC__) || defined(__clang__)
+#define BADATP_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define BADATP_NOINLINE __declspec(noinline)
+#else
+#define BADATP_NOINLINE
+#endif
 
 
 /// The numeric layer: element-wise operations over a number type (double, or an Eigen column

@@ -39,6 +39,12 @@ class AirAlongPath {
     static const Local none{};
     if (c.weather == nullptr || segment < 0) return none;
     if (segment == memo_segment_ && s.dist_m == memo_dist_ && s.h_m == memo_h_ && s.t_s == memo_t_) return memo_;
+    return read_at(c, segment, s);
+  }
+
+ private:
+  /// at() where the state is not the last one read.
+  BADATP_NOINLINE const Local& read_at(const Context& c, int segment, const State& s) noexcept {
     Local& l = memo_;
     l.field = true;
     if (!k_set_) l.k = c.k;  // the coefficients but for the ΔT_ISA-dependent ones, set below
@@ -51,10 +57,10 @@ class AirAlongPath {
     // on the ΔT_ISA (3.2: p(h) moves with it), so the field is read at the pressure altitude of the
     // environment's ΔT_ISA, then at that of the ΔT_ISA this gives (the local ΔT_ISA varies slowly
     // with altitude: one correction leaves a residual far below the levels' spacing).
-    l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, pressure_altitude_m(s.h_m, l.atm), t);
+    l.w = read(c, l.p, pressure_altitude_m(s.h_m, l.atm), t, true);
     if (l.atm.model == AtmosphereModel::Bada37) {
       const Environment first{l.atm.dT_isa_K + l.w.dT_isa_K, AtmosphereModel::Bada37};
-      l.w = c.weather->at(l.p.lat_deg, l.p.lon_deg, pressure_altitude_m(s.h_m, first), t);
+      l.w = read(c, l.p, pressure_altitude_m(s.h_m, first), t, false);
     }
     l.atm.dT_isa_K += l.w.dT_isa_K;
     generic::set_temperature_deviation(l.k, c.ac->opf, l.atm);
@@ -65,7 +71,19 @@ class AirAlongPath {
     return l;
   }
 
- private:
+  /// The field's weather at point p, pressure altitude h and time t; `first` false: p and t are
+  /// those of the last read. A GriddedWeather is located once per point (GriddedWeather::Column),
+  /// any other field is asked at().
+  Weather read(const Context& c, const PathPoint& p, double h_m, double t_s, bool first) noexcept {
+    if (c.weather != field_) {
+      field_ = c.weather;
+      gridded_ = dynamic_cast<const GriddedWeather*>(field_);
+    }
+    if (gridded_ == nullptr) return field_->at(p.lat_deg, p.lon_deg, h_m, t_s);
+    if (first) gridded_->locate(column_, p.lat_deg, p.lon_deg, t_s);
+    return gridded_->at(column_, h_m);
+  }
+
   /// The point of the path at distance s where the field is read: on a straight segment, the exact
   /// point at the last multiple of kWeatherAnchor_m (computed once per anchor) continued along its
   /// track on the WGS84 radii of curvature there (less than half a metre off the geodesic, a
@@ -89,6 +107,9 @@ class AirAlongPath {
   }
 
   bool k_set_ = false;
+  const WeatherField* field_ = nullptr;     ///< the field of the last read
+  const GriddedWeather* gridded_ = nullptr;  ///< field_, when it is a GriddedWeather
+  GriddedWeather::Column column_{};         ///< the point of the last read, located in gridded_
   Local memo_{};  ///< the last state read (a step reads its end state several times; the next starts there)
   int memo_segment_ = -2;
   double memo_dist_ = NAN, memo_h_ = NAN, memo_t_ = NAN;
