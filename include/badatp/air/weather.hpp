@@ -137,8 +137,9 @@ class GriddedWeather final : public WeatherField {
   /// at the pressure altitude of the environment's ΔT_ISA and again at that of the corrected one.
   /// It keeps the rows, columns and times around the point, the bilinear values of the planes (two
   /// times × two levels) around the last altitude read, and the levels around that altitude (kept
-  /// across locate(): a level flight reads one altitude). Owned by the caller: the field stays const
-  /// and safe to read from several threads.
+  /// across locate(): a level flight reads one altitude). It belongs to one field (read another
+  /// with a new column). Owned by the caller: the field stays const and safe to read from several
+  /// threads.
   class Column {
     friend class GriddedWeather;
     Bracket row_{}, col_{}, time_{};

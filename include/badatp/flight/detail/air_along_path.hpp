@@ -75,13 +75,17 @@ class AirAlongPath {
   /// those of the last read. A GriddedWeather is located once per point (GriddedWeather::Column),
   /// any other field is asked at().
   Weather read(const Context& c, const PathPoint& p, double h_m, double t_s, bool first) noexcept {
-    if (c.weather != field_) {
-      field_ = c.weather;
-      gridded_ = dynamic_cast<const GriddedWeather*>(field_);
-    }
+    if (c.weather != field_) take_field(c.weather);
     if (gridded_ == nullptr) return field_->at(p.lat_deg, p.lon_deg, h_m, t_s);
     if (first) gridded_->locate(column_, p.lat_deg, p.lon_deg, t_s);
     return gridded_->at(column_, h_m);
+  }
+
+  /// Read `field` from now on, in a new column (a column's levels are its field's).
+  BADATP_NOINLINE void take_field(const WeatherField* field) noexcept {
+    field_ = field;
+    gridded_ = dynamic_cast<const GriddedWeather*>(field);
+    column_ = GriddedWeather::Column{};
   }
 
   /// The point of the path at distance s where the field is read: on a straight segment, the exact
