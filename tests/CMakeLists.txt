@@ -45,7 +45,8 @@ add_subdirectory(header_check)
 
 # tests/consumer built against badatp as a downstream project would use it: installed prefix
 # (find_package + CMAKE_PREFIX_PATH), build tree (badatp_DIR) and add_subdirectory. Same generator,
-# compiler and flags as this build, the consumer itself in Debug (run_consumer.cmake); offline.
+# compiler and CMAKE_CXX_FLAGS as this build; the consumer (and, added as a subdirectory, badatp with
+# it) built in Debug (run_consumer.cmake's CONSUMER_CONFIG); offline.
 function(badatp_add_consumer_test mode)
   add_test(NAME consumer_${mode}
            COMMAND "${CMAKE_COMMAND}"
@@ -134,9 +135,10 @@ badatp_add_test(test_envelope_sweep DEMO SOURCES test_envelope_sweep.cpp)
 badatp_add_test(test_batch DEMO SOURCES test_batch.cpp)
 badatp_add_test(test_flight_sweep DEMO SOURCES test_flight_sweep.cpp)
 badatp_add_test(test_fleet DEMO SOURCES test_fleet.cpp)
-# In Debug (the sanitizer build) at -Og, the two test files whose flights take longest there. At -O0
-# the fleet's Eigen kernel ran the two whole-flight comparisons in 76 s and 45 s under ASan+UBSan at
-# 250 aircraft; at -Og in 6.2 s each, for 83 s of compiling instead of 42 s (-O1: 154 s).
+# In every Debug build (the asan preset's among them) at -Og, the two test files whose flights take
+# longest there. At -O0 the fleet's Eigen kernel ran the two whole-flight comparisons in 76 s and 45 s
+# under ASan+UBSan at 250 aircraft; at -Og in 5.5 s each in ctest (6.2 s run alone), for 83 s of
+# compiling instead of 42 s (-O1: 154 s).
 target_compile_options(test_fleet PRIVATE $<$<CONFIG:Debug>:-Og>)
 target_compile_options(test_flight_sweep PRIVATE $<$<CONFIG:Debug>:-Og>)
 badatp_add_test(test_api_edges SOURCES test_api_edges.cpp)

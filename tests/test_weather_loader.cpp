@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -277,6 +278,21 @@ TEST_CASE("weather: a column located once reads as at() bit for bit at every alt
   CHECK(reads == 2000);
   CHECK(outside > 100);  // the points outside the area, the times and the levels were read too
   CHECK(outside < 1500);
+  // The same column located in another field (two levels, one time) at the altitude it kept: it
+  // forgets the first field's levels.
+  GriddedWeather g({50.0, -1.0, 11, -10.0, 1.0, 21}, {50000, 20000}, {t0});
+  std::vector<double> ug(11 * 21, 5.0), vg(ug.size(), -3.0), Tg(ug.size(), 250.0);
+  for (std::size_t k = 0; k < ug.size(); ++k) ug[k] += static_cast<double>(k % 7);
+  g.set(t0, 50000, ug.data(), vg.data(), Tg.data());
+  for (double& x : Tg) x = 215.0;
+  g.set(t0, 20000, ug.data(), vg.data(), Tg.data());
+  for (double hh : {9000.0, 9000.0, 11000.0, 2000.0}) {
+    f.locate(c, 45.3, 1.7, t0 + 100.0);
+    CHECK(same(f.at(c, hh), f.at(45.3, 1.7, hh, t0 + 100.0)));
+    g.locate(c, 45.3, 1.7, t0 + 100.0);
+    CHECK(same(g.at(c, hh), g.at(45.3, 1.7, hh, t0 + 100.0)));
+  }
+  CHECK_FALSE(f.at(*std::make_unique<GriddedWeather::Column>(), 9000.0).inside);  // not located: outside
 }
 
 TEST_CASE("weather: the same content in every layout gives the same lookups bit for bit", "[weather]") {

@@ -65,7 +65,7 @@ if(BADATP_BUILD_BENCHMARKS)
   check_cxx_compiler_flag(-march=native BADATP_HAS_MARCH_NATIVE)
   if(BADATP_HAS_MARCH_NATIVE)
     add_executable(badatp-bench-native bench_native.cpp)
-    target_link_libraries(badatp-bench-native PRIVATE badatp_tool_support badatp::loader badatp::arrays fmt::fmt CLI11::CLI11)
+    target_link_libraries(badatp-bench-native PRIVATE badatp_tool_support badatp::loader badatp::arrays badatp::route fmt::fmt CLI11::CLI11)
     # (-Wno-maybe-uninitialized: GCC 12 warns inside its own AVX-512 intrinsics that Eigen uses)
     target_compile_options(badatp-bench-native PRIVATE ${BADATP_WARNINGS} ${BADATP_BENCH_NO_DEBUG_INFO} -march=native
                            -Wno-maybe-uninitialized)

@@ -137,13 +137,14 @@ class GriddedWeather final : public WeatherField {
   /// at the pressure altitude of the environment's ΔT_ISA and again at that of the corrected one.
   /// It keeps the rows, columns and times around the point, the bilinear values of the planes (two
   /// times × two levels) around the last altitude read, and the levels around that altitude (kept
-  /// across locate(): a level flight reads one altitude). It belongs to one field (read another
-  /// with a new column). Owned by the caller: the field stays const and safe to read from several
-  /// threads.
+  /// across locate() on the same field: a level flight reads one altitude). Owned by the caller:
+  /// the field stays const and safe to read from several threads. A column not located reads as
+  /// outside.
   class Column {
     friend class GriddedWeather;
+    const GriddedWeather* field_ = nullptr;  ///< the field it was last located in
     Bracket row_{}, col_{}, time_{};
-    bool inside_ = true;
+    bool inside_ = false;
     std::size_t planes_level_ = static_cast<std::size_t>(-1);  ///< the lower level of planes_ (−1: none)
     double planes_[2][2][3] = {};  ///< [time][level][u, v, ΔT] at the point's row and column weights
     double level_h_m_ = NAN;       ///< the altitude of level_ (NaN: none)
@@ -276,6 +277,10 @@ class GriddedWeather final : public WeatherField {
   /// @param lon_deg longitude [deg], any range
   /// @param t_s time on the field's clock [s]
   void locate(Column& c, double lat_deg, double lon_deg, double t_s) const noexcept {
+    if (c.field_ != this) {  // (the levels kept are another field's)
+      c.field_ = this;
+      c.level_h_m_ = NAN;
+    }
     c.inside_ = complete_;
     c.row_ = locate_latitude(lat_deg, c.inside_);
     c.col_ = locate_longitude(lon_deg, c.inside_);
@@ -285,7 +290,7 @@ class GriddedWeather final : public WeatherField {
 
   /// The weather at the column's position and time and pressure altitude h: at(lat, lon, h, t) bit
   /// for bit (which is this), the planes computed once for reads between the same two levels.
-  /// @param c a column located by locate()
+  /// @param c a column located in this field by locate()
   /// @param h_m pressure altitude [m]
   /// @return the wind, the ΔT_ISA and whether the point is inside the field
   Weather at(Column& c, double h_m) const noexcept {

@@ -81,11 +81,10 @@ class AirAlongPath {
     return gridded_->at(column_, h_m);
   }
 
-  /// Read `field` from now on, in a new column (a column's levels are its field's).
+  /// Read `field` from now on (GriddedWeather::locate() starts its column afresh in a new field).
   BADATP_NOINLINE void take_field(const WeatherField* field) noexcept {
     field_ = field;
     gridded_ = dynamic_cast<const GriddedWeather*>(field);
-    column_ = GriddedWeather::Column{};
   }
 
   /// The point of the path at distance s where the field is read: on a straight segment, the exact
