@@ -62,9 +62,10 @@ struct Rows {
     route = std::make_unique<Route>(build_route(j2m, gl, plan, in, env));
     straight = in;
     straight.distance_m = route->length();
-    if (row == "fleet") {
+    if (row == "fleet" || row == "fleet-fast") {
       for (const auto& m : db.models()) models.push_back(db.load(m.stem));
-      traffic = std::make_unique<tools::Traffic<num::Exact>>(models, gl, fleet_n);
+      if (row == "fleet") traffic = std::make_unique<tools::Traffic<num::Exact>>(models, gl, fleet_n);
+      else fast_traffic = std::make_unique<tools::Traffic<num::Fast>>(models, gl, fleet_n);
     }
     const auto flight = [this](std::function<Prediction()> f) {
       return std::function<void()>([this, f] {
@@ -77,7 +78,8 @@ struct Rows {
     if (row == "route-built") work = flight([this] { return predict(j2m, gl, plan); });
     if (row == "route-flown") work = flight([this] { return predict(j2m, gl, *route, in, env); });
     if (row == "no-route") work = flight([this] { return predict(j2m, gl, straight, env); });
-    if (row == "fleet") work = [this] { step_fleet(); };
+    if (row == "fleet") work = [this] { step_fleet(traffic->fleet); };
+    if (row == "fleet-fast") work = [this] { step_fleet(fast_traffic->fleet); };
     if (row.rfind("weather-", 0) == 0) set_weather(row);
   }
   /// Row group 7's route flights (Bada37): in uniform wind and ΔT, in the same conditions as a field,
@@ -95,8 +97,8 @@ struct Rows {
       units += 1;
     };
   }
-  void step_fleet() {
-    Fleet& fl = traffic->fleet;
+  template <class F>
+  void step_fleet(F& fl) {
     const auto before = fl.stats();
     fl.step(1.0);
     const auto after = fl.stats();
@@ -104,11 +106,14 @@ struct Rows {
   }
   std::uint64_t hash() const {
     Hash h;
-    if (!traffic) {
-      h.add(last);
-      return h.h;
-    }
-    const Fleet& fl = traffic->fleet;
+    if (traffic) return hash_of(traffic->fleet);
+    if (fast_traffic) return hash_of(fast_traffic->fleet);
+    h.add(last);
+    return h.h;
+  }
+  template <class F>
+  static std::uint64_t hash_of(const F& fl) {
+    Hash h;
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(fl.size()); ++i)
       for (double v : {fl.t_s[i], fl.dist_m[i], fl.h_m[i], fl.vtas[i], fl.mass_kg[i], fl.fuel_kg[i]}) h.add(v);
     return h.h;
@@ -122,6 +127,7 @@ struct Rows {
   std::unique_ptr<Route> route;
   std::vector<AircraftModel> models;
   std::unique_ptr<tools::Traffic<num::Exact>> traffic;
+  std::unique_ptr<tools::Traffic<num::Fast>> fast_traffic;
   std::unique_ptr<tools::WeatherGrid> grid;
   std::unique_ptr<GriddedWeather> flat, jet;
   std::unique_ptr<tools::WeatherFlights> weather;
@@ -139,10 +145,11 @@ int main(int argc, char** argv) {
   app.add_option("--row", row, "the work: mission (J2M FL350, 300 NM cruise, TOD solved), one-pass (the same, "
                  "TOD given), route-built (a306-route.json built and flown), route-flown (on the built route), "
                  "no-route (the path's length without a route), fleet (one step of the benchmark's traffic), "
+                 "fleet-fast (the same with the fast numeric policy), "
                  "weather-uniform, weather-flat, weather-field (row group 7's route flight, Bada37: uniform wind "
                  "and ΔT, the same as a 0.25° field, the jet field)")
       ->required()
-      ->check(CLI::IsMember({"mission", "one-pass", "route-built", "route-flown", "no-route", "fleet", "weather-uniform",
+      ->check(CLI::IsMember({"mission", "one-pass", "route-built", "route-flown", "no-route", "fleet", "fleet-fast", "weather-uniform",
                                    "weather-flat", "weather-field"}));
   app.add_option("--repeat", repeat, "how many times the work is done")->check(tools::positive_number());
   app.add_option("--fleet", fleet_n, "aircraft in the fleet's traffic")->check(tools::positive_number());
