@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -256,7 +255,7 @@ TEST_CASE("weather: a column located once reads as at() bit for bit at every alt
   };
   std::uniform_real_distribution<double> lat(38, 52), lon(-12, 12), h(-500, 14000), t(t0 - 3600.0, t0 + 7 * 3600.0);
   GriddedWeather::Column c;
-  int differing = 0, reads = 0, outside = 0;
+  int differing = 0, outside = 0;
   for (int k = 0; k < 400; ++k) {
     const double la = lat(rng), lo = lon(rng), tt = t(rng);
     f.locate(c, la, lo, tt);
@@ -264,7 +263,6 @@ TEST_CASE("weather: a column located once reads as at() bit for bit at every alt
       // fresh altitudes, one altitude at every point (the levels kept across locate()), now and then NaN
       const double hh = r == 4 && k % 50 == 0 ? NAN : r == 2 ? 9000.0 : h(rng);
       const Weather a = f.at(c, hh), b = f.at(la, lo, hh, tt);
-      ++reads;
       outside += !b.inside;
       if (!same(a, b)) {
         ++differing;
@@ -275,7 +273,6 @@ TEST_CASE("weather: a column located once reads as at() bit for bit at every alt
     }
   }
   CHECK(differing == 0);
-  CHECK(reads == 2000);
   CHECK(outside > 100);  // the points outside the area, the times and the levels were read too
   CHECK(outside < 1500);
   // The same column located in another field (two levels, one time) at the altitude it kept: it
@@ -292,7 +289,8 @@ TEST_CASE("weather: a column located once reads as at() bit for bit at every alt
     g.locate(c, 45.3, 1.7, t0 + 100.0);
     CHECK(same(g.at(c, hh), g.at(45.3, 1.7, hh, t0 + 100.0)));
   }
-  CHECK_FALSE(f.at(*std::make_unique<GriddedWeather::Column>(), 9000.0).inside);  // not located: outside
+  GriddedWeather::Column fresh;
+  CHECK_FALSE(f.at(fresh, 9000.0).inside);  // not located: outside
 }
 
 TEST_CASE("weather: the same content in every layout gives the same lookups bit for bit", "[weather]") {

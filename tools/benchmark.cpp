@@ -349,23 +349,19 @@ std::vector<Row> weather_flight_rows(const AircraftModel& j2m, const Globals& gl
                                      const GriddedWeather& jet, double t0, AtmosphereModel model, double budget) {
   const char* mname = model == AtmosphereModel::Bada37 ? "Bada37" : "PressureAltitude";
   const tools::WeatherFlights wf(j2m, gl, j2m_route_plan(), flat, jet, t0, model);
-  const Intent& in = wf.in;
-  const Route &route_uniform = wf.route_uniform, &route_flat = wf.route_flat, &route_field = wf.route_field;
-  const FlightEnvironment &env_uniform = wf.env_uniform, &env_flat = wf.env_flat, &env_field = wf.env_field;
   std::size_t n_field = 0, n_uniform = 0, n_flat = 0;
   const auto fly = [&](const Route& r, const FlightEnvironment& e, std::size_t& count) {
     return [&] {
-      const Prediction q = predict(j2m, gl, r, in, e);
+      const Prediction q = predict(j2m, gl, r, wf.in, e);
       count = q.samples.size();
       g_sink = g_sink + q.samples.back().fuel_kg;
     };
   };
   // The fields' flights in samples alternating with the uniform one (measure_paired()): their ratios
   // are the median of the pairs'.
-  const Paired pl = measure_paired(fly(route_flat, env_flat, n_flat), fly(route_uniform, env_uniform, n_uniform),
-                                   2 * budget, kMinSamplesMission);
-  const Paired pf = measure_paired(fly(route_field, env_field, n_field), fly(route_uniform, env_uniform, n_uniform),
-                                   2 * budget, kMinSamplesMission);
+  const auto uniform = fly(wf.route_uniform, wf.env_uniform, n_uniform);
+  const Paired pl = measure_paired(fly(wf.route_flat, wf.env_flat, n_flat), uniform, 2 * budget, kMinSamplesMission);
+  const Paired pf = measure_paired(fly(wf.route_field, wf.env_field, n_field), uniform, 2 * budget, kMinSamplesMission);
   const double per_sample = pf.ratio * static_cast<double>(n_uniform) / static_cast<double>(n_field);
   return {{"7", fmt::format("J2M on the route of group 4 in uniform wind and ΔT (270/30 m/s, ISA+5), {}", mname), "", pl.b},
           {"7", fmt::format("the same conditions as a 0.25° field: the same flight, {:+.0f} % (pairs; target < +30 %)",
