@@ -144,6 +144,8 @@ target_compile_options(test_flight_sweep PRIVATE $<$<CONFIG:Debug>:-Og>)
 badatp_add_test(test_api_edges SOURCES test_api_edges.cpp)
 badatp_add_test(test_short_leg DEMO SOURCES test_short_leg.cpp)
 target_link_libraries(test_short_leg PRIVATE badatp::route)
+badatp_add_test(test_sample_output DEMO SOURCES test_sample_output.cpp)
+target_link_libraries(test_sample_output PRIVATE badatp::route)
 badatp_add_test(test_level_flight DEMO SOURCES test_level_flight.cpp)
 target_link_libraries(test_level_flight PRIVATE badatp::route)
 

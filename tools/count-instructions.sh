@@ -4,8 +4,8 @@
 # that does not drift on a shared machine, for deciding between two versions of a change.
 #   tools/count-instructions.sh [--exe build/release/tools/badatp-instructions]
 #                               [--bada-dir build/dev/demo-data/BADA3] [--repeat 2] [--fleet 10000] [ROW...]
-# ROW: mission one-pass route-built route-flown no-route fleet (default: these six), fleet-fast,
-# weather-uniform weather-flat weather-field. Needs valgrind (Debian: valgrind). Prints one line per row:
+# ROW: mission one-pass route-built route-flown no-route fleet (default: these six), mission-ends,
+# fleet-fast, weather-uniform weather-flat weather-field. Needs valgrind (Debian: valgrind). Prints one line per row:
 # instructions per unit, units, and the hash of the numbers the work produced (two versions with
 # the same hash gave the same bits).
 set -eu

@@ -55,9 +55,10 @@ extern "C" BADATP_NOINLINE void badatp_counted(const std::function<void()>* work
 /// the flights or aircraft-steps done; the hash covers the last prediction or the fleet's state.
 struct Rows {
   Rows(const Database& db, const std::string& row, int fleet_n)
-      : gl(db.globals()), j2m(db.load("J2M___")), mission(tools::mission_intent(j2m, gl)), one(mission),
+      : gl(db.globals()), j2m(db.load("J2M___")), mission(tools::mission_intent(j2m, gl)), one(mission), ends(mission),
         plan(tools::j2m_route_plan(BADATP_SOURCE_DIR)) {
     one.tod_distance_m = predict(j2m, gl, mission).tod_dist_m;
+    ends.samples = SampleOutput::PhaseEnds;
     apply_flight_plan(plan, Intent{}, FlightEnvironment{}, in, env);
     route = std::make_unique<Route>(build_route(j2m, gl, plan, in, env));
     straight = in;
@@ -75,6 +76,7 @@ struct Rows {
     };
     if (row == "mission") work = flight([this] { return predict(j2m, gl, mission); });
     if (row == "one-pass") work = flight([this] { return predict(j2m, gl, one); });
+    if (row == "mission-ends") work = flight([this] { return predict(j2m, gl, ends); });
     if (row == "route-built") work = flight([this] { return predict(j2m, gl, plan); });
     if (row == "route-flown") work = flight([this] { return predict(j2m, gl, *route, in, env); });
     if (row == "no-route") work = flight([this] { return predict(j2m, gl, straight, env); });
@@ -121,7 +123,7 @@ struct Rows {
 
   Globals gl;
   AircraftModel j2m;
-  Intent mission, one, in, straight;
+  Intent mission, one, ends, in, straight;
   FlightPlan plan;
   FlightEnvironment env;
   std::unique_ptr<Route> route;
@@ -143,13 +145,13 @@ int main(int argc, char** argv) {
   int repeat = 2, fleet_n = 10000;
   app.add_option("--bada-dir", dir, "EUROCONTROL's BADA 3 demo dataset (from the pybada wheel)")->required();
   app.add_option("--row", row, "the work: mission (J2M FL350, 300 NM cruise, TOD solved), one-pass (the same, "
-                 "TOD given), route-built (a306-route.json built and flown), route-flown (on the built route), "
+                 "TOD given), mission-ends (the mission keeping only its phase ends' samples, SampleOutput::PhaseEnds), route-built (a306-route.json built and flown), route-flown (on the built route), "
                  "no-route (the path's length without a route), fleet (one step of the benchmark's traffic), "
                  "fleet-fast (the same with the fast numeric policy), "
                  "weather-uniform, weather-flat, weather-field (row group 7's route flight, Bada37: uniform wind "
                  "and ΔT, the same as a 0.25° field, the jet field)")
       ->required()
-      ->check(CLI::IsMember({"mission", "one-pass", "route-built", "route-flown", "no-route", "fleet", "fleet-fast", "weather-uniform",
+      ->check(CLI::IsMember({"mission", "one-pass", "mission-ends", "route-built", "route-flown", "no-route", "fleet", "fleet-fast", "weather-uniform",
                                    "weather-flat", "weather-field"}));
   app.add_option("--repeat", repeat, "how many times the work is done")->check(tools::positive_number());
   app.add_option("--fleet", fleet_n, "aircraft in the fleet's traffic")->check(tools::positive_number());

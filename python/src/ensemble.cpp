@@ -194,6 +194,8 @@ void predict_one(const std::vector<AircraftHandle>& acs, const std::vector<Plan>
   rq.model = o.model;
   rq.reduced_power = o.reduced_power;
   rq.expedited_descent = o.expedited;
+  // (without samples asked for, only the phase ends' are built: the outcome reads the last)
+  rq.samples = o.keep_samples ? SampleOutput::EveryStep : SampleOutput::PhaseEnds;
   offset_speeds(ac, x.d_cas_kt[i], x.d_mach[i], rq);
   r.cas_offset_kt = x.d_cas_kt[i];
   r.mach_offset = x.d_mach[i];

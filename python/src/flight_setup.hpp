@@ -64,6 +64,8 @@ ObservedState observed_state_of(nb::handle state);
 /// ShortDistance (Intent::short_distance, FromStateOptions::short_distance) of its Python name ('adapt' or
 /// 'raise'; ValueError otherwise).
 ShortDistance short_distance_of(const std::string& name);
+/// Intent::samples from its Python name: 'every' or 'phase-ends' (ValueError otherwise).
+SampleOutput sample_output_of(const std::string& name);
 
 /// The samples and totals of a prediction as plain Python data (badatp._results.Prediction wraps it).
 nb::dict prediction_dict(const Prediction& p, bool route);

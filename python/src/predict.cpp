@@ -288,10 +288,12 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       "predict",
       [](const AircraftHandle& ac, nb::handle cruise_fl, nb::handle distance_nm, nb::handle mass_kg, double dt,
          nb::handle isa, nb::handle wind, nb::handle flight_plan, nb::handle weather, nb::handle weather_time,
-         nb::handle model, bool reduced_power, bool expedited, const std::string& short_distance) {
-        const PyFlight s = flight_setup(
+         nb::handle model, bool reduced_power, bool expedited, const std::string& short_distance,
+         const std::string& samples) {
+        PyFlight s = flight_setup(
             *ac.model, FlightArgs{cruise_fl, distance_nm, mass_kg, isa, wind, flight_plan, weather, weather_time, model,
                                   reduced_power, expedited, nb::handle(), short_distance_of(short_distance)});
+        s.core.intent.samples = sample_output_of(samples);
         finite(dt, "dt");
         Prediction p;
         {
@@ -303,13 +305,13 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       "cruise_fl"_a = nb::none(), "distance_nm"_a = nb::none(), "mass_kg"_a = nb::none(), "dt"_a = 1.0,
       "isa_dev_K"_a = nb::none(), "wind"_a = nb::none(), "flight_plan"_a = nb::none(), "weather"_a = nb::none(),
       "weather_time"_a = nb::none(), "model"_a = nb::none(), "reduced_power"_a = true, "expedited_descent"_a = false,
-      "short_distance"_a = "adapt",
+      "short_distance"_a = "adapt", "samples"_a = "every",
       nb::sig("def predict(self, cruise_fl: float | None = None, distance_nm: float | None = None, mass_kg: float | None = None, "
               "dt: float = 1.0, isa_dev_K: float | None = None, wind: float | Mapping[str, Any] | None = None, "
               "flight_plan: str | os.PathLike[str] | Mapping[str, Any] | None = None, "
               "weather: Weather | str | os.PathLike[str] | Sequence[str | os.PathLike[str]] | None = None, "
               "weather_time: str | float | None = None, model: str | None = None, reduced_power: bool = True, "
-              "expedited_descent: bool = False, short_distance: str = 'adapt') -> Prediction"),
+              "expedited_descent: bool = False, short_distance: str = 'adapt', samples: str = 'every') -> Prediction"),
       "Predict a whole flight (climb, cruise, descent; fixed-step RK4 of step dt [s]) with the top of descent\n"
       "solved so that it lands at the destination.\n\n"
       "Over a distance: distance_nm [NM] (required), cruise_fl [FL] (None or <= 0: the highest reachable),\n"
@@ -324,7 +326,9 @@ void bind_predict(nb::module_&, nb::class_<AircraftHandle>& aircraft) {
       "reduced_power: reduced climb power (3.8); expedited_descent:\n"
       "descent drag x C_des,exp (5.4). short_distance: a distance too short for the climb to the cruise level and\n"
       "the descent, 'adapt' (the highest flight level that fits is flown: Prediction.level_lowered, the note, the\n"
-      "sample flag badatp.FLAG_LEVEL_LOWERED) or 'raise' (PredictionError). Returns a Prediction. Raises ValueError\n"
+      "sample flag badatp.FLAG_LEVEL_LOWERED) or 'raise' (PredictionError). samples: 'every' (a sample per step) or\n"
+      "'phase-ends' (the first, the first of each phase and the last: the same numbers otherwise, bit for bit, for\n"
+      "less work when only the totals are used). Returns a Prediction. Raises ValueError\n"
       "for bad arguments (the core's checks included), FlightPlanError for a plan the aircraft cannot fly,\n"
       "LoadError for an unreadable plan or GRIB file, PredictionError when no complete profile exists.");
 }

@@ -71,6 +71,12 @@ ObservedState observed_state_of(nb::handle state) {
                                   get("rocd_mps"), get("lat_deg"), get("lon_deg")});
 }
 
+SampleOutput sample_output_of(const std::string& name) {
+  if (name != "every" && name != "phase-ends")
+    throw nb::value_error(("samples must be 'every' or 'phase-ends', got '" + name + "'").c_str());
+  return name == "every" ? SampleOutput::EveryStep : SampleOutput::PhaseEnds;
+}
+
 ShortDistance short_distance_of(const std::string& name) {
   if (name != "adapt" && name != "raise")
     throw nb::value_error(("short_distance must be 'adapt' or 'raise', got '" + name + "'").c_str());

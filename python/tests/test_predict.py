@@ -123,6 +123,24 @@ def test_bad_arguments(ac):
         ac.predict(cruise_fl=350, distance_nm=20, short_distance="x")
 
 
+# Fails when: samples='phase-ends' is not passed to the core (every sample comes back), changes a
+# total or a top, or keeps other samples than the first, each phase's first and the last.
+def test_phase_ends_keep_the_totals_bit_for_bit(ac):
+    for kw in ({"cruise_fl": 350, "distance_nm": 500}, {"flight_plan": PLAN}):
+        every = ac.predict(**kw)
+        ends = ac.predict(**kw, samples="phase-ends")
+        phase = every.columns["phase"]
+        keep = np.flatnonzero(np.r_[True, phase[1:] != phase[:-1]] | (np.arange(len(phase)) == len(phase) - 1))
+        assert len(ends) == len(keep) < 10
+        for col in every.columns:
+            np.testing.assert_array_equal(ends.columns[col], every.columns[col][keep], err_msg=col)
+        assert (ends.total, ends.toc, ends.tod, ends.climb, ends.cruise, ends.descent, ends.note) == \
+            (every.total, every.toc, every.tod, every.climb, every.cruise, every.descent, every.note)
+        assert ends.landing_error_m == every.landing_error_m and ends.waypoints == every.waypoints
+    with pytest.raises(ValueError, match="samples must be 'every' or 'phase-ends', got 'x'"):
+        ac.predict(cruise_fl=350, distance_nm=500, samples="x")
+
+
 # Fails when: the binding refuses a short leg by default, loses level_lowered, requested_cruise_h_m, the
 # note or the sample flag, or maps short_distance the wrong way round.
 def test_short_leg_is_flown_at_a_lower_level(ac):

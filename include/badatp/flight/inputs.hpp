@@ -39,6 +39,21 @@ enum class ShortDistance {
   Throw,  ///< DistanceTooShortError
 };
 
+/// The samples a prediction keeps (Intent::samples, Prediction::samples).
+///
+/// PhaseEnds keeps of EveryStep's samples the first, each one whose phase differs from the one before
+/// it (the top of climb, the top of descent, the landing; a level-off or a step on a route) and the
+/// last (a horizon's): the same samples, bit for bit, and every other number of the prediction (the
+/// totals, the tops, the landing, the notes and flags) the same. Over a distance the flight then does
+/// not build the samples it would drop (the J2M flight of `badatp-bench` row 4: 13 % fewer
+/// instructions); on a route it is flown with every sample (its waypoints, turns, holdings and
+/// constraints are read from them) and thinned at the end. For callers that use only the totals: an
+/// ensemble, a capacity count.
+enum class SampleOutput {
+  EveryStep,  ///< a sample per step (and on a route at each turn's ends and waypoint)
+  PhaseEnds,  ///< the first sample, the first of each phase and the last
+};
+
 /// What the flight is asked to do.
 struct Intent {
   double cruise_h_m = -1.0;       ///< cruise altitude [m]; < 0: the highest reachable (h_max/act, 3.5 (a))
@@ -58,6 +73,7 @@ struct Intent {
   /// Adapt flies the highest flight level that fits (Prediction::level_lowered), Throw throws
   /// DistanceTooShortError (ShortDistance).
   ShortDistance short_distance = ShortDistance::Adapt;
+  SampleOutput samples = SampleOutput::EveryStep;  ///< the samples the prediction keeps (SampleOutput)
 };
 
 }  // namespace badatp

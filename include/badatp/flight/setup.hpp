@@ -52,6 +52,7 @@ struct FlightRequest {
   bool reduced_power = true;      ///< reduced climb power (3.8)
   bool expedited_descent = false; ///< drag × C_des,exp in descent (5.4)
   ShortDistance short_distance = ShortDistance::Adapt;  ///< a distance too short for the level (Intent::short_distance)
+  SampleOutput samples = SampleOutput::EveryStep;  ///< the samples the prediction keeps (Intent::samples)
   /// @var climb_speeds
   /// APF speed overrides of the climb (section 4).
   /// @var cruise_speeds
@@ -114,6 +115,7 @@ inline FlightSetup setup_flight(const AircraftModel& ac, const FlightRequest& r)
   in.reduced_power = r.reduced_power;
   in.expedited_descent = r.expedited_descent;
   in.short_distance = r.short_distance;
+  in.samples = r.samples;
   in.climb_speeds = r.climb_speeds, in.cruise_speeds = r.cruise_speeds, in.descent_speeds = r.descent_speeds;
   env.atmosphere.model = r.model ? *r.model : r.weather ? AtmosphereModel::PressureAltitude : AtmosphereModel::Bada37;
   const double plan_mass = r.plan && r.plan->mass_kg > 0 ? r.plan->mass_kg : reference_mass_kg(ac);

@@ -326,16 +326,27 @@ inline void check_constraints(const Route& route, Prediction& pr) {
   }
 }
 
-/// The flight build_route() predicts on its routes: the aircraft, its intent and environment, the
-/// time step, and their context (for the turn plans).
+/// The intent `i` with every sample kept (SampleOutput::EveryStep): the flights whose samples give a
+/// route its turns, levels and constraints.
+inline Intent with_every_sample(Intent i) noexcept {
+  i.samples = SampleOutput::EveryStep;
+  return i;
+}
+
+/// The flight build_route() predicts on its routes: the aircraft, its intent (with every sample:
+/// the turn plans and constraints read them) and environment, the time step, and their context (for
+/// the turn plans).
 struct RouteFlight {
   RouteFlight(const AircraftModel& a, const Globals& g, const Intent& i, const FlightEnvironment& e, double step,
               const State* from = nullptr, double step_for_speeds = 0.0)
-      : ac(a), gl(g), intent(i), env(e), dt(step),
-        speeds_dt(std::isfinite(step_for_speeds) ? std::max(step, step_for_speeds) : step), start(from), c(a, g, i, e) {}
+      : ac(a), gl(g), intent(with_every_sample(i)), env(e), dt(step),
+        speeds_dt(std::isfinite(step_for_speeds) ? std::max(step, step_for_speeds) : step), start(from),
+        c(a, g, intent, e) {}
+  RouteFlight(const RouteFlight&) = delete;
+  RouteFlight& operator=(const RouteFlight&) = delete;
   const AircraftModel& ac;
   const Globals& gl;
-  const Intent& intent;
+  const Intent intent;
   const FlightEnvironment& env;
   double dt;
   double speeds_dt;    ///< the step of the flights that give the turn radii their speeds (RouteOptions::speeds_dt_s)
@@ -561,6 +572,7 @@ inline Prediction predict_plan(const AircraftModel& ac, const Globals& gl, const
   const Route r = build_route(ac, gl, plan, in, en, dt, opt);
   Prediction pr = detail::predict_on_route(ac, gl, r, in, en, dt);
   detail::check_constraints(r, pr);
+  detail::keep_samples(in, pr);
   return pr;
 }
 
@@ -689,6 +701,7 @@ inline Prediction predict(const AircraftModel& ac, const Globals& gl, const Rout
                           const FlightEnvironment& env, double dt = 1.0) {
   Prediction pr = detail::predict_on_route(ac, gl, route, intent, env, dt);
   detail::check_constraints(route, pr);
+  detail::keep_samples(intent, pr);
   return pr;
 }
 
@@ -799,6 +812,7 @@ inline AirborneFlight airborne_flight_of(const AircraftModel& ac, const Globals&
     a.route.emplace(build_route(ac, gl, *s.plan, s.intent, s.env, dt, opt));
     a.prediction = detail::predict_on_route(ac, gl, *a.route, s.intent, s.env, dt, &a.state, x.t_s + r.horizon_s);
     detail::check_constraints(*a.route, a.prediction);
+    detail::keep_samples(s.intent, a.prediction);
     detail::Flight f(ac, gl, s.intent, s.env, &*a.route);
     detail::locate(f, a.state);
   }

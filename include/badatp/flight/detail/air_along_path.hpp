@@ -146,6 +146,9 @@ struct Flight {
   LastEval last;  ///< the last evaluation (evaluate(Flight&, ...))
   LevelCache level;  ///< a level flight's constant part (level_of())
   Tuning tuning;  ///< how it is flown (the defaults: as a prediction)
+  /// Whether it builds only the samples that SampleOutput::PhaseEnds keeps as it flies (over a
+  /// distance; on a route it keeps every sample, and the prediction is thinned at the end).
+  bool phase_ends_only() const noexcept { return c.intent->samples == SampleOutput::PhaseEnds && !c.path; }
   /// The weather read at a state on its segment (segment_of()).
   const Local& local(int segment, const State& s) noexcept { return air.at(c, segment, s); }
 };

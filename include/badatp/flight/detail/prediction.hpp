@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -48,12 +49,14 @@ inline void fly(Flight& f, State& s, double dt, Phase until, std::vector<Sample>
   double left = dt;
   Mode md;  // the mode of s once a step has decided it
   const Mode* known = nullptr;
-  while (s.phase != until && s.phase != Phase::Landed && s.t_s < t_stop - 1e-9 * dt) {
+  const auto flies_on = [&] { return s.phase != until && s.phase != Phase::Landed && s.t_s < t_stop - 1e-9 * dt; };
+  const bool ends = out && f.phase_ends_only();  // (SampleOutput::PhaseEnds: a phase's first sample and the last)
+  while (flies_on()) {
     const Phase before = s.phase;
     const double done = advance(f, s, std::min(left, t_stop - s.t_s), true, &md, known);
     known = &md;
     left -= done;
-    if (out) out->push_back(sample(f, s, &md));
+    if (out && (!ends || s.phase != before || !flies_on())) out->push_back(sample(f, s, &md));
     // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
     if (!(left > 1e-9 * dt) || (s.phase == before && (!c.path || !(done > 0.0)))) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
@@ -105,11 +108,12 @@ class CruiseTrack {
   /// With `out`, the sample of each state flown is appended to it as the state is flown, so that the
   /// next step's first stage reuses its evaluation (Flight::last), and on a route also those of the
   /// states inside a step where a path segment or a phase changes; DescentTrials::cruise_samples()
-  /// cuts them at a top of descent.
+  /// cuts them at a top of descent. A flight that builds only a phase's first sample and the last
+  /// (Flight::phase_ends_only()) appends none: it keeps their limit flags (kept_flags()).
   CruiseTrack(Flight& f, const State& toc, double distance_m, double dt, double t_stop = HUGE_VAL,
               std::vector<Sample>* out = nullptr)
-      : f_(f), out_(out), distance_m_(distance_m), dt_(dt), t_stop_(t_stop),
-        t_end_(toc.t_s + kMaxPhaseTime), track_{toc}, sample_end_{out ? out->size() : 0} {}
+      : f_(f), out_(out), ends_(out && f.phase_ends_only()), distance_m_(distance_m), dt_(dt), t_stop_(t_stop),
+        t_end_(toc.t_s + kMaxPhaseTime), track_{toc}, sample_end_{out ? out->size() : 0}, flags_{0u} {}
   CruiseTrack(const CruiseTrack&) = delete;
   CruiseTrack& operator=(const CruiseTrack&) = delete;
 
@@ -118,8 +122,14 @@ class CruiseTrack {
   /// Whether the samples of the states are appended to `out` as they are flown.
   bool samples_to(const std::vector<Sample>* out) const noexcept { return out && out == out_; }
   /// Keep in the samples appended those up to and including state k's (the cruise samples of a
-  /// descent from state k).
-  void cut_samples_after(std::size_t k) { out_->resize(sample_end_[k]); }
+  /// descent from state k); with only the phase ends built, their limit flags (kept_flags()).
+  void cut_samples_after(std::size_t k) {
+    if (ends_) kept_flags_ = flags_[k];
+    else out_->resize(sample_end_[k]);
+  }
+  /// The limit flags of the cruise samples the last cut_samples_after() kept, where they were not
+  /// built (phase ends only; 0 otherwise): their kFlagMaxCruiseThrust makes the prediction's note.
+  std::uint32_t kept_flags() const noexcept { return kept_flags_; }
   /// Fly on until the last state is at or beyond `dist_m`, or the cruise ends (the destination
   /// distance, the horizon, m_min). A step that fails (no progress, 24 h, outside the weather field)
   /// adds no state, so every later call that needs the cruise beyond it fails the same way (a caller
@@ -155,14 +165,18 @@ class CruiseTrack {
     if (!(q.t_s < t_end_)) throw PredictionError("the cruise did not end within 24 h");
     check_weather(c, q);
     track_.push_back(q);
-    if (out_) {
+    if (ends_) {
+      flags_.push_back(flags_.back() | sample_limit_flags(f_, q, md_));
+    } else if (out_) {
       out_->push_back(sample(f_, q, &md_));
       sample_end_.push_back(out_->size());
     }
     if (track_.size() == 2) {  // (the cruise's room, and for the samples a descent's: 160 NM when none is known)
       const std::size_t n = cruise_steps_hint(track_, distance_m_, dt_, t_stop_);
       track_.reserve(n);
-      if (out_) {
+      if (ends_) {
+        flags_.reserve(n);
+      } else if (out_) {
         const double ground_m = std::min(160.0 * units::nm, distance_m_ - track_[0].dist_m);
         out_->reserve(out_->size() + n + descent_samples_hint(ground_m, q.dist_m - d0, (t_stop_ - q.t_s) / dt_));
         sample_end_.reserve(n);
@@ -173,9 +187,12 @@ class CruiseTrack {
 
   Flight& f_;
   std::vector<Sample>* out_;
+  bool ends_;  // the samples are not built (phase ends only): flags_ instead
   double distance_m_, dt_, t_stop_, t_end_;
   std::vector<State> track_;
   std::vector<std::size_t> sample_end_;  // the size of out_ after state i's sample (i = 0: before the first)
+  std::vector<std::uint32_t> flags_;      // phase ends only: the limit flags of states 1 … i's samples, or-ed
+  std::uint32_t kept_flags_ = 0;
   Mode md_;  // the mode of the last state once a step has decided it
   const Mode* known_ = nullptr;
   bool ended_ = false;
@@ -193,8 +210,12 @@ class DescentTrials {
   /// appended.
   State land(double tod_m, std::vector<Sample>* out, double t_stop = HUGE_VAL) {
     cruise_samples(tod_m, t_stop, out);
-    if (out) out->reserve(out->size() + descent_hint(tod_m, t_stop));
-    return descend(tod_m, out, t_stop);
+    if (out && !f_.phase_ends_only()) out->reserve(out->size() + descent_hint(tod_m, t_stop));
+    const State fin = descend(tod_m, out, t_stop);
+    // With only the phase ends built, the last sample where no descent step was flown (a horizon
+    // inside the cruise): the cruise state's, which the cruise samples would have ended with.
+    if (out && f_.phase_ends_only() && (out->empty() || out->back().t_s != fin.t_s)) out->push_back(sample(f_, fin));
+    return fin;
   }
   /// The descent of land() alone: its samples (the top of descent's own when it is the top of
   /// climb, then the descent's) appended to `out` when given; flown in steps of `dt` (0: the
@@ -225,6 +246,8 @@ class DescentTrials {
   }
   /// The top of climb (a copy: the track may grow).
   State toc() const noexcept { return cruise_.front(); }
+  /// Whether the flight builds only the samples of its phase ends (Flight::phase_ends_only()).
+  bool phase_ends_only() const noexcept { return f_.phase_ends_only(); }
   /// The time of the cruise state a descent from `tod_m` starts from [s].
   double start_time(double tod_m) { return cruise_[start_of(tod_m, HUGE_VAL)].t_s; }
   double dt() const noexcept { return dt_; }
@@ -406,7 +429,7 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
   std::size_t room = 0;  // samples of the last descent flown: room for the next
   const auto trial = [&](double tod) {
     std::vector<Sample> samples;
-    if (record) samples.reserve(room);
+    if (record && !trials.phase_ends_only()) samples.reserve(room);
     const State fin = trials.descend(tod, record ? &samples : nullptr);
     ++best.exact_trials;
     ++best.descents;
@@ -453,9 +476,10 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
 }
 
 /// The phase totals, the top of descent and the notes of a prediction from its samples, its start
-/// (the take-off, or an observed state), the top of climb and the landing state.
+/// (the take-off, or an observed state), the top of climb and the landing state; `dropped_flags`:
+/// the limit flags of the cruise samples not built (phase ends only).
 inline void add_up(Prediction& pr, const State& start, const State& toc, const State& fin, double distance_m,
-                   double tod_m) {
+                   double tod_m, std::uint32_t dropped_flags = 0) {
   pr.landing_error_m = fin.dist_m - distance_m;
   pr.climb = PhaseTotals{toc.t_s - start.t_s, toc.dist_m - start.dist_m, toc.fuel_kg - start.fuel_kg};
   // The top of descent is a sample of its own (fly() records one at each phase change).
@@ -470,8 +494,25 @@ inline void add_up(Prediction& pr, const State& start, const State& toc, const S
   pr.tod_dist_m = found ? tod->dist_m : toc.dist_m;
   pr.cruise = PhaseTotals{pr.tod_t_s - pr.toc_t_s, pr.tod_dist_m - pr.toc_dist_m, fuel_tod - toc.fuel_kg};
   pr.descent = PhaseTotals{fin.t_s - pr.tod_t_s, fin.dist_m - pr.tod_dist_m, fin.fuel_kg - fuel_tod};
-  if (std::any_of(pr.samples.begin(), pr.samples.end(), [](const Sample& x) { return x.flags & kFlagMaxCruiseThrust; }))
+  if ((dropped_flags & kFlagMaxCruiseThrust) ||
+      std::any_of(pr.samples.begin(), pr.samples.end(), [](const Sample& x) { return x.flags & kFlagMaxCruiseThrust; }))
     pr.note += std::string(pr.note.empty() ? "" : "; ") + "cruise drag exceeded the max cruise thrust (3.7-8)";
+}
+
+/// The samples an intent keeps (Intent::samples) of a prediction flown with every sample (on a
+/// route): with SampleOutput::PhaseEnds the first, each one whose phase differs from the one before
+/// it, and the last.
+inline void keep_samples(const Intent& intent, Prediction& pr) {
+  if (intent.samples != SampleOutput::PhaseEnds || pr.samples.size() <= 2) return;
+  std::vector<Sample>& v = pr.samples;
+  std::size_t n = 1;
+  Phase before = v[0].phase;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const bool keep = v[i].phase != before || i + 1 == v.size();
+    before = v[i].phase;
+    if (keep) v[n++] = v[i];
+  }
+  v.resize(n);
 }
 
 /// The state at the departure field on the climb schedule (initial_state() of trajectory.hpp).
@@ -492,16 +533,18 @@ inline State initial_state_of(Flight& f) {
 
 /// The cruise from the top of climb `toc` (flown once) and the descent from the solved or the
 /// intent's top of descent, to the landing or to `t_stop`: their samples appended, the last state in
-/// `fin`, a landing point's jump across the destination in `jump`; returns the top of descent [m].
+/// `fin`, a landing point's jump across the destination in `jump`, the limit flags of the cruise
+/// samples not built in `dropped_flags` (CruiseTrack::kept_flags()); returns the top of descent [m].
 /// Without a horizon the solve keeps the samples of the descent it lands with (none is flown twice).
 inline double cruise_and_descent(Flight& f, const State& toc, double dt, double t_stop, std::vector<Sample>& samples,
-                                 State& fin, std::string& jump) {
+                                 State& fin, std::string& jump, std::uint32_t& dropped_flags) {
   const Context& c = f.c;
   const bool solve = c.intent->tod_distance_m < 0;
   CruiseTrack cruise(f, toc, c.intent->distance_m, dt, solve ? HUGE_VAL : t_stop, &samples);
   DescentTrials trials(f, cruise, dt);
   if (!solve) {
     fin = trials.land(c.intent->tod_distance_m, &samples, t_stop);
+    dropped_flags = cruise.kept_flags();
     return c.intent->tod_distance_m;
   }
   const bool whole = !(t_stop < HUGE_VAL);
@@ -511,9 +554,11 @@ inline double cruise_and_descent(Flight& f, const State& toc, double dt, double 
   jump = sol.jump;
   if (!whole) {
     fin = trials.land(sol.tod_m, &samples, t_stop);
+    dropped_flags = cruise.kept_flags();
     return sol.tod_m;
   }
   trials.cruise_samples(sol.tod_m, HUGE_VAL, &samples);
+  dropped_flags = cruise.kept_flags();
   samples.reserve(samples.size() + sol.descent.size());
   samples.insert(samples.end(), sol.descent.begin(), sol.descent.end());
   fin = sol.fin;
@@ -547,13 +592,14 @@ inline Prediction continue_flight(Flight& f, State s, double dt, double t_stop =
   State fin = s;
   double tod = s.tod_m;
   std::string jump;
+  std::uint32_t dropped_flags = 0;
   if (s.phase == Phase::Cruise) {
-    tod = cruise_and_descent(f, toc, dt, t_stop, pr.samples, fin, jump);
+    tod = cruise_and_descent(f, toc, dt, t_stop, pr.samples, fin, jump, dropped_flags);
   } else if (s.phase == Phase::Descent) {
     fly(f, fin, dt, Phase::Landed, &pr.samples, t_stop);  // descending to the destination already
     tod = toc.dist_m;
   }
-  add_up(pr, start, toc, fin, c.intent->distance_m, tod);
+  add_up(pr, start, toc, fin, c.intent->distance_m, tod, dropped_flags);
   if (!jump.empty()) pr.note += std::string(pr.note.empty() ? "" : "; ") + jump;
   if (fin.phase == Phase::Landed && c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol &&
       toc.phase == Phase::Cruise && jump.empty())

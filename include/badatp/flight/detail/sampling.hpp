@@ -49,6 +49,15 @@ inline void locate(Flight& f, State& s) noexcept {
   s.heading_deg = plus_360_mod_360(p.track_deg - drift / units::deg);
 }
 
+/// The limit flags (limit_flags()) of the sample of a state under its mode `md`, without the sample:
+/// sample()'s evaluation, kept as sample() keeps it. What a flight that builds only some samples
+/// (SampleOutput::PhaseEnds) notes of the others (their kFlagMaxCruiseThrust, for the note).
+inline std::uint32_t sample_limit_flags(Flight& f, const State& s, const Mode& md) noexcept {
+  const Eval e = evaluate(f, s, md);
+  f.last.keep(s, md, e);
+  return limit_flags(e);
+}
+
 /// The sample of a state: the quantities the integrator uses there.
 inline Sample sample(Flight& f, const State& s, const Mode* mode = nullptr) noexcept {
   const Context& c = f.c;
