@@ -141,8 +141,9 @@ TEST_CASE("sample_output_phase_ends_of_every_demo_model_over_a_distance_are_ever
   }
 }
 
-// Fails when: the phase ends of a flight with its top of descent given, of a leg flown at a lowered
-// level, at a longer step, or of a cruise whose drag exceeds the max cruise thrust differ.
+// Fails when: the phase ends of a flight with its top of descent given (also beyond the
+// destination), of a leg flown at a lowered level, at a longer step, or of a cruise whose drag
+// exceeds the max cruise thrust differ.
 TEST_CASE("sample_output_phase_ends_of_given_tod_lowered_level_and_thrust_limited_cruise", "[samples]") {
   const AircraftModel& j2m = demo("J2M___");
   const Globals& gl = demo_db().globals();
@@ -152,6 +153,11 @@ TEST_CASE("sample_output_phase_ends_of_given_tod_lowered_level_and_thrust_limite
   in.tod_distance_m = predict(j2m, gl, in).tod_dist_m;
   check_distance_flight(j2m, in);
   check_distance_flight(j2m, in, {}, 8.0);
+  // A top of descent given beyond the destination: the descent's fly() cruises past the cruise's
+  // end (those cruise samples are built for their flags and dropped).
+  Intent beyond = in;
+  beyond.tod_distance_m = in.distance_m + 20 * units::nm;
+  check_distance_flight(j2m, beyond);
   Intent lowered;
   lowered.cruise_h_m = units::fl_to_m(350);
   lowered.distance_m = 60 * units::nm;

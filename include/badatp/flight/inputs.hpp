@@ -45,7 +45,7 @@ enum class ShortDistance {
 /// it (the top of climb, the top of descent, the landing; a level-off or a step on a route) and the
 /// last (a horizon's): the same samples, bit for bit, and every other number of the prediction (the
 /// totals, the tops, the landing, the notes and flags) the same. Over a distance the flight then does
-/// not build the samples it would drop (the J2M flight of `badatp-bench` row 4: 13 % fewer
+/// not build the samples it would drop (the J2M flight of `badatp-bench` row 4: 9.6 % fewer
 /// instructions); on a route it is flown with every sample (its waypoints, turns, holdings and
 /// constraints are read from them) and thinned at the end. For callers that use only the totals: an
 /// ensemble, a capacity count.

@@ -50,13 +50,17 @@ inline void fly(Flight& f, State& s, double dt, Phase until, std::vector<Sample>
   Mode md;  // the mode of s once a step has decided it
   const Mode* known = nullptr;
   const auto flies_on = [&] { return s.phase != until && s.phase != Phase::Landed && s.t_s < t_stop - 1e-9 * dt; };
-  const bool ends = out && f.phase_ends_only();  // (SampleOutput::PhaseEnds: a phase's first sample and the last)
+  // SampleOutput::PhaseEnds: a phase's first sample and the last, and those of cruise states (a top
+  // of descent given beyond the cruise's end: their max-cruise-thrust flag makes the note, and
+  // continue_flight() drops them after)
+  const bool ends = out && f.phase_ends_only();
   while (flies_on()) {
     const Phase before = s.phase;
     const double done = advance(f, s, std::min(left, t_stop - s.t_s), true, &md, known);
     known = &md;
     left -= done;
-    if (out && (!ends || s.phase != before || !flies_on())) out->push_back(sample(f, s, &md));
+    if (out && (!ends || s.phase != before || s.phase == Phase::Cruise || !flies_on()))
+      out->push_back(sample(f, s, &md));
     // A full step advanced, or (on a route) a step that stopped at a new path segment with nothing done.
     if (!(left > 1e-9 * dt) || (s.phase == before && (!c.path || !(done > 0.0)))) left = dt;
     if (!(s.t_s < t_end) || !std::isfinite(s.h_m) || !std::isfinite(s.dist_m) || !std::isfinite(s.vtas))
@@ -113,7 +117,9 @@ class CruiseTrack {
   CruiseTrack(Flight& f, const State& toc, double distance_m, double dt, double t_stop = HUGE_VAL,
               std::vector<Sample>* out = nullptr)
       : f_(f), out_(out), ends_(out && f.phase_ends_only()), distance_m_(distance_m), dt_(dt), t_stop_(t_stop),
-        t_end_(toc.t_s + kMaxPhaseTime), track_{toc}, sample_end_{out ? out->size() : 0}, flags_{0u} {}
+        t_end_(toc.t_s + kMaxPhaseTime), track_{toc}, sample_end_{out ? out->size() : 0} {
+    if (ends_) flags_.push_back(0u);
+  }
   CruiseTrack(const CruiseTrack&) = delete;
   CruiseTrack& operator=(const CruiseTrack&) = delete;
 
@@ -482,11 +488,14 @@ inline void add_up(Prediction& pr, const State& start, const State& toc, const S
                    double tod_m, std::uint32_t dropped_flags = 0) {
   pr.landing_error_m = fin.dist_m - distance_m;
   pr.climb = PhaseTotals{toc.t_s - start.t_s, toc.dist_m - start.dist_m, toc.fuel_kg - start.fuel_kg};
-  // The top of descent is a sample of its own (fly() records one at each phase change).
+  // The top of descent is a sample of its own (fly() records one at each phase change), not before
+  // the top of climb (a descent to a level before it, from an observed state, is not the top of
+  // descent even within the metre of tolerance of a top of descent at the level-off).
   // (A step descent of a route before it is not the top of descent; the switch is located to far
   // better than the metre of tolerance, and samples lie a step apart.)
   const auto tod = std::find_if(pr.samples.begin(), pr.samples.end(), [&](const Sample& x) {
-    return (x.phase == Phase::Descent || x.phase == Phase::Landed) && x.dist_m >= std::max(tod_m, toc.dist_m) - 1.0;
+    return (x.phase == Phase::Descent || x.phase == Phase::Landed) && x.t_s >= toc.t_s &&
+           x.dist_m >= std::max(tod_m, toc.dist_m) - 1.0;
   });
   const bool found = tod != pr.samples.end();
   const double fuel_tod = found ? tod->fuel_kg : toc.fuel_kg;
@@ -576,7 +585,8 @@ inline Prediction continue_flight(Flight& f, State s, double dt, double t_stop =
   // Room for the climb's samples at 3 m/s (most climb faster; land() makes room for the rest): a
   // vector grown by doubling in fresh pages cost a fifth of a 300 NM flight.
   const double climb_steps = (std::max(c.intent->cruise_h_m - s.h_m, 0.0) / 3.0) / dt;
-  pr.samples.reserve(64 + static_cast<std::size_t>(std::max(0.0, std::min({climb_steps, (t_stop - s.t_s) / dt, 1e5}))));
+  if (!f.phase_ends_only())
+    pr.samples.reserve(64 + static_cast<std::size_t>(std::max(0.0, std::min({climb_steps, (t_stop - s.t_s) / dt, 1e5}))));
   pr.samples.push_back(sample(f, s));
   // To the level: the climb to the top of climb, or a descent to a level (which then levels off).
   if (s.phase == Phase::Climb || (s.phase == Phase::Descent && s.dist_m < s.tod_m))
@@ -600,6 +610,7 @@ inline Prediction continue_flight(Flight& f, State s, double dt, double t_stop =
     tod = toc.dist_m;
   }
   add_up(pr, start, toc, fin, c.intent->distance_m, tod, dropped_flags);
+  if (f.phase_ends_only()) keep_samples(*c.intent, pr);  // (the cruise samples fly() built for their flags)
   if (!jump.empty()) pr.note += std::string(pr.note.empty() ? "" : "; ") + jump;
   if (fin.phase == Phase::Landed && c.intent->tod_distance_m < 0 && std::fabs(pr.landing_error_m) > kLandingTol &&
       toc.phase == Phase::Cruise && jump.empty())
