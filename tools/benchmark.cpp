@@ -194,7 +194,8 @@ std::vector<Row> table_rows(const Database& db, const AircraftModel& j2m, const 
 
 /// (4) a complete J2M flight: climb to FL350, 300 NM cruise, descent, dt = 1 s (no reduced power, as
 /// pyBADA's TCL mission), and the same flight in one pass with its top of descent given (the TCL
-/// composes its segments the same way: no search for the top of descent). `mission`: the flight.
+/// composes its segments the same way: no search for the top of descent), and the flight keeping only
+/// its phase ends' samples (what an ensemble member without samples flies). `mission`: the flight.
 std::vector<Row> mission_rows(const AircraftModel& j2m, const Globals& gl, double budget, Prediction& mission) {
   const Intent in = tools::mission_intent(j2m, gl);  // (the cruise is 300 NM)
   const auto flight = [&] {
@@ -211,6 +212,14 @@ std::vector<Row> mission_rows(const AircraftModel& j2m, const Globals& gl, doubl
   };
   rows.push_back({"4", "the same flight in one pass, TOD given (as the TCL composes it)", "mission",
                   measure(one_pass, 1, budget, kMinSamplesMission)});
+  Intent ends = in;
+  ends.samples = SampleOutput::PhaseEnds;
+  const auto phase_ends = [&] {
+    const Prediction q = predict(j2m, gl, ends);
+    g_sink = g_sink + q.samples.back().fuel_kg;
+  };
+  rows.push_back({"4", "the flight with its TOD solved, only the phase ends' samples kept (SampleOutput::PhaseEnds)",
+                  "mission", measure(phase_ends, 1, budget, kMinSamplesMission)});
   return rows;
 }
 
