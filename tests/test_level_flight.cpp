@@ -20,7 +20,7 @@ using namespace badatp::detail;
 
 namespace {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using test::same_bits;
 
 /// Every number of two evaluations equal bit for bit (the first differing one in `what`).
 bool same_eval(const Eval& a, const Eval& b, std::string& what) {

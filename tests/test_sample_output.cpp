@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstring>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,15 +26,12 @@ const Database& demo_db() {
   return db;
 }
 const AircraftModel& demo(const std::string& stem) {
-  static std::vector<std::pair<std::string, AircraftModel>> loaded;
-  for (const auto& [s, m] : loaded)
-    if (s == stem) return m;
-  loaded.emplace_back(stem, demo_db().load(stem));
-  return loaded.back().second;
+  static std::map<std::string, AircraftModel> loaded;  // (a node's reference stays valid)
+  const auto it = loaded.find(stem);
+  return it != loaded.end() ? it->second : loaded.emplace(stem, demo_db().load(stem)).first->second;
 }
 
-/// Bitwise equality of two doubles (NaN equal to NaN of the same bits).
-bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using test::same_bits;
 
 /// The fields of a sample that differ from another's ("" when none).
 std::string sample_difference(const Sample& a, const Sample& b) {
@@ -51,7 +48,7 @@ std::string sample_difference(const Sample& a, const Sample& b) {
       {"isa_dev_K", {a.isa_dev_K, b.isa_dev_K}}, {"wind_east_mps", {a.wind_east_mps, b.wind_east_mps}},
       {"wind_north_mps", {a.wind_north_mps, b.wind_north_mps}}};
   for (const auto& [name, v] : fields)
-    if (!same(v.first, v.second)) o << name << " " << v.first << " against " << v.second << "; ";
+    if (!same_bits(v.first, v.second)) o << name << " " << v.first << " against " << v.second << "; ";
   if (a.phase != b.phase) o << "phase " << to_string(a.phase) << " against " << to_string(b.phase) << "; ";
   if (a.config != b.config) o << "config; ";
   if (a.flags != b.flags) o << "flags " << a.flags << " against " << b.flags << "; ";
@@ -83,14 +80,30 @@ std::string prediction_difference(const Prediction& all, const Prediction& ends)
       {"descent.fuel_kg", {all.descent.fuel_kg, ends.descent.fuel_kg}}, {"landing_error_m", {all.landing_error_m, ends.landing_error_m}},
       {"route_distance_m", {all.route_distance_m, ends.route_distance_m}}, {"route_radius_change", {all.route_radius_change, ends.route_radius_change}}};
   for (const auto& [name, v] : fields)
-    if (!same(v.first, v.second)) o << name << " " << v.first << " against " << v.second << "; ";
+    if (!same_bits(v.first, v.second)) o << name << " " << v.first << " against " << v.second << "; ";
   if (all.ceiling_limited != ends.ceiling_limited) o << "ceiling_limited; ";
   if (all.level_lowered != ends.level_lowered) o << "level_lowered; ";
   if (all.note != ends.note) o << "note '" << all.note << "' against '" << ends.note << "'; ";
   if (all.route_builds != ends.route_builds) o << "route_builds; ";
-  if (all.waypoints.size() != ends.waypoints.size() || all.misses.size() != ends.misses.size() ||
-      all.holdings.size() != ends.holdings.size())
-    o << "waypoints, misses or holdings; ";
+  // The route's passages, holdings and misses, every field.
+  const auto passage = [](const Prediction::Passage& p) {
+    return std::vector<double>{double(p.index), p.t_s, p.dist_m, p.h_m, p.vcas, p.vtas, p.fuel_kg, p.lat_deg, p.lon_deg};
+  };
+  const auto holding = [](const Prediction::Holding& x) { return std::vector<double>{double(x.laps), x.time_s, x.fuel_kg, x.distance_m}; };
+  const auto miss = [](const Prediction::ConstraintMiss& x) { return std::vector<double>{double(x.index), x.by}; };
+  const auto differs = [](const auto& a, const auto& b, const auto& numbers) {
+    if (a.size() != b.size()) return true;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::vector<double> x = numbers(a[i]), y = numbers(b[i]);
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (!same_bits(x[j], y[j])) return true;
+      if (a[i].name != b[i].name) return true;
+    }
+    return false;
+  };
+  if (differs(all.waypoints, ends.waypoints, passage)) o << "waypoints; ";
+  if (differs(all.holdings, ends.holdings, holding)) o << "holdings; ";
+  if (differs(all.misses, ends.misses, miss)) o << "misses; ";
   const std::vector<Sample> want = phase_ends_of(all.samples);
   if (want.size() != ends.samples.size()) {
     o << ends.samples.size() << " samples against " << want.size() << " phase ends of " << all.samples.size() << "; ";
@@ -206,16 +219,36 @@ TEST_CASE("sample_output_phase_ends_from_an_observed_state_to_a_horizon", "[samp
   }
 }
 
-// Fails when: a route flight's phase ends differ from its samples' (the waypoints, constraints and
-// turns read from every sample), or the route's own speed flights lose their samples (the route,
-// and so every number, would change).
+// Fails when: a route flight's phase ends differ from its samples' (the waypoints, holdings,
+// constraints and turns read from every sample), or the route's own speed flights lose their
+// samples (the route, and so every number, would change).
 TEST_CASE("sample_output_phase_ends_on_a_flight_plan_thin_the_route_flight", "[samples]") {
   const AircraftModel& ac = test::a306();
   const Globals& gl = test::data_globals();
-  const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json");
-  const Prediction all = predict(ac, gl, lp.plan);
-  const Prediction ends = predict(ac, gl, lp.plan, with_samples(Intent{}, SampleOutput::PhaseEnds));
-  INFO(all.samples.size() << " samples, " << ends.samples.size() << " phase ends, " << all.waypoints.size() << " waypoints");
-  CHECK(prediction_difference(all, ends) == "");
-  CHECK(ends.samples.size() < 10);
+  for (const char* file : {"a306-route.json", "eddf-lfpg.json"}) {
+    const LoadedFlightPlan lp = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file);
+    const Prediction all = predict(ac, gl, lp.plan);
+    const Prediction ends = predict(ac, gl, lp.plan, with_samples(Intent{}, SampleOutput::PhaseEnds));
+    INFO(file << ": " << all.samples.size() << " samples, " << ends.samples.size() << " phase ends, "
+              << all.waypoints.size() << " waypoints, " << all.holdings.size() << " holdings");
+    CHECK(prediction_difference(all, ends) == "");
+    CHECK(ends.samples.size() < 10);
+    if (std::string(file) == "eddf-lfpg.json") CHECK_FALSE(all.holdings.empty());  // (the holdings are compared)
+  }
+  // A constraint the climb cannot meet (at or above FL250 30 NM out): its miss is read from every
+  // sample, before the thinning.
+  FlightPlan p;
+  p.aircraft = "A306";
+  p.cruise_h_m = units::fl_to_m(330);
+  const double dlon_per_nm = units::nm / (6371000.0 * std::cos(50.0 * units::deg)) / units::deg;
+  p.departure = Airfield{"DEP", 50.0, 8.0, 0.0};
+  p.route.push_back(Waypoint{});
+  p.route.back().name = "HIGH";
+  p.route.back().lat_deg = 50.0;
+  p.route.back().lon_deg = 8.0 + 30.0 * dlon_per_nm;
+  p.route.back().alt_min_m = units::fl_to_m(250);
+  p.destination = Airfield{"ARR", 50.0, 8.0 + 400.0 * dlon_per_nm, 0.0};
+  const Prediction all = predict(ac, gl, p);
+  REQUIRE_FALSE(all.misses.empty());
+  CHECK(prediction_difference(all, predict(ac, gl, p, with_samples(Intent{}, SampleOutput::PhaseEnds))) == "");
 }

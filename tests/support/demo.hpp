@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -13,6 +14,9 @@
 #include "badatp/loader.hpp"
 
 namespace badatp::test {
+
+/// Two doubles with the same bits (a NaN equal only to a NaN of the same bits).
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 /// Built with AddressSanitizer (GCC's macro, or clang's feature test): the sanitizer run checks
 /// memory and undefined behaviour, so its tests may fly fewer or shorter flights than the main run,
