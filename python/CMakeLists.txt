@@ -17,8 +17,8 @@ foreach(t badatp::loader badatp::arrays badatp::route badatp::weather)
   endif()
 endforeach()
 
-# NOMINSIZE: -O2 as the rest of the build, not nanobind's default -Os (the numerical core is in
-# the module's own translation units). NB_SUPPRESS_WARNINGS: nanobind's headers are system headers.
+# NOMINSIZE: the build type's flags (pyproject.toml: -O3), not nanobind's default -Os (the numerical
+# core is in the module's own translation units). NB_SUPPRESS_WARNINGS: nanobind's headers are system headers.
 nanobind_add_module(_badatp NOMINSIZE NB_STATIC NB_SUPPRESS_WARNINGS
   src/module.cpp src/performance.cpp src/predict.cpp src/fleet.cpp src/bluesky.cpp src/ensemble.cpp src/real_flights.cpp)
 target_link_libraries(_badatp PRIVATE badatp::loader badatp::arrays badatp::route badatp::weather)

@@ -10,6 +10,10 @@
       a flight in a uniform weather field (--weather): the weather columns after the route columns in
       CSV and JSON, the field's wind and ΔT at every sample, JSON's "weather" object, and the plot's
       wind and ΔT panels
+  check_csv_json.py ends JSON_EVERY JSON_ENDS [CSV_EVERY CSV_ENDS]
+      --samples phase-ends: its samples are the --samples every flight's first, those whose phase
+      differs from the one before and the last, every field equal; every other field of the JSON
+      equal; the same for the CSV pair when given
   check_csv_json.py faster JSON_EAST JSON_STILL [JSON_WEST]
       a jet stream from the west: the east-bound flight is faster than in still air, the west-bound
       slower, and both met the jet (a westerly wind above 100 kt somewhere)
@@ -86,6 +90,20 @@ elif kind == "weather":
     for name in ("tailwind [kt]", "wind speed [kt]", "ISA deviation [K]"):
         assert len(series.get(name, [])) >= 100, (name, list(series))
     print(f"weather ok: {len(rows)} samples, wind {east:.3f}/{north:.3f} kt (east/north), ISA{isa_dev:+g}, {w['extent']}")
+elif kind == "ends":
+    def thinned(samples):
+        return [x for i, x in enumerate(samples)
+                if i == 0 or i + 1 == len(samples) or x["phase"] != samples[i - 1]["phase"]]
+    every, ends = json.load(open(sys.argv[2])), json.load(open(sys.argv[3]))
+    want = thinned(every["samples"])
+    assert 3 <= len(want) < len(every["samples"]), (len(want), len(every["samples"]))
+    assert ends["samples"] == want, [(i, a, b) for i, (a, b) in enumerate(zip(ends["samples"], want)) if a != b][:2]
+    rest = {k: v for k, v in every.items() if k != "samples"}
+    assert {k: v for k, v in ends.items() if k != "samples"} == rest, [k for k in rest if ends.get(k) != rest[k]]
+    if len(sys.argv) > 4:
+        ce, cn = list(csv.DictReader(open(sys.argv[4]))), list(csv.DictReader(open(sys.argv[5])))
+        assert cn == thinned(ce), (len(cn), len(thinned(ce)))
+    print(f"phase ends: {len(ends['samples'])} of {len(every['samples'])} samples, the same fields and totals")
 elif kind == "faster":
     flights = [json.load(open(f)) for f in sys.argv[2:5]]
     east, still = flights[0], flights[1]

@@ -83,6 +83,16 @@ run(${PY} ${SRC}/check_csv_json.py csv ${OUT}/a306.csv 500)
 run(${PY} ${SRC}/check_svg.py ${OUT}/a306.svg A306__)
 run(${TRAJGEN} --format json --wind 30 --out ${OUT}/a306.json)
 run(${PY} ${SRC}/check_csv_json.py json ${OUT}/a306.json)
+# --samples phase-ends: the first sample, each phase's first and the last of the --samples every flight,
+# field by field, and its totals (as JSON and as CSV); also on a flight plan.
+run(${TRAJGEN} --format json --wind 30 --samples phase-ends --out ${OUT}/a306_ends.json)
+run(${TRAJGEN} --wind 30 --out ${OUT}/a306_wind.csv)
+run(${TRAJGEN} --wind 30 --samples phase-ends --out ${OUT}/a306_ends.csv)
+run(${PY} ${SRC}/check_csv_json.py ends ${OUT}/a306.json ${OUT}/a306_ends.json ${OUT}/a306_wind.csv ${OUT}/a306_ends.csv)
+run(${TRAJGEN} --flight-plan ${SRC}/../data/flight_plans/a306-route.json --format json --out ${OUT}/a306_route.json)
+run(${TRAJGEN} --flight-plan ${SRC}/../data/flight_plans/a306-route.json --format json --samples phase-ends
+    --out ${OUT}/a306_route_ends.json)
+run(${PY} ${SRC}/check_csv_json.py ends ${OUT}/a306_route.json ${OUT}/a306_route_ends.json)
 # One column schema of CSV and JSON: a ceiling-limited flight as CSV and JSON; the JSON parses,
 # its note is a JSON string, and its samples hold the CSV's columns, in order, with the same values.
 run(${TRAJGEN} --cruise-fl 450 --out ${OUT}/a306_ceiling.csv)

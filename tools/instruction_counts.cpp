@@ -54,10 +54,10 @@ extern "C" BADATP_NOINLINE void badatp_counted(const std::function<void()>* work
 /// The set-up of every row (not counted) and the work of one: `work` does it once, adding to `units`
 /// the flights or aircraft-steps done; the hash covers the last prediction or the fleet's state.
 struct Rows {
-  Rows(const Database& db, const std::string& row, int fleet_n)
-      : gl(db.globals()), j2m(db.load("J2M___")), mission(tools::mission_intent(j2m, gl)), one(mission), ends(mission),
+  Rows(const Database& db, const std::string& row, int fleet_n, double step_s)
+      : dt(step_s), gl(db.globals()), j2m(db.load("J2M___")), mission(tools::mission_intent(j2m, gl)), one(mission), ends(mission),
         plan(tools::j2m_route_plan(BADATP_SOURCE_DIR)) {
-    one.tod_distance_m = predict(j2m, gl, mission).tod_dist_m;
+    one.tod_distance_m = predict(j2m, gl, mission, {}, dt).tod_dist_m;
     ends.samples = SampleOutput::PhaseEnds;
     apply_flight_plan(plan, Intent{}, FlightEnvironment{}, in, env);
     route = std::make_unique<Route>(build_route(j2m, gl, plan, in, env));
@@ -74,9 +74,9 @@ struct Rows {
         units += 1;
       });
     };
-    if (row == "mission") work = flight([this] { return predict(j2m, gl, mission); });
-    if (row == "one-pass") work = flight([this] { return predict(j2m, gl, one); });
-    if (row == "mission-ends") work = flight([this] { return predict(j2m, gl, ends); });
+    if (row == "mission") work = flight([this] { return predict(j2m, gl, mission, {}, dt); });
+    if (row == "one-pass") work = flight([this] { return predict(j2m, gl, one, {}, dt); });
+    if (row == "mission-ends") work = flight([this] { return predict(j2m, gl, ends, {}, dt); });
     if (row == "route-built") work = flight([this] { return predict(j2m, gl, plan); });
     if (row == "route-flown") work = flight([this] { return predict(j2m, gl, *route, in, env); });
     if (row == "no-route") work = flight([this] { return predict(j2m, gl, straight, env); });
@@ -121,6 +121,7 @@ struct Rows {
     return h.h;
   }
 
+  double dt;  ///< the time step of the rows mission, one-pass, mission-ends [s]
   Globals gl;
   AircraftModel j2m;
   Intent mission, one, ends, in, straight;
@@ -143,6 +144,7 @@ int main(int argc, char** argv) {
                "(tools/count-instructions.sh)", "badatp-instructions"};
   std::string dir, row;
   int repeat = 2, fleet_n = 10000;
+  double dt = 1.0;
   app.add_option("--bada-dir", dir, "EUROCONTROL's BADA 3 demo dataset (from the pybada wheel)")->required();
   app.add_option("--row", row, "the work: mission (J2M FL350, 300 NM cruise, TOD solved), one-pass (the same, "
                  "TOD given), mission-ends (the mission keeping only its phase ends' samples, SampleOutput::PhaseEnds), route-built (a306-route.json built and flown), route-flown (on the built route), "
@@ -154,10 +156,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"mission", "one-pass", "mission-ends", "route-built", "route-flown", "no-route", "fleet", "fleet-fast", "weather-uniform",
                                    "weather-flat", "weather-field"}));
   app.add_option("--repeat", repeat, "how many times the work is done")->check(tools::positive_number());
+  app.add_option("--dt", dt, "the time step of the rows mission, one-pass and mission-ends [s] (the others fly 1 s)")
+      ->check(tools::positive_number());
   app.add_option("--fleet", fleet_n, "aircraft in the fleet's traffic")->check(tools::positive_number());
   return tools::run_tool(app, argc, argv, [&] {
     const Database db = tools::open_bada_dir(dir);
-    Rows rows(db, row, fleet_n);
+    Rows rows(db, row, fleet_n, dt);
     badatp_counted(&rows.work, repeat);
     std::printf("%s\n", fmt::format("row={} repeat={} units={:.0f} hash={:016x}", row, repeat, rows.units, rows.hash()).c_str());
     return 0;

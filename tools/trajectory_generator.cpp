@@ -482,7 +482,7 @@ std::string at_field(const LoadedFlightPlan& lp, const std::string& pointer) {
 /// needs --flight-plan, --weather-time needs --weather.
 struct Options {
   std::string bada_dir, code, wind, format = "csv", plot_file, out, plan_file, weather_time, atmosphere;
-  std::string short_distance = "adapt";
+  std::string short_distance = "adapt", samples = "every";
   std::vector<std::string> weather_files;
   double mass = -1, cruise_fl = 350, distance_nm = 500, dt = 1.0, isa_dev = 0;
   bool expedited = false, no_reduced = false;
@@ -546,6 +546,10 @@ void add_options(CLI::App& app, Options& o) {
                                                        "the descent: adapt (fly the highest flight level that fits, "
                                                        "flagged level_lowered) or raise (no flight, exit status 1)")
       ->check(CLI::IsMember({"adapt", "raise"}))->capture_default_str();
+  app.add_option("--samples", o.samples, "every (a sample per step and one at each phase change) or phase-ends "
+                                         "(the first sample, each phase's first and the last: the same numbers, "
+                                         "the steps between not written)")
+      ->check(CLI::IsMember({"every", "phase-ends"}))->capture_default_str();
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
 }
 
@@ -644,6 +648,7 @@ FlightSetup flight_inputs(const Options& o, const tools::LoadedModel& m, const L
   r.reduced_power = !o.no_reduced;
   r.expedited_descent = o.expedited;
   r.short_distance = o.short_distance == "raise" ? ShortDistance::Throw : ShortDistance::Adapt;
+  r.samples = o.samples == "phase-ends" ? SampleOutput::PhaseEnds : SampleOutput::EveryStep;
   if (wx) {
     r.weather = &wx->loaded.field;
     r.departure_time_s = wx->departure_time_s;

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <type_traits>
 
 #include "badatp/flight/detail/rhs.hpp"
 #include "badatp/flight/inputs.hpp"
@@ -72,11 +74,11 @@ struct Mode {
   int band = 0;
   Configuration config = Configuration::CR;
   bool above_trop = false, high_descent_thrust = false, reduced = false;
+  bool unused_ = false;  ///< (no padding: operator== compares the bytes)
   int segment = -1;  ///< the path segment (−1: no route)
-  bool operator==(const Mode& o) const noexcept {
-    return phase == o.phase && law == o.law && band == o.band && config == o.config && above_trop == o.above_trop &&
-           high_descent_thrust == o.high_descent_thrust && reduced == o.reduced && segment == o.segment;
-  }
+  /// Every field equal: the object representations, compared at once (a step compares modes several
+  /// times; field by field, with a branch each, cost 2 % of a flight's instructions).
+  bool operator==(const Mode& o) const noexcept { return std::memcmp(this, &o, sizeof(Mode)) == 0; }
   bool operator!=(const Mode& o) const noexcept { return !(*this == o); }
   /// The mode's numbers (as a block holds them).
   ModeNumbers<double> numbers() const noexcept {
@@ -84,6 +86,7 @@ struct Mode {
             high_descent_thrust ? 1.0 : 0.0, reduced ? 1.0 : 0.0};
   }
 };
+static_assert(std::has_unique_object_representations_v<Mode>, "Mode::operator== compares bytes: no padding");
 
 /// The physical quantities at one state under one mode.
 struct Eval {
