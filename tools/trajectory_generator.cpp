@@ -490,6 +490,26 @@ struct Options {
                     *weather_opt = nullptr, *weather_time_opt = nullptr;
 };
 
+/// The options of what is written (--format, --plot, --out, --samples) and of the flight's laws
+/// (--expedited-descent, --no-reduced-power, --short-distance).
+void add_output_options(CLI::App& app, Options& o) {
+  app.add_option("--format", o.format, "csv, json, or geojson (with --flight-plan)")
+      ->check(CLI::IsMember({"csv", "json", "geojson"}))->capture_default_str();
+  app.add_option("--plot", o.plot_file, "write an SVG of altitude and speeds against distance (and the ground track "
+                                        "with --flight-plan)");
+  app.add_option("--out", o.out, "output file (default standard output)");
+  app.add_flag("--expedited-descent", o.expedited, "expedited descent: drag x C_des,exp (5.4)");
+  app.add_flag("--no-reduced-power", o.no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
+  app.add_option("--short-distance", o.short_distance, "a distance too short for the climb to the cruise level and "
+                                                       "the descent: adapt (fly the highest flight level that fits, "
+                                                       "flagged level_lowered) or raise (no flight, exit status 1)")
+      ->check(CLI::IsMember({"adapt", "raise"}))->capture_default_str();
+  app.add_option("--samples", o.samples, "every (a sample per step and one at each phase change) or phase-ends "
+                                         "(the first sample, each phase's first and the last: the same numbers, "
+                                         "the steps between not written)")
+      ->check(CLI::IsMember({"every", "phase-ends"}))->capture_default_str();
+}
+
 void add_options(CLI::App& app, Options& o) {
   app.add_option("--bada-dir", o.bada_dir, "BADA 3 directory (OPF, APF, BADA.GPF, synonym files)");
   app.add_option("--aircraft", o.code, "aircraft code: ICAO designator (via synonyms) or file stem (default: the "
@@ -535,21 +555,7 @@ void add_options(CLI::App& app, Options& o) {
           },
           "", "TIME"))
       ->type_name("TIME");
-  app.add_option("--format", o.format, "csv, json, or geojson (with --flight-plan)")
-      ->check(CLI::IsMember({"csv", "json", "geojson"}))->capture_default_str();
-  app.add_option("--plot", o.plot_file, "write an SVG of altitude and speeds against distance (and the ground track "
-                                        "with --flight-plan)");
-  app.add_option("--out", o.out, "output file (default standard output)");
-  app.add_flag("--expedited-descent", o.expedited, "expedited descent: drag x C_des,exp (5.4)");
-  app.add_flag("--no-reduced-power", o.no_reduced, "climb with full max climb thrust (no 3.8 reduction)");
-  app.add_option("--short-distance", o.short_distance, "a distance too short for the climb to the cruise level and "
-                                                       "the descent: adapt (fly the highest flight level that fits, "
-                                                       "flagged level_lowered) or raise (no flight, exit status 1)")
-      ->check(CLI::IsMember({"adapt", "raise"}))->capture_default_str();
-  app.add_option("--samples", o.samples, "every (a sample per step and one at each phase change) or phase-ends "
-                                         "(the first sample, each phase's first and the last: the same numbers, "
-                                         "the steps between not written)")
-      ->check(CLI::IsMember({"every", "phase-ends"}))->capture_default_str();
+  add_output_options(app, o);
   app.set_version_flag("--version", std::string("trajectory-generator (badatp) ") + version_string);
 }
 

@@ -46,6 +46,17 @@ Speeds<T> speeds_at_cas(const T& vcas, const BasicAir<T>& air) {
   return Speeds<T>{vtas, vcas, tas_to_mach(vtas, air)};
 }
 
+/// The speeds of a TAS [m/s] whose CAS [m/s] is known (a speed change: the TAS is the state's, its
+/// CAS tas_to_cas() of it; no conversion back, which would give the TAS again but for rounding).
+/// @param vtas true airspeed [m/s]
+/// @param vcas its calibrated airspeed [m/s] in `air`
+/// @param air the air at the condition
+/// @return TAS, CAS [m/s] and Mach [-]
+template <class T>
+Speeds<T> speeds_at_tas(const T& vtas, const T& vcas, const BasicAir<T>& air) {
+  return Speeds<T>{vtas, vcas, tas_to_mach(vtas, air)};
+}
+
 /// The speeds flown at a Mach number [-] (a number or one per element).
 /// @param mach Mach number [-]
 /// @param air the air at the condition

@@ -196,7 +196,7 @@ class FleetKernel {
     // A constant law in level flight flies the same speed at every stage (the band's CAS in
     // cruise does not depend on the mass; a Mach is a Mach): those of the first stage.
     if (s == 0 && cached && constant) spd = c_spd_;
-    else if (s == 0 && cached) spd = generic::speeds_at_cas<Num>(c_cas_, air_);
+    else if (s == 0 && cached) spd = generic::speeds_at_tas(y.v, c_cas_, air_);  // (a speed change: the state's TAS)
     const bool given = (s > 0 && level && constant) || (s == 0 && cached);
     move_stage_query<P, L, Num>(q_, b_, f_, y.h, y.m, y.v, given ? &spd : nullptr);
     if (!given) spd = generic::point_speeds<L, Num>(q_, air_);

@@ -47,7 +47,7 @@ struct EvalMemo {
     const double in = kind == 0 ? q.vtas : kind == 2 ? q.mach : q.vcas;
     if (!(kind == kind_ && in == in_ && speed_gen_ == gen_)) {
       kind_ = kind, in_ = in, speed_gen_ = gen_;
-      speed_ = kind == 0 ? generic::speeds_at_cas(cas_of(q.vtas), air_)
+      speed_ = kind == 0 ? generic::speeds_at_tas(q.vtas, cas_of(q.vtas), air_)
                : kind == 2 ? generic::speeds_at_mach(q.mach, air_) : generic::speeds_at_cas(q.vcas, air_);
     }
     return speed_;
