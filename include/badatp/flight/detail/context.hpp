@@ -195,6 +195,7 @@ struct Context {
     Phase phase = Phase::Climb;
     int band = 0, segment = -1;
     generic::ScheduleBand<double> b{};
+    generic::ScheduleBand<double> field{};  ///< the band of the last call in a weather field (not kept: not a key)
   } band_memo;
   /// The path segment of the last lookup (segment_of(c, s)), where the next one starts.
   mutable int segment_hint = 0;

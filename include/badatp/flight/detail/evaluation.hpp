@@ -24,8 +24,8 @@ inline double bank_in_turn(const PathSegment& g, double vtas, double track_rad, 
 template <Phase P, SpeedLaw L>
 generic::PointQuery<double, bool> query_of(const Context& c, const State& s, const Mode& md, const Local& l) noexcept {
   const generic::Laws<bool> laws{md.above_trop, md.reduced, md.high_descent_thrust};
-  const generic::ScheduleBand<double> b =
-      constant_speed(L) ? band_of_mode(c, md, l) : generic::ScheduleBand<double>{};
+  static const generic::ScheduleBand<double> none{};
+  const generic::ScheduleBand<double>& b = constant_speed(L) ? band_of_mode(c, md, l) : none;
   return stage_query<P, L, num::Exact>(b, c.flight, laws, s.h_m, s.mass_kg, s.vtas, generic::code(md.config), 1.0);
 }
 

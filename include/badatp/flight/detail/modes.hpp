@@ -121,19 +121,26 @@ inline Mode mode_of(Flight& f, const State& s) noexcept {
   return mode_of(f.c, s, l);
 }
 
-/// The band of a mode's schedule (the top band for Mach).
-inline generic::ScheduleBand<double> band_of_mode(const Context& c, const Mode& md, const Local& l) noexcept {
+/// band_of_mode() where the memo does not hold the mode's band (out of line: the memo's hit is
+/// inlined at each evaluation).
+BADATP_NOINLINE inline const generic::ScheduleBand<double>& band_of_mode_computed(const Context& c, const Mode& md,
+                                                                                 const Local& l) noexcept {
   const SpeedSchedule& s = c.schedule_of(md.phase);
-  const auto band = [&] {
-    return band_at(c, md.phase, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1), md.segment, l);
-  };
-  if (l.field) return band();  // (the local ΔT_ISA moves a crossover)
+  const generic::ScheduleBand<double> b =
+      band_at(c, md.phase, md.band == ScheduledSpeed::kMachBand ? s.top() : std::clamp(md.band, 0, s.n - 1), md.segment, l);
   auto& m = c.band_memo;
-  if (!(m.valid && m.phase == md.phase && m.band == md.band && m.segment == md.segment)) {
-    m.b = band();
-    m.valid = true, m.phase = md.phase, m.band = md.band, m.segment = md.segment;
-  }
+  if (l.field) return m.field = b;  // (the local ΔT_ISA moves a crossover: not kept)
+  m.b = b;
+  m.valid = true, m.phase = md.phase, m.band = md.band, m.segment = md.segment;
   return m.b;
+}
+
+/// The band of a mode's schedule (the top band for Mach): a reference into the context's memo, valid
+/// until the next call.
+inline const generic::ScheduleBand<double>& band_of_mode(const Context& c, const Mode& md, const Local& l) noexcept {
+  const auto& m = c.band_memo;
+  if (!l.field && m.valid && m.phase == md.phase && m.band == md.band && m.segment == md.segment) return m.b;
+  return band_of_mode_computed(c, md, l);
 }
 
 /// Whether a cruise on a route ends because the path's level is no longer the one held (a step, a
