@@ -488,3 +488,25 @@ TEST_CASE("crossover: the A306 climb schedule switches from CAS 300 kt to M0.79 
   CHECK(descent_speed(ac, gl, hd + 0.01, 140000.0, isa).is_mach);
   CHECK(descent_speed(ac, gl, hd - 0.01, 140000.0, isa).vcas == 280.0 * oracle::KT);
 }
+
+// A speed change flies the TAS of its state: point_speeds() of an acceleration gives that TAS bit for
+// bit, with its CAS and Mach, not the TAS converted to CAS and back (which rounds differently for
+// some TAS: the test counts them, so it can fail). The integrator's memo (EvalMemo::speeds) and the
+// fleet kernel take the same speeds (test_fleet: the fleet equals step() bit for bit).
+TEST_CASE("speed_change_flies_its_states_tas_bit_for_bit") {
+  using namespace badatp;
+  const Air air = generic::atmosphere(3000.0, generic::atmosphere_params(Environment{10.0, AtmosphereModel::Bada37}));
+  generic::PointQuery<double, bool> q{};
+  int round_trip_differs = 0;
+  for (int i = 0; i < 1000; ++i) {
+    q.vtas = 120.0 + 0.1234567 * i;
+    const generic::Speeds<double> s = generic::point_speeds<SpeedLaw::Accelerate>(q, air);
+    const double cas = generic::tas_to_cas(q.vtas, air);
+    INFO("vtas " << q.vtas);
+    CHECK(s.vtas == q.vtas);
+    CHECK(s.vcas == cas);
+    CHECK(s.mach == q.vtas / air.a);
+    if (generic::cas_to_tas(cas, air) != q.vtas) ++round_trip_differs;
+  }
+  CHECK(round_trip_differs > 0);
+}

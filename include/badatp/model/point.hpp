@@ -104,7 +104,7 @@ struct PointQuery {
   S is_mach;      ///< a constant law flies `mach` where set, `vcas` elsewhere
   T vcas;         ///< the CAS of a constant law [m/s] (the schedule's band_cas(), an assigned CAS)
   T mach;         ///< the Mach number of a constant law [-]
-  T vtas;         ///< the TAS [m/s] of a speed change (flown through its CAS, as a point takes a speed)
+  T vtas;         ///< the TAS [m/s] of a speed change (the speeds flown: this TAS, its CAS and Mach)
   S cas_law;      ///< a constant law's energy share factor is the constant-CAS one (else constant Mach)
   /// The configuration (code()) flown in descent (the rule of 3.5 where < 0) and whose polar gives
   /// the drag of level flight (CR where < 0).
