@@ -504,9 +504,10 @@ void add_output_options(CLI::App& app, Options& o) {
                                                        "the descent: adapt (fly the highest flight level that fits, "
                                                        "flagged level_lowered) or raise (no flight, exit status 1)")
       ->check(CLI::IsMember({"adapt", "raise"}))->capture_default_str();
-  app.add_option("--samples", o.samples, "every (a sample per step and one at each phase change) or phase-ends "
-                                         "(the first sample, each phase's first and the last: the same numbers, "
-                                         "the steps between not written)")
+  app.add_option("--samples", o.samples, "every (a sample per step and one at each phase change; on a flight plan "
+                                         "also at each turn's ends and waypoint) or phase-ends (the first sample, "
+                                         "each phase's first and the last: the same numbers, the others not written; "
+                                         "--plot and geojson then draw only those points)")
       ->check(CLI::IsMember({"every", "phase-ends"}))->capture_default_str();
 }
 
