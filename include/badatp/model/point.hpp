@@ -142,7 +142,7 @@ template <SpeedLaw L, class Num = num::Exact, class T, class M, class B, class S
 BADATP_ALWAYS_INLINE Speeds<T> point_speeds(const PointQuery<T, M, B, S>& q, const BasicAir<T>& air) {
   if (q.speed) return *q.speed;
   if constexpr (!constant_speed(L)) {
-    return speeds_at_tas(T(q.vtas), T(tas_to_cas<Num>(q.vtas, air)), air);
+    return speeds_at_tas(q.vtas, T(tas_to_cas<Num>(q.vtas, air)), air);
   } else {
     if (!num::any(q.is_mach)) return speeds_at_cas<Num>(q.vcas, air);
     if (num::all(q.is_mach)) return speeds_at_mach<Num>(q.mach, air);
