@@ -219,3 +219,86 @@ TEST_CASE("level_flight_memo_steps_are_the_general_steps", "[level]") {
     CHECK(check_cruise(f, 400, 4.0) == 400);
   }
 }
+
+namespace {
+
+/// Every field of two states equal bit for bit (the first differing one in `what`).
+bool same_state(const State& a, const State& b, std::string& what) {
+  const std::pair<const char*, std::pair<double, double>> v[] = {
+      {"t_s", {a.t_s, b.t_s}},         {"dist_m", {a.dist_m, b.dist_m}},   {"h_m", {a.h_m, b.h_m}},
+      {"vtas", {a.vtas, b.vtas}},      {"mass_kg", {a.mass_kg, b.mass_kg}}, {"fuel_kg", {a.fuel_kg, b.fuel_kg}},
+      {"cruise_h_m", {a.cruise_h_m, b.cruise_h_m}}, {"tod_m", {a.tod_m, b.tod_m}}, {"lat", {a.lat_deg, b.lat_deg}},
+      {"lon", {a.lon_deg, b.lon_deg}}, {"track", {a.track_deg, b.track_deg}}, {"heading", {a.heading_deg, b.heading_deg}}};
+  for (const auto& [name, p] : v)
+    if (!same_bits(p.first, p.second)) {
+      what = std::string(name) + ": " + std::to_string(p.first) + " against " + std::to_string(p.second);
+      return false;
+    }
+  if (a.phase != b.phase || a.config != b.config || a.flags != b.flags) {
+    what = "phase, configuration or flags";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// level_step() (the cruise track's step of a level flight) against advance() from the same state
+// and mode: every demo model, ΔT and a tailwind profile, three steps (one not a divisor of a
+// second), the first stage from the sample's evaluation (f.last) and without it, and steps that reach
+// the top of descent, which level_step() must leave to advance() without touching the state.
+// Fails when: level_step() skips something advance() does to a level step (the speed's constraint,
+// the configuration, a stage), takes f.last's evaluation for another state, or takes a step that
+// ends the phase.
+TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
+  const Database demo = Database::open(test::demo_dir());
+  int taken = 0, refused_at_tod = 0, compared = 0;
+  for (const std::string& stem : test::demo_models()) {
+    const AircraftModel ac = demo.load(stem);
+    for (const double dt : {1.0, 4.0, 0.37}) {
+      Intent in;
+      in.cruise_h_m = units::fl_to_m(ac.opf.engine == EngineType::Piston ? 70 : ac.opf.engine == EngineType::Turboprop ? 150 : 310);
+      in.distance_m = 1500 * units::nm;
+      FlightEnvironment env;
+      env.atmosphere.dT_isa_K = dt == 4.0 ? -12.0 : 9.0;
+      env.wind.h_m = {0.0, 12000.0};
+      env.wind.tailwind_mps = {-10.0, 35.0};
+      Flight f(ac, demo.globals(), in, env);
+      State s = initial_state_of(f);
+      fly(f, s, dt, Phase::Cruise, nullptr);
+      REQUIRE(s.phase == Phase::Cruise);
+      for (int i = 0; i < 5000 && !constant_speed(mode_of(f, s).law); ++i) advance(f, s, dt, false);  // (the acceleration to the cruise speed)
+      Mode md = mode_of(f, s);
+      State prev = s;
+      const int before = taken;
+      INFO(stem << " dt " << dt);
+      for (int i = 0; i < 300 && s.phase == Phase::Cruise; ++i) {
+        INFO(stem << " dt " << dt << " step " << i << " at h " << s.h_m << " m, mass " << s.mass_kg << " kg");
+        // f.last: none, the state's (as the cruise track keeps it) or the state's before (not to be
+        // taken); every tenth step with the top of descent inside it.
+        if (i % 3 == 0) f.last = LastEval{};
+        else sample_limit_flags(f, i % 3 == 1 ? s : prev, md);
+        prev = s;
+        State at = s;
+        if (i % 10 == 9) at.tod_m = at.dist_m + 0.5 * dt * at.vtas;
+        State fast = at, ref = at;
+        Mode md_ref;
+        const bool took = level_step(f, fast, dt, md);
+        advance(f, ref, dt, false, &md_ref, &md);
+        std::string what;
+        const bool same = took ? same_state(fast, ref, what) : same_state(fast, at, what);  // (refused: untouched)
+        INFO((took ? "taken: " : "refused: ") << what);
+        CHECK(same);
+        if (took) CHECK(md_ref == md);
+        taken += took;
+        refused_at_tod += !took && i % 10 == 9;
+        ++compared;
+        if (i % 10 == 9) continue;  // (the state before the top of descent flies on)
+        s = ref;
+        md = md_ref;
+      }
+      CHECK(taken - before == 270);  // (each of the 300 steps but the 30 at the top of descent)
+    }
+  }
+  CHECK(taken + refused_at_tod == compared);
+}

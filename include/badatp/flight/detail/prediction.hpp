@@ -162,7 +162,7 @@ class CruiseTrack {
         if (left > 1e-9 * dt_) out_->push_back(sample(f_, q));
         if (!(done > 0.0) && q.phase == Phase::Landed) break;
       }
-    } else {
+    } else if (!(known_ && level_step(f_, q, dt_, md_))) {
       advance(f_, q, dt_, false, &md_, known_);
       known_ = &md_;
     }

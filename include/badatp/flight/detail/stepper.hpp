@@ -218,4 +218,38 @@ inline double advance(Flight& f, State& s, double dt, bool stop_on_phase, Mode* 
   return dt - left;
 }
 
+/// advance() of a whole step of a level flight without a route (level_of(): its stages differ only in
+/// mass and distance) that neither ends the phase nor leaves the mode `md` (mode_of(s)): rk4()'s
+/// stages and increments and the mode level_classified() gives, so the same bits, without
+/// advance()'s general bookkeeping. The first stage is f.last's evaluation where it holds the state
+/// (a step's sample or limit flags evaluated its end: the same level_eval() of the same mass and
+/// distance). False, and `s` untouched, where that does not hold (a route, not a level flight, the
+/// top of descent inside the step): advance() takes the step.
+inline bool level_step(Flight& f, State& s, double dt, const Mode& md) noexcept {
+  if (f.c.path) return false;
+  const LevelCache* lv = level_of(f, s, md);
+  if (!lv) return false;
+  State e = s;
+  e.vtas = lv->speed.vtas;  // constrain_speed()
+  const bool kept = f.last.matches(e, md);
+  Deriv k[4];
+  rk4_stages(Vars<double>{e.h_m, e.dist_m, e.vtas, e.mass_kg}, dt, [&](int i, const Vars<double>& y, double, Deriv& out) {
+    out = i == 0 && kept ? rates_of(f.last.e) : rates_of(lv->eval(f.c, *lv, y.m, y.x));
+  }, k);
+  const double h = e.h_m;
+  const double dm = rk4_increment(dt, k, &Deriv::dm);
+  e.h_m += rk4_increment(dt, k, &Deriv::dh);
+  e.dist_m += rk4_increment(dt, k, &Deriv::dx);
+  e.vtas += rk4_increment(dt, k, &Deriv::dv);
+  e.mass_kg += dm;
+  e.fuel_kg -= dm;
+  e.t_s += dt;
+  if (!(e.h_m == h)) return false;  // (constrain_speed() would key another level)
+  e.vtas = lv->speed.vtas;          // constrain_speed(), and level_classified()'s same TAS
+  if (e.dist_m >= e.tod_m) return false;  // level_classified(): the phase ends inside the step
+  e.config = md.config;  // (advance(): the state takes the mode's configuration)
+  s = e;
+  return true;
+}
+
 }  // namespace badatp::detail
