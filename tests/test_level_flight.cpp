@@ -283,7 +283,7 @@ TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
         if (i % 10 == 9) at.tod_m = at.dist_m + 0.5 * dt * at.vtas;
         State fast = at, ref = at;
         Mode md_ref;
-        const bool took = level_step(f, fast, dt, md);
+        const bool took = level_step<true>(f, fast, dt, md);
         advance(f, ref, dt, false, &md_ref, &md);
         std::string what;
         const bool same = took ? same_state(fast, ref, what) : same_state(fast, at, what);  // (refused: untouched)
@@ -301,4 +301,45 @@ TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
     }
   }
   CHECK(taken + refused_at_tod == compared);
+  // On a route (a306-route: four turns in its cruise), in still air and in wind vectors: the steps
+  // inside a path segment are taken, with the position advance() gives; those that reach the
+  // segment's end are refused, and level_step<false>() refuses every one.
+  const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
+  Intent in;
+  FlightEnvironment still;
+  apply_flight_plan(p, {}, {}, in, still);
+  const Route r = build_route(test::a306(), test::data_globals(), p, in, still);
+  in.distance_m = r.length();
+  FlightEnvironment windy = still;
+  windy.wind_vectors.h_m = {0.0, 12000.0};
+  windy.wind_vectors.wind = {WindVector{5.0, -3.0}, WindVector{38.0, -21.0}};
+  for (const FlightEnvironment* env : {&still, &windy}) {
+    INFO((env == &still ? "still air" : "wind vectors"));
+    Flight f(test::a306(), test::data_globals(), in, *env, &r);
+    State s = initial_state_of(f);
+    fly(f, s, 1.0, Phase::Cruise, nullptr);
+    Mode md = mode_of(f, s);
+    int on_route = 0, at_segment_end = 0, steps = 0;
+    for (int i = 0; i < 3000 && s.phase == Phase::Cruise; ++i, ++steps) {
+      INFO("step " << i << " at d " << s.dist_m << " m, segment " << md.segment);
+      if (i % 2) sample_limit_flags(f, s, md);
+      else f.last = LastEval{};
+      State fast = s, ref = s, none = s;
+      Mode md_ref;
+      CHECK_FALSE(level_step<false>(f, none, 1.0, md));
+      const bool took = level_step<true>(f, fast, 1.0, md);
+      advance(f, ref, 1.0, true, &md_ref, &md);
+      std::string what;
+      const bool same = took ? same_state(fast, ref, what) : same_state(fast, s, what);
+      INFO((took ? "taken: " : "refused: ") << what);
+      CHECK(same);
+      if (took) CHECK(md_ref == md);
+      on_route += took;
+      at_segment_end += !took && md_ref.segment != md.segment;
+      s = ref;
+      md = md_ref;
+    }
+    CHECK(on_route > 0.97 * steps);
+    CHECK(at_segment_end >= 4);
+  }
 }

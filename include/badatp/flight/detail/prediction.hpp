@@ -156,13 +156,13 @@ class CruiseTrack {
     if (out_ && c.path) {  // the samples at the path's segment changes and phase changes inside the step
       double left = dt_;
       for (int k = 0; k < 64 && left > 1e-9 * dt_; ++k) {
-        const double done = advance(f_, q, left, true, &md_, known_);
+        const double done = known_ && level_step<true>(f_, q, left, md_) ? left : advance(f_, q, left, true, &md_, known_);
         known_ = &md_;
         left -= done;
         if (left > 1e-9 * dt_) out_->push_back(sample(f_, q));
         if (!(done > 0.0) && q.phase == Phase::Landed) break;
       }
-    } else if (!(known_ && level_step(f_, q, dt_, md_))) {
+    } else if (!(known_ && level_step<false>(f_, q, dt_, md_))) {
       advance(f_, q, dt_, false, &md_, known_);
       known_ = &md_;
     }

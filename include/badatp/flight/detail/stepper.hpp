@@ -218,15 +218,18 @@ inline double advance(Flight& f, State& s, double dt, bool stop_on_phase, Mode* 
   return dt - left;
 }
 
-/// advance() of a whole step of a level flight without a route (level_of(): its stages differ only in
-/// mass and distance) that neither ends the phase nor leaves the mode `md` (mode_of(s)): rk4()'s
-/// stages and increments and the mode level_classified() gives, so the same bits, without
-/// advance()'s general bookkeeping. The first stage is f.last's evaluation where it holds the state
-/// (a step's sample or limit flags evaluated its end: the same level_eval() of the same mass and
-/// distance). False, and `s` untouched, where that does not hold (a route, not a level flight, the
-/// top of descent inside the step): advance() takes the step.
+/// advance() of a whole step of a level flight (level_of(): its stages differ only in mass and
+/// distance) that neither ends the phase nor leaves the mode `md` (mode_of(s)) or, on a route, its
+/// path segment: rk4()'s stages and increments, the mode level_classified() gives and the position
+/// (locate()), so the same bits, without advance()'s general bookkeeping. The first stage is
+/// f.last's evaluation where it holds the state (a step's sample or limit flags evaluated its end:
+/// the same level_eval() of the same mass and distance). False, and `s` untouched, where that does
+/// not hold (not a level flight, the top of descent or a path segment's end inside the step, the
+/// path's level changing): advance() takes the step. `OnRoute`: whether the flight may have a route
+/// (without, its checks are not compiled: a flight on a route is then refused).
+template <bool OnRoute>
 inline bool level_step(Flight& f, State& s, double dt, const Mode& md) noexcept {
-  if (f.c.path) return false;
+  if (!OnRoute && f.c.path) return false;
   const LevelCache* lv = level_of(f, s, md);
   if (!lv) return false;
   State e = s;
@@ -247,7 +250,12 @@ inline bool level_step(Flight& f, State& s, double dt, const Mode& md) noexcept 
   if (!(e.h_m == h)) return false;  // (constrain_speed() would key another level)
   e.vtas = lv->speed.vtas;          // constrain_speed(), and level_classified()'s same TAS
   if (e.dist_m >= e.tod_m) return false;  // level_classified(): the phase ends inside the step
+  if constexpr (OnRoute) {
+    const Context& c = f.c;
+    if (c.path && (segment_of(c, e) != md.segment || level_changed(facts_at(c, md.segment, e), e))) return false;
+  }
   e.config = md.config;  // (advance(): the state takes the mode's configuration)
+  if constexpr (OnRoute) locate(f, e);
   s = e;
   return true;
 }
