@@ -101,7 +101,7 @@ Eval level_eval(const Context& c, const LevelCache& lv, double m, double d) noex
 }
 
 /// Key f.level on the mode and altitude of `s` (level_of()).
-inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
+BADATP_NOINLINE inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
   LevelCache& lv = f.level;
   const Context& c = f.c;
   lv.keyed = true, lv.md = md, lv.h_m = s.h_m;
@@ -137,7 +137,7 @@ inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
 /// mode at a constant speed that the mass does not change (the Mach; a CAS band not based on
 /// V_stall), without a route or on one without a weather field (which is read at the position).
 /// Kept for the mode and altitude of the last call.
-inline const LevelCache* level_of(Flight& f, const State& s, const Mode& md) noexcept {
+BADATP_ALWAYS_INLINE const LevelCache* level_of(Flight& f, const State& s, const Mode& md) noexcept {
   if (md.phase != Phase::Cruise) return nullptr;
   if (!f.level.matches(md, s.h_m)) key_level(f, s, md);
   return f.level.level ? &f.level : nullptr;
