@@ -137,13 +137,16 @@ TEST_CASE("fleet and scalar steps agree value for value over whole flights", "[f
     compare_all();
   }
   const auto& st = fleet.stats();
-  const double share = static_cast<double>(st.vectorised) / static_cast<double>(st.vectorised + st.scalar);
+  const double all = static_cast<double>(st.vectorised + st.scalar + st.level);
+  const double share = static_cast<double>(st.vectorised + st.level) / all;
   fmt::print("fleet vs scalar: {} aircraft, {} steps, {} states compared ({}; largest relative difference {:.3g}), "
-             "{} landed; aircraft-steps {} vectorised, {} scalar ({:.1f} % vectorised)\n",
-             kN, steps, compared, kTol == 0.0 ? "bit for bit" : "to 1e-11", worst, landed, st.vectorised, st.scalar,
-             100 * share);
-  // The comparison must exercise the vectorised kernel, not only the scalar fallback.
+             "{} landed; aircraft-steps {} vectorised, {} level, {} scalar ({:.1f} % vectorised or level)\n",
+             kN, steps, compared, kTol == 0.0 ? "bit for bit" : "to 1e-11", worst, landed, st.vectorised, st.level,
+             st.scalar, 100 * share);
+  // The comparison must exercise the vectorised kernel and the level step, not only the scalar fallback.
   CHECK(share > 0.9);
+  CHECK(static_cast<double>(st.vectorised) > 0.2 * all);
+  CHECK(static_cast<double>(st.level) > 0.2 * all);
   for (int i = 0; i < kN; ++i)
     if (scalar[i].phase != Phase::Landed)
       UNSCOPED_INFO(fmt::format("not landed: aircraft {} model {} phase {} h {} m dist {} NM vtas {} mass {}", i,
@@ -248,30 +251,35 @@ TEST_CASE("fleet writes the configuration back as step() does", "[fleet]") {
   Intent in;
   in.cruise_h_m = units::fl_to_m(330);
   in.distance_m = 600 * units::nm;
-  // A hand-built cruise state on the schedule with the State default configuration (TO): the
-  // kernel takes its first step.
-  State s;
-  s.phase = Phase::Cruise;
-  s.h_m = units::fl_to_m(330);
-  s.cruise_h_m = s.h_m;
-  s.mass_kg = 140000;
-  s.tod_m = 500 * units::nm;
-  const ScheduledSpeed v = cruise_speed(ac, s.h_m, env.atmosphere);  // on the schedule: a steady step
-  const Air air = atmosphere(s.h_m, env.atmosphere);
-  s.vtas = v.is_mach ? mach_to_tas(v.mach, air) : cas_to_tas(v.vcas, air);
-  REQUIRE(s.config == Configuration::TO);
-  Fleet fleet(1);
-  const FleetId a = fleet.add(ac, gl, in, env, s);
-  State sa = s;
-  for (int k = 0; k < 5; ++k) {
-    fleet.step(36.0256);
-    step(ac, gl, sa, in, env, 36.0256);
-    if (k == 0) REQUIRE(fleet.stats().vectorised == 1);  // the premise: the kernel took the first step
-    INFO("step " << k);
-    CHECK(fleet.state(a).config == sa.config);
-    CHECK(relative_difference(fleet.state(a).dist_m, sa.dist_m) <= kTol);
+  // A hand-built cruise state with the State default configuration (TO): on the schedule (a level
+  // flight: the level step takes its first step), and 10 m/s below it in 5 s steps (an acceleration:
+  // the kernel takes its first step).
+  for (const bool level : {true, false}) {
+    INFO((level ? "level flight" : "acceleration"));
+    State s;
+    s.phase = Phase::Cruise;
+    s.h_m = units::fl_to_m(330);
+    s.cruise_h_m = s.h_m;
+    s.mass_kg = 140000;
+    s.tod_m = 500 * units::nm;
+    const ScheduledSpeed v = cruise_speed(ac, s.h_m, env.atmosphere);
+    const Air air = atmosphere(s.h_m, env.atmosphere);
+    s.vtas = (v.is_mach ? mach_to_tas(v.mach, air) : cas_to_tas(v.vcas, air)) - (level ? 0.0 : 10.0);
+    REQUIRE(s.config == Configuration::TO);
+    const double dt = level ? 36.0256 : 5.0;
+    Fleet fleet(1);
+    const FleetId a = fleet.add(ac, gl, in, env, s);
+    State sa = s;
+    for (int k = 0; k < 5; ++k) {
+      fleet.step(dt);
+      step(ac, gl, sa, in, env, dt);
+      if (k == 0) REQUIRE((level ? fleet.stats().level : fleet.stats().vectorised) == 1);  // the premise: that path took it
+      INFO("step " << k);
+      CHECK(fleet.state(a).config == sa.config);
+      CHECK(relative_difference(fleet.state(a).dist_m, sa.dist_m) <= kTol);
+    }
+    CHECK(sa.config == Configuration::CR);
   }
-  CHECK(sa.config == Configuration::CR);
 }
 
 // The fast numeric policy (num::Fast: Eigen's vectorised exp, log and pow in the kernel) against the
@@ -311,9 +319,10 @@ TEST_CASE("fast numeric policy stays within 1e-10 of the exact one over whole fl
   }
   const auto& st = fast.stats();
   fmt::print("fast vs exact policy: {} aircraft, {} steps, largest relative difference {:.3g} (in {}), "
-             "{:.1f} % of the fast fleet's aircraft-steps vectorised\n",
+             "{:.1f} % of the fast fleet's aircraft-steps vectorised, {:.1f} % level\n",
              kN, steps, worst, worst_var,
-             100.0 * static_cast<double>(st.vectorised) / static_cast<double>(st.vectorised + st.scalar));
+             100.0 * static_cast<double>(st.vectorised) / static_cast<double>(st.vectorised + st.scalar + st.level),
+             100.0 * static_cast<double>(st.level) / static_cast<double>(st.vectorised + st.scalar + st.level));
   CHECK(landed == kN);
   CHECK(worst <= 1e-10);
   CHECK(st.vectorised > 10 * st.scalar);  // the kernel, not the scalar path, took the steps

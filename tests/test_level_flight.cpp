@@ -343,3 +343,71 @@ TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
     CHECK(at_segment_end >= 4);
   }
 }
+
+// LevelCache::rates (level_rates<E>(): a level step's stages from the key's mass-independent
+// numbers) against the rates of the full evaluation, bit for bit, over the mass range: every demo
+// model, three levels, three ΔT, a tailwind profile; and in the turns of a306-route (a bank: the
+// lift's denominator has cos φ). A mass difference in a rate's last bit hides in the state's mass,
+// so the states' equality alone cannot show one.
+// Fails when: level_rates() reorders an expression of lift_coefficient(), drag_coefficient(),
+// drag_force(), level_flight() or cruise_fuel_flow(), or takes a number from the key that depends on
+// the mass; or the key does not set the rates for a clean cruise.
+TEST_CASE("level_rates_are_level_eval_bit_for_bit", "[level]") {
+  const Database demo = Database::open(test::demo_dir());
+  int compared = 0;
+  const auto check = [&compared](Flight& f, const State& s, const Mode& md, double m_lo, double m_hi) {
+    const LevelCache* lv = level_of(f, s, md);
+    if (!lv) return;  // (not a level flight: still accelerating to a speed its thrust barely reaches)
+    REQUIRE(lv->rates != nullptr);
+    for (int i = 0; i <= 200; ++i) {
+      const double m = m_lo + (m_hi - m_lo) * (i / 200.0) + 0.123456789 * i;
+      const Deriv quick = lv->rates(*lv, m), full = rates_of(lv->eval(f.c, *lv, m, s.dist_m));
+      INFO("mass " << m << " kg: fuel " << -quick.dm << " against " << -full.dm << ", gs " << quick.dx << " against " << full.dx);
+      CHECK(std::memcmp(&quick, &full, sizeof quick) == 0);
+      ++compared;
+    }
+  };
+  for (const std::string& stem : test::demo_models()) {
+    const AircraftModel ac = demo.load(stem);
+    const bool piston = ac.opf.engine == EngineType::Piston, turboprop = ac.opf.engine == EngineType::Turboprop;
+    for (const int fl : piston ? std::vector<int>{50, 70, 90} : turboprop ? std::vector<int>{110, 150, 190} : std::vector<int>{250, 310, 370})
+      for (const double dT : {-15.0, 0.0, 20.0}) {
+        INFO(stem << " FL" << fl << " dT " << dT);
+        Intent in;
+        in.cruise_h_m = units::fl_to_m(fl);
+        in.distance_m = 1500 * units::nm;
+        FlightEnvironment env;
+        env.atmosphere.dT_isa_K = dT;
+        env.wind.h_m = {0.0, 12000.0};
+        env.wind.tailwind_mps = {-10.0, 35.0};
+        Flight f(ac, demo.globals(), in, env);
+        State s = initial_state_of(f);
+        fly(f, s, 1.0, Phase::Cruise, nullptr);
+        if (s.phase != Phase::Cruise) continue;  // (not reached: the ceiling)
+        for (int i = 0; i < 5000 && !constant_speed(mode_of(f, s).law); ++i) advance(f, s, 1.0, false);
+        check(f, s, mode_of(f, s), ac.opf.m_min_t * units::tonne, ac.opf.m_max_t * units::tonne);
+      }
+  }
+  const int distances = compared;
+  CHECK(distances >= 6 * 8 * 201);  // (nearly every model, level and ΔT of the 6 × 9)
+  const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
+  Intent in;
+  FlightEnvironment still;
+  apply_flight_plan(p, {}, {}, in, still);
+  const Route r = build_route(test::a306(), test::data_globals(), p, in, still);
+  in.distance_m = r.length();
+  Flight f(test::a306(), test::data_globals(), in, still, &r);
+  State s = initial_state_of(f);
+  fly(f, s, 1.0, Phase::Cruise, nullptr);
+  int turns = 0;
+  for (int i = 0; i < 3000 && s.phase == Phase::Cruise; ++i) {
+    const Mode md = mode_of(f, s);
+    if (r.segments()[static_cast<std::size_t>(md.segment)].radius_m > 0 && constant_speed(md.law) && i % 5 == 0) {
+      INFO("turn at d " << s.dist_m << " m");
+      check(f, s, md, 0.9 * s.mass_kg, s.mass_kg);
+      ++turns;
+    }
+    advance(f, s, 1.0, true);
+  }
+  CHECK(turns >= 4);
+}

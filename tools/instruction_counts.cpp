@@ -104,7 +104,7 @@ struct Rows {
     const auto before = fl.stats();
     fl.step(1.0);
     const auto after = fl.stats();
-    units += static_cast<double>(after.vectorised + after.scalar - before.vectorised - before.scalar);
+    units += static_cast<double>(after.vectorised + after.scalar + after.level - before.vectorised - before.scalar - before.level);
   }
   std::uint64_t hash() const {
     Hash h;

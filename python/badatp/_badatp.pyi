@@ -840,7 +840,7 @@ class Fleet:
 
     @property
     def stats(self) -> dict[str, int]:
-        """aircraft-steps taken by the vectorised kernel and by the scalar step"""
+        """aircraft-steps taken by the vectorised kernel, by the scalar step and by the level flight's step"""
 
     def __len__(self) -> int: ...
 

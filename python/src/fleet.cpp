@@ -302,8 +302,9 @@ void bind_fleet_methods(nb::class_<PyFleet>& cls) {
         nb::dict d;
         d["vectorised"] = f.fleet_.stats().vectorised;
         d["scalar"] = f.fleet_.stats().scalar;
+        d["level"] = f.fleet_.stats().level;
         return d;
-      }, "aircraft-steps taken by the vectorised kernel and by the scalar step")
+      }, "aircraft-steps taken by the vectorised kernel, by the scalar step and by the level flight's step")
       .def("__len__", [](PyFleet& f) { return f.fleet_.size(); })
       .def("__contains__", [](PyFleet& f, FleetId id) { return f.fleet_.contains(id); });
 }

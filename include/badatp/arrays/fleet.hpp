@@ -2,13 +2,17 @@
 /// @brief Fleet: N aircraft of mixed types stepped together by one fixed dt, state held as a structure of
 /// arrays (Eigen::Array), with the physics of the scalar step() (trajectory.hpp) evaluated on blocks.
 ///
-/// A step has two paths. Every aircraft first goes to the vectorised kernel (detail/fleet_kernel.hpp),
-/// grouped by phase, speed law and engine type, which integrates one RK4 piece under its current
-/// mode with the generic model on arrays. The aircraft whose mode changes or whose phase ends inside
-/// the step are given to the scalar detail::advance() with its event location instead. With the
-/// exact numeric policy (Fleet) both paths make the same floating-point operations, so the fleet and
-/// step() agree bit for bit (test_fleet; see there for FMA builds); FastFleet uses vectorised
-/// pow/exp/log in the kernel (agreement to about 1e-12 relative over whole flights, test_fleet).
+/// A step has three paths. An aircraft in a level flight (a cruise at a constant speed that the mass
+/// does not change: detail::level_of()) takes detail::level_step(), whose stages differ only in mass
+/// (the key's mass-independent numbers computed once per level): about 460 instructions per
+/// aircraft-step against 1,100 for the kernel's block. Every other aircraft goes to the vectorised
+/// kernel (detail/fleet_kernel.hpp), grouped by phase, speed law and engine type, which integrates
+/// one RK4 piece under its current mode with the generic model on arrays. The aircraft whose mode
+/// changes or whose phase ends inside the step (in either) are given to the scalar detail::advance()
+/// with its event location instead. With the exact numeric policy (Fleet) all paths make the same
+/// floating-point operations, so the fleet and step() agree bit for bit (test_fleet; see there for
+/// FMA builds); FastFleet uses vectorised pow/exp/log in the kernel (agreement to about 1e-12
+/// relative over whole flights, test_fleet).
 #pragma once
 
 #include <Eigen/Core>
@@ -127,6 +131,7 @@ class BasicFleet {
   struct Stats {
     std::uint64_t vectorised = 0;  ///< by the vectorised kernel (one RK4 piece, no mode change)
     std::uint64_t scalar = 0;      ///< by the scalar step with event location
+    std::uint64_t level = 0;       ///< by the level flight's step (detail::level_step(): a cruise at constant speed)
   };
   /// @return the aircraft-steps taken so far by each path
   const Stats& stats() const noexcept { return stats_; }
@@ -235,6 +240,11 @@ class BasicFleet {
     return l.limit_m > 0.0 && c.path->segments()[static_cast<std::size_t>(l.mode.segment)].radius_m == 0.0 &&
            c.weather == nullptr;
   }
+  /// Whether aircraft i flies a level flight (detail::level_of()): its step is detail::level_step()'s
+  /// (finish()), which costs less than the kernel's for it.
+  bool level_lane(detail::FleetLane& l, Eigen::Index i) const noexcept {
+    return l.mode.phase == Phase::Cruise && constant_speed(l.mode.law) && detail::level_of(*l.run, get(i), l.mode);
+  }
   /// A route lane's facts (the segment's level and floor) and distance limit at aircraft i's state.
   void on_route(detail::FleetLane& l, Eigen::Index i) const noexcept {
     const detail::Context& c = l.run->c;
@@ -275,7 +285,7 @@ class BasicFleet {
       }
       if (l.path) on_route(l, i);  // (the lane's copies: no read of the aircraft's Flight, a cache miss)
       else l.flight.floor_h_m = detail::descent_floor_m(l.base, static_cast<Phase>(phase[i]), dist_m[i], tod_m[i]);
-      if (!kernel_takes(l)) continue;  // the scalar step
+      if (!kernel_takes(l) || level_lane(l, i)) continue;  // the level or the scalar step
       group_[i] = static_cast<std::uint8_t>(group_of(l.mode.phase, l.mode.law, l.engine, l.cache_valid));
       ++group_begin_[group_[i] + 1u];
     }
@@ -286,6 +296,7 @@ class BasicFleet {
   }
 
   /// After the kernel: aircraft i's position on its route where the kernel took its step, else the
+  /// level flight's step where it takes it (level_step(), from the mode of the state), else the
   /// scalar step (advance(), which also gives the mode of the state it leaves).
   void finish(Eigen::Index i, double dt) {
     detail::FleetLane& l = lanes_[static_cast<std::size_t>(i)];
@@ -301,10 +312,11 @@ class BasicFleet {
     }
     if (static_cast<Phase>(phase[i]) == Phase::Landed) return;
     State s = get(i);
-    detail::Mode md;
-    detail::advance(*l.run, s, dt, false, &md);
+    detail::Mode md = l.mode;  // (group_aircraft(): mode_of() of the state)
+    const bool level = l.mode_known && l.mode.phase == Phase::Cruise && detail::level_step<true>(*l.run, s, dt, md);
+    if (!level) detail::advance(*l.run, s, dt, false, &md);
     put(i, s);
-    ++stats_.scalar;
+    ++(level ? stats_.level : stats_.scalar);
     l.mode_known = false;
     if (s.phase != Phase::Landed) {
       l.set_mode(md);

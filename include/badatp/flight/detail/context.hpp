@@ -147,6 +147,15 @@ struct LevelCache {
   /// evaluate() of a state of the key at mass m and distance d (level_eval<L, E>() of the key's law
   /// and the engine)
   Eval (*eval)(const Context& c, const LevelCache& lv, double m, double d) noexcept = nullptr;
+  /// The rates of eval() at mass m from the key's mass-independent numbers below (level_rates<E>():
+  /// the lift's denominator, the polar, the max cruise thrust, the TSFC), where the key allows them
+  /// (a clean configuration, no wind triangle) and gave eval()'s rates bit for bit; else nullptr.
+  Rates<double> (*rates)(const LevelCache& lv, double m) noexcept = nullptr;
+  double lift_den = 0.0;  ///< ρ V² S cos φ, as lift_coefficient() forms it
+  double cd0 = 0.0, cd2 = 0.0, s_m2 = 0.0;  ///< the clean polar and the wing area
+  double t_max_N = 0.0;   ///< the max cruise thrust at h_m and the TAS
+  double tsfc = 0.0;      ///< the TSFC at the TAS (jets, turboprops) [kg/(min·kN)], or the piston's fuel flow [kg/s]
+  double cfcr = 0.0;      ///< C_fcr
   bool matches(const Mode& m, double h) const noexcept { return keyed && h == h_m && m == md; }
 };
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "badatp/flight/detail/modes.hpp"
 #include "badatp/flight/outputs.hpp"
@@ -100,12 +101,54 @@ Eval level_eval(const Context& c, const LevelCache& lv, double m, double d) noex
   return e;
 }
 
+/// Time derivatives of the integrated state (h, distance, TAS, mass).
+using Deriv = Rates<double>;
+
+/// The rates of the integrated state that an evaluation gives.
+inline Deriv rates_of(const Eval& e) noexcept { return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps}; }
+
+/// The rates of level_eval<L, E>() of a level flight's key at mass m (LevelCache::rates): the
+/// expressions of lift_coefficient(), drag_coefficient(), drag_force(), level_flight() (constant
+/// speed: the thrust is the drag, at most the max cruise thrust) and cruise_fuel_flow() in their
+/// order, with the parts that do not depend on the mass taken from the key, so the same bits
+/// (key_level() checks them against level_eval() at the key's mass; test_level_flight at others).
+template <EngineType E>
+Rates<double> level_rates(const LevelCache& lv, double m) noexcept {
+  const double cl = 2.0 * m * constants::g0 / lv.lift_den;  // eq. 3.6-1
+  const double drag = generic::drag_force(generic::drag_coefficient(lv.cd0, lv.cd2, cl), lv.air.rho, lv.speed.vtas, lv.s_m2);
+  const double thrust = num::min(drag, lv.t_max_N);
+  double fuel;
+  if constexpr (E == EngineType::Piston) fuel = lv.tsfc;  // eq. 3.9-8
+  else fuel = lv.tsfc * (thrust / 1000.0) * lv.cfcr / units::minute;  // eq. 3.9-5
+  return Rates<double>{0.0, lv.speed.vtas + lv.wind_mps, 0.0, -fuel};
+}
+
+/// Set LevelCache::rates and its numbers for a keyed level flight at state `s` where they apply
+/// (a clean configuration at constant speed, no wind triangle), after a check at s's mass.
+template <SpeedLaw L, EngineType E>
+void key_level_rates(const Context& c, LevelCache& lv, const State& s) noexcept {
+  lv.rates = nullptr;
+  if (lv.triangle) return;
+  const Eval e = level_eval<L, E>(c, lv, s.mass_kg, s.dist_m);  // (its configuration: the cruise's rule, or the mode's)
+  if (e.config != generic::code(Configuration::CR)) return;
+  lv.lift_den = lv.air.rho * lv.speed.vtas * lv.speed.vtas * c.k.s_m2 * lv.q.cos_phi;
+  lv.cd0 = c.k.cd0_cr, lv.cd2 = c.k.cd2_cr, lv.s_m2 = c.k.s_m2;
+  lv.t_max_N = e.v.f.max_cruise_thrust_N;
+  lv.cfcr = c.k.fuel.cfcr;
+  const double v_kt = lv.speed.vtas / units::kt;
+  if constexpr (E == EngineType::Piston) lv.tsfc = generic::cruise_fuel_flow<E>(c.k.fuel, 0.0, v_kt);
+  else lv.tsfc = generic::tsfc_kg_per_min_kN<E>(c.k.fuel, v_kt);
+  const Rates<double> quick = level_rates<E>(lv, s.mass_kg), full = rates_of(e);
+  if (std::memcmp(&quick, &full, sizeof quick) == 0) lv.rates = &level_rates<E>;
+}
+
 /// Key f.level on the mode and altitude of `s` (level_of()).
 BADATP_NOINLINE inline void key_level(Flight& f, const State& s, const Mode& md) noexcept {
   LevelCache& lv = f.level;
   const Context& c = f.c;
   lv.keyed = true, lv.md = md, lv.h_m = s.h_m;
   lv.level = false;
+  lv.rates = nullptr;
   // On a route only without a weather field (it is read at the position).
   if (!constant_speed(md.law) || (c.path && c.weather)) return;
   const Local& l = f.local(md.segment, s);  // (no field: the flight's own coefficients and atmosphere)
@@ -131,6 +174,10 @@ BADATP_NOINLINE inline void key_level(Flight& f, const State& s, const Mode& md)
   lv.wind_mps = c.env->wind.at(s.h_m);
   lv.dT_isa_K = atmosphere_of(c, l).dT_isa_K;
   lv.level = true;
+  with_law(md.law, [&](auto law) {
+    constexpr SpeedLaw L = decltype(law)::value;
+    if constexpr (constant_speed(L)) with_engine(c.engine, [&](auto en) { key_level_rates<L, decltype(en)::value>(c, lv, s); });
+  });
 }
 
 /// The level flight of a state under a mode (LevelCache), or nullptr where it is none: a cruise
@@ -156,11 +203,6 @@ inline std::uint32_t limit_flags(const Eval& e) noexcept {
          (e.v.f.glide_path ? kFlagGlidePath : 0u);
 }
 
-/// Time derivatives of the integrated state (h, distance, TAS, mass).
-using Deriv = Rates<double>;
-
-/// The rates of the integrated state that an evaluation gives.
-inline Deriv rates_of(const Eval& e) noexcept { return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps}; }
 
 /// The rates of a state under a mode.
 inline Deriv deriv(Flight& f, const State& s, const Mode& md) noexcept { return rates_of(evaluate(f, s, md)); }

@@ -30,7 +30,9 @@ inline State rk4(Flight& f, const State& s0, const Mode& md, double dt, double* 
   if (const LevelCache* lv = level_of(f, s0, md)) {
     // A level flight: its stages are at y0's altitude (ROCD is exactly 0) and differ only in mass
     // (and in a wind triangle in the track at their distance).
-    rk4_stages(y0, dt, [&](int, const Vars<double>& y, double, Deriv& out) { out = rates_of(lv->eval(f.c, *lv, y.m, y.x)); }, k);
+    rk4_stages(y0, dt, [&](int, const Vars<double>& y, double, Deriv& out) {
+      out = lv->rates ? lv->rates(*lv, y.m) : rates_of(lv->eval(f.c, *lv, y.m, y.x));
+    }, k);
   } else {
     rk4_stages(y0, dt, [&](int, const Vars<double>& y, double frac, Deriv& out) {
       State s = s0;  // a constant-speed law takes its TAS from the schedule inside evaluate()
@@ -237,7 +239,7 @@ inline bool level_step(Flight& f, State& s, double dt, const Mode& md) noexcept 
   const bool kept = f.last.matches(e, md);
   Deriv k[4];
   rk4_stages(Vars<double>{e.h_m, e.dist_m, e.vtas, e.mass_kg}, dt, [&](int i, const Vars<double>& y, double, Deriv& out) {
-    out = i == 0 && kept ? rates_of(f.last.e) : rates_of(lv->eval(f.c, *lv, y.m, y.x));
+    out = i == 0 && kept ? rates_of(f.last.e) : lv->rates ? lv->rates(*lv, y.m) : rates_of(lv->eval(f.c, *lv, y.m, y.x));
   }, k);
   const double h = e.h_m;
   const double dm = rk4_increment(dt, k, &Deriv::dm);
