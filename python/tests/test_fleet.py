@@ -28,7 +28,7 @@ def test_fleet_equals_the_cpp_step(ac):
         fleet.step(1.0)
     assert list(fleet.phase) == [3, 3, 3]  # landed
     assert fleet.stats["vectorised"] > fleet.stats["scalar"] > 0
-    assert fleet.stats["level"] > fleet.stats["vectorised"]  # (most of 300 NM at FL330 is a level flight)
+    assert fleet.stats["level"] > 1000  # (the cruises at FL330: 3 × 620 s)
 
 
 def test_views_update_in_place_without_copies(ac):

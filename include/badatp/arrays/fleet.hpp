@@ -5,7 +5,7 @@
 /// A step has three paths. An aircraft in a level flight (a cruise at a constant speed that the mass
 /// does not change: detail::level_of()) takes detail::level_step(), whose stages differ only in mass
 /// (the key's mass-independent numbers computed once per level): about 460 instructions per
-/// aircraft-step against 1,100 for the kernel's block. Every other aircraft goes to the vectorised
+/// aircraft-step against 1,170 in the kernel's cruise blocks. Every other aircraft goes to the vectorised
 /// kernel (detail/fleet_kernel.hpp), grouped by phase, speed law and engine type, which integrates
 /// one RK4 piece under its current mode with the generic model on arrays. The aircraft whose mode
 /// changes or whose phase ends inside the step (in either) are given to the scalar detail::advance()

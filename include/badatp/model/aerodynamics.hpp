@@ -61,6 +61,27 @@ inline DragPolar drag_polar(const Opf& opf, Configuration c) noexcept { return d
 
 namespace generic {
 
+/// The denominator ρ V² S cos φ of the lift coefficient (eq. 3.6-1), as lift_coefficient() forms it:
+/// the part that the mass does not change (a level flight keeps it: flight/detail LevelCache).
+/// @param rho air density [kg/m^3]
+/// @param vtas true airspeed [m/s]
+/// @param s_m2 wing area [m^2]
+/// @param cos_phi cos φ [-] of the bank angle
+/// @return ρ V² S cos φ [kg·m/s²]
+template <class T, class C, class B>
+T lift_denominator(const T& rho, const T& vtas, const C& s_m2, const B& cos_phi) {
+  return rho * vtas * vtas * s_m2 * cos_phi;
+}
+
+/// Lift coefficient [-] at mass m [kg] from the denominator lift_denominator() gives. Implements eq. 3.6-1.
+/// @param m_kg mass [kg]
+/// @param den ρ V² S cos φ (lift_denominator())
+/// @return C_L [-]
+template <class T, class D>
+T lift_coefficient_of(const T& m_kg, const D& den) {
+  return 2.0 * m_kg * constants::g0 / den;  // eq. 3.6-1
+}
+
 /// Lift coefficient [-] for mass m [kg], density rho [kg/m^3], TAS v [m/s], wing area S [m^2] and
 /// cos φ of the bank angle φ, flight-path angle taken as zero. Implements eq. 3.6-1.
 /// @param m_kg mass [kg]
@@ -71,7 +92,7 @@ namespace generic {
 /// @return C_L [-]
 template <class T, class C, class B>
 T lift_coefficient(const T& m_kg, const T& rho, const T& vtas, const C& s_m2, const B& cos_phi) {
-  return 2.0 * m_kg * constants::g0 / (rho * vtas * vtas * s_m2 * cos_phi);  // eq. 3.6-1
+  return lift_coefficient_of(m_kg, lift_denominator(rho, vtas, s_m2, cos_phi));
 }
 
 /// Drag coefficient [-] of the polar (C_D0, C_D2) at lift coefficient C_L. Implements eq. 3.6-2 … 3.6-4.

@@ -86,6 +86,17 @@ T idle_fuel_flow(const FuelCoefficients<C>& f, const T& h_ft) {
   }
 }
 
+/// Cruise fuel flow [kg/s] of a jet or turboprop from its TSFC η [kg/(min·kN)] (tsfc_kg_per_min_kN())
+/// at thrust T [N]. Implements eq. 3.9-5 (a level flight keeps η: flight/detail LevelCache).
+/// @param tsfc η [kg/(min·kN)]
+/// @param thrust_N thrust [N]
+/// @param cfcr C_fcr [-]
+/// @return the fuel flow [kg/s]
+template <class E, class T, class C>
+T cruise_fuel_flow_of_tsfc(const E& tsfc, const T& thrust_N, const C& cfcr) {
+  return tsfc * (thrust_N / 1000.0) * cfcr / units::minute;  // eq. 3.9-5
+}
+
 /// Cruise fuel flow [kg/s] at thrust T [N] and TAS v [kt]. Implements eq. 3.9-5 (pistons: eq. 3.9-8).
 /// @tparam E the engine type
 /// @param f the fuel coefficients
@@ -97,7 +108,7 @@ T cruise_fuel_flow(const FuelCoefficients<C>& f, const T& thrust_N, const T& v_k
   if constexpr (E == EngineType::Piston) {
     return num::constant_like(thrust_N, f.cf1 * f.cfcr) / units::minute;  // eq. 3.9-8
   } else {
-    return tsfc_kg_per_min_kN<E>(f, v_kt) * (thrust_N / 1000.0) * f.cfcr / units::minute;  // eq. 3.9-5
+    return cruise_fuel_flow_of_tsfc(tsfc_kg_per_min_kN<E>(f, v_kt), thrust_N, f.cfcr);
   }
 }
 

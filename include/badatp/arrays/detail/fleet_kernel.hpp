@@ -14,7 +14,8 @@
 // aircraft whose mode changes or whose phase ends inside the step (a speed band, the crossover,
 // the tropopause, a configuration, h_des, the reduced-power cut-off, the end of a speed change,
 // top of climb or descent, landing) is not taken: Fleet::step() gives it to the scalar advance()
-// with its event location, from its untouched start state.
+// with its event location, from its untouched start state. A level flight (detail::level_of()) is
+// not given to the kernel at all: detail::level_step() takes it for less (fleet.hpp).
 #pragma once
 
 #include <Eigen/Core>

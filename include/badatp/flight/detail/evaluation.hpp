@@ -107,19 +107,19 @@ using Deriv = Rates<double>;
 /// The rates of the integrated state that an evaluation gives.
 inline Deriv rates_of(const Eval& e) noexcept { return Deriv{e.v.f.rocd_mps, e.gs, e.v.f.dv_dt, -e.v.f.fuel_kgps}; }
 
-/// The rates of level_eval<L, E>() of a level flight's key at mass m (LevelCache::rates): the
-/// expressions of lift_coefficient(), drag_coefficient(), drag_force(), level_flight() (constant
-/// speed: the thrust is the drag, at most the max cruise thrust) and cruise_fuel_flow() in their
-/// order, with the parts that do not depend on the mass taken from the key, so the same bits
+/// The rates of level_eval<L, E>() of a level flight's key at mass m (LevelCache::rates): the model's
+/// functions that the mass changes (lift_coefficient_of(), drag_coefficient(), drag_force(),
+/// cruise_fuel_flow_of_tsfc()) and level_flight()'s thrust (constant speed: the drag, at most the
+/// max cruise thrust), the parts that do not depend on the mass taken from the key, so the same bits
 /// (key_level() checks them against level_eval() at the key's mass; test_level_flight at others).
 template <EngineType E>
 Rates<double> level_rates(const LevelCache& lv, double m) noexcept {
-  const double cl = 2.0 * m * constants::g0 / lv.lift_den;  // eq. 3.6-1
+  const double cl = generic::lift_coefficient_of(m, lv.lift_den);
   const double drag = generic::drag_force(generic::drag_coefficient(lv.cd0, lv.cd2, cl), lv.air.rho, lv.speed.vtas, lv.s_m2);
   const double thrust = num::min(drag, lv.t_max_N);
   double fuel;
-  if constexpr (E == EngineType::Piston) fuel = lv.tsfc;  // eq. 3.9-8
-  else fuel = lv.tsfc * (thrust / 1000.0) * lv.cfcr / units::minute;  // eq. 3.9-5
+  if constexpr (E == EngineType::Piston) fuel = lv.tsfc;  // (cruise_fuel_flow(): a piston's does not depend on the thrust)
+  else fuel = generic::cruise_fuel_flow_of_tsfc(lv.tsfc, thrust, lv.cfcr);
   return Rates<double>{0.0, lv.speed.vtas + lv.wind_mps, 0.0, -fuel};
 }
 
@@ -131,7 +131,7 @@ void key_level_rates(const Context& c, LevelCache& lv, const State& s) noexcept 
   if (lv.triangle) return;
   const Eval e = level_eval<L, E>(c, lv, s.mass_kg, s.dist_m);  // (its configuration: the cruise's rule, or the mode's)
   if (e.config != generic::code(Configuration::CR)) return;
-  lv.lift_den = lv.air.rho * lv.speed.vtas * lv.speed.vtas * c.k.s_m2 * lv.q.cos_phi;
+  lv.lift_den = generic::lift_denominator(lv.air.rho, lv.speed.vtas, c.k.s_m2, lv.q.cos_phi);
   lv.cd0 = c.k.cd0_cr, lv.cd2 = c.k.cd2_cr, lv.s_m2 = c.k.s_m2;
   lv.t_max_N = e.v.f.max_cruise_thrust_N;
   lv.cfcr = c.k.fuel.cfcr;
