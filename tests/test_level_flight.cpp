@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "badatp/flight/detail/prediction.hpp"
@@ -44,6 +45,26 @@ bool same_eval(const Eval& a, const Eval& b, std::string& what) {
     return false;
   }
   return true;
+}
+
+/// a306-route flown by the A306 at the plan's level: its intent (the path's length), still air, wind
+/// vectors, and the route (the flights keep a pointer to it).
+struct A306Route {
+  Intent in;
+  FlightEnvironment still, windy;
+  Route r;
+};
+A306Route a306_route() {
+  const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
+  Intent in;
+  FlightEnvironment still;
+  apply_flight_plan(p, {}, {}, in, still);
+  Route r = build_route(test::a306(), test::data_globals(), p, in, still);
+  in.distance_m = r.length();
+  FlightEnvironment windy = still;
+  windy.wind_vectors.h_m = {0.0, 12000.0};
+  windy.wind_vectors.wind = {WindVector{5.0, -3.0}, WindVector{38.0, -21.0}};
+  return A306Route{in, still, windy, std::move(r)};
 }
 
 /// The RK4 step of the general path: the stages evaluated by evaluate() of the context (no memo of
@@ -157,15 +178,10 @@ TEST_CASE("level_flight_memo_is_the_general_path_bit_for_bit", "[level]") {
   // On a route, turns included: in still air, and in wind vectors (the wind triangle at each
   // stage's track, a turn's bank at its ground speed there).
   {
-    const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
-    Intent in;
-    FlightEnvironment still;
-    apply_flight_plan(p, {}, {}, in, still);
-    const Route r = build_route(test::a306(), test::data_globals(), p, in, still);
-    in.distance_m = r.length();
-    FlightEnvironment windy = still;
-    windy.wind_vectors.h_m = {0.0, 12000.0};
-    windy.wind_vectors.wind = {WindVector{5.0, -3.0}, WindVector{38.0, -21.0}};
+    const A306Route route = a306_route();
+    const Intent& in = route.in;
+    const FlightEnvironment &still = route.still, &windy = route.windy;
+    const Route& r = route.r;
     for (const FlightEnvironment* env : {&still, &windy}) {
       INFO((env == &still ? "still air" : "wind vectors"));
       Flight f(test::a306(), test::data_globals(), in, *env, &r);
@@ -304,15 +320,10 @@ TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
   // On a route (a306-route: four turns in its cruise), in still air and in wind vectors: the steps
   // inside a path segment are taken, with the position advance() gives; those that reach the
   // segment's end are refused, and level_step<false>() refuses every one.
-  const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
-  Intent in;
-  FlightEnvironment still;
-  apply_flight_plan(p, {}, {}, in, still);
-  const Route r = build_route(test::a306(), test::data_globals(), p, in, still);
-  in.distance_m = r.length();
-  FlightEnvironment windy = still;
-  windy.wind_vectors.h_m = {0.0, 12000.0};
-  windy.wind_vectors.wind = {WindVector{5.0, -3.0}, WindVector{38.0, -21.0}};
+  const A306Route route = a306_route();
+  const Intent& in = route.in;
+  const FlightEnvironment &still = route.still, &windy = route.windy;
+  const Route& r = route.r;
   for (const FlightEnvironment* env : {&still, &windy}) {
     INFO((env == &still ? "still air" : "wind vectors"));
     Flight f(test::a306(), test::data_globals(), in, *env, &r);
@@ -390,13 +401,9 @@ TEST_CASE("level_rates_are_level_eval_bit_for_bit", "[level]") {
   }
   const int distances = compared;
   CHECK(distances >= 6 * 8 * 201);  // (nearly every model, level and ΔT of the 6 × 9)
-  const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/a306-route.json").plan;
-  Intent in;
-  FlightEnvironment still;
-  apply_flight_plan(p, {}, {}, in, still);
-  const Route r = build_route(test::a306(), test::data_globals(), p, in, still);
-  in.distance_m = r.length();
-  Flight f(test::a306(), test::data_globals(), in, still, &r);
+  const A306Route route = a306_route();
+  const Route& r = route.r;
+  Flight f(test::a306(), test::data_globals(), route.in, route.still, &r);
   State s = initial_state_of(f);
   fly(f, s, 1.0, Phase::Cruise, nullptr);
   int turns = 0;

@@ -19,6 +19,18 @@ namespace badatp::detail {
 /// millimetre at 250 m/s (20 bisection probes).
 inline constexpr double kEventTimeTol = 1e-6;
 
+/// Add the RK4 step of length dt with stage derivatives k to s: rk4_increment() of each variable,
+/// the fuel burnt as the mass lost, the time.
+inline void add_rk4_increment(State& s, double dt, const Deriv (&k)[4]) noexcept {
+  const double dm = rk4_increment(dt, k, &Deriv::dm);
+  s.h_m += rk4_increment(dt, k, &Deriv::dh);
+  s.dist_m += rk4_increment(dt, k, &Deriv::dx);
+  s.vtas += rk4_increment(dt, k, &Deriv::dv);
+  s.mass_kg += dm;
+  s.fuel_kg -= dm;
+  s.t_s += dt;
+}
+
 /// One classical RK4 step of length dt under a fixed mode (rk4_stages(), the stages' states at
 /// their times: a weather field may depend on it). `k4_dh`, when given, receives the last stage's
 /// rate of climb (a cheap estimate of the end state's); `stages`, when given, the four stage
@@ -45,13 +57,7 @@ inline State rk4(Flight& f, const State& s0, const Mode& md, double dt, double* 
   if (stages)
     for (int i = 0; i < 4; ++i) stages[i] = k[i];
   State s = s0;
-  const double dm = rk4_increment(dt, k, &Deriv::dm);
-  s.h_m += rk4_increment(dt, k, &Deriv::dh);
-  s.dist_m += rk4_increment(dt, k, &Deriv::dx);
-  s.vtas += rk4_increment(dt, k, &Deriv::dv);
-  s.mass_kg += dm;
-  s.fuel_kg -= dm;
-  s.t_s += dt;
+  add_rk4_increment(s, dt, k);
   constrain_speed(f, s, md);
   return s;
 }
@@ -242,13 +248,7 @@ inline bool level_step(Flight& f, State& s, double dt, const Mode& md) noexcept 
     out = i == 0 && kept ? rates_of(f.last.e) : lv->rates ? lv->rates(*lv, y.m) : rates_of(lv->eval(f.c, *lv, y.m, y.x));
   }, k);
   const double h = e.h_m;
-  const double dm = rk4_increment(dt, k, &Deriv::dm);
-  e.h_m += rk4_increment(dt, k, &Deriv::dh);
-  e.dist_m += rk4_increment(dt, k, &Deriv::dx);
-  e.vtas += rk4_increment(dt, k, &Deriv::dv);
-  e.mass_kg += dm;
-  e.fuel_kg -= dm;
-  e.t_s += dt;
+  add_rk4_increment(e, dt, k);
   if (!(e.h_m == h)) return false;  // (constrain_speed() would key another level)
   e.vtas = lv->speed.vtas;          // constrain_speed(), and level_classified()'s same TAS
   if (e.dist_m >= e.tod_m) return false;  // level_classified(): the phase ends inside the step
