@@ -118,11 +118,11 @@ Paired measure_paired(FA&& fa, FB&& fb, double budget_s, long min_samples = kMin
   return p;
 }
 
-/// Figures of a fleet step: its per-aircraft-step timing, the share of the aircraft-steps the
-/// vectorised kernel took, and the memory per aircraft.
+/// Figures of a fleet step: its per-aircraft-step timing, the shares of the aircraft-steps the
+/// vectorised kernel and the level step took, and the memory per aircraft.
 struct FleetFigures {
   Timing step;
-  double vectorised = 0, bytes = 0;
+  double vectorised = 0, level = 0, bytes = 0;
 };
 
 /// The benchmark's traffic for a fleet of policy Num: N/60 departures a minute for an hour (all the
@@ -162,8 +162,10 @@ FleetFigures fleet_traffic(const std::vector<AircraftModel>& models, const Globa
   const auto before = fleet.stats();
   r.step = measure([&] { fleet.step(1.0); }, n, budget, kMinSamplesMission);
   const auto after = fleet.stats();
-  r.vectorised = static_cast<double>(after.vectorised - before.vectorised) /
-                 static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar);
+  const double all = static_cast<double>(after.vectorised - before.vectorised + after.scalar - before.scalar +
+                                         after.level - before.level);
+  r.vectorised = static_cast<double>(after.vectorised - before.vectorised) / all;
+  r.level = static_cast<double>(after.level - before.level) / all;
   // Per aircraft: the state arrays (8 doubles, 2 ints, 1 flag word) and what the fleet keeps beside them.
   r.bytes = static_cast<double>(8 * sizeof(double) + 2 * sizeof(int) + sizeof(std::uint32_t) +
                                 BasicFleet<Num>::bytes_per_aircraft());

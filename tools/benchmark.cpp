@@ -443,9 +443,10 @@ void print_table(const std::vector<Row>& rows, const nlohmann::json& py, double 
 void print_notes(int fleet_n, const tools::FleetFigures& fleet, const tools::FleetFigures& fast,
                  const Prediction& mission, bool pybada_ran) {
   std::printf("\nfleet: N = %d, %.0f bytes per aircraft (+ shared model data); %.1f %% (exact) and %.1f %% (fast) of the "
-              "aircraft-steps by the vectorised kernel; 10,000 aircraft at 1 Hz: %.1f µs = %.4f %% of a core (exact)\n",
-              fleet_n, fleet.bytes, 100 * fleet.vectorised, 100 * fast.vectorised, fleet.step.median_s * 10000 * 1e6,
-              fleet.step.median_s * 10000 * 100);
+              "aircraft-steps by the vectorised kernel, %.1f %% and %.1f %% by the level step; 10,000 aircraft at 1 Hz: "
+              "%.1f µs = %.4f %% of a core (exact)\n",
+              fleet_n, fleet.bytes, 100 * fleet.vectorised, 100 * fast.vectorised, 100 * fleet.level, 100 * fast.level,
+              fleet.step.median_s * 10000 * 1e6, fleet.step.median_s * 10000 * 100);
   std::printf("J2M mission (badatp): climb %.1f s %.2f NM %.1f kg | cruise %.1f s %.2f NM %.1f kg | descent %.1f s %.2f NM %.1f kg | %zu samples\n",
               mission.climb.time_s, mission.climb.distance_m / units::nm, mission.climb.fuel_kg, mission.cruise.time_s,
               mission.cruise.distance_m / units::nm, mission.cruise.fuel_kg, mission.descent.time_s,
