@@ -67,6 +67,13 @@ A306Route a306_route() {
   return A306Route{in, still, windy, std::move(r)};
 }
 
+/// The state of flight `f` at its top of climb, flown from its take-off in steps of dt.
+State top_of_climb(Flight& f, double dt) {
+  State s = initial_state_of(f);
+  fly(f, s, dt, Phase::Cruise, nullptr);
+  return s;
+}
+
 /// The RK4 step of the general path: the stages evaluated by evaluate() of the context (no memo of
 /// the flight), the TAS of the constant-speed law kept (the schedule's at the step's altitude).
 State general_rk4(Flight& f, const State& s0, const Mode& md, double dt) {
@@ -92,8 +99,7 @@ State general_rk4(Flight& f, const State& s0, const Mode& md, double dt) {
 /// acceleration to the cruise speed there, and checks each step's evaluations, end state and
 /// classification against the general path; returns the steps that the level flight's memo served.
 int check_cruise(Flight& f, int steps, double dt) {
-  State s = initial_state_of(f);
-  fly(f, s, dt, Phase::Cruise, nullptr);
+  State s = top_of_climb(f, dt);
   REQUIRE(s.phase == Phase::Cruise);
   for (int i = 0; i < 2000 && !constant_speed(mode_of(f, s).law); ++i) advance(f, s, dt, false);
   int served = 0;
@@ -185,8 +191,7 @@ TEST_CASE("level_flight_memo_is_the_general_path_bit_for_bit", "[level]") {
     for (const FlightEnvironment* env : {&still, &windy}) {
       INFO((env == &still ? "still air" : "wind vectors"));
       Flight f(test::a306(), test::data_globals(), in, *env, &r);
-      State s = initial_state_of(f);
-      fly(f, s, 1.0, Phase::Cruise, nullptr);
+      State s = top_of_climb(f, 1.0);
       int turns = 0, classified = 0, steps = 0;
       for (int i = 0; i < 1500 && s.phase == Phase::Cruise; ++i) {
         const Mode md = mode_of(f, s);
@@ -280,8 +285,7 @@ TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
       env.wind.h_m = {0.0, 12000.0};
       env.wind.tailwind_mps = {-10.0, 35.0};
       Flight f(ac, demo.globals(), in, env);
-      State s = initial_state_of(f);
-      fly(f, s, dt, Phase::Cruise, nullptr);
+      State s = top_of_climb(f, dt);
       REQUIRE(s.phase == Phase::Cruise);
       for (int i = 0; i < 5000 && !constant_speed(mode_of(f, s).law); ++i) advance(f, s, dt, false);  // (the acceleration to the cruise speed)
       Mode md = mode_of(f, s);
@@ -327,8 +331,7 @@ TEST_CASE("level_step_is_advance_bit_for_bit", "[level]") {
   for (const FlightEnvironment* env : {&still, &windy}) {
     INFO((env == &still ? "still air" : "wind vectors"));
     Flight f(test::a306(), test::data_globals(), in, *env, &r);
-    State s = initial_state_of(f);
-    fly(f, s, 1.0, Phase::Cruise, nullptr);
+    State s = top_of_climb(f, 1.0);
     Mode md = mode_of(f, s);
     int on_route = 0, at_segment_end = 0, steps = 0;
     for (int i = 0; i < 3000 && s.phase == Phase::Cruise; ++i, ++steps) {
@@ -392,8 +395,7 @@ TEST_CASE("level_rates_are_level_eval_bit_for_bit", "[level]") {
         env.wind.h_m = {0.0, 12000.0};
         env.wind.tailwind_mps = {-10.0, 35.0};
         Flight f(ac, demo.globals(), in, env);
-        State s = initial_state_of(f);
-        fly(f, s, 1.0, Phase::Cruise, nullptr);
+        State s = top_of_climb(f, 1.0);
         if (s.phase != Phase::Cruise) continue;  // (not reached: the ceiling)
         for (int i = 0; i < 5000 && !constant_speed(mode_of(f, s).law); ++i) advance(f, s, 1.0, false);
         check(f, s, mode_of(f, s), ac.opf.m_min_t * units::tonne, ac.opf.m_max_t * units::tonne);
@@ -404,8 +406,7 @@ TEST_CASE("level_rates_are_level_eval_bit_for_bit", "[level]") {
   const A306Route route = a306_route();
   const Route& r = route.r;
   Flight f(test::a306(), test::data_globals(), route.in, route.still, &r);
-  State s = initial_state_of(f);
-  fly(f, s, 1.0, Phase::Cruise, nullptr);
+  State s = top_of_climb(f, 1.0);
   int turns = 0;
   for (int i = 0; i < 3000 && s.phase == Phase::Cruise; ++i) {
     const Mode md = mode_of(f, s);
