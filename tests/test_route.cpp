@@ -894,6 +894,77 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
   }
 }
 
+// A route's first speeds come from a climb and one descent, not a whole flight over the geodesic
+// distance (first_speeds_profile()): the cruise is not flown and the descent is placed where it lands
+// at the destination, its mass from the cruise it leaves. Against that whole flight (10 s steps, its
+// top of descent solved to 1 m), on every demo model and plan it can fly: the top of descent within
+// kSpeedFlightLandingAim (what the whole flight aimed at before, 50 m), and at every waypoint the
+// altitude within 3 m and the TAS within 0.02 % (a turn radius within 0.04 %, under the route's
+// 0.1 % tolerance of settling). Both of the descent's mass corrections are taken: to first order
+// (descent_stretch(), e.g. the J2M) and, where that moves it by more than kProfileLinearM, a second
+// descent (the BZJT: 18 m per kg). Fails when: the cruise's fuel is not estimated (BZJT 0.8 km off),
+// the first-order correction is dropped or has the wrong sign, the samples are not moved to land at
+// the destination, or the cruise's speed is taken from the climb's end.
+TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
+  const Database db = Database::open(test::demo_dir());
+  int cases = 0, linear = 0, again = 0;
+  double worst_tod = 0, worst_h = 0, worst_v = 0;
+  for (const char* file : {"a306-route.json", "eddf-lfpg.json", "lppt-epwa.json"}) {
+    const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
+    for (const std::string& code : test::demo_models()) {
+      const AircraftModel ac = db.load(code);
+      Intent in;
+      FlightEnvironment en;
+      apply_flight_plan(p, {}, {}, in, en);
+      in.takeoff_mass_kg = 0.0;  // (the plans' masses are the A306's: each model's reference mass)
+      try {
+        check_flight_plan(p, ac, db.globals());
+      } catch (const FlightPlanError&) {
+        continue;  // (above the model's ceiling)
+      }
+      const detail::RouteFlight f(ac, db.globals(), in, en, 1.0, nullptr, RouteOptions{}.speeds_dt_s);
+      detail::GeodesicFlight g;
+      Prediction whole;
+      try {
+        g = detail::geodesic_flight(f, p);
+        Intent i0 = f.intent;
+        i0.distance_m = g.distance_m;
+        i0.short_distance = ShortDistance::Throw;
+        detail::Flight fl(ac, db.globals(), i0, en);
+        whole = detail::predict_flight(fl, f.speeds_dt);
+      } catch (const PredictionError&) {
+        continue;  // (the BZJT's fuel over lppt-epwa)
+      }
+      ++cases;
+      linear += g.profile_descents == 1;
+      again += g.profile_descents == 2;
+      const double tod = detail::landing_tod_m(whole);
+      const std::vector<TurnPlan> a = detail::turn_plans(f.c, p, g.samples, g.along),
+                                  b = detail::turn_plans(f.c, p, whole.samples, g.along);
+      double dh = 0, dv = 0;
+      for (std::size_t j = 0; j < a.size(); ++j) {
+        dh = std::max(dh, std::fabs(a[j].h_m - b[j].h_m));
+        dv = std::max(dv, std::fabs(a[j].vtas_mps - b[j].vtas_mps) / b[j].vtas_mps);
+        CHECK(a[j].low_configuration == b[j].low_configuration);
+      }
+      INFO(file << " " << code << ": profile TOD " << g.tod_m << " m (" << g.profile_descents << " descents), whole flight "
+                << tod << " m; waypoints' altitude " << dh << " m, TAS " << dv << " off at most");
+      CHECK(g.profile_descents > 0);
+      CHECK(std::fabs(g.tod_m - tod) <= detail::kSpeedFlightLandingAim);
+      CHECK(dh <= 3.0);
+      CHECK(dv <= 2e-4);
+      worst_tod = std::max(worst_tod, std::fabs(g.tod_m - tod));
+      worst_h = std::max(worst_h, dh);
+      worst_v = std::max(worst_v, dv);
+    }
+  }
+  INFO(cases << " cases: " << linear << " corrected to first order, " << again << " flown again; worst TOD " << worst_tod
+             << " m, altitude " << worst_h << " m, TAS " << worst_v);
+  CHECK(cases >= 14);
+  CHECK(linear > 0);
+  CHECK(again > 0);
+}
+
 // The flights that give the turn radii their speeds fly in 10 s steps (RouteOptions::speeds_dt_s):
 // against 1 s ones the A306's radii move by 45 mm at most on a306-route.json (the coarse flight's top
 // of descent is solved in its own steps, and each speed flight lands within kSpeedFlightLandingAim, 50 m:

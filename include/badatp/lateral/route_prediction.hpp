@@ -4,8 +4,9 @@
 /// waypoints passed, the holdings flown and the constraints checked.
 ///
 /// The turn radii depend on the speed at each turn and the speed on the profile: the route is first
-/// built with the speeds of a flight over the waypoints' geodesic distance, then rebuilt with the
-/// speeds of the flight on it, and again until the turn radii settle (RouteOptions::iterations routes
+/// built with the speeds of a profile over the waypoints' geodesic distance (first_speeds_profile():
+/// a climb and one descent, the cruise between them not flown), then rebuilt with the speeds of the
+/// flight on it, and again until the turn radii settle (RouteOptions::iterations routes
 /// at least, max_iterations at most; a306-route.json settles in two, within 3 m of 8 km, and the
 /// holding of eddf-lfpg.json in four).
 ///
@@ -41,7 +42,7 @@ namespace badatp {
 
 /// Options of a prediction on a route.
 struct RouteOptions {
-  /// Routes built at least (≥ 1): the first from a flight over the geodesic distance, each next one
+  /// Routes built at least (≥ 1): the first from a profile over the geodesic distance, each next one
   /// from the speeds of the flight on the route before.
   int iterations = 2;
   /// Routes built at most: beyond `iterations`, the route is rebuilt while a turn radius still moves
@@ -58,7 +59,7 @@ struct RouteOptions {
   /// An airborne state the route's flights start from (prediction from an observed state; its
   /// distance 0 is the path's start), instead of the departure field; not owned (nullptr: none).
   const State* start = nullptr;
-  /// The time step [s] of the flights that give the turn radii their speeds (the flight over the
+  /// The time step [s] of the flights that give the turn radii their speeds (the profile over the
   /// geodesic distance, then one on each route before the last): the larger of this and the
   /// prediction's own dt. RK4 at 10 s flies the profile of 1 s to within milliseconds
   /// (test_trajectory), so the radii barely move, and the route costs one fine prediction instead of
@@ -368,19 +369,149 @@ struct RouteFlight {
   }
 };
 
-/// The first flight of a route: over the waypoints' geodesic distance, in still air.
+/// The first speeds of a route: over the waypoints' geodesic distance, in still air (the vector wind
+/// and the weather left out; an along-track wind kept), a profile (first_speeds_profile()) or a whole
+/// flight.
 struct GeodesicFlight {
   std::vector<double> along;    ///< the geodesic distance of each waypoint from the departure [m]
   std::vector<Sample> samples;  ///< the profile of the flight
   double distance_m = NAN;      ///< the geodesic distance flown [m]
   double tod_m = NAN;           ///< its top of descent less its landing miss [m] (landing_tod_m())
+  /// The descents first_speeds_profile() flew for it: 1, or 2 where its mass correction was too
+  /// large to take to first order; 0: it is a whole flight (from an airborne state, or where the
+  /// profile does not apply).
+  int profile_descents = 0;
 };
 
 /// The top of descent that would have landed a prediction at its destination, to first order: its
 /// own less its landing miss (the landing moves about one for one with the top of descent).
 inline double landing_tod_m(const Prediction& p) { return p.tod_dist_m - p.landing_error_m; }
 
-/// The flight over the geodesic distance of a plan (its first speeds).
+/// How long the profile of first_speeds_profile() flies the cruise at most [s]: until its speed
+/// holds (the acceleration from the climb's last speed to the cruise's).
+inline constexpr double kProfileCruiseS = 600.0;
+/// The largest change of first_speeds_profile()'s descent [m] that its first-order mass correction
+/// takes; beyond it the descent is flown again at the corrected mass.
+inline constexpr double kProfileLinearM = 300.0;
+
+/// How much farther [m] each sample of a descent is from its landing when its mass is larger by dm
+/// [kg], to first order (the first sample, its top of descent, last in the result): each altitude band
+/// between two samples is crossed at the ground distance per metre of altitude (V_g / ROD) of the
+/// heavier aircraft instead of its own, its speeds and configurations being the schedule's at the
+/// band's altitude (the landing sample: the last band's upper end's). Empty where a sample below
+/// the top of descent does not descend (no band to scale).
+inline std::vector<double> descent_stretch(Flight& fl, const std::vector<Sample>& d, State x, double dm) {
+  std::vector<double> r(d.size());  // the change of V_g / ROD at each sample
+  for (std::size_t k = 1; k < d.size(); ++k) {
+    const Sample& y = d[k];
+    if (y.phase == Phase::Landed && k > 1) {  // (its rates are a landed aircraft's: the band's upper end's)
+      r[k] = r[k - 1];
+      continue;
+    }
+    x.t_s = y.t_s, x.dist_m = y.dist_m, x.h_m = y.h_m, x.vtas = y.vtas, x.mass_kg = y.mass_kg;
+    x.fuel_kg = y.fuel_kg, x.phase = Phase::Descent, x.config = y.config;
+    const Mode md = mode_of(fl, x);
+    const Eval e0 = evaluate(fl, x, md);
+    x.mass_kg += dm;
+    const Eval e1 = evaluate(fl, x, md);
+    if (!(e0.v.f.rocd_mps < -0.1 && e1.v.f.rocd_mps < -0.1)) return {};
+    r[k] = e1.gs / -e1.v.f.rocd_mps - e0.gs / -e0.v.f.rocd_mps;
+  }
+  std::vector<double> out(d.size(), 0.0);  // summed from the landing up (the trapezoid rule; the first band: its lower end's)
+  for (std::size_t k = d.size() - 1; k-- > 0;)
+    out[k] = out[k + 1] + (d[k].h_m - d[k + 1].h_m) * (k == 0 ? r[1] : 0.5 * (r[k] + r[k + 1]));
+  return out;
+}
+
+/// The climb from the departure field and the cruise after it until its speed holds (the
+/// acceleration from the climb's last speed to the cruise's; kProfileCruiseS at most), their samples
+/// appended to `out`: the last state (a cruise state, unless the flight ends before).
+inline State climb_to_held_cruise(Flight& fl, double dt, std::vector<Sample>& out) {
+  State s = initial_state_of(fl);
+  check_takeoff(fl, s);
+  out.push_back(sample(fl, s));
+  fly(fl, s, dt, Phase::Cruise, &out);
+  const double t_hold = s.t_s + kProfileCruiseS;
+  for (double v = NAN; s.phase == Phase::Cruise && s.vtas != v && s.t_s < t_hold && s.dist_m < fl.c.intent->distance_m;) {
+    v = s.vtas;
+    fly(fl, s, dt, Phase::Descent, &out, s.t_s + dt);
+  }
+  return s;
+}
+
+/// The first speeds of a route from the departure field without a whole flight: the climb flown,
+/// the cruise flown only until its speed holds, then one descent from the cruise level placed so that
+/// it lands at the destination. The rest of the cruise is not flown: profile_at() interpolates it
+/// between the last cruise sample and the descent's first, at the same level and speed. The
+/// descent's mass is the one the rest of the cruise leaves (its fuel by the midpoint rule), and the
+/// cruise's length depends on the descent's: the descent is flown at the mass of the solve's rule of
+/// thumb, then its samples are moved to the mass of the fixed point, to first order
+/// (descent_stretch(): on the BZJT a descent is 18 m longer per kg, on the J2M 0.8 m), or it is flown
+/// again at that mass where the move exceeds kProfileLinearM. In still air and off a path a descent
+/// is the same wherever it starts. Its top of descent is then within tens of metres of a solve's.
+/// Empty where the climb and the descent do not fit the distance, or the climb does not end in a
+/// cruise: the whole flight then says why (as it does for a PredictionError of the profile).
+inline std::optional<GeodesicFlight> first_speeds_profile(Flight& fl, double dt) {
+  const Context& c = fl.c;
+  const double distance_m = c.intent->distance_m;
+  GeodesicFlight p;
+  const State s = climb_to_held_cruise(fl, dt, p.samples);
+  if (s.phase != Phase::Cruise) return std::nullopt;
+  const double ff = sample(fl, s).fuel_flow_kgps;
+  // The state at the top of descent for a descent of length `l_m`, the cruise up to it estimated.
+  const auto at_tod = [&](double l_m) {
+    const double cruise_s = (distance_m - s.dist_m - l_m) / s.vtas;
+    State q = s;
+    q.mass_kg -= 0.5 * cruise_s * ff;
+    const double burnt = cruise_s * sample(fl, q).fuel_flow_kgps;  // (the midpoint rule)
+    q = s;
+    q.dist_m = distance_m - l_m;
+    q.t_s += cruise_s;
+    q.mass_kg -= burnt;
+    q.fuel_kg += burnt;
+    q.tod_m = q.dist_m;
+    return q;
+  };
+  // The descent from a top of descent q, and its length.
+  std::vector<Sample> d;
+  const auto descend = [&](State q) {
+    ++p.profile_descents;
+    d.assign(1, sample(fl, q));
+    fly(fl, q, dt, Phase::Landed, &d);
+    return q.phase == Phase::Landed ? q.dist_m - d.front().dist_m : NAN;
+  };
+  const double rule_m = 3.0 * units::m_to_ft(s.h_m - c.env->h_destination_m) / 1000.0 * units::nm;  // (the solve's)
+  if (!(rule_m < distance_m - s.dist_m)) return std::nullopt;
+  State q = at_tod(rule_m);
+  double len = descend(q);
+  // The fixed point L = len + a (m(L) − q.mass) of the descent's length, a = dL/dm from the stretch
+  // at the mass its own length gives, m(L) = q.mass + b (L − rule_m) (a longer descent, a shorter cruise).
+  const double dm = at_tod(len).mass_kg - q.mass_kg;
+  std::vector<double> st = dm != 0.0 ? descent_stretch(fl, d, q, dm) : std::vector<double>(d.size(), 0.0);
+  const double ab = dm == 0.0 ? 0.0 : !st.empty() ? st.front() / (len - rule_m) : NAN;  // a·b
+  const double fixed = (len - ab * rule_m) / (1.0 - ab);
+  if (!(std::isfinite(fixed) && std::fabs(fixed - len) <= kProfileLinearM && std::fabs(ab) < 0.5)) {
+    q = at_tod(std::isfinite(fixed) && std::fabs(ab) < 0.5 ? fixed : len);  // (flown again at the corrected mass)
+    len = descend(q);
+    st.assign(d.size(), 0.0);
+  } else {
+    const double scale = st.front() != 0.0 ? (fixed - len) / st.front() : 0.0;  // (the stretch was for dm)
+    for (double& x : st) x *= scale;
+  }
+  if (!std::isfinite(len)) return std::nullopt;
+  const double land_m = d.back().dist_m, shift_s = (land_m - distance_m) / s.vtas;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    d[k].t_s -= shift_s;
+    d[k].dist_m = distance_m - (land_m - d[k].dist_m + st[k]);
+  }
+  if (!(d.front().dist_m > s.dist_m)) return std::nullopt;
+  p.samples.insert(p.samples.end(), d.begin(), d.end());
+  p.tod_m = d.front().dist_m;
+  return p;
+}
+
+/// The flight over the geodesic distance of a plan (its first speeds): from the departure field
+/// with its top of descent to solve, first_speeds_profile().
 inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& plan) {
   GeodesicFlight g;
   g.along.resize(plan.route.size());
@@ -405,14 +536,23 @@ inline GeodesicFlight geodesic_flight(const RouteFlight& f, const FlightPlan& pl
     check_flight(f.ac, i0, e0, step);
     Flight fl(f.ac, f.gl, i0, e0);
     fl.tuning.landing_aim_m = kSpeedFlightLandingAim;  // (its radii are only the first route's)
+    if (!f.start && i0.tod_distance_m < 0) {
+      try {
+        if (std::optional<GeodesicFlight> p = first_speeds_profile(fl, step)) return std::move(*p);
+      } catch (const PredictionError&) {  // (the whole flight says why, as it would without the profile)
+      }
+    }
     // (from an airborne state: its flight over the geodesic distance)
-    return f.start ? continue_flight(fl, *f.start, step) : predict_flight(fl, step);
+    Prediction p = f.start ? continue_flight(fl, *f.start, step) : predict_flight(fl, step);
+    GeodesicFlight w;
+    w.samples = std::move(p.samples);
+    w.tod_m = landing_tod_m(p);
+    return w;
   };
-  Prediction p = f.with_speeds_step(fly);
-  g.samples = std::move(p.samples);
-  g.distance_m = i0.distance_m;
-  g.tod_m = landing_tod_m(p);
-  return g;
+  GeodesicFlight w = f.with_speeds_step(fly);
+  w.along = std::move(g.along);
+  w.distance_m = i0.distance_m;
+  return w;
 }
 
 /// The wind speed [m/s] the turn radii allow for (RouteOptions::turn_wind_mps): the option's, or
