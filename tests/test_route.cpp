@@ -904,18 +904,35 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
 // (descent_stretch(), e.g. the J2M) and, where that moves it by more than kProfileLinearM, a second
 // descent (the BZJT: 18 m per kg). Fails when: the cruise's fuel is not estimated (BZJT 0.8 km off),
 // the first-order correction is dropped or has the wrong sign, the samples are not moved to land at
-// the destination, or the cruise's speed is taken from the climb's end.
+// the destination, or the cruise's speed is taken from the climb's end. In along-track winds (a
+// tailwind of 40 m/s, a headwind growing from 10 to 45 m/s at 11 km: the geodesic flight's only
+// wind) the unflown cruise is crossed at its ground speed (at its TAS, dc6113a's first version, the
+// top of descent was up to 3.2 km off, median 0.73 km, in the 29 wind cases), the rule of thumb is
+// made a ground distance by the climb's wind (climb_wind_factor(): without it 27 of the 44 cases
+// were flown again, with it 15), and a descent whose mass moves by more than kProfileLinearMass is
+// flown again (without the wind factor J4H at +40 m/s moved by 0.24 % and, taken to first order,
+// missed by 2.2 km: its configurations changed with the mass; with it, dropping that rule leaves
+// this test passing, but J4H's route over a306-route at +40 m/s is then built three times instead
+// of twice, in a comparison with 14ecb19's whole flights not kept here). With the wind, the tolerances are those of a waypoint in a deceleration
+// (where a few metres move the speed: 0.43 % at most, 4.4 m) and of a long leg's cruise fuel
+// (lppt-epwa, 2,600 km: 47.5 m). When written: 44 cases (15 in still air), 29 corrected to first
+// order, 15 flown again; in still air within 20.7 m, 0.70 m and 3.3e-5.
 TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
   const Database db = Database::open(test::demo_dir());
   int cases = 0, linear = 0, again = 0;
-  double worst_tod = 0, worst_h = 0, worst_v = 0;
-  for (const char* file : {"a306-route.json", "eddf-lfpg.json", "lppt-epwa.json"}) {
+  double worst_tod[2] = {}, worst_h[2] = {}, worst_v[2] = {};  // [still air]
+  // Still air, a tailwind, and a headwind that grows with altitude (the geodesic flight keeps an
+  // along-track wind: the unflown cruise is crossed at its ground speed).
+  const WindProfile winds[] = {{}, WindProfile::constant(40.0), WindProfile{{0.0, 11000.0}, {-10.0, -45.0}}};
+  for (const char* file : {"a306-route.json", "eddf-lfpg.json", "lppt-epwa.json"})
+  for (const WindProfile& wind : winds) {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
     for (const std::string& code : test::demo_models()) {
       const AircraftModel ac = db.load(code);
       Intent in;
       FlightEnvironment en;
       apply_flight_plan(p, {}, {}, in, en);
+      en.wind = wind;
       in.takeoff_mass_kg = 0.0;  // (the plans' masses are the A306's: each model's reference mass)
       try {
         check_flight_plan(p, ac, db.globals());
@@ -938,6 +955,7 @@ TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
       ++cases;
       linear += g.profile_descents == 1;
       again += g.profile_descents == 2;
+      if (!(std::fabs(g.profile_move_m) <= detail::kProfileLinearM)) CHECK(g.profile_descents == 2);
       const double tod = detail::landing_tod_m(whole);
       const std::vector<TurnPlan> a = detail::turn_plans(f.c, p, g.samples, g.along),
                                   b = detail::turn_plans(f.c, p, whole.samples, g.along);
@@ -947,20 +965,22 @@ TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
         dv = std::max(dv, std::fabs(a[j].vtas_mps - b[j].vtas_mps) / b[j].vtas_mps);
         CHECK(a[j].low_configuration == b[j].low_configuration);
       }
-      INFO(file << " " << code << ": profile TOD " << g.tod_m << " m (" << g.profile_descents << " descents), whole flight "
+      INFO(file << " " << code << " wind " << wind.at(10000.0) << " m/s at 10 km: profile TOD " << g.tod_m << " m (" << g.profile_descents << " descents), whole flight "
                 << tod << " m; waypoints' altitude " << dh << " m, TAS " << dv << " off at most");
       CHECK(g.profile_descents > 0);
-      CHECK(std::fabs(g.tod_m - tod) <= detail::kSpeedFlightLandingAim);
-      CHECK(dh <= 3.0);
-      CHECK(dv <= 2e-4);
-      worst_tod = std::max(worst_tod, std::fabs(g.tod_m - tod));
-      worst_h = std::max(worst_h, dh);
-      worst_v = std::max(worst_v, dv);
+      const bool still = wind.h_m.empty();
+      CHECK(std::fabs(g.tod_m - tod) <= (still ? 1.0 : 2.0) * detail::kSpeedFlightLandingAim);
+      CHECK(dh <= (still ? 3.0 : 5.0));
+      CHECK(dv <= (still ? 2e-4 : 5e-3));
+      worst_tod[still] = std::max(worst_tod[still], std::fabs(g.tod_m - tod));
+      worst_h[still] = std::max(worst_h[still], dh);
+      worst_v[still] = std::max(worst_v[still], dv);
     }
   }
-  INFO(cases << " cases: " << linear << " corrected to first order, " << again << " flown again; worst TOD " << worst_tod
-             << " m, altitude " << worst_h << " m, TAS " << worst_v);
-  CHECK(cases >= 14);
+  INFO(cases << " cases: " << linear << " corrected to first order, " << again << " flown again; worst TOD " << worst_tod[1]
+             << " m, altitude " << worst_h[1] << " m, TAS " << worst_v[1] << " in still air; " << worst_tod[0] << " m, "
+             << worst_h[0] << " m, " << worst_v[0] << " in along-track winds");
+  CHECK(cases >= 40);
   CHECK(linear > 0);
   CHECK(again > 0);
 }

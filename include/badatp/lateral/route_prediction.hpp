@@ -381,6 +381,10 @@ struct GeodesicFlight {
   /// large to take to first order; 0: it is a whole flight (from an airborne state, or where the
   /// profile does not apply).
   int profile_descents = 0;
+  /// The move of the profile's first descent to the fixed point of its mass [m] (NaN where it
+  /// could not be estimated): taken to first order up to kProfileLinearM (and kProfileLinearMass),
+  /// flown again beyond.
+  double profile_move_m = NAN;
 };
 
 /// The top of descent that would have landed a prediction at its destination, to first order: its
@@ -393,6 +397,12 @@ inline constexpr double kProfileCruiseS = 600.0;
 /// The largest change of first_speeds_profile()'s descent [m] that its first-order mass correction
 /// takes; beyond it the descent is flown again at the corrected mass.
 inline constexpr double kProfileLinearM = 300.0;
+/// The largest change of that descent's mass, as a fraction of it, that the first-order correction
+/// takes: the correction moves the samples, not their speeds, and a descent's decisions (its
+/// configurations, from speeds with the mass's stall speeds) change with the mass (J4H in a 40 m/s
+/// tailwind over a306-route, from the rule of thumb in the air: 660 kg, 0.24 %, moved the landing
+/// by 2.2 km, not the 160 m of first order).
+inline constexpr double kProfileLinearMass = 1e-3;
 
 /// How much farther [m] each sample of a descent is from its landing when its mass is larger by dm
 /// [kg], to first order (the first sample, its top of descent, last in the result): each altitude band
@@ -423,6 +433,20 @@ inline std::vector<double> descent_stretch(Flight& fl, const std::vector<Sample>
   return out;
 }
 
+/// The ratio of the ground distance to the air distance of the climb in `out` (its samples from the
+/// departure field): what an along-track wind (a function of altitude) makes of a descent's air
+/// distance through the same altitudes, to first order. 1 without a wind.
+inline double climb_wind_factor(const Context& c, const std::vector<Sample>& out) {
+  if (c.env->wind.h_m.empty()) return 1.0;
+  double ground = 0.0, air = 0.0;  // (the trapezoid rule over the climb's samples)
+  for (std::size_t k = 1; k < out.size() && out[k].phase == Phase::Climb; ++k) {
+    const Sample &a = out[k - 1], &b = out[k];
+    ground += 0.5 * (b.t_s - a.t_s) * (a.ground_speed + b.ground_speed);
+    air += 0.5 * (b.t_s - a.t_s) * (a.ground_speed - c.env->wind.at(a.h_m) + b.ground_speed - c.env->wind.at(b.h_m));
+  }
+  return air > 0.0 && ground > 0.0 ? ground / air : 1.0;
+}
+
 /// The climb from the departure field and the cruise after it until its speed holds (the
 /// acceleration from the climb's last speed to the cruise's; kProfileCruiseS at most), their samples
 /// appended to `out`: the last state (a cruise state, unless the flight ends before).
@@ -439,16 +463,46 @@ inline State climb_to_held_cruise(Flight& fl, double dt, std::vector<Sample>& ou
   return s;
 }
 
+/// The state at the top of descent of a profile's descent of length `l_m`, the cruise from its last
+/// state flown `s` (at ground speed gs, fuel flow ff) up to it estimated by the midpoint rule.
+inline State profile_tod_state(Flight& fl, const State& s, double ff, double gs, double l_m) {
+  const double cruise_s = (fl.c.intent->distance_m - s.dist_m - l_m) / gs;
+  State q = s;
+  q.mass_kg -= 0.5 * cruise_s * ff;
+  const double burnt = cruise_s * sample(fl, q).fuel_flow_kgps;
+  q = s;
+  q.dist_m = fl.c.intent->distance_m - l_m;
+  q.t_s += cruise_s;
+  q.mass_kg -= burnt;
+  q.fuel_kg += burnt;
+  q.tod_m = q.dist_m;
+  return q;
+}
+
+/// Move a profile's descent `d` to land at `distance_m`, each sample farther from the landing by its
+/// stretch `st`, the times with the top of descent (the cruise before it crossed at gs).
+inline void land_profile_descent(std::vector<Sample>& d, const std::vector<double>& st, double distance_m, double gs) {
+  const double land_m = d.back().dist_m, shift_s = (land_m - distance_m + st.front()) / gs;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    d[k].t_s -= shift_s;
+    d[k].dist_m = distance_m - (land_m - d[k].dist_m + st[k]);
+  }
+}
+
 /// The first speeds of a route from the departure field without a whole flight: the climb flown,
 /// the cruise flown only until its speed holds, then one descent from the cruise level placed so that
 /// it lands at the destination. The rest of the cruise is not flown: profile_at() interpolates it
 /// between the last cruise sample and the descent's first, at the same level and speed. The
 /// descent's mass is the one the rest of the cruise leaves (its fuel by the midpoint rule), and the
 /// cruise's length depends on the descent's: the descent is flown at the mass of the solve's rule of
-/// thumb, then its samples are moved to the mass of the fixed point, to first order
-/// (descent_stretch(): on the BZJT a descent is 18 m longer per kg, on the J2M 0.8 m), or it is flown
-/// again at that mass where the move exceeds kProfileLinearM. In still air and off a path a descent
-/// is the same wherever it starts. Its top of descent is then within tens of metres of a solve's.
+/// thumb (made a ground distance by the climb's wind, climb_wind_factor()), then its samples are
+/// moved to the mass of the fixed point, to first order (descent_stretch(): on the BZJT a descent
+/// is 18 m longer per kg, on the J2M 0.8 m), or it is flown again at that mass where the move
+/// exceeds kProfileLinearM or the mass's kProfileLinearMass. Off a path, in an along-track wind (a
+/// function of altitude: the geodesic flight's only wind), a descent is the same wherever it starts,
+/// and the cruise is crossed at its ground speed. Its top of descent is then within tens of metres
+/// of a solve's. The descent's samples keep the mass they were flown at (the turn plans read their
+/// altitudes, speeds and configurations), and their times are moved with the top of descent.
 /// Empty where the climb and the descent do not fit the distance, or the climb does not end in a
 /// cruise: the whole flight then says why (as it does for a PredictionError of the profile).
 inline std::optional<GeodesicFlight> first_speeds_profile(Flight& fl, double dt) {
@@ -457,21 +511,10 @@ inline std::optional<GeodesicFlight> first_speeds_profile(Flight& fl, double dt)
   GeodesicFlight p;
   const State s = climb_to_held_cruise(fl, dt, p.samples);
   if (s.phase != Phase::Cruise) return std::nullopt;
-  const double ff = sample(fl, s).fuel_flow_kgps;
-  // The state at the top of descent for a descent of length `l_m`, the cruise up to it estimated.
-  const auto at_tod = [&](double l_m) {
-    const double cruise_s = (distance_m - s.dist_m - l_m) / s.vtas;
-    State q = s;
-    q.mass_kg -= 0.5 * cruise_s * ff;
-    const double burnt = cruise_s * sample(fl, q).fuel_flow_kgps;  // (the midpoint rule)
-    q = s;
-    q.dist_m = distance_m - l_m;
-    q.t_s += cruise_s;
-    q.mass_kg -= burnt;
-    q.fuel_kg += burnt;
-    q.tod_m = q.dist_m;
-    return q;
-  };
+  const Sample cruise = sample(fl, s);
+  const double ff = cruise.fuel_flow_kgps, gs = cruise.ground_speed;
+  if (!(gs > 0.0)) return std::nullopt;
+  const auto at_tod = [&](double l_m) { return profile_tod_state(fl, s, ff, gs, l_m); };
   // The descent from a top of descent q, and its length.
   std::vector<Sample> d;
   const auto descend = [&](State q) {
@@ -480,8 +523,10 @@ inline std::optional<GeodesicFlight> first_speeds_profile(Flight& fl, double dt)
     fly(fl, q, dt, Phase::Landed, &d);
     return q.phase == Phase::Landed ? q.dist_m - d.front().dist_m : NAN;
   };
-  const double rule_m = 3.0 * units::m_to_ft(s.h_m - c.env->h_destination_m) / 1000.0 * units::nm;  // (the solve's)
-  if (!(rule_m < distance_m - s.dist_m)) return std::nullopt;
+  // (at most from the cruise's last state flown: the fixed point and the last check below decide)
+  const double rule_m = std::min(rule_of_thumb_descent_m(s.h_m - c.env->h_destination_m) * climb_wind_factor(c, p.samples),
+                                 distance_m - s.dist_m);
+  if (!(rule_m > 0.0)) return std::nullopt;
   State q = at_tod(rule_m);
   double len = descend(q);
   // The fixed point L = len + a (m(L) − q.mass) of the descent's length, a = dL/dm from the stretch
@@ -490,7 +535,10 @@ inline std::optional<GeodesicFlight> first_speeds_profile(Flight& fl, double dt)
   std::vector<double> st = dm != 0.0 ? descent_stretch(fl, d, q, dm) : std::vector<double>(d.size(), 0.0);
   const double ab = dm == 0.0 ? 0.0 : !st.empty() ? st.front() / (len - rule_m) : NAN;  // a·b
   const double fixed = (len - ab * rule_m) / (1.0 - ab);
-  if (!(std::isfinite(fixed) && std::fabs(fixed - len) <= kProfileLinearM && std::fabs(ab) < 0.5)) {
+  p.profile_move_m = fixed - len;
+  const double dm_fixed = dm == 0.0 ? 0.0 : dm * (fixed - rule_m) / (len - rule_m);  // (the fixed point's mass less q's)
+  if (!(std::isfinite(fixed) && std::fabs(fixed - len) <= kProfileLinearM && std::fabs(ab) < 0.5 &&
+        std::fabs(dm_fixed) <= kProfileLinearMass * q.mass_kg)) {
     q = at_tod(std::isfinite(fixed) && std::fabs(ab) < 0.5 ? fixed : len);  // (flown again at the corrected mass)
     len = descend(q);
     st.assign(d.size(), 0.0);
@@ -499,11 +547,7 @@ inline std::optional<GeodesicFlight> first_speeds_profile(Flight& fl, double dt)
     for (double& x : st) x *= scale;
   }
   if (!std::isfinite(len)) return std::nullopt;
-  const double land_m = d.back().dist_m, shift_s = (land_m - distance_m) / s.vtas;
-  for (std::size_t k = 0; k < d.size(); ++k) {
-    d[k].t_s -= shift_s;
-    d[k].dist_m = distance_m - (land_m - d[k].dist_m + st[k]);
-  }
+  land_profile_descent(d, st, distance_m, gs);
   if (!(d.front().dist_m > s.dist_m)) return std::nullopt;
   p.samples.insert(p.samples.end(), d.begin(), d.end());
   p.tod_m = d.front().dist_m;

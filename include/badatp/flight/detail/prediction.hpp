@@ -414,6 +414,10 @@ inline double corrected_by_second_estimate(DescentTrials& trials, double t, doub
   }
 }
 
+/// The ground distance of a descent by the rule of thumb, 3 NM per 1,000 ft to lose [m] (the
+/// solve's first guess, and first_speeds_profile()'s first descent).
+inline double rule_of_thumb_descent_m(double dh_m) { return 3.0 * units::m_to_ft(dh_m) / 1000.0 * units::nm; }
+
 /// The top of descent that lands within `aim_m` (kLandingAim) of `distance_m` (or the nearest trial,
 /// within kLandingTol/2 after kAimTrials more), with its landing (and the descent's samples when
 /// `record`). One estimating descent in kEstimateSteps-times longer steps from a first guess (`guess_m`,
@@ -445,9 +449,9 @@ inline TodSolution solve_top_of_descent(DescentTrials& trials, double distance_m
     if (tod <= toc.dist_m && f > kLandingTol) throw distance_too_short(toc, f, distance_m);
     return f;
   };
-  // First guess: the caller's, or 3 NM per 1,000 ft to lose; its estimate moves it.
+  // First guess: the caller's, or the rule of thumb; its estimate moves it.
   double t = std::max(std::isfinite(guess_m) ? std::min(guess_m, distance_m)
-                                             : distance_m - 3.0 * units::m_to_ft(toc.h_m - h_dest_m) / 1000.0 * units::nm,
+                                             : distance_m - rule_of_thumb_descent_m(toc.h_m - h_dest_m),
                       toc.dist_m);
   const double step = std::max(trials.dt(), std::min(kEstimateSteps * trials.dt(), kEstimateMaxStep));
   if (t > toc.dist_m && step > trials.dt()) {
