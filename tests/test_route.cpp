@@ -910,13 +910,14 @@ TEST_CASE("route_rebuilt_until_its_turn_radii_settle", "[route]") {
 // top of descent was up to 3.2 km off, median 0.73 km, in the 29 wind cases), the rule of thumb is
 // made a ground distance by the climb's wind (climb_wind_factor(): without it 27 of the 44 cases
 // were flown again, with it 15), and a descent whose mass moves by more than kProfileLinearMass is
-// flown again (without the wind factor J4H at +40 m/s moved by 0.24 % and, taken to first order,
-// missed by 2.2 km: its configurations changed with the mass; with it, dropping that rule leaves
-// this test passing, but J4H's route over a306-route at +40 m/s is then built three times instead
-// of twice, in a comparison with 14ecb19's whole flights not kept here). With the wind, the tolerances are those of a waypoint in a deceleration
-// (where a few metres move the speed: 0.43 % at most, 4.4 m) and of a long leg's cruise fuel
-// (lppt-epwa, 2,600 km: 47.5 m). When written: 44 cases (15 in still air), 29 corrected to first
-// order, 15 flown again; in still air within 20.7 m, 0.70 m and 3.3e-5.
+// flown again: taken to first order, J4H at +40 m/s over a306-route misses by 2.2 km (its
+// configurations change with the mass), and the descents of TP2M and J4H keep a mass 0.10–0.20 %
+// off the whole flight's (the check of the descent's mass, within kProfileLinearMass). With the
+// wind, the altitude and TAS tolerances are those of a waypoint in a deceleration (where a few
+// metres move the speed: 0.43 % at most, 4.4 m); the top of descent's is the still air's (a long
+// leg's cruise fuel, lppt-epwa's 2,600 km, gives the largest miss: 47.5 m). When written: 44 cases (15 in still
+// air), 29 corrected to first order, 15 flown again; in still air within 20.7 m, 0.70 m and
+// 3.3e-5; the descent's mass within 0.0998 % of the whole flight's.
 TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
   const Database db = Database::open(test::demo_dir());
   int cases = 0, linear = 0, again = 0;
@@ -924,9 +925,16 @@ TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
   // Still air, a tailwind, and a headwind that grows with altitude (the geodesic flight keeps an
   // along-track wind: the unflown cruise is crossed at its ground speed).
   const WindProfile winds[] = {{}, WindProfile::constant(40.0), WindProfile{{0.0, 11000.0}, {-10.0, -45.0}}};
-  for (const char* file : {"a306-route.json", "eddf-lfpg.json", "lppt-epwa.json"})
-  for (const WindProfile& wind : winds) {
+  // The mass at the top of descent of the samples (the profile's descent, or the whole flight's).
+  const auto mass_at = [](const std::vector<Sample>& ss, double tod_m) {
+    for (const Sample& y : ss)
+      if (y.dist_m >= tod_m) return y.mass_kg;
+    return static_cast<double>(NAN);
+  };
+  double worst_m = 0;
+  for (const char* file : {"a306-route.json", "eddf-lfpg.json", "lppt-epwa.json"}) {
     const FlightPlan p = read_flight_plan(std::string(BADATP_DATA_DIR) + "/flight_plans/" + file).plan;
+    for (const WindProfile& wind : winds)
     for (const std::string& code : test::demo_models()) {
       const AircraftModel ac = db.load(code);
       Intent in;
@@ -969,7 +977,12 @@ TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
                 << tod << " m; waypoints' altitude " << dh << " m, TAS " << dv << " off at most");
       CHECK(g.profile_descents > 0);
       const bool still = wind.h_m.empty();
-      CHECK(std::fabs(g.tod_m - tod) <= (still ? 1.0 : 2.0) * detail::kSpeedFlightLandingAim);
+      CHECK(std::fabs(g.tod_m - tod) <= detail::kSpeedFlightLandingAim);
+      // (the descent's samples keep the mass they were flown at: within kProfileLinearMass of the
+      // whole flight's, where its configurations and low speeds would otherwise be another mass's)
+      const double m_off = std::fabs(mass_at(g.samples, g.tod_m) / mass_at(whole.samples, whole.tod_dist_m) - 1.0);
+      CHECK(m_off <= detail::kProfileLinearMass);
+      worst_m = std::max(worst_m, m_off);
       CHECK(dh <= (still ? 3.0 : 5.0));
       CHECK(dv <= (still ? 2e-4 : 5e-3));
       worst_tod[still] = std::max(worst_tod[still], std::fabs(g.tod_m - tod));
@@ -979,7 +992,7 @@ TEST_CASE("route_first_speeds_from_a_climb_and_one_descent", "[route][tod]") {
   }
   INFO(cases << " cases: " << linear << " corrected to first order, " << again << " flown again; worst TOD " << worst_tod[1]
              << " m, altitude " << worst_h[1] << " m, TAS " << worst_v[1] << " in still air; " << worst_tod[0] << " m, "
-             << worst_h[0] << " m, " << worst_v[0] << " in along-track winds");
+             << worst_h[0] << " m, " << worst_v[0] << " in along-track winds; the descent's mass " << worst_m << " off");
   CHECK(cases >= 40);
   CHECK(linear > 0);
   CHECK(again > 0);

@@ -400,8 +400,7 @@ inline constexpr double kProfileLinearM = 300.0;
 /// The largest change of that descent's mass, as a fraction of it, that the first-order correction
 /// takes: the correction moves the samples, not their speeds, and a descent's decisions (its
 /// configurations, from speeds with the mass's stall speeds) change with the mass (J4H in a 40 m/s
-/// tailwind over a306-route, from the rule of thumb in the air: 660 kg, 0.24 %, moved the landing
-/// by 2.2 km, not the 160 m of first order).
+/// tailwind over a306-route: taken to first order, its landing moved by 2.2 km).
 inline constexpr double kProfileLinearMass = 1e-3;
 
 /// How much farther [m] each sample of a descent is from its landing when its mass is larger by dm
