@@ -163,8 +163,11 @@ class FleetKernel {
       }
       e.v = spd.vtas;
     }
-    // The state's CAS: in level flight at a constant law the end state's TAS and air are the start's.
-    if (level && constant && cached_) e.cas = c_cas_;
+    // The state's CAS (EvalMemo::state_cas()): at a constant law the speeds' own, the band's CAS whose
+    // TAS the state flies (or the Mach's CAS, tas_to_cas() of it); in level flight the end state's
+    // TAS and air are the start's. A speed change's from its TAS (the band's CAS does not give it:
+    // the step is taken only while the speed error exceeds kSpeedTol).
+    if constexpr (constant) e.cas = level && cached_ ? c_cas_ : spd.vcas;
     else e.cas = generic::tas_to_cas<Num>(e.v, air_);
     const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, e.h, e.m, e.v, config0_, air_, e.cas);
     const Mask ends = phase_ends<P>(k_, f_, e.h, e.x, e.m, tod_, L == SpeedLaw::Accelerate, k[3].dh, [&] {

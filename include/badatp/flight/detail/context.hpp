@@ -37,9 +37,26 @@ struct EvalMemo {
   }
   /// The CAS of TAS `vtas` [m/s] in the air of the last air_at() (generic::tas_to_cas()).
   double cas_of(double vtas) noexcept {
+    if (kind_ == 2 && speed_gen_ == gen_ && vtas == speed_.vtas) return speed_.vcas;  // (speeds_at_mach(): the same conversion)
     if (!(vtas == tas_ && cas_gen_ == gen_)) tas_ = vtas, cas_gen_ = gen_, cas_ = generic::tas_to_cas(vtas, air_);
     return cas_;
   }
+  /// The CAS [m/s] of a state of TAS `vtas` [m/s] in a CAS band whose CAS at the state's mass is
+  /// `band_cas`, in the air of the last air_at(): `band_cas` where it gives that
+  /// TAS there (a constant-CAS law's state: the TAS is cas_to_tas() of it, and tas_to_cas() of the
+  /// TAS would give it again but for rounding), else cas_of(). A function of its arguments and the
+  /// air only: the memo of speeds() at this band's CAS, when it holds one, saves the conversion.
+  double state_cas(double vtas, double band_cas) noexcept {
+    if (kind_ == 1 && in_ == band_cas && speed_gen_ == gen_) return speed_.vtas == vtas ? band_cas : cas_of(vtas);
+    const double back = cas_of(vtas);
+    // (tas_to_cas(cas_to_tas(x)) is x to about 1e-13 relative for airborne speeds: far from it, the
+    // band's CAS cannot give this TAS)
+    if (!(std::fabs(back - band_cas) <= kStateCasNear * band_cas)) return back;
+    return generic::cas_to_tas(band_cas, air_) == vtas ? band_cas : back;
+  }
+  /// Relative distance between a TAS's conversion back and a band's CAS beyond which the band's
+  /// CAS does not give that TAS (state_cas()).
+  static constexpr double kStateCasNear = 1e-6;
   /// The speeds of a point of law L in the air of the last air_at() (generic::point_speeds()).
   template <SpeedLaw L, class Q>
   const generic::Speeds<double>& speeds(const Q& q) noexcept {

@@ -101,7 +101,9 @@ inline Mode mode_of(const Context& c, const State& s, const Local& l) noexcept {
   const FlightFacts<double> facts = facts_at(c, md.segment, s);
   const int band = generic::schedule_is_mach(b, s.h_m) ? ScheduledSpeed::kMachBand : i;
   const Air air = c.memo.air_at(s.h_m, k.atm);
-  const double cas = c.memo.cas_of(s.vtas);
+  // The state's CAS (EvalMemo::state_cas(): in a CAS band its CAS where the TAS is that CAS's)
+  const double cas = band == ScheduledSpeed::kMachBand ? c.memo.cas_of(s.vtas)
+                                                       : c.memo.state_cas(s.vtas, generic::band_cas<num::Exact>(b, s.mass_kg));
   const ModeNumbers<double> n = with_phase(s.phase, [&](auto p) {
     return mode_at<decltype(p)::value, num::Exact>(k, b, facts, static_cast<double>(band), s.h_m, s.mass_kg, s.vtas,
                                                    generic::code(s.config), air, cas);

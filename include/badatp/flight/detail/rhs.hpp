@@ -62,7 +62,8 @@ T sticky_configuration(const T& rule, const T& state_config) {
 
 /// The mode of a state of phase P (Climb, Cruise or Descent) whose altitude lies in band `b` of its
 /// schedule, `band_code` being that band's number (or kMachBand). `air` is the air at h and `cas`
-/// the state's CAS (tas_to_cas() of its TAS there).
+/// the state's CAS (EvalMemo::state_cas(): in a CAS band the band's CAS where the state's TAS is
+/// that CAS's, else tas_to_cas() of its TAS there).
 template <Phase P, class Num, class T, class C, class B>
 ModeNumbers<T> mode_at(const generic::Coefficients<C>& k, const generic::ScheduleBand<B>& b, const FlightFacts<B>& f,
                        const T& band_code, const T& h, const T& m, const T& vtas, const T& state_config,
