@@ -510,3 +510,51 @@ TEST_CASE("speed_change_flies_its_states_tas_bit_for_bit") {
   }
   CHECK(round_trip_differs > 0);
 }
+
+// The mode's decisions read a state's CAS (detail::mode_of()). In a CAS band it is the band's CAS
+// where the state's TAS is cas_to_tas() of it (a constant-CAS law's state), else tas_to_cas() of
+// the TAS: a function of the state and the air, whatever the memo holds (EvalMemo::state_cas()
+// saves the conversion back where its speeds() hold the band's CAS). The fleet kernel takes its
+// end speeds' CAS by the same rule (test_fleet: bit for bit with step()). Fails when: the band's CAS
+// is returned for a TAS it does not give (the next TAS up, or 1 m/s off), the conversion back is
+// returned where the band's CAS gives the TAS (counted: they differ for some CAS), or the answer
+// depends on what the memo computed before.
+TEST_CASE("state_cas_is_the_band_cas_where_it_gives_the_state_tas") {
+  using namespace badatp;
+  int back_differs = 0, cases = 0;
+  for (const double h : {0.0, 3000.0, 9000.0, 12000.0})
+    for (const double dT : {-15.0, 0.0, 20.0}) {
+      const AtmosphereParams<double> a = generic::atmosphere_params(Environment{dT, AtmosphereModel::Bada37});
+      const Air air = generic::atmosphere(h, a);
+      for (int i = 0; i < 200; ++i) {
+        const double c = 60.0 + 0.987654321 * i;  // the band's CAS [m/s]
+        const double v = generic::cas_to_tas(c, air);
+        const double back = generic::tas_to_cas(v, air);
+        if (back != c) ++back_differs;
+        ++cases;
+        generic::PointQuery<double, bool> cas_q{}, other_q{}, mach_q{};
+        cas_q.vcas = c;
+        other_q.vcas = c + 5.0;
+        mach_q.is_mach = true;
+        mach_q.mach = v / air.a;
+        for (int memo_state = 0; memo_state < 3; ++memo_state) {
+          detail::EvalMemo m;
+          m.air_at(h, a);
+          if (memo_state == 1) m.speeds<SpeedLaw::ConstantCas>(cas_q);   // the band's own speeds
+          if (memo_state == 2) m.speeds<SpeedLaw::ConstantCas>(other_q);  // another CAS's
+          INFO("h " << h << " m, dT " << dT << " K, CAS " << c << " m/s, memo " << memo_state);
+          CHECK(m.state_cas(v, c) == c);
+          const double up = std::nextafter(v, HUGE_VAL);
+          if (generic::cas_to_tas(c, air) != up) CHECK(m.state_cas(up, c) == generic::tas_to_cas(up, air));
+          CHECK(m.state_cas(v + 1.0, c) == generic::tas_to_cas(v + 1.0, air));
+        }
+        // A Mach's speeds give the CAS of their TAS: cas_of() takes it, the same conversion.
+        detail::EvalMemo m;
+        m.air_at(h, a);
+        const generic::Speeds<double> s = m.speeds<SpeedLaw::ConstantMach>(mach_q);
+        CHECK(m.cas_of(s.vtas) == generic::tas_to_cas(s.vtas, air));
+      }
+    }
+  INFO(back_differs << " of " << cases << " CAS not given back by the conversion of their TAS");
+  CHECK(back_differs > 0);
+}
