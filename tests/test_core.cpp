@@ -515,7 +515,8 @@ TEST_CASE("speed_change_flies_its_states_tas_bit_for_bit") {
 // where the state's TAS is cas_to_tas() of it (a constant-CAS law's state), else tas_to_cas() of
 // the TAS: a function of the state and the air, whatever the memo holds (EvalMemo::state_cas()
 // saves the conversion back where its speeds() hold the band's CAS). The fleet kernel takes its
-// end speeds' CAS by the same rule (test_fleet: bit for bit with step()). Fails when: the band's CAS
+// end speeds' CAS by the same rule (test_fleet: bit for bit with step()); the CAS include four
+// below 1 m/s, where the conversion back is too coarse to rule the band's CAS out. Fails when: the band's CAS
 // is returned for a TAS it does not give (the next TAS up, or 1 m/s off), the conversion back is
 // returned where the band's CAS gives the TAS (counted: they differ for some CAS), or the answer
 // depends on what the memo computed before.
@@ -526,8 +527,9 @@ TEST_CASE("state_cas_is_the_band_cas_where_it_gives_the_state_tas") {
     for (const double dT : {-15.0, 0.0, 20.0}) {
       const AtmosphereParams<double> a = generic::atmosphere_params(Environment{dT, AtmosphereModel::Bada37});
       const Air air = generic::atmosphere(h, a);
-      for (int i = 0; i < 200; ++i) {
-        const double c = 60.0 + 0.987654321 * i;  // the band's CAS [m/s]
+      for (int i = 0; i < 204; ++i) {
+        // the band's CAS [m/s]: airborne speeds, and four below 1 m/s (where the check decides)
+        const double c = i < 200 ? 60.0 + 0.987654321 * i : 0.9 * std::pow(0.1, i - 200);
         const double v = generic::cas_to_tas(c, air);
         const double back = generic::tas_to_cas(v, air);
         if (back != c) ++back_differs;

@@ -49,13 +49,13 @@ struct EvalMemo {
   double state_cas(double vtas, double band_cas) noexcept {
     if (kind_ == 1 && in_ == band_cas && speed_gen_ == gen_) return speed_.vtas == vtas ? band_cas : cas_of(vtas);
     const double back = cas_of(vtas);
-    // (tas_to_cas(cas_to_tas(x)) is x to about 1e-13 relative for airborne speeds: far from it, the
-    // band's CAS cannot give this TAS)
-    if (!(std::fabs(back - band_cas) <= kStateCasNear * band_cas)) return back;
+    // (tas_to_cas(cas_to_tas(x)) is x to 2.6e-14 relative at 60 m/s, 9e-11 at 1 m/s, 3e-7 at 0.01 m/s:
+    // far from it, the band's CAS cannot give this TAS; at 1 m/s and below the check decides)
+    if (band_cas > 1.0 && !(std::fabs(back - band_cas) <= kStateCasNear * band_cas)) return back;
     return generic::cas_to_tas(band_cas, air_) == vtas ? band_cas : back;
   }
-  /// Relative distance between a TAS's conversion back and a band's CAS beyond which the band's
-  /// CAS does not give that TAS (state_cas()).
+  /// Relative distance between a TAS's conversion back and a band's CAS (above 1 m/s) beyond which
+  /// the band's CAS does not give that TAS (state_cas()).
   static constexpr double kStateCasNear = 1e-6;
   /// The speeds of a point of law L in the air of the last air_at() (generic::point_speeds()).
   template <SpeedLaw L, class Q>
