@@ -515,14 +515,15 @@ TEST_CASE("speed_change_flies_its_states_tas_bit_for_bit") {
 // where the state's TAS is cas_to_tas() of it (a constant-CAS law's state), else tas_to_cas() of
 // the TAS: a function of the state and the air, whatever the memo holds (EvalMemo::state_cas()
 // saves the conversion back where its speeds() hold the band's CAS). The fleet kernel takes its
-// end speeds' CAS by the same rule (test_fleet: bit for bit with step()); the CAS include four
-// below 1 m/s, where the conversion back is too coarse to rule the band's CAS out. Fails when: the band's CAS
-// is returned for a TAS it does not give (the next TAS up, or 1 m/s off), the conversion back is
-// returned where the band's CAS gives the TAS (counted: they differ for some CAS), or the answer
-// depends on what the memo computed before.
+// end speeds' CAS, the rule's on every lane it takes (test_fleet: bit for bit with step()); the
+// CAS include four below 1 m/s, where the conversion back is too coarse to rule the band's CAS out.
+// Fails when: the band's CAS is returned for a TAS it does not give (the next TAS up, or 1 m/s
+// off), the conversion back is returned where the band's CAS gives the TAS (counted: they differ
+// for some CAS), or the answer depends on what the memo computed before (the band's speeds, or a
+// Mach's, computed in another air: the memo's air generation not checked).
 TEST_CASE("state_cas_is_the_band_cas_where_it_gives_the_state_tas") {
   using namespace badatp;
-  int back_differs = 0, cases = 0;
+  int back_differs = 0, up_differs = 0, mach_other_air_differs = 0, cases = 0;
   for (const double h : {0.0, 3000.0, 9000.0, 12000.0})
     for (const double dT : {-15.0, 0.0, 20.0}) {
       const AtmosphereParams<double> a = generic::atmosphere_params(Environment{dT, AtmosphereModel::Bada37});
@@ -539,24 +540,41 @@ TEST_CASE("state_cas_is_the_band_cas_where_it_gives_the_state_tas") {
         other_q.vcas = c + 5.0;
         mach_q.is_mach = true;
         mach_q.mach = v / air.a;
-        for (int memo_state = 0; memo_state < 3; ++memo_state) {
+        const double up = std::nextafter(v, HUGE_VAL);
+        const double up_back = generic::tas_to_cas(up, air);
+        if (up_back != c) ++up_differs;  // (where it is c, the next check cannot tell)
+        for (int memo_state = 0; memo_state < 4; ++memo_state) {
           detail::EvalMemo m;
+          if (memo_state == 3) {  // the band's own speeds, but in another air (500 m higher)
+            m.air_at(h + 500.0, a);
+            m.speeds<SpeedLaw::ConstantCas>(cas_q);
+          }
           m.air_at(h, a);
           if (memo_state == 1) m.speeds<SpeedLaw::ConstantCas>(cas_q);   // the band's own speeds
           if (memo_state == 2) m.speeds<SpeedLaw::ConstantCas>(other_q);  // another CAS's
           INFO("h " << h << " m, dT " << dT << " K, CAS " << c << " m/s, memo " << memo_state);
           CHECK(m.state_cas(v, c) == c);
-          const double up = std::nextafter(v, HUGE_VAL);
-          if (generic::cas_to_tas(c, air) != up) CHECK(m.state_cas(up, c) == generic::tas_to_cas(up, air));
+          if (generic::cas_to_tas(c, air) != up) CHECK(m.state_cas(up, c) == up_back);
           CHECK(m.state_cas(v + 1.0, c) == generic::tas_to_cas(v + 1.0, air));
         }
-        // A Mach's speeds give the CAS of their TAS: cas_of() takes it, the same conversion.
+        // A Mach's speeds give the CAS of their TAS: cas_of() takes it (the same conversion) in the
+        // air they were computed in, not in another (their TAS's CAS 500 m higher is not this one's).
         detail::EvalMemo m;
         m.air_at(h, a);
         const generic::Speeds<double> s = m.speeds<SpeedLaw::ConstantMach>(mach_q);
         CHECK(m.cas_of(s.vtas) == generic::tas_to_cas(s.vtas, air));
+        detail::EvalMemo o;
+        o.air_at(h + 500.0, a);
+        const generic::Speeds<double> so = o.speeds<SpeedLaw::ConstantMach>(mach_q);
+        o.air_at(h, a);
+        CHECK(o.cas_of(so.vtas) == generic::tas_to_cas(so.vtas, air));
+        if (so.vcas != generic::tas_to_cas(so.vtas, air)) ++mach_other_air_differs;
       }
     }
-  INFO(back_differs << " of " << cases << " CAS not given back by the conversion of their TAS");
+  INFO(back_differs << " of " << cases << " CAS not given back by the conversion of their TAS, " << up_differs
+                     << " by that of the next TAS up; " << mach_other_air_differs
+                     << " Mach speeds' CAS differ 500 m higher");
   CHECK(back_differs > 0);
+  CHECK(up_differs > 0);
+  CHECK(mach_other_air_differs > 0);
 }

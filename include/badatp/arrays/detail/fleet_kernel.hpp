@@ -163,10 +163,12 @@ class FleetKernel {
       }
       e.v = spd.vtas;
     }
-    // The state's CAS (EvalMemo::state_cas()): at a constant law the speeds' own, the band's CAS whose
-    // TAS the state flies (or the Mach's CAS, tas_to_cas() of it); in level flight the end state's
-    // TAS and air are the start's. A speed change's from its TAS (the band's CAS does not give it:
-    // the step is taken only while the speed error exceeds kSpeedTol).
+    // The state's CAS: at a constant law the speeds' own, the band's CAS whose TAS the state flies
+    // (or the Mach's CAS, tas_to_cas() of it), which is EvalMemo::state_cas()'s rule wherever the
+    // step is taken (its end in the mode's band and layer); in level flight the end state's TAS and
+    // air are the start's (a cruise band's CAS does not depend on the mass, as the stages assume).
+    // A speed change's from its TAS (the band's CAS does not give it: the step is taken only while
+    // the speed error exceeds kSpeedTol).
     if constexpr (constant) e.cas = level && cached_ ? c_cas_ : spd.vcas;
     else e.cas = generic::tas_to_cas<Num>(e.v, air_);
     const ModeNumbers<Block> md1 = mode_at<P, Num>(k_, b_, f_, md_.band, e.h, e.m, e.v, config0_, air_, e.cas);
